@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK config needs it (MPI::MPI_C), see ../shared/notes/gui-stack.md.
+project(gaittrust VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GAITTRUST_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GAITTRUST_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GAITTRUST_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our own targets only.
+add_library(gaittrust_warnings INTERFACE)
+target_compile_options(gaittrust_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(GAITTRUST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(GAITTRUST_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+
+# Package config so robot code can find_package(gaittrust) and link gaittrust::core.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/gaittrustConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/gaittrustConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gaittrust)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gaittrustConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(EXPORT gaittrustTargets NAMESPACE gaittrust:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gaittrust)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gaittrustConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/gaittrustConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gaittrust)
+install(DIRECTORY assets/gaits DESTINATION ${CMAKE_INSTALL_DATADIR}/gaittrust)

@@ -1,0 +1,13 @@
+#pragma once
+// A deviation curve as a text plot for terminals and docs: deviation against phase, with the
+// trusted phases marked under the axis.
+#include <gaittrust/curve.hpp>
+#include <gaittrust/trust.hpp>
+#include <string>
+
+namespace gaittrust::cli {
+
+std::string ascii_plot(const DeviationCurve& curve, const TrustTable& trust, int width = 72,
+                       int height = 14);
+
+}  // namespace gaittrust::cli

@@ -1,0 +1,56 @@
+// `sweep --gait F --vary KEY=START:STOP:COUNT [--vary ...] --threshold-deg T [--samples S]
+//  [--threads N] [--out F]`.
+#include <gaittrust/io/number_format.hpp>
+#include <gaittrust/sweep.hpp>
+#include <gaittrust/trust.hpp>
+#include <memory>
+
+#include "cli/common.hpp"
+
+namespace gaittrust::cli {
+
+void add_sweep_command(CLI::App& app) {
+  struct Options {
+    std::string gait, out;
+    std::vector<std::string> vary;
+    double threshold_deg = 0.0;
+    long long samples = 1000, threads = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("sweep", "Deviation and trusted fraction over a parameter grid");
+  cmd->add_option("--gait", opt->gait, "Base gait file (*.gait.json)")->required();
+  cmd->add_option("--vary", opt->vary, "KEY=START:STOP:COUNT, a gait-file key path; repeatable")
+      ->required();
+  cmd->add_option("--threshold-deg", opt->threshold_deg, "Trusted where the deviation is at most T")
+      ->required();
+  cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
+  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--out", opt->out, "Output file (default: standard output)");
+  cmd->callback([opt] {
+    check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
+    check_int_option("--threads", opt->threads, 0, 1024);
+    check_number_option("--threshold-deg", opt->threshold_deg, 0.0, 180.0);
+    std::vector<SweepAxis> axes;
+    for (const auto& v : opt->vary) axes.push_back(parse_sweep_axis(v, "--vary " + v));
+    const Gait base = load_gait(opt->gait);
+    ProgressBar bar("sweep");
+    SweepOptions options;
+    options.threshold_deg = opt->threshold_deg;
+    options.samples = static_cast<int>(opt->samples);
+    options.threads = static_cast<int>(opt->threads);
+    if (bar.enabled()) options.progress = [&bar](long long done, long long total) { bar.update(done, total); };
+    const auto rows = run_sweep(base, axes, options);
+    std::string out;
+    out.reserve(rows.size() * 80 + 128);
+    for (const auto& a : axes) out += a.key + ",";
+    out += "max_deviation_deg,min_deviation_deg,trusted_fraction\n";
+    for (const auto& row : rows) {
+      for (double v : row.values) out += io::format_number(v) + ",";
+      out += io::format_number(row.max_deviation_deg) + "," + io::format_number(row.min_deviation_deg) +
+             "," + io::format_number(row.trusted_fraction) + "\n";
+    }
+    write_output(opt->out, out);
+  });
+}
+
+}  // namespace gaittrust::cli

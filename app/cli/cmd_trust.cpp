@@ -1,0 +1,77 @@
+// `trust --gait F (--threshold-deg T | --window W | --smooth FULL ZERO) [--max-speed-deg-s V]
+//  [--samples S] [--format json|csv|yaml|cpp] [--out F]`.
+#include <gaittrust/curve.hpp>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/trust.hpp>
+#include <memory>
+
+#include "cli/common.hpp"
+
+namespace gaittrust::cli {
+
+void add_trust_command(CLI::App& app) {
+  struct Options {
+    std::string gait, out, format;
+    double threshold_deg = 0.0, window = 0.0, max_speed = 0.0;
+    std::vector<double> smooth;
+    long long samples = kDefaultSamples;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("trust", "Trust table of a gait under a rule");
+  cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)")->required();
+  auto* t = cmd->add_option("--threshold-deg", opt->threshold_deg,
+                            "Step: trusted where the deviation is at most T degrees");
+  auto* w = cmd->add_option("--window", opt->window,
+                            "Step: an interval of this phase width around each deviation minimum");
+  auto* s = cmd->add_option("--smooth", opt->smooth,
+                            "Sampled: G = 1 at or below FULL_DEG, 0 at or above ZERO_DEG, linear between")
+                ->expected(2);
+  t->excludes(w)->excludes(s);
+  w->excludes(s);
+  auto* v = cmd->add_option("--max-speed-deg-s", opt->max_speed,
+                            "Also untrusted where the head turns faster than this (deg/s)");
+  cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
+  cmd->add_option("--format", opt->format, "json (default), csv, yaml or cpp");
+  cmd->add_option("--out", opt->out, "Output file (default: standard output)");
+  cmd->callback([opt, t, w, s, v] {
+    TrustRule rule;
+    if (t->count()) {
+      rule.kind = TrustRuleKind::threshold;
+      rule.threshold_deg = opt->threshold_deg;
+    } else if (w->count()) {
+      rule.kind = TrustRuleKind::window;
+      rule.window = opt->window;
+    } else if (s->count()) {
+      rule.kind = TrustRuleKind::smooth;
+      rule.full_deg = opt->smooth[0];
+      rule.zero_deg = opt->smooth[1];
+    } else {
+      throw InputError("trust", "", "expected one of --threshold-deg, --window or --smooth");
+    }
+    if (v->count()) rule.max_speed_deg_s = opt->max_speed;
+    check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
+    rule.samples = static_cast<int>(opt->samples);
+    try {
+      validate(rule, "trust");
+    } catch (const InputError& e) {
+      // Name the option, not the file key: "rule.threshold_deg" came from --threshold-deg.
+      static const std::map<std::string, std::string> option_of = {
+          {"key rule.threshold_deg", "--threshold-deg"}, {"key rule.window", "--window"},
+          {"key rule.full_deg", "--smooth"},             {"key rule.zero_deg", "--smooth"},
+          {"key rule.max_speed_deg_s", "--max-speed-deg-s"}};
+      const auto it = option_of.find(e.where());
+      throw InputError(it != option_of.end() ? it->second : "trust", "", e.expected());
+    }
+    const io::TrustFileFormat format =
+        opt->format.empty() ? (opt->out.empty() || opt->out == "-" ? io::TrustFileFormat::json
+                                                                   : io::trust_file_format_for_path(opt->out))
+                            : io::parse_trust_file_format(opt->format, "--format");
+    const Gait gait = load_gait(opt->gait);
+    const DeviationCurve curve = compute_curve(gait, rule.samples);
+    const TrustTable table = make_trust_table(curve, rule, gait.name);
+    write_output(opt->out, io::format_trust(table, format));
+  });
+}
+
+}  // namespace gaittrust::cli

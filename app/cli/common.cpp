@@ -1,0 +1,60 @@
+#include "cli/common.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/number_format.hpp>
+
+namespace gaittrust::cli {
+
+void write_output(const std::string& path, const std::string& content) {
+  if (path.empty() || path == "-") {
+    if (std::fwrite(content.data(), 1, content.size(), stdout) != content.size() ||
+        std::fflush(stdout) != 0) {
+      throw OutputError("cannot write to standard output");
+    }
+    return;
+  }
+  io::write_file_atomically(path, content);
+}
+
+Gait load_gait(const std::string& path) { return io::read_gait_file(path); }
+
+void check_int_option(const std::string& option, long long value, long long lo, long long hi) {
+  if (value < lo || value > hi) {
+    throw InputError(option, "", "expected an integer in " + std::to_string(lo) + ".." +
+                                     std::to_string(hi) + ", got " + std::to_string(value));
+  }
+}
+
+void check_number_option(const std::string& option, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    throw InputError(option, "", "expected a number in [" + io::format_number(lo) + ", " +
+                                     io::format_number(hi) + "], got " + io::format_number(value));
+  }
+}
+
+ProgressBar::ProgressBar(std::string label)
+    : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) == 1) {}
+
+ProgressBar::~ProgressBar() {
+  if (enabled_ && last_permille_ >= 0) std::fputc('\n', stderr);
+}
+
+void ProgressBar::update(long long done, long long total) {
+  if (!enabled_ || total <= 0) return;
+  const int permille = static_cast<int>(1000 * done / total);
+  if (permille == last_permille_) return;
+  last_permille_ = permille;
+  constexpr int kWidth = 40;
+  const int filled = permille * kWidth / 1000;
+  std::fprintf(stderr, "\r%s [%.*s%*s] %5.1f%% %lld/%lld", label_.c_str(), filled,
+               "########################################", kWidth - filled, "", permille / 10.0,
+               done, total);
+  std::fflush(stderr);
+}
+
+}  // namespace gaittrust::cli

@@ -1,0 +1,40 @@
+#pragma once
+// The conventions every subcommand shares: how options are checked, where output goes, the
+// progress bar. Errors are thrown as gaittrust::InputError and turned into exit code 2 in main.
+#include <CLI/CLI.hpp>
+#include <gaittrust/gait.hpp>
+#include <string>
+
+namespace gaittrust::cli {
+
+// "-" or empty: standard output; else written atomically (only when the command succeeded).
+void write_output(const std::string& path, const std::string& content);
+
+Gait load_gait(const std::string& path);
+
+// Throws InputError naming the option when value is outside [lo, hi].
+void check_int_option(const std::string& option, long long value, long long lo, long long hi);
+void check_number_option(const std::string& option, double value, double lo, double hi);
+
+// A progress bar on stderr, only when stderr is a terminal.
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string label);
+  ~ProgressBar();
+  bool enabled() const { return enabled_; }
+  void update(long long done, long long total);
+
+ private:
+  std::string label_;
+  bool enabled_;
+  int last_permille_ = -1;
+};
+
+// Each subcommand adds itself to the app.
+void add_presets_commands(CLI::App& app);
+void add_curve_command(CLI::App& app);
+void add_trust_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_summary_command(CLI::App& app);
+
+}  // namespace gaittrust::cli

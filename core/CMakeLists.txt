@@ -1,0 +1,48 @@
+# gaittrust_core: no window, no OpenGL, no file dialog (architecture.md).
+set(GAITTRUST_LOOKUP_HEADER ${CMAKE_CURRENT_SOURCE_DIR}/include/gaittrust/trust_lookup.hpp)
+# The cpp trust-table writer embeds trust_lookup.hpp verbatim, so the emitted header stands alone.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GAITTRUST_LOOKUP_HEADER})
+file(READ ${GAITTRUST_LOOKUP_HEADER} GAITTRUST_LOOKUP_SOURCE)
+configure_file(src/io/trust_lookup_source.cpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp @ONLY)
+
+add_library(gaittrust_core
+  src/error.cpp
+  src/gait.cpp
+  src/presets.cpp
+  src/kinematics.cpp
+  src/virtual_chassis.cpp
+  src/pose.cpp
+  src/curve.cpp
+  src/curve_kernel.cpp
+  src/trust.cpp
+  src/intervals.cpp
+  src/sweep.cpp
+  src/io/atomic_file.cpp
+  src/io/number_format.cpp
+  src/io/json_reader.cpp
+  src/io/gait_file.cpp
+  src/io/trust_file.cpp
+  src/io/curve_csv.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
+)
+add_library(gaittrust::core ALIAS gaittrust_core)
+set_target_properties(gaittrust_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_include_directories(gaittrust_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gaittrust_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp $<BUILD_INTERFACE:gaittrust_warnings>)
+target_compile_features(gaittrust_core PUBLIC cxx_std_20)
+
+# The curve kernel alone gets fast-math: GCC calls libmvec's vector sin/cos only under
+# __FAST_MATH__ (../shared/notes/performance.md). Readers that validate input never see it.
+set_source_files_properties(src/curve_kernel.cpp PROPERTIES
+  COMPILE_OPTIONS "-O3;-ffast-math;-fopenmp-simd;-fno-finite-math-only")
+
+install(TARGETS gaittrust_core EXPORT gaittrustTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/gaittrust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

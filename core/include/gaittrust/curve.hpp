@@ -1,0 +1,54 @@
+#pragma once
+// The deviation curve over one gait cycle (conventions.md sections 5 and 6): head deviation and
+// head angular speed at S samples phi_i = i / S. Computed by a vectorised kernel (samples
+// innermost); the workspace makes repeated evaluation allocation-free for a fixed size.
+#include <gaittrust/gait.hpp>
+#include <memory>
+#include <vector>
+
+namespace gaittrust {
+
+struct DeviationCurve {
+  int samples = 0;
+  double temporal_freq_rad_s = 0.0;
+  std::vector<double> deviation_deg;               // theta_head(phi_i)
+  std::vector<double> angular_speed_rad_cycle;     // rotation between samples i and i+1, per cycle
+
+  double phase(int i) const { return static_cast<double>(i) / samples; }
+  double angular_speed_deg_s(int i) const;
+  double max_deviation_deg() const;
+  double min_deviation_deg() const;
+};
+
+struct CurveMinimum {
+  int sample = 0;           // the sample at the minimum
+  double phase = 0.0;       // refined by a parabola through the sample and its neighbours
+  double deviation_deg = 0.0;
+};
+
+// Local minima of the periodic deviation curve (a sample no higher than its neighbours and lower
+// than at least one; on a plateau, its first sample). Empty when the curve is flat.
+std::vector<CurveMinimum> local_minima(const DeviationCurve& curve);
+
+class CurveWorkspace {
+ public:
+  CurveWorkspace();
+  ~CurveWorkspace();
+  CurveWorkspace(CurveWorkspace&&) noexcept;
+  CurveWorkspace& operator=(CurveWorkspace&&) noexcept;
+  struct Buffers;
+  Buffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
+
+inline constexpr int kDefaultSamples = 1000;
+inline constexpr int kMinSamples = 3;
+inline constexpr int kMaxSamples = 1000000;
+
+// The gait must be valid (validate()); samples in [kMinSamples, kMaxSamples].
+void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, DeviationCurve& out);
+DeviationCurve compute_curve(const Gait& gait, int samples = kDefaultSamples);
+
+}  // namespace gaittrust

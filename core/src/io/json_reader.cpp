@@ -1,0 +1,181 @@
+#include "json_reader.hpp"
+
+#include <cmath>
+#include <gaittrust/error.hpp>
+#include <vector>
+
+namespace gaittrust::io::detail {
+
+namespace {
+
+std::string line_of(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+// nlohmann's message without its "[json.exception...] parse error at line x, column y: " prefix.
+std::string short_message(const std::string& what) {
+  const auto pos = what.find(": ");
+  std::string msg = pos == std::string::npos ? what : what.substr(pos + 2);
+  return "expected valid JSON (" + msg + ")";
+}
+
+}  // namespace
+
+std::string type_name(const nlohmann::json& value) {
+  if (value.is_number()) return "a number";
+  if (value.is_boolean()) return "a boolean";
+  if (value.is_null()) return "null";
+  if (value.is_string()) return "a string";
+  if (value.is_array()) return "an array";
+  return "an object";
+}
+
+nlohmann::json parse_json(std::string_view text, const std::string& source) {
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    throw InputError(source, "line 1", "expected a JSON document, got an empty file");
+  }
+  // Duplicate keys would silently keep the last value: reject them.
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+  };
+  std::vector<Frame> stack;
+  auto path = [&] {
+    std::string p;
+    for (const auto& f : stack) {
+      if (f.object && !f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+    }
+    return p;
+  };
+  nlohmann::json::parser_callback_t cb = [&](int, nlohmann::json::parse_event_t event,
+                                             nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    switch (event) {
+      case E::object_start: stack.push_back(Frame{true, {}, {}}); break;
+      case E::array_start: stack.push_back(Frame{false, {}, {}}); break;
+      case E::object_end:
+      case E::array_end:
+        if (!stack.empty()) stack.pop_back();
+        break;
+      case E::key: {
+        const std::string key = parsed.get<std::string>();
+        auto& f = stack.back();
+        if (!f.keys.insert(key).second) {
+          f.key = key;
+          throw InputError(source, "key " + path(), "expected each key once, got a duplicate");
+        }
+        f.key = key;
+        break;
+      }
+      case E::value: break;
+    }
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text.begin(), text.end(), cb);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source, line_of(text, e.byte), short_message(e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, "", short_message(e.what()));
+  }
+}
+
+ObjectReader::ObjectReader(const nlohmann::json& value, std::string source, std::string path)
+    : value_(&value), source_(std::move(source)), path_(std::move(path)) {
+  if (!value.is_object()) {
+    throw InputError(source_, path_.empty() ? "document" : "key " + path_,
+                     "expected an object, got " + type_name(value));
+  }
+}
+
+void ObjectReader::fail(const std::string& key, const std::string& expected) const {
+  throw InputError(source_, "key " + key_path(key), expected);
+}
+
+bool ObjectReader::has(const std::string& key) const { return value_->contains(key); }
+
+const nlohmann::json& ObjectReader::get(const std::string& key) {
+  if (!has(key)) fail(key, "expected this key, it is missing");
+  used_.insert(key);
+  return value_->at(key);
+}
+
+double ObjectReader::number(const std::string& key) {
+  const auto& v = get(key);
+  if (!v.is_number()) fail(key, "expected a number, got " + type_name(v));
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) fail(key, "expected a finite number");
+  return d;
+}
+
+double ObjectReader::number_or(const std::string& key, double fallback) {
+  return has(key) ? number(key) : fallback;
+}
+
+std::optional<double> ObjectReader::nullable_number(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  if (get(key).is_null()) return std::nullopt;
+  return number(key);
+}
+
+long long ObjectReader::integer(const std::string& key) {
+  const auto& v = get(key);
+  if (!v.is_number_integer()) fail(key, "expected an integer, got " + type_name(v));
+  if (v.is_number_unsigned() && v.get<unsigned long long>() > 1ULL << 62) {
+    fail(key, "expected a smaller integer");
+  }
+  return v.get<long long>();
+}
+
+long long ObjectReader::integer_or(const std::string& key, long long fallback) {
+  return has(key) ? integer(key) : fallback;
+}
+
+std::string ObjectReader::string(const std::string& key) {
+  const auto& v = get(key);
+  if (!v.is_string()) fail(key, "expected a string, got " + type_name(v));
+  return v.get<std::string>();
+}
+
+std::string ObjectReader::string_or(const std::string& key, const std::string& fallback) {
+  return has(key) ? string(key) : fallback;
+}
+
+ObjectReader ObjectReader::object(const std::string& key) {
+  return ObjectReader(get(key), source_, key_path(key));
+}
+
+void ObjectReader::finish(std::map<std::string, std::string>* user_keys) {
+  for (const auto& [key, v] : value_->items()) {
+    if (used_.count(key)) continue;
+    if (key.rfind("x-", 0) == 0) {
+      if (user_keys) (*user_keys)[key_path(key)] = v.dump();
+      continue;
+    }
+    fail(key, "unknown key (user keys must start with \"x-\")");
+  }
+}
+
+void insert_user_keys(nlohmann::ordered_json& doc, const std::map<std::string, std::string>& user_keys) {
+  for (const auto& [path, text] : user_keys) {
+    nlohmann::ordered_json* target = &doc;
+    std::string rest = path;
+    for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+      target = &(*target)[rest.substr(0, dot)];
+      rest = rest.substr(dot + 1);
+    }
+    (*target)[rest] = nlohmann::ordered_json::parse(text);
+  }
+}
+
+}  // namespace gaittrust::io::detail

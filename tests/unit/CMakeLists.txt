@@ -1,0 +1,3 @@
+add_executable(gaittrust_unit_tests test_placeholder.cpp)
+target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core GTest::gtest_main)
+gtest_discover_tests(gaittrust_unit_tests)
