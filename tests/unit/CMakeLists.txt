@@ -1,3 +1,13 @@
-add_executable(gaittrust_unit_tests test_placeholder.cpp)
-target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core GTest::gtest_main)
-gtest_discover_tests(gaittrust_unit_tests)
+add_executable(gaittrust_unit_tests
+  test_conventions.cpp
+  test_trust.cpp
+  test_io_errors.cpp
+  test_roundtrip.cpp
+  test_cli.cpp
+)
+target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
+target_compile_definitions(gaittrust_unit_tests PRIVATE
+  GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GAITTRUST_CLI="$<TARGET_FILE:gaittrust>")
+add_dependencies(gaittrust_unit_tests gaittrust)
+gtest_discover_tests(gaittrust_unit_tests DISCOVERY_TIMEOUT 60)

@@ -85,6 +85,16 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
     return nlohmann::json::parse(text.begin(), text.end(), cb);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(source, line_of(text, e.byte), short_message(e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // Number overflow ("1e999") carries no position: find the quoted token in the text.
+    const std::string what = e.what();
+    const auto q1 = what.find('\''), q2 = what.rfind('\'');
+    std::string where;
+    if (q1 != std::string::npos && q2 > q1) {
+      const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
+      if (at != std::string_view::npos) where = line_of(text, at + 1);
+    }
+    throw InputError(source, where, short_message(what));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, "", short_message(e.what()));
   }
@@ -162,7 +172,7 @@ void ObjectReader::finish(std::map<std::string, std::string>* user_keys) {
       if (user_keys) (*user_keys)[key_path(key)] = v.dump();
       continue;
     }
-    fail(key, "unknown key (user keys must start with \"x-\")");
+    fail(key, "expected a key of this format, got an unknown one (user keys start with \"x-\")");
   }
 }
 

@@ -1,0 +1,235 @@
+// The `gaittrust` program as a user runs it: outputs, exit codes, one-line errors, untouched files.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gaittrust/curve.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/presets.hpp>
+#include <random>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "reference_model.hpp"
+#include "test_support.hpp"
+
+using namespace gaittrust;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    auto d = fs::temp_directory_path() / ("gaittrust_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  const auto out = scratch() / "stdout", err = scratch() / "stderr";
+  const std::string cmd = std::string("'") + GAITTRUST_CLI + "' " + args + " >'" + out.string() +
+                          "' 2>'" + err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string write_gait(const Gait& g, const std::string& name) {
+  const auto path = (scratch() / name).string();
+  io::write_gait_file(path, g);
+  return path;
+}
+
+std::vector<std::vector<double>> parse_csv(const std::string& text, std::string* header) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, *header);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(Cli, PresetsListsNameTabDescription) {
+  const Result r = run("presets");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    EXPECT_NE(line.find('\t'), std::string::npos);
+    EXPECT_EQ(line.substr(0, line.find('\t')), presets()[n].name);
+    ++n;
+  }
+  EXPECT_EQ(n, presets().size());
+}
+
+TEST(Cli, PresetWritesTheGaitFile) {
+  const Result r = run("preset slither");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(io::parse_gait(r.out, "stdout"), *find_preset("slither"));
+}
+
+TEST(Cli, CurveAgreesWithIndependentImplementation) {
+  // Any valid gait file: deviation to 0.01 deg, angular speed to 0.5 % of its peak (issue 2).
+  std::mt19937 rng(53);
+  for (int trial = 0; trial < 6; ++trial) {
+    Gait g = test_support::random_gait(rng, 4 + 6 * trial);
+    g.temporal_freq_rad_s = 1.0 + trial;
+    const std::string path = write_gait(g, "curve" + std::to_string(trial) + ".gait.json");
+    const int s = 250 + 50 * trial;
+    const Result r = run("curve --gait '" + path + "' --samples " + std::to_string(s));
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::string header;
+    const auto rows = parse_csv(r.out, &header);
+    EXPECT_EQ(header, "phase,deviation_deg,angular_speed_deg_s");
+    ASSERT_EQ(rows.size(), static_cast<std::size_t>(s));
+    const auto ref = reference::curve(g, s);
+    const double to_deg_s = g.temporal_freq_rad_s / (2 * std::numbers::pi) * 180 / std::numbers::pi;
+    double peak = 0;
+    for (double v : ref.speed_rad_cycle) peak = std::max(peak, v * to_deg_s);
+    for (int i = 0; i < s; ++i) {
+      EXPECT_DOUBLE_EQ(rows[i][0], static_cast<double>(i) / s);
+      EXPECT_NEAR(rows[i][1], ref.deviation_deg[i], 0.01) << i;
+      EXPECT_NEAR(rows[i][2], ref.speed_rad_cycle[i] * to_deg_s, 0.005 * peak) << i;
+    }
+  }
+}
+
+TEST(Cli, TrustMatchesLibraryInEveryFormat) {
+  const Gait g = *find_preset("sidewind");
+  const std::string path = write_gait(g, "sw.gait.json");
+  TrustRule rule;
+  rule.threshold_deg = 14.36;
+  const TrustTable table = make_trust_table(compute_curve(g, 1000), rule, "sidewind");
+  for (const char* f : {"json", "csv", "yaml", "cpp"}) {
+    const Result r = run("trust --gait '" + path + "' --threshold-deg 14.36 --format " + f);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, io::format_trust(table, io::parse_trust_file_format(f, "f"))) << f;
+  }
+  // Format from the --out extension.
+  const auto out = (scratch() / "t.trust.yaml").string();
+  ASSERT_EQ(run("trust --gait '" + path + "' --threshold-deg 14.36 --out '" + out + "'").code, 0);
+  EXPECT_EQ(io::read_trust_file(out), table);
+}
+
+TEST(Cli, SweepIsRowMajorWithFirstAxisSlowest) {
+  const Gait g = *find_preset("sidewind");
+  const std::string path = write_gait(g, "sweep.gait.json");
+  const Result r = run("sweep --gait '" + path +
+                       "' --vary lateral.amplitude_rad=0.4:0.6:3 --vary robot.joints=8:10:2 "
+                       "--threshold-deg 20 --samples 200 --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << "no progress bar when stderr is not a terminal: " << r.err;
+  std::string header;
+  const auto rows = parse_csv(r.out, &header);
+  EXPECT_EQ(header, "lateral.amplitude_rad,robot.joints,max_deviation_deg,min_deviation_deg,trusted_fraction");
+  ASSERT_EQ(rows.size(), 6u);
+  const double amps[] = {0.4, 0.5, 0.6};
+  const int joints[] = {8, 10};
+  for (int i = 0; i < 6; ++i) {
+    Gait v = g;
+    v.lateral.amplitude_rad = amps[i / 2];
+    v.robot.joints = joints[i % 2];
+    EXPECT_DOUBLE_EQ(rows[i][0], amps[i / 2]);
+    EXPECT_DOUBLE_EQ(rows[i][1], joints[i % 2]);
+    const auto c = compute_curve(v, 200);
+    EXPECT_DOUBLE_EQ(rows[i][2], c.max_deviation_deg());
+    EXPECT_DOUBLE_EQ(rows[i][3], c.min_deviation_deg());
+    int trusted = 0;
+    for (double d : c.deviation_deg) trusted += d <= 20;
+    EXPECT_DOUBLE_EQ(rows[i][4], trusted / 200.0);
+  }
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "presets", "preset", "curve", "trust", "sweep", "summary"}) {
+    const Result r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << r.out;
+  }
+}
+
+TEST(Cli, SummaryShowsTheDefaultGait) {
+  const Result r = run("summary");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("max 102.24 deg"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("minimum at phase 0.3453"), std::string::npos) << r.out;
+}
+
+class BadArguments : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadArguments, ExitTwoWithOneLine) {
+  static const std::string good = [] { return write_gait(*find_preset("sidewind"), "good.gait.json"); }();
+  static const std::string bad = [] {
+    const auto p = (scratch() / "bad.gait.json").string();
+    std::ofstream(p) << R"({"format": "gaittrust.gait/1", "robot": {"joints": 16}, "lateral": {}, "dorsal": {"amplitude_rad": "x"}})";
+    return p;
+  }();
+  std::string args = GetParam();
+  for (auto [from, to] : {std::pair<std::string, std::string>{"GOOD", good}, {"BAD", bad}}) {
+    for (auto pos = args.find(from); pos != std::string::npos; pos = args.find(from)) args.replace(pos, from.size(), to);
+  }
+  const Result r = run(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("gaittrust: ", 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadArguments,
+    ::testing::Values("", "frobnicate", "preset", "preset nosuchgait", "curve", "curve --gait",
+                      "curve --gait /nonexistent.gait.json", "curve --gait BAD", "curve --gait GOOD --samples abc",
+                      "curve --gait GOOD --samples 0", "curve --gait GOOD --samples 2000000",
+                      "curve --gait GOOD --bogus", "trust --gait GOOD",
+                      "trust --gait GOOD --threshold-deg 5 --window 0.01", "trust --gait GOOD --threshold-deg 500",
+                      "trust --gait GOOD --threshold-deg nan", "trust --gait GOOD --window 0",
+                      "trust --gait GOOD --smooth 10", "trust --gait GOOD --smooth 10 5",
+                      "trust --gait GOOD --threshold-deg 5 --format xml",
+                      "trust --gait GOOD --threshold-deg 5 --max-speed-deg-s -3",
+                      "trust --gait GOOD --threshold-deg 5 --out /nonexistent_dir/t.json",
+                      "sweep --gait GOOD --threshold-deg 5", "sweep --gait GOOD --vary lateral.amplitude_rad --threshold-deg 5",
+                      "sweep --gait GOOD --vary nosuch.key=0:1:3 --threshold-deg 5",
+                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:0 --threshold-deg 5",
+                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:x:3 --threshold-deg 5",
+                      "sweep --gait GOOD --vary robot.joints=2:3:3 --threshold-deg 5",
+                      "sweep --gait GOOD --vary robot.joints=1:3:3 --threshold-deg 5",
+                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:3 --threshold-deg 5 --threads -1",
+                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:100000 --vary dorsal.amplitude_rad=0:1:100000 --threshold-deg 5",
+                      "summary --preset nosuch"));
+
+TEST(Cli, FailedCommandLeavesExistingOutputUntouched) {
+  const auto out = scratch() / "keep.json";
+  std::ofstream(out) << "precious";
+  const std::string good = write_gait(*find_preset("sidewind"), "keep.gait.json");
+  EXPECT_EQ(run("trust --gait /nonexistent.gait.json --threshold-deg 5 --out '" + out.string() + "'").code, 2);
+  EXPECT_EQ(run("trust --gait '" + good + "' --threshold-deg 500 --out '" + out.string() + "'").code, 2);
+  EXPECT_EQ(run("curve --gait '" + good + "' --samples 1 --out '" + out.string() + "'").code, 2);
+  EXPECT_EQ(slurp(out), "precious");
+  for (const auto& e : fs::directory_iterator(scratch())) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  }
+}

@@ -1,0 +1,129 @@
+// Write then read gives the same gait and the same table, for every format; presets on disk equal
+// the built-in ones.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/presets.hpp>
+#include <random>
+
+#include "test_support.hpp"
+
+using namespace gaittrust;
+
+TEST(RoundTrip, GaitFiles) {
+  std::mt19937 rng(41);
+  std::vector<Gait> gaits = presets();
+  for (int i = 0; i < 30; ++i) gaits.push_back(test_support::random_gait(rng, 2 + i * 8));
+  gaits.back().user_keys["x-note"] = R"({"lab":"biorobotics","n":[1,2]})";
+  gaits.back().user_keys["robot.x-serial"] = R"("SN-42")";
+  gaits.back().user_keys["lateral.x-why"] = R"("tuned by hand")";
+  gaits.back().name = "quotes \" and \\ and unicode \u00e9";
+  for (const Gait& g : gaits) {
+    const Gait back = io::parse_gait(io::format_gait(g), "mem");
+    EXPECT_EQ(back, g) << g.name;
+    EXPECT_EQ(io::format_gait(back), io::format_gait(g));
+  }
+}
+
+TEST(RoundTrip, ShippedPresetFilesEqualBuiltInPresets) {
+  const std::filesystem::path dir = GAITTRUST_SOURCE_DIR "/assets/gaits";
+  std::size_t found = 0;
+  for (const Gait& g : presets()) {
+    const auto path = dir / (g.name + ".gait.json");
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    EXPECT_EQ(io::read_gait_file(path.string()), g) << path;
+    ++found;
+  }
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.path().extension() == ".json";
+  EXPECT_EQ(files, found) << "every file in assets/gaits is a preset";
+}
+
+namespace {
+
+std::vector<TrustTable> sample_tables() {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<TrustTable> tables;
+  for (const Gait& g : presets()) {
+    const auto curve = compute_curve(g, 1000);
+    TrustRule th;
+    th.threshold_deg = curve.min_deviation_deg() + 2.0;
+    tables.push_back(make_trust_table(curve, th, g.name));
+    th.max_speed_deg_s = 300.0;
+    tables.push_back(make_trust_table(curve, th, g.name));
+    TrustRule w;
+    w.kind = TrustRuleKind::window;
+    w.window = 0.013;
+    tables.push_back(make_trust_table(curve, w, g.name));
+    TrustRule s;
+    s.kind = TrustRuleKind::smooth;
+    s.full_deg = curve.min_deviation_deg() + 1;
+    s.zero_deg = curve.min_deviation_deg() + 10;
+    tables.push_back(make_trust_table(curve, s, g.name));
+  }
+  TrustTable hand;  // hand-written: no rule, fractional trust, a default, user keys
+  hand.gait = "my gait";
+  hand.sensor = "imu";
+  hand.default_trust = 0.25;
+  hand.intervals = {{0.1, 0.2, 0.5}, {0.3, 0.35, 1.0}, {0.9, 0.05, 0.75}};
+  hand.user_keys["x-author"] = R"("me")";
+  tables.push_back(hand);
+  TrustTable all;
+  all.gait = "all";
+  all.intervals = {{0.0, 1.0, 1.0}};
+  tables.push_back(all);
+  TrustTable none;
+  none.gait = "none";
+  tables.push_back(none);
+  TrustTable sampled;
+  sampled.kind = TrustKind::sampled;
+  sampled.gait = "random=samples";
+  for (int i = 0; i < 37; ++i) sampled.samples.push_back(u(rng));
+  tables.push_back(sampled);
+  return tables;
+}
+
+}  // namespace
+
+TEST(RoundTrip, TrustTablesInEveryReadableFormat) {
+  for (const auto& t : sample_tables()) {
+    for (auto f : {io::TrustFileFormat::json, io::TrustFileFormat::csv, io::TrustFileFormat::yaml}) {
+      const std::string text = io::format_trust(t, f);
+      const TrustTable back = io::parse_trust(text, "mem");
+      EXPECT_EQ(back, t) << t.gait << " format " << static_cast<int>(f) << "\n" << text;
+      EXPECT_EQ(io::format_trust(back, f), text);
+    }
+  }
+}
+
+TEST(RoundTrip, FilesOnDiskViaAtomicWrite) {
+  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_roundtrip";
+  std::filesystem::create_directories(dir);
+  const auto tables = sample_tables();
+  io::write_trust_file((dir / "t.trust.yaml").string(), tables[0], io::TrustFileFormat::yaml);
+  EXPECT_EQ(io::read_trust_file((dir / "t.trust.yaml").string()), tables[0]);
+  io::write_gait_file((dir / "g.gait.json").string(), presets()[1]);
+  EXPECT_EQ(io::read_gait_file((dir / "g.gait.json").string()), presets()[1]);
+  // No temporary file is left behind.
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicWrite, FailureLeavesNoFileAndThrows) {
+  EXPECT_THROW(io::write_file_atomically("/nonexistent_dir_xyz/out.json", "x"), OutputError);
+}
+
+TEST(AtomicWrite, ReplacesExistingContentWhole) {
+  const auto path = (std::filesystem::temp_directory_path() / "gaittrust_atomic.txt").string();
+  io::write_file_atomically(path, "old content that is longer");
+  io::write_file_atomically(path, "new");
+  EXPECT_EQ(io::read_text_file(path), "new");
+  std::filesystem::remove(path);
+}
