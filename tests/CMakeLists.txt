@@ -1,3 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(generated_tables)
+add_subdirectory(install)
+if(GAITTRUST_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -24,14 +24,9 @@ struct KernelInput {
 
 struct KernelBuffers {
   int samples = -1;
-  // sin and cos of 2 pi k phi_i for the two waves.
-  std::vector<double> sin_t[2], cos_t[2];
-  std::vector<double> rot[9];       // R, column-major: rot[3 * col + row]
-  std::vector<double> pos[3];
-  std::vector<double> sum[3];       // sum of positions
-  std::vector<double> sum2[6];      // xx, yy, zz, xy, xz, yz
-  std::vector<double> ax[6];        // chassis x (0..2) and y (3..5) axes
-  std::vector<double> tmp[2];       // per-joint angle sine and cosine
+  // Chassis x (0..2) and y (3..5) axes of every sample; the chain itself lives in per-block
+  // arrays inside the kernel (column-major R: r[3 * col + row]).
+  std::vector<double> ax[6];
   void resize(int s);
 };
 

@@ -154,16 +154,19 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
       throw InputError("--vary", "", "expected at most 100000000 combinations in all");
     }
   }
-  // Row r's value index along each axis: first axis slowest.
+  // Key lookups once, not per row.
+  std::vector<const KeyAccess*> access;
+  for (const auto& a : axes) access.push_back(&find_key(a.key, "--vary"));
+  // Row r's value index along each axis: first axis slowest. Every axis is set on every row, so
+  // a worker's gait starts as the base once and needs no reset.
   auto make_gait = [&](long long r, Gait& g, std::vector<double>& values) {
-    g = base;
     values.resize(axes.size());
     for (std::size_t k = axes.size(); k-- > 0;) {
       const int idx = static_cast<int>(r % axes[k].count);
       r /= axes[k].count;
       values[k] = axes[k].value(idx);
     }
-    for (std::size_t k = 0; k < axes.size(); ++k) set_gait_value(g, axes[k].key, values[k], "--vary");
+    for (std::size_t k = 0; k < axes.size(); ++k) access[k]->set(g, values[k]);
   };
   // Check every axis value before starting: each axis alone, over the base gait.
   for (const auto& a : axes) {
@@ -181,7 +184,7 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
   auto worker = [&] {
     CurveWorkspace ws;
     DeviationCurve curve;
-    Gait g;
+    Gait g = base;
     constexpr long long kChunk = 16;
     while (true) {
       const long long begin = next.fetch_add(kChunk);

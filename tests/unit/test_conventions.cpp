@@ -230,6 +230,13 @@ TEST(CrossCheck, KernelAgreesWithIndependentImplementation) {
   std::mt19937 rng(29);
   std::vector<Gait> gaits = presets();
   for (int trial = 0; trial < 12; ++trial) gaits.push_back(test_support::random_gait(rng, 2 + 5 * trial));
+  // Joint angles beyond 1.45 rad take the kernel's vector-cos path instead of sqrt(1 - sin^2).
+  for (int trial = 0; trial < 4; ++trial) {
+    Gait g = test_support::random_gait(rng, 16);
+    g.lateral.amplitude_rad = 1.5 + 0.3 * trial;
+    g.name = "large amplitude " + std::to_string(trial);
+    gaits.push_back(g);
+  }
   for (const Gait& g : gaits) {
     const int s = 400;
     const auto fast = compute_curve(g, s);

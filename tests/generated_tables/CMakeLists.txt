@@ -1,0 +1,26 @@
+# `gaittrust trust --format cpp` output compiled for real: as C++11 (what a robot controller may
+# use) and in a test that compares every lookup with the library's TrustTable::evaluate.
+set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(gaits ${PROJECT_SOURCE_DIR}/assets/gaits)
+add_custom_command(
+  OUTPUT ${gen}/sidewind_step.hpp ${gen}/slither_smooth.hpp ${gen}/slither_empty.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+  COMMAND gaittrust trust --gait ${gaits}/sidewind.gait.json --threshold-deg 14.36 --format cpp --out ${gen}/sidewind_step.hpp
+  COMMAND gaittrust trust --gait ${gaits}/slither.gait.json --smooth 2 8 --max-speed-deg-s 400 --format cpp --out ${gen}/slither_smooth.hpp
+  COMMAND gaittrust trust --gait ${gaits}/slither.gait.json --threshold-deg 0.1 --format cpp --out ${gen}/slither_empty.hpp
+  DEPENDS gaittrust ${gaits}/sidewind.gait.json ${gaits}/slither.gait.json
+  COMMENT "Generating C++ trust tables with gaittrust")
+add_custom_target(gaittrust_generated_tables DEPENDS ${gen}/sidewind_step.hpp ${gen}/slither_smooth.hpp ${gen}/slither_empty.hpp)
+
+add_library(gaittrust_tables_cxx11 OBJECT tables_cxx11.cpp tables_empty_cxx11.cpp)
+set_target_properties(gaittrust_tables_cxx11 PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
+target_include_directories(gaittrust_tables_cxx11 PRIVATE ${gen})
+target_compile_options(gaittrust_tables_cxx11 PRIVATE -Wall -Wextra -Wpedantic -Werror)
+add_dependencies(gaittrust_tables_cxx11 gaittrust_generated_tables)
+
+add_executable(gaittrust_generated_table_tests test_generated_tables.cpp $<TARGET_OBJECTS:gaittrust_tables_cxx11>)
+target_include_directories(gaittrust_generated_table_tests PRIVATE ${gen})
+target_link_libraries(gaittrust_generated_table_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
+target_compile_definitions(gaittrust_generated_table_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gaittrust_generated_table_tests gaittrust_generated_tables)
+gtest_discover_tests(gaittrust_generated_table_tests)
