@@ -40,7 +40,7 @@ target_compile_features(gaittrust_core PUBLIC cxx_std_20)
 # The curve kernel alone gets fast-math: GCC calls libmvec's vector sin/cos only under
 # __FAST_MATH__ (../shared/notes/performance.md). Readers that validate input never see it.
 set_source_files_properties(src/curve_kernel.cpp PROPERTIES
-  COMPILE_OPTIONS "-O3;-ffast-math;-fopenmp-simd")
+  COMPILE_OPTIONS "-O3;-ffast-math;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 
 install(TARGETS gaittrust_core EXPORT gaittrustTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

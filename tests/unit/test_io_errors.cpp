@@ -220,5 +220,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"yaml_bad_begin", replace(kGoodYaml, "begin: 0.841", "begin: 3"), "line 14, key intervals[1].begin"},
         BadCase{"yaml_nan", replace(kGoodYaml, "threshold_deg: 14.36", "threshold_deg: .nan"), "key rule.threshold_deg"},
         BadCase{"yaml_unknown_key", replace(kGoodYaml, "sensor: \"head_camera\"", "sensor: \"head_camera\"\ncolour: red"), "line 4, key colour"},
+        // Found by fuzz_trust_reader: invalid UTF-8 in a CSV or YAML string made the JSON writer
+        // throw (std::terminate in the fuzzer) instead of an InputError.
+        BadCase{"csv_invalid_utf8", replace(kGoodCsv, "gait=sidewind", "gait=sidew\x97\x91\x9b"), "line 1"},
+        BadCase{"yaml_invalid_utf8", replace(kGoodYaml, "gait: \"sidewind\"", "gait: \"side\xc3\""), "line 2"},
         BadCase{"yaml_duplicate", replace(kGoodYaml, "sensor: \"head_camera\"", "sensor: \"a\"\nsensor: \"b\""), "key sensor"}),
     [](const auto& info) { return info.param.name; });
+
+TEST(TrustErrors, ValidUtf8NamesAreKept) {
+  const auto t = io::parse_trust(replace(kGoodCsv, "gait=sidewind", "gait=s\xc3\xa9rpent"), "u.csv");
+  EXPECT_EQ(t.gait, "s\xc3\xa9rpent");
+}

@@ -45,6 +45,9 @@ class ObjectReader {
 // Puts user keys ("robot.x-serial" -> JSON text) back into a JSON document.
 void insert_user_keys(nlohmann::ordered_json& doc, const std::map<std::string, std::string>& user_keys);
 
+// Whether bytes are well-formed UTF-8 (JSON strings must be; CSV and YAML text is checked).
+bool valid_utf8(std::string_view text);
+
 // The JSON type name of a value, for messages.
 std::string type_name(const nlohmann::json& value);
 

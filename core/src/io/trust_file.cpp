@@ -234,6 +234,9 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
       raw = head.substr(j, sp == std::string::npos ? std::string::npos : sp - j);
       j = sp == std::string::npos ? head.size() : sp;
     }
+    if (!detail::valid_utf8(key) || !detail::valid_utf8(raw)) {
+      throw InputError(source, "line 1", "expected UTF-8 text in the comment line");
+    }
     nlohmann::json value;
     try {
       value = nlohmann::json::parse(raw);
@@ -354,6 +357,9 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
       nlohmann::json o = nlohmann::json::object();
       for (const auto& kv : node) {
         const std::string key = kv.first.as<std::string>();
+      if (!detail::valid_utf8(key)) {
+        throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1), "expected UTF-8 text");
+      }
         const std::string sub = path.empty() ? key : path + "." + key;
         if (o.contains(key)) {
           throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1) + ", key " + sub,
@@ -365,6 +371,9 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
     }
     case YAML::NodeType::Scalar: {
       const std::string s = node.Scalar();
+      if (!detail::valid_utf8(s)) {
+        throw InputError("", "line " + std::to_string(node.Mark().line + 1), "expected UTF-8 text");
+      }
       if (node.Tag() == "!") return s;  // quoted
       if (s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
       if (s == "true" || s == "True") return true;

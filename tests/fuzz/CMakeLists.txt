@@ -1,0 +1,8 @@
+# libFuzzer targets for the readers (configure with CXX=clang++ -DGAITTRUST_BUILD_FUZZERS=ON;
+# .ci/run builds them and runs each briefly on the seed corpus in corpus/).
+foreach(target fuzz_gait_reader fuzz_trust_reader)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE gaittrust::core)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
