@@ -12,6 +12,7 @@ endif()
 option(GAITTRUST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITTRUST_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GAITTRUST_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(GAITTRUST_TEST_INSTALL "Test cmake --install with a find_package consumer" ON)
 
 include(GNUInstallDirs)
 

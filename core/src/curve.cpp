@@ -52,7 +52,8 @@ std::vector<CurveMinimum> local_minima(const DeviationCurve& curve) {
   return minima;
 }
 
-void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, DeviationCurve& out) {
+void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, DeviationCurve& out,
+                   CurveParts parts) {
   auto& in = workspace.buffers().input;
   const int n = gait.robot.joints;
   in.samples = samples;
@@ -76,9 +77,10 @@ void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, Dev
   out.samples = samples;
   out.temporal_freq_rad_s = gait.temporal_freq_rad_s;
   out.deviation_deg.resize(static_cast<std::size_t>(samples));
-  out.angular_speed_rad_cycle.resize(static_cast<std::size_t>(samples));
+  const bool speed = parts == CurveParts::deviation_and_speed;
+  out.angular_speed_rad_cycle.resize(speed ? static_cast<std::size_t>(samples) : 0);
   detail::run_curve_kernel(in, workspace.buffers().kernel, out.deviation_deg.data(),
-                           out.angular_speed_rad_cycle.data());
+                           speed ? out.angular_speed_rad_cycle.data() : nullptr);
 }
 
 DeviationCurve compute_curve(const Gait& gait, int samples) {

@@ -27,10 +27,16 @@ struct KernelBuffers {
   // Chassis x (0..2) and y (3..5) axes of every sample; the chain itself lives in per-block
   // arrays inside the kernel (column-major R: r[3 * col + row]).
   std::vector<double> ax[6];
+  // sin and cos of 2 pi k i / S for the two waves' multipliers, kept while S and k are unchanged
+  // (a sweep or a slider drag over other parameters reuses them).
+  std::vector<double> sin_t[2], cos_t[2];
+  std::vector<double> spatial_sin, spatial_cos;  // per joint
+  int table_k[2] = {0, 0};
+  int table_samples[2] = {-1, -1};
   void resize(int s);
 };
 
-// Writes deviation_deg[S] and angular_speed_rad_cycle[S].
+// Writes deviation_deg[S] and, unless angular_speed_rad_cycle is null, the speed too.
 void run_curve_kernel(const KernelInput& in, KernelBuffers& buf, double* deviation_deg,
                       double* angular_speed_rad_cycle);
 

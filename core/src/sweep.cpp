@@ -193,7 +193,7 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
       for (long long r = begin; r < end; ++r) {
         SweepRow& row = rows[static_cast<std::size_t>(r)];
         make_gait(r, g, row.values);
-        compute_curve(g, options.samples, ws, curve);
+        compute_curve(g, options.samples, ws, curve, CurveParts::deviation_only);
         row.max_deviation_deg = curve.max_deviation_deg();
         row.min_deviation_deg = curve.min_deviation_deg();
         int trusted = 0;

@@ -20,6 +20,17 @@ static void BM_Curve_16joints_1000samples(benchmark::State& state) {
 }
 BENCHMARK(BM_Curve_16joints_1000samples)->Unit(benchmark::kMicrosecond);
 
+static void BM_Curve_DeviationOnly_16x1000(benchmark::State& state) {
+  const Gait g = *find_preset("sidewind");
+  CurveWorkspace ws;
+  DeviationCurve c;
+  for (auto _ : state) {
+    compute_curve(g, 1000, ws, c, CurveParts::deviation_only);
+    benchmark::DoNotOptimize(c.deviation_deg.data());
+  }
+}
+BENCHMARK(BM_Curve_DeviationOnly_16x1000)->Unit(benchmark::kMicrosecond);
+
 static void BM_Curve_Joints(benchmark::State& state) {
   Gait g = *find_preset("sidewind");
   g.robot.joints = static_cast<int>(state.range(0));

@@ -294,6 +294,24 @@ TEST(Curve, WorkspaceReuseGivesIdenticalResults) {
   EXPECT_EQ(a.angular_speed_rad_cycle, b.angular_speed_rad_cycle);
 }
 
+TEST(Curve, DeviationOnlyGivesTheSameDeviation) {
+  std::mt19937 rng(37);
+  CurveWorkspace ws;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Gait g = test_support::random_gait(rng, 3 + 7 * trial);
+    DeviationCurve full, dev;
+    compute_curve(g, 777, ws, full);
+    compute_curve(g, 777, ws, dev, CurveParts::deviation_only);
+    // Not bit-identical: the kernel is built with -ffast-math, so the two code paths may contract
+    // floating-point operations differently.
+    ASSERT_EQ(dev.deviation_deg.size(), full.deviation_deg.size());
+    for (std::size_t i = 0; i < dev.deviation_deg.size(); ++i) {
+      EXPECT_NEAR(dev.deviation_deg[i], full.deviation_deg[i], 1e-7);
+    }
+    EXPECT_TRUE(dev.angular_speed_rad_cycle.empty());
+  }
+}
+
 TEST(Curve, MinimaOnKnownCurve) {
   DeviationCurve c;
   c.samples = 10;

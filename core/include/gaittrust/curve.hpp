@@ -47,8 +47,13 @@ inline constexpr int kDefaultSamples = 1000;
 inline constexpr int kMinSamples = 3;
 inline constexpr int kMaxSamples = 1000000;
 
+// What a curve evaluation computes: the sweep needs only the deviation, which skips the y axis
+// and the angular speed (angular_speed_rad_cycle is then left empty).
+enum class CurveParts { deviation_and_speed, deviation_only };
+
 // The gait must be valid (validate()); samples in [kMinSamples, kMaxSamples].
-void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, DeviationCurve& out);
+void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, DeviationCurve& out,
+                   CurveParts parts = CurveParts::deviation_and_speed);
 DeviationCurve compute_curve(const Gait& gait, int samples = kDefaultSamples);
 
 }  // namespace gaittrust
