@@ -1,14 +1,35 @@
 # app/ wires the command line (and, later, the GUI) to core/.
+# Option checks, output and progress conventions shared by both programs.
+add_library(gaittrust_app_common STATIC cli/common.cpp)
+target_include_directories(gaittrust_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaittrust_app_common PUBLIC gaittrust::core CLI11::CLI11 PRIVATE gaittrust_warnings)
+
 add_executable(gaittrust
   main_cli.cpp
-  cli/common.cpp
   cli/ascii_plot.cpp
   cli/cmd_presets.cpp
   cli/cmd_curve.cpp
   cli/cmd_trust.cpp
   cli/cmd_sweep.cpp
   cli/cmd_summary.cpp
+  cli/cmd_render.cpp
 )
 target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaittrust PRIVATE gaittrust::core CLI11::CLI11 gaittrust_warnings)
+target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render gaittrust_warnings)
 install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The workbench GUI (issue 3).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+find_package(OpenGL REQUIRED)
+add_library(gaittrust_gui_lib STATIC
+  gui/document.cpp
+  gui/workbench.cpp
+  gui/session.cpp
+)
+target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render
+  PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)
+add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp)
+target_link_libraries(gaittrust-gui PRIVATE gaittrust_gui_lib PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS} gaittrust_warnings)
+install(TARGETS gaittrust-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

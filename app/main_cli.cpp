@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_trust_command(app);
   gaittrust::cli::add_sweep_command(app);
   gaittrust::cli::add_summary_command(app);
+  gaittrust::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

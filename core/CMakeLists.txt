@@ -18,6 +18,7 @@ add_library(gaittrust_core
   src/trust.cpp
   src/intervals.cpp
   src/sweep.cpp
+  src/timing.cpp
   src/io/atomic_file.cpp
   src/io/number_format.cpp
   src/io/json_reader.cpp

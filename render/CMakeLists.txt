@@ -1,2 +1,16 @@
-# render/ draws what core/ computes (plot widget, snake view, offscreen figures).
-# It is empty until the workbench lands (issue 3).
+# render/ draws what core/ computes: the plot widget, the snake view, headless figure export.
+# It uses ImGui draw lists only (no OpenGL calls), so the same drawing serves the window and the
+# software-rasterised figures of `gaittrust render`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_library(gaittrust_render STATIC
+  src/plot_widget.cpp
+  src/snake_view.cpp
+  src/deviation_plot.cpp
+  src/software_rasterizer.cpp
+  src/figure.cpp
+)
+add_library(gaittrust::render ALIAS gaittrust_render)
+target_include_directories(gaittrust_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gaittrust_render PUBLIC gaittrust::core PkgConfig::IMGUI PRIVATE PkgConfig::STB gaittrust_warnings)

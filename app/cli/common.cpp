@@ -37,6 +37,23 @@ void check_number_option(const std::string& option, double value, double lo, dou
   }
 }
 
+void parse_size(const std::string& text, int* width, int* height) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    std::size_t used = 0;
+    *width = std::stoi(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument("width");
+    *height = std::stoi(text.substr(x + 1), &used);
+    if (used != text.size() - x - 1) throw std::invalid_argument("height");
+  } catch (const std::exception&) {
+    throw InputError("--size", "", "expected WIDTHxHEIGHT in pixels, got '" + text + "'");
+  }
+  if (*width < 200 || *height < 150 || *width > 8192 || *height > 8192) {
+    throw InputError("--size", "", "expected 200x150 to 8192x8192 pixels, got '" + text + "'");
+  }
+}
+
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) == 1) {}
 

@@ -36,5 +36,8 @@ void add_curve_command(CLI::App& app);
 void add_trust_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_summary_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+// "WxH" with sane limits; throws InputError naming --size.
+void parse_size(const std::string& text, int* width, int* height);
 
 }  // namespace gaittrust::cli

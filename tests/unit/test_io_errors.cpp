@@ -224,6 +224,10 @@ INSTANTIATE_TEST_SUITE_P(
         // throw (std::terminate in the fuzzer) instead of an InputError.
         BadCase{"csv_invalid_utf8", replace(kGoodCsv, "gait=sidewind", "gait=sidew\x97\x91\x9b"), "line 1"},
         BadCase{"yaml_invalid_utf8", replace(kGoodYaml, "gait: \"sidewind\"", "gait: \"side\xc3\""), "line 2"},
+        // Found by fuzz_trust_reader in CI: a YAML null or complex key threw YAML::BadConversion
+        // out of the reader (a crash) instead of an InputError.
+        BadCase{"yaml_null_key", "? ? ", "line 1"},
+        BadCase{"yaml_complex_key", "? [a, b]\n: 1\n", "line 1"},
         BadCase{"yaml_duplicate", replace(kGoodYaml, "sensor: \"head_camera\"", "sensor: \"a\"\nsensor: \"b\""), "key sensor"}),
     [](const auto& info) { return info.param.name; });
 

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <gaittrust/error.hpp>
 #include <gaittrust/filter.hpp>
+#include <gaittrust/timing.hpp>
 #include <gaittrust/presets.hpp>
 #include <gaittrust/trust.hpp>
 #include <gaittrust/trust_lookup.hpp>
@@ -221,4 +222,18 @@ TEST(Lookup, StandaloneHeaderMatchesTrustTable) {
   }
   EXPECT_EQ(lookup::wrap_phase(-0.25), 0.75);
   EXPECT_EQ(lookup::wrap_phase(2.0), 0.0);
+}
+
+TEST(Timing, DwellSlowsTheTrustedShare) {
+  // 10 % trusted, one cycle per second, dwell 4: 0.9 s + 0.4 s = 1.3 s; trusted share 0.4 / 1.3.
+  TrustTable t;
+  t.intervals = {{0.3, 0.4, 1.0}};
+  const auto d = dwell_timing(t, 2 * std::numbers::pi, 4.0, 30.0);
+  EXPECT_NEAR(d.nominal_cycle_time_s, 1.0, 1e-12);
+  EXPECT_NEAR(d.cycle_time_s, 1.3, 1e-12);
+  EXPECT_NEAR(d.trusted_time_share, 0.4 / 1.3, 1e-12);
+  EXPECT_NEAR(d.trusted_frames_per_s, 30.0 * 0.4 / 1.3, 1e-12);
+  const auto plain = dwell_timing(t, 2 * std::numbers::pi, 1.0, 30.0);
+  EXPECT_NEAR(plain.trusted_frames_per_s, 3.0, 1e-12);
+  EXPECT_EQ(dwell_timing(t, 0.0, 4.0, 30.0).cycle_time_s, 0.0);
 }

@@ -356,7 +356,11 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
     case YAML::NodeType::Map: {
       nlohmann::json o = nlohmann::json::object();
       for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
+        // Only plain scalar keys: "? [a, b]" (a complex key) or "? " (a null key) is not a name.
+        if (!kv.first.IsScalar()) {
+          throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1), "expected a plain key");
+        }
+        const std::string key = kv.first.Scalar();
       if (!detail::valid_utf8(key)) {
         throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1), "expected UTF-8 text");
       }
@@ -409,6 +413,8 @@ TrustTable parse_yaml(std::string_view text, const std::string& source) {
     doc = yaml_to_json(node, "", lines);
   } catch (const InputError& e) {
     throw e.with_source(source);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "line " + std::to_string(e.mark.line + 1), "expected valid YAML (" + e.msg + ")");
   }
   try {
     return table_from_json(doc, source);

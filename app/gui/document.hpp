@@ -1,0 +1,74 @@
+#pragma once
+// The workbench's document: the gait being edited and the trust rule, with undo/redo over every
+// edit, the unsaved-changes state and the file it belongs to. No window code: tests drive it
+// headless, and the sliders, the command line's --set and the undo keys all go through it.
+#include <deque>
+#include <gaittrust/gait.hpp>
+#include <gaittrust/trust.hpp>
+#include <string>
+#include <vector>
+
+namespace gaittrust::gui {
+
+struct Snapshot {
+  Gait gait;
+  TrustRule rule;
+  bool operator==(const Snapshot&) const = default;
+};
+
+class Document {
+ public:
+  Document();
+
+  const Gait& gait() const { return current_.gait; }
+  const TrustRule& rule() const { return current_.rule; }
+  // Grows on every change: views recompute when it moves.
+  long long revision() const { return revision_; }
+
+  // Sets a value by key path: a gait-file key (see gait_value_keys()) or a rule key
+  // ("rule.kind" 0 threshold / 1 window / 2 smooth, "rule.threshold_deg", "rule.window",
+  // "rule.full_deg", "rule.zero_deg", "rule.max_speed_deg_s" (negative: none), "rule.samples").
+  // Edits of the same key less than kMergeSeconds apart are one undo step (a slider drag).
+  // Throws InputError (and changes nothing) when the result would be invalid.
+  void set_value(const std::string& key, double value, double now_s);
+  double value(const std::string& key) const;
+  // Replaces the whole gait or rule as one undo step (preset choice, reset).
+  void set_gait(const Gait& gait);
+  void set_rule(const TrustRule& rule);
+  void set_name(const std::string& name);
+
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
+  bool undo();
+  bool redo();
+
+  // Unsaved changes: the gait differs from the one last opened or saved.
+  bool dirty() const { return !(current_.gait == saved_gait_); }
+  const std::string& path() const { return path_; }
+  const std::vector<std::string>& recent_files() const { return recent_; }
+
+  // Open replaces the document (undo history cleared); save writes atomically. Both throw
+  // InputError / OutputError and leave the document as it was.
+  void open(const std::string& path);
+  void save_as(const std::string& path);
+  void save() { save_as(path_); }
+  void set_recent_files(std::vector<std::string> files) { recent_ = std::move(files); }
+
+  static constexpr double kMergeSeconds = 0.5;
+  static constexpr std::size_t kMaxUndo = 100;
+
+ private:
+  void push_undo(const std::string& key, double now_s);
+  void remember_recent(const std::string& path);
+
+  Snapshot current_;
+  Gait saved_gait_;
+  std::deque<Snapshot> undo_, redo_;
+  std::string last_key_;
+  double last_edit_s_ = -1e300;
+  long long revision_ = 0;
+  std::string path_;
+  std::vector<std::string> recent_;
+};
+
+}  // namespace gaittrust::gui

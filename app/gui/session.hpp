@@ -1,0 +1,17 @@
+#pragma once
+// What the workbench restores on start (formats.md, `gaittrust.session/1`): the gait being edited
+// (even unsaved), its file, the trust rule, the view, the recent files. Stored in the user's config
+// directory ($XDG_CONFIG_HOME/gaittrust or ~/.config/gaittrust), beside ImGui's window layout.
+#include <string>
+
+#include "gui/workbench.hpp"
+
+namespace gaittrust::gui {
+
+std::string config_dir();  // created if missing; "" if there is no home
+
+std::string format_session(const Workbench& wb);
+// Applies a session to the workbench; throws InputError on a malformed file.
+void apply_session(const std::string& text, const std::string& source, Workbench& wb);
+
+}  // namespace gaittrust::gui

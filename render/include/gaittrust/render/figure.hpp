@@ -1,0 +1,27 @@
+#pragma once
+// Headless figures for papers and docs: the workbench's 3D snake view and/or deviation plot,
+// drawn with the same code as the GUI and rasterised on the CPU (no display, no OpenGL).
+#include <gaittrust/gait.hpp>
+#include <gaittrust/render/software_rasterizer.hpp>
+#include <gaittrust/trust.hpp>
+#include <string>
+
+namespace gaittrust::render {
+
+enum class FigureView { snake, curve, both };
+
+struct FigureOptions {
+  int width = 1200;
+  int height = 800;
+  double phase = 0.0;
+  FigureView view = FigureView::both;
+  bool ghosts = true;
+};
+
+RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOptions& options);
+
+// A UI font: DejaVu Sans (Debian's fonts-dejavu-core) if installed, else ImGui's built-in font.
+// Returns the font path used, or "" for the built-in one.
+std::string load_ui_font(ImGuiIO& io, float size_px);
+
+}  // namespace gaittrust::render

@@ -1,0 +1,53 @@
+#pragma once
+// A small, reusable 2D plot on ImGui draw lists (ImPlot is not packaged for Debian 12): x in a
+// fixed range, a left and an optional right y axis, line series decimated to min/max per pixel,
+// shaded x bands, draggable horizontal and vertical lines, markers, and a tooltip. Immediate
+// mode: call begin(), then the items, then end(), every frame.
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+namespace gaittrust::render {
+
+struct PlotAxis {
+  double min = 0.0;
+  double max = 1.0;
+  std::string label;
+};
+
+class Plot {
+ public:
+  // Returns false (and draws nothing more) when the plot is clipped away.
+  bool begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const PlotAxis* y2 = nullptr);
+  // Vertical bands [begin, end) in x (begin > end wraps around the x range), one strip each.
+  void bands(const std::vector<std::pair<double, double>>& ranges, ImU32 color);
+  // y[i] at x = x_min + (x_max - x_min) * i / n (a periodic sampled curve); axis 1 = right.
+  void line(const std::vector<double>& y, ImU32 color, float thickness = 2.0f, int axis = 0);
+  // A draggable horizontal line on the left axis; returns true while it moved this frame.
+  bool drag_hline(const char* id, double* y, ImU32 color, const char* label);
+  // A draggable vertical line; returns true while it moved this frame.
+  bool drag_vline(const char* id, double* x, ImU32 color);
+  void marker(double x, double y, ImU32 color, const std::string& label);
+  // Call after the items: a tooltip line per entry when the mouse is over the plot area.
+  void tooltip(const std::vector<std::string>& lines);
+  // The x under the mouse, if it is over the plot area.
+  bool hovered_x(double* x) const;
+  void end();
+
+  ImVec2 to_screen(double x, double y, int axis = 0) const;
+  double x_from_screen(float sx) const;
+  double y_from_screen(float sy, int axis = 0) const;
+
+ private:
+  ImDrawList* draw_ = nullptr;
+  ImVec2 outer_min_, outer_max_, min_, max_;  // whole widget and the plotting area
+  PlotAxis x_, y_, y2_;
+  bool has_y2_ = false;
+  bool dragging_any_ = false;
+};
+
+// "Nice" tick values covering [min, max] (about `count` of them).
+std::vector<double> nice_ticks(double min, double max, int count);
+
+}  // namespace gaittrust::render

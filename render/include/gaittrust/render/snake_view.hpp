@@ -1,0 +1,37 @@
+#pragma once
+// The 3D view of the snake at one phase, drawn on an ImGui draw list: modules as shaded boxes
+// (painter's algorithm), the virtual chassis axes at its centre (x red, y green, z blue), the
+// camera's view direction from the head, and optional ghost poses. Everything is shown in the
+// chassis frame, so the body stays put while its shape changes. Orthographic camera with orbit,
+// pan and zoom.
+#include <imgui.h>
+
+#include <gaittrust/pose.hpp>
+#include <vector>
+
+namespace gaittrust::render {
+
+struct OrbitCamera {
+  double yaw_deg = -60.0;
+  double pitch_deg = 30.0;
+  double zoom = 1.0;
+  double pan_x = 0.0, pan_y = 0.0;  // pixels
+  void top() { *this = OrbitCamera{-90.0, 90.0, zoom, 0, 0}; }
+  void side() { *this = OrbitCamera{-90.0, 0.0, zoom, 0, 0}; }
+  void front() { *this = OrbitCamera{0.0, 0.0, zoom, 0, 0}; }
+};
+
+struct SnakeViewStyle {
+  ImU32 module = IM_COL32(120, 150, 190, 255);
+  ImU32 head = IM_COL32(235, 150, 60, 255);
+  ImU32 background = IM_COL32(30, 32, 38, 255);
+  float ghost_alpha = 0.22f;
+};
+
+// Draws into a region of `size` at the cursor; with `interactive`, mouse drags orbit (left), pan
+// (right) and the wheel zooms. Ghosts are drawn faded behind the pose.
+void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
+                     const std::vector<const GaitPose*>& ghosts, double module_length_m,
+                     OrbitCamera& camera, const SnakeViewStyle& style, bool interactive);
+
+}  // namespace gaittrust::render

@@ -1,0 +1,95 @@
+#include <gaittrust/render/deviation_plot.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace gaittrust::render {
+
+std::vector<std::pair<double, double>> trusted_ranges(const TrustTable& table) {
+  std::vector<std::pair<double, double>> out;
+  if (table.kind == TrustKind::step) {
+    if (table.default_trust > 0.0) {
+      // Trusted everywhere but where an interval says 0.
+      std::vector<bool> mask(2000);
+      for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = table.evaluate((i + 0.5) / mask.size()) > 0.0;
+      for (const auto& iv : runs_to_intervals(mask)) out.emplace_back(iv.begin, iv.end == 0.0 ? 1.0 : iv.end);
+      return out;
+    }
+    for (const auto& iv : table.intervals) {
+      if (iv.trust > 0.0) out.emplace_back(iv.begin, iv.end);
+    }
+    return out;
+  }
+  std::vector<bool> mask(table.samples.size());
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = table.samples[i] > 0.0;
+  for (const auto& iv : runs_to_intervals(mask)) out.emplace_back(iv.begin, iv.end);
+  return out;
+}
+
+DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
+                                        DeviationPlotState& state, bool interactive) {
+  DeviationPlotChange change;
+  const DeviationCurve& c = *in.curve;
+  const double top = std::max(5.0, std::ceil(c.max_deviation_deg() * 1.1 / 5.0) * 5.0);
+  std::vector<double> speed;
+  PlotAxis y2{0.0, 1.0, "angular speed (deg/s)"};
+  if (in.show_speed && !c.angular_speed_rad_cycle.empty()) {
+    speed.resize(static_cast<std::size_t>(c.samples));
+    for (int i = 0; i < c.samples; ++i) speed[i] = c.angular_speed_deg_s(i);
+    y2.max = std::max(1.0, *std::max_element(speed.begin(), speed.end()) * 1.1);
+  }
+  Plot plot;
+  if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"}, PlotAxis{0.0, top, "head deviation (deg)"},
+                  speed.empty() ? nullptr : &y2)) {
+    return change;
+  }
+  if (in.trust) plot.bands(trusted_ranges(*in.trust), IM_COL32(80, 200, 120, 70));
+  if (in.overlay) plot.bands(trusted_ranges(*in.overlay), IM_COL32(200, 120, 240, 60));
+  if (!speed.empty()) plot.line(speed, IM_COL32(150, 150, 160, 200), 1.5f, 1);
+  plot.line(c.deviation_deg, IM_COL32(90, 170, 255, 255), 2.2f);
+  if (in.minima) {
+    char label[64];
+    for (const auto& m : *in.minima) {
+      std::snprintf(label, sizeof label, "%.4f, %.2f deg", m.phase, m.deviation_deg);
+      plot.marker(m.phase, m.deviation_deg, IM_COL32(255, 210, 80, 255), label);
+    }
+  }
+  if (in.show_threshold) {
+    char label[64];
+    std::snprintf(label, sizeof label, "threshold %.2f deg", state.threshold_deg);
+    if (interactive) {
+      change.threshold = plot.drag_hline("##threshold", &state.threshold_deg, IM_COL32(240, 90, 90, 255), label);
+    } else {
+      double t = state.threshold_deg;
+      plot.drag_hline("##threshold", &t, IM_COL32(240, 90, 90, 255), label);
+    }
+  }
+  double cursor = state.cursor_phase;
+  const bool moved = plot.drag_vline("##cursor", &cursor, IM_COL32(250, 250, 250, 200));
+  if (interactive && moved) {
+    state.cursor_phase = std::min(cursor, std::nextafter(1.0, 0.0));
+    change.cursor = true;
+  }
+  double hx = 0.0;
+  if (interactive && plot.hovered_x(&hx)) {
+    const int i = std::clamp(static_cast<int>(hx * c.samples), 0, c.samples - 1);
+    char l1[64], l2[64], l3[64];
+    std::snprintf(l1, sizeof l1, "phase %.4f", c.phase(i));
+    std::snprintf(l2, sizeof l2, "deviation %.3f deg", c.deviation_deg[i]);
+    std::vector<std::string> lines = {l1, l2};
+    if (!speed.empty()) {
+      std::snprintf(l3, sizeof l3, "angular speed %.1f deg/s", speed[i]);
+      lines.emplace_back(l3);
+    }
+    if (in.trust) {
+      std::snprintf(l3, sizeof l3, "G = %.3g", in.trust->evaluate(c.phase(i)));
+      lines.emplace_back(l3);
+    }
+    plot.tooltip(lines);
+  }
+  plot.end();
+  return change;
+}
+
+}  // namespace gaittrust::render

@@ -1,0 +1,84 @@
+#include <gaittrust/render/figure.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <gaittrust/curve.hpp>
+#include <gaittrust/pose.hpp>
+#include <gaittrust/render/deviation_plot.hpp>
+#include <gaittrust/render/snake_view.hpp>
+
+namespace gaittrust::render {
+
+std::string load_ui_font(ImGuiIO& io, float size_px) {
+  for (const char* path : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"}) {
+    if (std::filesystem::exists(path) && io.Fonts->AddFontFromFileTTF(path, size_px)) return path;
+  }
+  io.Fonts->AddFontDefault();
+  return "";
+}
+
+RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOptions& o) {
+  const DeviationCurve curve = compute_curve(gait, rule.samples);
+  const TrustTable table = make_trust_table(curve, rule, gait.name);
+  const auto minima = local_minima(curve);
+  const GaitPose pose = evaluate_pose(gait, o.phase);
+  // Ghosts: the most aligned and the most deviated phases (the paper's Fig. 3).
+  int best = 0, worst = 0;
+  for (int i = 0; i < curve.samples; ++i) {
+    if (curve.deviation_deg[i] < curve.deviation_deg[best]) best = i;
+    if (curve.deviation_deg[i] > curve.deviation_deg[worst]) worst = i;
+  }
+  const GaitPose aligned = evaluate_pose(gait, curve.phase(best));
+  const GaitPose deviated = evaluate_pose(gait, curve.phase(worst));
+
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGui::SetCurrentContext(ctx);
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
+  io.DeltaTime = 1.0f / 60.0f;
+  load_ui_font(io, 17.0f);
+  unsigned char* font = nullptr;
+  int fw = 0, fh = 0;
+  io.Fonts->GetTexDataAsRGBA32(&font, &fw, &fh);
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().AntiAliasedLinesUseTex = false;  // the rasteriser samples only glyphs
+
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(io.DisplaySize);
+  ImGui::Begin("figure", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  char title[256];
+  std::snprintf(title, sizeof title, "%s: phase %.3f, head deviation %.2f deg (max %.2f, min %.2f)",
+                gait.name.c_str(), o.phase, pose.deviation_deg, curve.max_deviation_deg(), curve.min_deviation_deg());
+  ImGui::TextUnformatted(title);
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float snake_h = o.view == FigureView::both ? avail.y * 0.55f : (o.view == FigureView::snake ? avail.y : 0.0f);
+  if (o.view != FigureView::curve) {
+    OrbitCamera cam;
+    std::vector<const GaitPose*> ghosts;
+    if (o.ghosts) ghosts = {&aligned, &deviated};
+    draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, gait.robot.module_length_m, cam,
+                    SnakeViewStyle{}, false);
+  }
+  if (o.view != FigureView::snake) {
+    DeviationPlotInput in;
+    in.curve = &curve;
+    in.trust = &table;
+    in.minima = &minima;
+    in.show_threshold = rule.kind == TrustRuleKind::threshold;
+    DeviationPlotState state{o.phase, rule.threshold_deg};
+    draw_deviation_plot("curve", ImGui::GetContentRegionAvail(), in, state, false);
+  }
+  ImGui::End();
+  ImGui::Render();
+  RgbaImage image;
+  rasterize(*ImGui::GetDrawData(), font, fw, fh, ImVec4(0.09f, 0.09f, 0.11f, 1.0f), image);
+  ImGui::DestroyContext(ctx);
+  ImGui::SetCurrentContext(previous);
+  return image;
+}
+
+}  // namespace gaittrust::render

@@ -1,0 +1,223 @@
+#include <gaittrust/render/plot_widget.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace gaittrust::render {
+
+std::vector<double> nice_ticks(double min, double max, int count) {
+  std::vector<double> ticks;
+  if (!(max > min) || count < 1) return ticks;
+  const double raw = (max - min) / count;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  }
+  for (double t = std::ceil(min / step) * step; t <= max + 1e-9 * step; t += step) {
+    ticks.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
+  }
+  return ticks;
+}
+
+bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const PlotAxis* y2) {
+  x_ = std::move(x);
+  y_ = std::move(y);
+  has_y2_ = y2 != nullptr;
+  if (y2) y2_ = *y2;
+  if (!(y_.max > y_.min)) y_.max = y_.min + 1.0;
+  if (has_y2_ && !(y2_.max > y2_.min)) y2_.max = y2_.min + 1.0;
+  draw_ = ImGui::GetWindowDrawList();
+  outer_min_ = ImGui::GetCursorScreenPos();
+  outer_max_ = ImVec2(outer_min_.x + size.x, outer_min_.y + size.y);
+  ImGui::PushID(id);
+  ImGui::Dummy(size);
+  const float font = ImGui::GetFontSize();
+  min_ = ImVec2(outer_min_.x + font * 4.0f, outer_min_.y + font * 0.8f);
+  max_ = ImVec2(outer_max_.x - (has_y2_ ? font * 4.0f : font), outer_max_.y - font * 2.6f);
+  if (max_.x <= min_.x + 10 || max_.y <= min_.y + 10 || !ImGui::IsItemVisible()) {
+    ImGui::PopID();
+    draw_ = nullptr;
+    return false;
+  }
+  const ImU32 frame = ImGui::GetColorU32(ImGuiCol_FrameBg);
+  const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border);
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+  draw_->AddRectFilled(min_, max_, frame);
+  char buf[32];
+  for (double t : nice_ticks(x_.min, x_.max, 10)) {
+    const ImVec2 p = to_screen(t, y_.min);
+    draw_->AddLine(ImVec2(p.x, min_.y), ImVec2(p.x, max_.y), grid);
+    std::snprintf(buf, sizeof buf, "%g", t);
+    const float w = ImGui::CalcTextSize(buf).x;
+    draw_->AddText(ImVec2(p.x - w / 2, max_.y + 2), text, buf);
+  }
+  for (double t : nice_ticks(y_.min, y_.max, 6)) {
+    const ImVec2 p = to_screen(x_.min, t);
+    draw_->AddLine(ImVec2(min_.x, p.y), ImVec2(max_.x, p.y), grid);
+    std::snprintf(buf, sizeof buf, "%g", t);
+    const float w = ImGui::CalcTextSize(buf).x;
+    draw_->AddText(ImVec2(min_.x - w - 4, p.y - font / 2), text, buf);
+  }
+  if (has_y2_) {
+    for (double t : nice_ticks(y2_.min, y2_.max, 6)) {
+      const ImVec2 p = to_screen(x_.min, t, 1);
+      std::snprintf(buf, sizeof buf, "%g", t);
+      draw_->AddText(ImVec2(max_.x + 4, p.y - font / 2), text, buf);
+    }
+  }
+  const float xw = ImGui::CalcTextSize(x_.label.c_str()).x;
+  draw_->AddText(ImVec2((min_.x + max_.x - xw) / 2, max_.y + font * 1.3f), text, x_.label.c_str());
+  draw_->AddText(ImVec2(outer_min_.x, outer_min_.y), text, y_.label.c_str());
+  if (has_y2_) {
+    const float w = ImGui::CalcTextSize(y2_.label.c_str()).x;
+    draw_->AddText(ImVec2(outer_max_.x - w, outer_min_.y), text, y2_.label.c_str());
+  }
+  draw_->PushClipRect(min_, max_, true);
+  dragging_any_ = false;
+  return true;
+}
+
+ImVec2 Plot::to_screen(double x, double y, int axis) const {
+  const PlotAxis& ya = axis == 1 ? y2_ : y_;
+  const double fx = (x - x_.min) / (x_.max - x_.min);
+  const double fy = (y - ya.min) / (ya.max - ya.min);
+  return ImVec2(static_cast<float>(min_.x + fx * (max_.x - min_.x)),
+                static_cast<float>(max_.y - fy * (max_.y - min_.y)));
+}
+
+double Plot::x_from_screen(float sx) const {
+  return x_.min + (sx - min_.x) / (max_.x - min_.x) * (x_.max - x_.min);
+}
+
+double Plot::y_from_screen(float sy, int axis) const {
+  const PlotAxis& ya = axis == 1 ? y2_ : y_;
+  return ya.min + (max_.y - sy) / (max_.y - min_.y) * (ya.max - ya.min);
+}
+
+void Plot::bands(const std::vector<std::pair<double, double>>& ranges, ImU32 color) {
+  if (!draw_) return;
+  auto band = [&](double a, double b) {
+    const ImVec2 p0 = to_screen(a, y_.max), p1 = to_screen(b, y_.min);
+    // At least one pixel wide, so a narrow trusted window stays visible.
+    draw_->AddRectFilled(p0, ImVec2(std::max(p1.x, p0.x + 1.0f), p1.y), color);
+  };
+  for (const auto& [a, b] : ranges) {
+    if (a < b) {
+      band(a, b);
+    } else {
+      band(a, x_.max);
+      band(x_.min, b);
+    }
+  }
+}
+
+void Plot::line(const std::vector<double>& y, ImU32 color, float thickness, int axis) {
+  if (!draw_ || y.empty()) return;
+  const int n = static_cast<int>(y.size());
+  const int pixels = std::max(1, static_cast<int>(max_.x - min_.x));
+  std::vector<ImVec2> pts;
+  if (n <= 2000 || n <= 2 * pixels) {
+    pts.reserve(n + 1);
+    for (int i = 0; i <= n; ++i) {
+      pts.push_back(to_screen(x_.min + (x_.max - x_.min) * i / n, y[i % n], axis));
+    }
+  } else {
+    // Above 2000 points (shared/notes: cost on llvmpipe), min and max per pixel column keep every
+    // peak and dip of a long series.
+    pts.reserve(2 * pixels);
+    for (int c = 0; c < pixels; ++c) {
+      const int s0 = static_cast<int>(static_cast<long long>(c) * n / pixels);
+      const int s1 = std::max(s0 + 1, static_cast<int>(static_cast<long long>(c + 1) * n / pixels));
+      double lo = y[s0], hi = y[s0];
+      for (int s = s0; s < s1; ++s) {
+        lo = std::min(lo, y[s]);
+        hi = std::max(hi, y[s]);
+      }
+      const double x = x_.min + (x_.max - x_.min) * (c + 0.5) / pixels;
+      pts.push_back(to_screen(x, lo, axis));
+      pts.push_back(to_screen(x, hi, axis));
+    }
+  }
+  draw_->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, ImDrawFlags_None, thickness);
+}
+
+bool Plot::drag_hline(const char* id, double* y, ImU32 color, const char* label) {
+  if (!draw_) return false;
+  const ImVec2 p = to_screen(x_.min, *y);
+  const float grab = 5.0f;
+  ImGui::SetCursorScreenPos(ImVec2(min_.x, p.y - grab));
+  ImGui::InvisibleButton(id, ImVec2(max_.x - min_.x, 2 * grab));
+  const bool active = ImGui::IsItemActive();
+  const bool hot = active || ImGui::IsItemHovered();
+  if (hot) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
+  bool moved = false;
+  if (active && ImGui::GetIO().MouseDelta.y != 0.0f) {
+    *y = std::clamp(y_from_screen(ImGui::GetIO().MousePos.y), y_.min, y_.max);
+    moved = true;
+  }
+  dragging_any_ = dragging_any_ || active;
+  const ImVec2 q = to_screen(x_.min, *y);
+  draw_->AddLine(ImVec2(min_.x, q.y), ImVec2(max_.x, q.y), color, hot ? 3.0f : 2.0f);
+  draw_->AddText(ImVec2(min_.x + 4, q.y - ImGui::GetFontSize() - 1), color, label);
+  return moved;
+}
+
+bool Plot::drag_vline(const char* id, double* x, ImU32 color) {
+  if (!draw_) return false;
+  const ImVec2 p = to_screen(*x, y_.min);
+  const float grab = 5.0f;
+  ImGui::SetCursorScreenPos(ImVec2(p.x - grab, min_.y));
+  ImGui::InvisibleButton(id, ImVec2(2 * grab, max_.y - min_.y));
+  const bool active = ImGui::IsItemActive();
+  const bool hot = active || ImGui::IsItemHovered();
+  if (hot) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+  bool moved = false;
+  if (active && ImGui::GetIO().MouseDelta.x != 0.0f) {
+    *x = std::clamp(x_from_screen(ImGui::GetIO().MousePos.x), x_.min, x_.max);
+    moved = true;
+  }
+  dragging_any_ = dragging_any_ || active;
+  const ImVec2 q = to_screen(*x, y_.min);
+  draw_->AddLine(ImVec2(q.x, min_.y), ImVec2(q.x, max_.y), color, hot ? 3.0f : 2.0f);
+  return moved;
+}
+
+void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
+  if (!draw_) return;
+  const ImVec2 p = to_screen(x, y);
+  draw_->AddCircleFilled(p, 4.5f, color);
+  draw_->AddText(ImVec2(p.x + 6, p.y + 2), color, label.c_str());
+}
+
+bool Plot::hovered_x(double* x) const {
+  if (!draw_) return false;
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (m.x < min_.x || m.x > max_.x || m.y < min_.y || m.y > max_.y) return false;
+  if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem)) return false;
+  *x = x_from_screen(m.x);
+  return true;
+}
+
+void Plot::tooltip(const std::vector<std::string>& lines) {
+  if (!draw_ || lines.empty() || dragging_any_) return;
+  ImGui::BeginTooltip();
+  for (const auto& l : lines) ImGui::TextUnformatted(l.c_str());
+  ImGui::EndTooltip();
+}
+
+void Plot::end() {
+  if (draw_) {
+    draw_->PopClipRect();
+    draw_->AddRect(min_, max_, ImGui::GetColorU32(ImGuiCol_Border));
+    ImGui::SetCursorScreenPos(ImVec2(outer_min_.x, outer_max_.y));
+    ImGui::PopID();
+  }
+  draw_ = nullptr;
+}
+
+}  // namespace gaittrust::render

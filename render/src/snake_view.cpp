@@ -1,0 +1,151 @@
+#include <gaittrust/render/snake_view.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace gaittrust::render {
+
+namespace {
+
+struct View {
+  Eigen::Vector3d right, up, toward;
+  ImVec2 centre;
+  double scale;
+  ImVec2 project(const Eigen::Vector3d& p) const {
+    return ImVec2(static_cast<float>(centre.x + scale * p.dot(right)),
+                  static_cast<float>(centre.y - scale * p.dot(up)));
+  }
+};
+
+View make_view(const OrbitCamera& cam, ImVec2 min, ImVec2 size, double extent_m) {
+  const double d2r = std::numbers::pi / 180.0;
+  const double y = cam.yaw_deg * d2r, p = cam.pitch_deg * d2r;
+  View v;
+  v.toward = Eigen::Vector3d(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
+  v.right = Eigen::Vector3d(-std::sin(y), std::cos(y), 0.0);
+  v.up = v.toward.cross(v.right);
+  v.centre = ImVec2(static_cast<float>(min.x + size.x / 2 + cam.pan_x),
+                    static_cast<float>(min.y + size.y / 2 + cam.pan_y));
+  v.scale = 0.85 * std::min(size.x, size.y) / std::max(extent_m, 1e-9) * cam.zoom;
+  return v;
+}
+
+ImU32 shade(ImU32 color, double light, float alpha) {
+  const double k = 0.35 + 0.65 * std::clamp(light, 0.0, 1.0);
+  auto ch = [&](int shift) { return static_cast<int>(((color >> shift) & 0xFF) * k); };
+  const int a = static_cast<int>(((color >> IM_COL32_A_SHIFT) & 0xFF) * alpha);
+  return IM_COL32(ch(IM_COL32_R_SHIFT), ch(IM_COL32_G_SHIFT), ch(IM_COL32_B_SHIFT), a);
+}
+
+struct Face {
+  double depth;
+  ImVec2 corners[4];
+  ImU32 fill;
+  bool outline;
+};
+
+void collect_faces(const GaitPose& pose, double len, const View& view, const SnakeViewStyle& style,
+                   float alpha, std::vector<Face>& faces) {
+  const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
+  const Eigen::Vector3d half(0.32 * len, 0.32 * len, 0.46 * len);
+  const Eigen::Vector3d light = (view.toward + 0.6 * view.up).normalized();
+  for (std::size_t m = 0; m < pose.chain.positions.size(); ++m) {
+    const Eigen::Vector3d c = vt * (pose.chain.positions[m] - pose.chassis.origin);
+    const Eigen::Matrix3d a = vt * pose.chain.rotations[m];
+    const ImU32 base = m == 0 ? style.head : style.module;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int sign : {-1, 1}) {
+        const Eigen::Vector3d n = sign * a.col(axis);
+        if (n.dot(view.toward) <= 0.0) continue;  // faces away from the viewer
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        const Eigen::Vector3d fc = c + n * half(axis);
+        Face f;
+        f.depth = fc.dot(view.toward);
+        const double su[4] = {-1, 1, 1, -1}, sw[4] = {-1, -1, 1, 1};
+        for (int k = 0; k < 4; ++k) {
+          f.corners[k] = view.project(fc + su[k] * half(u) * a.col(u) + sw[k] * half(w) * a.col(w));
+        }
+        f.fill = shade(base, n.dot(light), alpha);
+        f.outline = alpha >= 1.0f;
+        faces.push_back(f);
+      }
+    }
+  }
+}
+
+void arrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness) {
+  dl->AddLine(a, b, color, thickness);
+  const float dx = b.x - a.x, dy = b.y - a.y, l = std::sqrt(dx * dx + dy * dy);
+  if (l < 1.0f) return;
+  const float ux = dx / l, uy = dy / l, s = 8.0f;
+  dl->AddTriangleFilled(b, ImVec2(b.x - s * ux + 0.5f * s * uy, b.y - s * uy - 0.5f * s * ux),
+                        ImVec2(b.x - s * ux - 0.5f * s * uy, b.y - s * uy + 0.5f * s * ux), color);
+}
+
+}  // namespace
+
+void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
+                     const std::vector<const GaitPose*>& ghosts, double module_length_m,
+                     OrbitCamera& camera, const SnakeViewStyle& style, bool interactive) {
+  const ImVec2 min = ImGui::GetCursorScreenPos();
+  const ImVec2 max(min.x + size.x, min.y + size.y);
+  ImGui::InvisibleButton(id, size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  if (interactive && ImGui::IsItemActive()) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      camera.yaw_deg -= io.MouseDelta.x * 0.4;
+      camera.pitch_deg = std::clamp(camera.pitch_deg + io.MouseDelta.y * 0.4, -90.0, 90.0);
+    } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+      camera.pan_x += io.MouseDelta.x;
+      camera.pan_y += io.MouseDelta.y;
+    }
+  }
+  if (interactive && ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
+    camera.zoom = std::clamp(camera.zoom * std::pow(1.15, ImGui::GetIO().MouseWheel), 0.1, 20.0);
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(min, max, true);
+  dl->AddRectFilled(min, max, style.background);
+  const double len = module_length_m;
+  // Fit the farthest module (of the pose and its ghosts) from the chassis origin, plus a module.
+  double radius = 0.0;
+  for (const GaitPose* p : ghosts) {
+    for (const auto& q : p->chain.positions) radius = std::max(radius, (q - p->chassis.origin).norm());
+  }
+  for (const auto& q : pose.chain.positions) radius = std::max(radius, (q - pose.chassis.origin).norm());
+  const View view = make_view(camera, min, size, 2.0 * (radius + len));
+
+  std::vector<Face> faces;
+  for (const GaitPose* g : ghosts) collect_faces(*g, len, view, style, style.ghost_alpha, faces);
+  const std::size_t ghost_faces = faces.size();
+  collect_faces(pose, len, view, style, 1.0f, faces);
+  // Ghosts first, then the pose, each back to front.
+  std::sort(faces.begin(), faces.begin() + static_cast<long>(ghost_faces),
+            [](const Face& a, const Face& b) { return a.depth < b.depth; });
+  std::sort(faces.begin() + static_cast<long>(ghost_faces), faces.end(),
+            [](const Face& a, const Face& b) { return a.depth < b.depth; });
+  for (const Face& f : faces) {
+    dl->AddConvexPolyFilled(f.corners, 4, f.fill);
+    if (f.outline) dl->AddPolyline(f.corners, 4, IM_COL32(20, 20, 24, 160), ImDrawFlags_Closed, 1.0f);
+  }
+
+  // Chassis axes at its origin (the origin of this view).
+  const ImVec2 o = view.project(Eigen::Vector3d::Zero());
+  const ImU32 colors[3] = {IM_COL32(230, 60, 60, 255), IM_COL32(70, 200, 80, 255), IM_COL32(80, 130, 240, 255)};
+  const char* names[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    const ImVec2 e = view.project(Eigen::Vector3d::Unit(k) * 3.0 * len);
+    arrow(dl, o, e, colors[k], 2.5f);
+    dl->AddText(ImVec2(e.x + 3, e.y - 3), colors[k], names[k]);
+  }
+  // The camera's view direction from the head.
+  const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
+  const Eigen::Vector3d head = vt * (pose.chain.positions[0] - pose.chassis.origin);
+  const Eigen::Vector3d dir = vt * pose.camera_dir;
+  arrow(dl, view.project(head), view.project(head + dir * 5.0 * len), IM_COL32(250, 220, 60, 255), 2.5f);
+  dl->AddText(view.project(head + dir * 5.0 * len), IM_COL32(250, 220, 60, 255), "camera");
+  dl->PopClipRect();
+}
+
+}  // namespace gaittrust::render
