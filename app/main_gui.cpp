@@ -54,7 +54,7 @@ int run(const Options& opt) {
     if (opt.file.size() > 13 && opt.file.substr(opt.file.size() - 13) == ".session.json") {
       gui::apply_session(io::read_text_file(opt.file), opt.file, wb);
     } else {
-      wb.doc.open(opt.file);
+      wb.open_now(opt.file);
     }
   } else if (use_session && !session_path.empty() && std::filesystem::exists(session_path)) {
     try {
@@ -113,7 +113,7 @@ int run(const Options& opt) {
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 130");
 
-  std::vector<double> frame_ms;
+  std::vector<double> frame_ms, cpu_ms;  // whole frame (with glFinish) and its CPU part
   auto last = std::chrono::steady_clock::now();
   const auto start = last;
   long long frame = 0;
@@ -135,10 +135,12 @@ int run(const Options& opt) {
     ImGui::NewFrame();
     wb.frame(now_s, scripted ? 1.0 / 60.0 : dt);
     ImGui::Render();
+    cpu_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
     glViewport(0, 0, fb_w, fb_h);
-    glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
@@ -174,13 +176,17 @@ int run(const Options& opt) {
   }
   if (!opt.frame_stats.empty()) {
     // Median and 95th percentile, skipping the first frames (font upload, first-time setup).
-    std::vector<double> v(frame_ms.begin() + std::min<std::size_t>(10, frame_ms.size() / 2), frame_ms.end());
+    const std::size_t skip = std::min<std::size_t>(10, frame_ms.size() / 2);
+    std::vector<double> v(frame_ms.begin() + static_cast<long>(skip), frame_ms.end());
+    std::vector<double> c(cpu_ms.begin() + static_cast<long>(skip), cpu_ms.end());
     std::sort(v.begin(), v.end());
-    char buf[256];
+    std::sort(c.begin(), c.end());
+    char buf[320];
     std::snprintf(buf, sizeof buf,
-                  "{\"frames\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"curve_ms\": %.4f, \"width\": %d, \"height\": %d}\n",
-                  v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 95 / 100)], wb.curve_compute_ms,
-                  width, height);
+                  "{\"frames\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"cpu_median_ms\": %.3f, "
+                  "\"curve_ms\": %.4f, \"width\": %d, \"height\": %d}\n",
+                  v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 95 / 100)], c[c.size() / 2],
+                  wb.curve_compute_ms, width, height);
     io::write_file_atomically(opt.frame_stats, buf);
   }
   ImGui_ImplOpenGL3_Shutdown();

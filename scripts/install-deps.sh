@@ -6,6 +6,8 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core
+  xvfb xauth libgl1-mesa-dri
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -91,6 +91,11 @@ void Workbench::request_open(const std::string& path) {
   }
 }
 
+void Workbench::open_now(const std::string& path) {
+  doc.open(path);
+  path_field_ = path;
+}
+
 void Workbench::frame(double now_s, double dt_s) {
   advance_playback(dt_s);
   shortcuts();

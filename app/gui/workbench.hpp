@@ -64,6 +64,8 @@ class Workbench {
   void request_quit();
   bool quit_confirmed() const { return quit_confirmed_; }
   void request_open(const std::string& path);
+  // Opens at once (the command line's FILE); throws InputError.
+  void open_now(const std::string& path);
 
  private:
   void gait_editor_panel(double now_s);

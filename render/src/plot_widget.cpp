@@ -191,7 +191,11 @@ void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
   if (!draw_) return;
   const ImVec2 p = to_screen(x, y);
   draw_->AddCircleFilled(p, 4.5f, color);
-  draw_->AddText(ImVec2(p.x + 6, p.y + 2), color, label.c_str());
+  // Above and to the right, kept inside the plot area (minima sit near its bottom edge).
+  const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+  const float tx = std::min(p.x + 6, max_.x - size.x - 2);
+  const float ty = std::max(min_.y + 1, p.y - size.y - 4);
+  draw_->AddText(ImVec2(tx, ty), color, label.c_str());
 }
 
 bool Plot::hovered_x(double* x) const {
