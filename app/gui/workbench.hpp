@@ -63,6 +63,8 @@ class Workbench {
   // Quit and open go through here so unsaved changes are never lost silently.
   void request_quit();
   bool quit_confirmed() const { return quit_confirmed_; }
+  // The unsaved-changes question is showing (or about to show).
+  bool asking_about_unsaved_changes() const { return pending_ != Pending::none; }
   void request_open(const std::string& path);
   // Opens at once (the command line's FILE); throws InputError.
   void open_now(const std::string& path);

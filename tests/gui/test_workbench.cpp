@@ -1,0 +1,158 @@
+// The workbench's logic without a window: the document's undo/redo and unsaved state, --set
+// through the slider path, and whole ImGui frames in a context with no display.
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <filesystem>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/presets.hpp>
+
+#include "gui/document.hpp"
+#include "gui/session.hpp"
+#include "gui/workbench.hpp"
+
+using namespace gaittrust;
+using gaittrust::gui::Document;
+
+TEST(Document, SliderDragIsOneUndoStep) {
+  Document doc;
+  const double a0 = doc.gait().lateral.amplitude_rad;
+  for (int i = 0; i < 20; ++i) doc.set_value("lateral.amplitude_rad", 0.5 + 0.01 * i, 10.0 + 0.02 * i);
+  EXPECT_DOUBLE_EQ(doc.gait().lateral.amplitude_rad, 0.69);
+  doc.set_value("dorsal.amplitude_rad", 0.3, 11.0);  // another key: a new step
+  ASSERT_TRUE(doc.undo());
+  EXPECT_DOUBLE_EQ(doc.gait().dorsal.amplitude_rad, 0.6);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_DOUBLE_EQ(doc.gait().lateral.amplitude_rad, a0);
+  EXPECT_FALSE(doc.undo());
+  ASSERT_TRUE(doc.redo());
+  EXPECT_DOUBLE_EQ(doc.gait().lateral.amplitude_rad, 0.69);
+}
+
+TEST(Document, EditsApartInTimeAreSeparateSteps) {
+  Document doc;
+  doc.set_value("lateral.amplitude_rad", 0.5, 1.0);
+  doc.set_value("lateral.amplitude_rad", 0.4, 2.0);  // more than kMergeSeconds later
+  ASSERT_TRUE(doc.undo());
+  EXPECT_DOUBLE_EQ(doc.gait().lateral.amplitude_rad, 0.5);
+}
+
+TEST(Document, InvalidValueChangesNothing) {
+  Document doc;
+  const Gait before = doc.gait();
+  EXPECT_THROW(doc.set_value("robot.joints", 1, 0.0), InputError);
+  EXPECT_THROW(doc.set_value("rule.threshold_deg", 400, 0.0), InputError);
+  EXPECT_THROW(doc.set_value("no.such.key", 1, 0.0), InputError);
+  EXPECT_EQ(doc.gait(), before);
+  EXPECT_FALSE(doc.can_undo());
+}
+
+TEST(Document, DirtyUntilSavedAndOpenClearsHistory) {
+  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_doc_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "g.gait.json").string();
+  Document doc;
+  EXPECT_FALSE(doc.dirty());
+  doc.set_value("lateral.amplitude_rad", 0.42, 0.0);
+  EXPECT_TRUE(doc.dirty());
+  doc.save_as(path);
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_EQ(io::read_gait_file(path), doc.gait());
+  doc.undo();
+  EXPECT_TRUE(doc.dirty());  // back to the preset, which differs from the saved file
+  doc.open(path);
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_FALSE(doc.can_undo());
+  EXPECT_EQ(doc.recent_files().front(), path);
+  EXPECT_THROW(doc.open((dir / "missing.gait.json").string()), InputError);
+  EXPECT_DOUBLE_EQ(doc.gait().lateral.amplitude_rad, 0.42);  // a failed open keeps the document
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// A headless ImGui context: fonts built, no window, no GL.
+struct HeadlessImGui {
+  HeadlessImGui() {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(1280, 800);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* px = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  }
+  ~HeadlessImGui() { ImGui::DestroyContext(); }
+  void frame(gui::Workbench& wb, double t) {
+    ImGui::NewFrame();
+    wb.frame(t, 1.0 / 60.0);
+    ImGui::Render();
+  }
+};
+
+}  // namespace
+
+TEST(Workbench, FramesRecomputeInTheSameFrame) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  imgui.frame(wb, 0.0);
+  const double before = wb.curve.max_deviation_deg();
+  wb.doc.set_value("lateral.amplitude_rad", 0.9, 1.0);
+  imgui.frame(wb, 1.0);
+  EXPECT_NE(wb.curve.max_deviation_deg(), before);
+  EXPECT_EQ(wb.table.gait, wb.doc.gait().name);
+}
+
+TEST(Workbench, QuitWithUnsavedChangesAsksFirst) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.request_quit();
+  EXPECT_TRUE(wb.quit_confirmed());  // nothing to lose
+  gui::Workbench dirty;
+  dirty.doc.set_value("lateral.amplitude_rad", 0.9, 0.0);
+  dirty.request_quit();
+  imgui.frame(dirty, 0.0);
+  imgui.frame(dirty, 0.1);
+  EXPECT_FALSE(dirty.quit_confirmed());
+  EXPECT_TRUE(dirty.asking_about_unsaved_changes());
+}
+
+TEST(Workbench, OpenWithUnsavedChangesAsksFirst) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.doc.set_value("lateral.amplitude_rad", 0.9, 0.0);
+  wb.request_open(GAITTRUST_SOURCE_DIR "/assets/gaits/slither.gait.json");
+  imgui.frame(wb, 0.0);
+  EXPECT_EQ(wb.doc.gait().name, "sidewind");  // not replaced yet
+  EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, 0.9);
+  EXPECT_TRUE(wb.asking_about_unsaved_changes());
+}
+
+TEST(Workbench, PlaybackAdvancesThePhase) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.view.playing = true;
+  wb.view.play_speed = 1.0;  // one cycle per second for the default gait
+  for (int i = 0; i < 30; ++i) imgui.frame(wb, i / 60.0);
+  EXPECT_NEAR(wb.view.phase, 0.5, 1e-9);
+}
+
+TEST(Session, RoundTripRestoresGaitRuleAndView) {
+  gui::Workbench wb;
+  wb.doc.set_value("lateral.amplitude_rad", 0.77, 0.0);
+  wb.doc.set_value("rule.kind", 1, 1.0);
+  wb.doc.set_value("rule.window", 0.02, 2.0);
+  wb.view.phase = 0.3;
+  wb.view.camera.yaw_deg = 12;
+  const std::string text = gui::format_session(wb);
+  gui::Workbench back;
+  gui::apply_session(text, "s.session.json", back);
+  EXPECT_EQ(back.doc.gait(), wb.doc.gait());
+  EXPECT_EQ(back.doc.rule(), wb.doc.rule());
+  EXPECT_DOUBLE_EQ(back.view.phase, 0.3);
+  EXPECT_DOUBLE_EQ(back.view.camera.yaw_deg, 12);
+  EXPECT_THROW(gui::apply_session("{\"format\": \"x\"}", "bad.session.json", back), InputError);
+  EXPECT_THROW(gui::apply_session("not json", "bad.session.json", back), InputError);
+}
