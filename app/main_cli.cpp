@@ -1,8 +1,5 @@
 // gaittrust: the command line (../shared/spec/cli.md). Exit 0 on success, 2 on bad usage or
 // input (one line on stderr), 1 on an internal failure.
-#include <cstdio>
-#include <gaittrust/error.hpp>
-
 #include "cli/common.hpp"
 
 int main(int argc, char** argv) {
@@ -15,22 +12,5 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_sweep_command(app);
   gaittrust::cli::add_summary_command(app);
   gaittrust::cli::add_render_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);  // --help, --version
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "gaittrust: %s (see gaittrust --help)\n", e.what());
-    return 2;
-  } catch (const gaittrust::InputError& e) {
-    std::fprintf(stderr, "gaittrust: %s\n", e.what());
-    return 2;
-  } catch (const gaittrust::OutputError& e) {
-    std::fprintf(stderr, "gaittrust: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gaittrust: internal error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return gaittrust::cli::run_with_exit_codes(app, "gaittrust", [&] { app.parse(argc, argv); });
 }

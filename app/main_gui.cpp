@@ -1,9 +1,9 @@
 // gaittrust-gui: the workbench window (GLFW + OpenGL 3 + Dear ImGui). All logic lives in
 // gui/workbench.cpp; this file owns the window, the frame loop, the screenshot and the session.
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -43,7 +43,8 @@ int run(const Options& opt) {
   int width = 1280, height = 800;
   cli::parse_size(opt.size, &width, &height);
   cli::check_int_option("--frames", opt.frames, 1, 1000000);
-  const bool scripted = !opt.screenshot.empty() || !opt.export_trust.empty() || !opt.frame_stats.empty();
+  const bool scripted =
+      !opt.screenshot.empty() || !opt.export_trust.empty() || !opt.frame_stats.empty();
   const bool use_session = !opt.no_session && !scripted;
 
   gui::Workbench wb;
@@ -67,11 +68,13 @@ int run(const Options& opt) {
   // --set goes through the same Document::set_value as the sliders.
   for (const auto& s : opt.set) {
     const auto eq = s.find('=');
-    if (eq == std::string::npos) throw InputError("--set", "", "expected KEY=VALUE, got '" + s + "'");
+    if (eq == std::string::npos)
+      throw InputError("--set", "", "expected KEY=VALUE, got '" + s + "'");
     char* end = nullptr;
     const std::string value = s.substr(eq + 1);
     const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0') throw InputError("--set " + s, "", "expected a number after '='");
+    if (value.empty() || *end != '\0')
+      throw InputError("--set " + s, "", "expected a number after '='");
     wb.doc.set_value(s.substr(0, eq), v, -1e9);
   }
   // --drag KEY=A:B moves a value every frame (a scripted slider drag, for frame-time measurement).
@@ -85,7 +88,9 @@ int run(const Options& opt) {
   }
 
   if (!glfwInit()) {
-    throw InputError("gaittrust-gui", "", "expected a display (no X server?); `gaittrust render` writes figures without one");
+    throw InputError(
+        "gaittrust-gui", "",
+        "expected a display (no X server?); `gaittrust render` writes figures without one");
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
@@ -93,7 +98,8 @@ int run(const Options& opt) {
   GLFWwindow* window = glfwCreateWindow(width, height, "gaittrust workbench", nullptr, nullptr);
   if (!window) {
     glfwTerminate();
-    throw InputError("gaittrust-gui", "", "expected an OpenGL 3.0 context; the window could not be created");
+    throw InputError("gaittrust-gui", "",
+                     "expected an OpenGL 3.0 context; the window could not be created");
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(scripted ? 0 : 1);
@@ -109,7 +115,8 @@ int run(const Options& opt) {
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 3.0f;
   const std::string font = render::load_ui_font(io, 16.0f);
-  if (font.empty()) wb.status = "DejaVu Sans not found (fonts-dejavu-core); using the built-in font";
+  if (font.empty())
+    wb.status = "DejaVu Sans not found (fonts-dejavu-core); using the built-in font";
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 130");
 
@@ -135,7 +142,8 @@ int run(const Options& opt) {
     ImGui::NewFrame();
     wb.frame(now_s, scripted ? 1.0 / 60.0 : dt);
     ImGui::Render();
-    cpu_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
     glViewport(0, 0, fb_w, fb_h);
@@ -145,7 +153,8 @@ int run(const Options& opt) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
     if (!opt.frame_stats.empty()) glFinish();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     wb.last_frame_ms = ms;
     frame_ms.push_back(ms);
     if (scripted && frame == opt.frames) {
@@ -182,11 +191,12 @@ int run(const Options& opt) {
     std::sort(v.begin(), v.end());
     std::sort(c.begin(), c.end());
     char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "{\"frames\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"cpu_median_ms\": %.3f, "
-                  "\"curve_ms\": %.4f, \"width\": %d, \"height\": %d}\n",
-                  v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 95 / 100)], c[c.size() / 2],
-                  wb.curve_compute_ms, width, height);
+    std::snprintf(
+        buf, sizeof buf,
+        "{\"frames\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"cpu_median_ms\": %.3f, "
+        "\"curve_ms\": %.4f, \"width\": %d, \"height\": %d}\n",
+        v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 95 / 100)], c[c.size() / 2],
+        wb.curve_compute_ms, width, height);
     io::write_file_atomically(opt.frame_stats, buf);
   }
   ImGui_ImplOpenGL3_Shutdown();
@@ -203,30 +213,23 @@ int main(int argc, char** argv) {
   Options opt;
   CLI::App app{"gaittrust-gui: the gait design workbench"};
   app.add_option("FILE", opt.file, "A gait file (*.gait.json) or a session (*.session.json)");
-  app.add_option("--screenshot", opt.screenshot, "Render --frames frames, write the window as PNG, exit");
+  app.add_option("--screenshot", opt.screenshot,
+                 "Render --frames frames, write the window as PNG, exit");
   app.add_option("--frames", opt.frames, "Frames to render before the screenshot (default 3)");
   app.add_option("--size", opt.size, "Window size WIDTHxHEIGHT (default 1280x800)");
-  app.add_option("--set", opt.set, "KEY=VALUE: set a gait or rule value as a slider would; repeatable");
-  app.add_option("--export-trust", opt.export_trust, "After --frames frames, export the trust table (format by extension)");
-  app.add_option("--frame-stats", opt.frame_stats, "After --frames frames, write frame-time statistics (JSON)");
-  app.add_option("--drag", opt.drag, "KEY=FROM:TO: move a value every frame, as a slider drag would");
+  app.add_option("--set", opt.set,
+                 "KEY=VALUE: set a gait or rule value as a slider would; repeatable");
+  app.add_option("--export-trust", opt.export_trust,
+                 "After --frames frames, export the trust table (format by extension)");
+  app.add_option("--frame-stats", opt.frame_stats,
+                 "After --frames frames, write frame-time statistics (JSON)");
+  app.add_option("--drag", opt.drag,
+                 "KEY=FROM:TO: move a value every frame, as a slider drag would");
   app.add_flag("--no-session", opt.no_session, "Neither restore nor save the last session");
-  try {
+  int code = 0;
+  const int status = gaittrust::cli::run_with_exit_codes(app, "gaittrust-gui", [&] {
     app.parse(argc, argv);
-    return run(opt);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "gaittrust-gui: %s (see gaittrust-gui --help)\n", e.what());
-    return 2;
-  } catch (const gaittrust::InputError& e) {
-    std::fprintf(stderr, "gaittrust-gui: %s\n", e.what());
-    return 2;
-  } catch (const gaittrust::OutputError& e) {
-    std::fprintf(stderr, "gaittrust-gui: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gaittrust-gui: internal error: %s\n", e.what());
-    return 1;
-  }
+    code = run(opt);
+  });
+  return status != 0 ? status : code;
 }

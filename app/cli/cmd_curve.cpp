@@ -13,7 +13,8 @@ void add_curve_command(CLI::App& app) {
     long long samples = kDefaultSamples;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("curve", "Deviation curve CSV: phase,deviation_deg,angular_speed_deg_s");
+  auto* cmd =
+      app.add_subcommand("curve", "Deviation curve CSV: phase,deviation_deg,angular_speed_deg_s");
   cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)")->required();
   cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");

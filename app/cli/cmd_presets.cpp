@@ -28,7 +28,8 @@ void add_presets_commands(CLI::App& app) {
     if (!gait) {
       std::string names;
       for (const Gait& g : presets()) names += (names.empty() ? "" : ", ") + g.name;
-      throw InputError("NAME", "", "expected a preset name (" + names + "), got '" + opt->name + "'");
+      throw InputError("NAME", "",
+                       "expected a preset name (" + names + "), got '" + opt->name + "'");
     }
     write_output(opt->out, io::format_gait(*gait));
   });

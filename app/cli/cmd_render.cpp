@@ -15,14 +15,17 @@ void add_render_command(CLI::App& app) {
     double phase = 0.0, threshold_deg = 0.0, window = 0.01;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("render", "Write the 3D view and deviation plot as a PNG, without a display");
+  auto* cmd = app.add_subcommand(
+      "render", "Write the 3D view and deviation plot as a PNG, without a display");
   cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)")->required();
   cmd->add_option("--out", opt->out, "PNG file to write")->required();
   cmd->add_option("--phase", opt->phase, "Gait phase of the 3D view, in [0, 1) (default 0)");
   cmd->add_option("--view", opt->view, "snake, curve or both (default)");
   cmd->add_option("--size", opt->size, "WIDTHxHEIGHT (default 1200x800)");
-  auto* t = cmd->add_option("--threshold-deg", opt->threshold_deg, "Shade phases with deviation <= T");
-  auto* w = cmd->add_option("--window", opt->window, "Shade a window of this width around each minimum (default 0.01)");
+  auto* t =
+      cmd->add_option("--threshold-deg", opt->threshold_deg, "Shade phases with deviation <= T");
+  auto* w = cmd->add_option("--window", opt->window,
+                            "Shade a window of this width around each minimum (default 0.01)");
   t->excludes(w);
   cmd->callback([opt, t] {
     render::FigureOptions fo;
@@ -50,7 +53,8 @@ void add_render_command(CLI::App& app) {
     }
     const Gait gait = load_gait(opt->gait);
     const auto png = render::encode_png(render::render_figure(gait, rule, fo));
-    io::write_file_atomically(opt->out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    io::write_file_atomically(
+        opt->out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   });
 }
 

@@ -19,11 +19,13 @@ void add_summary_command(CLI::App& app) {
     double window = 0.01;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("summary", "Deviation summary, text plot and trust table of a gait");
+  auto* cmd =
+      app.add_subcommand("summary", "Deviation summary, text plot and trust table of a gait");
   auto* g = cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)");
   auto* p = cmd->add_option("--preset", opt->preset, "Preset name (default sidewind)");
   g->excludes(p);
-  cmd->add_option("--window", opt->window, "Trusted window width around each minimum (default 0.01)");
+  cmd->add_option("--window", opt->window,
+                  "Trusted window width around each minimum (default 0.01)");
   cmd->callback([opt, g] {
     Gait gait;
     if (g->count()) {
@@ -31,7 +33,8 @@ void add_summary_command(CLI::App& app) {
     } else if (auto found = find_preset(opt->preset)) {
       gait = *found;
     } else {
-      throw InputError("--preset", "", "expected a preset name (see gaittrust presets), got '" + opt->preset + "'");
+      throw InputError("--preset", "",
+                       "expected a preset name (see gaittrust presets), got '" + opt->preset + "'");
     }
     TrustRule rule;
     rule.kind = TrustRuleKind::window;
@@ -41,18 +44,21 @@ void add_summary_command(CLI::App& app) {
     const TrustTable table = make_trust_table(curve, rule, gait.name);
     std::string out;
     char line[256];
-    std::snprintf(line, sizeof line, "gait %s: %d joints, %s\n", gait.name.c_str(), gait.robot.joints,
-                  gait.description.c_str());
+    std::snprintf(line, sizeof line, "gait %s: %d joints, %s\n", gait.name.c_str(),
+                  gait.robot.joints, gait.description.c_str());
     out += line;
-    std::snprintf(line, sizeof line, "head deviation over one cycle (S = %d): max %.2f deg, min %.2f deg\n",
+    std::snprintf(line, sizeof line,
+                  "head deviation over one cycle (S = %d): max %.2f deg, min %.2f deg\n",
                   curve.samples, curve.max_deviation_deg(), curve.min_deviation_deg());
     out += line;
     for (const auto& m : local_minima(curve)) {
-      std::snprintf(line, sizeof line, "  minimum at phase %.4f: %.2f deg\n", m.phase, m.deviation_deg);
+      std::snprintf(line, sizeof line, "  minimum at phase %.4f: %.2f deg\n", m.phase,
+                    m.deviation_deg);
       out += line;
     }
     out += "\n" + ascii_plot(curve, table) + "\n";
-    std::snprintf(line, sizeof line, "trust table (window %.3g around each minimum, %.1f%% of the cycle):\n",
+    std::snprintf(line, sizeof line,
+                  "trust table (window %.3g around each minimum, %.1f%% of the cycle):\n",
                   rule.window, 100.0 * table.trusted_fraction());
     out += line;
     out += io::format_trust(table, io::TrustFileFormat::json);

@@ -38,7 +38,8 @@ void add_sweep_command(CLI::App& app) {
     options.threshold_deg = opt->threshold_deg;
     options.samples = static_cast<int>(opt->samples);
     options.threads = static_cast<int>(opt->threads);
-    if (bar.enabled()) options.progress = [&bar](long long done, long long total) { bar.update(done, total); };
+    if (bar.enabled())
+      options.progress = [&bar](long long done, long long total) { bar.update(done, total); };
     const auto rows = run_sweep(base, axes, options);
     std::string out;
     out.reserve(rows.size() * 80 + 128);
@@ -46,8 +47,9 @@ void add_sweep_command(CLI::App& app) {
     out += "max_deviation_deg,min_deviation_deg,trusted_fraction\n";
     for (const auto& row : rows) {
       for (double v : row.values) out += io::format_number(v) + ",";
-      out += io::format_number(row.max_deviation_deg) + "," + io::format_number(row.min_deviation_deg) +
-             "," + io::format_number(row.trusted_fraction) + "\n";
+      out += io::format_number(row.max_deviation_deg) + "," +
+             io::format_number(row.min_deviation_deg) + "," +
+             io::format_number(row.trusted_fraction) + "\n";
     }
     write_output(opt->out, out);
   });

@@ -24,9 +24,10 @@ void add_trust_command(CLI::App& app) {
                             "Step: trusted where the deviation is at most T degrees");
   auto* w = cmd->add_option("--window", opt->window,
                             "Step: an interval of this phase width around each deviation minimum");
-  auto* s = cmd->add_option("--smooth", opt->smooth,
-                            "Sampled: G = 1 at or below FULL_DEG, 0 at or above ZERO_DEG, linear between")
-                ->expected(2);
+  auto* s =
+      cmd->add_option("--smooth", opt->smooth,
+                      "Sampled: G = 1 at or below FULL_DEG, 0 at or above ZERO_DEG, linear between")
+          ->expected(2);
   t->excludes(w)->excludes(s);
   w->excludes(s);
   auto* v = cmd->add_option("--max-speed-deg-s", opt->max_speed,
@@ -57,16 +58,19 @@ void add_trust_command(CLI::App& app) {
     } catch (const InputError& e) {
       // Name the option, not the file key: "rule.threshold_deg" came from --threshold-deg.
       static const std::map<std::string, std::string> option_of = {
-          {"key rule.threshold_deg", "--threshold-deg"}, {"key rule.window", "--window"},
-          {"key rule.full_deg", "--smooth"},             {"key rule.zero_deg", "--smooth"},
+          {"key rule.threshold_deg", "--threshold-deg"},
+          {"key rule.window", "--window"},
+          {"key rule.full_deg", "--smooth"},
+          {"key rule.zero_deg", "--smooth"},
           {"key rule.max_speed_deg_s", "--max-speed-deg-s"}};
       const auto it = option_of.find(e.where());
       throw InputError(it != option_of.end() ? it->second : "trust", "", e.expected());
     }
     const io::TrustFileFormat format =
-        opt->format.empty() ? (opt->out.empty() || opt->out == "-" ? io::TrustFileFormat::json
-                                                                   : io::trust_file_format_for_path(opt->out))
-                            : io::parse_trust_file_format(opt->format, "--format");
+        opt->format.empty()
+            ? (opt->out.empty() || opt->out == "-" ? io::TrustFileFormat::json
+                                                   : io::trust_file_format_for_path(opt->out))
+            : io::parse_trust_file_format(opt->format, "--format");
     const Gait gait = load_gait(opt->gait);
     const DeviationCurve curve = compute_curve(gait, rule.samples);
     const TrustTable table = make_trust_table(curve, rule, gait.name);

@@ -10,6 +10,27 @@
 
 namespace gaittrust::cli {
 
+int run_with_exit_codes(CLI::App& app, const char* program, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", program, e.what(), program);
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
+    return 1;
+  }
+  return 0;
+}
+
 void write_output(const std::string& path, const std::string& content) {
   if (path.empty() || path == "-") {
     if (std::fwrite(content.data(), 1, content.size(), stdout) != content.size() ||
@@ -21,19 +42,23 @@ void write_output(const std::string& path, const std::string& content) {
   io::write_file_atomically(path, content);
 }
 
-Gait load_gait(const std::string& path) { return io::read_gait_file(path); }
+Gait load_gait(const std::string& path) {
+  return io::read_gait_file(path);
+}
 
 void check_int_option(const std::string& option, long long value, long long lo, long long hi) {
   if (value < lo || value > hi) {
-    throw InputError(option, "", "expected an integer in " + std::to_string(lo) + ".." +
-                                     std::to_string(hi) + ", got " + std::to_string(value));
+    throw InputError(option, "",
+                     "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                         ", got " + std::to_string(value));
   }
 }
 
 void check_number_option(const std::string& option, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi)) {
-    throw InputError(option, "", "expected a number in [" + io::format_number(lo) + ", " +
-                                     io::format_number(hi) + "], got " + io::format_number(value));
+    throw InputError(option, "",
+                     "expected a number in [" + io::format_number(lo) + ", " +
+                         io::format_number(hi) + "], got " + io::format_number(value));
   }
 }
 

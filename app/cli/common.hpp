@@ -2,6 +2,7 @@
 // The conventions every subcommand shares: how options are checked, where output goes, the
 // progress bar. Errors are thrown as gaittrust::InputError and turned into exit code 2 in main.
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <gaittrust/gait.hpp>
 #include <string>
 
@@ -29,6 +30,10 @@ class ProgressBar {
   bool enabled_;
   int last_permille_ = -1;
 };
+
+// Runs a program body under the exit-code convention of cli.md: 0 success, 2 bad usage or input
+// (one line on stderr, prefixed by the program's name), 1 an internal failure.
+int run_with_exit_codes(CLI::App& app, const char* program, const std::function<void()>& body);
 
 // Each subcommand adds itself to the app.
 void add_presets_commands(CLI::App& app);

@@ -13,7 +13,9 @@ namespace {
 
 void set_rule_value(TrustRule& rule, const std::string& key, double v) {
   if (key == "rule.kind") {
-    if (v != 0 && v != 1 && v != 2) throw InputError("--set", "key rule.kind", "expected 0 (threshold), 1 (window) or 2 (smooth)");
+    if (v != 0 && v != 1 && v != 2)
+      throw InputError("--set", "key rule.kind",
+                       "expected 0 (threshold), 1 (window) or 2 (smooth)");
     rule.kind = static_cast<TrustRuleKind>(static_cast<int>(v));
   } else if (key == "rule.threshold_deg") {
     rule.threshold_deg = v;
@@ -29,7 +31,8 @@ void set_rule_value(TrustRule& rule, const std::string& key, double v) {
     if (v != std::round(v)) throw InputError("--set", "key rule.samples", "expected an integer");
     rule.samples = static_cast<int>(v);
   } else {
-    throw InputError("--set", "key " + key, "expected a gait key or a rule key (rule.kind, rule.threshold_deg, ...)");
+    throw InputError("--set", "key " + key,
+                     "expected a gait key or a rule key (rule.kind, rule.threshold_deg, ...)");
   }
 }
 

@@ -3,7 +3,6 @@
 #include <GL/gl.h>
 
 #include <algorithm>
-
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/render/software_rasterizer.hpp>
 
@@ -24,7 +23,8 @@ void write_framebuffer_png(const std::string& path, int width, int height) {
   }
   for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
   const auto png = render::encode_png(image);
-  io::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  io::write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace gaittrust::gui

@@ -31,16 +31,26 @@ std::string format_session(const Workbench& wb) {
   doc["gait_path"] = wb.doc.path();
   doc["gait_unsaved"] = wb.doc.dirty();
   const TrustRule& r = wb.doc.rule();
-  doc["rule"] = J{{"kind", static_cast<int>(r.kind)}, {"threshold_deg", r.threshold_deg}, {"window", r.window},
-                  {"full_deg", r.full_deg}, {"zero_deg", r.zero_deg},
+  doc["rule"] = J{{"kind", static_cast<int>(r.kind)},
+                  {"threshold_deg", r.threshold_deg},
+                  {"window", r.window},
+                  {"full_deg", r.full_deg},
+                  {"zero_deg", r.zero_deg},
                   {"max_speed_deg_s", r.max_speed_deg_s ? J(*r.max_speed_deg_s) : J(nullptr)},
                   {"samples", r.samples}};
   const ViewState& v = wb.view;
-  doc["view"] = J{{"phase", v.phase}, {"play_speed", v.play_speed}, {"show_speed", v.show_speed},
-                  {"ghosts", v.ghosts}, {"dwell_playback", v.dwell_playback},
-                  {"camera", J{{"yaw_deg", v.camera.yaw_deg}, {"pitch_deg", v.camera.pitch_deg},
-                               {"zoom", v.camera.zoom}, {"pan_x", v.camera.pan_x}, {"pan_y", v.camera.pan_y}}}};
-  doc["timing"] = J{{"dwell_factor", wb.timing.dwell_factor}, {"camera_rate_hz", wb.timing.camera_rate_hz}};
+  doc["view"] = J{{"phase", v.phase},
+                  {"play_speed", v.play_speed},
+                  {"show_speed", v.show_speed},
+                  {"ghosts", v.ghosts},
+                  {"dwell_playback", v.dwell_playback},
+                  {"camera", J{{"yaw_deg", v.camera.yaw_deg},
+                               {"pitch_deg", v.camera.pitch_deg},
+                               {"zoom", v.camera.zoom},
+                               {"pan_x", v.camera.pan_x},
+                               {"pan_y", v.camera.pan_y}}}};
+  doc["timing"] =
+      J{{"dwell_factor", wb.timing.dwell_factor}, {"camera_rate_hz", wb.timing.camera_rate_hz}};
   doc["export_path"] = wb.export_path;
   doc["recent_files"] = wb.doc.recent_files();
   return doc.dump(2) + "\n";
@@ -61,7 +71,8 @@ void apply_session(const std::string& text, const std::string& source, Workbench
     rule.window = r.at("window").get<double>();
     rule.full_deg = r.at("full_deg").get<double>();
     rule.zero_deg = r.at("zero_deg").get<double>();
-    if (!r.at("max_speed_deg_s").is_null()) rule.max_speed_deg_s = r.at("max_speed_deg_s").get<double>();
+    if (!r.at("max_speed_deg_s").is_null())
+      rule.max_speed_deg_s = r.at("max_speed_deg_s").get<double>();
     rule.samples = r.at("samples").get<int>();
     validate(rule, source);
     // The file the gait came from, if it still reads; then the session's (possibly unsaved) gait.

@@ -32,7 +32,9 @@ double worst_inside(const DeviationCurve& c, const TrustInterval& iv) {
 
 }  // namespace
 
-Workbench::Workbench() : path_field_("sidewind.gait.json") { recompute(); }
+Workbench::Workbench() : path_field_("sidewind.gait.json") {
+  recompute();
+}
 
 void Workbench::recompute() {
   if (computed_revision_ != doc.revision()) {
@@ -40,7 +42,8 @@ void Workbench::recompute() {
     compute_curve(doc.gait(), doc.rule().samples, workspace_, curve);
     table = make_trust_table(curve, doc.rule(), doc.gait().name);
     minima = local_minima(curve);
-    curve_compute_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    curve_compute_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     int best = 0, worst = 0;
     for (int i = 0; i < curve.samples; ++i) {
       if (curve.deviation_deg[i] < curve.deviation_deg[best]) best = i;
@@ -106,7 +109,8 @@ void Workbench::frame(double now_s, double dt_s) {
 
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kLeftWidth, body_h), ImGuiCond_FirstUseEver);
-  const std::string title = std::string("Gait") + (doc.dirty() ? " (unsaved changes)" : "") + "###gait";
+  const std::string title =
+      std::string("Gait") + (doc.dirty() ? " (unsaved changes)" : "") + "###gait";
   if (ImGui::Begin(title.c_str(), nullptr, fixed)) {
     file_panel();
     ImGui::Separator();
@@ -150,13 +154,15 @@ void Workbench::shortcuts() {
       status = "undo";
     }
   }
-  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false) && doc.redo()) status = "redo";
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false) && doc.redo())
+    status = "redo";
 }
 
 void Workbench::advance_playback(double dt_s) {
   if (!view.playing) return;
   double rate = view.play_speed * std::fabs(doc.gait().cycles_per_s());
-  if (view.dwell_playback && table.evaluate(view.phase) > 0.0) rate /= std::max(1.0, timing.dwell_factor);
+  if (view.dwell_playback && table.evaluate(view.phase) > 0.0)
+    rate /= std::max(1.0, timing.dwell_factor);
   view.phase = wrap_phase(view.phase + rate * dt_s);
 }
 
@@ -165,25 +171,20 @@ void Workbench::file_panel() {
   ImGui::InputTextWithHint("##path", "gait file path", &path_field_);
   if (ImGui::Button("Open")) request_open(path_field_);
   ImGui::SameLine();
-  if (ImGui::Button("Save")) {
+  auto save_to = [&](const std::string& path) {
     try {
-      doc.save_as(doc.path().empty() ? path_field_ : doc.path());
+      doc.save_as(path);
       status = "saved " + doc.path();
     } catch (const std::exception& e) {
       status = e.what();
     }
-  }
+  };
+  if (ImGui::Button("Save")) save_to(doc.path().empty() ? path_field_ : doc.path());
   ImGui::SameLine();
-  if (ImGui::Button("Save as")) {
-    try {
-      doc.save_as(path_field_);
-      status = "saved " + doc.path();
-    } catch (const std::exception& e) {
-      status = e.what();
-    }
-  }
+  if (ImGui::Button("Save as")) save_to(path_field_);
   ImGui::SameLine();
-  if (ImGui::BeginCombo("##recent", "Recent", ImGuiComboFlags_NoPreview | ImGuiComboFlags_PopupAlignLeft)) {
+  if (ImGui::BeginCombo("##recent", "Recent",
+                        ImGuiComboFlags_NoPreview | ImGuiComboFlags_PopupAlignLeft)) {
     for (const auto& r : doc.recent_files()) {
       if (ImGui::Selectable(r.c_str())) {
         path_field_ = r;
@@ -193,19 +194,15 @@ void Workbench::file_panel() {
     if (doc.recent_files().empty()) ImGui::TextDisabled("no recent files");
     ImGui::EndCombo();
   }
-  ImGui::TextDisabled("%s%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str(), doc.dirty() ? "  *" : "");
+  ImGui::TextDisabled("%s%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str(),
+                      doc.dirty() ? "  *" : "");
 }
 
 namespace {
 
-// A slider bound to a document key: Ctrl+click types a value. Rejected values leave a message.
-bool key_slider(Document& doc, std::string& status, const char* label, const std::string& key, double lo,
-                double hi, const char* fmt, double now_s) {
-  double v = doc.value(key);
-  ImGui::SetNextItemWidth(-150);
-  const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, fmt);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (Ctrl+click to type a value)", key.c_str());
-  if (!changed) return false;
+// Applies an edited value; a rejected one leaves the document as it was and a message.
+bool apply_value(Document& doc, std::string& status, const std::string& key, double v,
+                 double now_s) {
   try {
     doc.set_value(key, v, now_s);
   } catch (const InputError& e) {
@@ -215,18 +212,21 @@ bool key_slider(Document& doc, std::string& status, const char* label, const std
   return true;
 }
 
-bool key_int_slider(Document& doc, std::string& status, const char* label, const std::string& key, int lo,
-                    int hi, double now_s) {
+// A slider bound to a document key: Ctrl+click types a value. Rejected values leave a message.
+bool key_slider(Document& doc, std::string& status, const char* label, const std::string& key,
+                double lo, double hi, const char* fmt, double now_s) {
+  double v = doc.value(key);
+  ImGui::SetNextItemWidth(-150);
+  const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, fmt);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (Ctrl+click to type a value)", key.c_str());
+  return changed && apply_value(doc, status, key, v, now_s);
+}
+
+bool key_int_slider(Document& doc, std::string& status, const char* label, const std::string& key,
+                    int lo, int hi, double now_s) {
   int v = static_cast<int>(doc.value(key));
   ImGui::SetNextItemWidth(-150);
-  if (!ImGui::SliderInt(label, &v, lo, hi)) return false;
-  try {
-    doc.set_value(key, v, now_s);
-  } catch (const InputError& e) {
-    status = e.what();
-    return false;
-  }
-  return true;
+  return ImGui::SliderInt(label, &v, lo, hi) && apply_value(doc, status, key, v, now_s);
 }
 
 }  // namespace
@@ -264,24 +264,31 @@ void Workbench::gait_editor_panel(double now_s) {
       next.robot.first_joint = first == 0 ? WaveKind::lateral : WaveKind::dorsal;
       doc.set_gait(next);
     }
-    key_slider(doc, status, "camera pitch (deg)", "robot.camera_mount.pitch_deg", -90, 90, "%.1f", now_s);
-    key_slider(doc, status, "camera yaw (deg)", "robot.camera_mount.yaw_deg", -90, 90, "%.1f", now_s);
+    key_slider(doc, status, "camera pitch (deg)", "robot.camera_mount.pitch_deg", -90, 90, "%.1f",
+               now_s);
+    key_slider(doc, status, "camera yaw (deg)", "robot.camera_mount.yaw_deg", -90, 90, "%.1f",
+               now_s);
   }
   for (const char* wave : {"lateral", "dorsal"}) {
     if (!ImGui::CollapsingHeader(wave, ImGuiTreeNodeFlags_DefaultOpen)) continue;
     ImGui::PushID(wave);
     const std::string w = wave;
     key_slider(doc, status, "amplitude (rad)", w + ".amplitude_rad", 0.0, 1.6, "%.4f", now_s);
-    key_slider(doc, status, "slope (rad/joint)", w + ".amplitude_slope_rad", -0.2, 0.2, "%.4f", now_s);
+    key_slider(doc, status, "slope (rad/joint)", w + ".amplitude_slope_rad", -0.2, 0.2, "%.4f",
+               now_s);
     key_slider(doc, status, "offset (rad)", w + ".offset_rad", -1.0, 1.0, "%.4f", now_s);
-    key_slider(doc, status, "spatial (rad/module)", w + ".spatial_freq_rad", 0.0, 3.1416, "%.5f", now_s);
-    key_slider(doc, status, "spatial (cycles/module)", w + ".spatial_freq_cycles", 0.0, 0.5, "%.5f", now_s);
+    key_slider(doc, status, "spatial (rad/module)", w + ".spatial_freq_rad", 0.0, 3.1416, "%.5f",
+               now_s);
+    key_slider(doc, status, "spatial (cycles/module)", w + ".spatial_freq_cycles", 0.0, 0.5, "%.5f",
+               now_s);
     key_int_slider(doc, status, "temporal multiplier", w + ".temporal_multiplier", 1, 8, now_s);
     ImGui::PopID();
   }
   if (ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen)) {
-    key_slider(doc, status, "phase shift (rad)", "dorsal_phase_shift_rad", -3.1416, 3.1416, "%.4f", now_s);
-    key_slider(doc, status, "temporal freq (rad/s)", "temporal_freq_rad_s", 0.0, 20.0, "%.4f", now_s);
+    key_slider(doc, status, "phase shift (rad)", "dorsal_phase_shift_rad", -3.1416, 3.1416, "%.4f",
+               now_s);
+    key_slider(doc, status, "temporal freq (rad/s)", "temporal_freq_rad_s", 0.0, 20.0, "%.4f",
+               now_s);
   }
 }
 
@@ -297,8 +304,9 @@ void Workbench::view_panel() {
   ImGui::TextDisabled("phase %.3f  deviation %.2f deg", view.phase, pose.deviation_deg);
   std::vector<const GaitPose*> ghosts;
   if (view.ghosts) ghosts = {&aligned_pose, &deviated_pose};
-  render::draw_snake_view("##snake", ImGui::GetContentRegionAvail(), pose, ghosts, doc.gait().robot.module_length_m,
-                          view.camera, render::SnakeViewStyle{}, true);
+  render::draw_snake_view("##snake", ImGui::GetContentRegionAvail(), pose, ghosts,
+                          doc.gait().robot.module_length_m, view.camera, render::SnakeViewStyle{},
+                          true);
 }
 
 void Workbench::plot_panel(double now_s) {
@@ -306,7 +314,8 @@ void Workbench::plot_panel(double now_s) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(140);
   const double slow = 0.05, fast = 2.0;
-  ImGui::SliderScalar("##speed", ImGuiDataType_Double, &view.play_speed, &slow, &fast, "speed %.2fx");
+  ImGui::SliderScalar("##speed", ImGuiDataType_Double, &view.play_speed, &slow, &fast,
+                      "speed %.2fx");
   ImGui::SameLine();
   ImGui::Checkbox("slow down where trusted", &view.dwell_playback);
   ImGui::SameLine();
@@ -319,14 +328,12 @@ void Workbench::plot_panel(double now_s) {
   in.show_speed = view.show_speed;
   in.show_threshold = doc.rule().kind == TrustRuleKind::threshold;
   render::DeviationPlotState state{view.phase, doc.rule().threshold_deg};
-  const auto change = render::draw_deviation_plot("##deviation", ImGui::GetContentRegionAvail(), in, state, true);
+  const auto change =
+      render::draw_deviation_plot("##deviation", ImGui::GetContentRegionAvail(), in, state, true);
   if (change.cursor) view.phase = state.cursor_phase;
   if (change.threshold) {
-    try {
-      doc.set_value("rule.threshold_deg", std::round(state.threshold_deg * 100.0) / 100.0, now_s);
-    } catch (const InputError& e) {
-      status = e.what();
-    }
+    apply_value(doc, status, "rule.threshold_deg", std::round(state.threshold_deg * 100.0) / 100.0,
+                now_s);
   }
 }
 
@@ -339,13 +346,7 @@ void Workbench::trust_panel(double now_s) {
   kind_changed |= ImGui::RadioButton("window", &kind, 1);
   ImGui::SameLine();
   kind_changed |= ImGui::RadioButton("smooth", &kind, 2);
-  if (kind_changed) {
-    try {
-      doc.set_value("rule.kind", kind, now_s);
-    } catch (const InputError& e) {
-      status = e.what();
-    }
-  }
+  if (kind_changed) apply_value(doc, status, "rule.kind", kind, now_s);
   switch (rule.kind) {
     case TrustRuleKind::threshold:
       key_slider(doc, status, "threshold (deg)", "rule.threshold_deg", 0.0, 180.0, "%.2f", now_s);
@@ -362,12 +363,15 @@ void Workbench::trust_panel(double now_s) {
   if (ImGui::Checkbox("speed limit", &limit)) {
     doc.set_value("rule.max_speed_deg_s", limit ? 360.0 : -1.0, now_s);
   }
-  if (limit) key_slider(doc, status, "max speed (deg/s)", "rule.max_speed_deg_s", 0.0, 2000.0, "%.0f", now_s);
+  if (limit)
+    key_slider(doc, status, "max speed (deg/s)", "rule.max_speed_deg_s", 0.0, 2000.0, "%.0f",
+               now_s);
   key_int_slider(doc, status, "samples", "rule.samples", 100, 10000, now_s);
 
   ImGui::Text("trusted: %.1f %% of the cycle", 100.0 * table.trusted_fraction());
   if (table.kind == TrustKind::step) {
-    if (ImGui::BeginTable("intervals", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
+    if (ImGui::BeginTable("intervals", 4,
+                          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
                           ImVec2(0, 150))) {
       ImGui::TableSetupColumn("begin");
       ImGui::TableSetupColumn("end");
@@ -437,15 +441,20 @@ void Workbench::timing_panel() {
   ImGui::TextUnformatted("Gait timing (slow down where trusted)");
   const double one = 1.0, ten = 10.0, lo_rate = 1.0, hi_rate = 120.0;
   ImGui::SetNextItemWidth(-150);
-  ImGui::SliderScalar("dwell factor", ImGuiDataType_Double, &timing.dwell_factor, &one, &ten, "%.2fx");
+  ImGui::SliderScalar("dwell factor", ImGuiDataType_Double, &timing.dwell_factor, &one, &ten,
+                      "%.2fx");
   ImGui::SetNextItemWidth(-150);
-  ImGui::SliderScalar("camera rate (Hz)", ImGuiDataType_Double, &timing.camera_rate_hz, &lo_rate, &hi_rate, "%.0f");
-  const DwellTiming t = dwell_timing(table, doc.gait().temporal_freq_rad_s, timing.dwell_factor, timing.camera_rate_hz);
-  const DwellTiming plain = dwell_timing(table, doc.gait().temporal_freq_rad_s, 1.0, timing.camera_rate_hz);
+  ImGui::SliderScalar("camera rate (Hz)", ImGuiDataType_Double, &timing.camera_rate_hz, &lo_rate,
+                      &hi_rate, "%.0f");
+  const DwellTiming t = dwell_timing(table, doc.gait().temporal_freq_rad_s, timing.dwell_factor,
+                                     timing.camera_rate_hz);
+  const DwellTiming plain =
+      dwell_timing(table, doc.gait().temporal_freq_rad_s, 1.0, timing.camera_rate_hz);
   ImGui::Text("cycle time: %.3f s (without dwell %.3f s)", t.cycle_time_s, t.nominal_cycle_time_s);
   ImGui::Text("time trusted: %.1f %% (without dwell %.1f %%)", 100.0 * t.trusted_time_share,
               100.0 * plain.trusted_time_share);
-  ImGui::Text("trusted frames/s: %.2f (without dwell %.2f)", t.trusted_frames_per_s, plain.trusted_frames_per_s);
+  ImGui::Text("trusted frames/s: %.2f (without dwell %.2f)", t.trusted_frames_per_s,
+              plain.trusted_frames_per_s);
 }
 
 void Workbench::status_bar() {
@@ -453,11 +462,11 @@ void Workbench::status_bar() {
   ImGui::SetNextWindowPos(ImVec2(0, display.y - kStatusHeight));
   ImGui::SetNextWindowSize(ImVec2(display.x, kStatusHeight));
   ImGui::Begin("##status", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
-  ImGui::Text("curve: %d joints x %d samples in %.3f ms  |  frame %.1f ms  |  %s%s", doc.gait().robot.joints,
-              curve.samples, curve_compute_ms, last_frame_ms, doc.dirty() ? "unsaved changes  |  " : "",
-              status.c_str());
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::Text("curve: %d joints x %d samples in %.3f ms  |  frame %.1f ms  |  %s%s",
+              doc.gait().robot.joints, curve.samples, curve_compute_ms, last_frame_ms,
+              doc.dirty() ? "unsaved changes  |  " : "", status.c_str());
   ImGui::End();
 }
 
@@ -466,9 +475,12 @@ void Workbench::unsaved_changes_modal() {
     ImGui::OpenPopup("Unsaved changes");
     open_modal_ = false;
   }
-  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("The gait has unsaved changes%s.", doc.path().empty() ? "" : (" to " + doc.path()).c_str());
-  ImGui::TextUnformatted(pending_ == Pending::quit ? "Save them before quitting?" : "Save them before opening another file?");
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+    return;
+  ImGui::Text("The gait has unsaved changes%s.",
+              doc.path().empty() ? "" : (" to " + doc.path()).c_str());
+  ImGui::TextUnformatted(pending_ == Pending::quit ? "Save them before quitting?"
+                                                   : "Save them before opening another file?");
   auto proceed = [&] {
     if (pending_ == Pending::quit) {
       quit_confirmed_ = true;

@@ -24,11 +24,13 @@ double DeviationCurve::angular_speed_deg_s(int i) const {
 }
 
 double DeviationCurve::max_deviation_deg() const {
-  return deviation_deg.empty() ? 0.0 : *std::max_element(deviation_deg.begin(), deviation_deg.end());
+  return deviation_deg.empty() ? 0.0
+                               : *std::max_element(deviation_deg.begin(), deviation_deg.end());
 }
 
 double DeviationCurve::min_deviation_deg() const {
-  return deviation_deg.empty() ? 0.0 : *std::min_element(deviation_deg.begin(), deviation_deg.end());
+  return deviation_deg.empty() ? 0.0
+                               : *std::min_element(deviation_deg.begin(), deviation_deg.end());
 }
 
 std::vector<CurveMinimum> local_minima(const DeviationCurve& curve) {

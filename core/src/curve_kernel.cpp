@@ -3,14 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-
 #include <gaittrust/virtual_chassis.hpp>
+#include <numbers>
 
 // One clone per instruction set, chosen at load time: -march=native would not travel. AVX-512
 // (x86-64-v4) measured about 1.5 times faster than AVX2 on the development machine.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(GAITTRUST_NO_CLONES)
-#define GAITTRUST_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define GAITTRUST_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define GAITTRUST_CLONES
 #endif
@@ -51,7 +51,8 @@ struct Block {
 // few ulp and much cheaper than a second vector cos.
 // Always inlined, so that each instruction-set clone of the kernel gets its own copy.
 template <int AXIS, bool SQRT_COS>
-[[gnu::always_inline]] inline void apply_joint(Block& blk, const KernelJoint& jt, double ss, double cc, double h, int m) {
+[[gnu::always_inline]] inline void apply_joint(Block& blk, const KernelJoint& jt, double ss,
+                                               double cc, double h, int m) {
   constexpr int kTurning = AXIS == 0 ? 3 : 0;  // the column that turns with column 2
   double* __restrict a0 = blk.r[kTurning];
   double* __restrict a1 = blk.r[kTurning + 1];
@@ -108,10 +109,12 @@ template <int AXIS, bool SQRT_COS>
 // The chassis axes of a block from its sums, and the deviation. WITH_Y also finds the y axis (for
 // the angular speed); y's sign is fixed later by a sequential pass.
 template <bool WITH_Y>
-[[gnu::always_inline]] inline void chassis_block(const Block& blk, int m, double inv_count, const double* dir,
-                          double* __restrict xx, double* __restrict xy, double* __restrict xz,
-                          double* __restrict yx, double* __restrict yy, double* __restrict yz,
-                          double* __restrict deviation_deg) {
+[[gnu::always_inline]] inline void chassis_block(const Block& blk, int m, double inv_count,
+                                                 const double* dir, double* __restrict xx,
+                                                 double* __restrict xy, double* __restrict xz,
+                                                 double* __restrict yx, double* __restrict yy,
+                                                 double* __restrict yz,
+                                                 double* __restrict deviation_deg) {
   const double dx = dir[0], dy = dir[1], dz = dir[2];
 #pragma omp simd
   for (int i = 0; i < m; ++i) {
@@ -308,11 +311,14 @@ void run_curve_kernel(const KernelInput& in, KernelBuffers& buf, double* deviati
     for (std::size_t j = 0; j < joints; ++j) {
       const KernelJoint& jt = in.joints[j];
       const double ss = buf.spatial_sin[j], cc = buf.spatial_cos[j];
-      const bool sqrt_cos = std::fabs(jt.offset_rad) + std::fabs(jt.amplitude_rad) < kSqrtCosLimitRad;
+      const bool sqrt_cos =
+          std::fabs(jt.offset_rad) + std::fabs(jt.amplitude_rad) < kSqrtCosLimitRad;
       if (jt.axis == 0) {
-        sqrt_cos ? apply_joint<0, true>(blk, jt, ss, cc, h, m) : apply_joint<0, false>(blk, jt, ss, cc, h, m);
+        sqrt_cos ? apply_joint<0, true>(blk, jt, ss, cc, h, m)
+                 : apply_joint<0, false>(blk, jt, ss, cc, h, m);
       } else {
-        sqrt_cos ? apply_joint<1, true>(blk, jt, ss, cc, h, m) : apply_joint<1, false>(blk, jt, ss, cc, h, m);
+        sqrt_cos ? apply_joint<1, true>(blk, jt, ss, cc, h, m)
+                 : apply_joint<1, false>(blk, jt, ss, cc, h, m);
       }
     }
     if (with_speed) {

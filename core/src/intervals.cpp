@@ -55,7 +55,8 @@ std::vector<TrustInterval> from_pieces(std::vector<Piece> pieces) {
   std::size_t first = wrap ? 1 : 0;
   std::size_t last = wrap ? pieces.size() - 1 : pieces.size();
   for (std::size_t i = first; i < last; ++i) {
-    out.push_back(TrustInterval{pieces[i].first, pieces[i].second >= 1.0 ? 1.0 : pieces[i].second, 1.0});
+    out.push_back(
+        TrustInterval{pieces[i].first, pieces[i].second >= 1.0 ? 1.0 : pieces[i].second, 1.0});
   }
   if (wrap) {
     // Sorted by begin: the wrapping interval begins last.

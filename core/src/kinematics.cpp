@@ -4,7 +4,8 @@
 namespace gaittrust {
 
 Eigen::Matrix3d joint_rotation(int joint, double alpha_rad) {
-  const Eigen::Vector3d axis = (joint % 2 == 0) ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d axis =
+      (joint % 2 == 0) ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return Eigen::AngleAxisd(-alpha_rad, axis).toRotationMatrix();
 }
 

@@ -20,7 +20,8 @@ GaitPose evaluate_pose(const Gait& gait, double phase) {
   pose.deviation_deg = angle_between_deg(pose.chassis.axes.col(0), pose.camera_dir);
   const Eigen::Matrix3d& v = pose.chassis.axes;
   pose.chassis_from_camera.linear() = v.transpose() * camera;
-  pose.chassis_from_camera.translation() = v.transpose() * (pose.chain.positions[0] - pose.chassis.origin);
+  pose.chassis_from_camera.translation() =
+      v.transpose() * (pose.chain.positions[0] - pose.chassis.origin);
   return pose;
 }
 

@@ -1,13 +1,13 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/sweep.hpp>
 #include <gaittrust/trust.hpp>
-#include <chrono>
 #include <thread>
 
 namespace gaittrust {
@@ -21,12 +21,14 @@ struct KeyAccess {
   void (*set)(Gait&, double);
 };
 
-#define GT_KEY(path, expr) \
-  KeyAccess { path, false, [](const Gait& g) { return g.expr; }, [](Gait& g, double v) { g.expr = v; } }
-#define GT_INT_KEY(path, expr)                                                      \
-  KeyAccess {                                                                       \
-    path, true, [](const Gait& g) { return static_cast<double>(g.expr); },          \
-        [](Gait& g, double v) { g.expr = static_cast<int>(v); }                     \
+#define GT_KEY(path, expr)                                                                   \
+  KeyAccess {                                                                                \
+    path, false, [](const Gait& g) { return g.expr; }, [](Gait& g, double v) { g.expr = v; } \
+  }
+#define GT_INT_KEY(path, expr)                                             \
+  KeyAccess {                                                              \
+    path, true, [](const Gait& g) { return static_cast<double>(g.expr); }, \
+        [](Gait& g, double v) { g.expr = static_cast<int>(v); }            \
   }
 
 std::vector<KeyAccess> build_keys() {
@@ -97,9 +99,11 @@ const std::vector<std::string>& gait_value_keys() {
   return names;
 }
 
-void set_gait_value(Gait& gait, const std::string& key_path, double value, const std::string& source) {
+void set_gait_value(Gait& gait, const std::string& key_path, double value,
+                    const std::string& source) {
   const KeyAccess& k = find_key(key_path, source);
-  if (!std::isfinite(value)) throw InputError(source, "key " + key_path, "expected a finite number");
+  if (!std::isfinite(value))
+    throw InputError(source, "key " + key_path, "expected a finite number");
   if (k.integer) {
     if (value != std::round(value) || std::fabs(value) > 1e6) {
       throw InputError(source, "key " + key_path,
@@ -138,8 +142,10 @@ SweepAxis parse_sweep_axis(const std::string& text, const std::string& source) {
   const std::string count = rest.substr(c2 + 1);
   long long n = 0;
   auto [ptr, ec] = std::from_chars(count.data(), count.data() + count.size(), n);
-  if (ec != std::errc() || ptr != count.data() + count.size() || n < 1 || n > kMaxSweepCombinations) {
-    throw InputError(source, "COUNT", "expected a whole number from 1 to 100000000, got '" + count + "'");
+  if (ec != std::errc() || ptr != count.data() + count.size() || n < 1 ||
+      n > kMaxSweepCombinations) {
+    throw InputError(source, "COUNT",
+                     "expected a whole number from 1 to 100000000, got '" + count + "'");
   }
   axis.count = static_cast<int>(n);
   return axis;

@@ -13,7 +13,8 @@ DwellTiming dwell_timing(const TrustTable& trust, double temporal_freq_rad_s, do
   const double trusted = trust.trusted_fraction();
   const double dwell = std::max(1.0, dwell_factor);
   t.cycle_time_s = t.nominal_cycle_time_s * ((1.0 - trusted) + trusted * dwell);
-  t.trusted_time_share = t.cycle_time_s > 0.0 ? t.nominal_cycle_time_s * trusted * dwell / t.cycle_time_s : 0.0;
+  t.trusted_time_share =
+      t.cycle_time_s > 0.0 ? t.nominal_cycle_time_s * trusted * dwell / t.cycle_time_s : 0.0;
   t.trusted_frames_per_s = camera_rate_hz * t.trusted_time_share;
   return t;
 }

@@ -12,21 +12,25 @@ void check(bool ok, const std::string& source, const std::string& key, const std
   if (!ok) throw InputError(source, "key " + key, what);
 }
 
-bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
+bool finite_nonneg(double v) {
+  return std::isfinite(v) && v >= 0.0;
+}
 
 // Samples whose angular speed is within the limit (all of them without a limit).
 std::vector<bool> speed_mask(const DeviationCurve& curve, std::optional<double> max_speed_deg_s) {
   std::vector<bool> mask(static_cast<std::size_t>(curve.samples), true);
   if (!max_speed_deg_s) return mask;
-  for (int i = 0; i < curve.samples; ++i) mask[i] = curve.angular_speed_deg_s(i) <= *max_speed_deg_s;
+  for (int i = 0; i < curve.samples; ++i)
+    mask[i] = curve.angular_speed_deg_s(i) <= *max_speed_deg_s;
   return mask;
 }
 
 }  // namespace
 
 void validate(const TrustRule& rule, const std::string& source) {
-  check(rule.samples >= kMinSamples && rule.samples <= kMaxSamples, source, "rule.samples",
-        "expected an integer in " + std::to_string(kMinSamples) + ".." + std::to_string(kMaxSamples));
+  check(
+      rule.samples >= kMinSamples && rule.samples <= kMaxSamples, source, "rule.samples",
+      "expected an integer in " + std::to_string(kMinSamples) + ".." + std::to_string(kMaxSamples));
   switch (rule.kind) {
     case TrustRuleKind::threshold:
       check(std::isfinite(rule.threshold_deg) && rule.threshold_deg >= 0.0 &&
@@ -112,7 +116,8 @@ void validate(const TrustTable& t, const std::string& source) {
     check(iv.begin != iv.end, source, key, "expected begin != end (an empty interval)");
     check(std::isfinite(iv.trust) && iv.trust >= 0.0 && iv.trust <= 1.0, source, key + ".trust",
           "expected a trust value in [0, 1]");
-    if (full) check(t.intervals.size() == 1, source, key, "expected [0, 1) to be the only interval");
+    if (full)
+      check(t.intervals.size() == 1, source, key, "expected [0, 1) to be the only interval");
     if (i > 0) {
       const auto& prev = t.intervals[i - 1];
       check(iv.begin > prev.begin, source, key + ".begin", "expected intervals sorted by begin");
@@ -147,7 +152,8 @@ TrustTable make_trust_table(const DeviationCurve& curve, const TrustRule& rule,
   table.rule = rule;
   switch (rule.kind) {
     case TrustRuleKind::threshold:
-      table.intervals = runs_to_intervals(threshold_mask(curve, rule.threshold_deg, rule.max_speed_deg_s));
+      table.intervals =
+          runs_to_intervals(threshold_mask(curve, rule.threshold_deg, rule.max_speed_deg_s));
       break;
     case TrustRuleKind::window: {
       std::vector<TrustInterval> windows;
@@ -163,8 +169,8 @@ TrustTable make_trust_table(const DeviationCurve& curve, const TrustRule& rule,
       }
       table.intervals = unite_intervals(windows);
       if (rule.max_speed_deg_s) {
-        table.intervals =
-            intersect_intervals(table.intervals, runs_to_intervals(speed_mask(curve, rule.max_speed_deg_s)));
+        table.intervals = intersect_intervals(
+            table.intervals, runs_to_intervals(speed_mask(curve, rule.max_speed_deg_s)));
       }
       break;
     }

@@ -1,8 +1,7 @@
-#include <gaittrust/render/deviation_plot.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <gaittrust/render/deviation_plot.hpp>
 
 namespace gaittrust::render {
 
@@ -12,8 +11,10 @@ std::vector<std::pair<double, double>> trusted_ranges(const TrustTable& table) {
     if (table.default_trust > 0.0) {
       // Trusted everywhere but where an interval says 0.
       std::vector<bool> mask(2000);
-      for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = table.evaluate((i + 0.5) / mask.size()) > 0.0;
-      for (const auto& iv : runs_to_intervals(mask)) out.emplace_back(iv.begin, iv.end == 0.0 ? 1.0 : iv.end);
+      for (std::size_t i = 0; i < mask.size(); ++i)
+        mask[i] = table.evaluate((i + 0.5) / mask.size()) > 0.0;
+      for (const auto& iv : runs_to_intervals(mask))
+        out.emplace_back(iv.begin, iv.end == 0.0 ? 1.0 : iv.end);
       return out;
     }
     for (const auto& iv : table.intervals) {
@@ -40,8 +41,8 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     y2.max = std::max(1.0, *std::max_element(speed.begin(), speed.end()) * 1.1);
   }
   Plot plot;
-  if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"}, PlotAxis{0.0, top, "head deviation (deg)"},
-                  speed.empty() ? nullptr : &y2)) {
+  if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"},
+                  PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2)) {
     return change;
   }
   if (in.trust) plot.bands(trusted_ranges(*in.trust), IM_COL32(80, 200, 120, 70));
@@ -59,7 +60,8 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     char label[64];
     std::snprintf(label, sizeof label, "threshold %.2f deg", state.threshold_deg);
     if (interactive) {
-      change.threshold = plot.drag_hline("##threshold", &state.threshold_deg, IM_COL32(240, 90, 90, 255), label);
+      change.threshold =
+          plot.drag_hline("##threshold", &state.threshold_deg, IM_COL32(240, 90, 90, 255), label);
     } else {
       double t = state.threshold_deg;
       plot.drag_hline("##threshold", &t, IM_COL32(240, 90, 90, 255), label);

@@ -1,10 +1,9 @@
-#include <gaittrust/render/figure.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/pose.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
+#include <gaittrust/render/figure.hpp>
 #include <gaittrust/render/snake_view.hpp>
 
 namespace gaittrust::render {
@@ -48,20 +47,23 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
   ImGui::NewFrame();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(io.DisplaySize);
-  ImGui::Begin("figure", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Begin(
+      "figure", nullptr,
+      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   char title[256];
   std::snprintf(title, sizeof title, "%s: phase %.3f, head deviation %.2f deg (max %.2f, min %.2f)",
-                gait.name.c_str(), o.phase, pose.deviation_deg, curve.max_deviation_deg(), curve.min_deviation_deg());
+                gait.name.c_str(), o.phase, pose.deviation_deg, curve.max_deviation_deg(),
+                curve.min_deviation_deg());
   ImGui::TextUnformatted(title);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float snake_h = o.view == FigureView::both ? avail.y * 0.55f : (o.view == FigureView::snake ? avail.y : 0.0f);
+  const float snake_h =
+      o.view == FigureView::both ? avail.y * 0.55f : (o.view == FigureView::snake ? avail.y : 0.0f);
   if (o.view != FigureView::curve) {
     OrbitCamera cam;
     std::vector<const GaitPose*> ghosts;
     if (o.ghosts) ghosts = {&aligned, &deviated};
-    draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, gait.robot.module_length_m, cam,
-                    SnakeViewStyle{}, false);
+    draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, gait.robot.module_length_m,
+                    cam, SnakeViewStyle{}, false);
   }
   if (o.view != FigureView::snake) {
     DeviationPlotInput in;

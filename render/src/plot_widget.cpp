@@ -1,8 +1,7 @@
-#include <gaittrust/render/plot_widget.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <gaittrust/render/plot_widget.hpp>
 
 namespace gaittrust::render {
 

@@ -1,7 +1,6 @@
-#include <gaittrust/render/snake_view.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <gaittrust/render/snake_view.hpp>
 #include <numbers>
 
 namespace gaittrust::render {
@@ -90,7 +89,8 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
                      OrbitCamera& camera, const SnakeViewStyle& style, bool interactive) {
   const ImVec2 min = ImGui::GetCursorScreenPos();
   const ImVec2 max(min.x + size.x, min.y + size.y);
-  ImGui::InvisibleButton(id, size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  ImGui::InvisibleButton(id, size,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   if (interactive && ImGui::IsItemActive()) {
     const ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -111,9 +111,11 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   // Fit the farthest module (of the pose and its ghosts) from the chassis origin, plus a module.
   double radius = 0.0;
   for (const GaitPose* p : ghosts) {
-    for (const auto& q : p->chain.positions) radius = std::max(radius, (q - p->chassis.origin).norm());
+    for (const auto& q : p->chain.positions)
+      radius = std::max(radius, (q - p->chassis.origin).norm());
   }
-  for (const auto& q : pose.chain.positions) radius = std::max(radius, (q - pose.chassis.origin).norm());
+  for (const auto& q : pose.chain.positions)
+    radius = std::max(radius, (q - pose.chassis.origin).norm());
   const View view = make_view(camera, min, size, 2.0 * (radius + len));
 
   std::vector<Face> faces;
@@ -127,12 +129,14 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
             [](const Face& a, const Face& b) { return a.depth < b.depth; });
   for (const Face& f : faces) {
     dl->AddConvexPolyFilled(f.corners, 4, f.fill);
-    if (f.outline) dl->AddPolyline(f.corners, 4, IM_COL32(20, 20, 24, 160), ImDrawFlags_Closed, 1.0f);
+    if (f.outline)
+      dl->AddPolyline(f.corners, 4, IM_COL32(20, 20, 24, 160), ImDrawFlags_Closed, 1.0f);
   }
 
   // Chassis axes at its origin (the origin of this view).
   const ImVec2 o = view.project(Eigen::Vector3d::Zero());
-  const ImU32 colors[3] = {IM_COL32(230, 60, 60, 255), IM_COL32(70, 200, 80, 255), IM_COL32(80, 130, 240, 255)};
+  const ImU32 colors[3] = {IM_COL32(230, 60, 60, 255), IM_COL32(70, 200, 80, 255),
+                           IM_COL32(80, 130, 240, 255)};
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     const ImVec2 e = view.project(Eigen::Vector3d::Unit(k) * 3.0 * len);
@@ -143,7 +147,8 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
   const Eigen::Vector3d head = vt * (pose.chain.positions[0] - pose.chassis.origin);
   const Eigen::Vector3d dir = vt * pose.camera_dir;
-  arrow(dl, view.project(head), view.project(head + dir * 5.0 * len), IM_COL32(250, 220, 60, 255), 2.5f);
+  arrow(dl, view.project(head), view.project(head + dir * 5.0 * len), IM_COL32(250, 220, 60, 255),
+        2.5f);
   dl->AddText(view.project(head + dir * 5.0 * len), IM_COL32(250, 220, 60, 255), "camera");
   dl->PopClipRect();
 }

@@ -1,9 +1,8 @@
-#include <gaittrust/render/software_rasterizer.hpp>
+#include <stb_image_write.h>  // implementation in Debian's libstb
 
 #include <algorithm>
 #include <cmath>
-
-#include <stb_image_write.h>  // implementation in Debian's libstb
+#include <gaittrust/render/software_rasterizer.hpp>
 
 namespace gaittrust::render {
 
@@ -21,23 +20,33 @@ struct Tex {
     const float fx = x - x0, fy = y - y0;
     for (int c = 0; c < 4; ++c) {
       auto at = [&](int xx, int yy) { return rgba[(yy * w + xx) * 4 + c] / 255.0f; };
-      out[c] = (at(x0, y0) * (1 - fx) + at(x1, y0) * fx) * (1 - fy) + (at(x0, y1) * (1 - fx) + at(x1, y1) * fx) * fy;
+      out[c] = (at(x0, y0) * (1 - fx) + at(x1, y0) * fx) * (1 - fy) +
+               (at(x0, y1) * (1 - fx) + at(x1, y1) * fx) * fy;
     }
   }
 };
 
-void draw_triangle(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c, const ImVec4& clip,
-                   const Tex& tex, RgbaImage& img) {
-  const float area = (b.pos.x - a.pos.x) * (c.pos.y - a.pos.y) - (b.pos.y - a.pos.y) * (c.pos.x - a.pos.x);
+void draw_triangle(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c,
+                   const ImVec4& clip, const Tex& tex, RgbaImage& img) {
+  const float area =
+      (b.pos.x - a.pos.x) * (c.pos.y - a.pos.y) - (b.pos.y - a.pos.y) * (c.pos.x - a.pos.x);
   if (std::fabs(area) < 1e-12f) return;
-  const int x0 = std::max(static_cast<int>(std::floor(std::min({a.pos.x, b.pos.x, c.pos.x, clip.z}))), std::max(0, static_cast<int>(clip.x)));
-  const int x1 = std::min(static_cast<int>(std::ceil(std::max({a.pos.x, b.pos.x, c.pos.x}))), std::min(img.width, static_cast<int>(std::ceil(clip.z))));
-  const int y0 = std::max(static_cast<int>(std::floor(std::min({a.pos.y, b.pos.y, c.pos.y}))), std::max(0, static_cast<int>(clip.y)));
-  const int y1 = std::min(static_cast<int>(std::ceil(std::max({a.pos.y, b.pos.y, c.pos.y}))), std::min(img.height, static_cast<int>(std::ceil(clip.w))));
+  const int x0 =
+      std::max(static_cast<int>(std::floor(std::min({a.pos.x, b.pos.x, c.pos.x, clip.z}))),
+               std::max(0, static_cast<int>(clip.x)));
+  const int x1 = std::min(static_cast<int>(std::ceil(std::max({a.pos.x, b.pos.x, c.pos.x}))),
+                          std::min(img.width, static_cast<int>(std::ceil(clip.z))));
+  const int y0 = std::max(static_cast<int>(std::floor(std::min({a.pos.y, b.pos.y, c.pos.y}))),
+                          std::max(0, static_cast<int>(clip.y)));
+  const int y1 = std::min(static_cast<int>(std::ceil(std::max({a.pos.y, b.pos.y, c.pos.y}))),
+                          std::min(img.height, static_cast<int>(std::ceil(clip.w))));
   auto col = [](ImU32 v, int shift) { return ((v >> shift) & 0xFF) / 255.0f; };
-  const float ca[4] = {col(a.col, IM_COL32_R_SHIFT), col(a.col, IM_COL32_G_SHIFT), col(a.col, IM_COL32_B_SHIFT), col(a.col, IM_COL32_A_SHIFT)};
-  const float cb[4] = {col(b.col, IM_COL32_R_SHIFT), col(b.col, IM_COL32_G_SHIFT), col(b.col, IM_COL32_B_SHIFT), col(b.col, IM_COL32_A_SHIFT)};
-  const float cc[4] = {col(c.col, IM_COL32_R_SHIFT), col(c.col, IM_COL32_G_SHIFT), col(c.col, IM_COL32_B_SHIFT), col(c.col, IM_COL32_A_SHIFT)};
+  const float ca[4] = {col(a.col, IM_COL32_R_SHIFT), col(a.col, IM_COL32_G_SHIFT),
+                       col(a.col, IM_COL32_B_SHIFT), col(a.col, IM_COL32_A_SHIFT)};
+  const float cb[4] = {col(b.col, IM_COL32_R_SHIFT), col(b.col, IM_COL32_G_SHIFT),
+                       col(b.col, IM_COL32_B_SHIFT), col(b.col, IM_COL32_A_SHIFT)};
+  const float cc[4] = {col(c.col, IM_COL32_R_SHIFT), col(c.col, IM_COL32_G_SHIFT),
+                       col(c.col, IM_COL32_B_SHIFT), col(c.col, IM_COL32_A_SHIFT)};
   const float inv = 1.0f / area;
   for (int y = y0; y < y1; ++y) {
     const float py = y + 0.5f;
@@ -49,13 +58,15 @@ void draw_triangle(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c
       const float w2 = 1.0f - w0 - w1;
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       float t[4];
-      tex.sample(w0 * a.uv.x + w1 * b.uv.x + w2 * c.uv.x, w0 * a.uv.y + w1 * b.uv.y + w2 * c.uv.y, t);
+      tex.sample(w0 * a.uv.x + w1 * b.uv.x + w2 * c.uv.x, w0 * a.uv.y + w1 * b.uv.y + w2 * c.uv.y,
+                 t);
       float s[4];
       for (int k = 0; k < 4; ++k) s[k] = (w0 * ca[k] + w1 * cb[k] + w2 * cc[k]) * t[k];
       std::uint8_t* d = &img.pixels[(static_cast<std::size_t>(y) * img.width + x) * 4];
       const float alpha = s[3];
       for (int k = 0; k < 3; ++k) {
-        d[k] = static_cast<std::uint8_t>(std::lround(std::clamp(s[k] * alpha * 255.0f + d[k] * (1 - alpha), 0.0f, 255.0f)));
+        d[k] = static_cast<std::uint8_t>(
+            std::lround(std::clamp(s[k] * alpha * 255.0f + d[k] * (1 - alpha), 0.0f, 255.0f)));
       }
       d[3] = 255;
     }
@@ -99,7 +110,8 @@ void rasterize(const ImDrawData& data, const unsigned char* font_rgba, int font_
 
 std::vector<unsigned char> encode_png(const RgbaImage& image) {
   std::vector<unsigned char> png;
-  stbi_write_png_to_func(append_png, &png, image.width, image.height, 4, image.pixels.data(), image.width * 4);
+  stbi_write_png_to_func(append_png, &png, image.width, image.height, 4, image.pixels.data(),
+                         image.width * 4);
   return png;
 }
 

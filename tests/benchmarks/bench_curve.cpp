@@ -40,10 +40,19 @@ static void BM_Curve_Joints(benchmark::State& state) {
     compute_curve(g, 1000, ws, c);
     benchmark::DoNotOptimize(c.deviation_deg.data());
   }
-  state.counters["us_per_joint"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * state.range(0), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_joint"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * state.range(0),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Curve_Joints)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Curve_Joints)
+    ->Arg(4)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Arg(256)
+    ->Unit(benchmark::kMicrosecond);
 
 static void BM_Curve_Samples(benchmark::State& state) {
   const Gait g = *find_preset("sidewind");
@@ -54,7 +63,12 @@ static void BM_Curve_Samples(benchmark::State& state) {
     benchmark::DoNotOptimize(c.deviation_deg.data());
   }
 }
-BENCHMARK(BM_Curve_Samples)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Curve_Samples)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMicrosecond);
 
 static void BM_Curve_FreshWorkspace(benchmark::State& state) {
   const Gait g = *find_preset("sidewind");
@@ -76,7 +90,8 @@ static void BM_TrustTable_Threshold(benchmark::State& state) {
   const auto curve = compute_curve(*find_preset("sidewind"), 1000);
   TrustRule rule;
   rule.threshold_deg = 14.36;
-  for (auto _ : state) benchmark::DoNotOptimize(make_trust_table(curve, rule, "sidewind").intervals.size());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(make_trust_table(curve, rule, "sidewind").intervals.size());
 }
 BENCHMARK(BM_TrustTable_Threshold)->Unit(benchmark::kMicrosecond);
 

@@ -4,5 +4,9 @@
 #include "sidewind_step.hpp"
 #include "slither_smooth.hpp"
 
-double cxx11_sidewind(double phase) { return gaittrust_tables::sidewind_head_camera::trust(phase); }
-double cxx11_slither(double phase) { return gaittrust_tables::slither_head_camera::trust(phase); }
+double cxx11_sidewind(double phase) {
+  return gaittrust_tables::sidewind_head_camera::trust(phase);
+}
+double cxx11_slither(double phase) {
+  return gaittrust_tables::slither_head_camera::trust(phase);
+}

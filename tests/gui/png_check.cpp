@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
     }
     const double n = (img.w / 2.0) * (img.h / 2.0);
     const double sd = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
-    std::printf("%s: %dx%d, %zu colours, luminance sd %.1f\n", argv[2], img.w, img.h, colours.size(), sd);
+    std::printf("%s: %dx%d, %zu colours, luminance sd %.1f\n", argv[2], img.w, img.h,
+                colours.size(), sd);
     if (colours.size() < 100 || sd < 10) {
       std::fprintf(stderr, "png_check: %s looks blank\n", argv[2]);
       return 1;
@@ -59,7 +60,8 @@ int main(int argc, char** argv) {
   }
   if (mode == "differ" && argc == 9) {
     Image a(argv[2]), b(argv[3]);
-    const int x0 = std::atoi(argv[4]), y0 = std::atoi(argv[5]), x1 = std::atoi(argv[6]), y1 = std::atoi(argv[7]);
+    const int x0 = std::atoi(argv[4]), y0 = std::atoi(argv[5]), x1 = std::atoi(argv[6]),
+              y1 = std::atoi(argv[7]);
     const double min_fraction = std::atof(argv[8]);
     if (a.w != b.w || a.h != b.h || x1 > a.w || y1 > a.h || x0 >= x1 || y0 >= y1) {
       std::fprintf(stderr, "png_check: sizes or region do not fit\n");
@@ -72,11 +74,13 @@ int main(int argc, char** argv) {
         if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 30) ++changed;
       }
     }
-    const double fraction = static_cast<double>(changed) / ((x1 - x0) * static_cast<double>(y1 - y0));
-    std::printf("region %d,%d-%d,%d: %.2f %% of pixels changed (at least %.2f %% expected)\n", x0, y0, x1, y1,
-                100 * fraction, 100 * min_fraction);
+    const double fraction =
+        static_cast<double>(changed) / ((x1 - x0) * static_cast<double>(y1 - y0));
+    std::printf("region %d,%d-%d,%d: %.2f %% of pixels changed (at least %.2f %% expected)\n", x0,
+                y0, x1, y1, 100 * fraction, 100 * min_fraction);
     return fraction >= min_fraction ? 0 : 1;
   }
-  std::fprintf(stderr, "usage: png_check size F W H | png_check differ A B X0 Y0 X1 Y1 MIN_FRACTION\n");
+  std::fprintf(stderr,
+               "usage: png_check size F W H | png_check differ A B X0 Y0 X1 Y1 MIN_FRACTION\n");
   return 2;
 }

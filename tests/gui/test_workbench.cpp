@@ -18,7 +18,8 @@ using gaittrust::gui::Document;
 TEST(Document, SliderDragIsOneUndoStep) {
   Document doc;
   const double a0 = doc.gait().lateral.amplitude_rad;
-  for (int i = 0; i < 20; ++i) doc.set_value("lateral.amplitude_rad", 0.5 + 0.01 * i, 10.0 + 0.02 * i);
+  for (int i = 0; i < 20; ++i)
+    doc.set_value("lateral.amplitude_rad", 0.5 + 0.01 * i, 10.0 + 0.02 * i);
   EXPECT_DOUBLE_EQ(doc.gait().lateral.amplitude_rad, 0.69);
   doc.set_value("dorsal.amplitude_rad", 0.3, 11.0);  // another key: a new step
   ASSERT_TRUE(doc.undo());
@@ -155,4 +156,26 @@ TEST(Session, RoundTripRestoresGaitRuleAndView) {
   EXPECT_DOUBLE_EQ(back.view.camera.yaw_deg, 12);
   EXPECT_THROW(gui::apply_session("{\"format\": \"x\"}", "bad.session.json", back), InputError);
   EXPECT_THROW(gui::apply_session("not json", "bad.session.json", back), InputError);
+}
+
+TEST(Workbench, CtrlZUndoesAndCtrlShiftZRedoes) {
+  HeadlessImGui imgui;
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[ImGuiKey_Z] = 90;  // what the GLFW backend maps: GLFW_KEY_Z
+  gui::Workbench wb;
+  wb.doc.set_value("lateral.amplitude_rad", 0.9, 0.0);
+  imgui.frame(wb, 0.0);
+  auto press = [&](bool shift, double t) {
+    io.KeyCtrl = true;
+    io.KeyShift = shift;
+    io.KeysDown[90] = true;
+    imgui.frame(wb, t);
+    io.KeysDown[90] = false;
+    io.KeyCtrl = io.KeyShift = false;
+    imgui.frame(wb, t + 0.01);
+  };
+  press(false, 1.0);
+  EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, 0.6);
+  press(true, 2.0);
+  EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, 0.9);
 }

@@ -27,8 +27,12 @@ inline Eigen::Matrix3d rot_z(double a) {
   return r;
 }
 
-inline double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
-inline double rad(double deg) { return deg * std::numbers::pi / 180.0; }
+inline double deg(double rad) {
+  return rad * 180.0 / std::numbers::pi;
+}
+inline double rad(double deg) {
+  return deg * std::numbers::pi / 180.0;
+}
 
 // Eq. 1 written out for joint j (n = j + 1), without Gait::joint_angle_rad.
 inline double joint_angle(const gaittrust::Gait& g, int j, double phi) {
@@ -68,8 +72,8 @@ inline std::vector<double> angles(const gaittrust::Gait& g, double phi) {
 }
 
 // Chassis axes (columns x, y, z) by SVD of the centred points; y signed by `y_ref`.
-inline Eigen::Matrix3d chassis(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& head_p,
-                               const Eigen::Vector3d& y_ref) {
+inline Eigen::Matrix3d chassis(const std::vector<Eigen::Vector3d>& pts,
+                               const Eigen::Vector3d& head_p, const Eigen::Vector3d& y_ref) {
   Eigen::MatrixXd m(pts.size(), 3);
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (const auto& p : pts) c += p;
@@ -109,7 +113,8 @@ inline Curve curve(const gaittrust::Gait& g, int samples) {
   Eigen::Matrix3d first;
   for (int i = 0; i < samples; ++i) {
     const Chain c = chain(angles(g, static_cast<double>(i) / samples), g.robot.module_length_m);
-    const Eigen::Vector3d ref = i == 0 ? Eigen::Vector3d(c.r[0].col(0)) : Eigen::Vector3d(prev.col(1));
+    const Eigen::Vector3d ref =
+        i == 0 ? Eigen::Vector3d(c.r[0].col(0)) : Eigen::Vector3d(prev.col(1));
     const Eigen::Matrix3d v = chassis(c.p, c.p[0], ref);
     if (i == 0) first = v;
     prev = v;
@@ -126,7 +131,8 @@ inline Curve curve(const gaittrust::Gait& g, int samples) {
   }
   const Eigen::Matrix3d cam0 = mount(g);  // R0 = I
   for (int i = 0; i < samples; ++i) {
-    const Eigen::Matrix3d next = i + 1 < samples ? q[i + 1] : Eigen::Matrix3d(wrap.transpose() * cam0);
+    const Eigen::Matrix3d next =
+        i + 1 < samples ? q[i + 1] : Eigen::Matrix3d(wrap.transpose() * cam0);
     const Eigen::AngleAxisd aa(Eigen::Matrix3d(q[i].transpose() * next));
     out.speed_rad_cycle.push_back(aa.angle() * samples);
   }

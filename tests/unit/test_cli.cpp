@@ -1,5 +1,6 @@
 // The `gaittrust` program as a user runs it: outputs, exit codes, one-line errors, untouched files.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,7 +11,6 @@
 #include <gaittrust/presets.hpp>
 #include <random>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "reference_model.hpp"
 #include "test_support.hpp"
@@ -145,7 +145,9 @@ TEST(Cli, SweepIsRowMajorWithFirstAxisSlowest) {
   EXPECT_TRUE(r.err.empty()) << "no progress bar when stderr is not a terminal: " << r.err;
   std::string header;
   const auto rows = parse_csv(r.out, &header);
-  EXPECT_EQ(header, "lateral.amplitude_rad,robot.joints,max_deviation_deg,min_deviation_deg,trusted_fraction");
+  EXPECT_EQ(
+      header,
+      "lateral.amplitude_rad,robot.joints,max_deviation_deg,min_deviation_deg,trusted_fraction");
   ASSERT_EQ(rows.size(), 6u);
   const double amps[] = {0.4, 0.5, 0.6};
   const int joints[] = {8, 10};
@@ -182,15 +184,19 @@ TEST(Cli, SummaryShowsTheDefaultGait) {
 class BadArguments : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BadArguments, ExitTwoWithOneLine) {
-  static const std::string good = [] { return write_gait(*find_preset("sidewind"), "good.gait.json"); }();
+  static const std::string good = [] {
+    return write_gait(*find_preset("sidewind"), "good.gait.json");
+  }();
   static const std::string bad = [] {
     const auto p = (scratch() / "bad.gait.json").string();
-    std::ofstream(p) << R"({"format": "gaittrust.gait/1", "robot": {"joints": 16}, "lateral": {}, "dorsal": {"amplitude_rad": "x"}})";
+    std::ofstream(p)
+        << R"({"format": "gaittrust.gait/1", "robot": {"joints": 16}, "lateral": {}, "dorsal": {"amplitude_rad": "x"}})";
     return p;
   }();
   std::string args = GetParam();
   for (auto [from, to] : {std::pair<std::string, std::string>{"GOOD", good}, {"BAD", bad}}) {
-    for (auto pos = args.find(from); pos != std::string::npos; pos = args.find(from)) args.replace(pos, from.size(), to);
+    for (auto pos = args.find(from); pos != std::string::npos; pos = args.find(from))
+      args.replace(pos, from.size(), to);
   }
   const Result r = run(args);
   EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
@@ -201,32 +207,39 @@ TEST_P(BadArguments, ExitTwoWithOneLine) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadArguments,
-    ::testing::Values("", "frobnicate", "preset", "preset nosuchgait", "curve", "curve --gait",
-                      "curve --gait /nonexistent.gait.json", "curve --gait BAD", "curve --gait GOOD --samples abc",
-                      "curve --gait GOOD --samples 0", "curve --gait GOOD --samples 2000000",
-                      "curve --gait GOOD --bogus", "trust --gait GOOD",
-                      "trust --gait GOOD --threshold-deg 5 --window 0.01", "trust --gait GOOD --threshold-deg 500",
-                      "trust --gait GOOD --threshold-deg nan", "trust --gait GOOD --window 0",
-                      "trust --gait GOOD --smooth 10", "trust --gait GOOD --smooth 10 5",
-                      "trust --gait GOOD --threshold-deg 5 --format xml",
-                      "trust --gait GOOD --threshold-deg 5 --max-speed-deg-s -3",
-                      "trust --gait GOOD --threshold-deg 5 --out /nonexistent_dir/t.json",
-                      "sweep --gait GOOD --threshold-deg 5", "sweep --gait GOOD --vary lateral.amplitude_rad --threshold-deg 5",
-                      "sweep --gait GOOD --vary nosuch.key=0:1:3 --threshold-deg 5",
-                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:0 --threshold-deg 5",
-                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:x:3 --threshold-deg 5",
-                      "sweep --gait GOOD --vary robot.joints=2:3:3 --threshold-deg 5",
-                      "sweep --gait GOOD --vary robot.joints=1:3:3 --threshold-deg 5",
-                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:3 --threshold-deg 5 --threads -1",
-                      "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:100000 --vary dorsal.amplitude_rad=0:1:100000 --threshold-deg 5",
-                      "summary --preset nosuch"));
+    ::testing::Values(
+        "", "frobnicate", "preset", "preset nosuchgait", "curve", "curve --gait",
+        "curve --gait /nonexistent.gait.json", "curve --gait BAD",
+        "curve --gait GOOD --samples abc", "curve --gait GOOD --samples 0",
+        "curve --gait GOOD --samples 2000000", "curve --gait GOOD --bogus", "trust --gait GOOD",
+        "trust --gait GOOD --threshold-deg 5 --window 0.01",
+        "trust --gait GOOD --threshold-deg 500", "trust --gait GOOD --threshold-deg nan",
+        "trust --gait GOOD --window 0", "trust --gait GOOD --smooth 10",
+        "trust --gait GOOD --smooth 10 5", "trust --gait GOOD --threshold-deg 5 --format xml",
+        "trust --gait GOOD --threshold-deg 5 --max-speed-deg-s -3",
+        "trust --gait GOOD --threshold-deg 5 --out /nonexistent_dir/t.json",
+        "sweep --gait GOOD --threshold-deg 5",
+        "sweep --gait GOOD --vary lateral.amplitude_rad --threshold-deg 5",
+        "sweep --gait GOOD --vary nosuch.key=0:1:3 --threshold-deg 5",
+        "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:0 --threshold-deg 5",
+        "sweep --gait GOOD --vary lateral.amplitude_rad=0:x:3 --threshold-deg 5",
+        "sweep --gait GOOD --vary robot.joints=2:3:3 --threshold-deg 5",
+        "sweep --gait GOOD --vary robot.joints=1:3:3 --threshold-deg 5",
+        "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:3 --threshold-deg 5 --threads -1",
+        "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:100000 --vary "
+        "dorsal.amplitude_rad=0:1:100000 --threshold-deg 5",
+        "summary --preset nosuch"));
 
 TEST(Cli, FailedCommandLeavesExistingOutputUntouched) {
   const auto out = scratch() / "keep.json";
   std::ofstream(out) << "precious";
   const std::string good = write_gait(*find_preset("sidewind"), "keep.gait.json");
-  EXPECT_EQ(run("trust --gait /nonexistent.gait.json --threshold-deg 5 --out '" + out.string() + "'").code, 2);
-  EXPECT_EQ(run("trust --gait '" + good + "' --threshold-deg 500 --out '" + out.string() + "'").code, 2);
+  EXPECT_EQ(
+      run("trust --gait /nonexistent.gait.json --threshold-deg 5 --out '" + out.string() + "'")
+          .code,
+      2);
+  EXPECT_EQ(
+      run("trust --gait '" + good + "' --threshold-deg 500 --out '" + out.string() + "'").code, 2);
   EXPECT_EQ(run("curve --gait '" + good + "' --samples 1 --out '" + out.string() + "'").code, 2);
   EXPECT_EQ(slurp(out), "precious");
   for (const auto& e : fs::directory_iterator(scratch())) {

@@ -69,7 +69,7 @@ TEST(Conventions, ThreeBodyChainMatchesClosedForm) {
     }
     const double t = 0.5 * std::atan2(2 * cyz, cyy - czz);
     Eigen::Vector2d x(std::cos(t), std::sin(t));
-    if (x.dot(Eigen::Vector2d(-my, -mz)) < 0) x = -x;  // toward the head at the origin
+    if (x.dot(Eigen::Vector2d(-my, -mz)) < 0) x = -x;         // toward the head at the origin
     const double expected = reference::deg(std::acos(x(1)));  // camera along +z
     EXPECT_NEAR(compute_curve(g, 10).deviation_deg[3], expected, 1e-9) << a;
     EXPECT_NEAR(evaluate_pose(g, 0.0).deviation_deg, expected, 1e-9) << a;
@@ -131,8 +131,9 @@ TEST(Conventions, RigidMotionOfAllBodiesChangesNoDeviation) {
   for (int trial = 0; trial < 20; ++trial) {
     const Gait g = test_support::random_gait(rng);
     const GaitPose pose = evaluate_pose(g, u(rng) * 0.5 + 0.5);
-    const Eigen::Isometry3d t = Eigen::Translation3d(u(rng), u(rng), u(rng)) *
-                                Eigen::AngleAxisd(3 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized());
+    const Eigen::Isometry3d t =
+        Eigen::Translation3d(u(rng), u(rng), u(rng)) *
+        Eigen::AngleAxisd(3 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized());
     std::vector<Eigen::Vector3d> moved;
     for (const auto& p : pose.chain.positions) moved.push_back(t * p);
     const Eigen::Matrix3d head = t.linear() * pose.chain.rotations[0];
@@ -229,7 +230,8 @@ TEST(CrossCheck, KernelAgreesWithIndependentImplementation) {
   // every preset; the observed agreement is far tighter.
   std::mt19937 rng(29);
   std::vector<Gait> gaits = presets();
-  for (int trial = 0; trial < 12; ++trial) gaits.push_back(test_support::random_gait(rng, 2 + 5 * trial));
+  for (int trial = 0; trial < 12; ++trial)
+    gaits.push_back(test_support::random_gait(rng, 2 + 5 * trial));
   // Joint angles beyond 1.45 rad take the kernel's vector-cos path instead of sqrt(1 - sin^2).
   for (int trial = 0; trial < 4; ++trial) {
     Gait g = test_support::random_gait(rng, 16);
@@ -281,7 +283,8 @@ TEST(Curve, AngularSpeedInDegreesPerSecond) {
   Gait g = *find_preset("sidewind");
   g.temporal_freq_rad_s = std::numbers::pi;  // half a cycle per second
   const auto curve = compute_curve(g, 100);
-  EXPECT_NEAR(curve.angular_speed_deg_s(5), curve.angular_speed_rad_cycle[5] * 0.5 * 180 / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(curve.angular_speed_deg_s(5),
+              curve.angular_speed_rad_cycle[5] * 0.5 * 180 / std::numbers::pi, 1e-12);
 }
 
 TEST(Curve, WorkspaceReuseGivesIdenticalResults) {

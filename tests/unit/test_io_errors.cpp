@@ -38,7 +38,9 @@ struct BadCase {
 };
 
 // Readable test names instead of byte dumps.
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 std::string message_of(const std::function<void()>& f) {
   try {
@@ -51,7 +53,9 @@ std::string message_of(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST(GaitErrors, GoodFileParses) { EXPECT_NO_THROW(io::parse_gait(kGoodGait, "good.gait.json")); }
+TEST(GaitErrors, GoodFileParses) {
+  EXPECT_NO_THROW(io::parse_gait(kGoodGait, "good.gait.json"));
+}
 
 class BadGait : public ::testing::TestWithParam<BadCase> {};
 
@@ -68,61 +72,101 @@ const std::string G = kGoodGait;
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadGait,
     ::testing::Values(
-        BadCase{"empty", "", "line 1"},
-        BadCase{"whitespace", "  \n ", "line 1"},
+        BadCase{"empty", "", "line 1"}, BadCase{"whitespace", "  \n ", "line 1"},
         BadCase{"truncated", G.substr(0, G.size() / 2), "line "},
         BadCase{"not_object", "[1, 2]", "document"},
         BadCase{"missing_format", replace(G, R"("format": "gaittrust.gait/1",)", ""), "key format"},
         BadCase{"wrong_format", replace(G, "gaittrust.gait/1", "gaittrust.gait/2"), "key format"},
         BadCase{"missing_robot", replace(G, R"("robot": {)", R"("x-robot": {)"), "key robot"},
         BadCase{"missing_joints", replace(G, R"("joints": 16,)", ""), "key robot.joints"},
-        BadCase{"joints_string", replace(G, R"("joints": 16)", R"("joints": "16")"), "key robot.joints"},
-        BadCase{"joints_float", replace(G, R"("joints": 16)", R"("joints": 16.5)"), "key robot.joints"},
-        BadCase{"joints_too_few", replace(G, R"("joints": 16)", R"("joints": 1)"), "key robot.joints"},
-        BadCase{"joints_too_many", replace(G, R"("joints": 16)", R"("joints": 257)"), "key robot.joints"},
-        BadCase{"joints_huge", replace(G, R"("joints": 16)", R"("joints": 99999999999999999999)"), "key robot.joints"},
+        BadCase{"joints_string", replace(G, R"("joints": 16)", R"("joints": "16")"),
+                "key robot.joints"},
+        BadCase{"joints_float", replace(G, R"("joints": 16)", R"("joints": 16.5)"),
+                "key robot.joints"},
+        BadCase{"joints_too_few", replace(G, R"("joints": 16)", R"("joints": 1)"),
+                "key robot.joints"},
+        BadCase{"joints_too_many", replace(G, R"("joints": 16)", R"("joints": 257)"),
+                "key robot.joints"},
+        BadCase{"joints_huge", replace(G, R"("joints": 16)", R"("joints": 99999999999999999999)"),
+                "key robot.joints"},
         BadCase{"length_zero", replace(G, "0.0639", "0"), "key robot.module_length_m"},
         BadCase{"length_negative", replace(G, "0.0639", "-1"), "key robot.module_length_m"},
-        BadCase{"first_joint_enum", replace(G, R"("first_joint": "lateral")", R"("first_joint": "sideways")"), "key robot.first_joint"},
-        BadCase{"first_joint_type", replace(G, R"("first_joint": "lateral")", R"("first_joint": 1)"), "key robot.first_joint"},
-        BadCase{"pitch_range", replace(G, R"("pitch_deg": 0.0)", R"("pitch_deg": 270)"), "key robot.camera_mount.pitch_deg"},
-        BadCase{"mount_unknown", replace(G, R"("yaw_deg": 0.0)", R"("yaw_deg": 0.0, "roll_deg": 1)"), "key robot.camera_mount.roll_deg"},
-        BadCase{"unknown_top", replace(G, R"("name": "t",)", R"("name": "t", "speed": 2,)"), "key speed"},
-        BadCase{"unknown_wave", replace(G, R"("offset_rad": 0.0, "amplitude_rad": 0.6,)", R"("offset_rad": 0.0, "amplitud_rad": 0.6,)"), "key lateral.amplitud_rad"},
-        BadCase{"both_spatial_units", replace(G, R"("spatial_freq_rad": 0.29217, "temporal_multiplier": 1 },
-  "dorsal")", R"("spatial_freq_rad": 0.29217, "spatial_freq_cycles": 0.0465, "temporal_multiplier": 1 },
-  "dorsal")"), "key lateral.spatial_freq_cycles"},
-        BadCase{"amplitude_string", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": "0.6")"), "key lateral.amplitude_rad"},
-        BadCase{"amplitude_null", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": null)"), "key lateral.amplitude_rad"},
-        BadCase{"amplitude_bool", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": true)"), "key lateral.amplitude_rad"},
-        BadCase{"amplitude_huge", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": 1e300)"), "key lateral.amplitude_rad"},
-        BadCase{"amplitude_overflow", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": 1e999)"), "line 6"},
-        BadCase{"nan_literal", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": NaN)"), "line 6"},
-        BadCase{"multiplier_zero", replace(G, R"("temporal_multiplier": 1 },
-  "dorsal")", R"("temporal_multiplier": 0 },
-  "dorsal")"), "key lateral.temporal_multiplier"},
-        BadCase{"multiplier_float", replace(G, R"("temporal_multiplier": 1 },
-  "dorsal")", R"("temporal_multiplier": 1.5 },
-  "dorsal")"), "key lateral.temporal_multiplier"},
-        BadCase{"dorsal_not_object", replace(G, R"("dorsal":  {)", R"("dorsal": 3, "x-d": {)"), "key dorsal"},
+        BadCase{"first_joint_enum",
+                replace(G, R"("first_joint": "lateral")", R"("first_joint": "sideways")"),
+                "key robot.first_joint"},
+        BadCase{"first_joint_type",
+                replace(G, R"("first_joint": "lateral")", R"("first_joint": 1)"),
+                "key robot.first_joint"},
+        BadCase{"pitch_range", replace(G, R"("pitch_deg": 0.0)", R"("pitch_deg": 270)"),
+                "key robot.camera_mount.pitch_deg"},
+        BadCase{"mount_unknown",
+                replace(G, R"("yaw_deg": 0.0)", R"("yaw_deg": 0.0, "roll_deg": 1)"),
+                "key robot.camera_mount.roll_deg"},
+        BadCase{"unknown_top", replace(G, R"("name": "t",)", R"("name": "t", "speed": 2,)"),
+                "key speed"},
+        BadCase{"unknown_wave",
+                replace(G, R"("offset_rad": 0.0, "amplitude_rad": 0.6,)",
+                        R"("offset_rad": 0.0, "amplitud_rad": 0.6,)"),
+                "key lateral.amplitud_rad"},
+        BadCase{
+            "both_spatial_units",
+            replace(
+                G, R"("spatial_freq_rad": 0.29217, "temporal_multiplier": 1 },
+  "dorsal")",
+                R"("spatial_freq_rad": 0.29217, "spatial_freq_cycles": 0.0465, "temporal_multiplier": 1 },
+  "dorsal")"),
+            "key lateral.spatial_freq_cycles"},
+        BadCase{"amplitude_string",
+                replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": "0.6")"),
+                "key lateral.amplitude_rad"},
+        BadCase{"amplitude_null", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": null)"),
+                "key lateral.amplitude_rad"},
+        BadCase{"amplitude_bool", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": true)"),
+                "key lateral.amplitude_rad"},
+        BadCase{"amplitude_huge",
+                replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": 1e300)"),
+                "key lateral.amplitude_rad"},
+        BadCase{"amplitude_overflow",
+                replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": 1e999)"), "line 6"},
+        BadCase{"nan_literal", replace(G, R"("amplitude_rad": 0.6)", R"("amplitude_rad": NaN)"),
+                "line 6"},
+        BadCase{"multiplier_zero",
+                replace(G, R"("temporal_multiplier": 1 },
+  "dorsal")",
+                        R"("temporal_multiplier": 0 },
+  "dorsal")"),
+                "key lateral.temporal_multiplier"},
+        BadCase{"multiplier_float",
+                replace(G, R"("temporal_multiplier": 1 },
+  "dorsal")",
+                        R"("temporal_multiplier": 1.5 },
+  "dorsal")"),
+                "key lateral.temporal_multiplier"},
+        BadCase{"dorsal_not_object", replace(G, R"("dorsal":  {)", R"("dorsal": 3, "x-d": {)"),
+                "key dorsal"},
         BadCase{"missing_dorsal", replace(G, R"("dorsal":  {)", R"("x-dorsal": {)"), "key dorsal"},
         BadCase{"shift_huge", replace(G, "2.35619", "12345"), "key dorsal_phase_shift_rad"},
         BadCase{"temporal_huge", replace(G, "3.14159", "1e12"), "key temporal_freq_rad_s"},
-        BadCase{"duplicate_key", replace(G, R"("name": "t",)", R"("name": "t", "name": "u",)"), "key name"},
+        BadCase{"duplicate_key", replace(G, R"("name": "t",)", R"("name": "t", "name": "u",)"),
+                "key name"},
         BadCase{"trailing_garbage", G + "}", "line 12"},
         BadCase{"name_not_string", replace(G, R"("name": "t")", R"("name": 5)"), "key name"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(GaitErrors, UserKeysAreKept) {
-  const Gait g = io::parse_gait(replace(G, R"("name": "t",)", R"("name": "t", "x-note": {"by": "me"},)"), "g");
+  const Gait g =
+      io::parse_gait(replace(G, R"("name": "t",)", R"("name": "t", "x-note": {"by": "me"},)"), "g");
   ASSERT_EQ(g.user_keys.size(), 1u);
   EXPECT_EQ(g.user_keys.at("x-note"), R"({"by":"me"})");
 }
 
 TEST(GaitErrors, CyclesAreAcceptedInsteadOfRadians) {
-  const Gait g = io::parse_gait(replace(G, R"("spatial_freq_rad": 0.29217, "temporal_multiplier": 1 },
-  "dorsal")", R"("spatial_freq_cycles": 0.125, "temporal_multiplier": 1 },
-  "dorsal")"), "g");
+  const Gait g =
+      io::parse_gait(replace(G, R"("spatial_freq_rad": 0.29217, "temporal_multiplier": 1 },
+  "dorsal")",
+                             R"("spatial_freq_cycles": 0.125, "temporal_multiplier": 1 },
+  "dorsal")"),
+                     "g");
   EXPECT_DOUBLE_EQ(g.lateral.spatial_freq_rad, 2 * std::numbers::pi * 0.125);
 }
 
@@ -187,51 +231,86 @@ TEST_P(BadTrust, NamesFileAndKeyOrLine) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadTrust,
     ::testing::Values(
-        BadCase{"empty", "", "line 1"},
-        BadCase{"truncated_json", T.substr(0, 120), "line "},
+        BadCase{"empty", "", "line 1"}, BadCase{"truncated_json", T.substr(0, 120), "line "},
         BadCase{"wrong_format", replace(T, "gaittrust.trust/1", "gaittrust.trust/9"), "key format"},
         BadCase{"kind_enum", replace(T, R"("kind": "step")", R"("kind": "steps")"), "key kind"},
         BadCase{"missing_kind", replace(T, R"("kind": "step",)", ""), "key kind"},
-        BadCase{"missing_intervals", replace(T, R"("intervals")", R"("x-intervals")"), "key intervals"},
-        BadCase{"begin_out_of_range", replace(T, R"("begin": 0.341)", R"("begin": 1.341)"), "key intervals[0].begin"},
-        BadCase{"begin_string", replace(T, R"("begin": 0.341)", R"("begin": "0.341")"), "key intervals[0].begin"},
-        BadCase{"trust_above_one", replace(T, R"("end": 0.351, "trust": 1.0)", R"("end": 0.351, "trust": 1.5)"), "key intervals[0].trust"},
-        BadCase{"overlap", replace(T, R"("begin": 0.841)", R"("begin": 0.345)"), "key intervals[1]"},
-        BadCase{"unsorted", replace(T, R"("begin": 0.841, "end": 0.851)", R"("begin": 0.141, "end": 0.151)"), "key intervals[1].begin"},
-        BadCase{"empty_interval", replace(T, R"("end": 0.351)", R"("end": 0.341)"), "key intervals[0]"},
-        BadCase{"unknown_key", replace(T, R"("sensor": "head_camera",)", R"("sensor": "head_camera", "color": 1,)"), "key color"},
-        BadCase{"unknown_rule_key", replace(T, R"("samples": 1000)", R"("samples": 1000, "margin": 2)"), "key rule.margin"},
-        BadCase{"two_rules", replace(T, R"("threshold_deg": 14.36,)", R"("threshold_deg": 14.36, "window": 0.01,)"), "key rule.threshold_deg"},
-        BadCase{"rule_samples_small", replace(T, R"("samples": 1000)", R"("samples": 2)"), "key rule.samples"},
-        BadCase{"default_range", replace(T, R"("default": 0.0)", R"("default": -1)"), "key default"},
-        BadCase{"sampled_without_samples", replace(T, R"("kind": "step")", R"("kind": "sampled")"), "key samples"},
-        BadCase{"sampled_bad_value", R"({"format": "gaittrust.trust/1", "kind": "sampled", "samples": [0, 0.5, 2]})", "key samples[2]"},
-        BadCase{"sampled_string_value", R"({"format": "gaittrust.trust/1", "kind": "sampled", "samples": [0, "a"]})", "key samples[1]"},
+        BadCase{"missing_intervals", replace(T, R"("intervals")", R"("x-intervals")"),
+                "key intervals"},
+        BadCase{"begin_out_of_range", replace(T, R"("begin": 0.341)", R"("begin": 1.341)"),
+                "key intervals[0].begin"},
+        BadCase{"begin_string", replace(T, R"("begin": 0.341)", R"("begin": "0.341")"),
+                "key intervals[0].begin"},
+        BadCase{"trust_above_one",
+                replace(T, R"("end": 0.351, "trust": 1.0)", R"("end": 0.351, "trust": 1.5)"),
+                "key intervals[0].trust"},
+        BadCase{"overlap", replace(T, R"("begin": 0.841)", R"("begin": 0.345)"),
+                "key intervals[1]"},
+        BadCase{"unsorted",
+                replace(T, R"("begin": 0.841, "end": 0.851)", R"("begin": 0.141, "end": 0.151)"),
+                "key intervals[1].begin"},
+        BadCase{"empty_interval", replace(T, R"("end": 0.351)", R"("end": 0.341)"),
+                "key intervals[0]"},
+        BadCase{
+            "unknown_key",
+            replace(T, R"("sensor": "head_camera",)", R"("sensor": "head_camera", "color": 1,)"),
+            "key color"},
+        BadCase{"unknown_rule_key",
+                replace(T, R"("samples": 1000)", R"("samples": 1000, "margin": 2)"),
+                "key rule.margin"},
+        BadCase{
+            "two_rules",
+            replace(T, R"("threshold_deg": 14.36,)", R"("threshold_deg": 14.36, "window": 0.01,)"),
+            "key rule.threshold_deg"},
+        BadCase{"rule_samples_small", replace(T, R"("samples": 1000)", R"("samples": 2)"),
+                "key rule.samples"},
+        BadCase{"default_range", replace(T, R"("default": 0.0)", R"("default": -1)"),
+                "key default"},
+        BadCase{"sampled_without_samples", replace(T, R"("kind": "step")", R"("kind": "sampled")"),
+                "key samples"},
+        BadCase{"sampled_bad_value",
+                R"({"format": "gaittrust.trust/1", "kind": "sampled", "samples": [0, 0.5, 2]})",
+                "key samples[2]"},
+        BadCase{"sampled_string_value",
+                R"({"format": "gaittrust.trust/1", "kind": "sampled", "samples": [0, "a"]})",
+                "key samples[1]"},
         BadCase{"csv_bad_comment", "# something else\nbegin,end,trust\n", "line 1"},
-        BadCase{"csv_bad_header", replace(kGoodCsv, "begin,end,trust", "start,stop,trust"), "line 2"},
+        BadCase{"csv_bad_header", replace(kGoodCsv, "begin,end,trust", "start,stop,trust"),
+                "line 2"},
         BadCase{"csv_short_row", replace(kGoodCsv, "0.841,0.851,1", "0.841,0.851"), "line 4"},
         BadCase{"csv_not_number", replace(kGoodCsv, "0.841,0.851,1", "0.841,abc,1"), "line 4"},
         BadCase{"csv_nan", replace(kGoodCsv, "0.841,0.851,1", "nan,0.851,1"), "line 4"},
         BadCase{"csv_range", replace(kGoodCsv, "0.841,0.851,1", "0.841,0.851,7"), "line 4"},
         BadCase{"csv_bad_kind", replace(kGoodCsv, "kind=step", "kind=ramp"), "line 1, key kind"},
-        BadCase{"csv_duplicate_key", replace(kGoodCsv, "sensor=head_camera", "sensor=a sensor=b"), "line 1"},
+        BadCase{"csv_duplicate_key", replace(kGoodCsv, "sensor=head_camera", "sensor=a sensor=b"),
+                "line 1"},
         BadCase{"yaml_syntax", "format: [unclosed\n", "line "},
         BadCase{"yaml_not_map", "- 1\n- 2\n", "line 1"},
-        BadCase{"yaml_bad_begin", replace(kGoodYaml, "begin: 0.841", "begin: 3"), "line 14, key intervals[1].begin"},
-        BadCase{"yaml_nan", replace(kGoodYaml, "threshold_deg: 14.36", "threshold_deg: .nan"), "key rule.threshold_deg"},
-        BadCase{"yaml_unknown_key", replace(kGoodYaml, "sensor: \"head_camera\"", "sensor: \"head_camera\"\ncolour: red"), "line 4, key colour"},
+        BadCase{"yaml_bad_begin", replace(kGoodYaml, "begin: 0.841", "begin: 3"),
+                "line 14, key intervals[1].begin"},
+        BadCase{"yaml_nan", replace(kGoodYaml, "threshold_deg: 14.36", "threshold_deg: .nan"),
+                "key rule.threshold_deg"},
+        BadCase{
+            "yaml_unknown_key",
+            replace(kGoodYaml, "sensor: \"head_camera\"", "sensor: \"head_camera\"\ncolour: red"),
+            "line 4, key colour"},
         // Found by fuzz_trust_reader: invalid UTF-8 in a CSV or YAML string made the JSON writer
         // throw (std::terminate in the fuzzer) instead of an InputError.
-        BadCase{"csv_invalid_utf8", replace(kGoodCsv, "gait=sidewind", "gait=sidew\x97\x91\x9b"), "line 1"},
-        BadCase{"yaml_invalid_utf8", replace(kGoodYaml, "gait: \"sidewind\"", "gait: \"side\xc3\""), "line 2"},
+        BadCase{"csv_invalid_utf8", replace(kGoodCsv, "gait=sidewind", "gait=sidew\x97\x91\x9b"),
+                "line 1"},
+        BadCase{"yaml_invalid_utf8", replace(kGoodYaml, "gait: \"sidewind\"", "gait: \"side\xc3\""),
+                "line 2"},
         // Found by fuzz_trust_reader in CI: a YAML null or complex key threw YAML::BadConversion
         // out of the reader (a crash) instead of an InputError.
         BadCase{"yaml_null_key", "? ? ", "line 1"},
         BadCase{"yaml_complex_key", "? [a, b]\n: 1\n", "line 1"},
-        BadCase{"yaml_duplicate", replace(kGoodYaml, "sensor: \"head_camera\"", "sensor: \"a\"\nsensor: \"b\""), "key sensor"}),
+        BadCase{"yaml_duplicate",
+                replace(kGoodYaml, "sensor: \"head_camera\"", "sensor: \"a\"\nsensor: \"b\""),
+                "key sensor"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(TrustErrors, ValidUtf8NamesAreKept) {
-  const auto t = io::parse_trust(replace(kGoodCsv, "gait=sidewind", "gait=s\xc3\xa9rpent"), "u.csv");
+  const auto t =
+      io::parse_trust(replace(kGoodCsv, "gait=sidewind", "gait=s\xc3\xa9rpent"), "u.csv");
   EXPECT_EQ(t.gait, "s\xc3\xa9rpent");
 }

@@ -39,7 +39,8 @@ TEST(RoundTrip, ShippedPresetFilesEqualBuiltInPresets) {
     ++found;
   }
   std::size_t files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.path().extension() == ".json";
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    files += e.path().extension() == ".json";
   EXPECT_EQ(files, found) << "every file in assets/gaits is a preset";
 }
 
@@ -92,7 +93,8 @@ std::vector<TrustTable> sample_tables() {
 
 TEST(RoundTrip, TrustTablesInEveryReadableFormat) {
   for (const auto& t : sample_tables()) {
-    for (auto f : {io::TrustFileFormat::json, io::TrustFileFormat::csv, io::TrustFileFormat::yaml}) {
+    for (auto f :
+         {io::TrustFileFormat::json, io::TrustFileFormat::csv, io::TrustFileFormat::yaml}) {
       const std::string text = io::format_trust(t, f);
       const TrustTable back = io::parse_trust(text, "mem");
       EXPECT_EQ(back, t) << t.gait << " format " << static_cast<int>(f) << "\n" << text;

@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <gaittrust/error.hpp>
 #include <gaittrust/filter.hpp>
-#include <gaittrust/timing.hpp>
 #include <gaittrust/presets.hpp>
+#include <gaittrust/timing.hpp>
 #include <gaittrust/trust.hpp>
 #include <gaittrust/trust_lookup.hpp>
 
@@ -18,7 +18,8 @@ DeviationCurve make_curve(std::vector<double> dev, std::vector<double> speed_rad
   c.samples = static_cast<int>(dev.size());
   c.temporal_freq_rad_s = 2 * std::numbers::pi;  // one cycle per second
   c.deviation_deg = std::move(dev);
-  c.angular_speed_rad_cycle = speed_rad_cycle.empty() ? std::vector<double>(c.samples, 0.0) : speed_rad_cycle;
+  c.angular_speed_rad_cycle =
+      speed_rad_cycle.empty() ? std::vector<double>(c.samples, 0.0) : speed_rad_cycle;
   return c;
 }
 
@@ -215,7 +216,9 @@ TEST(Lookup, StandaloneHeaderMatchesTrustTable) {
   const auto smooth = make_trust_table(curve, s, "slither");
   for (int k = -2000; k < 3000; ++k) {
     const double phase = k * 0.000731;
-    EXPECT_EQ(lookup::step_trust(iv.data(), iv.size(), table.default_trust, phase), table.evaluate(phase)) << phase;
+    EXPECT_EQ(lookup::step_trust(iv.data(), iv.size(), table.default_trust, phase),
+              table.evaluate(phase))
+        << phase;
     EXPECT_NEAR(lookup::sampled_trust(smooth.samples.data(), smooth.samples.size(), phase),
                 smooth.evaluate(phase), 1e-12)
         << phase;

@@ -11,8 +11,8 @@ namespace gaittrust {
 struct DeviationCurve {
   int samples = 0;
   double temporal_freq_rad_s = 0.0;
-  std::vector<double> deviation_deg;               // theta_head(phi_i)
-  std::vector<double> angular_speed_rad_cycle;     // rotation between samples i and i+1, per cycle
+  std::vector<double> deviation_deg;            // theta_head(phi_i)
+  std::vector<double> angular_speed_rad_cycle;  // rotation between samples i and i+1, per cycle
 
   double phase(int i) const { return static_cast<double>(i) / samples; }
   double angular_speed_deg_s(int i) const;
@@ -21,8 +21,8 @@ struct DeviationCurve {
 };
 
 struct CurveMinimum {
-  int sample = 0;           // the sample at the minimum
-  double phase = 0.0;       // refined by a parabola through the sample and its neighbours
+  int sample = 0;      // the sample at the minimum
+  double phase = 0.0;  // refined by a parabola through the sample and its neighbours
   double deviation_deg = 0.0;
 };
 

@@ -43,8 +43,8 @@ struct Gait {
   Robot robot;
   Wave lateral;
   Wave dorsal;
-  double dorsal_phase_shift_rad = 0.0;                    // delta
-  double temporal_freq_rad_s = 2.0 * std::numbers::pi;    // omega: one cycle per second
+  double dorsal_phase_shift_rad = 0.0;                  // delta
+  double temporal_freq_rad_s = 2.0 * std::numbers::pi;  // omega: one cycle per second
   // The user's own "x-..." keys, by key path ("x-note", "robot.x-serial"), as JSON text.
   std::map<std::string, std::string> user_keys;
 
@@ -68,7 +68,7 @@ void validate(const Gait& gait, const std::string& source);
 inline constexpr int kMinJoints = 2;
 inline constexpr int kMaxJoints = 256;
 inline constexpr int kMaxTemporalMultiplier = 64;
-inline constexpr double kMaxAbsAngleRad = 1000.0;       // offsets, amplitudes, frequencies, shift
+inline constexpr double kMaxAbsAngleRad = 1000.0;  // offsets, amplitudes, frequencies, shift
 inline constexpr double kMaxModuleLengthM = 100.0;
 inline constexpr double kMaxAbsTemporalFreqRadS = 1e4;
 

@@ -11,7 +11,8 @@ namespace gaittrust {
 // Sets a numeric gait value by its gait-file key path ("lateral.amplitude_rad", "robot.joints",
 // "dorsal.spatial_freq_cycles", ...). Throws InputError (source = `source`) on an unknown key or a
 // non-integer value for an integer key; does not check ranges (validate() does).
-void set_gait_value(Gait& gait, const std::string& key_path, double value, const std::string& source);
+void set_gait_value(Gait& gait, const std::string& key_path, double value,
+                    const std::string& source);
 double get_gait_value(const Gait& gait, const std::string& key_path, const std::string& source);
 // Every key path that set_gait_value accepts.
 const std::vector<std::string>& gait_value_keys();

@@ -6,7 +6,7 @@
 namespace gaittrust {
 
 struct DwellTiming {
-  double cycle_time_s = 0.0;        // one cycle with the dwell
+  double cycle_time_s = 0.0;  // one cycle with the dwell
   double nominal_cycle_time_s = 0.0;
   double trusted_time_share = 0.0;  // share of the cycle's time spent where G > 0
   double trusted_frames_per_s = 0.0;

@@ -12,11 +12,11 @@ enum class TrustRuleKind { threshold, window, smooth };
 
 struct TrustRule {
   TrustRuleKind kind = TrustRuleKind::threshold;
-  double threshold_deg = 0.0;                 // threshold: trusted where theta <= threshold
-  double window = 0.0;                        // window: width in phase around each minimum
-  double full_deg = 0.0;                      // smooth: G = 1 at or below
-  double zero_deg = 0.0;                      // smooth: G = 0 at or above
-  std::optional<double> max_speed_deg_s;      // any rule: untrusted where faster
+  double threshold_deg = 0.0;             // threshold: trusted where theta <= threshold
+  double window = 0.0;                    // window: width in phase around each minimum
+  double full_deg = 0.0;                  // smooth: G = 1 at or below
+  double zero_deg = 0.0;                  // smooth: G = 0 at or above
+  std::optional<double> max_speed_deg_s;  // any rule: untrusted where faster
   int samples = kDefaultSamples;
   bool operator==(const TrustRule&) const = default;
 };
@@ -40,10 +40,10 @@ struct TrustTable {
   std::string gait;
   std::string sensor = "head_camera";
   TrustKind kind = TrustKind::step;
-  std::optional<TrustRule> rule;              // how it was made (absent for hand-written tables)
-  double default_trust = 0.0;                 // step: G outside every interval
-  std::vector<TrustInterval> intervals;       // step: sorted by begin, not overlapping
-  std::vector<double> samples;                // sampled: G at phi_i = i / S
+  std::optional<TrustRule> rule;                 // how it was made (absent for hand-written tables)
+  double default_trust = 0.0;                    // step: G outside every interval
+  std::vector<TrustInterval> intervals;          // step: sorted by begin, not overlapping
+  std::vector<double> samples;                   // sampled: G at phi_i = i / S
   std::map<std::string, std::string> user_keys;  // "x-..." keys, as JSON text
 
   bool operator==(const TrustTable&) const = default;

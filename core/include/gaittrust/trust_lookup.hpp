@@ -27,8 +27,8 @@ inline double step_trust(const StepInterval* intervals, std::size_t count, doubl
   const double p = wrap_phase(phase);
   for (std::size_t i = 0; i < count; ++i) {
     const StepInterval& iv = intervals[i];
-    const bool inside = iv.begin <= iv.end ? (p >= iv.begin && p < iv.end)
-                                           : (p >= iv.begin || p < iv.end);
+    const bool inside =
+        iv.begin <= iv.end ? (p >= iv.begin && p < iv.end) : (p >= iv.begin || p < iv.end);
     if (inside) return iv.trust;
   }
   return default_trust;

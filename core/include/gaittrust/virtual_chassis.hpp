@@ -9,9 +9,9 @@ namespace gaittrust {
 
 struct ChassisFrame {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns x, y, z
-  Eigen::Vector3d variances = Eigen::Vector3d::Zero(); // decreasing
-  bool degenerate = false;                             // straight line: y from the head frame
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();   // columns x, y, z
+  Eigen::Vector3d variances = Eigen::Vector3d::Zero();  // decreasing
+  bool degenerate = false;                              // straight line: y from the head frame
 };
 
 // Second variance below this times the first: the points lie on a line.

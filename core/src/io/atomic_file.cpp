@@ -13,8 +13,8 @@ namespace gaittrust::io {
 
 void write_file_atomically(const std::string& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter.fetch_add(1));
+  const std::string tmp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
   auto fail = [&](const char* step) {
     const int err = errno;
     ::unlink(tmp.c_str());

@@ -78,7 +78,9 @@ Gait parse_gait(std::string_view text, const std::string& source) {
   return g;
 }
 
-Gait read_gait_file(const std::string& path) { return parse_gait(read_text_file(path), path); }
+Gait read_gait_file(const std::string& path) {
+  return parse_gait(read_text_file(path), path);
+}
 
 std::string format_gait(const Gait& g) {
   using J = nlohmann::ordered_json;
@@ -96,9 +98,8 @@ std::string format_gait(const Gait& g) {
   doc["robot"] = J{{"joints", g.robot.joints},
                    {"module_length_m", g.robot.module_length_m},
                    {"first_joint", g.robot.first_joint == WaveKind::lateral ? "lateral" : "dorsal"},
-                   {"camera_mount",
-                    J{{"pitch_deg", g.robot.camera_mount.pitch_deg},
-                      {"yaw_deg", g.robot.camera_mount.yaw_deg}}}};
+                   {"camera_mount", J{{"pitch_deg", g.robot.camera_mount.pitch_deg},
+                                      {"yaw_deg", g.robot.camera_mount.yaw_deg}}}};
   doc["lateral"] = wave(g.lateral);
   doc["dorsal"] = wave(g.dorsal);
   doc["dorsal_phase_shift_rad"] = g.dorsal_phase_shift_rad;

@@ -95,8 +95,12 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
                                              nlohmann::json& parsed) {
     using E = nlohmann::json::parse_event_t;
     switch (event) {
-      case E::object_start: stack.push_back(Frame{true, {}, {}}); break;
-      case E::array_start: stack.push_back(Frame{false, {}, {}}); break;
+      case E::object_start:
+        stack.push_back(Frame{true, {}, {}});
+        break;
+      case E::array_start:
+        stack.push_back(Frame{false, {}, {}});
+        break;
       case E::object_end:
       case E::array_end:
         if (!stack.empty()) stack.pop_back();
@@ -111,7 +115,8 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
         f.key = key;
         break;
       }
-      case E::value: break;
+      case E::value:
+        break;
     }
     return true;
   };
@@ -146,7 +151,9 @@ void ObjectReader::fail(const std::string& key, const std::string& expected) con
   throw InputError(source_, "key " + key_path(key), expected);
 }
 
-bool ObjectReader::has(const std::string& key) const { return value_->contains(key); }
+bool ObjectReader::has(const std::string& key) const {
+  return value_->contains(key);
+}
 
 const nlohmann::json& ObjectReader::get(const std::string& key) {
   if (!has(key)) fail(key, "expected this key, it is missing");
@@ -210,7 +217,8 @@ void ObjectReader::finish(std::map<std::string, std::string>* user_keys) {
   }
 }
 
-void insert_user_keys(nlohmann::ordered_json& doc, const std::map<std::string, std::string>& user_keys) {
+void insert_user_keys(nlohmann::ordered_json& doc,
+                      const std::map<std::string, std::string>& user_keys) {
   for (const auto& [path, text] : user_keys) {
     nlohmann::ordered_json* target = &doc;
     std::string rest = path;

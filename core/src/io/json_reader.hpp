@@ -20,7 +20,7 @@ class ObjectReader {
 
   bool has(const std::string& key) const;
   const nlohmann::json& get(const std::string& key);  // required
-  double number(const std::string& key);                // required, finite
+  double number(const std::string& key);              // required, finite
   double number_or(const std::string& key, double fallback);
   std::optional<double> nullable_number(const std::string& key);  // missing or null: none
   long long integer(const std::string& key);
@@ -31,7 +31,9 @@ class ObjectReader {
   // Errors on unknown keys; stores "x-" keys into user_keys by key path.
   void finish(std::map<std::string, std::string>* user_keys);
 
-  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string key_path(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
   const std::string& source() const { return source_; }
 
@@ -43,7 +45,8 @@ class ObjectReader {
 };
 
 // Puts user keys ("robot.x-serial" -> JSON text) back into a JSON document.
-void insert_user_keys(nlohmann::ordered_json& doc, const std::map<std::string, std::string>& user_keys);
+void insert_user_keys(nlohmann::ordered_json& doc,
+                      const std::map<std::string, std::string>& user_keys);
 
 // Whether bytes are well-formed UTF-8 (JSON strings must be; CSV and YAML text is checked).
 bool valid_utf8(std::string_view text);

@@ -1,13 +1,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <cctype>
 #include <limits>
 #include <map>
 #include <set>
@@ -31,8 +31,12 @@ using detail::ObjectReader;
 J rule_to_json(const TrustRule& rule) {
   J r;
   switch (rule.kind) {
-    case TrustRuleKind::threshold: r["threshold_deg"] = rule.threshold_deg; break;
-    case TrustRuleKind::window: r["window"] = rule.window; break;
+    case TrustRuleKind::threshold:
+      r["threshold_deg"] = rule.threshold_deg;
+      break;
+    case TrustRuleKind::window:
+      r["window"] = rule.window;
+      break;
     case TrustRuleKind::smooth:
       r["full_deg"] = rule.full_deg;
       r["zero_deg"] = rule.zero_deg;
@@ -112,7 +116,8 @@ TrustTable table_from_json(const nlohmann::json& doc, const std::string& source)
   if (t.kind == TrustKind::step) {
     t.default_trust = root.number_or("default", 0.0);
     const auto& list = root.get("intervals");
-    if (!list.is_array()) root.fail("intervals", "expected an array, got " + detail::type_name(list));
+    if (!list.is_array())
+      root.fail("intervals", "expected an array, got " + detail::type_name(list));
     for (std::size_t i = 0; i < list.size(); ++i) {
       ObjectReader iv(list[i], source, "intervals[" + std::to_string(i) + "]");
       TrustInterval interval;
@@ -166,7 +171,8 @@ std::string format_csv(const TrustTable& t) {
   if (t.kind == TrustKind::step) {
     out += "begin,end,trust\n";
     for (const auto& iv : t.intervals) {
-      out += format_number(iv.begin) + "," + format_number(iv.end) + "," + format_number(iv.trust) + "\n";
+      out += format_number(iv.begin) + "," + format_number(iv.end) + "," + format_number(iv.trust) +
+             "\n";
     }
   } else {
     out += "phase,trust\n";
@@ -209,8 +215,8 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
   nlohmann::json doc;
   doc["format"] = kTrustFormat;
   nlohmann::json rule = nlohmann::json::object();
-  const std::set<std::string> rule_keys = {"threshold_deg", "window", "full_deg", "zero_deg",
-                                           "max_speed_deg_s", "samples"};
+  const std::set<std::string> rule_keys = {"threshold_deg", "window",          "full_deg",
+                                           "zero_deg",      "max_speed_deg_s", "samples"};
   const std::string& head = lines[0];
   std::size_t i = prefix.size();
   while (i < head.size()) {
@@ -226,7 +232,8 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
     if (j < head.size() && head[j] == '"') {
       std::size_t k = j + 1;
       while (k < head.size() && head[k] != '"') k += head[k] == '\\' ? 2 : 1;
-      if (k >= head.size()) throw InputError(source, "line 1", "expected a closing quote for " + key);
+      if (k >= head.size())
+        throw InputError(source, "line 1", "expected a closing quote for " + key);
       raw = head.substr(j, k - j + 1);
       j = k + 1;
     } else {
@@ -256,23 +263,25 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
     throw InputError(source, "line 2", "expected the header '" + header + "'");
   }
   nlohmann::json rows = nlohmann::json::array();
-  const auto data_rows = static_cast<double>(
-      std::count_if(lines.begin() + 2, lines.end(), [](const std::string& l) { return !l.empty(); }));
+  const auto data_rows = static_cast<double>(std::count_if(
+      lines.begin() + 2, lines.end(), [](const std::string& l) { return !l.empty(); }));
   for (std::size_t n = 2; n < lines.size(); ++n) {
     const std::string& line = lines[n];
     if (line.empty()) continue;
     const std::string where = "line " + std::to_string(n + 1);
     std::vector<std::string> cells;
     std::size_t start = 0;
-    for (auto comma = line.find(','); ; comma = line.find(',', start)) {
-      cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    for (auto comma = line.find(',');; comma = line.find(',', start)) {
+      cells.push_back(
+          line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
       if (comma == std::string::npos) break;
       start = comma + 1;
     }
     const std::size_t want = sampled ? 2 : 3;
     if (cells.size() != want) {
-      throw InputError(source, where, "expected " + std::to_string(want) + " comma-separated numbers, got " +
-                                          std::to_string(cells.size()));
+      throw InputError(source, where,
+                       "expected " + std::to_string(want) + " comma-separated numbers, got " +
+                           std::to_string(cells.size()));
     }
     if (sampled) {
       // The phase column must be i / S: the file is a sampled table, not a free curve.
@@ -280,7 +289,8 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
       const double expected = static_cast<double>(rows.size()) / data_rows;
       if (std::fabs(phase - expected) > 1e-9) {
         throw InputError(source, where,
-                         "expected phase " + format_number(expected) + " (row index / row count), got " + cells[0]);
+                         "expected phase " + format_number(expected) +
+                             " (row index / row count), got " + cells[0]);
       }
       rows.push_back(csv_number(cells[1], source, where));
     } else {
@@ -345,7 +355,8 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
                             std::map<std::string, int>& lines) {
   lines[path] = node.Mark().line + 1;
   switch (node.Type()) {
-    case YAML::NodeType::Null: return nullptr;
+    case YAML::NodeType::Null:
+      return nullptr;
     case YAML::NodeType::Sequence: {
       nlohmann::json a = nlohmann::json::array();
       for (std::size_t i = 0; i < node.size(); ++i) {
@@ -358,12 +369,14 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
       for (const auto& kv : node) {
         // Only plain scalar keys: "? [a, b]" (a complex key) or "? " (a null key) is not a name.
         if (!kv.first.IsScalar()) {
-          throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1), "expected a plain key");
+          throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1),
+                           "expected a plain key");
         }
         const std::string key = kv.first.Scalar();
-      if (!detail::valid_utf8(key)) {
-        throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1), "expected UTF-8 text");
-      }
+        if (!detail::valid_utf8(key)) {
+          throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1),
+                           "expected UTF-8 text");
+        }
         const std::string sub = path.empty() ? key : path + "." + key;
         if (o.contains(key)) {
           throw InputError("", "line " + std::to_string(kv.first.Mark().line + 1) + ", key " + sub,
@@ -382,7 +395,8 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
       if (s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
       if (s == "true" || s == "True") return true;
       if (s == "false" || s == "False") return false;
-      if (s == ".nan" || s == ".NaN" || s == ".inf" || s == "-.inf" || s == ".Inf" || s == "-.Inf") {
+      if (s == ".nan" || s == ".NaN" || s == ".inf" || s == "-.inf" || s == ".Inf" ||
+          s == "-.Inf") {
         return std::numeric_limits<double>::quiet_NaN();  // rejected as not finite
       }
       long long iv = 0;
@@ -394,7 +408,8 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
       if (dec == std::errc::result_out_of_range) return std::numeric_limits<double>::infinity();
       return s;
     }
-    default: return nullptr;
+    default:
+      return nullptr;
   }
 }
 
@@ -406,7 +421,8 @@ TrustTable parse_yaml(std::string_view text, const std::string& source) {
     throw InputError(source, "line " + std::to_string(e.mark.line + 1),
                      "expected valid YAML (" + e.msg + ")");
   }
-  if (!node.IsMap()) throw InputError(source, "line 1", "expected a YAML mapping of the trust table's keys");
+  if (!node.IsMap())
+    throw InputError(source, "line 1", "expected a YAML mapping of the trust table's keys");
   std::map<std::string, int> lines;
   nlohmann::json doc;
   try {
@@ -414,7 +430,8 @@ TrustTable parse_yaml(std::string_view text, const std::string& source) {
   } catch (const InputError& e) {
     throw e.with_source(source);
   } catch (const YAML::Exception& e) {
-    throw InputError(source, "line " + std::to_string(e.mark.line + 1), "expected valid YAML (" + e.msg + ")");
+    throw InputError(source, "line " + std::to_string(e.mark.line + 1),
+                     "expected valid YAML (" + e.msg + ")");
   }
   try {
     return table_from_json(doc, source);
@@ -445,8 +462,8 @@ std::string identifier(const std::string& s) {
 std::string format_cpp(const TrustTable& t) {
   std::string out;
   out += "// Trust table generated by gaittrust (format " + std::string(kTrustFormat) + ").\n";
-  out += "// gait: " + t.gait + ", sensor: " + t.sensor + ", kind: " +
-         (t.kind == TrustKind::step ? "step" : "sampled") + "\n";
+  out += "// gait: " + t.gait + ", sensor: " + t.sensor +
+         ", kind: " + (t.kind == TrustKind::step ? "step" : "sampled") + "\n";
   if (t.rule) out += "// rule: " + rule_to_json(*t.rule).dump() + "\n";
   const std::string ns = identifier(t.gait.empty() ? "table" : t.gait) + "_" + identifier(t.sensor);
   out += "// Use: gaittrust_tables::" + ns + "::trust(phase), phase in cycles (any real number).\n";
@@ -456,18 +473,23 @@ std::string format_cpp(const TrustTable& t) {
   out += "\nnamespace gaittrust_tables {\nnamespace " + ns + " {\n\n";
   if (t.kind == TrustKind::step) {
     out += "static constexpr double kDefaultTrust = " + format_number(t.default_trust) + ";\n";
-    out += "static constexpr std::size_t kIntervalCount = " + std::to_string(t.intervals.size()) + ";\n";
+    out += "static constexpr std::size_t kIntervalCount = " + std::to_string(t.intervals.size()) +
+           ";\n";
     out += "// {begin, end, trust}: half-open phase intervals; begin > end wraps through 0.\n";
     out += "static constexpr gaittrust::lookup::StepInterval kIntervals[] = {\n";
-    if (t.intervals.empty()) out += "    {0.0, 0.0, 0.0},  // placeholder: the table has no interval\n";
+    if (t.intervals.empty())
+      out += "    {0.0, 0.0, 0.0},  // placeholder: the table has no interval\n";
     for (const auto& iv : t.intervals) {
       out += "    {" + format_number(iv.begin) + ", " + format_number(iv.end) + ", " +
              format_number(iv.trust) + "},\n";
     }
     out += "};\n\ninline double trust(double phase) {\n";
-    out += "  return gaittrust::lookup::step_trust(kIntervals, kIntervalCount, kDefaultTrust, phase);\n}\n";
+    out +=
+        "  return gaittrust::lookup::step_trust(kIntervals, kIntervalCount, kDefaultTrust, "
+        "phase);\n}\n";
   } else {
-    out += "static constexpr std::size_t kSampleCount = " + std::to_string(t.samples.size()) + ";\n";
+    out +=
+        "static constexpr std::size_t kSampleCount = " + std::to_string(t.samples.size()) + ";\n";
     out += "// G at phase i / kSampleCount, linearly interpolated, periodic.\n";
     out += "static constexpr double kSamples[] = {\n";
     for (std::size_t i = 0; i < t.samples.size(); ++i) {
@@ -503,10 +525,14 @@ TrustFileFormat trust_file_format_for_path(std::string_view path) {
 
 std::string format_trust(const TrustTable& table, TrustFileFormat format) {
   switch (format) {
-    case TrustFileFormat::json: return table_to_json(table).dump(2) + "\n";
-    case TrustFileFormat::csv: return format_csv(table);
-    case TrustFileFormat::yaml: return format_yaml(table);
-    case TrustFileFormat::cpp: return format_cpp(table);
+    case TrustFileFormat::json:
+      return table_to_json(table).dump(2) + "\n";
+    case TrustFileFormat::csv:
+      return format_csv(table);
+    case TrustFileFormat::yaml:
+      return format_yaml(table);
+    case TrustFileFormat::cpp:
+      return format_cpp(table);
   }
   return {};
 }
@@ -518,13 +544,17 @@ void write_trust_file(const std::string& path, const TrustTable& table, TrustFil
 TrustTable parse_trust(std::string_view text, const std::string& source) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos) {
-    throw InputError(source, "line 1", "expected a trust table (JSON, CSV or YAML), got an empty file");
+    throw InputError(source, "line 1",
+                     "expected a trust table (JSON, CSV or YAML), got an empty file");
   }
   if (text[first] == '{') return table_from_json(detail::parse_json(text, source), source);
-  if (text.substr(first).rfind("# " + std::string(kTrustFormat), 0) == 0) return parse_csv(text, source);
+  if (text.substr(first).rfind("# " + std::string(kTrustFormat), 0) == 0)
+    return parse_csv(text, source);
   return parse_yaml(text, source);
 }
 
-TrustTable read_trust_file(const std::string& path) { return parse_trust(read_text_file(path), path); }
+TrustTable read_trust_file(const std::string& path) {
+  return parse_trust(read_text_file(path), path);
+}
 
 }  // namespace gaittrust::io

@@ -10,11 +10,11 @@ namespace gaittrust::render {
 
 struct DeviationPlotInput {
   const DeviationCurve* curve = nullptr;
-  const TrustTable* trust = nullptr;            // shaded
-  const TrustTable* overlay = nullptr;          // a loaded table, drawn as a second band row
+  const TrustTable* trust = nullptr;    // shaded
+  const TrustTable* overlay = nullptr;  // a loaded table, drawn as a second band row
   const std::vector<CurveMinimum>* minima = nullptr;
   bool show_speed = true;
-  bool show_threshold = true;                   // the rule is a threshold
+  bool show_threshold = true;  // the rule is a threshold
 };
 
 struct DeviationPlotState {
