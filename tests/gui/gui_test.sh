@@ -10,6 +10,10 @@ gui=$build/app/gaittrust-gui cli=$build/app/gaittrust check=$build/tests/gui/png
 out=$build/tests/gui/out
 mkdir -p "$out"
 export HOME=$out/home  # never touch the user's session or layout
+# Under the sanitizer build, LeakSanitizer reports allocations of Mesa's driver, which it loads
+# with dlopen and unloads before exit ("<unknown module>", outside our code). Leak checking stays on
+# for every other test, including the headless workbench tests; ASan's memory errors stay on here.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 xvfb() {
   if ! command -v xvfb-run >/dev/null; then echo "xvfb-run not installed"; exit 77; fi
   xvfb-run -a -s "-screen 0 1280x800x24" "$@"
