@@ -13,9 +13,11 @@ add_executable(gaittrust
   cli/cmd_sweep.cpp
   cli/cmd_summary.cpp
   cli/cmd_render.cpp
+  cli/cmd_ate.cpp
+  cli/cmd_rpe.cpp
 )
 target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render gaittrust_warnings)
+target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render nlohmann_json::nlohmann_json gaittrust_warnings)
 install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The workbench GUI (issue 3).

@@ -12,5 +12,7 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_sweep_command(app);
   gaittrust::cli::add_summary_command(app);
   gaittrust::cli::add_render_command(app);
+  gaittrust::cli::add_ate_command(app);
+  gaittrust::cli::add_rpe_command(app);
   return gaittrust::cli::run_with_exit_codes(app, "gaittrust", [&] { app.parse(argc, argv); });
 }

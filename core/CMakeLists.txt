@@ -19,6 +19,8 @@ add_library(gaittrust_core
   src/intervals.cpp
   src/sweep.cpp
   src/timing.cpp
+  src/metrics.cpp
+  src/io/trajectory_file.cpp
   src/io/atomic_file.cpp
   src/io/number_format.cpp
   src/io/json_reader.cpp

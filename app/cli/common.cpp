@@ -6,6 +6,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/number_format.hpp>
 
 namespace gaittrust::cli {
@@ -40,6 +41,35 @@ void write_output(const std::string& path, const std::string& content) {
     return;
   }
   io::write_file_atomically(path, content);
+}
+
+Alignment parse_alignment(const std::string& name) {
+  if (name == "se3") return Alignment::se3;
+  if (name == "sim3") return Alignment::sim3;
+  if (name == "none") return Alignment::none;
+  throw InputError("--align", "", "expected se3, sim3 or none, got '" + name + "'");
+}
+
+std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estimate, const std::string& groundtruth) {
+  Trajectory est = io::read_trajectory_file(estimate);
+  Trajectory gt = io::read_trajectory_file(groundtruth);
+  for (const auto* t : {&est, &gt}) {
+    for (const auto& w : t->warnings) std::fprintf(stderr, "gaittrust: warning: %s\n", w.c_str());
+  }
+  if (est.stamped != gt.stamped) {
+    throw InputError(est.stamped ? groundtruth : estimate, "",
+                     "expected both files in TUM format or both KITTI (KITTI files are associated by index)");
+  }
+  return {std::move(est), std::move(gt)};
+}
+
+void check_enough_pairs(std::size_t pairs, Alignment alignment) {
+  const std::size_t need = alignment == Alignment::none ? 1 : 3;
+  if (pairs < need) {
+    throw InputError("--estimate", "", "expected at least " + std::to_string(need) +
+                                           " associated pose pairs, got " + std::to_string(pairs) +
+                                           " (check the time stamps and --max-dt)");
+  }
 }
 
 Gait load_gait(const std::string& path) {

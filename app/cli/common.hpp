@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <gaittrust/gait.hpp>
+#include <gaittrust/metrics.hpp>
 #include <string>
 
 namespace gaittrust::cli {
@@ -35,6 +36,13 @@ class ProgressBar {
 // (one line on stderr, prefixed by the program's name), 1 an internal failure.
 int run_with_exit_codes(CLI::App& app, const char* program, const std::function<void()>& body);
 
+// "se3", "sim3" or "none" (throws InputError naming --align).
+Alignment parse_alignment(const std::string& name);
+// Reads both files; two files must both be TUM or both KITTI. Warnings go to stderr.
+std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estimate, const std::string& groundtruth);
+// Alignment needs at least 3 associated pairs, any metric at least 1.
+void check_enough_pairs(std::size_t pairs, Alignment alignment);
+
 // Each subcommand adds itself to the app.
 void add_presets_commands(CLI::App& app);
 void add_curve_command(CLI::App& app);
@@ -42,6 +50,8 @@ void add_trust_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_summary_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_ate_command(CLI::App& app);
+void add_rpe_command(CLI::App& app);
 // "WxH" with sane limits; throws InputError naming --size.
 void parse_size(const std::string& text, int* width, int* height);
 

@@ -4,6 +4,7 @@ add_executable(gaittrust_unit_tests
   test_io_errors.cpp
   test_roundtrip.cpp
   test_cli.cpp
+  test_metrics.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_unit_tests PRIVATE

@@ -194,7 +194,8 @@ TEST_P(BadArguments, ExitTwoWithOneLine) {
     return p;
   }();
   std::string args = GetParam();
-  for (auto [from, to] : {std::pair<std::string, std::string>{"GOOD", good}, {"BAD", bad}}) {
+  for (auto [from, to] : {std::pair<std::string, std::string>{"GOOD", good}, {"BAD", bad},
+                          {"DATA", GAITTRUST_SOURCE_DIR "/tests/data"}}) {
     for (auto pos = args.find(from); pos != std::string::npos; pos = args.find(from))
       args.replace(pos, from.size(), to);
   }
@@ -228,7 +229,26 @@ INSTANTIATE_TEST_SUITE_P(
         "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:3 --threshold-deg 5 --threads -1",
         "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:100000 --vary "
         "dorsal.amplitude_rad=0:1:100000 --threshold-deg 5",
-        "summary --preset nosuch"));
+        "summary --preset nosuch",
+        "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth DATA/KITTI_00_gt.txt",
+        "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth DATA/freiburg1_xyz-groundtruth.txt --align se2",
+        "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth DATA/freiburg1_xyz-groundtruth.txt --max-dt 1e-8",
+        "ate --estimate GOOD --groundtruth DATA/freiburg1_xyz-groundtruth.txt",
+        "rpe --estimate DATA/freiburg1_xyz-ORB_kf_mono.txt --groundtruth DATA/freiburg1_xyz-groundtruth.txt --delta 32"));
+
+TEST(Cli, AtePrintsTheSpecKeys) {
+  const std::string d = GAITTRUST_SOURCE_DIR "/tests/data/";
+  const Result r = run("ate --estimate " + d + "freiburg1_xyz-rgbdslam.txt --groundtruth " + d +
+                       "freiburg1_xyz-groundtruth.txt --align sim3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\"pairs\":786,\"rmse_m\":0.0133940", 0), 0u) << r.out;
+  for (const char* key : {"\"mean_m\"", "\"median_m\"", "\"max_m\"", "\"scale\":1.00792"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  const Result p = run("rpe --estimate " + d + "KITTI_00_ORB.txt --groundtruth " + d + "KITTI_00_gt.txt");
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(p.out.rfind("{\"pairs\":4540,\"trans_rmse_m\":0.02812", 0), 0u) << p.out;
+}
 
 TEST(Cli, FailedCommandLeavesExistingOutputUntouched) {
   const auto out = scratch() / "keep.json";

@@ -1,0 +1,44 @@
+// `rpe --estimate F --groundtruth F [--delta K] [--align se3|sim3|none]`: JSON on stdout.
+#include <gaittrust/error.hpp>
+#include <gaittrust/metrics.hpp>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/common.hpp"
+
+namespace gaittrust::cli {
+
+void add_rpe_command(CLI::App& app) {
+  struct Options {
+    std::string estimate, groundtruth, align = "se3";
+    long long delta = 1;
+    double max_dt = 0.02;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("rpe", "Relative pose error over associated pairs K apart (JSON)");
+  cmd->add_option("--estimate", opt->estimate, "Estimated trajectory (TUM or KITTI)")->required();
+  cmd->add_option("--groundtruth", opt->groundtruth, "Ground truth (TUM or KITTI)")->required();
+  cmd->add_option("--delta", opt->delta, "Pairs K apart (default 1)");
+  cmd->add_option("--align", opt->align, "se3 (default), sim3 or none");
+  cmd->add_option("--max-dt", opt->max_dt, "Association window in seconds (default 0.02)");
+  cmd->callback([opt] {
+    const Alignment align = parse_alignment(opt->align);
+    check_int_option("--delta", opt->delta, 1, 1000000);
+    check_number_option("--max-dt", opt->max_dt, 1e-9, 1e6);
+    const auto [est, gt] = load_trajectory_pair(opt->estimate, opt->groundtruth);
+    const std::size_t pairs = associate(est, gt, opt->max_dt).size();
+    check_enough_pairs(pairs, align);
+    if (pairs <= static_cast<std::size_t>(opt->delta)) {
+      throw InputError("--delta", "", "expected fewer than the " + std::to_string(pairs) + " associated pairs");
+    }
+    const RpeResult r = relative_pose_error(est, gt, static_cast<int>(opt->delta), align, opt->max_dt);
+    nlohmann::ordered_json j{{"pairs", r.pairs},
+                             {"trans_rmse_m", r.trans_rmse_m},
+                             {"trans_mean_m", r.trans_mean_m},
+                             {"trans_max_m", r.trans_max_m},
+                             {"rot_rmse_deg", r.rot_rmse_deg}};
+    write_output("-", j.dump() + "\n");
+  });
+}
+
+}  // namespace gaittrust::cli
