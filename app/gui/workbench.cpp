@@ -85,9 +85,12 @@ void Workbench::request_open(const std::string& path) {
     open_modal_ = true;
     return;
   }
+  open_reporting(path);
+}
+
+void Workbench::open_reporting(const std::string& path) {
   try {
-    doc.open(path);
-    path_field_ = path;
+    open_now(path);
     status = "opened " + path;
   } catch (const std::exception& e) {
     status = e.what();
@@ -485,13 +488,7 @@ void Workbench::unsaved_changes_modal() {
     if (pending_ == Pending::quit) {
       quit_confirmed_ = true;
     } else if (pending_ == Pending::open) {
-      try {
-        doc.open(pending_path_);
-        path_field_ = pending_path_;
-        status = "opened " + pending_path_;
-      } catch (const std::exception& e) {
-        status = e.what();
-      }
+      open_reporting(pending_path_);
     }
     pending_ = Pending::none;
     ImGui::CloseCurrentPopup();

@@ -80,6 +80,7 @@ class Workbench {
   void unsaved_changes_modal();
   void shortcuts();
   void advance_playback(double dt_s);
+  void open_reporting(const std::string& path);  // open_now, with the outcome in the status bar
   void update_poses();
 
   CurveWorkspace workspace_;

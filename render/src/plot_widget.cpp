@@ -145,46 +145,40 @@ void Plot::line(const std::vector<double>& y, ImU32 color, float thickness, int 
   draw_->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, ImDrawFlags_None, thickness);
 }
 
-bool Plot::drag_hline(const char* id, double* y, ImU32 color, const char* label) {
+bool Plot::drag_line(const char* id, double* value, bool horizontal, ImU32 color) {
   if (!draw_) return false;
-  const ImVec2 p = to_screen(x_.min, *y);
   const float grab = 5.0f;
-  ImGui::SetCursorScreenPos(ImVec2(min_.x, p.y - grab));
-  ImGui::InvisibleButton(id, ImVec2(max_.x - min_.x, 2 * grab));
+  const ImVec2 p = horizontal ? to_screen(x_.min, *value) : to_screen(*value, y_.min);
+  ImGui::SetCursorScreenPos(horizontal ? ImVec2(min_.x, p.y - grab) : ImVec2(p.x - grab, min_.y));
+  ImGui::InvisibleButton(id, horizontal ? ImVec2(max_.x - min_.x, 2 * grab) : ImVec2(2 * grab, max_.y - min_.y));
   const bool active = ImGui::IsItemActive();
   const bool hot = active || ImGui::IsItemHovered();
-  if (hot) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
+  if (hot) ImGui::SetMouseCursor(horizontal ? ImGuiMouseCursor_ResizeNS : ImGuiMouseCursor_ResizeEW);
   bool moved = false;
-  if (active && ImGui::GetIO().MouseDelta.y != 0.0f) {
-    *y = std::clamp(y_from_screen(ImGui::GetIO().MousePos.y), y_.min, y_.max);
+  const ImGuiIO& io = ImGui::GetIO();
+  if (active && (horizontal ? io.MouseDelta.y : io.MouseDelta.x) != 0.0f) {
+    *value = horizontal ? std::clamp(y_from_screen(io.MousePos.y), y_.min, y_.max)
+                        : std::clamp(x_from_screen(io.MousePos.x), x_.min, x_.max);
     moved = true;
   }
   dragging_any_ = dragging_any_ || active;
-  const ImVec2 q = to_screen(x_.min, *y);
-  draw_->AddLine(ImVec2(min_.x, q.y), ImVec2(max_.x, q.y), color, hot ? 3.0f : 2.0f);
-  draw_->AddText(ImVec2(min_.x + 4, q.y - ImGui::GetFontSize() - 1), color, label);
+  const ImVec2 q = horizontal ? to_screen(x_.min, *value) : to_screen(*value, y_.min);
+  const ImVec2 a = horizontal ? ImVec2(min_.x, q.y) : ImVec2(q.x, min_.y);
+  const ImVec2 b = horizontal ? ImVec2(max_.x, q.y) : ImVec2(q.x, max_.y);
+  draw_->AddLine(a, b, color, hot ? 3.0f : 2.0f);
   return moved;
 }
 
-bool Plot::drag_vline(const char* id, double* x, ImU32 color) {
-  if (!draw_) return false;
-  const ImVec2 p = to_screen(*x, y_.min);
-  const float grab = 5.0f;
-  ImGui::SetCursorScreenPos(ImVec2(p.x - grab, min_.y));
-  ImGui::InvisibleButton(id, ImVec2(2 * grab, max_.y - min_.y));
-  const bool active = ImGui::IsItemActive();
-  const bool hot = active || ImGui::IsItemHovered();
-  if (hot) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
-  bool moved = false;
-  if (active && ImGui::GetIO().MouseDelta.x != 0.0f) {
-    *x = std::clamp(x_from_screen(ImGui::GetIO().MousePos.x), x_.min, x_.max);
-    moved = true;
+bool Plot::drag_hline(const char* id, double* y, ImU32 color, const char* label) {
+  const bool moved = drag_line(id, y, true, color);
+  if (draw_) {
+    const ImVec2 q = to_screen(x_.min, *y);
+    draw_->AddText(ImVec2(min_.x + 4, q.y - ImGui::GetFontSize() - 1), color, label);
   }
-  dragging_any_ = dragging_any_ || active;
-  const ImVec2 q = to_screen(*x, y_.min);
-  draw_->AddLine(ImVec2(q.x, min_.y), ImVec2(q.x, max_.y), color, hot ? 3.0f : 2.0f);
   return moved;
 }
+
+bool Plot::drag_vline(const char* id, double* x, ImU32 color) { return drag_line(id, x, false, color); }
 
 void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
   if (!draw_) return;

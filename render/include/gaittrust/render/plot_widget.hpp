@@ -40,6 +40,8 @@ class Plot {
   double y_from_screen(float sy, int axis = 0) const;
 
  private:
+  bool drag_line(const char* id, double* value, bool horizontal, ImU32 color);
+
   ImDrawList* draw_ = nullptr;
   ImVec2 outer_min_, outer_max_, min_, max_;  // whole widget and the plotting area
   PlotAxis x_, y_, y2_;
