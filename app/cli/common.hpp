@@ -52,6 +52,7 @@ void add_summary_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_ate_command(CLI::App& app);
 void add_rpe_command(CLI::App& app);
+void add_graph_command(CLI::App& app);
 // "WxH" with sane limits; throws InputError naming --size.
 void parse_size(const std::string& text, int* width, int* height);
 

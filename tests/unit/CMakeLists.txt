@@ -5,6 +5,7 @@ add_executable(gaittrust_unit_tests
   test_roundtrip.cpp
   test_cli.cpp
   test_metrics.cpp
+  test_pose_graph.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_unit_tests PRIVATE
