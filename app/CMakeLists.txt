@@ -16,6 +16,7 @@ add_executable(gaittrust
   cli/cmd_ate.cpp
   cli/cmd_rpe.cpp
   cli/cmd_graph.cpp
+  cli/cmd_replay.cpp
 )
 target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render nlohmann_json::nlohmann_json gaittrust_warnings)

@@ -15,5 +15,6 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_ate_command(app);
   gaittrust::cli::add_rpe_command(app);
   gaittrust::cli::add_graph_command(app);
+  gaittrust::cli::add_replay_command(app);
   return gaittrust::cli::run_with_exit_codes(app, "gaittrust", [&] { app.parse(argc, argv); });
 }

@@ -23,6 +23,7 @@ add_library(gaittrust_core
   src/io/trajectory_file.cpp
   src/pose_graph.cpp
   src/io/g2o_file.cpp
+  src/gating.cpp
   src/io/atomic_file.cpp
   src/io/number_format.cpp
   src/io/json_reader.cpp

@@ -13,7 +13,8 @@ void add_ate_command(CLI::App& app) {
     double max_dt = 0.02;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("ate", "Absolute trajectory error after association and alignment (JSON)");
+  auto* cmd =
+      app.add_subcommand("ate", "Absolute trajectory error after association and alignment (JSON)");
   cmd->add_option("--estimate", opt->estimate, "Estimated trajectory (TUM or KITTI)")->required();
   cmd->add_option("--groundtruth", opt->groundtruth, "Ground truth (TUM or KITTI)")->required();
   cmd->add_option("--align", opt->align, "se3 (default), sim3 or none");
@@ -24,8 +25,8 @@ void add_ate_command(CLI::App& app) {
     const auto [est, gt] = load_trajectory_pair(opt->estimate, opt->groundtruth);
     check_enough_pairs(associate(est, gt, opt->max_dt).size(), align);
     const AteResult r = absolute_trajectory_error(est, gt, align, opt->max_dt);
-    nlohmann::ordered_json j{{"pairs", r.pairs},   {"rmse_m", r.rmse_m}, {"mean_m", r.mean_m},
-                             {"median_m", r.median_m}, {"max_m", r.max_m}, {"scale", r.scale}};
+    nlohmann::ordered_json j{{"pairs", r.pairs},       {"rmse_m", r.rmse_m}, {"mean_m", r.mean_m},
+                             {"median_m", r.median_m}, {"max_m", r.max_m},   {"scale", r.scale}};
     write_output("-", j.dump() + "\n");
   });
 }

@@ -42,7 +42,9 @@ std::map<long long, double> read_stamps(const std::string& path) {
     long long id = 0;
     double t = 0;
     std::string extra;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    if (line.find_first_not_of(" \t\r") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
+      continue;
     if (!(ls >> id >> t) || (ls >> extra) || !std::isfinite(t)) {
       if (n == 1 && line.find("id") != std::string::npos) continue;  // a header
       throw InputError(path, "line " + std::to_string(n), "expected 'id timestamp_s'");
@@ -58,13 +60,18 @@ void add_graph_command(CLI::App& app) {
   auto* graph = app.add_subcommand("graph", "Pose graphs (g2o): info, convert");
   graph->require_subcommand(1);
   auto file = std::make_shared<std::string>();
-  auto* info = graph->add_subcommand("info", "JSON: dimension, vertices, edges, sequential and loop edges, fixed, ignored tags");
+  auto* info = graph->add_subcommand(
+      "info", "JSON: dimension, vertices, edges, sequential and loop edges, fixed, ignored tags");
   info->add_option("F", *file, "g2o file")->required();
   info->callback([file] {
     const GraphInfo i = graph_info(io::read_g2o_file(*file));
-    nlohmann::ordered_json j{{"dimension", i.dimension}, {"vertices", i.vertices}, {"edges", i.edges},
-                             {"sequential_edges", i.sequential_edges}, {"loop_edges", i.loop_edges},
-                             {"fixed", i.fixed}, {"ignored_tags", nlohmann::ordered_json::object()}};
+    nlohmann::ordered_json j{{"dimension", i.dimension},
+                             {"vertices", i.vertices},
+                             {"edges", i.edges},
+                             {"sequential_edges", i.sequential_edges},
+                             {"loop_edges", i.loop_edges},
+                             {"fixed", i.fixed},
+                             {"ignored_tags", nlohmann::ordered_json::object()}};
     for (const auto& [tag, n] : i.ignored_tags) j["ignored_tags"][tag] = n;
     write_output("-", j.dump() + "\n");
   });
@@ -73,35 +80,44 @@ void add_graph_command(CLI::App& app) {
     std::string in, out, stamps;
   };
   auto c = std::make_shared<Convert>();
-  auto* convert = graph->add_subcommand("convert", "g2o vertices to a TUM trajectory, or a trajectory to g2o");
+  auto* convert =
+      graph->add_subcommand("convert", "g2o vertices to a TUM trajectory, or a trajectory to g2o");
   convert->add_option("F", c->in, "g2o file or TUM/KITTI trajectory")->required();
   convert->add_option("--out", c->out, "Output file (default: standard output)");
-  convert->add_option("--stamps", c->stamps, "Vertex times: 'id timestamp_s' lines (default: the id)");
+  convert->add_option("--stamps", c->stamps,
+                      "Vertex times: 'id timestamp_s' lines (default: the id)");
   convert->callback([c] {
     const std::string text = io::read_text_file(c->in);
     if (is_g2o(text)) {
       const PoseGraph g = io::parse_g2o(text, c->in);
-      const auto stamps = c->stamps.empty() ? std::map<long long, double>{} : read_stamps(c->stamps);
+      const auto stamps =
+          c->stamps.empty() ? std::map<long long, double>{} : read_stamps(c->stamps);
       Trajectory t;
       for (const auto& v : g.vertices) {
         StampedPose p;
         if (!stamps.empty()) {
           const auto it = stamps.find(v.id);
-          if (it == stamps.end()) throw InputError(c->stamps, "", "expected a time for vertex " + std::to_string(v.id));
+          if (it == stamps.end())
+            throw InputError(c->stamps, "", "expected a time for vertex " + std::to_string(v.id));
           p.timestamp_s = it->second;
         } else {
           p.timestamp_s = static_cast<double>(v.id);
         }
         if (g.dimension == 3) {
           p.position = Eigen::Vector3d(v.estimate[0], v.estimate[1], v.estimate[2]);
-          p.orientation = Eigen::Quaterniond(v.estimate[6], v.estimate[3], v.estimate[4], v.estimate[5]).normalized();
+          p.orientation =
+              Eigen::Quaterniond(v.estimate[6], v.estimate[3], v.estimate[4], v.estimate[5])
+                  .normalized();
         } else {
           p.position = Eigen::Vector3d(v.estimate[0], v.estimate[1], 0.0);
-          p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(v.estimate[2], Eigen::Vector3d::UnitZ()));
+          p.orientation =
+              Eigen::Quaterniond(Eigen::AngleAxisd(v.estimate[2], Eigen::Vector3d::UnitZ()));
         }
         t.poses.push_back(p);
       }
-      std::sort(t.poses.begin(), t.poses.end(), [](const StampedPose& a, const StampedPose& b) { return a.timestamp_s < b.timestamp_s; });
+      std::sort(t.poses.begin(), t.poses.end(), [](const StampedPose& a, const StampedPose& b) {
+        return a.timestamp_s < b.timestamp_s;
+      });
       write_output(c->out, io::format_tum(t));
       return;
     }
@@ -114,13 +130,18 @@ void add_graph_command(CLI::App& app) {
       const auto& p = t.poses[i];
       const auto& q = p.orientation;
       g.order.emplace_back('v', g.vertices.size());
-      g.vertices.push_back({static_cast<long long>(i), {p.position.x(), p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w()}});
+      g.vertices.push_back(
+          {static_cast<long long>(i),
+           {p.position.x(), p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w()}});
     }
     for (std::size_t i = 0; i + 1 < t.poses.size(); ++i) {
       const Eigen::Isometry3d d = t.poses[i].isometry().inverse() * t.poses[i + 1].isometry();
       const Eigen::Quaterniond q(d.linear());
-      GraphEdge e{static_cast<long long>(i), static_cast<long long>(i + 1),
-                  {d.translation().x(), d.translation().y(), d.translation().z(), q.x(), q.y(), q.z(), q.w()}, {}};
+      GraphEdge e{static_cast<long long>(i),
+                  static_cast<long long>(i + 1),
+                  {d.translation().x(), d.translation().y(), d.translation().z(), q.x(), q.y(),
+                   q.z(), q.w()},
+                  {}};
       for (int r = 0; r < 6; ++r) {
         for (int col = r; col < 6; ++col) e.information.push_back(r == col ? 1.0 : 0.0);
       }

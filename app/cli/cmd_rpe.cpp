@@ -29,9 +29,11 @@ void add_rpe_command(CLI::App& app) {
     const std::size_t pairs = associate(est, gt, opt->max_dt).size();
     check_enough_pairs(pairs, align);
     if (pairs <= static_cast<std::size_t>(opt->delta)) {
-      throw InputError("--delta", "", "expected fewer than the " + std::to_string(pairs) + " associated pairs");
+      throw InputError("--delta", "",
+                       "expected fewer than the " + std::to_string(pairs) + " associated pairs");
     }
-    const RpeResult r = relative_pose_error(est, gt, static_cast<int>(opt->delta), align, opt->max_dt);
+    const RpeResult r =
+        relative_pose_error(est, gt, static_cast<int>(opt->delta), align, opt->max_dt);
     nlohmann::ordered_json j{{"pairs", r.pairs},
                              {"trans_rmse_m", r.trans_rmse_m},
                              {"trans_mean_m", r.trans_mean_m},

@@ -6,8 +6,8 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/io/trajectory_file.hpp>
 
 namespace gaittrust::cli {
 
@@ -50,15 +50,17 @@ Alignment parse_alignment(const std::string& name) {
   throw InputError("--align", "", "expected se3, sim3 or none, got '" + name + "'");
 }
 
-std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estimate, const std::string& groundtruth) {
+std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estimate,
+                                                       const std::string& groundtruth) {
   Trajectory est = io::read_trajectory_file(estimate);
   Trajectory gt = io::read_trajectory_file(groundtruth);
   for (const auto* t : {&est, &gt}) {
     for (const auto& w : t->warnings) std::fprintf(stderr, "gaittrust: warning: %s\n", w.c_str());
   }
   if (est.stamped != gt.stamped) {
-    throw InputError(est.stamped ? groundtruth : estimate, "",
-                     "expected both files in TUM format or both KITTI (KITTI files are associated by index)");
+    throw InputError(
+        est.stamped ? groundtruth : estimate, "",
+        "expected both files in TUM format or both KITTI (KITTI files are associated by index)");
   }
   return {std::move(est), std::move(gt)};
 }
@@ -66,9 +68,9 @@ std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estima
 void check_enough_pairs(std::size_t pairs, Alignment alignment) {
   const std::size_t need = alignment == Alignment::none ? 1 : 3;
   if (pairs < need) {
-    throw InputError("--estimate", "", "expected at least " + std::to_string(need) +
-                                           " associated pose pairs, got " + std::to_string(pairs) +
-                                           " (check the time stamps and --max-dt)");
+    throw InputError("--estimate", "",
+                     "expected at least " + std::to_string(need) + " associated pose pairs, got " +
+                         std::to_string(pairs) + " (check the time stamps and --max-dt)");
   }
 }
 

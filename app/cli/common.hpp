@@ -39,7 +39,8 @@ int run_with_exit_codes(CLI::App& app, const char* program, const std::function<
 // "se3", "sim3" or "none" (throws InputError naming --align).
 Alignment parse_alignment(const std::string& name);
 // Reads both files; two files must both be TUM or both KITTI. Warnings go to stderr.
-std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estimate, const std::string& groundtruth);
+std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estimate,
+                                                       const std::string& groundtruth);
 // Alignment needs at least 3 associated pairs, any metric at least 1.
 void check_enough_pairs(std::size_t pairs, Alignment alignment);
 
@@ -53,6 +54,7 @@ void add_render_command(CLI::App& app);
 void add_ate_command(CLI::App& app);
 void add_rpe_command(CLI::App& app);
 void add_graph_command(CLI::App& app);
+void add_replay_command(CLI::App& app);
 // "WxH" with sane limits; throws InputError naming --size.
 void parse_size(const std::string& text, int* width, int* height);
 

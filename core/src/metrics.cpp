@@ -14,11 +14,12 @@ Eigen::Isometry3d StampedPose::isometry() const {
   return t;
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> associate(const Trajectory& est, const Trajectory& gt,
-                                                           double max_dt_s) {
+std::vector<std::pair<std::size_t, std::size_t>> associate(const Trajectory& est,
+                                                           const Trajectory& gt, double max_dt_s) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   if (!est.stamped && !gt.stamped) {
-    for (std::size_t i = 0; i < std::min(est.poses.size(), gt.poses.size()); ++i) pairs.emplace_back(i, i);
+    for (std::size_t i = 0; i < std::min(est.poses.size(), gt.poses.size()); ++i)
+      pairs.emplace_back(i, i);
     return pairs;
   }
   // Candidates within the window: both trajectories are sorted by time, so a sliding window.
@@ -82,7 +83,8 @@ Similarity umeyama(const std::vector<Eigen::Vector3d>& from, const std::vector<E
 namespace {
 
 Similarity align(const Trajectory& est, const Trajectory& gt,
-                 const std::vector<std::pair<std::size_t, std::size_t>>& pairs, Alignment alignment) {
+                 const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                 Alignment alignment) {
   if (alignment == Alignment::none) return {};
   std::vector<Eigen::Vector3d> from, to;
   for (const auto& [e, g] : pairs) {
@@ -101,8 +103,8 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt, Alignment alignment,
-                                    double max_dt_s) {
+AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
+                                    Alignment alignment, double max_dt_s) {
   const auto pairs = associate(est, gt, max_dt_s);
   AteResult r;
   r.pairs = pairs.size();
@@ -124,8 +126,8 @@ AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
   return r;
 }
 
-RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int delta, Alignment alignment,
-                              double max_dt_s) {
+RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int delta,
+                              Alignment alignment, double max_dt_s) {
   const auto pairs = associate(est, gt, max_dt_s);
   RpeResult r;
   if (delta < 1 || pairs.size() <= static_cast<std::size_t>(delta)) return r;

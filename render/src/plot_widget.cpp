@@ -150,10 +150,12 @@ bool Plot::drag_line(const char* id, double* value, bool horizontal, ImU32 color
   const float grab = 5.0f;
   const ImVec2 p = horizontal ? to_screen(x_.min, *value) : to_screen(*value, y_.min);
   ImGui::SetCursorScreenPos(horizontal ? ImVec2(min_.x, p.y - grab) : ImVec2(p.x - grab, min_.y));
-  ImGui::InvisibleButton(id, horizontal ? ImVec2(max_.x - min_.x, 2 * grab) : ImVec2(2 * grab, max_.y - min_.y));
+  ImGui::InvisibleButton(
+      id, horizontal ? ImVec2(max_.x - min_.x, 2 * grab) : ImVec2(2 * grab, max_.y - min_.y));
   const bool active = ImGui::IsItemActive();
   const bool hot = active || ImGui::IsItemHovered();
-  if (hot) ImGui::SetMouseCursor(horizontal ? ImGuiMouseCursor_ResizeNS : ImGuiMouseCursor_ResizeEW);
+  if (hot)
+    ImGui::SetMouseCursor(horizontal ? ImGuiMouseCursor_ResizeNS : ImGuiMouseCursor_ResizeEW);
   bool moved = false;
   const ImGuiIO& io = ImGui::GetIO();
   if (active && (horizontal ? io.MouseDelta.y : io.MouseDelta.x) != 0.0f) {
@@ -178,7 +180,9 @@ bool Plot::drag_hline(const char* id, double* y, ImU32 color, const char* label)
   return moved;
 }
 
-bool Plot::drag_vline(const char* id, double* x, ImU32 color) { return drag_line(id, x, false, color); }
+bool Plot::drag_vline(const char* id, double* x, ImU32 color) {
+  return drag_line(id, x, false, color);
+}
 
 void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
   if (!draw_) return;

@@ -10,7 +10,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const gaittrust::Trajectory t = gaittrust::io::parse_trajectory(text, "fuzz");
-    if (t.stamped && gaittrust::io::parse_trajectory(gaittrust::io::format_tum(t), "fuzz").poses.size() != t.poses.size()) {
+    if (t.stamped &&
+        gaittrust::io::parse_trajectory(gaittrust::io::format_tum(t), "fuzz").poses.size() !=
+            t.poses.size()) {
       std::abort();
     }
   } catch (const gaittrust::InputError&) {

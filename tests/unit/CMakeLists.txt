@@ -6,6 +6,7 @@ add_executable(gaittrust_unit_tests
   test_cli.cpp
   test_metrics.cpp
   test_pose_graph.cpp
+  test_gating.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_unit_tests PRIVATE

@@ -9,6 +9,7 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <gaittrust/trust.hpp>
 #include <random>
 #include <sstream>
 
@@ -194,7 +195,8 @@ TEST_P(BadArguments, ExitTwoWithOneLine) {
     return p;
   }();
   std::string args = GetParam();
-  for (auto [from, to] : {std::pair<std::string, std::string>{"GOOD", good}, {"BAD", bad},
+  for (auto [from, to] : {std::pair<std::string, std::string>{"GOOD", good},
+                          {"BAD", bad},
                           {"DATA", GAITTRUST_SOURCE_DIR "/tests/data"}}) {
     for (auto pos = args.find(from); pos != std::string::npos; pos = args.find(from))
       args.replace(pos, from.size(), to);
@@ -231,10 +233,13 @@ INSTANTIATE_TEST_SUITE_P(
         "dorsal.amplitude_rad=0:1:100000 --threshold-deg 5",
         "summary --preset nosuch",
         "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth DATA/KITTI_00_gt.txt",
-        "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth DATA/freiburg1_xyz-groundtruth.txt --align se2",
-        "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth DATA/freiburg1_xyz-groundtruth.txt --max-dt 1e-8",
+        "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth "
+        "DATA/freiburg1_xyz-groundtruth.txt --align se2",
+        "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth "
+        "DATA/freiburg1_xyz-groundtruth.txt --max-dt 1e-8",
         "ate --estimate GOOD --groundtruth DATA/freiburg1_xyz-groundtruth.txt",
-        "rpe --estimate DATA/freiburg1_xyz-ORB_kf_mono.txt --groundtruth DATA/freiburg1_xyz-groundtruth.txt --delta 32"));
+        "rpe --estimate DATA/freiburg1_xyz-ORB_kf_mono.txt --groundtruth "
+        "DATA/freiburg1_xyz-groundtruth.txt --delta 32"));
 
 TEST(Cli, AtePrintsTheSpecKeys) {
   const std::string d = GAITTRUST_SOURCE_DIR "/tests/data/";
@@ -245,7 +250,8 @@ TEST(Cli, AtePrintsTheSpecKeys) {
   for (const char* key : {"\"mean_m\"", "\"median_m\"", "\"max_m\"", "\"scale\":1.00792"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
-  const Result p = run("rpe --estimate " + d + "KITTI_00_ORB.txt --groundtruth " + d + "KITTI_00_gt.txt");
+  const Result p =
+      run("rpe --estimate " + d + "KITTI_00_ORB.txt --groundtruth " + d + "KITTI_00_gt.txt");
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_EQ(p.out.rfind("{\"pairs\":4540,\"trans_rmse_m\":0.02812", 0), 0u) << p.out;
 }
@@ -265,4 +271,32 @@ TEST(Cli, FailedCommandLeavesExistingOutputUntouched) {
   for (const auto& e : fs::directory_iterator(scratch())) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
   }
+}
+
+TEST(Cli, ReplayDropsUntrustedPosesAndReports) {
+  // Constructed by hand: 10 poses at t = 0 .. 0.9 s, one gait cycle per second, t0 = -0.05, so pose
+  // i has phase 0.05 + i / 10; the table trusts [0.2, 0.5): poses 2, 3, 4 stay.
+  const auto traj = scratch() / "ten.tum";
+  {
+    std::ofstream out(traj);
+    for (int i = 0; i < 10; ++i) out << i / 10.0 << " " << i << " 0 0 0 0 0 1\n";
+  }
+  TrustTable table;
+  table.gait = "sidewind";
+  table.intervals = {{0.2, 0.5, 1.0}};
+  const auto trust = (scratch() / "t.trust.json").string();
+  io::write_trust_file(trust, table, io::TrustFileFormat::json);
+  Gait g = *find_preset("sidewind");
+  g.temporal_freq_rad_s = 2 * std::numbers::pi;
+  const std::string gait = write_gait(g, "replay.gait.json");
+  const auto kept = scratch() / "kept.tum";
+  const Result r =
+      run("replay --trajectory '" + traj.string() + "' --gait '" + gait + "' --t0 -0.05 --trust '" +
+          trust + "' --filtered-out '" + kept.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"after\": {\n    \"vertices\": 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"dropped\": 7"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(kept),
+            "# timestamp tx ty tz qx qy qz qw\n0.2 2 0 0 0 0 0 1\n0.3 3 0 0 0 0 0 1\n0.4 4 0 0 0 0 "
+            "0 1\n");
 }

@@ -12,7 +12,9 @@ using namespace gaittrust;
 
 namespace {
 
-Trajectory data(const std::string& name) { return io::read_trajectory_file(GAITTRUST_SOURCE_DIR "/tests/data/" + name); }
+Trajectory data(const std::string& name) {
+  return io::read_trajectory_file(GAITTRUST_SOURCE_DIR "/tests/data/" + name);
+}
 
 struct Reference {
   const char* estimate;
@@ -22,12 +24,12 @@ struct Reference {
 };
 
 const Reference kReferences[] = {
-    {"freiburg1_xyz-rgbdslam.txt", "freiburg1_xyz-groundtruth.txt", 786, 0.013473, 0.012029, 0.011176, 0.034727,
-     0.013394, 1.007924, 0.005759},
-    {"freiburg1_xyz-ORB_kf_mono.txt", "freiburg1_xyz-groundtruth.txt", 32, 0.024302, 0.022598, 0.021091, 0.042735,
-     0.009755, 1.105622, 0.025266},
-    {"KITTI_00_ORB.txt", "KITTI_00_gt.txt", 4541, 1.303450, 1.156997, 1.065625, 3.587949, 0.937709, 1.004698,
-     0.028120},
+    {"freiburg1_xyz-rgbdslam.txt", "freiburg1_xyz-groundtruth.txt", 786, 0.013473, 0.012029,
+     0.011176, 0.034727, 0.013394, 1.007924, 0.005759},
+    {"freiburg1_xyz-ORB_kf_mono.txt", "freiburg1_xyz-groundtruth.txt", 32, 0.024302, 0.022598,
+     0.021091, 0.042735, 0.009755, 1.105622, 0.025266},
+    {"KITTI_00_ORB.txt", "KITTI_00_gt.txt", 4541, 1.303450, 1.156997, 1.065625, 3.587949, 0.937709,
+     1.004698, 0.028120},
 };
 
 }  // namespace
@@ -80,7 +82,8 @@ TEST(Umeyama, RecoversAKnownSimilarity) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   Similarity truth;
-  truth.rotation = Eigen::AngleAxisd(1.1, Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+  truth.rotation = Eigen::AngleAxisd(1.1, Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized())
+                       .toRotationMatrix();
   truth.translation = Eigen::Vector3d(3, -2, 0.5);
   truth.scale = 2.5;
   std::vector<Eigen::Vector3d> from, to;
@@ -101,7 +104,8 @@ TEST(Umeyama, RecoversAKnownSimilarity) {
 TEST(Metrics, RigidlyMovedCopyHasZeroErrorAfterAlignment) {
   Trajectory gt = data("freiburg1_xyz-groundtruth.txt");
   Trajectory est = gt;
-  const Eigen::Isometry3d m = Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d m =
+      Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
   for (auto& p : est.poses) {
     const Eigen::Isometry3d q = m * p.isometry();
     p.position = q.translation();
@@ -146,7 +150,8 @@ TEST(TrajectoryErrors, NameFileAndLine) {
 }
 
 TEST(TrajectoryErrors, RepeatedStampKeepsLastRowAndWarns) {
-  const Trajectory t = io::parse_trajectory("1 0 0 0 0 0 0 1\n1 5 0 0 0 0 0 1\n2 0 0 0 0 0 0 1\n", "r.txt");
+  const Trajectory t =
+      io::parse_trajectory("1 0 0 0 0 0 0 1\n1 5 0 0 0 0 0 1\n2 0 0 0 0 0 0 1\n", "r.txt");
   ASSERT_EQ(t.poses.size(), 2u);
   EXPECT_EQ(t.poses[0].position.x(), 5.0);
   ASSERT_EQ(t.warnings.size(), 1u);

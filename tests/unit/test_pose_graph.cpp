@@ -1,5 +1,5 @@
-// g2o pose graphs: counts on every shipped graph (against a plain scan in the test), write-then-read
-// identity with unknown tags and FIX, and bad input naming the file and line.
+// g2o pose graphs: counts on every shipped graph (against a plain scan in the test),
+// write-then-read identity with unknown tags and FIX, and bad input naming the file and line.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -46,10 +46,11 @@ TEST(PoseGraph, InfoCountsEveryShippedGraph) {
     long long vertices, edges;
   };
   // Sizes from shared/data/README.md and the source repositories.
-  for (const Expected& e : {Expected{"sphere2500.g2o", 3, 2500, 4949}, Expected{"intel.g2o", 2, 1728, 2512},
-                            Expected{"MIT.g2o", 2, 808, 827}, Expected{"tinyGrid3D.g2o", 3, 9, 11},
-                            Expected{"smallGrid3D.g2o", 3, 125, 297}, Expected{"pose3example.txt", 3, 5, 6},
-                            Expected{"pose2example.txt", 2, 11, 12}}) {
+  for (const Expected& e :
+       {Expected{"sphere2500.g2o", 3, 2500, 4949}, Expected{"intel.g2o", 2, 1728, 2512},
+        Expected{"MIT.g2o", 2, 808, 827}, Expected{"tinyGrid3D.g2o", 3, 9, 11},
+        Expected{"smallGrid3D.g2o", 3, 125, 297}, Expected{"pose3example.txt", 3, 5, 6},
+        Expected{"pose2example.txt", 2, 11, 12}}) {
     const GraphInfo i = graph_info(io::read_g2o_file(kData + e.file));
     const Scan s = scan(kData + e.file);
     EXPECT_EQ(i.dimension, e.dimension) << e.file;
@@ -64,7 +65,8 @@ TEST(PoseGraph, InfoCountsEveryShippedGraph) {
 }
 
 TEST(PoseGraph, WriteThenReadIsIdentical) {
-  for (const char* f : {"sphere2500.g2o", "intel.g2o", "MIT.g2o", "pose3example.txt", "pose2example.txt"}) {
+  for (const char* f :
+       {"sphere2500.g2o", "intel.g2o", "MIT.g2o", "pose3example.txt", "pose2example.txt"}) {
     const PoseGraph g = io::read_g2o_file(kData + f);
     const std::string text = io::format_g2o(g);
     const PoseGraph back = io::parse_g2o(text, "mem");
@@ -80,7 +82,8 @@ TEST(PoseGraph, WriteThenReadIsIdentical) {
 
 TEST(PoseGraph, UnknownTagsAndFixAreKeptAndReported) {
   const std::string text =
-      "VERTEX_SE2 0 0 0 0\nFIX 0\nPARAMS_FOO 1 2 3\nVERTEX_SE2 1 1 0 0.1\nEDGE_SE2 0 1 1 0 0.1 1 0 0 1 0 1\n"
+      "VERTEX_SE2 0 0 0 0\nFIX 0\nPARAMS_FOO 1 2 3\nVERTEX_SE2 1 1 0 0.1\nEDGE_SE2 0 1 1 0 0.1 1 0 "
+      "0 1 0 1\n"
       "VERTEX_XY 7 1 2\nPARAMS_FOO 4\n";
   const PoseGraph g = io::parse_g2o(text, "t.g2o");
   const GraphInfo i = graph_info(g);
@@ -103,7 +106,10 @@ TEST(PoseGraph, RewriteIsStableWithCarriageReturnsAndComments) {
 }
 
 TEST(PoseGraph, EdgesOnlyGraphCountsTheVerticesItsEdgesName) {
-  const PoseGraph g = io::parse_g2o("EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\nEDGE_SE2 1 2 1 0 0 1 0 0 1 0 1\nEDGE_SE2 0 2 2 0 0 1 0 0 1 0 1\n", "e.g2o");
+  const PoseGraph g = io::parse_g2o(
+      "EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\nEDGE_SE2 1 2 1 0 0 1 0 0 1 0 1\nEDGE_SE2 0 2 2 0 0 1 0 0 1 "
+      "0 1\n",
+      "e.g2o");
   const GraphInfo i = graph_info(g);
   EXPECT_EQ(i.vertices, 3);
   EXPECT_EQ(i.sequential_edges, 2);

@@ -20,7 +20,9 @@ struct Similarity {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   double scale = 1.0;
-  Eigen::Vector3d apply(const Eigen::Vector3d& p) const { return scale * (rotation * p) + translation; }
+  Eigen::Vector3d apply(const Eigen::Vector3d& p) const {
+    return scale * (rotation * p) + translation;
+  }
 };
 
 // Umeyama (1991): the similarity (or rigid motion, without scale) taking `from` onto `to`

@@ -1,7 +1,8 @@
 #pragma once
 // A g2o pose graph (formats.md): 3D (VERTEX_SE3:QUAT, EDGE_SE3:QUAT with 21 upper-triangular
 // information entries) or 2D (VERTEX_SE2, EDGE_SE2 with 6), FIX lines, and any other line kept
-// verbatim (its tag counted as ignored), all in file order so that a rewrite keeps the file's shape.
+// verbatim (its tag counted as ignored), all in file order so that a rewrite keeps the file's
+// shape.
 #include <map>
 #include <string>
 #include <vector>
@@ -24,7 +25,7 @@ struct PoseGraph {
   std::vector<GraphVertex> vertices;
   std::vector<GraphEdge> edges;
   std::vector<long long> fixed;
-  std::vector<std::string> other_lines;         // lines with other tags, verbatim
+  std::vector<std::string> other_lines;  // lines with other tags, verbatim
   std::map<std::string, long long> ignored_tags;
   // File order: which list each line went to ('v', 'e', 'f', 'o') and its index there.
   std::vector<std::pair<char, std::size_t>> order;

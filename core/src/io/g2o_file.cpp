@@ -51,7 +51,8 @@ struct LineReader {
     return out;
   }
   void unit_quaternion(std::vector<double>& v, std::size_t at) const {
-    const double n = std::sqrt(v[at] * v[at] + v[at + 1] * v[at + 1] + v[at + 2] * v[at + 2] + v[at + 3] * v[at + 3]);
+    const double n = std::sqrt(v[at] * v[at] + v[at + 1] * v[at + 1] + v[at + 2] * v[at + 2] +
+                               v[at + 3] * v[at + 3]);
     if (n < 1e-12) fail("expected a non-zero quaternion");
   }
 };
@@ -65,7 +66,8 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
   std::size_t pos = 0, line_no = 0;
   while (pos <= text.size()) {
     const auto end = text.find('\n', pos);
-    const std::string_view line = text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
+    const std::string_view line =
+        text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
     pos = end == std::string_view::npos ? text.size() + 1 : end + 1;
     ++line_no;
     const auto t = tokens_of(line);
@@ -74,7 +76,8 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
     // rewrite reads back to the same text); only tags are reported as ignored.
     auto keep_line = [&] {
       std::string kept(line);
-      while (!kept.empty() && (kept.back() == '\r' || kept.back() == ' ' || kept.back() == '\t')) kept.pop_back();
+      while (!kept.empty() && (kept.back() == '\r' || kept.back() == ' ' || kept.back() == '\t'))
+        kept.pop_back();
       g.order.emplace_back('o', g.other_lines.size());
       g.other_lines.push_back(std::move(kept));
     };
@@ -85,11 +88,14 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
     const LineReader r{source, line_no};
     const std::string tag(t[0]);
     auto set_dimension = [&](int d) {
-      if (g.dimension != 0 && g.dimension != d) r.fail("expected only " + std::to_string(g.dimension) + "D elements, got " + tag);
+      if (g.dimension != 0 && g.dimension != d)
+        r.fail("expected only " + std::to_string(g.dimension) + "D elements, got " + tag);
       g.dimension = d;
     };
     auto need = [&](std::size_t n) {
-      if (t.size() != n) r.fail("expected " + std::to_string(n - 1) + " values after " + tag + ", got " + std::to_string(t.size() - 1));
+      if (t.size() != n)
+        r.fail("expected " + std::to_string(n - 1) + " values after " + tag + ", got " +
+               std::to_string(t.size() - 1));
     };
     if (tag == "VERTEX_SE3:QUAT" || tag == "VERTEX_SE2") {
       const bool three = tag == "VERTEX_SE3:QUAT";
@@ -97,7 +103,8 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
       need(three ? 9 : 5);
       GraphVertex v{r.id(t[1]), r.numbers(t, 2)};
       if (three) r.unit_quaternion(v.estimate, 3);
-      if (!vertex_ids.insert(v.id).second) r.fail("expected each vertex id once, got " + std::to_string(v.id) + " again");
+      if (!vertex_ids.insert(v.id).second)
+        r.fail("expected each vertex id once, got " + std::to_string(v.id) + " again");
       g.order.emplace_back('v', g.vertices.size());
       g.vertices.push_back(std::move(v));
     } else if (tag == "EDGE_SE3:QUAT" || tag == "EDGE_SE2") {
@@ -126,14 +133,17 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
       keep_line();
     }
   }
-  if (g.vertices.empty() && g.edges.empty()) throw InputError(source, "line 1", "expected g2o VERTEX or EDGE lines, got none");
+  if (g.vertices.empty() && g.edges.empty())
+    throw InputError(source, "line 1", "expected g2o VERTEX or EDGE lines, got none");
   // A graph that defines vertices must define every vertex its edges name.
   if (!g.vertices.empty()) {
     for (const auto& [index, line] : edge_lines) {
       const GraphEdge& e = g.edges[index];
       for (long long id : {e.from, e.to}) {
         if (!vertex_ids.count(id)) {
-          throw InputError(source, "line " + std::to_string(line), "expected an edge between defined vertices, got vertex " + std::to_string(id));
+          throw InputError(
+              source, "line " + std::to_string(line),
+              "expected an edge between defined vertices, got vertex " + std::to_string(id));
         }
       }
     }
@@ -141,7 +151,9 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
   return g;
 }
 
-PoseGraph read_g2o_file(const std::string& path) { return parse_g2o(read_text_file(path), path); }
+PoseGraph read_g2o_file(const std::string& path) {
+  return parse_g2o(read_text_file(path), path);
+}
 
 std::string format_g2o(const PoseGraph& g) {
   std::string out;
@@ -170,7 +182,9 @@ std::string format_g2o(const PoseGraph& g) {
         out += "FIX ";
         out += std::to_string(g.fixed[i]);
         break;
-      default: out += g.other_lines[i]; break;
+      default:
+        out += g.other_lines[i];
+        break;
     }
     out += '\n';
   }

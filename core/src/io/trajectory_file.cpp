@@ -10,19 +10,25 @@ namespace gaittrust::io {
 namespace {
 
 // Splits a line into numbers; throws naming the line on anything that is not a finite number.
-std::vector<double> numbers_of(std::string_view line, const std::string& source, std::size_t line_no) {
+std::vector<double> numbers_of(std::string_view line, const std::string& source,
+                               std::size_t line_no) {
   std::vector<double> out;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ',')) ++i;
+    while (i < line.size() &&
+           (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ','))
+      ++i;
     if (i >= line.size()) break;
     std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' && line[j] != ',') ++j;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' &&
+           line[j] != ',')
+      ++j;
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(line.data() + i, line.data() + j, v);
     if (ec != std::errc() || ptr != line.data() + j || !std::isfinite(v)) {
-      throw InputError(source, "line " + std::to_string(line_no),
-                       "expected a finite number, got '" + std::string(line.substr(i, j - i)) + "'");
+      throw InputError(
+          source, "line " + std::to_string(line_no),
+          "expected a finite number, got '" + std::string(line.substr(i, j - i)) + "'");
     }
     out.push_back(v);
     i = j;
@@ -38,7 +44,8 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
   int width = 0;  // 8: TUM, 12: KITTI
   while (pos <= text.size()) {
     const auto end = text.find('\n', pos);
-    const std::string_view line = text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
+    const std::string_view line =
+        text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
     pos = end == std::string_view::npos ? text.size() + 1 : end + 1;
     ++line_no;
     const auto first = line.find_first_not_of(" \t\r");
@@ -47,15 +54,16 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
     if (width == 0) {
       if (v.size() != 8 && v.size() != 12) {
         throw InputError(source, "line " + std::to_string(line_no),
-                         "expected 8 numbers (TUM: timestamp tx ty tz qx qy qz qw) or 12 (KITTI 3x4 pose), got " +
+                         "expected 8 numbers (TUM: timestamp tx ty tz qx qy qz qw) or 12 (KITTI "
+                         "3x4 pose), got " +
                              std::to_string(v.size()));
       }
       width = static_cast<int>(v.size());
       traj.stamped = width == 8;
     } else if (static_cast<int>(v.size()) != width) {
       throw InputError(source, "line " + std::to_string(line_no),
-                       "expected " + std::to_string(width) + " numbers like the first pose line, got " +
-                           std::to_string(v.size()));
+                       "expected " + std::to_string(width) +
+                           " numbers like the first pose line, got " + std::to_string(v.size()));
     }
     StampedPose p;
     if (width == 8) {
@@ -63,19 +71,21 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
       p.position = Eigen::Vector3d(v[1], v[2], v[3]);
       const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
       if (q.norm() < 1e-12) {
-        throw InputError(source, "line " + std::to_string(line_no), "expected a non-zero quaternion");
+        throw InputError(source, "line " + std::to_string(line_no),
+                         "expected a non-zero quaternion");
       }
       p.orientation = q.normalized();
       if (!traj.poses.empty()) {
         const double last = traj.poses.back().timestamp_s;
         if (p.timestamp_s < last) {
           throw InputError(source, "line " + std::to_string(line_no),
-                           "expected increasing time stamps, got " + format_number(p.timestamp_s) + " after " +
-                               format_number(last));
+                           "expected increasing time stamps, got " + format_number(p.timestamp_s) +
+                               " after " + format_number(last));
         }
         if (p.timestamp_s == last) {
-          traj.warnings.push_back(source + ": line " + std::to_string(line_no) + ": repeated time stamp " +
-                                  format_number(last) + ", keeping this row");
+          traj.warnings.push_back(source + ": line " + std::to_string(line_no) +
+                                  ": repeated time stamp " + format_number(last) +
+                                  ", keeping this row");
           traj.poses.back() = p;
           continue;
         }
@@ -86,7 +96,8 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
       // Re-orthonormalise (files carry 9 digits): the nearest rotation by SVD-free quaternion.
       const Eigen::Quaterniond q(r);
       if (std::fabs(r.determinant() - 1.0) > 1e-3) {
-        throw InputError(source, "line " + std::to_string(line_no), "expected a rotation matrix (determinant 1)");
+        throw InputError(source, "line " + std::to_string(line_no),
+                         "expected a rotation matrix (determinant 1)");
       }
       p.timestamp_s = static_cast<double>(traj.poses.size());
       p.position = Eigen::Vector3d(v[3], v[7], v[11]);
@@ -94,17 +105,21 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
     }
     traj.poses.push_back(p);
   }
-  if (traj.poses.empty()) throw InputError(source, "line 1", "expected at least one pose, got none");
+  if (traj.poses.empty())
+    throw InputError(source, "line 1", "expected at least one pose, got none");
   return traj;
 }
 
-Trajectory read_trajectory_file(const std::string& path) { return parse_trajectory(read_text_file(path), path); }
+Trajectory read_trajectory_file(const std::string& path) {
+  return parse_trajectory(read_text_file(path), path);
+}
 
 std::string format_tum(const Trajectory& t) {
   std::string out = "# timestamp tx ty tz qx qy qz qw\n";
   for (const auto& p : t.poses) {
     const auto& q = p.orientation;
-    for (double v : {p.timestamp_s, p.position.x(), p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w()}) {
+    for (double v : {p.timestamp_s, p.position.x(), p.position.y(), p.position.z(), q.x(), q.y(),
+                     q.z(), q.w()}) {
       out += format_number(v);
       out += ' ';
     }
