@@ -6,6 +6,8 @@
 #include <gaittrust/io/atomic_file.hpp>
 #include <numbers>
 
+#include "io/text_lines.hpp"
+
 namespace gaittrust {
 
 std::optional<double> PhaseLog::phase_at(double t) const {
@@ -19,14 +21,11 @@ std::optional<double> PhaseLog::phase_at(double t) const {
 
 PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
   PhaseLog log;
-  std::size_t pos = 0, line_no = 0, last_line = 1;
+  std::size_t line_no = 0, last_line = 1;
   bool header = false;
-  while (pos <= text.size()) {
-    const auto end = text.find('\n', pos);
-    std::string_view line =
-        text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-    pos = end == std::string_view::npos ? text.size() + 1 : end + 1;
-    ++line_no;
+  io::detail::TextLines lines(text);
+  std::string_view line;
+  while (lines.next(line, line_no)) {
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
     if (line.empty() || line[0] == '#') continue;
     last_line = line_no;

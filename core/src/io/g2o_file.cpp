@@ -6,6 +6,8 @@
 #include <gaittrust/io/number_format.hpp>
 #include <set>
 
+#include "io/text_lines.hpp"
+
 namespace gaittrust::io {
 
 namespace {
@@ -63,13 +65,10 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
   PoseGraph g;
   std::set<long long> vertex_ids;
   std::vector<std::pair<std::size_t, std::size_t>> edge_lines;  // edge index, line number
-  std::size_t pos = 0, line_no = 0;
-  while (pos <= text.size()) {
-    const auto end = text.find('\n', pos);
-    const std::string_view line =
-        text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-    pos = end == std::string_view::npos ? text.size() + 1 : end + 1;
-    ++line_no;
+  std::size_t line_no = 0;
+  detail::TextLines lines(text);
+  std::string_view line;
+  while (lines.next(line, line_no)) {
     const auto t = tokens_of(line);
     if (t.empty()) continue;
     // Comments and lines with other tags are kept verbatim (less trailing white space, so that a

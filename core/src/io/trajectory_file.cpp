@@ -5,6 +5,8 @@
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 
+#include "io/text_lines.hpp"
+
 namespace gaittrust::io {
 
 namespace {
@@ -40,14 +42,11 @@ std::vector<double> numbers_of(std::string_view line, const std::string& source,
 
 Trajectory parse_trajectory(std::string_view text, const std::string& source) {
   Trajectory traj;
-  std::size_t line_no = 0, pos = 0;
+  std::size_t line_no = 0;
   int width = 0;  // 8: TUM, 12: KITTI
-  while (pos <= text.size()) {
-    const auto end = text.find('\n', pos);
-    const std::string_view line =
-        text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-    pos = end == std::string_view::npos ? text.size() + 1 : end + 1;
-    ++line_no;
+  detail::TextLines lines(text);
+  std::string_view line;
+  while (lines.next(line, line_no)) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || line[first] == '#') continue;
     const std::vector<double> v = numbers_of(line, source, line_no);
