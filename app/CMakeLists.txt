@@ -1,8 +1,8 @@
 # app/ wires the command line (and, later, the GUI) to core/.
 # Option checks, output and progress conventions shared by both programs.
-add_library(gaittrust_app_common STATIC cli/common.cpp)
+add_library(gaittrust_app_common STATIC cli/common.cpp cli/metrics_json.cpp)
 target_include_directories(gaittrust_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaittrust_app_common PUBLIC gaittrust::core CLI11::CLI11 PRIVATE gaittrust_warnings)
+target_link_libraries(gaittrust_app_common PUBLIC gaittrust::core CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE gaittrust_warnings)
 
 add_executable(gaittrust
   main_cli.cpp

@@ -24,6 +24,10 @@ add_library(gaittrust_core
   src/pose_graph.cpp
   src/io/g2o_file.cpp
   src/gating.cpp
+  src/graph_algebra.cpp
+  src/graph_gating.cpp
+  src/replay.cpp
+  src/io/vertex_stamps.cpp
   src/io/atomic_file.cpp
   src/io/number_format.cpp
   src/io/json_reader.cpp

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
+#include "cli/metrics_json.hpp"
 
 namespace gaittrust::cli {
 
@@ -25,9 +26,7 @@ void add_ate_command(CLI::App& app) {
     const auto [est, gt] = load_trajectory_pair(opt->estimate, opt->groundtruth);
     check_enough_pairs(associate(est, gt, opt->max_dt).size(), align);
     const AteResult r = absolute_trajectory_error(est, gt, align, opt->max_dt);
-    nlohmann::ordered_json j{{"pairs", r.pairs},       {"rmse_m", r.rmse_m}, {"mean_m", r.mean_m},
-                             {"median_m", r.median_m}, {"max_m", r.max_m},   {"scale", r.scale}};
-    write_output("-", j.dump() + "\n");
+    write_output("-", ate_json(r).dump() + "\n");
   });
 }
 

@@ -2,9 +2,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <gaittrust/error.hpp>
+#include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/io/vertex_stamps.hpp>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -13,48 +15,6 @@
 #include "cli/common.hpp"
 
 namespace gaittrust::cli {
-
-namespace {
-
-bool is_g2o(const std::string& text) {
-  std::istringstream in(text);
-  std::string tag;
-  while (in >> tag) {
-    if (tag[0] == '#') {
-      std::getline(in, tag);
-      continue;
-    }
-    return tag.rfind("VERTEX", 0) == 0 || tag.rfind("EDGE", 0) == 0 || tag == "FIX";
-  }
-  return false;
-}
-
-// `id timestamp_s` lines (commas or spaces).
-std::map<long long, double> read_stamps(const std::string& path) {
-  std::map<long long, double> out;
-  std::istringstream in(io::read_text_file(path));
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    for (char& c : line) c = c == ',' ? ' ' : c;
-    std::istringstream ls(line);
-    long long id = 0;
-    double t = 0;
-    std::string extra;
-    if (line.find_first_not_of(" \t\r") == std::string::npos ||
-        line[line.find_first_not_of(" \t")] == '#')
-      continue;
-    if (!(ls >> id >> t) || (ls >> extra) || !std::isfinite(t)) {
-      if (n == 1 && line.find("id") != std::string::npos) continue;  // a header
-      throw InputError(path, "line " + std::to_string(n), "expected 'id timestamp_s'");
-    }
-    out[id] = t;
-  }
-  return out;
-}
-
-}  // namespace
 
 void add_graph_command(CLI::App& app) {
   auto* graph = app.add_subcommand("graph", "Pose graphs (g2o): info, convert");
@@ -88,36 +48,11 @@ void add_graph_command(CLI::App& app) {
                       "Vertex times: 'id timestamp_s' lines (default: the id)");
   convert->callback([c] {
     const std::string text = io::read_text_file(c->in);
-    if (is_g2o(text)) {
-      const PoseGraph g = io::parse_g2o(text, c->in);
-      const auto stamps =
-          c->stamps.empty() ? std::map<long long, double>{} : read_stamps(c->stamps);
-      Trajectory t;
-      for (const auto& v : g.vertices) {
-        StampedPose p;
-        if (!stamps.empty()) {
-          const auto it = stamps.find(v.id);
-          if (it == stamps.end())
-            throw InputError(c->stamps, "", "expected a time for vertex " + std::to_string(v.id));
-          p.timestamp_s = it->second;
-        } else {
-          p.timestamp_s = static_cast<double>(v.id);
-        }
-        if (g.dimension == 3) {
-          p.position = Eigen::Vector3d(v.estimate[0], v.estimate[1], v.estimate[2]);
-          p.orientation =
-              Eigen::Quaterniond(v.estimate[6], v.estimate[3], v.estimate[4], v.estimate[5])
-                  .normalized();
-        } else {
-          p.position = Eigen::Vector3d(v.estimate[0], v.estimate[1], 0.0);
-          p.orientation =
-              Eigen::Quaterniond(Eigen::AngleAxisd(v.estimate[2], Eigen::Vector3d::UnitZ()));
-        }
-        t.poses.push_back(p);
-      }
-      std::sort(t.poses.begin(), t.poses.end(), [](const StampedPose& a, const StampedPose& b) {
-        return a.timestamp_s < b.timestamp_s;
-      });
+    if (io::looks_like_g2o(text)) {
+      PoseGraph g = io::parse_g2o(text, c->in);
+      initial_guess_from_sequential_edges(g);
+      const auto stamps = load_vertex_stamps(c->stamps, g);
+      const Trajectory t = vertex_trajectory(g, stamps);
       write_output(c->out, io::format_tum(t));
       return;
     }

@@ -1,46 +1,42 @@
-// `replay --trajectory F (--phase-log F | --gait F --t0 S) --trust F [--groundtruth F]
-//  [--filtered-out F] [--report F]`: drops the poses where G = 0 and reports what it did.
-// Gating a g2o graph (bridged edges, eq. 3 scaling) is not built yet: such input is refused.
+// `replay --trajectory F (--phase-log F | --gait F --t0 S) --trust F [--stamps F]
+//  [--groundtruth F] [--filtered-out F] [--report F]`: gates a TUM trajectory or a g2o graph by
+// the trust table and reports what it did (counts before and after, ATE and RPE of both).
 #include <gaittrust/error.hpp>
 #include <gaittrust/gating.hpp>
+#include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/io/vertex_stamps.hpp>
+#include <gaittrust/replay.hpp>
+#include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
+#include "cli/metrics_json.hpp"
 
 namespace gaittrust::cli {
 
 namespace {
 
-nlohmann::ordered_json ate_json(const AteResult& r) {
-  return {{"pairs", r.pairs},       {"rmse_m", r.rmse_m}, {"mean_m", r.mean_m},
-          {"median_m", r.median_m}, {"max_m", r.max_m},   {"scale", r.scale}};
-}
-
-nlohmann::ordered_json rpe_json(const RpeResult& r) {
-  return {{"pairs", r.pairs},
-          {"trans_rmse_m", r.trans_rmse_m},
-          {"trans_mean_m", r.trans_mean_m},
-          {"trans_max_m", r.trans_max_m},
-          {"rot_rmse_deg", r.rot_rmse_deg}};
+nlohmann::ordered_json counts(const ReplaySide& s) {
+  return {{"vertices", s.poses.poses.size()}, {"edges", s.edges.size()}};
 }
 
 }  // namespace
 
 void add_replay_command(CLI::App& app) {
   struct Options {
-    std::string trajectory, phase_log, gait, trust, groundtruth, filtered_out, report;
+    std::string trajectory, phase_log, gait, trust, stamps, groundtruth, filtered_out, report;
     double t0 = 0.0;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "replay",
-      "Gate a trajectory by a trust table; report counts and, with ground truth, ATE and RPE");
-  cmd->add_option("--trajectory", opt->trajectory, "TUM trajectory (time-stamped poses)")
-      ->required();
+  auto* cmd = app.add_subcommand("replay",
+                                 "Gate a trajectory or g2o graph by a trust table; report counts "
+                                 "and, with ground truth, ATE and RPE of both");
+  cmd->add_option("--trajectory", opt->trajectory, "TUM trajectory or g2o pose graph")->required();
   auto* log = cmd->add_option("--phase-log", opt->phase_log, "Phase log: timestamp_s,phase");
   auto* gait =
       cmd->add_option("--gait", opt->gait, "Gait file: phase(t) = frac((t - t0) omega / 2 pi)");
@@ -48,22 +44,29 @@ void add_replay_command(CLI::App& app) {
   log->excludes(gait);
   t0->needs(gait);
   cmd->add_option("--trust", opt->trust, "Trust table (JSON, CSV or YAML)")->required();
+  cmd->add_option("--stamps", opt->stamps,
+                  "Graph vertex times: 'id timestamp_s' rows or a TUM file (default: the id)");
   cmd->add_option("--groundtruth", opt->groundtruth, "Ground truth for ATE and RPE of both");
-  cmd->add_option("--filtered-out", opt->filtered_out, "Write the kept poses (TUM)");
+  cmd->add_option("--filtered-out", opt->filtered_out,
+                  "Write the filtered trajectory (TUM) or graph (g2o)");
   cmd->add_option("--report", opt->report, "Write the JSON report here (default: standard output)");
   cmd->callback([opt, log, gait] {
     if (!log->count() && !gait->count())
       throw InputError("replay", "", "expected --phase-log F or --gait F --t0 S");
     const std::string text = io::read_text_file(opt->trajectory);
-    const auto first = text.find_first_not_of(" \t\r\n");
-    if (first != std::string::npos &&
-        (text.compare(first, 6, "VERTEX") == 0 || text.compare(first, 4, "EDGE") == 0)) {
-      throw InputError(opt->trajectory, "",
-                       "expected a TUM trajectory: gating g2o graphs is not built yet");
+    ReplaySource src;
+    if (io::looks_like_g2o(text)) {
+      src.graph = io::parse_g2o(text, opt->trajectory);
+      initial_guess_from_sequential_edges(*src.graph);
+      src.stamps = load_vertex_stamps(opt->stamps, *src.graph);
+    } else {
+      if (!opt->stamps.empty())
+        throw InputError("--stamps", "", "expected a g2o graph with --stamps, got a trajectory");
+      src.trajectory = io::parse_trajectory(text, opt->trajectory);
+      for (const auto& w : src.trajectory->warnings) std::cerr << "gaittrust: " << w << "\n";
+      if (!src.trajectory->stamped)
+        throw InputError(opt->trajectory, "", "expected time stamps (TUM), got KITTI poses");
     }
-    const Trajectory traj = io::parse_trajectory(text, opt->trajectory);
-    if (!traj.stamped)
-      throw InputError(opt->trajectory, "", "expected time stamps (TUM), got KITTI poses");
     const TrustTable trust = io::read_trust_file(opt->trust);
     std::function<std::optional<double>(double)> phase_at;
     PhaseLog phase_log;
@@ -73,30 +76,40 @@ void add_replay_command(CLI::App& app) {
     } else {
       phase_at = gait_phase_source(load_gait(opt->gait).temporal_freq_rad_s, opt->t0);
     }
-    const GatedTrajectory gated = gate_trajectory(traj, phase_at, trust);
-    nlohmann::ordered_json report;
-    report["before"] = {{"vertices", traj.poses.size()},
-                        {"edges", traj.poses.empty() ? 0 : traj.poses.size() - 1}};
-    report["after"] = {{"vertices", gated.kept.poses.size()},
-                       {"edges", gated.kept.poses.empty() ? 0 : gated.kept.poses.size() - 1}};
-    report["dropped"] = gated.dropped;
-    report["outside_phase_log"] = gated.outside_phase_log;
+    std::optional<Trajectory> gt;
     if (!opt->groundtruth.empty()) {
-      const auto [unused, gt] = load_trajectory_pair(opt->trajectory, opt->groundtruth);
-      (void)unused;
-      for (const auto& [name, t] : {std::pair<const char*, const Trajectory*>{"unfiltered", &traj},
-                                    {"filtered", &gated.kept}}) {
-        if (associate(*t, gt).size() >= 3) {
-          report["ate"][name] = ate_json(absolute_trajectory_error(*t, gt, Alignment::se3));
-          report["rpe"][name] = rpe_json(relative_pose_error(*t, gt, 1, Alignment::se3));
-        } else {
-          report["ate"][name] = nullptr;  // fewer than 3 associated poses: no alignment possible
-          report["rpe"][name] = nullptr;
-        }
+      gt = io::read_trajectory_file(opt->groundtruth);
+      if (!gt->stamped)
+        throw InputError(opt->groundtruth, "", "expected time stamps (TUM), got KITTI poses");
+    }
+    const bool graph = src.graph.has_value();
+    const Replay r = run_replay(std::move(src), phase_at, trust, gt ? &*gt : nullptr);
+
+    nlohmann::ordered_json report;
+    report["input"] = graph ? "g2o" : "tum";
+    report["before"] = counts(r.unfiltered);
+    report["after"] = counts(r.filtered);
+    report["dropped"] = r.dropped;
+    report["outside_phase_log"] = r.outside_phase_log;
+    if (graph) {
+      report["edges"] = {{"dropped", r.dropped_edges},
+                         {"scaled", r.scaled_edges},
+                         {"bridged", r.bridged_edges},
+                         {"unbridged_gaps", r.unbridged_gaps}};
+      report["fix_moved"] = r.fix_moved;
+    }
+    if (gt) {
+      for (const auto& [name, side] :
+           {std::pair<const char*, const ReplaySide*>{"unfiltered", &r.unfiltered},
+            {"filtered", &r.filtered}}) {
+        // Fewer than 3 associated poses: no alignment possible, null.
+        report["ate"][name] = side->ate ? ate_json(side->ate->summary) : nullptr;
+        report["rpe"][name] = side->rpe ? rpe_json(*side->rpe) : nullptr;
       }
     }
     // Both outputs are built before either is written: a failure leaves no half result.
-    const std::string filtered = io::format_tum(gated.kept);
+    const std::string filtered =
+        graph ? io::format_g2o(r.filtered_graph) : io::format_tum(r.filtered.poses);
     const std::string report_text = report.dump(2) + "\n";
     if (!opt->filtered_out.empty()) write_output(opt->filtered_out, filtered);
     write_output(opt->report, report_text);

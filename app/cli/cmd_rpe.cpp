@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
+#include "cli/metrics_json.hpp"
 
 namespace gaittrust::cli {
 
@@ -34,12 +35,7 @@ void add_rpe_command(CLI::App& app) {
     }
     const RpeResult r =
         relative_pose_error(est, gt, static_cast<int>(opt->delta), align, opt->max_dt);
-    nlohmann::ordered_json j{{"pairs", r.pairs},
-                             {"trans_rmse_m", r.trans_rmse_m},
-                             {"trans_mean_m", r.trans_mean_m},
-                             {"trans_max_m", r.trans_max_m},
-                             {"rot_rmse_deg", r.rot_rmse_deg}};
-    write_output("-", j.dump() + "\n");
+    write_output("-", rpe_json(r).dump() + "\n");
   });
 }
 

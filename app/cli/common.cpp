@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/io/vertex_stamps.hpp>
 
 namespace gaittrust::cli {
 
@@ -76,6 +78,19 @@ void check_enough_pairs(std::size_t pairs, Alignment alignment) {
 
 Gait load_gait(const std::string& path) {
   return io::read_gait_file(path);
+}
+
+std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph) {
+  if (path.empty()) return {};
+  std::vector<long long> ids;
+  for (const auto& v : graph.vertices) ids.push_back(v.id);
+  std::sort(ids.begin(), ids.end());
+  auto stamps = io::read_vertex_stamps(path, ids);
+  for (long long id : ids) {
+    if (!stamps.count(id))
+      throw InputError(path, "", "expected a time stamp for vertex " + std::to_string(id));
+  }
+  return stamps;
 }
 
 void check_int_option(const std::string& option, long long value, long long lo, long long hi) {

@@ -5,6 +5,8 @@
 #include <functional>
 #include <gaittrust/gait.hpp>
 #include <gaittrust/metrics.hpp>
+#include <gaittrust/pose_graph.hpp>
+#include <map>
 #include <string>
 
 namespace gaittrust::cli {
@@ -41,6 +43,9 @@ Alignment parse_alignment(const std::string& name);
 // Reads both files; two files must both be TUM or both KITTI. Warnings go to stderr.
 std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estimate,
                                                        const std::string& groundtruth);
+// Vertex times for a graph from `--stamps` (empty path: none, the id is the time); every vertex
+// must have one (InputError naming the file and the vertex).
+std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph);
 // Alignment needs at least 3 associated pairs, any metric at least 1.
 void check_enough_pairs(std::size_t pairs, Alignment alignment);
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/metrics.hpp>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -103,18 +104,22 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
-                                    Alignment alignment, double max_dt_s) {
+AteDetail ate_detail(const Trajectory& est, const Trajectory& gt, Alignment alignment,
+                     double max_dt_s) {
   const auto pairs = associate(est, gt, max_dt_s);
-  AteResult r;
+  AteDetail out;
+  out.error_m.assign(est.poses.size(), std::numeric_limits<double>::quiet_NaN());
+  AteResult& r = out.summary;
   r.pairs = pairs.size();
-  if (pairs.empty()) return r;
-  const Similarity s = align(est, gt, pairs, alignment);
+  if (pairs.empty()) return out;
+  out.alignment = align(est, gt, pairs, alignment);
+  const Similarity& s = out.alignment;
   r.scale = s.scale;
   std::vector<double> err;
   double sum = 0.0, sum2 = 0.0;
   for (const auto& [e, g] : pairs) {
     const double d = (s.apply(est.poses[e].position) - gt.poses[g].position).norm();
+    out.error_m[e] = d;
     err.push_back(d);
     sum += d;
     sum2 += d * d;
@@ -123,7 +128,12 @@ AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
   r.rmse_m = std::sqrt(sum2 / static_cast<double>(err.size()));
   r.mean_m = sum / static_cast<double>(err.size());
   r.median_m = median(err);
-  return r;
+  return out;
+}
+
+AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
+                                    Alignment alignment, double max_dt_s) {
+  return ate_detail(est, gt, alignment, max_dt_s).summary;
 }
 
 RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int delta,

@@ -7,8 +7,9 @@ add_executable(gaittrust_unit_tests
   test_metrics.cpp
   test_pose_graph.cpp
   test_gating.cpp
+  test_graph_gating.cpp
 )
-target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
+target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_unit_tests PRIVATE
   GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GAITTRUST_CLI="$<TARGET_FILE:gaittrust>")

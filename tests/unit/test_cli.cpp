@@ -10,6 +10,8 @@
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/presets.hpp>
 #include <gaittrust/trust.hpp>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
@@ -299,4 +301,68 @@ TEST(Cli, ReplayDropsUntrustedPosesAndReports) {
   EXPECT_EQ(slurp(kept),
             "# timestamp tx ty tz qx qy qz qw\n0.2 2 0 0 0 0 0 1\n0.3 3 0 0 0 0 0 1\n0.4 4 0 0 0 0 "
             "0 1\n");
+}
+
+TEST(Cli, ReplayBridgesAGraphByHand) {
+  // A 2D chain of 10 unit steps along x, vertex i at time i / 10 s (stamps file), one gait cycle
+  // per second, t0 = -0.05: vertex i has phase 0.05 + i / 10. Trusted [0, 0.2) with G = 1 and
+  // [0.5, 0.7) with G = 0.5: kept 0, 1 and 5, 6; the bridge 1 -> 5 is four steps, (4, 0, 0), with
+  // information scaled by 0.5; the loop 0 -> 9 is dropped.
+  const auto graph = scratch() / "chain.g2o", stamps = scratch() / "chain.stamps";
+  {
+    std::ofstream g(graph), s(stamps);
+    s << "id,timestamp_s\n";
+    for (int i = 0; i < 10; ++i) {
+      g << "VERTEX_SE2 " << i << " " << i << " 0 0\n";
+      s << i << "," << i / 10.0 << "\n";
+    }
+    g << "FIX 0\n# a comment\nPARAMS_X 1 2\n";
+    for (int i = 0; i < 9; ++i)
+      g << "EDGE_SE2 " << i << " " << i + 1 << " 1 0 0 100 0 0 100 0 400\n";
+    g << "EDGE_SE2 0 9 9 0 0 1 0 0 1 0 1\n";
+  }
+  TrustTable table;
+  table.gait = "sidewind";
+  table.intervals = {{0.0, 0.2, 1.0}, {0.5, 0.7, 0.5}};
+  const auto trust = (scratch() / "g.trust.json").string();
+  io::write_trust_file(trust, table, io::TrustFileFormat::json);
+  Gait g = *find_preset("sidewind");
+  g.temporal_freq_rad_s = 2 * std::numbers::pi;
+  const std::string gait = write_gait(g, "replay_graph.gait.json");
+  const auto kept = scratch() / "kept.g2o";
+  const Result r = run("replay --trajectory '" + graph.string() + "' --stamps '" + stamps.string() +
+                       "' --gait '" + gait + "' --t0 -0.05 --trust '" + trust +
+                       "' --filtered-out '" + kept.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_EQ(report["input"], "g2o");
+  EXPECT_EQ(report["before"]["vertices"], 10);
+  EXPECT_EQ(report["before"]["edges"], 10);
+  EXPECT_EQ(report["after"]["vertices"], 4);
+  EXPECT_EQ(report["after"]["edges"], 3);  // 0-1, the bridge 1-5, 5-6
+  EXPECT_EQ(report["dropped"], 6);
+  EXPECT_EQ(report["edges"]["bridged"], 1);
+  EXPECT_EQ(report["edges"]["dropped"], 8);
+  EXPECT_EQ(report["edges"]["scaled"], 2);
+  // Four steps of information diag(100, 100, 400): var(x) = 4 / 100, var(th) = 4 / 400,
+  // var(y) = 4 / 100 + (3^2 + 2^2 + 1^2) / 400 = 0.075; cov(y, th) = (3 + 2 + 1) / 400 = 0.015.
+  // Information = 0.5 * inverse(covariance): xx 12.5; [yy y-th; th-th] = 0.5 / det * [...].
+  const double vy = 0.075, vt = 0.01, cyt = 0.015, det = vy * vt - cyt * cyt;
+  const std::string text = slurp(kept);
+  const auto at = text.find("EDGE_SE2 1 5 ");
+  ASSERT_NE(at, std::string::npos);
+  std::istringstream fields(text.substr(at + 13, text.find('\n', at) - at - 13));
+  std::vector<double> v((std::istream_iterator<double>(fields)), std::istream_iterator<double>());
+  ASSERT_EQ(v.size(), 9u);
+  EXPECT_NEAR(v[0], 4.0, 1e-12);
+  EXPECT_NEAR(v[1], 0.0, 1e-12);
+  EXPECT_NEAR(v[2], 0.0, 1e-12);
+  EXPECT_NEAR(v[3], 0.5 / 0.04, 1e-9);
+  EXPECT_NEAR(v[4], 0.0, 1e-9);
+  EXPECT_NEAR(v[5], 0.0, 1e-9);
+  EXPECT_NEAR(v[6], 0.5 * vt / det, 1e-9);
+  EXPECT_NEAR(v[7], -0.5 * cyt / det, 1e-9);
+  EXPECT_NEAR(v[8], 0.5 * vy / det, 1e-9);
+  EXPECT_NE(text.find("FIX 0\n# a comment\nPARAMS_X 1 2\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("EDGE_SE2 5 6 1 0 0 50 0 0 50 0 200\n"), std::string::npos) << text;
 }

@@ -7,6 +7,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
+#include <gaittrust/io/vertex_stamps.hpp>
 #include <sstream>
 
 using namespace gaittrust;
@@ -143,6 +144,32 @@ TEST(PoseGraph, BadInputNamesFileAndLine) {
       msg = e.what();
     }
     EXPECT_EQ(msg.rfind("bad.g2o: " + where, 0), 0u) << text << " -> " << msg;
+    EXPECT_NE(msg.find("expected"), std::string::npos) << msg;
+  }
+}
+
+TEST(VertexStamps, BadInputNamesFileAndLine) {
+  const std::vector<long long> ids{0, 1};
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "line 1"},
+      {"id,timestamp_s\n", "line 1"},
+      {"0,1\n1\n", "line 2"},
+      {"0,1\n1,nan\n", "line 2"},
+      {"0,1\n0,2\n", "line 2"},
+      {"0,1\nx,2\n", "line 2"},
+      {"0,1\n1,2,3\n", "line 2"},
+      {"1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0 1\n3 0 0 0 0 0 0 1\n", "line 3"},
+      {"1 0 0 0 0 0 0 1\n", "line 1"},
+      {"1 0 0 0 0 0 0 1\n2 0 0 0\n", "line 2"},
+  };
+  for (const auto& [text, where] : cases) {
+    std::string msg = "(no error)";
+    try {
+      io::parse_vertex_stamps(text, "bad.stamps", ids);
+    } catch (const InputError& e) {
+      msg = e.what();
+    }
+    EXPECT_EQ(msg.rfind("bad.stamps: " + where, 0), 0u) << text << " -> " << msg;
     EXPECT_NE(msg.find("expected"), std::string::npos) << msg;
   }
 }

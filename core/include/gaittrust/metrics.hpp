@@ -42,6 +42,16 @@ struct RpeResult {
 
 AteResult absolute_trajectory_error(const Trajectory& estimate, const Trajectory& groundtruth,
                                     Alignment alignment, double max_dt_s = 0.02);
+// The ATE with what it is made of: the alignment found and each estimate pose's error (NaN for a
+// pose without a ground-truth partner). Fewer than 3 pairs with an alignment: invalid_argument.
+struct AteDetail {
+  AteResult summary;
+  Similarity alignment;
+  std::vector<double> error_m;  // one per estimate pose
+};
+AteDetail ate_detail(const Trajectory& estimate, const Trajectory& groundtruth, Alignment alignment,
+                     double max_dt_s = 0.02);
+
 // Over associated pairs `delta` apart: the error of (G_i^-1 G_{i+K})^-1 (P_i^-1 P_{i+K}), with
 // the estimate aligned as for the ATE.
 RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& groundtruth, int delta,

@@ -1,0 +1,50 @@
+#pragma once
+// A replay: one trajectory or pose graph, gated by the trust function, with what a review needs of
+// both sides (the unfiltered input and the filtered result): poses in time order, edges, path
+// length, and with ground truth the ATE (SE(3) alignment, per-pose errors) and the RPE (K = 1).
+// The command line's `replay` and the workbench's replay panel both use it.
+#include <functional>
+#include <gaittrust/graph_gating.hpp>
+#include <gaittrust/metrics.hpp>
+#include <gaittrust/pose_graph.hpp>
+#include <gaittrust/trajectory.hpp>
+#include <gaittrust/trust.hpp>
+#include <optional>
+#include <vector>
+
+namespace gaittrust {
+
+struct ReplaySide {
+  Trajectory poses;                                        // time order
+  std::vector<long long> ids;                              // vertex id (trajectory: row index)
+  std::vector<std::pair<std::size_t, std::size_t>> edges;  // indices into poses
+  std::vector<bool> loop;                                  // per edge: not id i -> i + 1
+  double path_length_m = 0.0;                              // through the poses in time order
+  std::optional<AteDetail> ate;                            // with ground truth and >= 3 pairs
+  std::optional<RpeResult> rpe;
+};
+
+struct ReplaySource {
+  std::optional<Trajectory> trajectory;  // a TUM trajectory, or
+  std::optional<PoseGraph> graph;        // a g2o graph (an edges-only graph gets its initial guess)
+  io::VertexStamps stamps;               // the graph's vertex times (empty: the id is the time)
+};
+
+struct Replay {
+  bool graph_input = false;
+  ReplaySide unfiltered, filtered;
+  PoseGraph filtered_graph;       // graph input only
+  std::vector<double> phase;      // per unfiltered pose; NaN where unknown
+  std::vector<double> trust;      // per unfiltered pose; 0 where dropped
+  std::vector<std::size_t> kept;  // per filtered pose: its index among the unfiltered
+  std::size_t dropped = 0, outside_phase_log = 0;
+  std::size_t dropped_edges = 0, scaled_edges = 0, bridged_edges = 0, unbridged_gaps = 0;
+  bool fix_moved = false;
+};
+
+// Throws std::invalid_argument when the source holds neither or both, and std::out_of_range when
+// a graph vertex has no stamp.
+Replay run_replay(ReplaySource source, const std::function<std::optional<double>(double)>& phase_at,
+                  const TrustTable& trust, const Trajectory* groundtruth, double max_dt_s = 0.02);
+
+}  // namespace gaittrust

@@ -1,0 +1,121 @@
+#include <algorithm>
+#include <gaittrust/gating.hpp>
+#include <gaittrust/graph_algebra.hpp>
+#include <gaittrust/replay.hpp>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace gaittrust {
+
+namespace {
+
+// A graph's vertices in time order, with edges as index pairs.
+ReplaySide side_of(const PoseGraph& g, const io::VertexStamps& stamps) {
+  ReplaySide s;
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+    const long long id = g.vertices[i].id;
+    order.emplace_back(stamps.empty() ? static_cast<double>(id) : stamps.at(id), i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::map<long long, std::size_t> index_of;
+  for (const auto& [t, i] : order) {
+    StampedPose p;
+    p.timestamp_s = t;
+    const Eigen::Isometry3d x = pose_of(g.vertices[i].estimate, g.dimension);
+    p.position = x.translation();
+    p.orientation = Eigen::Quaterniond(x.linear()).normalized();
+    index_of[g.vertices[i].id] = s.poses.poses.size();
+    s.poses.poses.push_back(p);
+    s.ids.push_back(g.vertices[i].id);
+  }
+  for (const auto& e : g.edges) {
+    s.edges.emplace_back(index_of.at(e.from), index_of.at(e.to));
+    s.loop.push_back(e.to != e.from + 1);
+  }
+  return s;
+}
+
+ReplaySide side_of(const Trajectory& t, const std::vector<long long>& ids) {
+  ReplaySide s;
+  s.poses = t;
+  s.ids = ids;
+  for (std::size_t i = 0; i + 1 < t.poses.size(); ++i) {
+    s.edges.emplace_back(i, i + 1);
+    s.loop.push_back(false);
+  }
+  return s;
+}
+
+void measure(ReplaySide& s, const Trajectory* gt, double max_dt_s) {
+  for (std::size_t i = 0; i + 1 < s.poses.poses.size(); ++i)
+    s.path_length_m += (s.poses.poses[i + 1].position - s.poses.poses[i].position).norm();
+  if (!gt) return;
+  const std::size_t pairs = associate(s.poses, *gt, max_dt_s).size();
+  if (pairs < 3) return;  // no alignment possible
+  s.ate = ate_detail(s.poses, *gt, Alignment::se3, max_dt_s);
+  s.rpe = relative_pose_error(s.poses, *gt, 1, Alignment::se3, max_dt_s);
+}
+
+}  // namespace
+
+Replay run_replay(ReplaySource src, const std::function<std::optional<double>(double)>& phase_at,
+                  const TrustTable& trust, const Trajectory* gt, double max_dt_s) {
+  if (src.trajectory.has_value() == src.graph.has_value())
+    throw std::invalid_argument("run_replay: expected a trajectory or a graph");
+  Replay r;
+  r.graph_input = src.graph.has_value();
+  if (r.graph_input) {
+    PoseGraph& g = *src.graph;
+    initial_guess_from_sequential_edges(g);
+    r.unfiltered = side_of(g, src.stamps);
+    GatedGraph gated = gate_graph(g, src.stamps, phase_at, trust);
+    r.filtered = side_of(gated.graph, src.stamps);
+    r.filtered_graph = std::move(gated.graph);
+    r.dropped = gated.dropped_vertices;
+    r.outside_phase_log = gated.outside_phase_log;
+    r.dropped_edges = gated.dropped_edges;
+    r.scaled_edges = gated.scaled_edges;
+    r.bridged_edges = gated.bridged_edges;
+    r.unbridged_gaps = gated.unbridged_gaps;
+    r.fix_moved = gated.fix_moved;
+  } else {
+    const Trajectory& t = *src.trajectory;
+    std::vector<long long> ids(t.poses.size());
+    std::iota(ids.begin(), ids.end(), 0LL);
+    r.unfiltered = side_of(t, ids);
+    const GatedTrajectory gated = gate_trajectory(t, phase_at, trust);
+    r.dropped = gated.dropped;
+    r.outside_phase_log = gated.outside_phase_log;
+    std::vector<long long> kept_ids;
+    std::size_t j = 0;  // the kept poses are a subsequence of the input
+    for (std::size_t i = 0; i < t.poses.size() && j < gated.kept.poses.size(); ++i) {
+      if (t.poses[i].timestamp_s == gated.kept.poses[j].timestamp_s) {
+        kept_ids.push_back(static_cast<long long>(i));
+        ++j;
+      }
+    }
+    r.filtered = side_of(gated.kept, kept_ids);
+  }
+  // Per-pose phase and trust of the input, for colouring.
+  const auto& up = r.unfiltered.poses.poses;
+  r.phase.assign(up.size(), std::numeric_limits<double>::quiet_NaN());
+  r.trust.assign(up.size(), 0.0);
+  for (std::size_t i = 0; i < up.size(); ++i) {
+    if (const auto p = phase_at(up[i].timestamp_s)) {
+      r.phase[i] = *p;
+      r.trust[i] = std::max(0.0, trust.evaluate(*p));
+    }
+  }
+  std::map<long long, std::size_t> index_of;
+  for (std::size_t i = 0; i < r.unfiltered.ids.size(); ++i) index_of[r.unfiltered.ids[i]] = i;
+  for (long long id : r.filtered.ids) r.kept.push_back(index_of.at(id));
+  measure(r.unfiltered, gt, max_dt_s);
+  measure(r.filtered, gt, max_dt_s);
+  return r;
+}
+
+}  // namespace gaittrust
