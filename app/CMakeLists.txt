@@ -29,6 +29,7 @@ find_package(OpenGL REQUIRED)
 add_library(gaittrust_gui_lib STATIC
   gui/document.cpp
   gui/workbench.cpp
+  gui/replay_panel.cpp
   gui/session.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

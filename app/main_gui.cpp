@@ -28,6 +28,11 @@ struct Options {
   std::string size = "1280x800";
   std::vector<std::string> set;
   bool no_session = false;
+  // The replay panel, opened at start (tests, measurements, scripted figures).
+  std::string replay, replay_stamps, replay_phase_log, replay_groundtruth, replay_trust;
+  std::string replay_layout = "overlay", replay_color = "phase", replay_view = "top";
+  double replay_t0 = 0.0, replay_timeline = 1.0;
+  bool replay_t0_set = false, replay_no_axes = false;
 };
 
 gaittrust::gui::Workbench* g_workbench = nullptr;
@@ -36,6 +41,46 @@ void on_close(GLFWwindow* window) {
   // Never lose work silently: the workbench asks first when the gait has unsaved changes.
   glfwSetWindowShouldClose(window, GLFW_FALSE);
   if (g_workbench) g_workbench->request_quit();
+}
+
+void open_replay(const Options& opt, gaittrust::gui::Workbench& wb) {
+  using gaittrust::InputError;
+  auto& r = wb.replay;
+  r.open = true;
+  r.files.input = opt.replay;
+  r.files.stamps = opt.replay_stamps;
+  r.files.phase_log = opt.replay_phase_log;
+  r.files.use_phase_log = !opt.replay_t0_set;
+  if (opt.replay_t0_set == !opt.replay_phase_log.empty())
+    throw InputError("--replay", "", "expected one of --replay-phase-log F or --replay-t0 S");
+  r.files.t0_s = opt.replay_t0;
+  r.files.groundtruth = opt.replay_groundtruth;
+  r.files.trust_file = opt.replay_trust;
+  r.files.use_workbench_trust = opt.replay_trust.empty();
+  if (opt.replay_layout == "overlay" || opt.replay_layout == "side-by-side") {
+    r.layout = opt.replay_layout == "overlay" ? gaittrust::gui::ReplayLayout::overlay
+                                              : gaittrust::gui::ReplayLayout::side_by_side;
+  } else {
+    throw InputError("--replay-layout", "", "expected overlay or side-by-side");
+  }
+  const std::vector<std::string> colors{"phase", "trust", "error"};
+  const auto c = std::find(colors.begin(), colors.end(), opt.replay_color);
+  if (c == colors.end()) throw InputError("--replay-color", "", "expected phase, trust or error");
+  r.coloring = static_cast<gaittrust::gui::ReplayColoring>(c - colors.begin());
+  if (opt.replay_view == "top") {
+    r.camera.top();
+  } else if (opt.replay_view == "front") {
+    r.camera.front();
+  } else if (opt.replay_view == "3d") {
+    r.camera = gaittrust::render::OrbitCamera{};
+  } else {
+    throw InputError("--replay-view", "", "expected 3d, top or front");
+  }
+  gaittrust::cli::check_number_option("--replay-timeline", opt.replay_timeline, 0.0, 1.0);
+  r.timeline = opt.replay_timeline;
+  r.axes = !opt.replay_no_axes;
+  wb.recompute();
+  r.load(wb.table, wb.doc.gait().temporal_freq_rad_s);
 }
 
 int run(const Options& opt) {
@@ -86,6 +131,8 @@ int run(const Options& opt) {
     drag_a = axis.start;
     drag_b = axis.stop;
   }
+
+  if (!opt.replay.empty()) open_replay(opt, wb);
 
   if (!glfwInit()) {
     throw InputError(
@@ -226,6 +273,20 @@ int main(int argc, char** argv) {
   app.add_option("--drag", opt.drag,
                  "KEY=FROM:TO: move a value every frame, as a slider drag would");
   app.add_flag("--no-session", opt.no_session, "Neither restore nor save the last session");
+  app.add_option("--replay", opt.replay, "Open the replay panel on this trajectory or g2o graph");
+  app.add_option("--replay-stamps", opt.replay_stamps, "Vertex times of the graph");
+  app.add_option("--replay-phase-log", opt.replay_phase_log, "Phase log of the replay");
+  app.add_option("--replay-t0", opt.replay_t0, "Time of phase 0 (phase from the gait's rate)")
+      ->each([&opt](const std::string&) { opt.replay_t0_set = true; });
+  app.add_option("--replay-groundtruth", opt.replay_groundtruth, "Ground truth of the replay");
+  app.add_option("--replay-trust", opt.replay_trust,
+                 "Trust table file (default: the workbench's live rule)");
+  app.add_option("--replay-layout", opt.replay_layout, "overlay (default) or side-by-side");
+  app.add_option("--replay-color", opt.replay_color, "phase (default), trust or error");
+  app.add_option("--replay-view", opt.replay_view, "top (default), front or 3d");
+  app.add_flag("--replay-no-axes", opt.replay_no_axes, "Draw the poses without their axes");
+  app.add_option("--replay-timeline", opt.replay_timeline,
+                 "Fraction of the time span shown (0..1)");
   int code = 0;
   const int status = gaittrust::cli::run_with_exit_codes(app, "gaittrust-gui", [&] {
     app.parse(argc, argv);

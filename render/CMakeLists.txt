@@ -6,6 +6,9 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(gaittrust_render STATIC
   src/plot_widget.cpp
+  src/orbit_camera.cpp
+  src/colormap.cpp
+  src/pose_graph_view.cpp
   src/snake_view.cpp
   src/deviation_plot.cpp
   src/software_rasterizer.cpp

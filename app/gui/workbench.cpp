@@ -143,6 +143,16 @@ void Workbench::frame(double now_s, double dt_s) {
   ImGui::End();
   recompute();
 
+  // The replay panel covers the 3D view and the plot; the gait and its trust rule stay in reach.
+  if (replay.open) {
+    ImGui::SetNextWindowPos(ImVec2(kLeftWidth, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(display.x - kLeftWidth, body_h), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the panels under it must not show through
+    if (ImGui::Begin("Replay", &replay.open, fixed))
+      replay.draw(table, doc.revision(), doc.gait().temporal_freq_rad_s, status);
+    ImGui::End();
+  }
+
   status_bar();
   unsaved_changes_modal();
 }
@@ -199,6 +209,8 @@ void Workbench::file_panel() {
   }
   ImGui::TextDisabled("%s%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str(),
                       doc.dirty() ? "  *" : "");
+  if (ImGui::Checkbox("SLAM replay panel", &replay.open) && replay.open)
+    ImGui::SetWindowFocus("Replay");
 }
 
 namespace {

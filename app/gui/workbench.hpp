@@ -11,6 +11,7 @@
 #include <string>
 
 #include "gui/document.hpp"
+#include "gui/replay_panel.hpp"
 
 namespace gaittrust::gui {
 
@@ -36,6 +37,7 @@ class Workbench {
   Document doc;
   ViewState view;
   TimingInputs timing;
+  ReplayPanel replay;
 
   // Derived from the document; recompute() refreshes them when its revision moved.
   DeviationCurve curve;

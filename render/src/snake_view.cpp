@@ -7,29 +7,6 @@ namespace gaittrust::render {
 
 namespace {
 
-struct View {
-  Eigen::Vector3d right, up, toward;
-  ImVec2 centre;
-  double scale;
-  ImVec2 project(const Eigen::Vector3d& p) const {
-    return ImVec2(static_cast<float>(centre.x + scale * p.dot(right)),
-                  static_cast<float>(centre.y - scale * p.dot(up)));
-  }
-};
-
-View make_view(const OrbitCamera& cam, ImVec2 min, ImVec2 size, double extent_m) {
-  const double d2r = std::numbers::pi / 180.0;
-  const double y = cam.yaw_deg * d2r, p = cam.pitch_deg * d2r;
-  View v;
-  v.toward = Eigen::Vector3d(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
-  v.right = Eigen::Vector3d(-std::sin(y), std::cos(y), 0.0);
-  v.up = v.toward.cross(v.right);
-  v.centre = ImVec2(static_cast<float>(min.x + size.x / 2 + cam.pan_x),
-                    static_cast<float>(min.y + size.y / 2 + cam.pan_y));
-  v.scale = 0.85 * std::min(size.x, size.y) / std::max(extent_m, 1e-9) * cam.zoom;
-  return v;
-}
-
 ImU32 shade(ImU32 color, double light, float alpha) {
   const double k = 0.35 + 0.65 * std::clamp(light, 0.0, 1.0);
   auto ch = [&](int shift) { return static_cast<int>(((color >> shift) & 0xFF) * k); };
@@ -44,8 +21,8 @@ struct Face {
   bool outline;
 };
 
-void collect_faces(const GaitPose& pose, double len, const View& view, const SnakeViewStyle& style,
-                   float alpha, std::vector<Face>& faces) {
+void collect_faces(const GaitPose& pose, double len, const OrbitProjection& view,
+                   const SnakeViewStyle& style, float alpha, std::vector<Face>& faces) {
   const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
   const Eigen::Vector3d half(0.32 * len, 0.32 * len, 0.46 * len);
   const Eigen::Vector3d light = (view.toward + 0.6 * view.up).normalized();
@@ -91,19 +68,7 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   const ImVec2 max(min.x + size.x, min.y + size.y);
   ImGui::InvisibleButton(id, size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-  if (interactive && ImGui::IsItemActive()) {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-      camera.yaw_deg -= io.MouseDelta.x * 0.4;
-      camera.pitch_deg = std::clamp(camera.pitch_deg + io.MouseDelta.y * 0.4, -90.0, 90.0);
-    } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
-      camera.pan_x += io.MouseDelta.x;
-      camera.pan_y += io.MouseDelta.y;
-    }
-  }
-  if (interactive && ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
-    camera.zoom = std::clamp(camera.zoom * std::pow(1.15, ImGui::GetIO().MouseWheel), 0.1, 20.0);
-  }
+  if (interactive) handle_orbit_input(camera);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(min, max, true);
   dl->AddRectFilled(min, max, style.background);
@@ -116,7 +81,7 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   }
   for (const auto& q : pose.chain.positions)
     radius = std::max(radius, (q - pose.chassis.origin).norm());
-  const View view = make_view(camera, min, size, 2.0 * (radius + len));
+  const OrbitProjection view = make_projection(camera, min, size, 2.0 * (radius + len));
 
   std::vector<Face> faces;
   for (const GaitPose* g : ghosts) collect_faces(*g, len, view, style, style.ghost_alpha, faces);

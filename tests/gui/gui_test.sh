@@ -3,6 +3,7 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR screenshot PRESET   every preset renders, right size, not blank
 #   gui_test.sh BUILD_DIR SOURCE_DIR set-changes-views   --set (the sliders' path) changes plot and 3D
 #   gui_test.sh BUILD_DIR SOURCE_DIR export-matches-cli  GUI export == `gaittrust trust`, byte for byte
+#   gui_test.sh BUILD_DIR SOURCE_DIR replay              the replay panel on fr1/xyz with a phase log
 #   gui_test.sh BUILD_DIR SOURCE_DIR render              `gaittrust render` works with no display
 set -euo pipefail
 build=$1 src=$2 what=$3
@@ -34,7 +35,7 @@ case "$what" in
     "$check" differ "$out/before.png" "$out/after.png" 445 470 845 715 0.01
     # The gait panel must not be what changed alone: the same --set through the slider path
     # shows the new amplitude in its slider.
-    "$check" differ "$out/before.png" "$out/after.png" 8 335 210 365 0.005
+    "$check" differ "$out/before.png" "$out/after.png" 8 364 210 390 0.005
     ;;
   export-matches-cli)
     g=$src/assets/gaits/slither.gait.json
@@ -46,6 +47,40 @@ case "$what" in
       cmp "$out/gui.$fmt" "$out/cli.$fmt"
       echo "$fmt: identical ($(wc -c < "$out/cli.$fmt") bytes)"
     done
+    ;;
+  replay)
+    # A real trajectory (TUM fr1/xyz, RGBDSLAM) with a phase log and ground truth, gated live by
+    # the workbench's rule; then the same with a looser threshold, side by side.
+    g=$src/assets/gaits/sidewind.gait.json d=$src/tests/data
+    replay=(--replay "$d/freiburg1_xyz-rgbdslam.txt" --replay-phase-log "$d/freiburg1_xyz-phase.csv"
+            --replay-groundtruth "$d/freiburg1_xyz-groundtruth.txt")
+    xvfb "$gui" "$g" "${replay[@]}" --replay-color trust --screenshot "$out/replay.png" --frames 5
+    "$check" size "$out/replay.png" 1280 800
+    # The pose-graph view: each pose's red and blue axes are drawn (coloured by trust, grey to
+    # green, no marker is red or blue; green would not tell axes from markers).
+    for rgb in "235 60 60" "70 120 245"; do
+      # shellcheck disable=SC2086
+      "$check" count "$out/replay.png" 730 55 1270 760 $rgb 40
+    done
+    # ... and they are what the axes switch turns off (the marked current pose keeps its own).
+    xvfb "$gui" "$g" "${replay[@]}" --replay-color trust --replay-no-axes \
+      --screenshot "$out/replay_no_axes.png" --frames 5
+    "$check" differ "$out/replay.png" "$out/replay_no_axes.png" 730 55 1270 760 0.002
+    xvfb "$gui" "$g" "${replay[@]}" --set rule.threshold_deg=20 --replay-layout side-by-side \
+      --replay-color error --screenshot "$out/replay_side.png" --frames 5
+    "$check" size "$out/replay_side.png" 1280 800
+    # The live rule changed the gating: the statistics table and the views differ.
+    "$check" differ "$out/replay.png" "$out/replay_side.png" 600 375 718 555 0.02
+    "$check" differ "$out/replay.png" "$out/replay_side.png" 730 55 1270 760 0.01
+    # A bad phase log is exit 2 with the file and line, no window left behind.
+    printf 'timestamp_s,phase\n1,0.5\n0,0.6\n' > "$out/bad_phase.csv"
+    set +e
+    msg=$(xvfb "$gui" "$g" --replay "$d/freiburg1_xyz-rgbdslam.txt" --replay-phase-log \
+      "$out/bad_phase.csv" --screenshot "$out/never.png" --frames 2 2>&1)
+    rc=$?
+    set -e
+    echo "$msg"
+    [ "$rc" = 2 ] && grep -q "bad_phase.csv: line 3" <<<"$msg" && [ ! -e "$out/never.png" ]
     ;;
   render)
     g=$src/assets/gaits/sidewind.gait.json

@@ -80,7 +80,30 @@ int main(int argc, char** argv) {
                 y0, x1, y1, 100 * fraction, 100 * min_fraction);
     return fraction >= min_fraction ? 0 : 1;
   }
+  if (mode == "count" && argc == 11) {
+    // Pixels within TOL (sum of channel differences) of colour R G B inside a region.
+    Image img(argv[2]);
+    const int x0 = std::atoi(argv[3]), y0 = std::atoi(argv[4]), x1 = std::atoi(argv[5]),
+              y1 = std::atoi(argv[6]);
+    const int r = std::atoi(argv[7]), g = std::atoi(argv[8]), b = std::atoi(argv[9]);
+    const long min_count = std::atol(argv[10]);
+    if (x1 > img.w || y1 > img.h || x0 >= x1 || y0 >= y1) {
+      std::fprintf(stderr, "png_check: region does not fit\n");
+      return 1;
+    }
+    long count = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const unsigned char* p = img.at(x, y);
+        if (std::abs(p[0] - r) + std::abs(p[1] - g) + std::abs(p[2] - b) <= 60) ++count;
+      }
+    }
+    std::printf("region %d,%d-%d,%d: %ld pixels near (%d, %d, %d), at least %ld expected\n", x0, y0,
+                x1, y1, count, r, g, b, min_count);
+    return count >= min_count ? 0 : 1;
+  }
   std::fprintf(stderr,
-               "usage: png_check size F W H | png_check differ A B X0 Y0 X1 Y1 MIN_FRACTION\n");
+               "usage: png_check size F W H | png_check differ A B X0 Y0 X1 Y1 MIN_FRACTION | "
+               "png_check count F X0 Y0 X1 Y1 R G B MIN_COUNT\n");
   return 2;
 }

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/presets.hpp>
@@ -178,4 +179,64 @@ TEST(Workbench, CtrlZUndoesAndCtrlShiftZRedoes) {
   EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, 0.6);
   press(true, 2.0);
   EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, 0.9);
+}
+
+namespace {
+
+void open_fr1_replay(gui::Workbench& wb) {
+  const std::string d = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/";
+  wb.replay.open = true;
+  wb.replay.files.input = d + "freiburg1_xyz-rgbdslam.txt";
+  wb.replay.files.phase_log = d + "freiburg1_xyz-phase.csv";
+  wb.replay.files.groundtruth = d + "freiburg1_xyz-groundtruth.txt";
+  wb.recompute();
+  wb.replay.load(wb.table, wb.doc.gait().temporal_freq_rad_s);
+}
+
+}  // namespace
+
+TEST(ReplayPanel, GatesLiveByTheWorkbenchRule) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.doc.set_value("rule.threshold_deg", 10.0, 0.0);
+  open_fr1_replay(wb);
+  imgui.frame(wb, 0.0);
+  const auto& r = wb.replay.replay();
+  EXPECT_EQ(r.unfiltered.poses.poses.size(), 788u);
+  // Kept poses are exactly those whose phase the workbench's table trusts.
+  std::size_t trusted = 0;
+  for (double p : r.phase) trusted += wb.table.evaluate(p) > 0.0;
+  EXPECT_EQ(r.filtered.poses.poses.size(), trusted);
+  const std::size_t at_10 = trusted;
+  // A looser rule in the Trust panel re-gates on the next frame, with no reload.
+  wb.doc.set_value("rule.threshold_deg", 25.0, 5.0);
+  imgui.frame(wb, 5.0);
+  EXPECT_GT(wb.replay.replay().filtered.poses.poses.size(), at_10);
+  ASSERT_TRUE(wb.replay.replay().unfiltered.ate.has_value());
+  EXPECT_NEAR(wb.replay.replay().unfiltered.ate->summary.rmse_m, 0.013473, 1e-6);
+  EXPECT_GT(wb.replay.last_draw.axes_drawn, 0u);
+  EXPECT_GT(wb.replay.last_draw.edges_drawn, 0u);
+}
+
+TEST(ReplayPanel, BadFileKeepsTheLoadedReplayAndExportWritesTheFilteredPoses) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  open_fr1_replay(wb);
+  const std::size_t kept = wb.replay.replay().filtered.poses.poses.size();
+  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_replay_panel_test";
+  std::filesystem::create_directories(dir);
+  const std::string bad = (dir / "bad.tum").string();
+  {
+    std::ofstream out(bad);
+    out << "1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0\n";
+  }
+  wb.replay.files.input = bad;
+  EXPECT_THROW(wb.replay.load(wb.table, 1.0), InputError);
+  EXPECT_EQ(wb.replay.replay().filtered.poses.poses.size(), kept);
+  const std::string out = (dir / "filtered.tum").string();
+  wb.replay.export_filtered(out);
+  std::ifstream in(out);
+  std::size_t rows = 0;
+  for (std::string line; std::getline(in, line);) rows += !line.empty() && line[0] != '#';
+  EXPECT_EQ(rows, kept);
 }

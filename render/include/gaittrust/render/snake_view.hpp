@@ -7,19 +7,10 @@
 #include <imgui.h>
 
 #include <gaittrust/pose.hpp>
+#include <gaittrust/render/orbit_camera.hpp>
 #include <vector>
 
 namespace gaittrust::render {
-
-struct OrbitCamera {
-  double yaw_deg = -60.0;
-  double pitch_deg = 30.0;
-  double zoom = 1.0;
-  double pan_x = 0.0, pan_y = 0.0;  // pixels
-  void top() { *this = OrbitCamera{-90.0, 90.0, zoom, 0, 0}; }
-  void side() { *this = OrbitCamera{-90.0, 0.0, zoom, 0, 0}; }
-  void front() { *this = OrbitCamera{0.0, 0.0, zoom, 0, 0}; }
-};
 
 struct SnakeViewStyle {
   ImU32 module = IM_COL32(120, 150, 190, 255);
