@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <gaittrust/error.hpp>
@@ -12,9 +13,9 @@ namespace gaittrust::io {
 namespace {
 
 // Splits a line into numbers; throws naming the line on anything that is not a finite number.
-std::vector<double> numbers_of(std::string_view line, const std::string& source,
-                               std::size_t line_no) {
-  std::vector<double> out;
+void numbers_of(std::string_view line, const std::string& source, std::size_t line_no,
+                std::vector<double>& out) {
+  out.clear();
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() &&
@@ -35,7 +36,6 @@ std::vector<double> numbers_of(std::string_view line, const std::string& source,
     out.push_back(v);
     i = j;
   }
-  return out;
 }
 
 }  // namespace
@@ -44,12 +44,14 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
   Trajectory traj;
   std::size_t line_no = 0;
   int width = 0;  // 8: TUM, 12: KITTI
+  traj.poses.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   detail::TextLines lines(text);
   std::string_view line;
+  std::vector<double> v;
   while (lines.next(line, line_no)) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || line[first] == '#') continue;
-    const std::vector<double> v = numbers_of(line, source, line_no);
+    numbers_of(line, source, line_no, v);
     if (width == 0) {
       if (v.size() != 8 && v.size() != 12) {
         throw InputError(source, "line " + std::to_string(line_no),
