@@ -83,7 +83,7 @@ void add_replay_command(CLI::App& app) {
         throw InputError(opt->groundtruth, "", "expected time stamps (TUM), got KITTI poses");
     }
     const bool graph = src.graph.has_value();
-    const Replay r = run_replay(std::move(src), phase_at, trust, gt ? &*gt : nullptr);
+    const Replay r = run_replay(src, phase_at, trust, gt ? &*gt : nullptr);
 
     nlohmann::ordered_json report;
     report["input"] = graph ? "g2o" : "tum";

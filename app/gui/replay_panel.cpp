@@ -73,14 +73,15 @@ void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_r
   }
   std::optional<TrustTable> file_trust;
   if (!files.use_workbench_trust) file_trust = io::read_trust_file(files.trust_file);
-  trajectory_ = std::move(trajectory);
-  graph_ = std::move(graph);
-  stamps_ = std::move(stamps);
+  source_.trajectory = std::move(trajectory);
+  source_.graph = std::move(graph);
+  source_.stamps = std::move(stamps);
+  source_changed_ = true;
   phase_log_ = std::move(log);
   groundtruth_ = std::move(gt);
   file_trust_ = std::move(file_trust);
   gate(workbench_table, temporal_freq_rad_s);
-  if (export_path.empty()) export_path = graph_ ? "filtered.g2o" : "filtered.tum";
+  if (export_path.empty()) export_path = source_.graph ? "filtered.g2o" : "filtered.tum";
 }
 
 void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
@@ -90,14 +91,14 @@ void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
   } else {
     phase_at = gait_phase_source(omega, files.t0_s);
   }
-  ReplaySource src;
-  src.trajectory = trajectory_;
-  src.graph = graph_;
-  src.stamps = stamps_;
   const TrustTable& table = file_trust_ ? *file_trust_ : workbench_table;
-  replay_ = run_replay(std::move(src), phase_at, table, groundtruth_ ? &*groundtruth_ : nullptr);
+  // Only the trust or the phase changed since the last gating: the unfiltered side is reused.
+  const bool reuse = replay_ && !source_changed_;
+  replay_ = run_replay(source_, phase_at, table, groundtruth_ ? &*groundtruth_ : nullptr, 0.02,
+                       reuse ? &*replay_ : nullptr);
+  source_changed_ = false;
   gated_rate_ = omega;
-  shown_unfiltered_ = aligned(replay_->unfiltered);
+  if (!reuse) shown_unfiltered_ = aligned(replay_->unfiltered);
   shown_filtered_ = aligned(replay_->filtered);
   gt_edges_.clear();
   if (groundtruth_) {

@@ -64,9 +64,8 @@ class ReplayPanel {
   void statistics_table() const;
   void views(ImVec2 size);
 
-  std::optional<Trajectory> trajectory_;
-  std::optional<PoseGraph> graph_;
-  io::VertexStamps stamps_;
+  ReplaySource source_;
+  bool source_changed_ = true;
   std::optional<PhaseLog> phase_log_;
   std::optional<Trajectory> groundtruth_;
   std::optional<TrustTable> file_trust_;

@@ -104,18 +104,21 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-AteDetail ate_detail(const Trajectory& est, const Trajectory& gt, Alignment alignment,
-                     double max_dt_s) {
-  const auto pairs = associate(est, gt, max_dt_s);
+namespace {
+
+using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
+AteDetail ate_from(const Trajectory& est, const Trajectory& gt, const Pairs& pairs,
+                   const Similarity& s) {
   AteDetail out;
   out.error_m.assign(est.poses.size(), std::numeric_limits<double>::quiet_NaN());
   AteResult& r = out.summary;
   r.pairs = pairs.size();
   if (pairs.empty()) return out;
-  out.alignment = align(est, gt, pairs, alignment);
-  const Similarity& s = out.alignment;
+  out.alignment = s;
   r.scale = s.scale;
   std::vector<double> err;
+  err.reserve(pairs.size());
   double sum = 0.0, sum2 = 0.0;
   for (const auto& [e, g] : pairs) {
     const double d = (s.apply(est.poses[e].position) - gt.poses[g].position).norm();
@@ -131,17 +134,10 @@ AteDetail ate_detail(const Trajectory& est, const Trajectory& gt, Alignment alig
   return out;
 }
 
-AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
-                                    Alignment alignment, double max_dt_s) {
-  return ate_detail(est, gt, alignment, max_dt_s).summary;
-}
-
-RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int delta,
-                              Alignment alignment, double max_dt_s) {
-  const auto pairs = associate(est, gt, max_dt_s);
+RpeResult rpe_from(const Trajectory& est, const Trajectory& gt, const Pairs& pairs, int delta,
+                   const Similarity& s) {
   RpeResult r;
   if (delta < 1 || pairs.size() <= static_cast<std::size_t>(delta)) return r;
-  const Similarity s = align(est, gt, pairs, alignment);
   auto aligned = [&](std::size_t e) {
     Eigen::Isometry3d p = est.poses[e].isometry();
     p.translation() = s.apply(p.translation());
@@ -168,6 +164,38 @@ RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int d
   r.trans_mean_m = sum / n;
   r.rot_rmse_deg = std::sqrt(rot2 / n);
   return r;
+}
+
+}  // namespace
+
+AteDetail ate_detail(const Trajectory& est, const Trajectory& gt, Alignment alignment,
+                     double max_dt_s) {
+  const auto pairs = associate(est, gt, max_dt_s);
+  if (pairs.empty()) return ate_from(est, gt, pairs, {});
+  return ate_from(est, gt, pairs, align(est, gt, pairs, alignment));
+}
+
+TrajectoryEvaluation evaluate_trajectory(const Trajectory& est, const Trajectory& gt,
+                                         Alignment alignment, int delta, double max_dt_s) {
+  const auto pairs = associate(est, gt, max_dt_s);
+  TrajectoryEvaluation out;
+  if (pairs.size() < 3) return out;
+  const Similarity s = align(est, gt, pairs, alignment);
+  out.ate = ate_from(est, gt, pairs, s);
+  out.rpe = rpe_from(est, gt, pairs, delta, s);
+  return out;
+}
+
+AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
+                                    Alignment alignment, double max_dt_s) {
+  return ate_detail(est, gt, alignment, max_dt_s).summary;
+}
+
+RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int delta,
+                              Alignment alignment, double max_dt_s) {
+  const auto pairs = associate(est, gt, max_dt_s);
+  if (delta < 1 || pairs.size() <= static_cast<std::size_t>(delta)) return {};
+  return rpe_from(est, gt, pairs, delta, align(est, gt, pairs, alignment));
 }
 
 }  // namespace gaittrust

@@ -54,24 +54,30 @@ void measure(ReplaySide& s, const Trajectory* gt, double max_dt_s) {
   for (std::size_t i = 0; i + 1 < s.poses.poses.size(); ++i)
     s.path_length_m += (s.poses.poses[i + 1].position - s.poses.poses[i].position).norm();
   if (!gt) return;
-  const std::size_t pairs = associate(s.poses, *gt, max_dt_s).size();
-  if (pairs < 3) return;  // no alignment possible
-  s.ate = ate_detail(s.poses, *gt, Alignment::se3, max_dt_s);
-  s.rpe = relative_pose_error(s.poses, *gt, 1, Alignment::se3, max_dt_s);
+  TrajectoryEvaluation e = evaluate_trajectory(s.poses, *gt, Alignment::se3, 1, max_dt_s);
+  if (!e.ate) return;  // fewer than 3 pairs: no alignment possible
+  s.ate = std::move(e.ate);
+  s.rpe = e.rpe;
 }
 
 }  // namespace
 
-Replay run_replay(ReplaySource src, const std::function<std::optional<double>(double)>& phase_at,
-                  const TrustTable& trust, const Trajectory* gt, double max_dt_s) {
+Replay run_replay(const ReplaySource& src,
+                  const std::function<std::optional<double>(double)>& phase_at,
+                  const TrustTable& trust, const Trajectory* gt, double max_dt_s,
+                  const Replay* previous) {
   if (src.trajectory.has_value() == src.graph.has_value())
     throw std::invalid_argument("run_replay: expected a trajectory or a graph");
   Replay r;
   r.graph_input = src.graph.has_value();
   if (r.graph_input) {
-    PoseGraph& g = *src.graph;
-    initial_guess_from_sequential_edges(g);
-    r.unfiltered = side_of(g, src.stamps);
+    std::optional<PoseGraph> guessed;  // an edges-only graph gets its initial guess on a copy
+    if (src.graph->vertices.empty()) {
+      guessed = *src.graph;
+      initial_guess_from_sequential_edges(*guessed);
+    }
+    const PoseGraph& g = guessed ? *guessed : *src.graph;
+    if (!previous) r.unfiltered = side_of(g, src.stamps);
     GatedGraph gated = gate_graph(g, src.stamps, phase_at, trust);
     r.filtered = side_of(gated.graph, src.stamps);
     r.filtered_graph = std::move(gated.graph);
@@ -86,7 +92,7 @@ Replay run_replay(ReplaySource src, const std::function<std::optional<double>(do
     const Trajectory& t = *src.trajectory;
     std::vector<long long> ids(t.poses.size());
     std::iota(ids.begin(), ids.end(), 0LL);
-    r.unfiltered = side_of(t, ids);
+    if (!previous) r.unfiltered = side_of(t, ids);
     const GatedTrajectory gated = gate_trajectory(t, phase_at, trust);
     r.dropped = gated.dropped;
     r.outside_phase_log = gated.outside_phase_log;
@@ -100,6 +106,7 @@ Replay run_replay(ReplaySource src, const std::function<std::optional<double>(do
     }
     r.filtered = side_of(gated.kept, kept_ids);
   }
+  if (previous) r.unfiltered = previous->unfiltered;
   // Per-pose phase and trust of the input, for colouring.
   const auto& up = r.unfiltered.poses.poses;
   r.phase.assign(up.size(), std::numeric_limits<double>::quiet_NaN());
@@ -113,7 +120,7 @@ Replay run_replay(ReplaySource src, const std::function<std::optional<double>(do
   std::map<long long, std::size_t> index_of;
   for (std::size_t i = 0; i < r.unfiltered.ids.size(); ++i) index_of[r.unfiltered.ids[i]] = i;
   for (long long id : r.filtered.ids) r.kept.push_back(index_of.at(id));
-  measure(r.unfiltered, gt, max_dt_s);
+  if (!previous) measure(r.unfiltered, gt, max_dt_s);
   measure(r.filtered, gt, max_dt_s);
   return r;
 }

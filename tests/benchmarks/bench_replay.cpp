@@ -50,10 +50,25 @@ static void BM_Replay_20k_WithGroundTruth(benchmark::State& state) {
   TrustTable t;
   t.intervals = {{0.1, 0.3, 1.0}, {0.6, 0.8, 1.0}};
   const auto phase = gait_phase_source(3.14159265358979, 0.0);
-  for (auto _ : state) {
-    ReplaySource src;
-    src.trajectory = est;
-    benchmark::DoNotOptimize(run_replay(std::move(src), phase, t, &gt).filtered.poses.poses.size());
-  }
+  ReplaySource src;
+  src.trajectory = est;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(run_replay(src, phase, t, &gt).filtered.poses.poses.size());
 }
 BENCHMARK(BM_Replay_20k_WithGroundTruth)->Unit(benchmark::kMillisecond);
+
+// What the workbench does on each edit of the rule: the unfiltered side is reused.
+static void BM_Regate_20k_WithGroundTruth(benchmark::State& state) {
+  const Trajectory est = bench_data::lissajous(20000, 30.0, 0.0, 0.01, 3);
+  const Trajectory gt = bench_data::lissajous(20000, 30.0, 0.0);
+  TrustTable t;
+  t.intervals = {{0.1, 0.3, 1.0}, {0.6, 0.8, 1.0}};
+  const auto phase = gait_phase_source(3.14159265358979, 0.0);
+  ReplaySource src;
+  src.trajectory = est;
+  const Replay first = run_replay(src, phase, t, &gt);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        run_replay(src, phase, t, &gt, 0.02, &first).filtered.poses.poses.size());
+}
+BENCHMARK(BM_Regate_20k_WithGroundTruth)->Unit(benchmark::kMillisecond);

@@ -6,6 +6,7 @@
 #include <gaittrust/graph_gating.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
+#include <gaittrust/replay.hpp>
 #include <numbers>
 #include <random>
 
@@ -215,4 +216,31 @@ TEST(VertexStamps, ReadsTumRowsInIdOrder) {
       "# timestamp tx ty tz qx qy qz qw\n5.5 0 0 0 0 0 0 1\n6.5 0 0 0 0 0 0 1\n", "s.tum", {3, 9});
   EXPECT_DOUBLE_EQ(s.at(3), 5.5);
   EXPECT_DOUBLE_EQ(s.at(9), 6.5);
+}
+
+TEST(Replay, ReusingTheUnfilteredSideGivesTheSameResult) {
+  // A graph, replayed with one table and then re-gated with another reusing the first replay:
+  // identical to a fresh replay with the second table.
+  ReplaySource src;
+  src.graph = chain2d(10);
+  Trajectory gt;
+  for (int i = 0; i < 10; ++i) {
+    StampedPose p;
+    p.timestamp_s = i;
+    p.position.x() = i + 0.01 * (i % 3);
+    gt.poses.push_back(p);
+  }
+  const auto phase = tenth_phase();
+  const Replay first = run_replay(src, phase, table({{0.0, 0.5, 1.0}}), &gt);
+  const TrustTable second = table({{0.2, 0.9, 0.5}});
+  const Replay reused = run_replay(src, phase, second, &gt, 0.02, &first);
+  const Replay fresh = run_replay(src, phase, second, &gt);
+  EXPECT_EQ(reused.kept, fresh.kept);
+  EXPECT_EQ(reused.trust, fresh.trust);
+  EXPECT_EQ(reused.filtered.edges, fresh.filtered.edges);
+  ASSERT_TRUE(reused.unfiltered.ate && fresh.unfiltered.ate && fresh.filtered.ate);
+  EXPECT_EQ(reused.unfiltered.ate->summary.rmse_m, fresh.unfiltered.ate->summary.rmse_m);
+  EXPECT_EQ(reused.filtered.ate->summary.rmse_m, fresh.filtered.ate->summary.rmse_m);
+  EXPECT_EQ(fresh.kept, (std::vector<std::size_t>{2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_EQ(fresh.bridged_edges, 0u);
 }

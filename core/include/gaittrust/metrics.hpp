@@ -2,6 +2,7 @@
 // Trajectory metrics as the TUM benchmark and evo compute them: association by time stamps,
 // Umeyama alignment in SE(3) or Sim(3), absolute trajectory error and relative pose error.
 #include <gaittrust/trajectory.hpp>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -51,6 +52,16 @@ struct AteDetail {
 };
 AteDetail ate_detail(const Trajectory& estimate, const Trajectory& groundtruth, Alignment alignment,
                      double max_dt_s = 0.02);
+
+// The ATE (with its detail) and the RPE over `delta` frames from one association and one
+// alignment: what a review of one trajectory needs, at the cost of one. No ATE (nullopt) with
+// fewer than 3 pairs; the RPE has 0 pairs when there are not more than `delta`.
+struct TrajectoryEvaluation {
+  std::optional<AteDetail> ate;
+  RpeResult rpe;
+};
+TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate, const Trajectory& groundtruth,
+                                         Alignment alignment, int delta, double max_dt_s = 0.02);
 
 // Over associated pairs `delta` apart: the error of (G_i^-1 G_{i+K})^-1 (P_i^-1 P_{i+K}), with
 // the estimate aligned as for the ATE.

@@ -43,8 +43,12 @@ struct Replay {
 };
 
 // Throws std::invalid_argument when the source holds neither or both, and std::out_of_range when
-// a graph vertex has no stamp.
-Replay run_replay(ReplaySource source, const std::function<std::optional<double>(double)>& phase_at,
-                  const TrustTable& trust, const Trajectory* groundtruth, double max_dt_s = 0.02);
+// a graph vertex has no stamp. `previous`: an earlier replay of the same source and ground truth
+// (only the trust or phase changed); its unfiltered side, which does not depend on them, is
+// reused instead of measured again (the workbench re-gates on every edit of the rule).
+Replay run_replay(const ReplaySource& source,
+                  const std::function<std::optional<double>(double)>& phase_at,
+                  const TrustTable& trust, const Trajectory* groundtruth, double max_dt_s = 0.02,
+                  const Replay* previous = nullptr);
 
 }  // namespace gaittrust
