@@ -32,9 +32,12 @@ ReplaySide side_of(const PoseGraph& g, const io::VertexStamps& stamps) {
     s.poses.poses.push_back(p);
     s.ids.push_back(g.vertices[i].id);
   }
+  // Sequential here means between poses next to each other in time, so that a bridge over
+  // dropped vertices (ids a -> b) is drawn and counted as the chain it replaces, not as a loop.
   for (const auto& e : g.edges) {
-    s.edges.emplace_back(index_of.at(e.from), index_of.at(e.to));
-    s.loop.push_back(e.to != e.from + 1);
+    const std::size_t a = index_of.at(e.from), b = index_of.at(e.to);
+    s.edges.emplace_back(a, b);
+    s.loop.push_back(b != a + 1);
   }
   return s;
 }

@@ -244,3 +244,17 @@ TEST(Replay, ReusingTheUnfilteredSideGivesTheSameResult) {
   EXPECT_EQ(fresh.kept, (std::vector<std::size_t>{2, 3, 4, 5, 6, 7, 8}));
   EXPECT_EQ(fresh.bridged_edges, 0u);
 }
+
+TEST(Replay, ABridgeIsSequentialInTheReviewAndTheLoopIsNot) {
+  // Kept 0, 1, 2 and 6, 7 (as in DropsBridgesAndScalesByHand, all G = 1): the bridge 2 -> 6 joins
+  // poses next to each other in time; the unfiltered loop 0 -> 9 is a loop.
+  ReplaySource src;
+  src.graph = chain2d(10);
+  const Replay r =
+      run_replay(src, tenth_phase(), table({{0.0, 0.25, 1.0}, {0.55, 0.75, 1.0}}), nullptr);
+  ASSERT_EQ(r.filtered.edges.size(), 4u);
+  EXPECT_EQ(r.filtered.loop, (std::vector<bool>{false, false, false, false}));
+  EXPECT_EQ(r.filtered.edges[2], (std::pair<std::size_t, std::size_t>{2, 3}));
+  EXPECT_TRUE(r.unfiltered.loop.back());
+  EXPECT_NEAR(r.filtered.path_length_m, 7.0, 1e-12);  // x = 0, 1, 2, 6, 7
+}
