@@ -216,7 +216,7 @@ int run(const Options& opt) {
     if (use_session && !session_path.empty() && wb.doc.revision() != saved_revision &&
         t0 - last_session_save > std::chrono::seconds(1)) {
       try {
-        io::write_file_atomically(session_path, gui::format_session(wb));
+        io::write_file_atomically(session_path, gui::format_session(wb, config));
       } catch (const std::exception& e) {
         wb.status = e.what();
       }
@@ -226,7 +226,7 @@ int run(const Options& opt) {
   }
   if (use_session && !session_path.empty()) {
     try {
-      io::write_file_atomically(session_path, gui::format_session(wb));
+      io::write_file_atomically(session_path, gui::format_session(wb, config));
     } catch (const std::exception&) {
     }
   }

@@ -1,5 +1,6 @@
 #include "gui/session.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <gaittrust/error.hpp>
@@ -23,7 +24,25 @@ std::string config_dir() {
   return ec ? "" : dir.string();
 }
 
-std::string format_session(const Workbench& wb) {
+namespace {
+
+std::string relative_to(const std::string& path, const std::string& dir) {
+  if (path.empty() || dir.empty()) return path;
+  std::error_code ec;
+  const auto abs = std::filesystem::absolute(path, ec);
+  if (ec) return path;
+  const auto rel = std::filesystem::relative(abs, std::filesystem::absolute(dir, ec), ec);
+  return ec || rel.empty() ? abs.string() : rel.string();
+}
+
+std::string resolved_against(const std::string& path, const std::string& dir) {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(dir) / path).lexically_normal().string();
+}
+
+}  // namespace
+
+std::string format_session(const Workbench& wb, const std::string& session_dir) {
   using J = nlohmann::ordered_json;
   J doc;
   doc["format"] = "gaittrust.session/1";
@@ -53,6 +72,21 @@ std::string format_session(const Workbench& wb) {
       J{{"dwell_factor", wb.timing.dwell_factor}, {"camera_rate_hz", wb.timing.camera_rate_hz}};
   doc["export_path"] = wb.export_path;
   doc["recent_files"] = wb.doc.recent_files();
+  const ReplayFiles& f = wb.replay.files;
+  auto rel = [&](const std::string& p) { return relative_to(p, session_dir); };
+  doc["replay"] = J{{"open", wb.replay.open},
+                    {"input", rel(f.input)},
+                    {"stamps", rel(f.stamps)},
+                    {"phase_log", rel(f.phase_log)},
+                    {"use_phase_log", f.use_phase_log},
+                    {"t0_s", f.t0_s},
+                    {"groundtruth", rel(f.groundtruth)},
+                    {"trust_file", rel(f.trust_file)},
+                    {"use_workbench_trust", f.use_workbench_trust},
+                    {"layout", static_cast<int>(wb.replay.layout)},
+                    {"coloring", static_cast<int>(wb.replay.coloring)},
+                    {"axes", wb.replay.axes},
+                    {"timeline", wb.replay.timeline}};
   return doc.dump(2) + "\n";
 }
 
@@ -103,6 +137,37 @@ void apply_session(const std::string& text, const std::string& source, Workbench
       wb.timing.camera_rate_hz = doc["timing"].value("camera_rate_hz", 30.0);
     }
     wb.export_path = doc.value("export_path", wb.export_path);
+    if (doc.contains("replay")) {
+      const auto& r = doc["replay"];
+      const std::string dir = std::filesystem::path(source).parent_path().string();
+      auto path = [&](const char* key) { return resolved_against(r.value(key, ""), dir); };
+      ReplayFiles& f = wb.replay.files;
+      f.input = path("input");
+      f.stamps = path("stamps");
+      f.phase_log = path("phase_log");
+      f.use_phase_log = r.value("use_phase_log", true);
+      f.t0_s = r.value("t0_s", 0.0);
+      f.groundtruth = path("groundtruth");
+      f.trust_file = path("trust_file");
+      f.use_workbench_trust = r.value("use_workbench_trust", true);
+      wb.replay.layout =
+          r.value("layout", 0) == 1 ? ReplayLayout::side_by_side : ReplayLayout::overlay;
+      const int c = r.value("coloring", 0);
+      wb.replay.coloring =
+          c == 1 ? ReplayColoring::trust : (c == 2 ? ReplayColoring::error : ReplayColoring::phase);
+      wb.replay.axes = r.value("axes", true);
+      wb.replay.timeline = std::clamp(r.value("timeline", 1.0), 0.0, 1.0);
+      wb.replay.open = r.value("open", false);
+      // Files that moved or no longer read leave the panel empty with a message, not a failure.
+      if (wb.replay.open && !f.input.empty()) {
+        try {
+          wb.recompute();
+          wb.replay.load(wb.table, wb.doc.gait().temporal_freq_rad_s);
+        } catch (const std::exception& e) {
+          wb.status = std::string("replay not restored: ") + e.what();
+        }
+      }
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, "", std::string("expected a gaittrust session (") + e.what() + ")");
   }

@@ -240,3 +240,27 @@ TEST(ReplayPanel, BadFileKeepsTheLoadedReplayAndExportWritesTheFilteredPoses) {
   for (std::string line; std::getline(in, line);) rows += !line.empty() && line[0] != '#';
   EXPECT_EQ(rows, kept);
 }
+
+TEST(Session, RestoresTheReplayPanelWithPathsRelativeToTheSession) {
+  // Saved with the session in a folder beside the data, restored from another working directory.
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  open_fr1_replay(wb);
+  wb.replay.layout = gui::ReplayLayout::side_by_side;
+  wb.replay.coloring = gui::ReplayColoring::error;
+  const std::string dir = std::string(GAITTRUST_SOURCE_DIR) + "/tests";
+  const std::string text = gui::format_session(wb, dir);
+  EXPECT_NE(text.find("\"data/freiburg1_xyz-rgbdslam.txt\""), std::string::npos) << text;
+  gui::Workbench back;
+  gui::apply_session(text, dir + "/s.session.json", back);
+  ASSERT_TRUE(back.replay.open);
+  ASSERT_TRUE(back.replay.loaded()) << back.status;
+  EXPECT_EQ(back.replay.layout, gui::ReplayLayout::side_by_side);
+  EXPECT_EQ(back.replay.coloring, gui::ReplayColoring::error);
+  EXPECT_EQ(back.replay.replay().unfiltered.poses.poses.size(), 788u);
+  // Moved data: the session still restores, the panel says why it is empty.
+  gui::Workbench moved;
+  gui::apply_session(text, "/nonexistent/s.session.json", moved);
+  EXPECT_FALSE(moved.replay.loaded());
+  EXPECT_NE(moved.status.find("replay not restored"), std::string::npos) << moved.status;
+}
