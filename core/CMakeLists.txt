@@ -27,6 +27,7 @@ add_library(gaittrust_core
   src/graph_algebra.cpp
   src/graph_gating.cpp
   src/replay.cpp
+  src/motion_model.cpp
   src/io/vertex_stamps.cpp
   src/io/atomic_file.cpp
   src/io/number_format.cpp

@@ -8,6 +8,7 @@ add_executable(gaittrust_unit_tests
   test_pose_graph.cpp
   test_gating.cpp
   test_graph_gating.cpp
+  test_motion_model.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_unit_tests PRIVATE

@@ -1,0 +1,71 @@
+#include <algorithm>
+#include <cmath>
+#include <gaittrust/motion_model.hpp>
+#include <gaittrust/pose.hpp>
+#include <numbers>
+#include <stdexcept>
+
+namespace gaittrust {
+
+MotionModel::MotionModel(Gait gait, MotionDirection direction, double speed_m_s,
+                         double chassis_height_m, std::optional<TrustTable> dwell_table,
+                         double dwell_factor)
+    : gait_(std::move(gait)),
+      direction_(direction),
+      speed_m_s_(speed_m_s),
+      height_m_(chassis_height_m) {
+  const double cycles_per_s = std::fabs(gait_.temporal_freq_rad_s) / (2.0 * std::numbers::pi);
+  if (!(cycles_per_s > 0.0)) throw std::invalid_argument("MotionModel: the gait does not move");
+  cycle_s_ = 1.0 / cycles_per_s;
+  if (dwell_table && dwell_factor > 1.0) {
+    // The time warp is piecewise linear with knots at the table's interval ends: each piece takes
+    // dwell_factor times longer where G > 0.
+    std::vector<double> knots{0.0, 1.0};
+    for (const auto& i : dwell_table->intervals) {
+      knots.push_back(wrap_phase(i.begin));
+      knots.push_back(wrap_phase(i.end));
+    }
+    std::sort(knots.begin(), knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    knot_phase_ = {0.0};
+    knot_time_ = {0.0};
+    for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
+      const double a = knots[k], b = knots[k + 1];
+      const double f = dwell_table->evaluate(0.5 * (a + b)) > 0.0 ? dwell_factor : 1.0;
+      knot_phase_.push_back(b);
+      knot_time_.push_back(knot_time_.back() + (b - a) * cycle_s_ * f);
+    }
+    cycle_s_ = knot_time_.back();
+  }
+}
+
+double MotionModel::phase_at(double t_s) const {
+  const double cycles = t_s / cycle_s_;
+  const double whole = std::floor(cycles);
+  double phase = cycles - whole;
+  if (!knot_time_.empty()) {
+    const double within = (cycles - whole) * cycle_s_;
+    const auto it = std::upper_bound(knot_time_.begin(), knot_time_.end(), within);
+    const auto k = static_cast<std::size_t>(
+        std::clamp<long>(it - knot_time_.begin() - 1, 0, static_cast<long>(knot_time_.size()) - 2));
+    const double a = knot_time_[k], b = knot_time_[k + 1];
+    phase = knot_phase_[k] + (within - a) / (b - a) * (knot_phase_[k + 1] - knot_phase_[k]);
+  }
+  // A negative temporal frequency runs the phase backwards (conventions.md 2).
+  if (gait_.temporal_freq_rad_s < 0.0) phase = 1.0 - phase;
+  return wrap_phase(phase);
+}
+
+Eigen::Isometry3d MotionModel::world_from_chassis(double t_s) const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const double d = speed_m_s_ * t_s;
+  t.translation() = direction_ == MotionDirection::forward ? Eigen::Vector3d(d, 0.0, height_m_)
+                                                           : Eigen::Vector3d(0.0, d, height_m_);
+  return t;
+}
+
+Eigen::Isometry3d MotionModel::world_from_camera(double t_s) const {
+  return world_from_chassis(t_s) * evaluate_pose(gait_, phase_at(t_s)).chassis_from_camera;
+}
+
+}  // namespace gaittrust
