@@ -38,3 +38,13 @@ target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::r
 add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp)
 target_link_libraries(gaittrust-gui PRIVATE gaittrust_gui_lib PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS} gaittrust_warnings)
 install(TARGETS gaittrust-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The simulated Kinect experiment (issue 5): VTK rendering, OpenCV odometry. A program of its own,
+# run by `gaittrust simulate`, so the other commands start without loading VTK and OpenCV.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_executable(gaittrust-simulate main_simulate.cpp sim/simulation.cpp sim/point_map.cpp
+  sim/kinect_noise.cpp)
+target_include_directories(gaittrust-simulate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(gaittrust-simulate PRIVATE gaittrust_app_common gaittrust_kinect
+  gaittrust_vision ${OpenCV_LIBS} nlohmann_json::nlohmann_json gaittrust_warnings)
+install(TARGETS gaittrust-simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

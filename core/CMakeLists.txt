@@ -28,6 +28,7 @@ add_library(gaittrust_core
   src/graph_gating.cpp
   src/replay.cpp
   src/motion_model.cpp
+  src/scene.cpp
   src/io/vertex_stamps.cpp
   src/io/atomic_file.cpp
   src/io/number_format.cpp
@@ -57,3 +58,12 @@ install(TARGETS gaittrust_core EXPORT gaittrustTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/gaittrust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# RGB-D visual odometry for the simulated Kinect experiment (issue 5): a library of its own, so
+# gaittrust::core users need no OpenCV.
+find_package(OpenCV REQUIRED COMPONENTS core features2d calib3d)
+add_library(gaittrust_vision STATIC src/vision/visual_odometry.cpp)
+target_include_directories(gaittrust_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(gaittrust_vision PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS} gaittrust_warnings)
+target_compile_features(gaittrust_vision PUBLIC cxx_std_20)

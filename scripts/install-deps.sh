@@ -9,16 +9,24 @@ packages=(
   libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core
   xvfb xauth libgl1-mesa-dri
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -eq 0 ]; then
+# The simulated Kinect experiment (VTK rendering, OpenCV odometry), installed with their
+# recommended packages: VTK's CMake package refers to several of them (MPI, HDF5, ...).
+with_recommends=(libvtk9-dev libopencv-dev)
+missing=() missing_rec=()
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+for p in "${packages[@]}"; do installed "$p" || missing+=("$p"); done
+for p in "${with_recommends[@]}"; do installed "$p" || missing_rec+=("$p"); done
+if [ ${#missing[@]} -eq 0 ] && [ ${#missing_rec[@]} -eq 0 ]; then
   exit 0
 fi
-echo "Installing: ${missing[*]}" >&2
+echo "Installing: ${missing[*]} ${missing_rec[*]}" >&2
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+if [ ${#missing_rec[@]} -gt 0 ]; then
+  $sudo apt-get install -y -qq "${missing_rec[@]}"
+fi

@@ -7,13 +7,17 @@
 
 namespace gaittrust {
 
-MotionModel::MotionModel(Gait gait, MotionDirection direction, double speed_m_s,
-                         double chassis_height_m, std::optional<TrustTable> dwell_table,
-                         double dwell_factor)
-    : gait_(std::move(gait)),
-      direction_(direction),
-      speed_m_s_(speed_m_s),
-      height_m_(chassis_height_m) {
+MotionModel::MotionModel(Gait gait, MotionDirection direction, double speed_m_s, double clearance_m,
+                         std::optional<TrustTable> dwell_table, double dwell_factor)
+    : gait_(std::move(gait)), direction_(direction), speed_m_s_(speed_m_s) {
+  // The lowest module centre (in the chassis frame, z up) over a cycle, sampled finely.
+  double lowest = 0.0;
+  for (int k = 0; k < 720; ++k) {
+    const GaitPose p = evaluate_pose(gait_, k / 720.0);
+    for (const auto& q : p.chain.positions)
+      lowest = std::min(lowest, (p.chassis.axes.transpose() * (q - p.chassis.origin)).z());
+  }
+  height_m_ = clearance_m - lowest;
   const double cycles_per_s = std::fabs(gait_.temporal_freq_rad_s) / (2.0 * std::numbers::pi);
   if (!(cycles_per_s > 0.0)) throw std::invalid_argument("MotionModel: the gait does not move");
   cycle_s_ = 1.0 / cycles_per_s;
@@ -65,7 +69,12 @@ Eigen::Isometry3d MotionModel::world_from_chassis(double t_s) const {
 }
 
 Eigen::Isometry3d MotionModel::world_from_camera(double t_s) const {
-  return world_from_chassis(t_s) * evaluate_pose(gait_, phase_at(t_s)).chassis_from_camera;
+  // The head's camera frame has y up (a straight snake's camera y is the chassis z); the optical
+  // frame turns it half a turn about the optical axis, so x is right and y down.
+  Eigen::Isometry3d optical = Eigen::Isometry3d::Identity();
+  optical.linear().diagonal() << -1.0, -1.0, 1.0;
+  return world_from_chassis(t_s) * evaluate_pose(gait_, phase_at(t_s)).chassis_from_camera *
+         optical;
 }
 
 }  // namespace gaittrust

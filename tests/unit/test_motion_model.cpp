@@ -5,6 +5,7 @@
 #include <gaittrust/motion_model.hpp>
 #include <gaittrust/pose.hpp>
 #include <gaittrust/presets.hpp>
+#include <gaittrust/scene.hpp>
 #include <gaittrust/timing.hpp>
 #include <gaittrust/trust.hpp>
 
@@ -36,20 +37,52 @@ TEST(MotionModel, OpticalAxisAgainstWorldXIsTheHeadDeviation) {
   }
 }
 
+TEST(MotionModel, StraightSnakeCameraIsUprightLookingAlongX) {
+  // A straight snake: optical axis +x, image x to the right (-y world), image y down (-z world).
+  Gait g;
+  g.robot.joints = 16;
+  const Eigen::Matrix3d r =
+      MotionModel(g, MotionDirection::forward, 0.1, 0.05).world_from_camera(0.3).linear();
+  EXPECT_TRUE(r.col(2).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_TRUE(r.col(0).isApprox(-Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE(r.col(1).isApprox(-Eigen::Vector3d::UnitZ(), 1e-12));
+}
+
 TEST(MotionModel, ChassisMovesAtConstantSpeedWithAxesFixed) {
   const MotionModel fwd(*find_preset("slither"), MotionDirection::forward, 0.1, 0.04);
   const MotionModel side(*find_preset("sidewind"), MotionDirection::sideways, 0.1, 0.04);
+  const double hf = fwd.chassis_height_m(), hs = side.chassis_height_m();
   for (double t : {0.0, 1.3, 7.0}) {
-    EXPECT_TRUE(
-        fwd.world_from_chassis(t).translation().isApprox(Eigen::Vector3d(0.1 * t, 0, 0.04)));
-    EXPECT_TRUE(
-        side.world_from_chassis(t).translation().isApprox(Eigen::Vector3d(0, 0.1 * t, 0.04)));
+    EXPECT_TRUE(fwd.world_from_chassis(t).translation().isApprox(Eigen::Vector3d(0.1 * t, 0, hf)));
+    EXPECT_TRUE(side.world_from_chassis(t).translation().isApprox(Eigen::Vector3d(0, 0.1 * t, hs)));
     EXPECT_TRUE(fwd.world_from_chassis(t).linear().isIdentity());
   }
   // Phase from the gait's temporal frequency: one cycle per 2 pi / omega seconds.
   const double period_s = 2 * std::numbers::pi / find_preset("slither")->temporal_freq_rad_s;
   EXPECT_NEAR(fwd.phase_at(0.25 * period_s), 0.25, 1e-12);
   EXPECT_NEAR(fwd.phase_at(3.6 * period_s), 0.6, 1e-9);
+}
+
+TEST(MotionModel, NoModuleGoesBelowTheClearance) {
+  // Sidewinding lifts and lowers the body: the chassis rides high enough that the lowest module
+  // centre of the whole cycle is exactly the clearance above the floor, and no camera goes lower.
+  const Gait g = *find_preset("sidewind");
+  const MotionModel m(g, MotionDirection::sideways, 0.05, 0.03);
+  double lowest = 1e9, lowest_camera = 1e9;
+  for (int k = 0; k < 720; ++k) {
+    const GaitPose p = evaluate_pose(g, k / 720.0);
+    for (const auto& q : p.chain.positions)
+      lowest = std::min(
+          lowest, m.chassis_height_m() + (p.chassis.axes.transpose() * (q - p.chassis.origin)).z());
+  }
+  for (int f = 0; f < 400; ++f)
+    lowest_camera = std::min(lowest_camera, m.world_from_camera(f / 100.0).translation().z());
+  EXPECT_NEAR(lowest, 0.03, 1e-12);
+  EXPECT_GE(lowest_camera, 0.03 - 1e-12);
+  Gait flat;
+  flat.robot.joints = 8;
+  EXPECT_NEAR(MotionModel(flat, MotionDirection::forward, 0.1, 0.03).chassis_height_m(), 0.03,
+              1e-12);
 }
 
 TEST(MotionModel, DwellSlowsThePhaseInsideTrustedRegions) {
@@ -70,4 +103,19 @@ TEST(MotionModel, DwellSlowsThePhaseInsideTrustedRegions) {
   const DwellTiming d = dwell_timing(t, g.temporal_freq_rad_s, 4.0, 30.0);
   EXPECT_NEAR(static_cast<double>(trusted) / n, d.trusted_time_share, 1e-3);
   EXPECT_NEAR(d.cycle_time_s, cycle_s, 1e-3);
+}
+
+TEST(Scene, ShippedLabSceneIsTheBuiltInOne) {
+  const Scene s =
+      io::read_scene_file(std::string(GAITTRUST_SOURCE_DIR) + "/assets/scenes/lab.scene.json");
+  EXPECT_EQ(io::format_scene(s), io::format_scene(default_scene()));
+}
+
+TEST(Scene, DistanceToTheSurfacesByHand) {
+  const Scene s = default_scene();
+  EXPECT_NEAR(s.distance_to_surface_m({1.0, 0.0, 0.25}), 0.25, 1e-12);  // above the floor
+  EXPECT_NEAR(s.distance_to_surface_m({2.9, 2.0, 1.5}), 0.1, 1e-12);    // in front of the wall
+  const auto& c = s.cylinders.front();
+  EXPECT_NEAR(s.distance_to_surface_m({c.x_m - c.radius_m - 0.02, c.y_m, 0.5}), 0.02, 1e-12);
+  EXPECT_NEAR(s.distance_to_surface_m({c.x_m, c.y_m, c.height_m + 0.01}), 0.01, 1e-12);
 }

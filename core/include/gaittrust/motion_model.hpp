@@ -5,7 +5,8 @@
 // T_world_chassis(t) * T_chassis_camera(phase(t)), the second from the gait's kinematics and
 // camera mount (GaitPose::chassis_from_camera), with phase(t) from the gait's temporal frequency;
 // an optional dwell factor slows the phase inside the trusted regions (gait timing).
-// Camera frame: z the optical axis (TUM convention), x and y the head frame's under the mount.
+// Camera frame: the optical frame of TUM and OpenCV: z the optical axis, x right, y down (the
+// head's camera frame, whose y is up, turned half a turn about z).
 #include <Eigen/Geometry>
 #include <gaittrust/gait.hpp>
 #include <gaittrust/trust.hpp>
@@ -18,9 +19,13 @@ enum class MotionDirection { forward, sideways };
 
 class MotionModel {
  public:
-  // dwell: with a table and a factor > 1, the phase advances `factor` times slower where G > 0.
-  MotionModel(Gait gait, MotionDirection direction, double speed_m_s, double chassis_height_m,
+  // The chassis origin rides at a constant height: the lowest module centre over the whole cycle
+  // is `clearance_m` above the floor z = 0 (a module's radius, for a snake lying on the floor), so
+  // no module and no camera ever goes below it. dwell: with a table and a factor > 1, the phase
+  // advances `factor` times slower where G > 0.
+  MotionModel(Gait gait, MotionDirection direction, double speed_m_s, double clearance_m,
               std::optional<TrustTable> dwell_table = std::nullopt, double dwell_factor = 1.0);
+  double chassis_height_m() const { return height_m_; }
 
   const Gait& gait() const { return gait_; }
   // Gait phase in [0, 1) at time t >= 0 (phase 0 at t = 0).

@@ -1,0 +1,107 @@
+// gaittrust-simulate (also run as `gaittrust simulate`): the simulated Kinect experiment of
+// issue 5. A program of its own so that the other commands do not load VTK and OpenCV.
+//   gaittrust simulate --gait F (--trust F | --threshold-deg T) [--direction forward|sideways]
+//     [--speed-m-s V] [--duration S] [--fps F] [--scene F] [--seed N] [--save-frames] --out DIR
+#include <cstdio>
+#include <cstdlib>
+#include <gaittrust/curve.hpp>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/scene.hpp>
+
+#include "cli/common.hpp"
+#include "sim/simulation.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gaittrust;
+  CLI::App app{"gaittrust simulate: the simulated Kinect experiment (docs/experiment.md)"};
+  app.name("gaittrust simulate");
+  struct {
+    std::string gait, trust, direction, scene, out, size = "640x480";
+    double threshold_deg = 0, speed = 0.05, duration = 20.0, fps = 30.0, exposure = 1.0 / 60.0;
+    double dwell = 1.0, cycles_per_s = 0.0;
+    long long seed = 1, subframes = 5;
+    bool save_frames = false;
+  } opt;
+  app.add_option("--gait", opt.gait, "Gait file")->required();
+  auto* trust = app.add_option("--trust", opt.trust, "Trust table (JSON, CSV or YAML)");
+  auto* threshold =
+      app.add_option("--threshold-deg", opt.threshold_deg, "Or: trust where deviation < T deg");
+  trust->excludes(threshold);
+  app.add_option(
+      "--direction", opt.direction,
+      "forward or sideways (default: sideways for a gait named sidewind*, else forward)");
+  app.add_option("--speed-m-s", opt.speed, "Chassis speed (default 0.05 m/s)");
+  app.add_option("--duration", opt.duration, "Seconds of motion (default 20)");
+  app.add_option("--fps", opt.fps, "Camera frames per second (default 30)");
+  app.add_option("--scene", opt.scene, "Scene file (default: the built-in lab, assets/scenes)");
+  app.add_option("--seed", opt.seed, "Noise seed (default 1); the same seed gives the same output");
+  app.add_flag("--save-frames", opt.save_frames, "Also write the RGB and depth images");
+  app.add_option("--out", opt.out, "Output folder")->required();
+  app.add_option("--size", opt.size, "640x480 (default) or 320x240");
+  app.add_option("--exposure-s", opt.exposure, "Exposure for motion blur (default 1/60 s)");
+  app.add_option("--subframes", opt.subframes, "Renders averaged per frame (default 5, odd)");
+  app.add_option("--dwell", opt.dwell, "Dwell factor: the phase slows this much where G > 0");
+  auto* cycles = app.add_option("--cycles-per-s", opt.cycles_per_s,
+                                "Gait cycles per second (default: the gait file's temporal "
+                                "frequency); the trust table depends only on the phase");
+  return cli::run_with_exit_codes(app, "gaittrust simulate", [&] {
+    app.parse(argc, argv);
+    sim::SimulationOptions o;
+    o.gait = cli::load_gait(opt.gait);
+    if (cycles->count()) {
+      cli::check_number_option("--cycles-per-s", opt.cycles_per_s, 0.001, 20.0);
+      o.gait.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * opt.cycles_per_s;
+    }
+    if (!trust->count() && !threshold->count())
+      throw InputError("simulate", "", "expected --trust F or --threshold-deg T");
+    if (trust->count()) {
+      o.trust = io::read_trust_file(opt.trust);
+    } else {
+      cli::check_number_option("--threshold-deg", opt.threshold_deg, 0.0, 180.0);
+      TrustRule rule;
+      rule.kind = TrustRuleKind::threshold;
+      rule.threshold_deg = opt.threshold_deg;
+      o.trust = make_trust_table(compute_curve(o.gait, rule.samples), rule, o.gait.name);
+    }
+    const std::string dir = opt.direction.empty()
+                                ? (o.gait.name.rfind("sidewind", 0) == 0 ? "sideways" : "forward")
+                                : opt.direction;
+    if (dir != "forward" && dir != "sideways")
+      throw InputError("--direction", "", "expected forward or sideways, got '" + dir + "'");
+    o.direction = dir == "forward" ? MotionDirection::forward : MotionDirection::sideways;
+    cli::check_number_option("--speed-m-s", opt.speed, 0.0, 2.0);
+    cli::check_number_option("--duration", opt.duration, 0.1, 3600.0);
+    cli::check_number_option("--fps", opt.fps, 1.0, 120.0);
+    cli::check_number_option("--exposure-s", opt.exposure, 0.0, 1.0);
+    cli::check_number_option("--dwell", opt.dwell, 1.0, 100.0);
+    cli::check_int_option("--seed", opt.seed, 0, 4294967295LL);
+    cli::check_int_option("--subframes", opt.subframes, 1, 33);
+    if (opt.subframes % 2 == 0)
+      throw InputError("--subframes", "",
+                       "expected an odd number (the middle one gives the depth)");
+    if (opt.size != "640x480" && opt.size != "320x240")
+      throw InputError("--size", "", "expected 640x480 or 320x240, got '" + opt.size + "'");
+    o.width = opt.size == "640x480" ? 640 : 320;
+    o.height = opt.size == "640x480" ? 480 : 240;
+    o.speed_m_s = opt.speed;
+    o.duration_s = opt.duration;
+    o.fps = opt.fps;
+    o.exposure_s = opt.exposure;
+    o.blur_subframes = static_cast<int>(opt.subframes);
+    o.dwell_factor = opt.dwell;
+    o.seed = static_cast<unsigned>(opt.seed);
+    o.scene = opt.scene.empty() ? default_scene() : io::read_scene_file(opt.scene);
+    o.save_frames = opt.save_frames;
+    o.out_dir = opt.out;
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display) {
+      throw InputError("simulate", "",
+                       "expected an X display: the Kinect is rendered with VTK, which needs one "
+                       "(run under xvfb-run -a)");
+    }
+    cli::ProgressBar bar("simulate");
+    sim::run_simulation(o, [&](long long done, long long total) { bar.update(done, total); });
+    std::fprintf(stderr, "gaittrust simulate: wrote %s/report.json\n", opt.out.c_str());
+  });
+}

@@ -1,0 +1,41 @@
+#pragma once
+// The simulated Kinect experiment (issue 5, docs/experiment.md): the gait's pseudo motion model
+// moves a Kinect-like RGB-D camera through a scene; frames are rendered (VTK), blurred over the
+// exposure and made noisy; two visual-odometry runs see them: `unfiltered` every frame, `filtered`
+// only the frames with G > 0. Each run's estimates chain into a trajectory and a pose graph, its
+// depth frames into a point map; the report measures both against the ground truth.
+#include <functional>
+#include <gaittrust/gait.hpp>
+#include <gaittrust/motion_model.hpp>
+#include <gaittrust/scene.hpp>
+#include <gaittrust/trust.hpp>
+#include <string>
+
+namespace gaittrust::sim {
+
+struct SimulationOptions {
+  Gait gait;
+  TrustTable trust;
+  MotionDirection direction = MotionDirection::forward;
+  double speed_m_s = 0.05;
+  double duration_s = 20.0;
+  double fps = 30.0;
+  Scene scene;
+  unsigned seed = 1;
+  bool save_frames = false;
+  std::string out_dir;
+  int width = 640, height = 480;
+  double vertical_fov_deg = 43.0;
+  double exposure_s = 1.0 / 60.0;  // sub-frames are averaged across it
+  int blur_subframes = 5;          // odd: the middle one is the frame's time (its depth is used)
+  double clearance_m = 0.03;       // lowest module centre above the floor (a module's radius)
+  double dwell_factor = 1.0;       // > 1: the phase slows inside trusted regions
+  double map_voxel_m = 0.02;
+};
+
+// Runs the experiment and writes every output file into out_dir (created if missing); returns
+// the report's JSON text. progress(done, total) is called after each frame.
+std::string run_simulation(const SimulationOptions& options,
+                           const std::function<void(long long, long long)>& progress);
+
+}  // namespace gaittrust::sim

@@ -1,0 +1,144 @@
+// The simulated Kinect experiment as a user runs it (issue 5): short runs of `gaittrust simulate`
+// under Xvfb, checked against `gaittrust ate` and `rpe` on the files it wrote.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/presets.hpp>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    auto d = fs::temp_directory_path() / ("gaittrust_sim_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run(const std::string& args, std::string* out = nullptr) {
+  const auto o = scratch() / "stdout";
+  const std::string cmd =
+      std::string("'") + GAITTRUST_CLI + "' " + args + " >'" + o.string() + "' 2>&1 </dev/null";
+  const int status = std::system(cmd.c_str());
+  if (out) *out = slurp(o);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A short run: 2 s at 15 fps, 320x240, 3 sub-frames, slowed gait (the suite's short version).
+fs::path simulate(const std::string& gait, const std::string& name, const std::string& extra) {
+  const fs::path out = scratch() / name;
+  std::string log;
+  const int code =
+      run("simulate --gait '" + gait + "' " + extra +
+              " --duration 2 --fps 15 --size 320x240 --subframes 3 --out '" + out.string() + "'",
+          &log);
+  EXPECT_EQ(code, 0) << log;
+  return out;
+}
+
+std::string preset_file(const std::string& name) {
+  return std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/" + name + ".gait.json";
+}
+
+}  // namespace
+
+TEST(Simulate, ReportMatchesAteAndRpeOnTheWrittenFiles) {
+  const fs::path dir =
+      simulate(preset_file("slither"), "slither", "--threshold-deg 10 --cycles-per-s 0.25");
+  const json report = json::parse(slurp(dir / "report.json"));
+  EXPECT_EQ(report["frames"], 30);
+  for (const char* name : {"groundtruth.tum", "phase.csv", "unfiltered.tum", "unfiltered.g2o",
+                           "unfiltered.ply", "filtered.ply", "report.json"})
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  for (const std::string run_name : {"unfiltered", "filtered"}) {
+    const json& r = report[run_name];
+    ASSERT_FALSE(r["ate"].is_null()) << run_name;
+    std::string ate, rpe;
+    const std::string files = "--estimate '" + (dir / (run_name + ".tum")).string() +
+                              "' --groundtruth '" + (dir / "groundtruth.tum").string() + "'";
+    ASSERT_EQ(run("ate " + files, &ate), 0) << ate;
+    ASSERT_EQ(run("rpe " + files, &rpe), 0) << rpe;
+    EXPECT_EQ(json::parse(ate), r["ate"]) << run_name;  // exactly the same numbers
+    EXPECT_EQ(json::parse(rpe), r["rpe"]) << run_name;
+    EXPECT_EQ(r["vertices"].get<long long>() + r["tracking_failures"].get<long long>(),
+              r["frames_used"].get<long long>());
+    EXPECT_GT(r["map_points"].get<long long>(), 100);
+    EXPECT_LT(r["map_rms_m"].get<double>(), 0.5);
+  }
+  EXPECT_EQ(report["unfiltered"]["frames_used"], 30);
+  EXPECT_EQ(report["filtered"]["frames_used"], report["trusted_frames"]);
+  EXPECT_LT(report["trusted_frames"].get<int>(), 30);
+}
+
+TEST(Simulate, SameSeedSameOutput) {
+  const std::string args = "--threshold-deg 10 --cycles-per-s 0.25 --seed 7";
+  const fs::path a = simulate(preset_file("slither"), "seed_a", args);
+  const fs::path b = simulate(preset_file("slither"), "seed_b", args);
+  for (const char* name : {"report.json", "unfiltered.tum", "filtered.g2o", "groundtruth.tum"})
+    EXPECT_EQ(slurp(a / name), slurp(b / name)) << name;
+}
+
+TEST(Simulate, StraightSlowUnblurredRunTracksWithSmallError) {
+  // A straight snake pushed forward at 5 cm/s, no motion blur: every frame tracks, the ATE is a
+  // few centimetres at most (the odometry is real: rendered images, features, RANSAC).
+  gaittrust::Gait g = *gaittrust::find_preset("slither");
+  g.name = "straight";
+  g.lateral.amplitude_rad = g.dorsal.amplitude_rad = 0.0;
+  const std::string gait = (scratch() / "straight.gait.json").string();
+  gaittrust::io::write_gait_file(gait, g);
+  const fs::path dir = simulate(gait, "straight", "--threshold-deg 10 --exposure-s 0");
+  const json r = json::parse(slurp(dir / "report.json"))["unfiltered"];
+  EXPECT_EQ(r["tracking_failures"], 0);
+  EXPECT_LT(r["ate"]["rmse_m"].get<double>(), 0.03);
+  EXPECT_LT(r["map_rms_m"].get<double>(), 0.05);
+}
+
+TEST(Simulate, CameraSwingingAwayFromTheWallFailsToTrack) {
+  // Sidewinding's head sweeps up to 100 degrees off the body axis: looking away from the wall
+  // most frames have too few features; the trusted frames (within 20 degrees) fare better.
+  const fs::path dir =
+      simulate(preset_file("sidewind"), "sidewind", "--threshold-deg 20 --cycles-per-s 0.25");
+  const json report = json::parse(slurp(dir / "report.json"));
+  const json& u = report["unfiltered"];
+  EXPECT_GT(u["tracking_failures"].get<double>(), 0.3 * u["frames_used"].get<double>());
+  EXPECT_GT(u["failure_reasons"].value("too few features", 0), 0);
+}
+
+TEST(Simulate, BadOptionsAreExitTwoWithTheReason) {
+  std::string out;
+  EXPECT_EQ(run("simulate --gait '" + preset_file("slither") + "' --out x", &out), 2);
+  EXPECT_NE(out.find("--trust F or --threshold-deg T"), std::string::npos) << out;
+  EXPECT_EQ(run("simulate --gait '" + preset_file("slither") +
+                    "' --threshold-deg 10 --direction up --out x",
+                &out),
+            2);
+  EXPECT_NE(out.find("--direction"), std::string::npos) << out;
+  EXPECT_EQ(run("simulate --gait '" + preset_file("slither") +
+                    "' --threshold-deg 10 --subframes 4 --out x",
+                &out),
+            2);
+  const std::string bad_scene = (scratch() / "bad.scene.json").string();
+  std::ofstream(bad_scene) << "{\"format\": \"gaittrust.scene/1\", \"wall\": {\"height_m\": -1}}";
+  EXPECT_EQ(run("simulate --gait '" + preset_file("slither") + "' --threshold-deg 10 --scene '" +
+                    bad_scene + "' --out x",
+                &out),
+            2);
+  EXPECT_NE(out.find("wall.height_m"), std::string::npos) << out;
+}
