@@ -51,7 +51,8 @@ void open_replay(const Options& opt, gaittrust::gui::Workbench& wb) {
   r.files.stamps = opt.replay_stamps;
   r.files.phase_log = opt.replay_phase_log;
   r.files.use_phase_log = !opt.replay_t0_set;
-  if (opt.replay_t0_set == !opt.replay_phase_log.empty())
+  if (!std::filesystem::is_directory(opt.replay) &&
+      opt.replay_t0_set == !opt.replay_phase_log.empty())
     throw InputError("--replay", "", "expected one of --replay-phase-log F or --replay-t0 S");
   r.files.t0_s = opt.replay_t0;
   r.files.groundtruth = opt.replay_groundtruth;

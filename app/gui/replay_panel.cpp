@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
@@ -46,6 +47,10 @@ const ImU32 kUnknown = IM_COL32(110, 110, 110, 255);
 
 void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_rad_s) {
   if (files.input.empty()) throw InputError("replay", "", "expected a trajectory or graph file");
+  if (std::filesystem::is_directory(files.input)) {
+    load_simulation_folder(workbench_table, temporal_freq_rad_s);
+    return;
+  }
   // Everything is read before anything is replaced: a bad file leaves the loaded replay as it was.
   const std::string text = io::read_text_file(files.input);
   std::optional<Trajectory> trajectory;
@@ -73,6 +78,7 @@ void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_r
   }
   std::optional<TrustTable> file_trust;
   if (!files.use_workbench_trust) file_trust = io::read_trust_file(files.trust_file);
+  simulation_runs_.reset();
   source_.trajectory = std::move(trajectory);
   source_.graph = std::move(graph);
   source_.stamps = std::move(stamps);
@@ -82,6 +88,32 @@ void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_r
   file_trust_ = std::move(file_trust);
   gate(workbench_table, temporal_freq_rad_s);
   if (export_path.empty()) export_path = source_.graph ? "filtered.g2o" : "filtered.tum";
+}
+
+void ReplayPanel::load_simulation_folder(const TrustTable& workbench_table, double omega) {
+  // A folder written by `gaittrust simulate`: its two odometry runs, phase log and ground truth.
+  const std::filesystem::path dir = files.input;
+  if (!std::filesystem::exists(dir / "report.json"))
+    throw InputError(files.input, "", "expected a simulation folder (with report.json)");
+  auto run = [&](const char* name) {
+    const auto path = dir / name;
+    return std::filesystem::exists(path) ? io::read_trajectory_file(path.string()) : Trajectory{};
+  };
+  std::pair<Trajectory, Trajectory> runs{run("unfiltered.tum"), run("filtered.tum")};
+  PhaseLog log = read_phase_log((dir / "phase.csv").string());
+  Trajectory gt = io::read_trajectory_file((dir / "groundtruth.tum").string());
+  std::optional<TrustTable> file_trust;
+  if (!files.use_workbench_trust) file_trust = io::read_trust_file(files.trust_file);
+  simulation_runs_ = std::move(runs);
+  phase_log_ = std::move(log);
+  groundtruth_ = std::move(gt);
+  file_trust_ = std::move(file_trust);
+  files.phase_log = (dir / "phase.csv").string();
+  files.groundtruth = (dir / "groundtruth.tum").string();
+  files.use_phase_log = true;
+  source_changed_ = true;
+  gate(workbench_table, omega);
+  if (export_path.empty()) export_path = "filtered.tum";
 }
 
 void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
@@ -94,8 +126,12 @@ void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
   const TrustTable& table = file_trust_ ? *file_trust_ : workbench_table;
   // Only the trust or the phase changed since the last gating: the unfiltered side is reused.
   const bool reuse = replay_ && !source_changed_;
-  replay_ = run_replay(source_, phase_at, table, groundtruth_ ? &*groundtruth_ : nullptr, 0.02,
-                       reuse ? &*replay_ : nullptr);
+  const Trajectory* gt = groundtruth_ ? &*groundtruth_ : nullptr;
+  if (simulation_runs_) {
+    replay_ = compare_runs(simulation_runs_->first, simulation_runs_->second, phase_at, table, gt);
+  } else {
+    replay_ = run_replay(source_, phase_at, table, gt, 0.02, reuse ? &*replay_ : nullptr);
+  }
   source_changed_ = false;
   gated_rate_ = omega;
   if (!reuse) shown_unfiltered_ = aligned(replay_->unfiltered);
@@ -133,13 +169,12 @@ void ReplayPanel::recolor() {
       if (std::isfinite(e)) max_error = std::max(max_error, e);
     }
   }
-  auto color_of = [&](std::size_t input_index, const ReplaySide& side, std::size_t side_index) {
+  auto color_of = [&](double phase, double g, const ReplaySide& side, std::size_t side_index) {
     switch (coloring) {
       case ReplayColoring::phase:
-        return std::isfinite(r.phase[input_index]) ? render::cyclic_color(r.phase[input_index])
-                                                   : kUnknown;
+        return std::isfinite(phase) ? render::cyclic_color(phase) : kUnknown;
       case ReplayColoring::trust:
-        return render::trust_color(r.trust[input_index]);
+        return render::trust_color(g);
       case ReplayColoring::error:
         if (!side.ate || !std::isfinite(side.ate->error_m[side_index]) || max_error <= 0.0)
           return kUnknown;
@@ -148,14 +183,16 @@ void ReplayPanel::recolor() {
     return kUnknown;
   };
   colors_unfiltered_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) colors_unfiltered_[i] = color_of(i, r.unfiltered, i);
-  colors_filtered_.resize(r.kept.size());
-  for (std::size_t i = 0; i < r.kept.size(); ++i)
-    colors_filtered_[i] = color_of(r.kept[i], r.filtered, i);
+  for (std::size_t i = 0; i < n; ++i)
+    colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], r.unfiltered, i);
+  colors_filtered_.resize(r.filtered_phase.size());
+  for (std::size_t i = 0; i < r.filtered_phase.size(); ++i)
+    colors_filtered_[i] = color_of(r.filtered_phase[i], r.filtered_trust[i], r.filtered, i);
 }
 
 void ReplayPanel::update(const TrustTable& workbench_table, long long revision, double omega) {
   if (!replay_) return;
+  // A simulation's runs do not depend on the rule (only their colours do).
   const bool table_moved = !file_trust_ && revision != gated_revision_;
   const bool rate_moved = !phase_log_ && omega != gated_rate_;
   if (table_moved || rate_moved) gate(workbench_table, omega);
@@ -165,6 +202,10 @@ void ReplayPanel::update(const TrustTable& workbench_table, long long revision, 
 
 void ReplayPanel::export_filtered(const std::string& path) const {
   if (!replay_) throw InputError("replay", "", "expected a loaded replay to export");
+  if (simulation_runs_) {
+    io::write_file_atomically(path, io::format_tum(simulation_runs_->second));
+    return;
+  }
   io::write_file_atomically(path, replay_->graph_input ? io::format_g2o(replay_->filtered_graph)
                                                        : io::format_tum(replay_->filtered.poses));
 }
@@ -191,7 +232,7 @@ void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, do
 
 void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std::string& status) {
   ImGui::PushItemWidth(-90);
-  ImGui::InputTextWithHint("input", "trajectory (TUM) or graph (g2o)", &files.input);
+  ImGui::InputTextWithHint("input", "TUM, g2o or a simulation folder", &files.input);
   ImGui::InputTextWithHint("stamps", "graph vertex times (optional)", &files.stamps);
   if (ImGui::RadioButton("phase log", files.use_phase_log)) files.use_phase_log = true;
   ImGui::SameLine();
@@ -221,8 +262,9 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   }
   if (!replay_) return;
   ImGui::SameLine();
-  ImGui::TextDisabled(files.use_workbench_trust ? "(gated live by the Trust panel's rule)"
-                                                : "(gated by the table file)");
+  ImGui::TextDisabled(simulation_runs_            ? "(simulation: its two odometry runs)"
+                      : files.use_workbench_trust ? "(gated live by the Trust panel's rule)"
+                                                  : "(gated by the table file)");
   ImGui::Separator();
   int layout_i = static_cast<int>(layout);
   ImGui::RadioButton("overlaid", &layout_i, 0);

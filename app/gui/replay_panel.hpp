@@ -1,9 +1,10 @@
 #pragma once
-// The replay panel: open a trajectory or pose graph with its phase source (a phase log, or the
-// workbench gait's rate and the time of phase 0), optional ground truth and vertex stamps; gate it
-// by the workbench's live trust table (or a trust file); draw the unfiltered and filtered graphs
-// overlaid or side by side, coloured by phase, trust or error; scrub a timeline; compare counts,
-// path length, ATE and RPE; export the filtered result. Plain ImGui, no window code.
+// The replay panel: open a trajectory, a pose graph or a `gaittrust simulate` folder with its phase
+// source (a phase log, or the workbench gait's rate and the time of phase 0), optional ground truth
+// and vertex stamps; gate it by the workbench's live trust table (or a trust file); draw the
+// unfiltered and filtered graphs overlaid or side by side, coloured by phase, trust or error; scrub
+// a timeline; compare counts, path length, ATE and RPE; export the filtered result. Plain ImGui, no
+// window code.
 #include <gaittrust/gating.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
 #include <gaittrust/pose_graph.hpp>
@@ -59,12 +60,15 @@ class ReplayPanel {
 
  private:
   void gate(const TrustTable& workbench_table, double temporal_freq_rad_s);
+  void load_simulation_folder(const TrustTable& workbench_table, double temporal_freq_rad_s);
   void recolor();
   void controls(const TrustTable& workbench_table, double temporal_freq_rad_s, std::string& status);
   void statistics_table() const;
   void views(ImVec2 size);
 
   ReplaySource source_;
+  // A simulation folder: its unfiltered and filtered odometry runs, compared as they are.
+  std::optional<std::pair<Trajectory, Trajectory>> simulation_runs_;
   bool source_changed_ = true;
   std::optional<PhaseLog> phase_log_;
   std::optional<Trajectory> groundtruth_;

@@ -65,6 +65,52 @@ void measure(ReplaySide& s, const Trajectory* gt, double max_dt_s) {
 
 }  // namespace
 
+namespace {
+
+void fill_phase_and_trust(Replay& r, const std::function<std::optional<double>(double)>& phase_at,
+                          const TrustTable& trust) {
+  auto fill = [&](const Trajectory& t, std::vector<double>& phase, std::vector<double>& g) {
+    phase.assign(t.poses.size(), std::numeric_limits<double>::quiet_NaN());
+    g.assign(t.poses.size(), 0.0);
+    for (std::size_t i = 0; i < t.poses.size(); ++i) {
+      if (const auto p = phase_at(t.poses[i].timestamp_s)) {
+        phase[i] = *p;
+        g[i] = std::max(0.0, trust.evaluate(*p));
+      }
+    }
+  };
+  fill(r.unfiltered.poses, r.phase, r.trust);
+  fill(r.filtered.poses, r.filtered_phase, r.filtered_trust);
+}
+
+}  // namespace
+
+Replay compare_runs(const Trajectory& unfiltered, const Trajectory& filtered,
+                    const std::function<std::optional<double>(double)>& phase_at,
+                    const TrustTable& trust, const Trajectory* gt, double max_dt_s) {
+  Replay r;
+  std::vector<long long> ids(unfiltered.poses.size());
+  std::iota(ids.begin(), ids.end(), 0LL);
+  r.unfiltered = side_of(unfiltered, ids);
+  std::vector<long long> filtered_ids;
+  for (const auto& p : filtered.poses) {
+    const auto it =
+        std::lower_bound(unfiltered.poses.begin(), unfiltered.poses.end(), p.timestamp_s,
+                         [](const StampedPose& q, double t) { return q.timestamp_s < t; });
+    const bool same = it != unfiltered.poses.end() && it->timestamp_s == p.timestamp_s;
+    filtered_ids.push_back(same ? it - unfiltered.poses.begin() : -1);
+  }
+  r.filtered = side_of(filtered, filtered_ids);
+  for (long long id : filtered_ids) {
+    if (id >= 0) r.kept.push_back(static_cast<std::size_t>(id));
+  }
+  fill_phase_and_trust(r, phase_at, trust);
+  r.dropped = unfiltered.poses.size() - r.kept.size();
+  measure(r.unfiltered, gt, max_dt_s);
+  measure(r.filtered, gt, max_dt_s);
+  return r;
+}
+
 Replay run_replay(const ReplaySource& src,
                   const std::function<std::optional<double>(double)>& phase_at,
                   const TrustTable& trust, const Trajectory* gt, double max_dt_s,
@@ -110,16 +156,7 @@ Replay run_replay(const ReplaySource& src,
     r.filtered = side_of(gated.kept, kept_ids);
   }
   if (previous) r.unfiltered = previous->unfiltered;
-  // Per-pose phase and trust of the input, for colouring.
-  const auto& up = r.unfiltered.poses.poses;
-  r.phase.assign(up.size(), std::numeric_limits<double>::quiet_NaN());
-  r.trust.assign(up.size(), 0.0);
-  for (std::size_t i = 0; i < up.size(); ++i) {
-    if (const auto p = phase_at(up[i].timestamp_s)) {
-      r.phase[i] = *p;
-      r.trust[i] = std::max(0.0, trust.evaluate(*p));
-    }
-  }
+  fill_phase_and_trust(r, phase_at, trust);  // per input pose, for colouring
   std::map<long long, std::size_t> index_of;
   for (std::size_t i = 0; i < r.unfiltered.ids.size(); ++i) index_of[r.unfiltered.ids[i]] = i;
   for (long long id : r.filtered.ids) r.kept.push_back(index_of.at(id));

@@ -264,3 +264,42 @@ TEST(Session, RestoresTheReplayPanelWithPathsRelativeToTheSession) {
   EXPECT_FALSE(moved.replay.loaded());
   EXPECT_NE(moved.status.find("replay not restored"), std::string::npos) << moved.status;
 }
+
+TEST(ReplayPanel, OpensASimulationFolderWithBothRuns) {
+  // A folder as `gaittrust simulate` writes it (made by hand here): the filtered run has a pose at
+  // t = 0.3 that the unfiltered run lost; both are compared as they are, not gated again.
+  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_sim_folder_test";
+  std::filesystem::create_directories(dir);
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+  };
+  std::string gt = "# timestamp tx ty tz qx qy qz qw\n", phase = "timestamp_s,phase\n";
+  for (int i = 0; i < 10; ++i) {
+    gt += std::to_string(i / 10.0) + " " + std::to_string(i / 10.0) + " 0 0 0 0 0 1\n";
+    phase += std::to_string(i / 10.0) + "," + std::to_string(i / 10.0) + "\n";
+  }
+  write("report.json", "{}\n");
+  write("groundtruth.tum", gt);
+  write("phase.csv", phase);
+  write("unfiltered.tum",
+        "0 0 0 0 0 0 0 1\n0.1 0.1 0 0 0 0 0 1\n0.2 0.2 0 0 0 0 0 1\n"
+        "0.5 0.5 0 0 0 0 0 1\n0.6 0.62 0 0 0 0 0 1\n");
+  write("filtered.tum", "0.1 0.1 0 0 0 0 0 1\n0.2 0.2 0 0 0 0 0 1\n0.3 0.3 0 0 0 0 0 1\n");
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.replay.open = true;
+  wb.replay.files.input = dir.string();
+  wb.replay.files.use_phase_log = false;  // the folder's phase log is used all the same
+  wb.recompute();
+  wb.replay.load(wb.table, 1.0);
+  imgui.frame(wb, 0.0);
+  const Replay& r = wb.replay.replay();
+  EXPECT_EQ(r.unfiltered.poses.poses.size(), 5u);
+  EXPECT_EQ(r.filtered.poses.poses.size(), 3u);
+  EXPECT_EQ(r.kept, (std::vector<std::size_t>{1, 2}));  // t = 0.3 has no unfiltered partner
+  EXPECT_NEAR(r.filtered_phase[2], 0.3, 1e-9);
+  ASSERT_TRUE(r.filtered.ate.has_value());
+  EXPECT_EQ(r.filtered.ate->summary.pairs, 3u);
+  EXPECT_NEAR(r.filtered.ate->summary.rmse_m, 0.0, 1e-9);
+  EXPECT_GT(r.unfiltered.ate->summary.rmse_m, 0.0);
+}

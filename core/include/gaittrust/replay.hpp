@@ -37,6 +37,7 @@ struct Replay {
   std::vector<double> phase;      // per unfiltered pose; NaN where unknown
   std::vector<double> trust;      // per unfiltered pose; 0 where dropped
   std::vector<std::size_t> kept;  // per filtered pose: its index among the unfiltered
+  std::vector<double> filtered_phase, filtered_trust;  // per filtered pose, as phase and trust
   std::size_t dropped = 0, outside_phase_log = 0;
   std::size_t dropped_edges = 0, scaled_edges = 0, bridged_edges = 0, unbridged_gaps = 0;
   bool fix_moved = false;
@@ -50,5 +51,12 @@ Replay run_replay(const ReplaySource& source,
                   const std::function<std::optional<double>(double)>& phase_at,
                   const TrustTable& trust, const Trajectory* groundtruth, double max_dt_s = 0.02,
                   const Replay* previous = nullptr);
+
+// Two runs of the same frames compared (a simulation folder: `unfiltered` fed every frame to the
+// odometry, `filtered` only the trusted ones): each side as it is, edges between consecutive
+// poses, phase and trust per unfiltered pose, `kept` by equal time stamps, metrics as above.
+Replay compare_runs(const Trajectory& unfiltered, const Trajectory& filtered,
+                    const std::function<std::optional<double>(double)>& phase_at,
+                    const TrustTable& trust, const Trajectory* groundtruth, double max_dt_s = 0.02);
 
 }  // namespace gaittrust

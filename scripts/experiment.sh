@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The simulated Kinect experiment of docs/experiment.md: slither and sidewind at the paper's
+# settings (the gait cycled slowly, 0.25 cycle/s; 30 fps; 640x480; 20 s), three seeds each, then
+# one factor at a time: gait speed, frame rate, threshold. Needs a build and an X display (or
+# xvfb-run) and python3 for the table. Usage: bash scripts/experiment.sh OUT_DIR
+set -euo pipefail
+out=${1:?usage: experiment.sh OUT_DIR}
+G=${G:-build/app/gaittrust}
+run() {  # name gait threshold extra...
+  local name=$1 gait=$2 thr=$3
+  shift 3
+  local start
+  start=$(date +%s.%N)
+  "$G" simulate --gait "assets/gaits/$gait.gait.json" --threshold-deg "$thr" --out "$out/$name" "$@" \
+    2>/dev/null
+  echo "$name $(echo "$(date +%s.%N) - $start" | bc) s" >> "$out/times.txt"
+}
+mkdir -p "$out"
+: > "$out/times.txt"
+for seed in 1 2 3; do
+  run "slither_s$seed" slither 10 --cycles-per-s 0.25 --seed "$seed"
+  run "sidewind_s$seed" sidewind 20 --cycles-per-s 0.25 --seed "$seed"
+done
+for c in 0.5 1.0; do
+  run "slither_c$c" slither 10 --cycles-per-s "$c"
+  run "sidewind_c$c" sidewind 20 --cycles-per-s "$c"
+done
+run slither_fps10 slither 10 --cycles-per-s 0.25 --fps 10
+run sidewind_fps10 sidewind 20 --cycles-per-s 0.25 --fps 10
+run slither_thr5 slither 5 --cycles-per-s 0.25
+run slither_thr20 slither 20 --cycles-per-s 0.25
+run sidewind_thr30 sidewind 30 --cycles-per-s 0.25
+python3 - "$out" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+times = dict(l.split()[:2] for l in open(os.path.join(out, "times.txt")))
+print("| run | frames (trusted) | run | used | failures | ATE rmse m | RPE rmse m | map rms m | map points | time s |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+for name in sorted(d for d in os.listdir(out) if os.path.isdir(os.path.join(out, d))):
+    r = json.load(open(os.path.join(out, name, "report.json")))
+    for side in ("unfiltered", "filtered"):
+        s = r[side]
+        f = lambda v, k: "-" if v is None else "%.4f" % v[k]
+        print("| %s | %d (%d) | %s | %d | %d | %s | %s | %s | %d | %s |" % (
+            name, r["frames"], r["trusted_frames"], side, s["frames_used"], s["tracking_failures"],
+            f(s["ate"], "rmse_m"), f(s["rpe"], "trans_rmse_m"),
+            "-" if s["map_rms_m"] is None else "%.4f" % s["map_rms_m"], s["map_points"],
+            "%.0f" % float(times[name])))
+PY
