@@ -30,6 +30,7 @@ add_library(gaittrust_core
   src/motion_model.cpp
   src/scene.cpp
   src/io/vertex_stamps.cpp
+  src/io/point_cloud_file.cpp
   src/io/atomic_file.cpp
   src/io/number_format.cpp
   src/io/json_reader.cpp

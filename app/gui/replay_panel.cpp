@@ -10,9 +10,11 @@
 #include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
+#include <gaittrust/io/point_cloud_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/render/colormap.hpp>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "cli/common.hpp"
@@ -79,6 +81,7 @@ void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_r
   std::optional<TrustTable> file_trust;
   if (!files.use_workbench_trust) file_trust = io::read_trust_file(files.trust_file);
   simulation_runs_.reset();
+  map_unfiltered_ = map_filtered_ = RunMap{};
   source_.trajectory = std::move(trajectory);
   source_.graph = std::move(graph);
   source_.stamps = std::move(stamps);
@@ -101,10 +104,27 @@ void ReplayPanel::load_simulation_folder(const TrustTable& workbench_table, doub
   };
   std::pair<Trajectory, Trajectory> runs{run("unfiltered.tum"), run("filtered.tum")};
   PhaseLog log = read_phase_log((dir / "phase.csv").string());
+  RunMap maps[2];
+  const nlohmann::json report =
+      nlohmann::json::parse(io::read_text_file((dir / "report.json").string()), nullptr, false);
+  const char* names[2] = {"unfiltered", "filtered"};
+  for (int i = 0; i < 2; ++i) {
+    const auto ply = dir / (std::string(names[i]) + ".ply");
+    if (std::filesystem::exists(ply)) {
+      io::ColoredPoints pts = io::read_ply_file(ply.string());
+      maps[i].points = std::move(pts.positions);
+      for (const auto& c : pts.colors) maps[i].colors.push_back(IM_COL32(c[0], c[1], c[2], 255));
+    }
+    if (report.is_object() && report.contains(names[i]) && report[names[i]].is_object() &&
+        report[names[i]].value("map_rms_m", nlohmann::json()).is_number())
+      maps[i].rms_m = report[names[i]]["map_rms_m"].get<double>();
+  }
   Trajectory gt = io::read_trajectory_file((dir / "groundtruth.tum").string());
   std::optional<TrustTable> file_trust;
   if (!files.use_workbench_trust) file_trust = io::read_trust_file(files.trust_file);
   simulation_runs_ = std::move(runs);
+  map_unfiltered_ = std::move(maps[0]);
+  map_filtered_ = std::move(maps[1]);
   phase_log_ = std::move(log);
   groundtruth_ = std::move(gt);
   file_trust_ = std::move(file_trust);
@@ -134,14 +154,30 @@ void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
   }
   source_changed_ = false;
   gated_rate_ = omega;
-  if (!reuse) shown_unfiltered_ = aligned(replay_->unfiltered);
-  shown_filtered_ = aligned(replay_->filtered);
+  // A simulation's runs are already in the world frame (each starts at its true pose): drawn as
+  // they are, with their maps; other inputs are moved onto the ground truth by their ATE alignment.
+  if (simulation_runs_) {
+    shown_unfiltered_ = replay_->unfiltered.poses;
+    shown_filtered_ = replay_->filtered.poses;
+  } else {
+    if (!reuse) shown_unfiltered_ = aligned(replay_->unfiltered);
+    shown_filtered_ = aligned(replay_->filtered);
+  }
   gt_edges_.clear();
   if (groundtruth_) {
     for (std::size_t i = 0; i + 1 < groundtruth_->poses.size(); ++i)
       gt_edges_.emplace_back(i, i + 1);
   }
-  bounds_ = render::bounds_of({&shown_unfiltered_, groundtruth_ ? &*groundtruth_ : nullptr});
+  Trajectory map_extent;  // a simulation's view fits its maps too
+  for (const RunMap* m : {&map_unfiltered_, &map_filtered_}) {
+    for (const auto& p : m->points) {
+      StampedPose q;
+      q.position = p;
+      map_extent.poses.push_back(q);
+    }
+  }
+  bounds_ =
+      render::bounds_of({&shown_unfiltered_, groundtruth_ ? &*groundtruth_ : nullptr, &map_extent});
   // Axes about the size of a typical step, but visible at the fitted zoom.
   std::vector<double> steps;
   const auto& p = shown_unfiltered_.poses;
@@ -213,7 +249,7 @@ void ReplayPanel::export_filtered(const std::string& path) const {
 void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, double omega,
                        std::string& status) {
   update(workbench_table, revision, omega);
-  const float controls_w = 340.0f;
+  const float controls_w = 390.0f;
   ImGui::BeginChild("##replay_controls", ImVec2(controls_w, 0), false);
   controls(workbench_table, omega, status);
   ImGui::EndChild();
@@ -283,6 +319,10 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::Checkbox("pose axes", &axes);
   ImGui::SameLine();
   ImGui::Checkbox("ground truth", &show_groundtruth);
+  if (simulation_runs_) {
+    ImGui::SameLine();
+    ImGui::Checkbox("maps", &show_maps_);
+  }
   if (ImGui::Button("3D")) camera = render::OrbitCamera{};
   ImGui::SameLine();
   if (ImGui::Button("Top")) camera.top();
@@ -375,6 +415,13 @@ void ReplayPanel::statistics_table() const {
   };
   row("RPE rmse [pairs]", rpe(u, false), rpe(f, false));
   row("RPE rot rmse", rpe(u, true), rpe(f, true));
+  if (simulation_runs_) {
+    auto map = [&](const RunMap& m) {
+      return m.rms_m ? num(*m.rms_m, "%.4f m") + " [" + std::to_string(m.points.size()) + "]"
+                     : std::string("-");
+    };
+    row("map rms [points]", map(map_unfiltered_), map(map_filtered_));
+  }
   ImGui::EndTable();
   ImGui::Text("dropped %zu (no phase: %zu)", r.dropped, r.outside_phase_log);
   if (r.graph_input) {
@@ -411,13 +458,25 @@ void ReplayPanel::views(ImVec2 size) {
   filtered.axes = axes;
   filtered.edge_color = IM_COL32(90, 210, 240, 255);
   filtered.visible = visible_until(shown_filtered_, t_now);
+  if (simulation_runs_ && show_maps_) {
+    // The maps are in the world frame the runs started in (each run's first pose is true), so
+    // they are drawn as they are, not moved by the runs' ATE alignments.
+    if (layout == ReplayLayout::side_by_side) {  // overlaid, only the filtered map
+      unfiltered.map_points = &map_unfiltered_.points;
+      unfiltered.map_colors = &map_unfiltered_.colors;
+    }
+    filtered.map_points = &map_filtered_.points;
+    filtered.map_colors = &map_filtered_.colors;
+  }
   if (filtered.visible > 0) filtered.highlight = filtered.visible - 1;
   const render::PoseGraphViewStyle style;
   const float label_h = ImGui::GetTextLineHeightWithSpacing();
   if (layout == ReplayLayout::overlay) {
     unfiltered.alpha = 0.3f;
     ImGui::Text("unfiltered (faded) and filtered (bright)%s",
-                groundtruth_ ? ", aligned onto the ground truth (white)" : "");
+                simulation_runs_ ? ", world frame, ground truth white, filtered map"
+                : groundtruth_   ? ", aligned onto the ground truth (white)"
+                                 : "");
     std::vector<render::PoseGraphLayer> layers;
     if (gt.poses) layers.push_back(gt);
     layers.push_back(unfiltered);
@@ -446,7 +505,7 @@ void ReplayPanel::views(ImVec2 size) {
                                      axis_length_m_, camera, style, true);
     ImGui::EndGroup();
     last_draw = {a.axes_drawn + b.axes_drawn, a.edges_drawn + b.edges_drawn,
-                 a.markers_drawn + b.markers_drawn};
+                 a.markers_drawn + b.markers_drawn, a.map_points_drawn + b.map_points_drawn};
   }
 }
 

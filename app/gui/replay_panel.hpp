@@ -69,6 +69,14 @@ class ReplayPanel {
   ReplaySource source_;
   // A simulation folder: its unfiltered and filtered odometry runs, compared as they are.
   std::optional<std::pair<Trajectory, Trajectory>> simulation_runs_;
+  // Its maps (each run's fused point cloud) and their errors from report.json.
+  struct RunMap {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<ImU32> colors;
+    std::optional<double> rms_m;
+  };
+  RunMap map_unfiltered_, map_filtered_;
+  bool show_maps_ = true;
   bool source_changed_ = true;
   std::optional<PhaseLog> phase_log_;
   std::optional<Trajectory> groundtruth_;

@@ -72,6 +72,25 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
   const ImU32 axis_colors[3] = {IM_COL32(235, 60, 60, 255), IM_COL32(60, 200, 70, 255),
                                 IM_COL32(70, 120, 245, 255)};
   const float lod2 = style.lod_px * style.lod_px;
+  // Maps first, under every graph: a point only where its pixel is still empty.
+  {
+    const int w = std::max(1, static_cast<int>(size.x)), h = std::max(1, static_cast<int>(size.y));
+    std::vector<unsigned char> taken(static_cast<std::size_t>(w) * h, 0);
+    for (const PoseGraphLayer& layer : layers) {
+      if (!layer.map_points || !layer.map_colors) continue;
+      for (std::size_t i = 0; i < layer.map_points->size(); ++i) {
+        const ImVec2 q = at((*layer.map_points)[i]);
+        const int x = static_cast<int>(q.x - min.x), y = static_cast<int>(q.y - min.y);
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        unsigned char& t = taken[static_cast<std::size_t>(y) * w + x];
+        if (t) continue;
+        t = 1;
+        dl->AddRectFilled(ImVec2(min.x + x, min.y + y), ImVec2(min.x + x + 1, min.y + y + 1),
+                          faded((*layer.map_colors)[i], layer.alpha));
+        ++stats.map_points_drawn;
+      }
+    }
+  }
   for (const PoseGraphLayer& layer : layers) {
     if (!layer.poses) continue;
     const auto& poses = layer.poses->poses;

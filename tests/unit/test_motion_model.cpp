@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <gaittrust/curve.hpp>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/point_cloud_file.hpp>
 #include <gaittrust/motion_model.hpp>
 #include <gaittrust/pose.hpp>
 #include <gaittrust/presets.hpp>
@@ -118,4 +120,32 @@ TEST(Scene, DistanceToTheSurfacesByHand) {
   const auto& c = s.cylinders.front();
   EXPECT_NEAR(s.distance_to_surface_m({c.x_m - c.radius_m - 0.02, c.y_m, 0.5}), 0.02, 1e-12);
   EXPECT_NEAR(s.distance_to_surface_m({c.x_m, c.y_m, c.height_m + 0.01}), 0.01, 1e-12);
+}
+
+TEST(PointCloudFile, ReadsTheSimulationsPlyAndRejectsBadOnes) {
+  const std::string header =
+      "ply\nformat ascii 1.0\ncomment x\nelement vertex 2\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "end_header\n";
+  const auto pts = io::parse_ply_ascii(header + "1 2 3 10 20 30\n-1.5 0 0.25 255 0 7\n", "m.ply");
+  ASSERT_EQ(pts.positions.size(), 2u);
+  EXPECT_EQ(pts.positions[1], Eigen::Vector3d(-1.5, 0, 0.25));
+  EXPECT_EQ(pts.colors[0], (std::array<unsigned char, 3>{10, 20, 30}));
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"", "line 1"},
+      {"ply\nformat binary_little_endian 1.0\n", "line 2"},
+      {header + "1 2 3 10 20 30\n", "line 13"},  // the second point is missing
+      {header + "1 2 x 10 20 30\n1 2 3 4 5 6\n", "line 12"},
+      {header + "1 2 3 10 20 300\n1 2 3 4 5 6\n", "line 12"},
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n", "line 5"},
+  };
+  for (const auto& [text, where] : bad) {
+    std::string msg = "(no error)";
+    try {
+      io::parse_ply_ascii(text, "bad.ply");
+    } catch (const InputError& e) {
+      msg = e.what();
+    }
+    EXPECT_EQ(msg.rfind("bad.ply: " + where, 0), 0u) << text << " -> " << msg;
+  }
 }

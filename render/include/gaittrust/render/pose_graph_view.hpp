@@ -26,6 +26,9 @@ struct PoseGraphLayer {
   bool axes = true;
   std::size_t visible = static_cast<std::size_t>(-1);  // poses [0, visible) are drawn (timeline)
   std::optional<std::size_t> highlight;                // drawn large
+  // A point map drawn under the graph (one pixel a point, each pixel once).
+  const std::vector<Eigen::Vector3d>* map_points = nullptr;
+  const std::vector<ImU32>* map_colors = nullptr;
 };
 
 struct PoseGraphViewStyle {
@@ -44,7 +47,7 @@ SceneBounds bounds_of(const std::vector<const Trajectory*>& trajectories);
 
 // What was drawn, for the status line and for tests.
 struct PoseGraphViewStats {
-  std::size_t axes_drawn = 0, edges_drawn = 0, markers_drawn = 0;
+  std::size_t axes_drawn = 0, edges_drawn = 0, markers_drawn = 0, map_points_drawn = 0;
 };
 
 // axis_length_m: the length of each pose's axes. Returns what was drawn.
