@@ -22,7 +22,9 @@ namespace {
   const std::string program =
       ((ec ? std::filesystem::path(argv[0]) : self).parent_path() / "gaittrust-simulate").string();
   std::vector<char*> args{const_cast<char*>(program.c_str())};
-  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  for (int i = 2; i < argc; ++i) {
+    args.push_back(argv[i]);
+  }
   args.push_back(nullptr);
   ::execv(program.c_str(), args.data());
   std::fprintf(stderr, "gaittrust: cannot run %s: %s\n", program.c_str(), std::strerror(errno));
@@ -32,7 +34,9 @@ namespace {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::strcmp(argv[1], "simulate") == 0) exec_simulate(argc, argv);
+  if (argc > 1 && std::strcmp(argv[1], "simulate") == 0) {
+    exec_simulate(argc, argv);
+  }
   CLI::App app{"gaittrust: gait deviation curves and trust tables for snake-robot head cameras"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "gaittrust 0.1.0");

@@ -40,7 +40,9 @@ gaittrust::gui::Workbench* g_workbench = nullptr;
 void on_close(GLFWwindow* window) {
   // Never lose work silently: the workbench asks first when the gait has unsaved changes.
   glfwSetWindowShouldClose(window, GLFW_FALSE);
-  if (g_workbench) g_workbench->request_quit();
+  if (g_workbench) {
+    g_workbench->request_quit();
+  }
 }
 
 void open_replay(const Options& opt, gaittrust::gui::Workbench& wb) {
@@ -52,8 +54,9 @@ void open_replay(const Options& opt, gaittrust::gui::Workbench& wb) {
   r.files.phase_log = opt.replay_phase_log;
   r.files.use_phase_log = !opt.replay_t0_set;
   if (!std::filesystem::is_directory(opt.replay) &&
-      opt.replay_t0_set == !opt.replay_phase_log.empty())
+      opt.replay_t0_set == !opt.replay_phase_log.empty()) {
     throw InputError("--replay", "", "expected one of --replay-phase-log F or --replay-t0 S");
+  }
   r.files.t0_s = opt.replay_t0;
   r.files.groundtruth = opt.replay_groundtruth;
   r.files.trust_file = opt.replay_trust;
@@ -66,7 +69,9 @@ void open_replay(const Options& opt, gaittrust::gui::Workbench& wb) {
   }
   const std::vector<std::string> colors{"phase", "trust", "error"};
   const auto c = std::find(colors.begin(), colors.end(), opt.replay_color);
-  if (c == colors.end()) throw InputError("--replay-color", "", "expected phase, trust or error");
+  if (c == colors.end()) {
+    throw InputError("--replay-color", "", "expected phase, trust or error");
+  }
   r.coloring = static_cast<gaittrust::gui::ReplayColoring>(c - colors.begin());
   if (opt.replay_view == "top") {
     r.camera.top();
@@ -114,13 +119,15 @@ int run(const Options& opt) {
   // --set goes through the same Document::set_value as the sliders.
   for (const auto& s : opt.set) {
     const auto eq = s.find('=');
-    if (eq == std::string::npos)
+    if (eq == std::string::npos) {
       throw InputError("--set", "", "expected KEY=VALUE, got '" + s + "'");
+    }
     char* end = nullptr;
     const std::string value = s.substr(eq + 1);
     const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0')
+    if (value.empty() || *end != '\0') {
       throw InputError("--set " + s, "", "expected a number after '='");
+    }
     wb.doc.set_value(s.substr(0, eq), v, -1e9);
   }
   // --drag KEY=A:B moves a value every frame (a scripted slider drag, for frame-time measurement).
@@ -133,7 +140,9 @@ int run(const Options& opt) {
     drag_b = axis.stop;
   }
 
-  if (!opt.replay.empty()) open_replay(opt, wb);
+  if (!opt.replay.empty()) {
+    open_replay(opt, wb);
+  }
 
   if (!glfwInit()) {
     throw InputError(
@@ -163,8 +172,9 @@ int run(const Options& opt) {
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 3.0f;
   const std::string font = render::load_ui_font(io, 16.0f);
-  if (font.empty())
+  if (font.empty()) {
     wb.status = "DejaVu Sans not found (fonts-dejavu-core); using the built-in font";
+  }
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 130");
 
@@ -176,7 +186,9 @@ int run(const Options& opt) {
   long long saved_revision = -1;
   while (true) {
     glfwPollEvents();
-    if (wb.quit_confirmed()) break;
+    if (wb.quit_confirmed()) {
+      break;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const double now_s = std::chrono::duration<double>(t0 - start).count();
     const double dt = std::chrono::duration<double>(t0 - last).count();
@@ -200,13 +212,17 @@ int run(const Options& opt) {
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
-    if (!opt.frame_stats.empty()) glFinish();
+    if (!opt.frame_stats.empty()) {
+      glFinish();
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     wb.last_frame_ms = ms;
     frame_ms.push_back(ms);
     if (scripted && frame == opt.frames) {
-      if (!opt.screenshot.empty()) gui::write_framebuffer_png(opt.screenshot, fb_w, fb_h);
+      if (!opt.screenshot.empty()) {
+        gui::write_framebuffer_png(opt.screenshot, fb_w, fb_h);
+      }
       if (!opt.export_trust.empty()) {
         wb.export_trust(opt.export_trust, io::trust_file_format_for_path(opt.export_trust));
       }

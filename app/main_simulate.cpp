@@ -53,8 +53,9 @@ int main(int argc, char** argv) {
       cli::check_number_option("--cycles-per-s", opt.cycles_per_s, 0.001, 20.0);
       o.gait.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * opt.cycles_per_s;
     }
-    if (!trust->count() && !threshold->count())
+    if (!trust->count() && !threshold->count()) {
       throw InputError("simulate", "", "expected --trust F or --threshold-deg T");
+    }
     if (trust->count()) {
       o.trust = io::read_trust_file(opt.trust);
     } else {
@@ -67,8 +68,9 @@ int main(int argc, char** argv) {
     const std::string dir = opt.direction.empty()
                                 ? (o.gait.name.rfind("sidewind", 0) == 0 ? "sideways" : "forward")
                                 : opt.direction;
-    if (dir != "forward" && dir != "sideways")
+    if (dir != "forward" && dir != "sideways") {
       throw InputError("--direction", "", "expected forward or sideways, got '" + dir + "'");
+    }
     o.direction = dir == "forward" ? MotionDirection::forward : MotionDirection::sideways;
     cli::check_number_option("--speed-m-s", opt.speed, 0.0, 2.0);
     cli::check_number_option("--duration", opt.duration, 0.1, 3600.0);
@@ -77,11 +79,13 @@ int main(int argc, char** argv) {
     cli::check_number_option("--dwell", opt.dwell, 1.0, 100.0);
     cli::check_int_option("--seed", opt.seed, 0, 4294967295LL);
     cli::check_int_option("--subframes", opt.subframes, 1, 33);
-    if (opt.subframes % 2 == 0)
+    if (opt.subframes % 2 == 0) {
       throw InputError("--subframes", "",
                        "expected an odd number (the middle one gives the depth)");
-    if (opt.size != "640x480" && opt.size != "320x240")
+    }
+    if (opt.size != "640x480" && opt.size != "320x240") {
       throw InputError("--size", "", "expected 640x480 or 320x240, got '" + opt.size + "'");
+    }
     o.width = opt.size == "640x480" ? 640 : 320;
     o.height = opt.size == "640x480" ? 480 : 240;
     o.speed_m_s = opt.speed;

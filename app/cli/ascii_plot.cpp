@@ -26,7 +26,9 @@ std::string ascii_plot(const DeviationCurve& curve, const TrustTable& trust, int
       return std::clamp(static_cast<int>(std::lround((hi - v) / span * (height - 1))), 0,
                         height - 1);
     };
-    for (int r = row(cmax); r <= row(cmin); ++r) grid[r][c] = '*';
+    for (int r = row(cmax); r <= row(cmin); ++r) {
+      grid[r][c] = '*';
+    }
   }
   std::string out;
   char label[32];
@@ -43,7 +45,9 @@ std::string ascii_plot(const DeviationCurve& curve, const TrustTable& trust, int
     const int s0 = c * curve.samples / width,
               s1 = std::max(s0 + 1, (c + 1) * curve.samples / width);
     for (int s = s0; s < s1; ++s) {
-      if (trust.evaluate(curve.phase(s)) > 0.0) marks[c] = '#';
+      if (trust.evaluate(curve.phase(s)) > 0.0) {
+        marks[c] = '#';
+      }
     }
   }
   out += "trusted  " + marks + "\n";

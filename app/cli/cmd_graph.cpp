@@ -32,7 +32,9 @@ void add_graph_command(CLI::App& app) {
                              {"loop_edges", i.loop_edges},
                              {"fixed", i.fixed},
                              {"ignored_tags", nlohmann::ordered_json::object()}};
-    for (const auto& [tag, n] : i.ignored_tags) j["ignored_tags"][tag] = n;
+    for (const auto& [tag, n] : i.ignored_tags) {
+      j["ignored_tags"][tag] = n;
+    }
     write_output("-", j.dump() + "\n");
   });
 
@@ -78,7 +80,9 @@ void add_graph_command(CLI::App& app) {
                    q.z(), q.w()},
                   {}};
       for (int r = 0; r < 6; ++r) {
-        for (int col = r; col < 6; ++col) e.information.push_back(r == col ? 1.0 : 0.0);
+        for (int col = r; col < 6; ++col) {
+          e.information.push_back(r == col ? 1.0 : 0.0);
+        }
       }
       g.order.emplace_back('e', g.edges.size());
       g.edges.push_back(std::move(e));

@@ -12,7 +12,9 @@ void add_presets_commands(CLI::App& app) {
   auto* list = app.add_subcommand("presets", "List the shipped gaits: name<TAB>description");
   list->callback([] {
     std::string out;
-    for (const Gait& g : presets()) out += g.name + "\t" + g.description + "\n";
+    for (const Gait& g : presets()) {
+      out += g.name + "\t" + g.description + "\n";
+    }
     write_output("-", out);
   });
 
@@ -27,7 +29,9 @@ void add_presets_commands(CLI::App& app) {
     const auto gait = find_preset(opt->name);
     if (!gait) {
       std::string names;
-      for (const Gait& g : presets()) names += (names.empty() ? "" : ", ") + g.name;
+      for (const Gait& g : presets()) {
+        names += (names.empty() ? "" : ", ") + g.name;
+      }
       throw InputError("NAME", "",
                        "expected a preset name (" + names + "), got '" + opt->name + "'");
     }

@@ -51,8 +51,9 @@ void add_replay_command(CLI::App& app) {
                   "Write the filtered trajectory (TUM) or graph (g2o)");
   cmd->add_option("--report", opt->report, "Write the JSON report here (default: standard output)");
   cmd->callback([opt, log, gait] {
-    if (!log->count() && !gait->count())
+    if (!log->count() && !gait->count()) {
       throw InputError("replay", "", "expected --phase-log F or --gait F --t0 S");
+    }
     const std::string text = io::read_text_file(opt->trajectory);
     ReplaySource src;
     if (io::looks_like_g2o(text)) {
@@ -60,12 +61,16 @@ void add_replay_command(CLI::App& app) {
       initial_guess_from_sequential_edges(*src.graph);
       src.stamps = load_vertex_stamps(opt->stamps, *src.graph);
     } else {
-      if (!opt->stamps.empty())
+      if (!opt->stamps.empty()) {
         throw InputError("--stamps", "", "expected a g2o graph with --stamps, got a trajectory");
+      }
       src.trajectory = io::parse_trajectory(text, opt->trajectory);
-      for (const auto& w : src.trajectory->warnings) std::cerr << "gaittrust: " << w << "\n";
-      if (!src.trajectory->stamped)
+      for (const auto& w : src.trajectory->warnings) {
+        std::cerr << "gaittrust: " << w << "\n";
+      }
+      if (!src.trajectory->stamped) {
         throw InputError(opt->trajectory, "", "expected time stamps (TUM), got KITTI poses");
+      }
     }
     const TrustTable trust = io::read_trust_file(opt->trust);
     std::function<std::optional<double>(double)> phase_at;
@@ -79,8 +84,9 @@ void add_replay_command(CLI::App& app) {
     std::optional<Trajectory> gt;
     if (!opt->groundtruth.empty()) {
       gt = io::read_trajectory_file(opt->groundtruth);
-      if (!gt->stamped)
+      if (!gt->stamped) {
         throw InputError(opt->groundtruth, "", "expected time stamps (TUM), got KITTI poses");
+      }
     }
     const bool graph = src.graph.has_value();
     const Replay r = run_replay(src, phase_at, trust, gt ? &*gt : nullptr);
@@ -111,7 +117,9 @@ void add_replay_command(CLI::App& app) {
     const std::string filtered =
         graph ? io::format_g2o(r.filtered_graph) : io::format_tum(r.filtered.poses);
     const std::string report_text = report.dump(2) + "\n";
-    if (!opt->filtered_out.empty()) write_output(opt->filtered_out, filtered);
+    if (!opt->filtered_out.empty()) {
+      write_output(opt->filtered_out, filtered);
+    }
     write_output(opt->report, report_text);
   });
 }

@@ -31,22 +31,29 @@ void add_sweep_command(CLI::App& app) {
     check_int_option("--threads", opt->threads, 0, 1024);
     check_number_option("--threshold-deg", opt->threshold_deg, 0.0, 180.0);
     std::vector<SweepAxis> axes;
-    for (const auto& v : opt->vary) axes.push_back(parse_sweep_axis(v, "--vary " + v));
+    for (const auto& v : opt->vary) {
+      axes.push_back(parse_sweep_axis(v, "--vary " + v));
+    }
     const Gait base = load_gait(opt->gait);
     ProgressBar bar("sweep");
     SweepOptions options;
     options.threshold_deg = opt->threshold_deg;
     options.samples = static_cast<int>(opt->samples);
     options.threads = static_cast<int>(opt->threads);
-    if (bar.enabled())
+    if (bar.enabled()) {
       options.progress = [&bar](long long done, long long total) { bar.update(done, total); };
+    }
     const auto rows = run_sweep(base, axes, options);
     std::string out;
     out.reserve(rows.size() * 80 + 128);
-    for (const auto& a : axes) out += a.key + ",";
+    for (const auto& a : axes) {
+      out += a.key + ",";
+    }
     out += "max_deviation_deg,min_deviation_deg,trusted_fraction\n";
     for (const auto& row : rows) {
-      for (double v : row.values) out += io::format_number(v) + ",";
+      for (double v : row.values) {
+        out += io::format_number(v) + ",";
+      }
       out += io::format_number(row.max_deviation_deg) + "," +
              io::format_number(row.min_deviation_deg) + "," +
              io::format_number(row.trusted_fraction) + "\n";

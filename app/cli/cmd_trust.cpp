@@ -50,7 +50,9 @@ void add_trust_command(CLI::App& app) {
     } else {
       throw InputError("trust", "", "expected one of --threshold-deg, --window or --smooth");
     }
-    if (v->count()) rule.max_speed_deg_s = opt->max_speed;
+    if (v->count()) {
+      rule.max_speed_deg_s = opt->max_speed;
+    }
     check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
     rule.samples = static_cast<int>(opt->samples);
     try {

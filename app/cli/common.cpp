@@ -46,9 +46,15 @@ void write_output(const std::string& path, const std::string& content) {
 }
 
 Alignment parse_alignment(const std::string& name) {
-  if (name == "se3") return Alignment::se3;
-  if (name == "sim3") return Alignment::sim3;
-  if (name == "none") return Alignment::none;
+  if (name == "se3") {
+    return Alignment::se3;
+  }
+  if (name == "sim3") {
+    return Alignment::sim3;
+  }
+  if (name == "none") {
+    return Alignment::none;
+  }
   throw InputError("--align", "", "expected se3, sim3 or none, got '" + name + "'");
 }
 
@@ -57,7 +63,9 @@ std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estima
   Trajectory est = io::read_trajectory_file(estimate);
   Trajectory gt = io::read_trajectory_file(groundtruth);
   for (const auto* t : {&est, &gt}) {
-    for (const auto& w : t->warnings) std::fprintf(stderr, "gaittrust: warning: %s\n", w.c_str());
+    for (const auto& w : t->warnings) {
+      std::fprintf(stderr, "gaittrust: warning: %s\n", w.c_str());
+    }
   }
   if (est.stamped != gt.stamped) {
     throw InputError(
@@ -81,14 +89,19 @@ Gait load_gait(const std::string& path) {
 }
 
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph) {
-  if (path.empty()) return {};
+  if (path.empty()) {
+    return {};
+  }
   std::vector<long long> ids;
-  for (const auto& v : graph.vertices) ids.push_back(v.id);
+  for (const auto& v : graph.vertices) {
+    ids.push_back(v.id);
+  }
   std::sort(ids.begin(), ids.end());
   auto stamps = io::read_vertex_stamps(path, ids);
   for (long long id : ids) {
-    if (!stamps.count(id))
+    if (!stamps.count(id)) {
       throw InputError(path, "", "expected a time stamp for vertex " + std::to_string(id));
+    }
   }
   return stamps;
 }
@@ -112,12 +125,18 @@ void check_number_option(const std::string& option, double value, double lo, dou
 void parse_size(const std::string& text, int* width, int* height) {
   const auto x = text.find('x');
   try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
+    if (x == std::string::npos) {
+      throw std::invalid_argument("no x");
+    }
     std::size_t used = 0;
     *width = std::stoi(text.substr(0, x), &used);
-    if (used != x) throw std::invalid_argument("width");
+    if (used != x) {
+      throw std::invalid_argument("width");
+    }
     *height = std::stoi(text.substr(x + 1), &used);
-    if (used != text.size() - x - 1) throw std::invalid_argument("height");
+    if (used != text.size() - x - 1) {
+      throw std::invalid_argument("height");
+    }
   } catch (const std::exception&) {
     throw InputError("--size", "", "expected WIDTHxHEIGHT in pixels, got '" + text + "'");
   }
@@ -130,13 +149,19 @@ ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) == 1) {}
 
 ProgressBar::~ProgressBar() {
-  if (enabled_ && last_permille_ >= 0) std::fputc('\n', stderr);
+  if (enabled_ && last_permille_ >= 0) {
+    std::fputc('\n', stderr);
+  }
 }
 
 void ProgressBar::update(long long done, long long total) {
-  if (!enabled_ || total <= 0) return;
+  if (!enabled_ || total <= 0) {
+    return;
+  }
   const int permille = static_cast<int>(1000 * done / total);
-  if (permille == last_permille_) return;
+  if (permille == last_permille_) {
+    return;
+  }
   last_permille_ = permille;
   constexpr int kWidth = 40;
   const int filled = permille * kWidth / 1000;

@@ -26,7 +26,9 @@ namespace {
 // Each side is drawn in the ground truth's frame, moved by its own ATE alignment.
 Trajectory aligned(const ReplaySide& side) {
   Trajectory t = side.poses;
-  if (!side.ate) return t;
+  if (!side.ate) {
+    return t;
+  }
   const Similarity& s = side.ate->alignment;
   const Eigen::Quaterniond r(s.rotation);
   for (auto& p : t.poses) {
@@ -48,7 +50,9 @@ const ImU32 kUnknown = IM_COL32(110, 110, 110, 255);
 }  // namespace
 
 void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_rad_s) {
-  if (files.input.empty()) throw InputError("replay", "", "expected a trajectory or graph file");
+  if (files.input.empty()) {
+    throw InputError("replay", "", "expected a trajectory or graph file");
+  }
   if (std::filesystem::is_directory(files.input)) {
     load_simulation_folder(workbench_table, temporal_freq_rad_s);
     return;
@@ -64,22 +68,28 @@ void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_r
     stamps = cli::load_vertex_stamps(files.stamps, *graph);
   } else {
     trajectory = io::parse_trajectory(text, files.input);
-    if (!trajectory->stamped)
+    if (!trajectory->stamped) {
       throw InputError(files.input, "", "expected time stamps (TUM), got KITTI poses");
+    }
   }
   std::optional<PhaseLog> log;
   if (files.use_phase_log) {
-    if (files.phase_log.empty()) throw InputError("replay", "", "expected a phase log file");
+    if (files.phase_log.empty()) {
+      throw InputError("replay", "", "expected a phase log file");
+    }
     log = read_phase_log(files.phase_log);
   }
   std::optional<Trajectory> gt;
   if (!files.groundtruth.empty()) {
     gt = io::read_trajectory_file(files.groundtruth);
-    if (!gt->stamped)
+    if (!gt->stamped) {
       throw InputError(files.groundtruth, "", "expected time stamps (TUM), got KITTI poses");
+    }
   }
   std::optional<TrustTable> file_trust;
-  if (!files.use_workbench_trust) file_trust = io::read_trust_file(files.trust_file);
+  if (!files.use_workbench_trust) {
+    file_trust = io::read_trust_file(files.trust_file);
+  }
   simulation_runs_.reset();
   map_unfiltered_ = map_filtered_ = RunMap{};
   source_.trajectory = std::move(trajectory);
@@ -90,14 +100,17 @@ void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_r
   groundtruth_ = std::move(gt);
   file_trust_ = std::move(file_trust);
   gate(workbench_table, temporal_freq_rad_s);
-  if (export_path.empty()) export_path = source_.graph ? "filtered.g2o" : "filtered.tum";
+  if (export_path.empty()) {
+    export_path = source_.graph ? "filtered.g2o" : "filtered.tum";
+  }
 }
 
 void ReplayPanel::load_simulation_folder(const TrustTable& workbench_table, double omega) {
   // A folder written by `gaittrust simulate`: its two odometry runs, phase log and ground truth.
   const std::filesystem::path dir = files.input;
-  if (!std::filesystem::exists(dir / "report.json"))
+  if (!std::filesystem::exists(dir / "report.json")) {
     throw InputError(files.input, "", "expected a simulation folder (with report.json)");
+  }
   auto run = [&](const char* name) {
     const auto path = dir / name;
     return std::filesystem::exists(path) ? io::read_trajectory_file(path.string()) : Trajectory{};
@@ -113,15 +126,20 @@ void ReplayPanel::load_simulation_folder(const TrustTable& workbench_table, doub
     if (std::filesystem::exists(ply)) {
       io::ColoredPoints pts = io::read_ply_file(ply.string());
       maps[i].points = std::move(pts.positions);
-      for (const auto& c : pts.colors) maps[i].colors.push_back(IM_COL32(c[0], c[1], c[2], 255));
+      for (const auto& c : pts.colors) {
+        maps[i].colors.push_back(IM_COL32(c[0], c[1], c[2], 255));
+      }
     }
     if (report.is_object() && report.contains(names[i]) && report[names[i]].is_object() &&
-        report[names[i]].value("map_rms_m", nlohmann::json()).is_number())
+        report[names[i]].value("map_rms_m", nlohmann::json()).is_number()) {
       maps[i].rms_m = report[names[i]]["map_rms_m"].get<double>();
+    }
   }
   Trajectory gt = io::read_trajectory_file((dir / "groundtruth.tum").string());
   std::optional<TrustTable> file_trust;
-  if (!files.use_workbench_trust) file_trust = io::read_trust_file(files.trust_file);
+  if (!files.use_workbench_trust) {
+    file_trust = io::read_trust_file(files.trust_file);
+  }
   simulation_runs_ = std::move(runs);
   map_unfiltered_ = std::move(maps[0]);
   map_filtered_ = std::move(maps[1]);
@@ -133,7 +151,9 @@ void ReplayPanel::load_simulation_folder(const TrustTable& workbench_table, doub
   files.use_phase_log = true;
   source_changed_ = true;
   gate(workbench_table, omega);
-  if (export_path.empty()) export_path = "filtered.tum";
+  if (export_path.empty()) {
+    export_path = "filtered.tum";
+  }
 }
 
 void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
@@ -160,13 +180,16 @@ void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
     shown_unfiltered_ = replay_->unfiltered.poses;
     shown_filtered_ = replay_->filtered.poses;
   } else {
-    if (!reuse) shown_unfiltered_ = aligned(replay_->unfiltered);
+    if (!reuse) {
+      shown_unfiltered_ = aligned(replay_->unfiltered);
+    }
     shown_filtered_ = aligned(replay_->filtered);
   }
   gt_edges_.clear();
   if (groundtruth_) {
-    for (std::size_t i = 0; i + 1 < groundtruth_->poses.size(); ++i)
+    for (std::size_t i = 0; i + 1 < groundtruth_->poses.size(); ++i) {
       gt_edges_.emplace_back(i, i + 1);
+    }
   }
   Trajectory map_extent;  // a simulation's view fits its maps too
   for (const RunMap* m : {&map_unfiltered_, &map_filtered_}) {
@@ -181,8 +204,9 @@ void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
   // Axes about the size of a typical step, but visible at the fitted zoom.
   std::vector<double> steps;
   const auto& p = shown_unfiltered_.poses;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i)
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
     steps.push_back((p[i + 1].position - p[i].position).norm());
+  }
   double step = bounds_.extent_m / 100.0;
   if (!steps.empty()) {
     std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2),
@@ -195,14 +219,20 @@ void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
 
 void ReplayPanel::recolor() {
   colored_as_ = coloring;
-  if (!replay_) return;
+  if (!replay_) {
+    return;
+  }
   const Replay& r = *replay_;
   const std::size_t n = r.unfiltered.poses.poses.size();
   double max_error = 0.0;
   for (const ReplaySide* s : {&r.unfiltered, &r.filtered}) {
-    if (!s->ate) continue;
+    if (!s->ate) {
+      continue;
+    }
     for (double e : s->ate->error_m) {
-      if (std::isfinite(e)) max_error = std::max(max_error, e);
+      if (std::isfinite(e)) {
+        max_error = std::max(max_error, e);
+      }
     }
   }
   auto color_of = [&](double phase, double g, const ReplaySide& side, std::size_t side_index) {
@@ -212,32 +242,43 @@ void ReplayPanel::recolor() {
       case ReplayColoring::trust:
         return render::trust_color(g);
       case ReplayColoring::error:
-        if (!side.ate || !std::isfinite(side.ate->error_m[side_index]) || max_error <= 0.0)
+        if (!side.ate || !std::isfinite(side.ate->error_m[side_index]) || max_error <= 0.0) {
           return kUnknown;
+        }
         return render::viridis(side.ate->error_m[side_index] / max_error);
     }
     return kUnknown;
   };
   colors_unfiltered_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
     colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], r.unfiltered, i);
+  }
   colors_filtered_.resize(r.filtered_phase.size());
-  for (std::size_t i = 0; i < r.filtered_phase.size(); ++i)
+  for (std::size_t i = 0; i < r.filtered_phase.size(); ++i) {
     colors_filtered_[i] = color_of(r.filtered_phase[i], r.filtered_trust[i], r.filtered, i);
+  }
 }
 
 void ReplayPanel::update(const TrustTable& workbench_table, long long revision, double omega) {
-  if (!replay_) return;
+  if (!replay_) {
+    return;
+  }
   // A simulation's runs do not depend on the rule (only their colours do).
   const bool table_moved = !file_trust_ && revision != gated_revision_;
   const bool rate_moved = !phase_log_ && omega != gated_rate_;
-  if (table_moved || rate_moved) gate(workbench_table, omega);
+  if (table_moved || rate_moved) {
+    gate(workbench_table, omega);
+  }
   gated_revision_ = revision;
-  if (coloring != colored_as_) recolor();
+  if (coloring != colored_as_) {
+    recolor();
+  }
 }
 
 void ReplayPanel::export_filtered(const std::string& path) const {
-  if (!replay_) throw InputError("replay", "", "expected a loaded replay to export");
+  if (!replay_) {
+    throw InputError("replay", "", "expected a loaded replay to export");
+  }
   if (simulation_runs_) {
     io::write_file_atomically(path, io::format_tum(simulation_runs_->second));
     return;
@@ -270,22 +311,29 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::PushItemWidth(-90);
   ImGui::InputTextWithHint("input", "TUM, g2o or a simulation folder", &files.input);
   ImGui::InputTextWithHint("stamps", "graph vertex times (optional)", &files.stamps);
-  if (ImGui::RadioButton("phase log", files.use_phase_log)) files.use_phase_log = true;
+  if (ImGui::RadioButton("phase log", files.use_phase_log)) {
+    files.use_phase_log = true;
+  }
   ImGui::SameLine();
-  if (ImGui::RadioButton("gait + t0", !files.use_phase_log)) files.use_phase_log = false;
+  if (ImGui::RadioButton("gait + t0", !files.use_phase_log)) {
+    files.use_phase_log = false;
+  }
   if (files.use_phase_log) {
     ImGui::InputTextWithHint("log", "timestamp_s,phase CSV", &files.phase_log);
   } else {
     ImGui::InputDouble("t0 (s)", &files.t0_s, 0.0, 0.0, "%.6f");
   }
   ImGui::InputTextWithHint("truth", "ground truth (optional)", &files.groundtruth);
-  if (ImGui::RadioButton("workbench rule", files.use_workbench_trust))
+  if (ImGui::RadioButton("workbench rule", files.use_workbench_trust)) {
     files.use_workbench_trust = true;
+  }
   ImGui::SameLine();
-  if (ImGui::RadioButton("trust file", !files.use_workbench_trust))
+  if (ImGui::RadioButton("trust file", !files.use_workbench_trust)) {
     files.use_workbench_trust = false;
-  if (!files.use_workbench_trust)
+  }
+  if (!files.use_workbench_trust) {
     ImGui::InputTextWithHint("table", "trust table file", &files.trust_file);
+  }
   ImGui::PopItemWidth();
   if (ImGui::Button("Load")) {
     try {
@@ -296,7 +344,9 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
       status = e.what();
     }
   }
-  if (!replay_) return;
+  if (!replay_) {
+    return;
+  }
   ImGui::SameLine();
   ImGui::TextDisabled(simulation_runs_            ? "(simulation: its two odometry runs)"
                       : files.use_workbench_trust ? "(gated live by the Trust panel's rule)"
@@ -323,11 +373,17 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     ImGui::SameLine();
     ImGui::Checkbox("maps", &show_maps_);
   }
-  if (ImGui::Button("3D")) camera = render::OrbitCamera{};
+  if (ImGui::Button("3D")) {
+    camera = render::OrbitCamera{};
+  }
   ImGui::SameLine();
-  if (ImGui::Button("Top")) camera.top();
+  if (ImGui::Button("Top")) {
+    camera.top();
+  }
   ImGui::SameLine();
-  if (ImGui::Button("Front")) camera.front();
+  if (ImGui::Button("Front")) {
+    camera.front();
+  }
   ImGui::SameLine();
   if (ImGui::Button("Fit")) {
     camera.zoom = 1.0;
@@ -372,8 +428,9 @@ void ReplayPanel::statistics_table() const {
   const Replay& r = *replay_;
   if (!ImGui::BeginTable(
           "##replay_stats", 3,
-          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp))
+          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
     return;
+  }
   ImGui::TableSetupColumn("");
   ImGui::TableSetupColumn("unfiltered");
   ImGui::TableSetupColumn("filtered");
@@ -402,14 +459,18 @@ void ReplayPanel::statistics_table() const {
   row("path length", num(u.path_length_m, "%.3f m"), num(f.path_length_m, "%.3f m"));
   // Every error is shown with the number of associated pairs it was computed from.
   auto ate = [&](const ReplaySide& s, double AteResult::*field) {
-    if (!s.ate) return std::string("-");
+    if (!s.ate) {
+      return std::string("-");
+    }
     return num(s.ate->summary.*field, "%.4f m") + " [" + std::to_string(s.ate->summary.pairs) + "]";
   };
   row("ATE rmse [pairs]", ate(u, &AteResult::rmse_m), ate(f, &AteResult::rmse_m));
   row("ATE median", ate(u, &AteResult::median_m), ate(f, &AteResult::median_m));
   row("ATE max", ate(u, &AteResult::max_m), ate(f, &AteResult::max_m));
   auto rpe = [&](const ReplaySide& s, bool rot) {
-    if (!s.rpe || s.rpe->pairs == 0) return std::string("-");
+    if (!s.rpe || s.rpe->pairs == 0) {
+      return std::string("-");
+    }
     return num(rot ? s.rpe->rot_rmse_deg : s.rpe->trans_rmse_m, rot ? "%.3f deg" : "%.4f m") +
            " [" + std::to_string(s.rpe->pairs) + "]";
   };
@@ -427,7 +488,9 @@ void ReplayPanel::statistics_table() const {
   if (r.graph_input) {
     ImGui::Text("edges: %zu dropped, %zu bridged, %zu scaled", r.dropped_edges, r.bridged_edges,
                 r.scaled_edges);
-    if (r.unbridged_gaps) ImGui::Text("%zu gaps could not be bridged", r.unbridged_gaps);
+    if (r.unbridged_gaps) {
+      ImGui::Text("%zu gaps could not be bridged", r.unbridged_gaps);
+    }
   }
 }
 
@@ -468,7 +531,9 @@ void ReplayPanel::views(ImVec2 size) {
     filtered.map_points = &map_filtered_.points;
     filtered.map_colors = &map_filtered_.colors;
   }
-  if (filtered.visible > 0) filtered.highlight = filtered.visible - 1;
+  if (filtered.visible > 0) {
+    filtered.highlight = filtered.visible - 1;
+  }
   const render::PoseGraphViewStyle style;
   const float label_h = ImGui::GetTextLineHeightWithSpacing();
   if (layout == ReplayLayout::overlay) {
@@ -478,18 +543,24 @@ void ReplayPanel::views(ImVec2 size) {
                 : groundtruth_   ? ", aligned onto the ground truth (white)"
                                  : "");
     std::vector<render::PoseGraphLayer> layers;
-    if (gt.poses) layers.push_back(gt);
+    if (gt.poses) {
+      layers.push_back(gt);
+    }
     layers.push_back(unfiltered);
     layers.push_back(filtered);
     last_draw = render::draw_pose_graph_view("##replay_view", ImVec2(size.x, size.y - label_h),
                                              layers, bounds_, axis_length_m_, camera, style, true);
   } else {
     const float w = 0.5f * (size.x - ImGui::GetStyle().ItemSpacing.x);
-    if (unfiltered.visible > 0) unfiltered.highlight = unfiltered.visible - 1;
+    if (unfiltered.visible > 0) {
+      unfiltered.highlight = unfiltered.visible - 1;
+    }
     ImGui::BeginGroup();
     ImGui::Text("unfiltered: %zu poses", shown_unfiltered_.poses.size());
     std::vector<render::PoseGraphLayer> left;
-    if (gt.poses) left.push_back(gt);
+    if (gt.poses) {
+      left.push_back(gt);
+    }
     left.push_back(unfiltered);
     const auto a = render::draw_pose_graph_view("##replay_left", ImVec2(w, size.y - label_h), left,
                                                 bounds_, axis_length_m_, camera, style, true);
@@ -498,7 +569,9 @@ void ReplayPanel::views(ImVec2 size) {
     ImGui::BeginGroup();
     ImGui::Text("filtered: %zu poses", shown_filtered_.poses.size());
     std::vector<render::PoseGraphLayer> right;
-    if (gt.poses) right.push_back(gt);
+    if (gt.poses) {
+      right.push_back(gt);
+    }
     right.push_back(filtered);
     const auto b =
         render::draw_pose_graph_view("##replay_right", ImVec2(w, size.y - label_h), right, bounds_,

@@ -21,7 +21,9 @@ void write_framebuffer_png(const std::string& path, int width, int height) {
   for (int y = 0; y < height; ++y) {
     std::copy_n(rows.data() + (height - 1 - y) * stride, stride, image.pixels.data() + y * stride);
   }
-  for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
+  for (std::size_t i = 3; i < image.pixels.size(); i += 4) {
+    image.pixels[i] = 255;
+  }
   const auto png = render::encode_png(image);
   io::write_file_atomically(
       path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));

@@ -27,16 +27,22 @@ std::string config_dir() {
 namespace {
 
 std::string relative_to(const std::string& path, const std::string& dir) {
-  if (path.empty() || dir.empty()) return path;
+  if (path.empty() || dir.empty()) {
+    return path;
+  }
   std::error_code ec;
   const auto abs = std::filesystem::absolute(path, ec);
-  if (ec) return path;
+  if (ec) {
+    return path;
+  }
   const auto rel = std::filesystem::relative(abs, std::filesystem::absolute(dir, ec), ec);
   return ec || rel.empty() ? abs.string() : rel.string();
 }
 
 std::string resolved_against(const std::string& path, const std::string& dir) {
-  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  if (path.empty() || std::filesystem::path(path).is_absolute()) {
+    return path;
+  }
   return (std::filesystem::path(dir) / path).lexically_normal().string();
 }
 
@@ -105,8 +111,9 @@ void apply_session(const std::string& text, const std::string& source, Workbench
     rule.window = r.at("window").get<double>();
     rule.full_deg = r.at("full_deg").get<double>();
     rule.zero_deg = r.at("zero_deg").get<double>();
-    if (!r.at("max_speed_deg_s").is_null())
+    if (!r.at("max_speed_deg_s").is_null()) {
       rule.max_speed_deg_s = r.at("max_speed_deg_s").get<double>();
+    }
     rule.samples = r.at("samples").get<int>();
     validate(rule, source);
     // The file the gait came from, if it still reads; then the session's (possibly unsaved) gait.

@@ -25,7 +25,9 @@ constexpr float kStatusHeight = 28.0f;
 double worst_inside(const DeviationCurve& c, const TrustInterval& iv) {
   double worst = 0.0;
   for (int i = 0; i < c.samples; ++i) {
-    if (iv.contains(c.phase(i))) worst = std::max(worst, c.deviation_deg[i]);
+    if (iv.contains(c.phase(i))) {
+      worst = std::max(worst, c.deviation_deg[i]);
+    }
   }
   return worst;
 }
@@ -46,8 +48,12 @@ void Workbench::recompute() {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     int best = 0, worst = 0;
     for (int i = 0; i < curve.samples; ++i) {
-      if (curve.deviation_deg[i] < curve.deviation_deg[best]) best = i;
-      if (curve.deviation_deg[i] > curve.deviation_deg[worst]) worst = i;
+      if (curve.deviation_deg[i] < curve.deviation_deg[best]) {
+        best = i;
+      }
+      if (curve.deviation_deg[i] > curve.deviation_deg[worst]) {
+        worst = i;
+      }
     }
     aligned_pose = evaluate_pose(doc.gait(), curve.phase(best));
     deviated_pose = evaluate_pose(doc.gait(), curve.phase(worst));
@@ -58,7 +64,9 @@ void Workbench::recompute() {
 }
 
 void Workbench::update_poses() {
-  if (posed_phase_ == view.phase) return;
+  if (posed_phase_ == view.phase) {
+    return;
+  }
   pose = evaluate_pose(doc.gait(), view.phase);
   posed_phase_ = view.phase;
 }
@@ -124,12 +132,16 @@ void Workbench::frame(double now_s, double dt_s) {
 
   ImGui::SetNextWindowPos(ImVec2(kLeftWidth, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(centre_w, body_h * 0.52f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("3D view", nullptr, fixed)) view_panel();
+  if (ImGui::Begin("3D view", nullptr, fixed)) {
+    view_panel();
+  }
   ImGui::End();
 
   ImGui::SetNextWindowPos(ImVec2(kLeftWidth, body_h * 0.52f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(centre_w, body_h * 0.48f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Deviation", nullptr, fixed)) plot_panel(now_s);
+  if (ImGui::Begin("Deviation", nullptr, fixed)) {
+    plot_panel(now_s);
+  }
   ImGui::End();
   recompute();
 
@@ -148,8 +160,9 @@ void Workbench::frame(double now_s, double dt_s) {
     ImGui::SetNextWindowPos(ImVec2(kLeftWidth, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(display.x - kLeftWidth, body_h), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the panels under it must not show through
-    if (ImGui::Begin("Replay", &replay.open, fixed))
+    if (ImGui::Begin("Replay", &replay.open, fixed)) {
       replay.draw(table, doc.revision(), doc.gait().temporal_freq_rad_s, status);
+    }
     ImGui::End();
   }
 
@@ -159,30 +172,40 @@ void Workbench::frame(double now_s, double dt_s) {
 
 void Workbench::shortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;  // typing in a field: its own undo
+  if (io.WantTextInput) {
+    return;  // typing in a field: its own undo
+  }
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false)) {
     if (io.KeyShift) {
-      if (doc.redo()) status = "redo";
+      if (doc.redo()) {
+        status = "redo";
+      }
     } else if (doc.undo()) {
       status = "undo";
     }
   }
-  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false) && doc.redo())
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false) && doc.redo()) {
     status = "redo";
+  }
 }
 
 void Workbench::advance_playback(double dt_s) {
-  if (!view.playing) return;
+  if (!view.playing) {
+    return;
+  }
   double rate = view.play_speed * std::fabs(doc.gait().cycles_per_s());
-  if (view.dwell_playback && table.evaluate(view.phase) > 0.0)
+  if (view.dwell_playback && table.evaluate(view.phase) > 0.0) {
     rate /= std::max(1.0, timing.dwell_factor);
+  }
   view.phase = wrap_phase(view.phase + rate * dt_s);
 }
 
 void Workbench::file_panel() {
   ImGui::SetNextItemWidth(-1);
   ImGui::InputTextWithHint("##path", "gait file path", &path_field_);
-  if (ImGui::Button("Open")) request_open(path_field_);
+  if (ImGui::Button("Open")) {
+    request_open(path_field_);
+  }
   ImGui::SameLine();
   auto save_to = [&](const std::string& path) {
     try {
@@ -192,9 +215,13 @@ void Workbench::file_panel() {
       status = e.what();
     }
   };
-  if (ImGui::Button("Save")) save_to(doc.path().empty() ? path_field_ : doc.path());
+  if (ImGui::Button("Save")) {
+    save_to(doc.path().empty() ? path_field_ : doc.path());
+  }
   ImGui::SameLine();
-  if (ImGui::Button("Save as")) save_to(path_field_);
+  if (ImGui::Button("Save as")) {
+    save_to(path_field_);
+  }
   ImGui::SameLine();
   if (ImGui::BeginCombo("##recent", "Recent",
                         ImGuiComboFlags_NoPreview | ImGuiComboFlags_PopupAlignLeft)) {
@@ -204,13 +231,16 @@ void Workbench::file_panel() {
         request_open(r);
       }
     }
-    if (doc.recent_files().empty()) ImGui::TextDisabled("no recent files");
+    if (doc.recent_files().empty()) {
+      ImGui::TextDisabled("no recent files");
+    }
     ImGui::EndCombo();
   }
   ImGui::TextDisabled("%s%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str(),
                       doc.dirty() ? "  *" : "");
-  if (ImGui::Checkbox("SLAM replay panel", &replay.open) && replay.open)
+  if (ImGui::Checkbox("SLAM replay panel", &replay.open) && replay.open) {
     ImGui::SetWindowFocus("Replay");
+  }
 }
 
 namespace {
@@ -233,7 +263,9 @@ bool key_slider(Document& doc, std::string& status, const char* label, const std
   double v = doc.value(key);
   ImGui::SetNextItemWidth(-150);
   const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, fmt);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (Ctrl+click to type a value)", key.c_str());
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%s (Ctrl+click to type a value)", key.c_str());
+  }
   return changed && apply_value(doc, status, key, v, now_s);
 }
 
@@ -250,22 +282,32 @@ void Workbench::gait_editor_panel(double now_s) {
   const Gait& g = doc.gait();
   if (ImGui::BeginCombo("preset", g.name.c_str())) {
     for (const Gait& p : presets()) {
-      if (ImGui::Selectable(p.name.c_str(), p.name == g.name)) doc.set_gait(p);
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.description.c_str());
+      if (ImGui::Selectable(p.name.c_str(), p.name == g.name)) {
+        doc.set_gait(p);
+      }
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%s", p.description.c_str());
+      }
     }
     ImGui::EndCombo();
   }
   ImGui::SameLine();
   const auto preset = find_preset(g.name);
   ImGui::BeginDisabled(!preset || *preset == g);
-  if (ImGui::Button("Reset") && preset) doc.set_gait(*preset);
+  if (ImGui::Button("Reset") && preset) {
+    doc.set_gait(*preset);
+  }
   ImGui::EndDisabled();
   ImGui::BeginDisabled(!doc.can_undo());
-  if (ImGui::Button("Undo")) doc.undo();
+  if (ImGui::Button("Undo")) {
+    doc.undo();
+  }
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!doc.can_redo());
-  if (ImGui::Button("Redo")) doc.redo();
+  if (ImGui::Button("Redo")) {
+    doc.redo();
+  }
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::TextDisabled("Ctrl+Z, Ctrl+Shift+Z");
@@ -285,7 +327,9 @@ void Workbench::gait_editor_panel(double now_s) {
                now_s);
   }
   for (const char* wave : {"lateral", "dorsal"}) {
-    if (!ImGui::CollapsingHeader(wave, ImGuiTreeNodeFlags_DefaultOpen)) continue;
+    if (!ImGui::CollapsingHeader(wave, ImGuiTreeNodeFlags_DefaultOpen)) {
+      continue;
+    }
     ImGui::PushID(wave);
     const std::string w = wave;
     key_slider(doc, status, "amplitude (rad)", w + ".amplitude_rad", 0.0, 1.6, "%.4f", now_s);
@@ -308,24 +352,34 @@ void Workbench::gait_editor_panel(double now_s) {
 }
 
 void Workbench::view_panel() {
-  if (ImGui::Button("Top")) view.camera.top();
+  if (ImGui::Button("Top")) {
+    view.camera.top();
+  }
   ImGui::SameLine();
-  if (ImGui::Button("Side")) view.camera.side();
+  if (ImGui::Button("Side")) {
+    view.camera.side();
+  }
   ImGui::SameLine();
-  if (ImGui::Button("Front")) view.camera.front();
+  if (ImGui::Button("Front")) {
+    view.camera.front();
+  }
   ImGui::SameLine();
   ImGui::Checkbox("ghosts (most aligned, most deviated)", &view.ghosts);
   ImGui::SameLine();
   ImGui::TextDisabled("phase %.3f  deviation %.2f deg", view.phase, pose.deviation_deg);
   std::vector<const GaitPose*> ghosts;
-  if (view.ghosts) ghosts = {&aligned_pose, &deviated_pose};
+  if (view.ghosts) {
+    ghosts = {&aligned_pose, &deviated_pose};
+  }
   render::draw_snake_view("##snake", ImGui::GetContentRegionAvail(), pose, ghosts,
                           doc.gait().robot.module_length_m, view.camera, render::SnakeViewStyle{},
                           true);
 }
 
 void Workbench::plot_panel(double now_s) {
-  if (ImGui::Button(view.playing ? "Pause" : "Play")) view.playing = !view.playing;
+  if (ImGui::Button(view.playing ? "Pause" : "Play")) {
+    view.playing = !view.playing;
+  }
   ImGui::SameLine();
   ImGui::SetNextItemWidth(140);
   const double slow = 0.05, fast = 2.0;
@@ -345,7 +399,9 @@ void Workbench::plot_panel(double now_s) {
   render::DeviationPlotState state{view.phase, doc.rule().threshold_deg};
   const auto change =
       render::draw_deviation_plot("##deviation", ImGui::GetContentRegionAvail(), in, state, true);
-  if (change.cursor) view.phase = state.cursor_phase;
+  if (change.cursor) {
+    view.phase = state.cursor_phase;
+  }
   if (change.threshold) {
     apply_value(doc, status, "rule.threshold_deg", std::round(state.threshold_deg * 100.0) / 100.0,
                 now_s);
@@ -361,7 +417,9 @@ void Workbench::trust_panel(double now_s) {
   kind_changed |= ImGui::RadioButton("window", &kind, 1);
   ImGui::SameLine();
   kind_changed |= ImGui::RadioButton("smooth", &kind, 2);
-  if (kind_changed) apply_value(doc, status, "rule.kind", kind, now_s);
+  if (kind_changed) {
+    apply_value(doc, status, "rule.kind", kind, now_s);
+  }
   switch (rule.kind) {
     case TrustRuleKind::threshold:
       key_slider(doc, status, "threshold (deg)", "rule.threshold_deg", 0.0, 180.0, "%.2f", now_s);
@@ -378,9 +436,10 @@ void Workbench::trust_panel(double now_s) {
   if (ImGui::Checkbox("speed limit", &limit)) {
     doc.set_value("rule.max_speed_deg_s", limit ? 360.0 : -1.0, now_s);
   }
-  if (limit)
+  if (limit) {
     key_slider(doc, status, "max speed (deg/s)", "rule.max_speed_deg_s", 0.0, 2000.0, "%.0f",
                now_s);
+  }
   key_int_slider(doc, status, "samples", "rule.samples", 100, 10000, now_s);
 
   ImGui::Text("trusted: %.1f %% of the cycle", 100.0 * table.trusted_fraction());
@@ -430,7 +489,9 @@ void Workbench::trust_panel(double now_s) {
       status = e.what();
     }
   }
-  if (!last_export.empty()) ImGui::TextWrapped("written: %s", last_export.c_str());
+  if (!last_export.empty()) {
+    ImGui::TextWrapped("written: %s", last_export.c_str());
+  }
 
   ImGui::TextUnformatted("Overlay a trust table");
   ImGui::SetNextItemWidth(-70);
@@ -448,7 +509,9 @@ void Workbench::trust_panel(double now_s) {
   if (overlay) {
     ImGui::TextDisabled("overlay (purple): %s", overlay_path.c_str());
     ImGui::SameLine();
-    if (ImGui::SmallButton("clear")) overlay.reset();
+    if (ImGui::SmallButton("clear")) {
+      overlay.reset();
+    }
   }
 }
 
@@ -490,8 +553,9 @@ void Workbench::unsaved_changes_modal() {
     ImGui::OpenPopup("Unsaved changes");
     open_modal_ = false;
   }
-  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     return;
+  }
   ImGui::Text("The gait has unsaved changes%s.",
               doc.path().empty() ? "" : (" to " + doc.path()).c_str());
   ImGui::TextUnformatted(pending_ == Pending::quit ? "Save them before quitting?"
@@ -514,7 +578,9 @@ void Workbench::unsaved_changes_modal() {
     }
   }
   ImGui::SameLine();
-  if (ImGui::Button("Discard changes")) proceed();
+  if (ImGui::Button("Discard changes")) {
+    proceed();
+  }
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) {
     pending_ = Pending::none;

@@ -23,7 +23,9 @@ class FastNormal {
       std::mt19937 g(12345);
       std::normal_distribution<float> n(0.0f, 1.0f);
       std::vector<float> t(1 << 16);
-      for (float& v : t) v = n(g);
+      for (float& v : t) {
+        v = n(g);
+      }
       return t;
     }();
     table_ = &table;
@@ -56,8 +58,9 @@ void add_depth_noise(std::vector<float>& depth, std::mt19937& rng) {
 void add_color_noise(std::vector<unsigned char>& rgb, double sigma, std::mt19937& rng) {
   FastNormal n(rng);
   const auto s = static_cast<float>(sigma);
-  for (unsigned char& c : rgb)
+  for (unsigned char& c : rgb) {
     c = static_cast<unsigned char>(std::clamp(c + s * n() + 0.5f, 0.0f, 255.0f));
+  }
 }
 
 }  // namespace gaittrust::sim

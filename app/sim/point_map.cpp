@@ -30,7 +30,9 @@ void PointMap::add(const Eigen::Vector3d& p, const std::array<unsigned char, 3>&
 std::vector<PointMap::Point> PointMap::points() const {
   std::vector<std::pair<long long, const Cell*>> cells;
   cells.reserve(cells_.size());
-  for (const auto& [key, cell] : cells_) cells.emplace_back(key, &cell);
+  for (const auto& [key, cell] : cells_) {
+    cells.emplace_back(key, &cell);
+  }
   std::sort(cells.begin(), cells.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Point> out;

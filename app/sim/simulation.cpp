@@ -64,8 +64,12 @@ struct Run {
       const double scale = static_cast<double>(r.inliers) / 50.0;
       const double sigma_t = 0.01, sigma_q = 0.5 * 3.14159265358979 / 180.0 / 2.0;
       Eigen::MatrixXd info = Eigen::MatrixXd::Zero(6, 6);
-      for (int i = 0; i < 3; ++i) info(i, i) = scale / (sigma_t * sigma_t);
-      for (int i = 3; i < 6; ++i) info(i, i) = scale / (sigma_q * sigma_q);
+      for (int i = 0; i < 3; ++i) {
+        info(i, i) = scale / (sigma_t * sigma_t);
+      }
+      for (int i = 3; i < 6; ++i) {
+        info(i, i) = scale / (sigma_q * sigma_q);
+      }
       graph.order.emplace_back('e', graph.edges.size());
       graph.edges.push_back(
           {r.keyframe_id, frame, g2o_pose_of(r.keyframe_from_camera, 3), upper_triangle_of(info)});
@@ -75,7 +79,9 @@ struct Run {
       for (int u = 0; u < img.width; u += 6) {
         const std::size_t i = static_cast<std::size_t>(v) * img.width + u;
         const double d = img.depth_m[i];
-        if (d <= 0.0) continue;
+        if (d <= 0.0) {
+          continue;
+        }
         const Eigen::Vector3d c((u - k.cx) * d / k.fx, (v - k.cy) * d / k.fy, d);
         map.add(r.world_from_camera * c, {img.rgb[i * 3], img.rgb[i * 3 + 1], img.rgb[i * 3 + 2]});
       }
@@ -105,7 +111,9 @@ std::string run_simulation(const SimulationOptions& o,
                            const std::function<void(long long, long long)>& progress) {
   const fs::path out = o.out_dir;
   fs::create_directories(out);
-  if (o.save_frames) fs::create_directories(out / "frames");
+  if (o.save_frames) {
+    fs::create_directories(out / "frames");
+  }
   const MotionModel motion(o.gait, o.direction, o.speed_m_s, o.clearance_m,
                            o.dwell_factor > 1.0 ? std::optional<TrustTable>(o.trust) : std::nullopt,
                            o.dwell_factor);
@@ -132,11 +140,16 @@ std::string run_simulation(const SimulationOptions& o,
     for (int j = 0; j < s; ++j) {
       const double ts = t + (s == 1 ? 0.0 : (j - 0.5 * (s - 1)) / s * o.exposure_s);
       render::RgbdImage sub = renderer.render(motion.world_from_camera(ts));
-      for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += sub.rgb[i];
-      if (j == s / 2) img = std::move(sub);
+      for (std::size_t i = 0; i < sum.size(); ++i) {
+        sum[i] += sub.rgb[i];
+      }
+      if (j == s / 2) {
+        img = std::move(sub);
+      }
     }
-    for (std::size_t i = 0; i < sum.size(); ++i)
+    for (std::size_t i = 0; i < sum.size(); ++i) {
       img.rgb[i] = static_cast<unsigned char>(std::lround(sum[i] / s));
+    }
     add_color_noise(img.rgb, 2.0, rng);
     add_depth_noise(img.depth_m, rng);
     const auto gray = gray_of(img.rgb);
@@ -160,13 +173,16 @@ std::string run_simulation(const SimulationOptions& o,
       std::snprintf(name, sizeof name, "rgb_%06lld.png", f);
       write_png(out / "frames" / name, bgr);
       cv::Mat depth_mm(k.height, k.width, CV_16UC1);
-      for (int i = 0; i < k.width * k.height; ++i)
+      for (int i = 0; i < k.width * k.height; ++i) {
         depth_mm.at<unsigned short>(i) = static_cast<unsigned short>(
             std::clamp(std::lround(img.depth_m[static_cast<std::size_t>(i)] * 1000.0), 0L, 65535L));
+      }
       std::snprintf(name, sizeof name, "depth_%06lld.png", f);
       write_png(out / "frames" / name, depth_mm);
     }
-    if (progress) progress(f + 1, frames);
+    if (progress) {
+      progress(f + 1, frames);
+    }
   }
 
   // The files first; the report's metrics are computed from what the files read back as, so
@@ -192,10 +208,13 @@ std::string run_simulation(const SimulationOptions& o,
   for (auto& [name, run] : {std::pair<const char*, Run*>{"unfiltered", &unfiltered},
                             std::pair<const char*, Run*>{"filtered", &filtered}}) {
     const std::string tum = run->trajectory.poses.empty() ? "" : io::format_tum(run->trajectory);
-    if (!tum.empty()) io::write_file_atomically((out / (std::string(name) + ".tum")).string(), tum);
-    if (!run->graph.vertices.empty())
+    if (!tum.empty()) {
+      io::write_file_atomically((out / (std::string(name) + ".tum")).string(), tum);
+    }
+    if (!run->graph.vertices.empty()) {
       io::write_file_atomically((out / (std::string(name) + ".g2o")).string(),
                                 io::format_g2o(run->graph));
+    }
     const auto points = run->map.points();
     double sum2 = 0.0;
     for (const auto& pt : points) {
@@ -207,7 +226,9 @@ std::string run_simulation(const SimulationOptions& o,
     j["frames_used"] = run->frames_used;
     j["tracking_failures"] = run->failures;
     j["failure_reasons"] = nlohmann::ordered_json::object();
-    for (const auto& [reason, n] : run->failure_reasons) j["failure_reasons"][reason] = n;
+    for (const auto& [reason, n] : run->failure_reasons) {
+      j["failure_reasons"][reason] = n;
+    }
     j["vertices"] = run->graph.vertices.size();
     j["edges"] = run->graph.edges.size();
     j["ate"] = nullptr;
@@ -215,10 +236,12 @@ std::string run_simulation(const SimulationOptions& o,
     if (!tum.empty()) {
       const Trajectory est = io::parse_trajectory(tum, name);
       const std::size_t pairs = associate(est, truth_read).size();
-      if (pairs >= 3)
+      if (pairs >= 3) {
         j["ate"] = cli::ate_json(absolute_trajectory_error(est, truth_read, Alignment::se3));
-      if (pairs >= 3)
+      }
+      if (pairs >= 3) {
         j["rpe"] = cli::rpe_json(relative_pose_error(est, truth_read, 1, Alignment::se3));
+      }
     }
     j["map_points"] = points.size();
     j["map_rms_m"] = points.empty() ? nlohmann::ordered_json(nullptr)

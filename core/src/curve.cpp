@@ -37,11 +37,15 @@ std::vector<CurveMinimum> local_minima(const DeviationCurve& curve) {
   std::vector<CurveMinimum> minima;
   const int s = curve.samples;
   const auto& d = curve.deviation_deg;
-  if (s < 3) return minima;
+  if (s < 3) {
+    return minima;
+  }
   for (int i = 0; i < s; ++i) {
     const double prev = d[(i + s - 1) % s], here = d[i], next = d[(i + 1) % s];
     // A strict drop into the sample; the plateau's first sample; then no lower sample next.
-    if (!(here < prev && here <= next)) continue;
+    if (!(here < prev && here <= next)) {
+      continue;
+    }
     CurveMinimum m;
     m.sample = i;
     const double denom = prev - 2.0 * here + next;
@@ -75,7 +79,9 @@ void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, Dev
                      (kind == WaveKind::dorsal ? gait.dorsal_phase_shift_rad : 0.0);
   }
   const Eigen::Vector3d dir = gait.robot.camera_mount.rotation().col(2);
-  for (int k = 0; k < 3; ++k) in.camera_dir[k] = dir(k);
+  for (int k = 0; k < 3; ++k) {
+    in.camera_dir[k] = dir(k);
+  }
   out.samples = samples;
   out.temporal_freq_rad_s = gait.temporal_freq_rad_s;
   out.deviation_deg.resize(static_cast<std::size_t>(samples));

@@ -18,9 +18,13 @@
 namespace gaittrust::detail {
 
 void KernelBuffers::resize(int s) {
-  if (s == samples) return;
+  if (s == samples) {
+    return;
+  }
   samples = s;
-  for (auto& v : ax) v.assign(static_cast<std::size_t>(s), 0.0);
+  for (auto& v : ax) {
+    v.assign(static_cast<std::size_t>(s), 0.0);
+  }
 }
 
 namespace {
@@ -158,7 +162,9 @@ template <bool WITH_Y>
     }
     double inv = 1.0 / std::sqrt(ne + 1e-300);
     // Signed toward the head: x . (p_0 - c) >= 0 with p_0 = 0.
-    if (e0 * mx + e1 * my + e2 * mz > 0.0) inv = -inv;
+    if (e0 * mx + e1 * my + e2 * mz > 0.0) {
+      inv = -inv;
+    }
     const double x0 = e0 * inv, x1 = e1 * inv, x2 = e2 * inv;
     // Deviation of the camera direction from x; atan2 keeps precision near 0.
     const double k0 = x1 * dz - x2 * dy, k1 = x2 * dx - x0 * dz, k2 = x0 * dy - x1 * dx;
@@ -247,7 +253,9 @@ void angular_speed(KernelBuffers& buf, int n, double* __restrict speed) {
     return 2.0 * std::asin(sin_half) * n;
   };
 #pragma omp simd
-  for (int i = 0; i < n - 1; ++i) speed[i] = step_angle(i, i + 1, 1.0);
+  for (int i = 0; i < n - 1; ++i) {
+    speed[i] = step_angle(i, i + 1, 1.0);
+  }
   // Wrapping step: sample 0 re-signed to be continuous with the last sample.
   const int last = n - 1;
   const double flip = (yx[0] * yx[last] + yy[0] * yy[last] + yz[0] * yz[last]) < 0.0 ? -1.0 : 1.0;
@@ -260,7 +268,9 @@ GAITTRUST_CLONES
 void update_tables(const KernelInput& in, KernelBuffers& buf) {
   const int n = in.samples;
   for (int w = 0; w < 2; ++w) {
-    if (buf.table_samples[w] == n && buf.table_k[w] == in.temporal_multiplier[w]) continue;
+    if (buf.table_samples[w] == n && buf.table_k[w] == in.temporal_multiplier[w]) {
+      continue;
+    }
     buf.table_samples[w] = n;
     buf.table_k[w] = in.temporal_multiplier[w];
     buf.sin_t[w].resize(static_cast<std::size_t>(n));
@@ -271,9 +281,13 @@ void update_tables(const KernelInput& in, KernelBuffers& buf) {
     // Separate loops: GCC would fuse sin and cos of one argument into sincos, which has no
     // vector variant in libmvec.
 #pragma omp simd
-    for (int i = 0; i < n; ++i) ts[i] = std::sin(step * i);
+    for (int i = 0; i < n; ++i) {
+      ts[i] = std::sin(step * i);
+    }
 #pragma omp simd
-    for (int i = 0; i < n; ++i) tc[i] = std::cos(step * i);
+    for (int i = 0; i < n; ++i) {
+      tc[i] = std::cos(step * i);
+    }
   }
 }
 
@@ -284,7 +298,9 @@ void run_curve_kernel(const KernelInput& in, KernelBuffers& buf, double* deviati
                       double* angular_speed_rad_cycle) {
   const int n = in.samples;
   const bool with_speed = angular_speed_rad_cycle != nullptr;
-  if (with_speed) buf.resize(n);
+  if (with_speed) {
+    buf.resize(n);
+  }
   update_tables(in, buf);
   const std::size_t joints = in.joints.size();
   // The joints' spatial phases, once per curve (not per block).
@@ -303,11 +319,17 @@ void run_curve_kernel(const KernelInput& in, KernelBuffers& buf, double* deviati
       std::copy_n(buf.sin_t[w].data() + base, m, blk.st[w]);
       std::copy_n(buf.cos_t[w].data() + base, m, blk.ct[w]);
     }
-    for (int k = 0; k < 9; ++k) std::fill_n(blk.r[k], m, (k % 4 == 0) ? 1.0 : 0.0);
-    for (auto* group : {blk.p, blk.s1}) {
-      for (int k = 0; k < 3; ++k) std::fill_n(group[k], m, 0.0);
+    for (int k = 0; k < 9; ++k) {
+      std::fill_n(blk.r[k], m, (k % 4 == 0) ? 1.0 : 0.0);
     }
-    for (auto& v : blk.s2) std::fill_n(v, m, 0.0);
+    for (auto* group : {blk.p, blk.s1}) {
+      for (int k = 0; k < 3; ++k) {
+        std::fill_n(group[k], m, 0.0);
+      }
+    }
+    for (auto& v : blk.s2) {
+      std::fill_n(v, m, 0.0);
+    }
     for (std::size_t j = 0; j < joints; ++j) {
       const KernelJoint& jt = in.joints[j];
       const double ss = buf.spatial_sin[j], cc = buf.spatial_cos[j];
@@ -330,7 +352,9 @@ void run_curve_kernel(const KernelInput& in, KernelBuffers& buf, double* deviati
                            nullptr, nullptr, deviation_deg + base);
     }
   }
-  if (with_speed) angular_speed(buf, n, angular_speed_rad_cycle);
+  if (with_speed) {
+    angular_speed(buf, n, angular_speed_rad_cycle);
+  }
 }
 
 }  // namespace gaittrust::detail

@@ -6,7 +6,9 @@ namespace {
 std::string compose(const std::string& source, const std::string& where,
                     const std::string& expected) {
   std::string message = source;
-  if (!where.empty()) message += ": " + where;
+  if (!where.empty()) {
+    message += ": " + where;
+  }
   message += ": " + expected;
   return message;
 }

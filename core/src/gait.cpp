@@ -15,7 +15,9 @@ Eigen::Matrix3d CameraMount::rotation() const {
 
 WaveKind Gait::wave_of_joint(int j) const {
   const bool even = (j % 2) == 0;
-  if (robot.first_joint == WaveKind::lateral) return even ? WaveKind::lateral : WaveKind::dorsal;
+  if (robot.first_joint == WaveKind::lateral) {
+    return even ? WaveKind::lateral : WaveKind::dorsal;
+  }
   return even ? WaveKind::dorsal : WaveKind::lateral;
 }
 

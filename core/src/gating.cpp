@@ -11,9 +11,13 @@
 namespace gaittrust {
 
 std::optional<double> PhaseLog::phase_at(double t) const {
-  if (timestamp_s.empty() || t < timestamp_s.front() || t > timestamp_s.back()) return std::nullopt;
+  if (timestamp_s.empty() || t < timestamp_s.front() || t > timestamp_s.back()) {
+    return std::nullopt;
+  }
   const auto it = std::upper_bound(timestamp_s.begin(), timestamp_s.end(), t);
-  if (it == timestamp_s.end()) return wrap_phase(unwrapped_phase.back());
+  if (it == timestamp_s.end()) {
+    return wrap_phase(unwrapped_phase.back());
+  }
   const auto i = static_cast<std::size_t>(it - timestamp_s.begin());
   const double f = (t - timestamp_s[i - 1]) / (timestamp_s[i] - timestamp_s[i - 1]);
   return wrap_phase(unwrapped_phase[i - 1] + f * (unwrapped_phase[i] - unwrapped_phase[i - 1]));
@@ -26,13 +30,18 @@ PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
   io::detail::TextLines lines(text);
   std::string_view line;
   while (lines.next(line, line_no)) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
-    if (line.empty() || line[0] == '#') continue;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) {
+      line.remove_suffix(1);
+    }
+    if (line.empty() || line[0] == '#') {
+      continue;
+    }
     last_line = line_no;
     const std::string where = "line " + std::to_string(line_no);
     if (!header) {
-      if (line != "timestamp_s,phase")
+      if (line != "timestamp_s,phase") {
         throw InputError(source, where, "expected the header 'timestamp_s,phase'");
+      }
       header = true;
       continue;
     }
@@ -46,7 +55,9 @@ PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
         !num(line.substr(comma + 1), p)) {
       throw InputError(source, where, "expected 'timestamp_s,phase' with two finite numbers");
     }
-    if (p < 0.0 || p >= 1.0) throw InputError(source, where, "expected a phase in [0, 1)");
+    if (p < 0.0 || p >= 1.0) {
+      throw InputError(source, where, "expected a phase in [0, 1)");
+    }
     if (!log.timestamp_s.empty() && t <= log.timestamp_s.back()) {
       throw InputError(source, where, "expected strictly increasing time stamps");
     }
@@ -54,16 +65,23 @@ PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
     if (!log.unwrapped_phase.empty()) {
       const double prev = log.unwrapped_phase.back();
       double step = p - wrap_phase(prev);
-      if (step > 0.5) step -= 1.0;
-      if (step <= -0.5) step += 1.0;
+      if (step > 0.5) {
+        step -= 1.0;
+      }
+      if (step <= -0.5) {
+        step += 1.0;
+      }
       u = prev + step;
     }
     log.timestamp_s.push_back(t);
     log.unwrapped_phase.push_back(u);
   }
-  if (!header) throw InputError(source, "line 1", "expected the header 'timestamp_s,phase'");
-  if (log.timestamp_s.size() < 2)
+  if (!header) {
+    throw InputError(source, "line 1", "expected the header 'timestamp_s,phase'");
+  }
+  if (log.timestamp_s.size() < 2) {
     throw InputError(source, "line " + std::to_string(last_line), "expected at least two rows");
+  }
   return log;
 }
 

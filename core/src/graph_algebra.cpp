@@ -39,7 +39,9 @@ Eigen::MatrixXd adjoint(const Eigen::Isometry3d& t, int dimension) {
 // vector part (3D); 2D errors are already tangent coordinates.
 Eigen::MatrixXd error_to_tangent(int dimension) {
   Eigen::VectorXd s = Eigen::VectorXd::Ones(tangent_size(dimension));
-  if (dimension == 3) s.tail<3>().setConstant(2.0);
+  if (dimension == 3) {
+    s.tail<3>().setConstant(2.0);
+  }
   return s.asDiagonal();
 }
 
@@ -49,7 +51,9 @@ Eigen::MatrixXd symmetric_pseudo_inverse(const Eigen::MatrixXd& m) {
   const Eigen::VectorXd& ev = es.eigenvalues();
   const double cutoff = 1e-12 * std::max(1.0, ev.cwiseAbs().maxCoeff());
   Eigen::VectorXd inv(ev.size());
-  for (Eigen::Index i = 0; i < ev.size(); ++i) inv[i] = ev[i] > cutoff ? 1.0 / ev[i] : 0.0;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    inv[i] = ev[i] > cutoff ? 1.0 / ev[i] : 0.0;
+  }
   return es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
 }
 
@@ -72,7 +76,9 @@ std::vector<double> g2o_pose_of(const Eigen::Isometry3d& t, int dimension) {
   if (dimension == 3) {
     Eigen::Quaterniond q(t.linear());
     q.normalize();
-    if (q.w() < 0) q.coeffs() = -q.coeffs();  // g2o's sign: w >= 0
+    if (q.w() < 0) {
+      q.coeffs() = -q.coeffs();  // g2o's sign: w >= 0
+    }
     return {x.x(), x.y(), x.z(), q.x(), q.y(), q.z(), q.w()};
   }
   return {x.x(), x.y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
@@ -80,12 +86,15 @@ std::vector<double> g2o_pose_of(const Eigen::Isometry3d& t, int dimension) {
 
 Eigen::MatrixXd information_of(const GraphEdge& e, int dimension) {
   const int n = tangent_size(dimension);
-  if (e.information.size() != static_cast<std::size_t>(n * (n + 1) / 2))
+  if (e.information.size() != static_cast<std::size_t>(n * (n + 1) / 2)) {
     throw std::invalid_argument("information_of: wrong number of information entries");
+  }
   Eigen::MatrixXd m(n, n);
   std::size_t k = 0;
   for (int r = 0; r < n; ++r) {
-    for (int c = r; c < n; ++c) m(r, c) = m(c, r) = e.information[k++];
+    for (int c = r; c < n; ++c) {
+      m(r, c) = m(c, r) = e.information[k++];
+    }
   }
   return m;
 }
@@ -93,13 +102,17 @@ Eigen::MatrixXd information_of(const GraphEdge& e, int dimension) {
 std::vector<double> upper_triangle_of(const Eigen::MatrixXd& m) {
   std::vector<double> out;
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    for (Eigen::Index c = r; c < m.cols(); ++c) out.push_back(m(r, c));
+    for (Eigen::Index c = r; c < m.cols(); ++c) {
+      out.push_back(m(r, c));
+    }
   }
   return out;
 }
 
 GraphEdge compose_edges(const GraphEdge& a, const GraphEdge& b, int dimension) {
-  if (a.to != b.from) throw std::invalid_argument("compose_edges: a.to must be b.from");
+  if (a.to != b.from) {
+    throw std::invalid_argument("compose_edges: a.to must be b.from");
+  }
   const Eigen::Isometry3d za = pose_of(a.measurement, dimension);
   const Eigen::Isometry3d zb = pose_of(b.measurement, dimension);
   const Eigen::MatrixXd s = error_to_tangent(dimension);
@@ -117,13 +130,17 @@ GraphEdge compose_edges(const GraphEdge& a, const GraphEdge& b, int dimension) {
 }
 
 std::size_t initial_guess_from_sequential_edges(PoseGraph& g) {
-  if (!g.vertices.empty() || g.edges.empty()) return 0;
+  if (!g.vertices.empty() || g.edges.empty()) {
+    return 0;
+  }
   std::set<long long> ids;
   std::map<long long, const GraphEdge*> next;  // i -> the first edge i -> i + 1
   for (const auto& e : g.edges) {
     ids.insert(e.from);
     ids.insert(e.to);
-    if (e.to == e.from + 1) next.emplace(e.from, &e);
+    if (e.to == e.from + 1) {
+      next.emplace(e.from, &e);
+    }
   }
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   long long previous = 0;
@@ -141,7 +158,9 @@ std::size_t initial_guess_from_sequential_edges(PoseGraph& g) {
   // Vertices go first in the file order: g2o's loader needs them before the edges that name them.
   std::vector<std::pair<char, std::size_t>> order;
   order.reserve(g.vertices.size() + g.order.size());
-  for (std::size_t i = 0; i < g.vertices.size(); ++i) order.emplace_back('v', i);
+  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+    order.emplace_back('v', i);
+  }
   order.insert(order.end(), g.order.begin(), g.order.end());
   g.order = std::move(order);
   return g.vertices.size();

@@ -9,7 +9,9 @@ namespace gaittrust {
 namespace {
 
 void scale_information(GraphEdge& e, double g) {
-  for (double& x : e.information) x *= g;
+  for (double& x : e.information) {
+    x *= g;
+  }
 }
 
 }  // namespace
@@ -17,8 +19,9 @@ void scale_information(GraphEdge& e, double g) {
 GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
                       const std::function<std::optional<double>(double)>& phase_at,
                       const TrustTable& trust) {
-  if (in.vertices.empty() && !in.edges.empty())
+  if (in.vertices.empty() && !in.edges.empty()) {
     throw std::invalid_argument("gate_graph: the graph needs vertices (an initial guess) first");
+  }
   GatedGraph out;
   std::map<long long, double> g_of;  // every vertex: G, 0 when dropped
   for (const auto& v : in.vertices) {
@@ -29,10 +32,14 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
       ++out.outside_phase_log;
     } else {
       g = trust.evaluate(*phase);
-      if (g <= 0.0) ++out.dropped_vertices;
+      if (g <= 0.0) {
+        ++out.dropped_vertices;
+      }
     }
     g_of[v.id] = std::max(g, 0.0);
-    if (g > 0.0) out.trust[v.id] = g;
+    if (g > 0.0) {
+      out.trust[v.id] = g;
+    }
   }
   auto kept = [&](long long id) { return out.trust.count(id) != 0; };
 
@@ -40,29 +47,39 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
   // first sequential edge out of each id from a to b - 1.
   std::map<long long, std::size_t> sequential;  // from -> index of its first edge from -> from + 1
   for (std::size_t i = 0; i < in.edges.size(); ++i) {
-    if (in.edges[i].to == in.edges[i].from + 1) sequential.emplace(in.edges[i].from, i);
+    if (in.edges[i].to == in.edges[i].from + 1) {
+      sequential.emplace(in.edges[i].from, i);
+    }
   }
   std::map<std::size_t, GraphEdge> bridge_at;  // index of the chain's first edge -> the bridge
   std::vector<long long> ids;
-  for (const auto& [id, g] : g_of) ids.push_back(id);
+  for (const auto& [id, g] : g_of) {
+    ids.push_back(id);
+  }
   // Walk the ids in order; the ids between two kept ones are dropped ones (bounded by the vertex
   // count, however sparse the ids are).
   std::optional<std::size_t> last;  // index in ids of the last kept vertex
   for (std::size_t k = 0; k < ids.size(); ++k) {
-    if (!kept(ids[k])) continue;
+    if (!kept(ids[k])) {
+      continue;
+    }
     if (last && k > *last + 1) {
       bool complete = true;
-      for (std::size_t j = *last; j < k && complete; ++j)
+      for (std::size_t j = *last; j < k && complete; ++j) {
         complete = ids[j + 1] == ids[j] + 1 && sequential.count(ids[j]) != 0;
+      }
       if (!complete) {
         ++out.unbridged_gaps;
       } else {
         GraphEdge bridge = in.edges[sequential.at(ids[*last])];
-        for (std::size_t j = *last + 1; j < k; ++j)
+        for (std::size_t j = *last + 1; j < k; ++j) {
           bridge = compose_edges(bridge, in.edges[sequential.at(ids[j])], in.dimension);
+        }
         const double w = std::min(g_of.at(ids[*last]), g_of.at(ids[k]));
         scale_information(bridge, w);
-        if (w < 1.0) ++out.scaled_edges;
+        if (w < 1.0) {
+          ++out.scaled_edges;
+        }
         bridge_at.emplace(sequential.at(ids[*last]), std::move(bridge));
         ++out.bridged_edges;
       }
@@ -74,7 +91,9 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
   g.dimension = in.dimension;
   g.ignored_tags = in.ignored_tags;
   bool any_fix_kept = false, any_fix = !in.fixed.empty();
-  for (long long id : in.fixed) any_fix_kept = any_fix_kept || kept(id);
+  for (long long id : in.fixed) {
+    any_fix_kept = any_fix_kept || kept(id);
+  }
   bool fix_placed = false;
   for (const auto& [kind, i] : in.order) {
     switch (kind) {

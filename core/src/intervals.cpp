@@ -8,7 +8,9 @@ namespace gaittrust {
 
 double wrap_phase(double phase) {
   double f = phase - std::floor(phase);
-  if (f >= 1.0) f = 0.0;  // -1e-17 - floor(-1e-17) rounds to 1
+  if (f >= 1.0) {
+    f = 0.0;  // -1e-17 - floor(-1e-17) rounds to 1
+  }
   return f;
 }
 
@@ -29,7 +31,9 @@ std::vector<Piece> to_pieces(const std::vector<TrustInterval>& set) {
       pieces.emplace_back(iv.begin, iv.end);
     } else if (iv.begin > iv.end) {
       pieces.emplace_back(iv.begin, 1.0);
-      if (iv.end > 0.0) pieces.emplace_back(0.0, iv.end);
+      if (iv.end > 0.0) {
+        pieces.emplace_back(0.0, iv.end);
+      }
     }
   }
   std::sort(pieces.begin(), pieces.end());
@@ -47,7 +51,9 @@ std::vector<Piece> to_pieces(const std::vector<TrustInterval>& set) {
 // Back to intervals, joining a piece ending at 1 with one starting at 0.
 std::vector<TrustInterval> from_pieces(std::vector<Piece> pieces) {
   std::vector<TrustInterval> out;
-  if (pieces.empty()) return out;
+  if (pieces.empty()) {
+    return out;
+  }
   if (pieces.size() == 1 && pieces[0].first <= 0.0 && pieces[0].second >= 1.0) {
     return {TrustInterval{0.0, 1.0, 1.0}};
   }
@@ -65,7 +71,9 @@ std::vector<TrustInterval> from_pieces(std::vector<Piece> pieces) {
   // An interval ending exactly at 1 that does not wrap is written with end 1 only for [0, 1);
   // otherwise end 1 is the same phase as 0.
   for (auto& iv : out) {
-    if (iv.end >= 1.0 && !(iv.begin == 0.0)) iv.end = 0.0;
+    if (iv.end >= 1.0 && !(iv.begin == 0.0)) {
+      iv.end = 0.0;
+    }
   }
   return out;
 }
@@ -84,7 +92,9 @@ std::vector<TrustInterval> intersect_intervals(const std::vector<TrustInterval>&
   while (i < pa.size() && j < pb.size()) {
     const double lo = std::max(pa[i].first, pb[j].first);
     const double hi = std::min(pa[i].second, pb[j].second);
-    if (lo < hi) out.emplace_back(lo, hi);
+    if (lo < hi) {
+      out.emplace_back(lo, hi);
+    }
     if (pa[i].second < pb[j].second) {
       ++i;
     } else {
@@ -104,7 +114,9 @@ std::vector<TrustInterval> runs_to_intervals(const std::vector<bool>& mask) {
       continue;
     }
     std::size_t j = i;
-    while (j < mask.size() && mask[j]) ++j;
+    while (j < mask.size() && mask[j]) {
+      ++j;
+    }
     // Exact i / S and j / S (not accumulated), so 341 / 1000 prints as 0.341.
     set.push_back(TrustInterval{static_cast<double>(i) / s, static_cast<double>(j) / s, 1.0});
     i = j;

@@ -19,8 +19,9 @@ std::vector<std::pair<std::size_t, std::size_t>> associate(const Trajectory& est
                                                            const Trajectory& gt, double max_dt_s) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   if (!est.stamped && !gt.stamped) {
-    for (std::size_t i = 0; i < std::min(est.poses.size(), gt.poses.size()); ++i)
+    for (std::size_t i = 0; i < std::min(est.poses.size(), gt.poses.size()); ++i) {
       pairs.emplace_back(i, i);
+    }
     return pairs;
   }
   // Candidates within the window: both trajectories are sorted by time, so a sliding window.
@@ -32,10 +33,14 @@ std::vector<std::pair<std::size_t, std::size_t>> associate(const Trajectory& est
   std::size_t lo = 0;
   for (std::size_t e = 0; e < est.poses.size(); ++e) {
     const double t = est.poses[e].timestamp_s;
-    while (lo < gt.poses.size() && gt.poses[lo].timestamp_s <= t - max_dt_s) ++lo;
+    while (lo < gt.poses.size() && gt.poses[lo].timestamp_s <= t - max_dt_s) {
+      ++lo;
+    }
     for (std::size_t g = lo; g < gt.poses.size() && gt.poses[g].timestamp_s < t + max_dt_s; ++g) {
       const double dt = std::fabs(gt.poses[g].timestamp_s - t);
-      if (dt < max_dt_s) candidates.push_back({dt, e, g});
+      if (dt < max_dt_s) {
+        candidates.push_back({dt, e, g});
+      }
     }
   }
   // Greedy by |dt|; ties by index, so the result does not depend on the sort's stability.
@@ -44,7 +49,9 @@ std::vector<std::pair<std::size_t, std::size_t>> associate(const Trajectory& est
   });
   std::vector<bool> used_e(est.poses.size()), used_g(gt.poses.size());
   for (const auto& c : candidates) {
-    if (used_e[c.e] || used_g[c.g]) continue;
+    if (used_e[c.e] || used_g[c.g]) {
+      continue;
+    }
     used_e[c.e] = used_g[c.g] = true;
     pairs.emplace_back(c.e, c.g);
   }
@@ -55,7 +62,9 @@ std::vector<std::pair<std::size_t, std::size_t>> associate(const Trajectory& est
 Similarity umeyama(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to,
                    bool with_scale) {
   const std::size_t n = from.size();
-  if (n < 3 || to.size() != n) throw std::invalid_argument("umeyama needs at least 3 point pairs");
+  if (n < 3 || to.size() != n) {
+    throw std::invalid_argument("umeyama needs at least 3 point pairs");
+  }
   Eigen::Vector3d mf = Eigen::Vector3d::Zero(), mt = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     mf += from[i];
@@ -73,7 +82,9 @@ Similarity umeyama(const std::vector<Eigen::Vector3d>& from, const std::vector<E
   var_from /= static_cast<double>(n);
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d s = Eigen::Matrix3d::Identity();
-  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) s(2, 2) = -1.0;
+  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) {
+    s(2, 2) = -1.0;
+  }
   Similarity out;
   out.rotation = svd.matrixU() * s * svd.matrixV().transpose();
   out.scale = with_scale ? (svd.singularValues().asDiagonal() * s).trace() / var_from : 1.0;
@@ -86,7 +97,9 @@ namespace {
 Similarity align(const Trajectory& est, const Trajectory& gt,
                  const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
                  Alignment alignment) {
-  if (alignment == Alignment::none) return {};
+  if (alignment == Alignment::none) {
+    return {};
+  }
   std::vector<Eigen::Vector3d> from, to;
   for (const auto& [e, g] : pairs) {
     from.push_back(est.poses[e].position);
@@ -96,7 +109,9 @@ Similarity align(const Trajectory& est, const Trajectory& gt,
 }
 
 double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
+  if (v.empty()) {
+    return 0.0;
+  }
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);  // as numpy.median
@@ -114,7 +129,9 @@ AteDetail ate_from(const Trajectory& est, const Trajectory& gt, const Pairs& pai
   out.error_m.assign(est.poses.size(), std::numeric_limits<double>::quiet_NaN());
   AteResult& r = out.summary;
   r.pairs = pairs.size();
-  if (pairs.empty()) return out;
+  if (pairs.empty()) {
+    return out;
+  }
   out.alignment = s;
   r.scale = s.scale;
   std::vector<double> err;
@@ -137,7 +154,9 @@ AteDetail ate_from(const Trajectory& est, const Trajectory& gt, const Pairs& pai
 RpeResult rpe_from(const Trajectory& est, const Trajectory& gt, const Pairs& pairs, int delta,
                    const Similarity& s) {
   RpeResult r;
-  if (delta < 1 || pairs.size() <= static_cast<std::size_t>(delta)) return r;
+  if (delta < 1 || pairs.size() <= static_cast<std::size_t>(delta)) {
+    return r;
+  }
   auto aligned = [&](std::size_t e) {
     Eigen::Isometry3d p = est.poses[e].isometry();
     p.translation() = s.apply(p.translation());
@@ -171,7 +190,9 @@ RpeResult rpe_from(const Trajectory& est, const Trajectory& gt, const Pairs& pai
 AteDetail ate_detail(const Trajectory& est, const Trajectory& gt, Alignment alignment,
                      double max_dt_s) {
   const auto pairs = associate(est, gt, max_dt_s);
-  if (pairs.empty()) return ate_from(est, gt, pairs, {});
+  if (pairs.empty()) {
+    return ate_from(est, gt, pairs, {});
+  }
   return ate_from(est, gt, pairs, align(est, gt, pairs, alignment));
 }
 
@@ -179,7 +200,9 @@ TrajectoryEvaluation evaluate_trajectory(const Trajectory& est, const Trajectory
                                          Alignment alignment, int delta, double max_dt_s) {
   const auto pairs = associate(est, gt, max_dt_s);
   TrajectoryEvaluation out;
-  if (pairs.size() < 3) return out;
+  if (pairs.size() < 3) {
+    return out;
+  }
   const Similarity s = align(est, gt, pairs, alignment);
   out.ate = ate_from(est, gt, pairs, s);
   out.rpe = rpe_from(est, gt, pairs, delta, s);
@@ -194,7 +217,9 @@ AteResult absolute_trajectory_error(const Trajectory& est, const Trajectory& gt,
 RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int delta,
                               Alignment alignment, double max_dt_s) {
   const auto pairs = associate(est, gt, max_dt_s);
-  if (delta < 1 || pairs.size() <= static_cast<std::size_t>(delta)) return {};
+  if (delta < 1 || pairs.size() <= static_cast<std::size_t>(delta)) {
+    return {};
+  }
   return rpe_from(est, gt, pairs, delta, align(est, gt, pairs, alignment));
 }
 

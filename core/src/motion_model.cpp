@@ -14,12 +14,15 @@ MotionModel::MotionModel(Gait gait, MotionDirection direction, double speed_m_s,
   double lowest = 0.0;
   for (int k = 0; k < 720; ++k) {
     const GaitPose p = evaluate_pose(gait_, k / 720.0);
-    for (const auto& q : p.chain.positions)
+    for (const auto& q : p.chain.positions) {
       lowest = std::min(lowest, (p.chassis.axes.transpose() * (q - p.chassis.origin)).z());
+    }
   }
   height_m_ = clearance_m - lowest;
   const double cycles_per_s = std::fabs(gait_.temporal_freq_rad_s) / (2.0 * std::numbers::pi);
-  if (!(cycles_per_s > 0.0)) throw std::invalid_argument("MotionModel: the gait does not move");
+  if (!(cycles_per_s > 0.0)) {
+    throw std::invalid_argument("MotionModel: the gait does not move");
+  }
   cycle_s_ = 1.0 / cycles_per_s;
   if (dwell_table && dwell_factor > 1.0) {
     // The time warp is piecewise linear with knots at the table's interval ends: each piece takes
@@ -56,7 +59,9 @@ double MotionModel::phase_at(double t_s) const {
     phase = knot_phase_[k] + (within - a) / (b - a) * (knot_phase_[k + 1] - knot_phase_[k]);
   }
   // A negative temporal frequency runs the phase backwards (conventions.md 2).
-  if (gait_.temporal_freq_rad_s < 0.0) phase = 1.0 - phase;
+  if (gait_.temporal_freq_rad_s < 0.0) {
+    phase = 1.0 - phase;
+  }
   return wrap_phase(phase);
 }
 

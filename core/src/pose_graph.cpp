@@ -7,7 +7,9 @@ GraphInfo graph_info(const PoseGraph& g) {
   GraphInfo info;
   info.dimension = g.dimension;
   std::set<long long> ids;
-  for (const auto& v : g.vertices) ids.insert(v.id);
+  for (const auto& v : g.vertices) {
+    ids.insert(v.id);
+  }
   for (const auto& e : g.edges) {
     ids.insert(e.from);
     ids.insert(e.to);

@@ -65,7 +65,9 @@ const std::vector<Gait>& presets() {
 
 std::optional<Gait> find_preset(std::string_view name) {
   for (const Gait& g : presets()) {
-    if (g.name == name) return g;
+    if (g.name == name) {
+      return g;
+    }
   }
   return std::nullopt;
 }

@@ -54,11 +54,16 @@ ReplaySide side_of(const Trajectory& t, const std::vector<long long>& ids) {
 }
 
 void measure(ReplaySide& s, const Trajectory* gt, double max_dt_s) {
-  for (std::size_t i = 0; i + 1 < s.poses.poses.size(); ++i)
+  for (std::size_t i = 0; i + 1 < s.poses.poses.size(); ++i) {
     s.path_length_m += (s.poses.poses[i + 1].position - s.poses.poses[i].position).norm();
-  if (!gt) return;
+  }
+  if (!gt) {
+    return;
+  }
   TrajectoryEvaluation e = evaluate_trajectory(s.poses, *gt, Alignment::se3, 1, max_dt_s);
-  if (!e.ate) return;  // fewer than 3 pairs: no alignment possible
+  if (!e.ate) {
+    return;  // fewer than 3 pairs: no alignment possible
+  }
   s.ate = std::move(e.ate);
   s.rpe = e.rpe;
 }
@@ -102,7 +107,9 @@ Replay compare_runs(const Trajectory& unfiltered, const Trajectory& filtered,
   }
   r.filtered = side_of(filtered, filtered_ids);
   for (long long id : filtered_ids) {
-    if (id >= 0) r.kept.push_back(static_cast<std::size_t>(id));
+    if (id >= 0) {
+      r.kept.push_back(static_cast<std::size_t>(id));
+    }
   }
   fill_phase_and_trust(r, phase_at, trust);
   r.dropped = unfiltered.poses.size() - r.kept.size();
@@ -115,8 +122,9 @@ Replay run_replay(const ReplaySource& src,
                   const std::function<std::optional<double>(double)>& phase_at,
                   const TrustTable& trust, const Trajectory* gt, double max_dt_s,
                   const Replay* previous) {
-  if (src.trajectory.has_value() == src.graph.has_value())
+  if (src.trajectory.has_value() == src.graph.has_value()) {
     throw std::invalid_argument("run_replay: expected a trajectory or a graph");
+  }
   Replay r;
   r.graph_input = src.graph.has_value();
   if (r.graph_input) {
@@ -126,7 +134,9 @@ Replay run_replay(const ReplaySource& src,
       initial_guess_from_sequential_edges(*guessed);
     }
     const PoseGraph& g = guessed ? *guessed : *src.graph;
-    if (!previous) r.unfiltered = side_of(g, src.stamps);
+    if (!previous) {
+      r.unfiltered = side_of(g, src.stamps);
+    }
     GatedGraph gated = gate_graph(g, src.stamps, phase_at, trust);
     r.filtered = side_of(gated.graph, src.stamps);
     r.filtered_graph = std::move(gated.graph);
@@ -141,7 +151,9 @@ Replay run_replay(const ReplaySource& src,
     const Trajectory& t = *src.trajectory;
     std::vector<long long> ids(t.poses.size());
     std::iota(ids.begin(), ids.end(), 0LL);
-    if (!previous) r.unfiltered = side_of(t, ids);
+    if (!previous) {
+      r.unfiltered = side_of(t, ids);
+    }
     const GatedTrajectory gated = gate_trajectory(t, phase_at, trust);
     r.dropped = gated.dropped;
     r.outside_phase_log = gated.outside_phase_log;
@@ -155,12 +167,20 @@ Replay run_replay(const ReplaySource& src,
     }
     r.filtered = side_of(gated.kept, kept_ids);
   }
-  if (previous) r.unfiltered = previous->unfiltered;
+  if (previous) {
+    r.unfiltered = previous->unfiltered;
+  }
   fill_phase_and_trust(r, phase_at, trust);  // per input pose, for colouring
   std::map<long long, std::size_t> index_of;
-  for (std::size_t i = 0; i < r.unfiltered.ids.size(); ++i) index_of[r.unfiltered.ids[i]] = i;
-  for (long long id : r.filtered.ids) r.kept.push_back(index_of.at(id));
-  if (!previous) measure(r.unfiltered, gt, max_dt_s);
+  for (std::size_t i = 0; i < r.unfiltered.ids.size(); ++i) {
+    index_of[r.unfiltered.ids[i]] = i;
+  }
+  for (long long id : r.filtered.ids) {
+    r.kept.push_back(index_of.at(id));
+  }
+  if (!previous) {
+    measure(r.unfiltered, gt, max_dt_s);
+  }
   measure(r.filtered, gt, max_dt_s);
   return r;
 }

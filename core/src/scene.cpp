@@ -60,13 +60,18 @@ using detail::ObjectReader;
 
 std::array<unsigned char, 3> color_of(ObjectReader& r, const std::string& key,
                                       std::array<unsigned char, 3> fallback) {
-  if (!r.has(key)) return fallback;
+  if (!r.has(key)) {
+    return fallback;
+  }
   const auto& v = r.get(key);
-  if (!v.is_array() || v.size() != 3) r.fail(key, "expected [R, G, B] with 0..255");
+  if (!v.is_array() || v.size() != 3) {
+    r.fail(key, "expected [R, G, B] with 0..255");
+  }
   std::array<unsigned char, 3> out{};
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!v[i].is_number_integer() || v[i].get<long long>() < 0 || v[i].get<long long>() > 255)
+    if (!v[i].is_number_integer() || v[i].get<long long>() < 0 || v[i].get<long long>() > 255) {
       r.fail(key, "expected [R, G, B] with 0..255");
+    }
     out[i] = static_cast<unsigned char>(v[i].get<int>());
   }
   return out;
@@ -74,27 +79,36 @@ std::array<unsigned char, 3> color_of(ObjectReader& r, const std::string& key,
 
 std::pair<double, double> range_of(ObjectReader& r, const std::string& key,
                                    std::pair<double, double> fallback) {
-  if (!r.has(key)) return fallback;
+  if (!r.has(key)) {
+    return fallback;
+  }
   const auto& v = r.get(key);
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
       !(v[0].get<double>() < v[1].get<double>()) || !std::isfinite(v[0].get<double>()) ||
-      !std::isfinite(v[1].get<double>()))
+      !std::isfinite(v[1].get<double>())) {
     r.fail(key, "expected [min, max] with min < max");
+  }
   return {v[0].get<double>(), v[1].get<double>()};
 }
 
 double positive(ObjectReader& r, const std::string& key, double fallback) {
   const double v = r.number_or(key, fallback);
-  if (!(v > 0.0)) r.fail(key, "expected a positive number");
+  if (!(v > 0.0)) {
+    r.fail(key, "expected a positive number");
+  }
   return v;
 }
 
 SceneTexture texture_of(ObjectReader& r, SceneTexture t) {
   const long long seed = r.integer_or("texture_seed", t.seed);
-  if (seed < 0 || seed > 0xffffffffLL) r.fail("texture_seed", "expected 0..4294967295");
+  if (seed < 0 || seed > 0xffffffffLL) {
+    r.fail("texture_seed", "expected 0..4294967295");
+  }
   t.seed = static_cast<unsigned>(seed);
   t.pixels_per_m = positive(r, "texture_pixels_per_m", t.pixels_per_m);
-  if (t.pixels_per_m > 2000) r.fail("texture_pixels_per_m", "expected at most 2000");
+  if (t.pixels_per_m > 2000) {
+    r.fail("texture_pixels_per_m", "expected at most 2000");
+  }
   t.base = color_of(r, "color", t.base);
   return t;
 }
@@ -104,8 +118,9 @@ SceneTexture texture_of(ObjectReader& r, SceneTexture t) {
 Scene parse_scene(std::string_view text, const std::string& source) {
   const nlohmann::json doc = detail::parse_json(text, source);
   ObjectReader root(doc, source, "");
-  if (root.string("format") != "gaittrust.scene/1")
+  if (root.string("format") != "gaittrust.scene/1") {
     root.fail("format", "expected \"gaittrust.scene/1\"");
+  }
   Scene s;
   s.name = root.string_or("name", "scene");
   if (root.has("floor")) {
@@ -127,7 +142,9 @@ Scene parse_scene(std::string_view text, const std::string& source) {
   }
   if (root.has("cylinders")) {
     const auto& list = root.get("cylinders");
-    if (!list.is_array()) root.fail("cylinders", "expected an array of cylinders");
+    if (!list.is_array()) {
+      root.fail("cylinders", "expected an array of cylinders");
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       ObjectReader c(list[i], source, "cylinders[" + std::to_string(i) + "]");
       SceneCylinder cyl;

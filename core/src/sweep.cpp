@@ -71,10 +71,14 @@ const std::vector<KeyAccess>& key_table() {
 
 const KeyAccess& find_key(const std::string& key_path, const std::string& source) {
   for (const auto& k : key_table()) {
-    if (k.key == key_path) return k;
+    if (k.key == key_path) {
+      return k;
+    }
   }
   std::string all;
-  for (const auto& k : key_table()) all += (all.empty() ? "" : ", ") + k.key;
+  for (const auto& k : key_table()) {
+    all += (all.empty() ? "" : ", ") + k.key;
+  }
   throw InputError(source, "key " + key_path, "expected a numeric gait key: one of " + all);
 }
 
@@ -93,7 +97,9 @@ double parse_double(const std::string& text, const std::string& source, const st
 const std::vector<std::string>& gait_value_keys() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const auto& k : key_table()) n.push_back(k.key);
+    for (const auto& k : key_table()) {
+      n.push_back(k.key);
+    }
     return n;
   }();
   return names;
@@ -102,8 +108,9 @@ const std::vector<std::string>& gait_value_keys() {
 void set_gait_value(Gait& gait, const std::string& key_path, double value,
                     const std::string& source) {
   const KeyAccess& k = find_key(key_path, source);
-  if (!std::isfinite(value))
+  if (!std::isfinite(value)) {
     throw InputError(source, "key " + key_path, "expected a finite number");
+  }
   if (k.integer) {
     if (value != std::round(value) || std::fabs(value) > 1e6) {
       throw InputError(source, "key " + key_path,
@@ -118,16 +125,22 @@ double get_gait_value(const Gait& gait, const std::string& key_path, const std::
 }
 
 double SweepAxis::value(int i) const {
-  if (count == 1) return start;
+  if (count == 1) {
+    return start;
+  }
   // Both ends exact: the last value is STOP itself, not an accumulated sum.
-  if (i == count - 1) return stop;
+  if (i == count - 1) {
+    return stop;
+  }
   return start + (stop - start) * static_cast<double>(i) / (count - 1);
 }
 
 SweepAxis parse_sweep_axis(const std::string& text, const std::string& source) {
   const auto eq = text.find('=');
   const std::string expected = "expected KEY=START:STOP:COUNT, got '" + text + "'";
-  if (eq == std::string::npos) throw InputError(source, "", expected);
+  if (eq == std::string::npos) {
+    throw InputError(source, "", expected);
+  }
   SweepAxis axis;
   axis.key = text.substr(0, eq);
   find_key(axis.key, source);
@@ -162,7 +175,9 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
   }
   // Key lookups once, not per row.
   std::vector<const KeyAccess*> access;
-  for (const auto& a : axes) access.push_back(&find_key(a.key, "--vary"));
+  for (const auto& a : axes) {
+    access.push_back(&find_key(a.key, "--vary"));
+  }
   // Row r's value index along each axis: first axis slowest. Every axis is set on every row, so
   // a worker's gait starts as the base once and needs no reset.
   auto make_gait = [&](long long r, Gait& g, std::vector<double>& values) {
@@ -172,7 +187,9 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
       r /= axes[k].count;
       values[k] = axes[k].value(idx);
     }
-    for (std::size_t k = 0; k < axes.size(); ++k) access[k]->set(g, values[k]);
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      access[k]->set(g, values[k]);
+    }
   };
   // Check every axis value before starting: each axis alone, over the base gait.
   for (const auto& a : axes) {
@@ -194,7 +211,9 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
     constexpr long long kChunk = 16;
     while (true) {
       const long long begin = next.fetch_add(kChunk);
-      if (begin >= total) break;
+      if (begin >= total) {
+        break;
+      }
       const long long end = std::min(total, begin + kChunk);
       for (long long r = begin; r < end; ++r) {
         SweepRow& row = rows[static_cast<std::size_t>(r)];
@@ -203,14 +222,18 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
         row.max_deviation_deg = curve.max_deviation_deg();
         row.min_deviation_deg = curve.min_deviation_deg();
         int trusted = 0;
-        for (double d : curve.deviation_deg) trusted += d <= options.threshold_deg ? 1 : 0;
+        for (double d : curve.deviation_deg) {
+          trusted += d <= options.threshold_deg ? 1 : 0;
+        }
         row.trusted_fraction = static_cast<double>(trusted) / options.samples;
       }
       done.fetch_add(end - begin);
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  for (int t = 1; t < threads; ++t) {
+    pool.emplace_back(worker);
+  }
   if (options.progress) {
     // The calling thread reports while the pool works, then joins in.
     std::thread reporter;
@@ -222,13 +245,17 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
       }
     });
     worker();
-    for (auto& t : pool) t.join();
+    for (auto& t : pool) {
+      t.join();
+    }
     finished = true;
     reporter.join();
     options.progress(total, total);
   } else {
     worker();
-    for (auto& t : pool) t.join();
+    for (auto& t : pool) {
+      t.join();
+    }
   }
   return rows;
 }

@@ -8,7 +8,9 @@ DwellTiming dwell_timing(const TrustTable& trust, double temporal_freq_rad_s, do
                          double camera_rate_hz) {
   DwellTiming t;
   const double omega = std::fabs(temporal_freq_rad_s);
-  if (omega <= 0.0) return t;  // a static gait has no cycle
+  if (omega <= 0.0) {
+    return t;  // a static gait has no cycle
+  }
   t.nominal_cycle_time_s = 2.0 * std::numbers::pi / omega;
   const double trusted = trust.trusted_fraction();
   const double dwell = std::max(1.0, dwell_factor);

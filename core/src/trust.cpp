@@ -9,7 +9,9 @@ namespace gaittrust {
 namespace {
 
 void check(bool ok, const std::string& source, const std::string& key, const std::string& what) {
-  if (!ok) throw InputError(source, "key " + key, what);
+  if (!ok) {
+    throw InputError(source, "key " + key, what);
+  }
 }
 
 bool finite_nonneg(double v) {
@@ -19,9 +21,12 @@ bool finite_nonneg(double v) {
 // Samples whose angular speed is within the limit (all of them without a limit).
 std::vector<bool> speed_mask(const DeviationCurve& curve, std::optional<double> max_speed_deg_s) {
   std::vector<bool> mask(static_cast<std::size_t>(curve.samples), true);
-  if (!max_speed_deg_s) return mask;
-  for (int i = 0; i < curve.samples; ++i)
+  if (!max_speed_deg_s) {
+    return mask;
+  }
+  for (int i = 0; i < curve.samples; ++i) {
     mask[i] = curve.angular_speed_deg_s(i) <= *max_speed_deg_s;
+  }
   return mask;
 }
 
@@ -56,7 +61,9 @@ void validate(const TrustRule& rule, const std::string& source) {
 
 double TrustTable::evaluate(double phase) const {
   if (kind == TrustKind::sampled) {
-    if (samples.empty()) return 0.0;
+    if (samples.empty()) {
+      return 0.0;
+    }
     const double x = wrap_phase(phase) * static_cast<double>(samples.size());
     auto i = std::min(static_cast<std::size_t>(x), samples.size() - 1);
     const double f = x - static_cast<double>(i);
@@ -64,14 +71,18 @@ double TrustTable::evaluate(double phase) const {
     return (1.0 - f) * samples[i] + f * samples[next];
   }
   for (const auto& iv : intervals) {
-    if (iv.contains(phase)) return iv.trust;
+    if (iv.contains(phase)) {
+      return iv.trust;
+    }
   }
   return default_trust;
 }
 
 double TrustTable::trusted_fraction() const {
   if (kind == TrustKind::sampled) {
-    if (samples.empty()) return 0.0;
+    if (samples.empty()) {
+      return 0.0;
+    }
     // Piecewise linear between samples: the share of each segment where G > 0.
     double covered = 0.0;
     const std::size_t s = samples.size();
@@ -88,7 +99,9 @@ double TrustTable::trusted_fraction() const {
   double inside = 0.0, positive = 0.0;
   for (const auto& iv : intervals) {
     inside += iv.width();
-    if (iv.trust > 0.0) positive += iv.width();
+    if (iv.trust > 0.0) {
+      positive += iv.width();
+    }
   }
   return default_trust > 0.0 ? positive + (1.0 - inside) : positive;
 }
@@ -96,7 +109,9 @@ double TrustTable::trusted_fraction() const {
 void validate(const TrustTable& t, const std::string& source) {
   check(std::isfinite(t.default_trust) && t.default_trust >= 0.0 && t.default_trust <= 1.0, source,
         "default", "expected a trust value in [0, 1]");
-  if (t.rule) validate(*t.rule, source);
+  if (t.rule) {
+    validate(*t.rule, source);
+  }
   if (t.kind == TrustKind::sampled) {
     check(t.samples.size() >= 2, source, "samples", "expected at least 2 samples");
     for (std::size_t i = 0; i < t.samples.size(); ++i) {
@@ -116,8 +131,9 @@ void validate(const TrustTable& t, const std::string& source) {
     check(iv.begin != iv.end, source, key, "expected begin != end (an empty interval)");
     check(std::isfinite(iv.trust) && iv.trust >= 0.0 && iv.trust <= 1.0, source, key + ".trust",
           "expected a trust value in [0, 1]");
-    if (full)
+    if (full) {
       check(t.intervals.size() == 1, source, key, "expected [0, 1) to be the only interval");
+    }
     if (i > 0) {
       const auto& prev = t.intervals[i - 1];
       check(iv.begin > prev.begin, source, key + ".begin", "expected intervals sorted by begin");
@@ -163,7 +179,9 @@ TrustTable make_trust_table(const DeviationCurve& curve, const TrustRule& rule,
         windows.push_back(TrustInterval{0.0, 1.0, 1.0});
       }
       for (const auto& m : minima) {
-        if (rule.window >= 1.0) break;
+        if (rule.window >= 1.0) {
+          break;
+        }
         windows.push_back(TrustInterval{wrap_phase(m.phase - 0.5 * rule.window),
                                         wrap_phase(m.phase + 0.5 * rule.window), 1.0});
       }

@@ -11,20 +11,28 @@ std::vector<std::pair<double, double>> trusted_ranges(const TrustTable& table) {
     if (table.default_trust > 0.0) {
       // Trusted everywhere but where an interval says 0.
       std::vector<bool> mask(2000);
-      for (std::size_t i = 0; i < mask.size(); ++i)
+      for (std::size_t i = 0; i < mask.size(); ++i) {
         mask[i] = table.evaluate((i + 0.5) / mask.size()) > 0.0;
-      for (const auto& iv : runs_to_intervals(mask))
+      }
+      for (const auto& iv : runs_to_intervals(mask)) {
         out.emplace_back(iv.begin, iv.end == 0.0 ? 1.0 : iv.end);
+      }
       return out;
     }
     for (const auto& iv : table.intervals) {
-      if (iv.trust > 0.0) out.emplace_back(iv.begin, iv.end);
+      if (iv.trust > 0.0) {
+        out.emplace_back(iv.begin, iv.end);
+      }
     }
     return out;
   }
   std::vector<bool> mask(table.samples.size());
-  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = table.samples[i] > 0.0;
-  for (const auto& iv : runs_to_intervals(mask)) out.emplace_back(iv.begin, iv.end);
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    mask[i] = table.samples[i] > 0.0;
+  }
+  for (const auto& iv : runs_to_intervals(mask)) {
+    out.emplace_back(iv.begin, iv.end);
+  }
   return out;
 }
 
@@ -37,7 +45,9 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
   PlotAxis y2{0.0, 1.0, "angular speed (deg/s)"};
   if (in.show_speed && !c.angular_speed_rad_cycle.empty()) {
     speed.resize(static_cast<std::size_t>(c.samples));
-    for (int i = 0; i < c.samples; ++i) speed[i] = c.angular_speed_deg_s(i);
+    for (int i = 0; i < c.samples; ++i) {
+      speed[i] = c.angular_speed_deg_s(i);
+    }
     y2.max = std::max(1.0, *std::max_element(speed.begin(), speed.end()) * 1.1);
   }
   Plot plot;
@@ -45,9 +55,15 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
                   PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2)) {
     return change;
   }
-  if (in.trust) plot.bands(trusted_ranges(*in.trust), IM_COL32(80, 200, 120, 70));
-  if (in.overlay) plot.bands(trusted_ranges(*in.overlay), IM_COL32(200, 120, 240, 60));
-  if (!speed.empty()) plot.line(speed, IM_COL32(150, 150, 160, 200), 1.5f, 1);
+  if (in.trust) {
+    plot.bands(trusted_ranges(*in.trust), IM_COL32(80, 200, 120, 70));
+  }
+  if (in.overlay) {
+    plot.bands(trusted_ranges(*in.overlay), IM_COL32(200, 120, 240, 60));
+  }
+  if (!speed.empty()) {
+    plot.line(speed, IM_COL32(150, 150, 160, 200), 1.5f, 1);
+  }
   plot.line(c.deviation_deg, IM_COL32(90, 170, 255, 255), 2.2f);
   if (in.minima) {
     char label[64];

@@ -10,7 +10,9 @@ namespace gaittrust::render {
 
 std::string load_ui_font(ImGuiIO& io, float size_px) {
   for (const char* path : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"}) {
-    if (std::filesystem::exists(path) && io.Fonts->AddFontFromFileTTF(path, size_px)) return path;
+    if (std::filesystem::exists(path) && io.Fonts->AddFontFromFileTTF(path, size_px)) {
+      return path;
+    }
   }
   io.Fonts->AddFontDefault();
   return "";
@@ -24,8 +26,12 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
   // Ghosts: the most aligned and the most deviated phases (the paper's Fig. 3).
   int best = 0, worst = 0;
   for (int i = 0; i < curve.samples; ++i) {
-    if (curve.deviation_deg[i] < curve.deviation_deg[best]) best = i;
-    if (curve.deviation_deg[i] > curve.deviation_deg[worst]) worst = i;
+    if (curve.deviation_deg[i] < curve.deviation_deg[best]) {
+      best = i;
+    }
+    if (curve.deviation_deg[i] > curve.deviation_deg[worst]) {
+      worst = i;
+    }
   }
   const GaitPose aligned = evaluate_pose(gait, curve.phase(best));
   const GaitPose deviated = evaluate_pose(gait, curve.phase(worst));
@@ -61,7 +67,9 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
   if (o.view != FigureView::curve) {
     OrbitCamera cam;
     std::vector<const GaitPose*> ghosts;
-    if (o.ghosts) ghosts = {&aligned, &deviated};
+    if (o.ghosts) {
+      ghosts = {&aligned, &deviated};
+    }
     draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, gait.robot.module_length_m,
                     cam, SnakeViewStyle{}, false);
   }

@@ -69,7 +69,9 @@ std::vector<unsigned char> scene_texture_rgb(const SceneTexture& t, double w_m, 
         for (int x = x0; x <= x1; ++x) {
           if (disc) {
             const double dx = (x - cx) / rx, dy = (y - cy) / ry;
-            if (dx * dx + dy * dy > 1.0) continue;
+            if (dx * dx + dy * dy > 1.0) {
+              continue;
+            }
           }
           unsigned char* p = &img[(static_cast<std::size_t>(y) * w + x) * 3];
           p[0] = col[0];
@@ -110,10 +112,11 @@ KinectRenderer::KinectRenderer(const Scene& scene, const CameraIntrinsics& k)
     : impl_(std::make_unique<Impl>()), intrinsics_(k) {
   // Debian's VTK renders through X only; without a display it would abort, so ask first.
   const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
+  if (!display || !*display) {
     throw std::runtime_error(
         "the Kinect simulation renders with VTK, which needs an X display: "
         "run it under xvfb-run -a");
+  }
   vtkOutputWindow::GetInstance()->SetDisplayModeToNever();  // no pop-up or stray console text
   auto& w = impl_->window;
   w->SetOffScreenRendering(1);
@@ -211,8 +214,9 @@ RgbdImage KinectRenderer::render(const Eigen::Isometry3d& world_from_camera) {
     for (int x = 0; x < k.width; ++x) {
       const std::size_t src = static_cast<std::size_t>(src_row) * k.width + x;
       const std::size_t dst = static_cast<std::size_t>(y) * k.width + x;
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 3; ++c) {
         out.rgb[dst * 3 + c] = rgb->GetValue(static_cast<vtkIdType>(src * 3 + c));
+      }
       const double zb = zbuf[src];
       // Window depth to eye depth (a perspective projection with the fixed clipping range).
       out.depth_m[dst] =

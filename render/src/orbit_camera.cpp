@@ -30,8 +30,9 @@ void handle_orbit_input(OrbitCamera& camera) {
       camera.pan_y += io.MouseDelta.y;
     }
   }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f)
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) {
     camera.zoom = std::clamp(camera.zoom * std::pow(1.15, io.MouseWheel), 0.05, 50.0);
+  }
 }
 
 }  // namespace gaittrust::render

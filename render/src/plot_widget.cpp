@@ -7,7 +7,9 @@ namespace gaittrust::render {
 
 std::vector<double> nice_ticks(double min, double max, int count) {
   std::vector<double> ticks;
-  if (!(max > min) || count < 1) return ticks;
+  if (!(max > min) || count < 1) {
+    return ticks;
+  }
   const double raw = (max - min) / count;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   double step = mag;
@@ -27,9 +29,15 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
   x_ = std::move(x);
   y_ = std::move(y);
   has_y2_ = y2 != nullptr;
-  if (y2) y2_ = *y2;
-  if (!(y_.max > y_.min)) y_.max = y_.min + 1.0;
-  if (has_y2_ && !(y2_.max > y2_.min)) y2_.max = y2_.min + 1.0;
+  if (y2) {
+    y2_ = *y2;
+  }
+  if (!(y_.max > y_.min)) {
+    y_.max = y_.min + 1.0;
+  }
+  if (has_y2_ && !(y2_.max > y2_.min)) {
+    y2_.max = y2_.min + 1.0;
+  }
   draw_ = ImGui::GetWindowDrawList();
   outer_min_ = ImGui::GetCursorScreenPos();
   outer_max_ = ImVec2(outer_min_.x + size.x, outer_min_.y + size.y);
@@ -99,7 +107,9 @@ double Plot::y_from_screen(float sy, int axis) const {
 }
 
 void Plot::bands(const std::vector<std::pair<double, double>>& ranges, ImU32 color) {
-  if (!draw_) return;
+  if (!draw_) {
+    return;
+  }
   auto band = [&](double a, double b) {
     const ImVec2 p0 = to_screen(a, y_.max), p1 = to_screen(b, y_.min);
     // At least one pixel wide, so a narrow trusted window stays visible.
@@ -116,7 +126,9 @@ void Plot::bands(const std::vector<std::pair<double, double>>& ranges, ImU32 col
 }
 
 void Plot::line(const std::vector<double>& y, ImU32 color, float thickness, int axis) {
-  if (!draw_ || y.empty()) return;
+  if (!draw_ || y.empty()) {
+    return;
+  }
   const int n = static_cast<int>(y.size());
   const int pixels = std::max(1, static_cast<int>(max_.x - min_.x));
   std::vector<ImVec2> pts;
@@ -146,7 +158,9 @@ void Plot::line(const std::vector<double>& y, ImU32 color, float thickness, int 
 }
 
 bool Plot::drag_line(const char* id, double* value, bool horizontal, ImU32 color) {
-  if (!draw_) return false;
+  if (!draw_) {
+    return false;
+  }
   const float grab = 5.0f;
   const ImVec2 p = horizontal ? to_screen(x_.min, *value) : to_screen(*value, y_.min);
   ImGui::SetCursorScreenPos(horizontal ? ImVec2(min_.x, p.y - grab) : ImVec2(p.x - grab, min_.y));
@@ -154,8 +168,9 @@ bool Plot::drag_line(const char* id, double* value, bool horizontal, ImU32 color
       id, horizontal ? ImVec2(max_.x - min_.x, 2 * grab) : ImVec2(2 * grab, max_.y - min_.y));
   const bool active = ImGui::IsItemActive();
   const bool hot = active || ImGui::IsItemHovered();
-  if (hot)
+  if (hot) {
     ImGui::SetMouseCursor(horizontal ? ImGuiMouseCursor_ResizeNS : ImGuiMouseCursor_ResizeEW);
+  }
   bool moved = false;
   const ImGuiIO& io = ImGui::GetIO();
   if (active && (horizontal ? io.MouseDelta.y : io.MouseDelta.x) != 0.0f) {
@@ -185,7 +200,9 @@ bool Plot::drag_vline(const char* id, double* x, ImU32 color) {
 }
 
 void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
-  if (!draw_) return;
+  if (!draw_) {
+    return;
+  }
   const ImVec2 p = to_screen(x, y);
   draw_->AddCircleFilled(p, 4.5f, color);
   // Above and to the right, kept inside the plot area (minima sit near its bottom edge).
@@ -196,18 +213,28 @@ void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
 }
 
 bool Plot::hovered_x(double* x) const {
-  if (!draw_) return false;
+  if (!draw_) {
+    return false;
+  }
   const ImVec2 m = ImGui::GetIO().MousePos;
-  if (m.x < min_.x || m.x > max_.x || m.y < min_.y || m.y > max_.y) return false;
-  if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem)) return false;
+  if (m.x < min_.x || m.x > max_.x || m.y < min_.y || m.y > max_.y) {
+    return false;
+  }
+  if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem)) {
+    return false;
+  }
   *x = x_from_screen(m.x);
   return true;
 }
 
 void Plot::tooltip(const std::vector<std::string>& lines) {
-  if (!draw_ || lines.empty() || dragging_any_) return;
+  if (!draw_ || lines.empty() || dragging_any_) {
+    return;
+  }
   ImGui::BeginTooltip();
-  for (const auto& l : lines) ImGui::TextUnformatted(l.c_str());
+  for (const auto& l : lines) {
+    ImGui::TextUnformatted(l.c_str());
+  }
   ImGui::EndTooltip();
 }
 

@@ -22,7 +22,9 @@ SceneBounds bounds_of(const std::vector<const Trajectory*>& trajectories) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   bool any = false;
   for (const Trajectory* t : trajectories) {
-    if (!t) continue;
+    if (!t) {
+      continue;
+    }
     for (const auto& p : t->poses) {
       lo = lo.cwiseMin(p.position);
       hi = hi.cwiseMax(p.position);
@@ -30,7 +32,9 @@ SceneBounds bounds_of(const std::vector<const Trajectory*>& trajectories) {
     }
   }
   SceneBounds b;
-  if (!any) return b;
+  if (!any) {
+    return b;
+  }
   b.centre = 0.5 * (lo + hi);
   b.extent_m = std::max(1e-3, (hi - lo).maxCoeff());
   return b;
@@ -46,7 +50,9 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
   const ImVec2 max(min.x + size.x, min.y + size.y);
   ImGui::InvisibleButton(id, size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-  if (interactive) handle_orbit_input(camera);
+  if (interactive) {
+    handle_orbit_input(camera);
+  }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(min, max, true);
   dl->AddRectFilled(min, max, style.background);
@@ -77,13 +83,19 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
     const int w = std::max(1, static_cast<int>(size.x)), h = std::max(1, static_cast<int>(size.y));
     std::vector<unsigned char> taken(static_cast<std::size_t>(w) * h, 0);
     for (const PoseGraphLayer& layer : layers) {
-      if (!layer.map_points || !layer.map_colors) continue;
+      if (!layer.map_points || !layer.map_colors) {
+        continue;
+      }
       for (std::size_t i = 0; i < layer.map_points->size(); ++i) {
         const ImVec2 q = at((*layer.map_points)[i]);
         const int x = static_cast<int>(q.x - min.x), y = static_cast<int>(q.y - min.y);
-        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        if (x < 0 || y < 0 || x >= w || y >= h) {
+          continue;
+        }
         unsigned char& t = taken[static_cast<std::size_t>(y) * w + x];
-        if (t) continue;
+        if (t) {
+          continue;
+        }
         t = 1;
         dl->AddRectFilled(ImVec2(min.x + x, min.y + y), ImVec2(min.x + x + 1, min.y + y + 1),
                           faded((*layer.map_colors)[i], layer.alpha));
@@ -92,11 +104,15 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
     }
   }
   for (const PoseGraphLayer& layer : layers) {
-    if (!layer.poses) continue;
+    if (!layer.poses) {
+      continue;
+    }
     const auto& poses = layer.poses->poses;
     const std::size_t n = std::min(layer.visible, poses.size());
     std::vector<ImVec2> screen(n);
-    for (std::size_t i = 0; i < n; ++i) screen[i] = at(poses[i].position);
+    for (std::size_t i = 0; i < n; ++i) {
+      screen[i] = at(poses[i].position);
+    }
 
     // Edges: loop edges all; sequential ones merged when shorter than the level of detail.
     if (layer.edges) {
@@ -105,9 +121,13 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
       std::optional<ImVec2> last;
       for (std::size_t k = 0; k < layer.edges->size(); ++k) {
         const auto [a, b] = (*layer.edges)[k];
-        if (a >= n || b >= n) continue;
+        if (a >= n || b >= n) {
+          continue;
+        }
         const bool is_loop = layer.loop && (*layer.loop)[k];
-        if (!is_loop && last && b == a + 1 && distance2(*last, screen[b]) < lod2) continue;
+        if (!is_loop && last && b == a + 1 && distance2(*last, screen[b]) < lod2) {
+          continue;
+        }
         if (!inside(screen[a]) && !inside(screen[b])) {
           last.reset();
           continue;
@@ -115,7 +135,9 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
         const ImVec2 from = (!is_loop && last && b == a + 1) ? *last : screen[a];
         dl->AddLine(from, screen[b], is_loop ? loop : edge, 1.0f);
         ++stats.edges_drawn;
-        if (!is_loop) last = screen[b];
+        if (!is_loop) {
+          last = screen[b];
+        }
       }
     }
     // Poses: axes (red x, green y, blue z) where they would not overlap the last drawn ones.
@@ -124,13 +146,18 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
       const float spacing2 = std::max(lod2, 0.25f * axis_px * axis_px);
       std::optional<ImVec2> last;
       ImU32 colors[3];
-      for (int k = 0; k < 3; ++k) colors[k] = faded(axis_colors[k], layer.alpha);
+      for (int k = 0; k < 3; ++k) {
+        colors[k] = faded(axis_colors[k], layer.alpha);
+      }
       for (std::size_t i = 0; i < n; ++i) {
         const ImVec2 o = screen[i];
-        if (!inside(o) || (last && distance2(*last, o) < spacing2)) continue;
+        if (!inside(o) || (last && distance2(*last, o) < spacing2)) {
+          continue;
+        }
         const Eigen::Matrix3d r = poses[i].orientation.toRotationMatrix();
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k) {
           dl->AddLine(o, at(poses[i].position + axis_length_m * r.col(k)), colors[k], 1.0f);
+        }
         last = o;
         ++stats.axes_drawn;
       }
@@ -140,7 +167,9 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
       std::optional<ImVec2> last;
       for (std::size_t i = 0; i < n; ++i) {
         const ImVec2 o = screen[i];
-        if (!inside(o) || (last && distance2(*last, o) < lod2)) continue;
+        if (!inside(o) || (last && distance2(*last, o) < lod2)) {
+          continue;
+        }
         dl->AddRectFilled(ImVec2(o.x - m, o.y - m), ImVec2(o.x + m, o.y + m),
                           faded((*layer.marker_colors)[i], layer.alpha));
         last = o;

@@ -33,7 +33,9 @@ void collect_faces(const GaitPose& pose, double len, const OrbitProjection& view
     for (int axis = 0; axis < 3; ++axis) {
       for (int sign : {-1, 1}) {
         const Eigen::Vector3d n = sign * a.col(axis);
-        if (n.dot(view.toward) <= 0.0) continue;  // faces away from the viewer
+        if (n.dot(view.toward) <= 0.0) {
+          continue;  // faces away from the viewer
+        }
         const int u = (axis + 1) % 3, w = (axis + 2) % 3;
         const Eigen::Vector3d fc = c + n * half(axis);
         Face f;
@@ -53,7 +55,9 @@ void collect_faces(const GaitPose& pose, double len, const OrbitProjection& view
 void arrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness) {
   dl->AddLine(a, b, color, thickness);
   const float dx = b.x - a.x, dy = b.y - a.y, l = std::sqrt(dx * dx + dy * dy);
-  if (l < 1.0f) return;
+  if (l < 1.0f) {
+    return;
+  }
   const float ux = dx / l, uy = dy / l, s = 8.0f;
   dl->AddTriangleFilled(b, ImVec2(b.x - s * ux + 0.5f * s * uy, b.y - s * uy - 0.5f * s * ux),
                         ImVec2(b.x - s * ux - 0.5f * s * uy, b.y - s * uy + 0.5f * s * ux), color);
@@ -68,7 +72,9 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   const ImVec2 max(min.x + size.x, min.y + size.y);
   ImGui::InvisibleButton(id, size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-  if (interactive) handle_orbit_input(camera);
+  if (interactive) {
+    handle_orbit_input(camera);
+  }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(min, max, true);
   dl->AddRectFilled(min, max, style.background);
@@ -76,15 +82,19 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   // Fit the farthest module (of the pose and its ghosts) from the chassis origin, plus a module.
   double radius = 0.0;
   for (const GaitPose* p : ghosts) {
-    for (const auto& q : p->chain.positions)
+    for (const auto& q : p->chain.positions) {
       radius = std::max(radius, (q - p->chassis.origin).norm());
+    }
   }
-  for (const auto& q : pose.chain.positions)
+  for (const auto& q : pose.chain.positions) {
     radius = std::max(radius, (q - pose.chassis.origin).norm());
+  }
   const OrbitProjection view = make_projection(camera, min, size, 2.0 * (radius + len));
 
   std::vector<Face> faces;
-  for (const GaitPose* g : ghosts) collect_faces(*g, len, view, style, style.ghost_alpha, faces);
+  for (const GaitPose* g : ghosts) {
+    collect_faces(*g, len, view, style, style.ghost_alpha, faces);
+  }
   const std::size_t ghost_faces = faces.size();
   collect_faces(pose, len, view, style, 1.0f, faces);
   // Ghosts first, then the pose, each back to front.
@@ -94,8 +104,9 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
             [](const Face& a, const Face& b) { return a.depth < b.depth; });
   for (const Face& f : faces) {
     dl->AddConvexPolyFilled(f.corners, 4, f.fill);
-    if (f.outline)
+    if (f.outline) {
       dl->AddPolyline(f.corners, 4, IM_COL32(20, 20, 24, 160), ImDrawFlags_Closed, 1.0f);
+    }
   }
 
   // Chassis axes at its origin (the origin of this view).

@@ -30,7 +30,9 @@ void draw_triangle(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c
                    const ImVec4& clip, const Tex& tex, RgbaImage& img) {
   const float area =
       (b.pos.x - a.pos.x) * (c.pos.y - a.pos.y) - (b.pos.y - a.pos.y) * (c.pos.x - a.pos.x);
-  if (std::fabs(area) < 1e-12f) return;
+  if (std::fabs(area) < 1e-12f) {
+    return;
+  }
   const int x0 =
       std::max(static_cast<int>(std::floor(std::min({a.pos.x, b.pos.x, c.pos.x, clip.z}))),
                std::max(0, static_cast<int>(clip.x)));
@@ -56,12 +58,16 @@ void draw_triangle(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c
       const float w0 = ((b.pos.x - px) * (c.pos.y - py) - (b.pos.y - py) * (c.pos.x - px)) * inv;
       const float w1 = ((c.pos.x - px) * (a.pos.y - py) - (c.pos.y - py) * (a.pos.x - px)) * inv;
       const float w2 = 1.0f - w0 - w1;
-      if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+      if (w0 < 0 || w1 < 0 || w2 < 0) {
+        continue;
+      }
       float t[4];
       tex.sample(w0 * a.uv.x + w1 * b.uv.x + w2 * c.uv.x, w0 * a.uv.y + w1 * b.uv.y + w2 * c.uv.y,
                  t);
       float s[4];
-      for (int k = 0; k < 4; ++k) s[k] = (w0 * ca[k] + w1 * cb[k] + w2 * cc[k]) * t[k];
+      for (int k = 0; k < 4; ++k) {
+        s[k] = (w0 * ca[k] + w1 * cb[k] + w2 * cc[k]) * t[k];
+      }
       std::uint8_t* d = &img.pixels[(static_cast<std::size_t>(y) * img.width + x) * 4];
       const float alpha = s[3];
       for (int k = 0; k < 3; ++k) {
@@ -96,7 +102,9 @@ void rasterize(const ImDrawData& data, const unsigned char* font_rgba, int font_
   for (int l = 0; l < data.CmdListsCount; ++l) {
     const ImDrawList* list = data.CmdLists[l];
     for (const ImDrawCmd& cmd : list->CmdBuffer) {
-      if (cmd.UserCallback) continue;
+      if (cmd.UserCallback) {
+        continue;
+      }
       const ImVec4 clip(cmd.ClipRect.x - data.DisplayPos.x, cmd.ClipRect.y - data.DisplayPos.y,
                         cmd.ClipRect.z - data.DisplayPos.x, cmd.ClipRect.w - data.DisplayPos.y);
       for (unsigned e = 0; e + 2 < cmd.ElemCount; e += 3) {

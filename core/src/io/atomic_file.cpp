@@ -30,7 +30,9 @@ void write_file_atomically(const std::string& path, std::string_view content) {
   while (written < content.size()) {
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0) {
-      if (errno == EINTR) continue;
+      if (errno == EINTR) {
+        continue;
+      }
       ::close(fd);
       fail("write");
     }
@@ -40,29 +42,39 @@ void write_file_atomically(const std::string& path, std::string_view content) {
     ::close(fd);
     fail("fsync");
   }
-  if (::close(fd) != 0) fail("close");
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
+  if (::close(fd) != 0) {
+    fail("close");
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    fail("rename");
+  }
 }
 
 std::string read_text_file(const std::string& path) {
   // One read into a buffer of the file's size: a stringstream copies a large file several times.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0)
+  if (fd < 0) {
     throw InputError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
+  }
   std::string out;
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode))
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
     out.reserve(static_cast<std::size_t>(st.st_size));
+  }
   char buf[1 << 16];
   while (true) {
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0) {
-      if (errno == EINTR) continue;
+      if (errno == EINTR) {
+        continue;
+      }
       const int err = errno;
       ::close(fd);
       throw InputError(path, "", std::string("cannot read the file: ") + std::strerror(err));
     }
-    if (n == 0) break;
+    if (n == 0) {
+      break;
+    }
     out.append(buf, static_cast<std::size_t>(n));
   }
   ::close(fd);

@@ -16,10 +16,16 @@ std::vector<std::string_view> tokens_of(std::string_view line) {
   std::vector<std::string_view> out;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) {
+      ++i;
+    }
     std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
-    if (j > i) out.push_back(line.substr(i, j - i));
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') {
+      ++j;
+    }
+    if (j > i) {
+      out.push_back(line.substr(i, j - i));
+    }
     i = j;
   }
   return out;
@@ -49,13 +55,17 @@ struct LineReader {
   }
   std::vector<double> numbers(const std::vector<std::string_view>& t, std::size_t from) const {
     std::vector<double> out;
-    for (std::size_t i = from; i < t.size(); ++i) out.push_back(number(t[i]));
+    for (std::size_t i = from; i < t.size(); ++i) {
+      out.push_back(number(t[i]));
+    }
     return out;
   }
   void unit_quaternion(std::vector<double>& v, std::size_t at) const {
     const double n = std::sqrt(v[at] * v[at] + v[at + 1] * v[at + 1] + v[at + 2] * v[at + 2] +
                                v[at + 3] * v[at + 3]);
-    if (n < 1e-12) fail("expected a non-zero quaternion");
+    if (n < 1e-12) {
+      fail("expected a non-zero quaternion");
+    }
   }
 };
 
@@ -70,13 +80,16 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
   std::string_view line;
   while (lines.next(line, line_no)) {
     const auto t = tokens_of(line);
-    if (t.empty()) continue;
+    if (t.empty()) {
+      continue;
+    }
     // Comments and lines with other tags are kept verbatim (less trailing white space, so that a
     // rewrite reads back to the same text); only tags are reported as ignored.
     auto keep_line = [&] {
       std::string kept(line);
-      while (!kept.empty() && (kept.back() == '\r' || kept.back() == ' ' || kept.back() == '\t'))
+      while (!kept.empty() && (kept.back() == '\r' || kept.back() == ' ' || kept.back() == '\t')) {
         kept.pop_back();
+      }
       g.order.emplace_back('o', g.other_lines.size());
       g.other_lines.push_back(std::move(kept));
     };
@@ -87,23 +100,28 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
     const LineReader r{source, line_no};
     const std::string tag(t[0]);
     auto set_dimension = [&](int d) {
-      if (g.dimension != 0 && g.dimension != d)
+      if (g.dimension != 0 && g.dimension != d) {
         r.fail("expected only " + std::to_string(g.dimension) + "D elements, got " + tag);
+      }
       g.dimension = d;
     };
     auto need = [&](std::size_t n) {
-      if (t.size() != n)
+      if (t.size() != n) {
         r.fail("expected " + std::to_string(n - 1) + " values after " + tag + ", got " +
                std::to_string(t.size() - 1));
+      }
     };
     if (tag == "VERTEX_SE3:QUAT" || tag == "VERTEX_SE2") {
       const bool three = tag == "VERTEX_SE3:QUAT";
       set_dimension(three ? 3 : 2);
       need(three ? 9 : 5);
       GraphVertex v{r.id(t[1]), r.numbers(t, 2)};
-      if (three) r.unit_quaternion(v.estimate, 3);
-      if (!vertex_ids.insert(v.id).second)
+      if (three) {
+        r.unit_quaternion(v.estimate, 3);
+      }
+      if (!vertex_ids.insert(v.id).second) {
         r.fail("expected each vertex id once, got " + std::to_string(v.id) + " again");
+      }
       g.order.emplace_back('v', g.vertices.size());
       g.vertices.push_back(std::move(v));
     } else if (tag == "EDGE_SE3:QUAT" || tag == "EDGE_SE2") {
@@ -117,12 +135,16 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
       const std::size_t m = three ? 7 : 3;
       e.measurement.assign(all.begin(), all.begin() + static_cast<long>(m));
       e.information.assign(all.begin() + static_cast<long>(m), all.end());
-      if (three) r.unit_quaternion(e.measurement, 3);
+      if (three) {
+        r.unit_quaternion(e.measurement, 3);
+      }
       edge_lines.emplace_back(g.edges.size(), line_no);
       g.order.emplace_back('e', g.edges.size());
       g.edges.push_back(std::move(e));
     } else if (tag == "FIX") {
-      if (t.size() < 2) r.fail("expected at least one vertex id after FIX");
+      if (t.size() < 2) {
+        r.fail("expected at least one vertex id after FIX");
+      }
       for (std::size_t i = 1; i < t.size(); ++i) {
         g.order.emplace_back('f', g.fixed.size());
         g.fixed.push_back(r.id(t[i]));
@@ -132,8 +154,9 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
       keep_line();
     }
   }
-  if (g.vertices.empty() && g.edges.empty())
+  if (g.vertices.empty() && g.edges.empty()) {
     throw InputError(source, "line 1", "expected g2o VERTEX or EDGE lines, got none");
+  }
   // A graph that defines vertices must define every vertex its edges name.
   if (!g.vertices.empty()) {
     for (const auto& [index, line] : edge_lines) {

@@ -29,8 +29,12 @@ Wave read_wave(ObjectReader r, std::map<std::string, std::string>* user_keys) {
   if (rad && cycles) {
     r.fail("spatial_freq_cycles", "expected spatial_freq_rad or spatial_freq_cycles, not both");
   }
-  if (rad) w.spatial_freq_rad = r.number("spatial_freq_rad");
-  if (cycles) w.spatial_freq_rad = 2.0 * std::numbers::pi * r.number("spatial_freq_cycles");
+  if (rad) {
+    w.spatial_freq_rad = r.number("spatial_freq_rad");
+  }
+  if (cycles) {
+    w.spatial_freq_rad = 2.0 * std::numbers::pi * r.number("spatial_freq_cycles");
+  }
   w.temporal_multiplier = checked_int(r, "temporal_multiplier", 1, 1, kMaxTemporalMultiplier);
   r.finish(user_keys);
   return w;
@@ -50,7 +54,9 @@ Gait parse_gait(std::string_view text, const std::string& source) {
   g.description = root.string_or("description", "");
   {
     ObjectReader robot = root.object("robot");
-    if (!robot.has("joints")) robot.fail("joints", "expected this key, it is missing");
+    if (!robot.has("joints")) {
+      robot.fail("joints", "expected this key, it is missing");
+    }
     g.robot.joints = checked_int(robot, "joints", 0, kMinJoints, kMaxJoints);
     g.robot.module_length_m = robot.number_or("module_length_m", g.robot.module_length_m);
     const std::string first = robot.string_or("first_joint", "lateral");

@@ -51,25 +51,41 @@ bool valid_utf8(std::string_view text) {
     } else {
       return false;
     }
-    if (i + extra >= text.size()) return false;  // truncated sequence
+    if (i + extra >= text.size()) {
+      return false;  // truncated sequence
+    }
     unsigned code = c & (0x3F >> extra);
     for (int k = 1; k <= extra; ++k) {
       const auto d = static_cast<unsigned char>(text[i + k]);
-      if ((d & 0xC0) != 0x80) return false;
+      if ((d & 0xC0) != 0x80) {
+        return false;
+      }
       code = (code << 6) | (d & 0x3F);
     }
-    if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
+      return false;
+    }
     i += extra + 1;
   }
   return true;
 }
 
 std::string type_name(const nlohmann::json& value) {
-  if (value.is_number()) return "a number";
-  if (value.is_boolean()) return "a boolean";
-  if (value.is_null()) return "null";
-  if (value.is_string()) return "a string";
-  if (value.is_array()) return "an array";
+  if (value.is_number()) {
+    return "a number";
+  }
+  if (value.is_boolean()) {
+    return "a boolean";
+  }
+  if (value.is_null()) {
+    return "null";
+  }
+  if (value.is_string()) {
+    return "a string";
+  }
+  if (value.is_array()) {
+    return "an array";
+  }
   return "an object";
 }
 
@@ -87,7 +103,9 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
   auto path = [&] {
     std::string p;
     for (const auto& f : stack) {
-      if (f.object && !f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+      if (f.object && !f.key.empty()) {
+        p += (p.empty() ? "" : ".") + f.key;
+      }
     }
     return p;
   };
@@ -103,7 +121,9 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
         break;
       case E::object_end:
       case E::array_end:
-        if (!stack.empty()) stack.pop_back();
+        if (!stack.empty()) {
+          stack.pop_back();
+        }
         break;
       case E::key: {
         const std::string key = parsed.get<std::string>();
@@ -131,7 +151,9 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
     std::string where;
     if (q1 != std::string::npos && q2 > q1) {
       const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
-      if (at != std::string_view::npos) where = line_of(text, at + 1);
+      if (at != std::string_view::npos) {
+        where = line_of(text, at + 1);
+      }
     }
     throw InputError(source, where, short_message(what));
   } catch (const nlohmann::json::exception& e) {
@@ -156,16 +178,22 @@ bool ObjectReader::has(const std::string& key) const {
 }
 
 const nlohmann::json& ObjectReader::get(const std::string& key) {
-  if (!has(key)) fail(key, "expected this key, it is missing");
+  if (!has(key)) {
+    fail(key, "expected this key, it is missing");
+  }
   used_.insert(key);
   return value_->at(key);
 }
 
 double ObjectReader::number(const std::string& key) {
   const auto& v = get(key);
-  if (!v.is_number()) fail(key, "expected a number, got " + type_name(v));
+  if (!v.is_number()) {
+    fail(key, "expected a number, got " + type_name(v));
+  }
   const double d = v.get<double>();
-  if (!std::isfinite(d)) fail(key, "expected a finite number");
+  if (!std::isfinite(d)) {
+    fail(key, "expected a finite number");
+  }
   return d;
 }
 
@@ -174,14 +202,20 @@ double ObjectReader::number_or(const std::string& key, double fallback) {
 }
 
 std::optional<double> ObjectReader::nullable_number(const std::string& key) {
-  if (!has(key)) return std::nullopt;
-  if (get(key).is_null()) return std::nullopt;
+  if (!has(key)) {
+    return std::nullopt;
+  }
+  if (get(key).is_null()) {
+    return std::nullopt;
+  }
   return number(key);
 }
 
 long long ObjectReader::integer(const std::string& key) {
   const auto& v = get(key);
-  if (!v.is_number_integer()) fail(key, "expected an integer, got " + type_name(v));
+  if (!v.is_number_integer()) {
+    fail(key, "expected an integer, got " + type_name(v));
+  }
   if (v.is_number_unsigned() && v.get<unsigned long long>() > 1ULL << 62) {
     fail(key, "expected a smaller integer");
   }
@@ -194,7 +228,9 @@ long long ObjectReader::integer_or(const std::string& key, long long fallback) {
 
 std::string ObjectReader::string(const std::string& key) {
   const auto& v = get(key);
-  if (!v.is_string()) fail(key, "expected a string, got " + type_name(v));
+  if (!v.is_string()) {
+    fail(key, "expected a string, got " + type_name(v));
+  }
   return v.get<std::string>();
 }
 
@@ -208,9 +244,13 @@ ObjectReader ObjectReader::object(const std::string& key) {
 
 void ObjectReader::finish(std::map<std::string, std::string>* user_keys) {
   for (const auto& [key, v] : value_->items()) {
-    if (used_.count(key)) continue;
+    if (used_.count(key)) {
+      continue;
+    }
     if (key.rfind("x-", 0) == 0) {
-      if (user_keys) (*user_keys)[key_path(key)] = v.dump();
+      if (user_keys) {
+        (*user_keys)[key_path(key)] = v.dump();
+      }
       continue;
     }
     fail(key, "expected a key of this format, got an unknown one (user keys start with \"x-\")");

@@ -10,7 +10,9 @@ class TextLines {
   explicit TextLines(std::string_view text) : text_(text) {}
   // The next line (without its '\n') and its 1-based number; false after the last line.
   bool next(std::string_view& line, std::size_t& line_no) {
-    if (pos_ > text_.size()) return false;
+    if (pos_ > text_.size()) {
+      return false;
+    }
     const auto end = text_.find('\n', pos_);
     line = text_.substr(pos_, end == std::string_view::npos ? std::string_view::npos : end - pos_);
     pos_ = end == std::string_view::npos ? text_.size() + 1 : end + 1;

@@ -19,13 +19,17 @@ void numbers_of(std::string_view line, const std::string& source, std::size_t li
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() &&
-           (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ','))
+           (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ',')) {
       ++i;
-    if (i >= line.size()) break;
+    }
+    if (i >= line.size()) {
+      break;
+    }
     std::size_t j = i;
     while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' &&
-           line[j] != ',')
+           line[j] != ',') {
       ++j;
+    }
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(line.data() + i, line.data() + j, v);
     if (ec != std::errc() || ptr != line.data() + j || !std::isfinite(v)) {
@@ -50,7 +54,9 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
   std::vector<double> v;
   while (lines.next(line, line_no)) {
     const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || line[first] == '#') continue;
+    if (first == std::string_view::npos || line[first] == '#') {
+      continue;
+    }
     numbers_of(line, source, line_no, v);
     if (width == 0) {
       if (v.size() != 8 && v.size() != 12) {
@@ -106,8 +112,9 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
     }
     traj.poses.push_back(p);
   }
-  if (traj.poses.empty())
+  if (traj.poses.empty()) {
     throw InputError(source, "line 1", "expected at least one pose, got none");
+  }
   return traj;
 }
 

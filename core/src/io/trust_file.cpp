@@ -53,7 +53,9 @@ J table_to_json(const TrustTable& t) {
   doc["gait"] = t.gait;
   doc["sensor"] = t.sensor;
   doc["kind"] = t.kind == TrustKind::step ? "step" : "sampled";
-  if (t.rule) doc["rule"] = rule_to_json(*t.rule);
+  if (t.rule) {
+    doc["rule"] = rule_to_json(*t.rule);
+  }
   if (t.kind == TrustKind::step) {
     doc["default"] = t.default_trust;
     J list = J::array();
@@ -89,7 +91,9 @@ TrustRule rule_from_json(ObjectReader r) {
   }
   rule.max_speed_deg_s = r.nullable_number("max_speed_deg_s");
   const long long s = r.integer_or("samples", kDefaultSamples);
-  if (s < kMinSamples || s > kMaxSamples) r.fail("samples", "expected an integer in 3..1000000");
+  if (s < kMinSamples || s > kMaxSamples) {
+    r.fail("samples", "expected an integer in 3..1000000");
+  }
   rule.samples = static_cast<int>(s);
   r.finish(nullptr);
   return rule;
@@ -112,12 +116,15 @@ TrustTable table_from_json(const nlohmann::json& doc, const std::string& source)
   } else {
     root.fail("kind", "expected \"step\" or \"sampled\", got \"" + kind + "\"");
   }
-  if (root.has("rule")) t.rule = rule_from_json(root.object("rule"));
+  if (root.has("rule")) {
+    t.rule = rule_from_json(root.object("rule"));
+  }
   if (t.kind == TrustKind::step) {
     t.default_trust = root.number_or("default", 0.0);
     const auto& list = root.get("intervals");
-    if (!list.is_array())
+    if (!list.is_array()) {
       root.fail("intervals", "expected an array, got " + detail::type_name(list));
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       ObjectReader iv(list[i], source, "intervals[" + std::to_string(i) + "]");
       TrustInterval interval;
@@ -127,10 +134,14 @@ TrustTable table_from_json(const nlohmann::json& doc, const std::string& source)
       iv.finish(nullptr);
       t.intervals.push_back(interval);
     }
-    if (root.has("samples")) root.fail("samples", "expected no samples in a step table");
+    if (root.has("samples")) {
+      root.fail("samples", "expected no samples in a step table");
+    }
   } else {
     const auto& list = root.get("samples");
-    if (!list.is_array()) root.fail("samples", "expected an array, got " + detail::type_name(list));
+    if (!list.is_array()) {
+      root.fail("samples", "expected an array, got " + detail::type_name(list));
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (!list[i].is_number()) {
         root.fail("samples[" + std::to_string(i) + "]",
@@ -138,8 +149,12 @@ TrustTable table_from_json(const nlohmann::json& doc, const std::string& source)
       }
       t.samples.push_back(list[i].get<double>());
     }
-    if (root.has("intervals")) root.fail("intervals", "expected no intervals in a sampled table");
-    if (root.has("default")) root.fail("default", "expected no default in a sampled table");
+    if (root.has("intervals")) {
+      root.fail("intervals", "expected no intervals in a sampled table");
+    }
+    if (root.has("default")) {
+      root.fail("default", "expected no default in a sampled table");
+    }
   }
   root.finish(&t.user_keys);
   validate(t, source);
@@ -152,7 +167,9 @@ TrustTable table_from_json(const nlohmann::json& doc, const std::string& source)
 std::string csv_value(const nlohmann::json& v) {
   if (v.is_string()) {
     const auto s = v.get<std::string>();
-    if (!s.empty() && s.find_first_of(" \t\"=#\\") == std::string::npos) return s;
+    if (!s.empty() && s.find_first_of(" \t\"=#\\") == std::string::npos) {
+      return s;
+    }
   }
   return v.dump();
 }
@@ -161,12 +178,18 @@ std::string format_csv(const TrustTable& t) {
   const J doc = table_to_json(t);
   std::string out = "# " + std::string(kTrustFormat);
   for (const char* key : {"gait", "sensor", "kind", "default"}) {
-    if (doc.contains(key)) out += std::string(" ") + key + "=" + csv_value(doc[key]);
+    if (doc.contains(key)) {
+      out += std::string(" ") + key + "=" + csv_value(doc[key]);
+    }
   }
   if (doc.contains("rule")) {
-    for (const auto& [k, v] : doc["rule"].items()) out += " " + k + "=" + csv_value(v);
+    for (const auto& [k, v] : doc["rule"].items()) {
+      out += " " + k + "=" + csv_value(v);
+    }
   }
-  for (const auto& [k, v] : t.user_keys) out += " " + k + "=" + csv_value(J::parse(v));
+  for (const auto& [k, v] : t.user_keys) {
+    out += " " + k + "=" + csv_value(J::parse(v));
+  }
   out += "\n";
   if (t.kind == TrustKind::step) {
     out += "begin,end,trust\n";
@@ -188,8 +211,12 @@ double csv_number(const std::string& cell, const std::string& source, const std:
   double v = 0.0;
   const char* b = cell.data();
   const char* e = b + cell.size();
-  while (b < e && (*b == ' ' || *b == '\t')) ++b;
-  while (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) --e;
+  while (b < e && (*b == ' ' || *b == '\t')) {
+    ++b;
+  }
+  while (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) {
+    --e;
+  }
   auto [ptr, ec] = std::from_chars(b, e, v);
   if (b == e || ec != std::errc() || ptr != e || !std::isfinite(v)) {
     throw InputError(source, where, "expected a finite number, got '" + cell + "'");
@@ -203,7 +230,9 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
     std::string line;
     std::istringstream in{std::string(text)};
     while (std::getline(in, line)) {
-      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (!line.empty() && line.back() == '\r') {
+        line.pop_back();
+      }
       lines.push_back(line);
     }
   }
@@ -220,8 +249,12 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
   const std::string& head = lines[0];
   std::size_t i = prefix.size();
   while (i < head.size()) {
-    while (i < head.size() && head[i] == ' ') ++i;
-    if (i >= head.size()) break;
+    while (i < head.size() && head[i] == ' ') {
+      ++i;
+    }
+    if (i >= head.size()) {
+      break;
+    }
     const auto eq = head.find('=', i);
     if (eq == std::string::npos) {
       throw InputError(source, "line 1", "expected key=value, got '" + head.substr(i) + "'");
@@ -231,9 +264,12 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
     std::string raw;
     if (j < head.size() && head[j] == '"') {
       std::size_t k = j + 1;
-      while (k < head.size() && head[k] != '"') k += head[k] == '\\' ? 2 : 1;
-      if (k >= head.size())
+      while (k < head.size() && head[k] != '"') {
+        k += head[k] == '\\' ? 2 : 1;
+      }
+      if (k >= head.size()) {
         throw InputError(source, "line 1", "expected a closing quote for " + key);
+      }
       raw = head.substr(j, k - j + 1);
       j = k + 1;
     } else {
@@ -256,7 +292,9 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
     (rule_keys.count(key) ? rule[key] : doc[key]) = value;
     i = j;
   }
-  if (!rule.empty()) doc["rule"] = rule;
+  if (!rule.empty()) {
+    doc["rule"] = rule;
+  }
   const bool sampled = doc.contains("kind") && doc["kind"] == "sampled";
   const std::string header = sampled ? "phase,trust" : "begin,end,trust";
   if (lines.size() < 2 || lines[1] != header) {
@@ -267,14 +305,18 @@ TrustTable parse_csv(std::string_view text, const std::string& source) {
       lines.begin() + 2, lines.end(), [](const std::string& l) { return !l.empty(); }));
   for (std::size_t n = 2; n < lines.size(); ++n) {
     const std::string& line = lines[n];
-    if (line.empty()) continue;
+    if (line.empty()) {
+      continue;
+    }
     const std::string where = "line " + std::to_string(n + 1);
     std::vector<std::string> cells;
     std::size_t start = 0;
     for (auto comma = line.find(',');; comma = line.find(',', start)) {
       cells.push_back(
           line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if (comma == std::string::npos) break;
+      if (comma == std::string::npos) {
+        break;
+      }
       start = comma + 1;
     }
     const std::size_t want = sampled ? 2 : 3;
@@ -329,7 +371,9 @@ void emit_yaml(YAML::Emitter& out, const J& v) {
   } else if (v.is_array()) {
     const bool flat = std::all_of(v.begin(), v.end(), [](const J& x) { return x.is_primitive(); });
     out << (flat ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
-    for (const auto& x : v) emit_yaml(out, x);
+    for (const auto& x : v) {
+      emit_yaml(out, x);
+    }
     out << YAML::EndSeq;
   } else if (v.is_null()) {
     out << YAML::Null;
@@ -391,21 +435,35 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
       if (!detail::valid_utf8(s)) {
         throw InputError("", "line " + std::to_string(node.Mark().line + 1), "expected UTF-8 text");
       }
-      if (node.Tag() == "!") return s;  // quoted
-      if (s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
-      if (s == "true" || s == "True") return true;
-      if (s == "false" || s == "False") return false;
+      if (node.Tag() == "!") {
+        return s;  // quoted
+      }
+      if (s == "~" || s == "null" || s == "Null" || s == "NULL") {
+        return nullptr;
+      }
+      if (s == "true" || s == "True") {
+        return true;
+      }
+      if (s == "false" || s == "False") {
+        return false;
+      }
       if (s == ".nan" || s == ".NaN" || s == ".inf" || s == "-.inf" || s == ".Inf" ||
           s == "-.Inf") {
         return std::numeric_limits<double>::quiet_NaN();  // rejected as not finite
       }
       long long iv = 0;
       auto [ip, iec] = std::from_chars(s.data(), s.data() + s.size(), iv);
-      if (iec == std::errc() && ip == s.data() + s.size()) return iv;
+      if (iec == std::errc() && ip == s.data() + s.size()) {
+        return iv;
+      }
       double dv = 0.0;
       auto [dp, dec] = std::from_chars(s.data(), s.data() + s.size(), dv);
-      if (dec == std::errc() && dp == s.data() + s.size()) return dv;
-      if (dec == std::errc::result_out_of_range) return std::numeric_limits<double>::infinity();
+      if (dec == std::errc() && dp == s.data() + s.size()) {
+        return dv;
+      }
+      if (dec == std::errc::result_out_of_range) {
+        return std::numeric_limits<double>::infinity();
+      }
       return s;
     }
     default:
@@ -421,8 +479,9 @@ TrustTable parse_yaml(std::string_view text, const std::string& source) {
     throw InputError(source, "line " + std::to_string(e.mark.line + 1),
                      "expected valid YAML (" + e.msg + ")");
   }
-  if (!node.IsMap())
+  if (!node.IsMap()) {
     throw InputError(source, "line 1", "expected a YAML mapping of the trust table's keys");
+  }
   std::map<std::string, int> lines;
   nlohmann::json doc;
   try {
@@ -454,8 +513,12 @@ TrustTable parse_yaml(std::string_view text, const std::string& source) {
 
 std::string identifier(const std::string& s) {
   std::string id;
-  for (char c : s) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) id = "t_" + id;
+  for (char c : s) {
+    id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) {
+    id = "t_" + id;
+  }
   return id;
 }
 
@@ -464,7 +527,9 @@ std::string format_cpp(const TrustTable& t) {
   out += "// Trust table generated by gaittrust (format " + std::string(kTrustFormat) + ").\n";
   out += "// gait: " + t.gait + ", sensor: " + t.sensor +
          ", kind: " + (t.kind == TrustKind::step ? "step" : "sampled") + "\n";
-  if (t.rule) out += "// rule: " + rule_to_json(*t.rule).dump() + "\n";
+  if (t.rule) {
+    out += "// rule: " + rule_to_json(*t.rule).dump() + "\n";
+  }
   const std::string ns = identifier(t.gait.empty() ? "table" : t.gait) + "_" + identifier(t.sensor);
   out += "// Use: gaittrust_tables::" + ns + "::trust(phase), phase in cycles (any real number).\n";
   out += "// Self-contained: C++11 or later, no allocation, no I/O.\n";
@@ -477,8 +542,9 @@ std::string format_cpp(const TrustTable& t) {
            ";\n";
     out += "// {begin, end, trust}: half-open phase intervals; begin > end wraps through 0.\n";
     out += "static constexpr gaittrust::lookup::StepInterval kIntervals[] = {\n";
-    if (t.intervals.empty())
+    if (t.intervals.empty()) {
       out += "    {0.0, 0.0, 0.0},  // placeholder: the table has no interval\n";
+    }
     for (const auto& iv : t.intervals) {
       out += "    {" + format_number(iv.begin) + ", " + format_number(iv.end) + ", " +
              format_number(iv.trust) + "},\n";
@@ -494,7 +560,9 @@ std::string format_cpp(const TrustTable& t) {
     out += "static constexpr double kSamples[] = {\n";
     for (std::size_t i = 0; i < t.samples.size(); ++i) {
       out += (i % 8 == 0 ? "    " : " ") + format_number(t.samples[i]) + ",";
-      if (i % 8 == 7 || i + 1 == t.samples.size()) out += "\n";
+      if (i % 8 == 7 || i + 1 == t.samples.size()) {
+        out += "\n";
+      }
     }
     out += "};\n\ninline double trust(double phase) {\n";
     out += "  return gaittrust::lookup::sampled_trust(kSamples, kSampleCount, phase);\n}\n";
@@ -506,10 +574,18 @@ std::string format_cpp(const TrustTable& t) {
 }  // namespace
 
 TrustFileFormat parse_trust_file_format(std::string_view name, const std::string& source) {
-  if (name == "json") return TrustFileFormat::json;
-  if (name == "csv") return TrustFileFormat::csv;
-  if (name == "yaml") return TrustFileFormat::yaml;
-  if (name == "cpp") return TrustFileFormat::cpp;
+  if (name == "json") {
+    return TrustFileFormat::json;
+  }
+  if (name == "csv") {
+    return TrustFileFormat::csv;
+  }
+  if (name == "yaml") {
+    return TrustFileFormat::yaml;
+  }
+  if (name == "cpp") {
+    return TrustFileFormat::cpp;
+  }
   throw InputError(source, "", "expected json, csv, yaml or cpp, got '" + std::string(name) + "'");
 }
 
@@ -517,9 +593,15 @@ TrustFileFormat trust_file_format_for_path(std::string_view path) {
   auto ends = [&](std::string_view ext) {
     return path.size() >= ext.size() && path.substr(path.size() - ext.size()) == ext;
   };
-  if (ends(".csv")) return TrustFileFormat::csv;
-  if (ends(".yaml") || ends(".yml")) return TrustFileFormat::yaml;
-  if (ends(".hpp") || ends(".h")) return TrustFileFormat::cpp;
+  if (ends(".csv")) {
+    return TrustFileFormat::csv;
+  }
+  if (ends(".yaml") || ends(".yml")) {
+    return TrustFileFormat::yaml;
+  }
+  if (ends(".hpp") || ends(".h")) {
+    return TrustFileFormat::cpp;
+  }
   return TrustFileFormat::json;
 }
 
@@ -547,9 +629,12 @@ TrustTable parse_trust(std::string_view text, const std::string& source) {
     throw InputError(source, "line 1",
                      "expected a trust table (JSON, CSV or YAML), got an empty file");
   }
-  if (text[first] == '{') return table_from_json(detail::parse_json(text, source), source);
-  if (text.substr(first).rfind("# " + std::string(kTrustFormat), 0) == 0)
+  if (text[first] == '{') {
+    return table_from_json(detail::parse_json(text, source), source);
+  }
+  if (text.substr(first).rfind("# " + std::string(kTrustFormat), 0) == 0) {
     return parse_csv(text, source);
+  }
   return parse_yaml(text, source);
 }
 

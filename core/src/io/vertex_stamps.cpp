@@ -19,10 +19,16 @@ std::vector<std::string_view> fields_of(std::string_view line) {
   std::size_t i = 0;
   auto sep = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; };
   while (i < line.size()) {
-    while (i < line.size() && sep(line[i])) ++i;
+    while (i < line.size() && sep(line[i])) {
+      ++i;
+    }
     std::size_t j = i;
-    while (j < line.size() && !sep(line[j])) ++j;
-    if (j > i) out.push_back(line.substr(i, j - i));
+    while (j < line.size() && !sep(line[j])) {
+      ++j;
+    }
+    if (j > i) {
+      out.push_back(line.substr(i, j - i));
+    }
     i = j;
   }
   return out;
@@ -45,18 +51,23 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
   bool tum = false, first = true;
   while (lines.next(line, line_no)) {
     const auto f = fields_of(line);
-    if (f.empty() || f[0][0] == '#') continue;
+    if (f.empty() || f[0][0] == '#') {
+      continue;
+    }
     const std::string where = "line " + std::to_string(line_no);
     last_line = line_no;
     double t = 0.0;
     if (first) {
       first = false;
-      if (!parse_number(f[0], t)) continue;  // a header such as `id,timestamp_s`
+      if (!parse_number(f[0], t)) {
+        continue;  // a header such as `id,timestamp_s`
+      }
       tum = f.size() == 8;
     }
     if (tum) {
-      if (f.size() != 8 || !parse_number(f[0], t) || !std::isfinite(t))
+      if (f.size() != 8 || !parse_number(f[0], t) || !std::isfinite(t)) {
         throw InputError(source, where, "expected a TUM row: timestamp tx ty tz qx qy qz qw");
+      }
       if (rows >= ids_in_order.size()) {
         throw InputError(
             source, where,
@@ -65,14 +76,18 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
       out[ids_in_order[rows]] = t;
     } else {
       long long id = 0;
-      if (f.size() != 2 || !parse_number(f[0], id) || !parse_number(f[1], t) || !std::isfinite(t))
+      if (f.size() != 2 || !parse_number(f[0], id) || !parse_number(f[1], t) || !std::isfinite(t)) {
         throw InputError(source, where, "expected 'id timestamp_s' (a whole number, a number)");
-      if (!out.emplace(id, t).second)
+      }
+      if (!out.emplace(id, t).second) {
         throw InputError(source, where, "expected each vertex id once, got " + std::to_string(id));
+      }
     }
     ++rows;
   }
-  if (rows == 0) throw InputError(source, "line 1", "expected vertex time stamps, got none");
+  if (rows == 0) {
+    throw InputError(source, "line 1", "expected vertex time stamps, got none");
+  }
   if (tum && rows != ids_in_order.size()) {
     throw InputError(source, "line " + std::to_string(last_line),
                      "expected one row per vertex (" + std::to_string(ids_in_order.size()) +
@@ -91,8 +106,12 @@ bool looks_like_g2o(std::string_view text) {
   std::size_t n = 0;
   while (lines.next(line, n)) {
     const auto f = fields_of(line);
-    if (f.empty()) continue;
-    if (f[0][0] == '#') continue;
+    if (f.empty()) {
+      continue;
+    }
+    if (f[0][0] == '#') {
+      continue;
+    }
     return f[0].rfind("VERTEX", 0) == 0 || f[0].rfind("EDGE", 0) == 0 || f[0] == "FIX";
   }
   return false;

@@ -25,9 +25,13 @@ struct VisualOdometry::Impl {
     keyframe_descriptors = cv::Mat();
     for (std::size_t i = 0; i < kps.size(); ++i) {
       const int u = cvRound(kps[i].pt.x), v = cvRound(kps[i].pt.y);
-      if (u < 0 || v < 0 || u >= cam.width || v >= cam.height) continue;
+      if (u < 0 || v < 0 || u >= cam.width || v >= cam.height) {
+        continue;
+      }
       const double d = depth[static_cast<std::size_t>(v) * cam.width + u];
-      if (!(d >= p.min_depth_m && d <= p.max_depth_m)) continue;
+      if (!(d >= p.min_depth_m && d <= p.max_depth_m)) {
+        continue;
+      }
       keyframe_points.emplace_back(static_cast<float>((kps[i].pt.x - cam.cx) * d / cam.fx),
                                    static_cast<float>((kps[i].pt.y - cam.cy) * d / cam.fy),
                                    static_cast<float>(d));
@@ -78,7 +82,9 @@ VoResult VisualOdometry::process(long long frame_id, const unsigned char* gray,
   std::vector<cv::Point3f> object;
   std::vector<cv::Point2f> pixels;
   for (const auto& k : knn) {
-    if (k.size() < 2 || k[0].distance >= m.p.ratio * k[1].distance) continue;
+    if (k.size() < 2 || k[0].distance >= m.p.ratio * k[1].distance) {
+      continue;
+    }
     object.push_back(m.keyframe_points[static_cast<std::size_t>(k[0].trainIdx)]);
     pixels.push_back(kps[static_cast<std::size_t>(k[0].queryIdx)].pt);
   }
