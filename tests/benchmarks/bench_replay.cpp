@@ -3,11 +3,13 @@
 // reading a cubicle-sized g2o graph, gating it, and a whole replay of 20k poses.
 #include <benchmark/benchmark.h>
 
+#include <functional>
 #include <gaittrust/gating.hpp>
 #include <gaittrust/graph_gating.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/metrics.hpp>
 #include <gaittrust/replay.hpp>
+#include <optional>
 
 #include "synthetic_data.hpp"
 
@@ -44,31 +46,33 @@ static void BM_GateGraph_CubicleSized(benchmark::State& state) {
 }
 BENCHMARK(BM_GateGraph_CubicleSized)->Unit(benchmark::kMillisecond);
 
-static void BM_Replay_20k_WithGroundTruth(benchmark::State& state) {
-  const Trajectory est = bench_data::lissajous(20000, 30.0, 0.0, 0.01, 3);
-  const Trajectory gt = bench_data::lissajous(20000, 30.0, 0.0);
-  TrustTable t;
-  t.intervals = {{0.1, 0.3, 1.0}, {0.6, 0.8, 1.0}};
-  const auto phase = gait_phase_source(3.14159265358979, 0.0);
+// 20k estimated poses against their ground truth, trusted in two fifths of the cycle.
+struct Replay20k {
+  Trajectory gt = bench_data::lissajous(20000, 30.0, 0.0);
   ReplaySource src;
-  src.trajectory = est;
+  TrustTable table;
+  std::function<std::optional<double>(double)> phase = gait_phase_source(3.14159265358979, 0.0);
+  Replay20k() {
+    src.trajectory = bench_data::lissajous(20000, 30.0, 0.0, 0.01, 3);
+    table.intervals = {{0.1, 0.3, 1.0}, {0.6, 0.8, 1.0}};
+  }
+};
+
+static void BM_Replay_20k_WithGroundTruth(benchmark::State& state) {
+  const Replay20k d;
   for (auto _ : state)
-    benchmark::DoNotOptimize(run_replay(src, phase, t, &gt).filtered.poses.poses.size());
+    benchmark::DoNotOptimize(
+        run_replay(d.src, d.phase, d.table, &d.gt).filtered.poses.poses.size());
 }
 BENCHMARK(BM_Replay_20k_WithGroundTruth)->Unit(benchmark::kMillisecond);
 
 // What the workbench does on each edit of the rule: the unfiltered side is reused.
 static void BM_Regate_20k_WithGroundTruth(benchmark::State& state) {
-  const Trajectory est = bench_data::lissajous(20000, 30.0, 0.0, 0.01, 3);
-  const Trajectory gt = bench_data::lissajous(20000, 30.0, 0.0);
-  TrustTable t;
-  t.intervals = {{0.1, 0.3, 1.0}, {0.6, 0.8, 1.0}};
-  const auto phase = gait_phase_source(3.14159265358979, 0.0);
-  ReplaySource src;
-  src.trajectory = est;
-  const Replay first = run_replay(src, phase, t, &gt);
-  for (auto _ : state)
+  const Replay20k d;
+  const Replay first = run_replay(d.src, d.phase, d.table, &d.gt);
+  for (auto _ : state) {
     benchmark::DoNotOptimize(
-        run_replay(src, phase, t, &gt, 0.02, &first).filtered.poses.poses.size());
+        run_replay(d.src, d.phase, d.table, &d.gt, 0.02, &first).filtered.poses.poses.size());
+  }
 }
 BENCHMARK(BM_Regate_20k_WithGroundTruth)->Unit(benchmark::kMillisecond);
