@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/scene_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/scene.hpp>
 
 #include "cli/common.hpp"
 #include "sim/simulation.hpp"

@@ -19,16 +19,20 @@ add_library(gaittrust_core
   src/intervals.cpp
   src/sweep.cpp
   src/timing.cpp
-  src/metrics.cpp
+  src/slam/metrics.cpp
   src/io/trajectory_file.cpp
-  src/pose_graph.cpp
+  src/slam/pose_graph.cpp
   src/io/g2o_file.cpp
-  src/gating.cpp
-  src/graph_algebra.cpp
-  src/graph_gating.cpp
-  src/replay.cpp
-  src/motion_model.cpp
-  src/scene.cpp
+  src/slam/phase_log.cpp
+  src/slam/gating.cpp
+  src/slam/vertex_trajectory.cpp
+  src/slam/graph_algebra.cpp
+  src/slam/graph_gating.cpp
+  src/slam/replay.cpp
+  src/sim/motion_model.cpp
+  src/sim/scene.cpp
+  src/io/scene_file.cpp
+  src/io/phase_log_file.cpp
   src/io/vertex_stamps.cpp
   src/io/point_cloud_file.cpp
   src/io/atomic_file.cpp

@@ -1,5 +1,5 @@
 // `ate --estimate F --groundtruth F [--align se3|sim3|none] [--max-dt S]`: JSON on stdout.
-#include <gaittrust/metrics.hpp>
+#include <gaittrust/slam/metrics.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>
 

@@ -2,11 +2,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>

@@ -2,14 +2,15 @@
 //  [--groundtruth F] [--filtered-out F] [--report F]`: gates a TUM trajectory or a g2o graph by
 // the trust table and reports what it did (counts before and after, ATE and RPE of both).
 #include <gaittrust/error.hpp>
-#include <gaittrust/gating.hpp>
-#include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
+#include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
-#include <gaittrust/replay.hpp>
+#include <gaittrust/slam/gating.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/replay.hpp>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -76,7 +77,7 @@ void add_replay_command(CLI::App& app) {
     std::function<std::optional<double>(double)> phase_at;
     PhaseLog phase_log;
     if (log->count()) {
-      phase_log = read_phase_log(opt->phase_log);
+      phase_log = io::read_phase_log(opt->phase_log);
       phase_at = [&phase_log](double t) { return phase_log.phase_at(t); };
     } else {
       phase_at = gait_phase_source(load_gait(opt->gait).temporal_freq_rad_s, opt->t0);

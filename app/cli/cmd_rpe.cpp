@@ -1,6 +1,6 @@
 // `rpe --estimate F --groundtruth F [--delta K] [--align se3|sim3|none]`: JSON on stdout.
 #include <gaittrust/error.hpp>
-#include <gaittrust/metrics.hpp>
+#include <gaittrust/slam/metrics.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>
 

@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <gaittrust/gait.hpp>
-#include <gaittrust/metrics.hpp>
-#include <gaittrust/pose_graph.hpp>
+#include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
 #include <map>
 #include <string>
 

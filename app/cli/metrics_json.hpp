@@ -1,6 +1,6 @@
 #pragma once
 // The JSON that `ate` and `rpe` print (cli.md); `replay` reports embed exactly the same objects.
-#include <gaittrust/metrics.hpp>
+#include <gaittrust/slam/metrics.hpp>
 #include <nlohmann/json.hpp>
 
 namespace gaittrust::cli {

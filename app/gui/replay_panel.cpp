@@ -7,13 +7,14 @@
 #include <cmath>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
+#include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/point_cloud_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/render/colormap.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -77,7 +78,7 @@ void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_r
     if (files.phase_log.empty()) {
       throw InputError("replay", "", "expected a phase log file");
     }
-    log = read_phase_log(files.phase_log);
+    log = io::read_phase_log(files.phase_log);
   }
   std::optional<Trajectory> gt;
   if (!files.groundtruth.empty()) {
@@ -116,7 +117,7 @@ void ReplayPanel::load_simulation_folder(const TrustTable& workbench_table, doub
     return std::filesystem::exists(path) ? io::read_trajectory_file(path.string()) : Trajectory{};
   };
   std::pair<Trajectory, Trajectory> runs{run("unfiltered.tum"), run("filtered.tum")};
-  PhaseLog log = read_phase_log((dir / "phase.csv").string());
+  PhaseLog log = io::read_phase_log((dir / "phase.csv").string());
   RunMap maps[2];
   const nlohmann::json report =
       nlohmann::json::parse(io::read_text_file((dir / "report.json").string()), nullptr, false);

@@ -5,12 +5,12 @@
 // unfiltered and filtered graphs overlaid or side by side, coloured by phase, trust or error; scrub
 // a timeline; compare counts, path length, ATE and RPE; export the filtered result. Plain ImGui, no
 // window code.
-#include <gaittrust/gating.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
-#include <gaittrust/pose_graph.hpp>
 #include <gaittrust/render/orbit_camera.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
-#include <gaittrust/replay.hpp>
+#include <gaittrust/slam/gating.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
+#include <gaittrust/slam/replay.hpp>
 #include <gaittrust/trust.hpp>
 #include <optional>
 #include <string>

@@ -1,13 +1,13 @@
 #include "sim/simulation.hpp"
 
 #include <filesystem>
-#include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/metrics.hpp>
 #include <gaittrust/render/kinect_renderer.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/metrics.hpp>
 #include <gaittrust/vision/visual_odometry.hpp>
 #include <map>
 #include <nlohmann/json.hpp>

@@ -6,8 +6,8 @@
 // depth frames into a point map; the report measures both against the ground truth.
 #include <functional>
 #include <gaittrust/gait.hpp>
-#include <gaittrust/motion_model.hpp>
-#include <gaittrust/scene.hpp>
+#include <gaittrust/sim/motion_model.hpp>
+#include <gaittrust/sim/scene.hpp>
 #include <gaittrust/trust.hpp>
 #include <string>
 

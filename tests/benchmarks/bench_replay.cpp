@@ -4,11 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <functional>
-#include <gaittrust/gating.hpp>
-#include <gaittrust/graph_gating.hpp>
 #include <gaittrust/io/g2o_file.hpp>
-#include <gaittrust/metrics.hpp>
-#include <gaittrust/replay.hpp>
+#include <gaittrust/slam/gating.hpp>
+#include <gaittrust/slam/graph_gating.hpp>
+#include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/slam/replay.hpp>
 #include <optional>
 
 #include "synthetic_data.hpp"

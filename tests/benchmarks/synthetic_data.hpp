@@ -4,8 +4,8 @@
 // same input.
 #include <Eigen/Geometry>
 #include <cmath>
-#include <gaittrust/pose_graph.hpp>
-#include <gaittrust/trajectory.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
+#include <gaittrust/slam/trajectory.hpp>
 #include <random>
 #include <string>
 

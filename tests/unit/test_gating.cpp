@@ -2,7 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <gaittrust/error.hpp>
-#include <gaittrust/gating.hpp>
+#include <gaittrust/io/phase_log_file.hpp>
+#include <gaittrust/slam/gating.hpp>
 #include <numbers>
 
 using namespace gaittrust;
@@ -52,7 +53,7 @@ TEST(Gating, WrappingIntervalAndFractionalTrust) {
 }
 
 TEST(PhaseLog, InterpolatesTheUnwrappedPhase) {
-  const PhaseLog log = parse_phase_log("timestamp_s,phase\n0,0.9\n1,0.1\n2,0.3\n", "p.csv");
+  const PhaseLog log = io::parse_phase_log("timestamp_s,phase\n0,0.9\n1,0.1\n2,0.3\n", "p.csv");
   // 0.9 -> 0.1 is a step of +0.2 the short way round: at t = 0.25 the phase is 0.95.
   EXPECT_NEAR(*log.phase_at(0.25), 0.95, 1e-12);
   EXPECT_NEAR(*log.phase_at(0.5), 0.0, 1e-12);
@@ -80,7 +81,7 @@ TEST(PhaseLog, BadInputNamesTheLine) {
   for (const auto& [text, where] : cases) {
     std::string msg = "(no error)";
     try {
-      parse_phase_log(text, "p.csv");
+      io::parse_phase_log(text, "p.csv");
     } catch (const InputError& e) {
       msg = e.what();
     }

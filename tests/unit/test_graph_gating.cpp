@@ -2,11 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gaittrust/graph_algebra.hpp>
-#include <gaittrust/graph_gating.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
-#include <gaittrust/replay.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/graph_gating.hpp>
+#include <gaittrust/slam/replay.hpp>
 #include <numbers>
 #include <random>
 

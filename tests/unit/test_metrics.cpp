@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/metrics.hpp>
+#include <gaittrust/slam/metrics.hpp>
 #include <random>
 
 using namespace gaittrust;

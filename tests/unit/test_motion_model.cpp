@@ -4,10 +4,10 @@
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/point_cloud_file.hpp>
-#include <gaittrust/motion_model.hpp>
+#include <gaittrust/io/scene_file.hpp>
 #include <gaittrust/pose.hpp>
 #include <gaittrust/presets.hpp>
-#include <gaittrust/scene.hpp>
+#include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/timing.hpp>
 #include <gaittrust/trust.hpp>
 

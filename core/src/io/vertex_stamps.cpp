@@ -2,9 +2,9 @@
 #include <charconv>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/graph_algebra.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
 #include <stdexcept>
 #include <vector>
 
@@ -118,24 +118,3 @@ bool looks_like_g2o(std::string_view text) {
 }
 
 }  // namespace gaittrust::io
-
-namespace gaittrust {
-
-Trajectory vertex_trajectory(const PoseGraph& g, const io::VertexStamps& stamps) {
-  Trajectory t;
-  t.poses.reserve(g.vertices.size());
-  for (const auto& v : g.vertices) {
-    StampedPose p;
-    p.timestamp_s = stamps.empty() ? static_cast<double>(v.id) : stamps.at(v.id);
-    const Eigen::Isometry3d x = pose_of(v.estimate, g.dimension);
-    p.position = x.translation();
-    p.orientation = Eigen::Quaterniond(x.linear()).normalized();
-    t.poses.push_back(p);
-  }
-  std::stable_sort(t.poses.begin(), t.poses.end(), [](const StampedPose& a, const StampedPose& b) {
-    return a.timestamp_s < b.timestamp_s;
-  });
-  return t;
-}
-
-}  // namespace gaittrust

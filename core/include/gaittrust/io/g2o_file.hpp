@@ -2,7 +2,7 @@
 // g2o files: read (InputError with file and line: token counts, NaN, zero quaternions, mixed 2D and
 // 3D, duplicate vertices, an edge to a vertex the file does not define when it defines vertices)
 // and write (shortest round-trip numbers, file order kept, other tags verbatim).
-#include <gaittrust/pose_graph.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
 #include <string>
 #include <string_view>
 

@@ -4,7 +4,7 @@
 // the first data line. Quaternions are normalised; a zero quaternion, NaN, a wrong token count or
 // a decreasing time stamp is an InputError naming the file and line. A repeated time stamp keeps
 // its last row and adds a warning.
-#include <gaittrust/trajectory.hpp>
+#include <gaittrust/slam/trajectory.hpp>
 #include <string>
 #include <string_view>
 

@@ -6,7 +6,7 @@
 // 55.7 deg, the Kinect's nominal 57). VTK here needs an X display (Debian's VTK has no OSMesa or
 // EGL): run under xvfb-run without one.
 #include <Eigen/Geometry>
-#include <gaittrust/scene.hpp>
+#include <gaittrust/sim/scene.hpp>
 #include <memory>
 #include <vector>
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 #include <gaittrust/render/orbit_camera.hpp>
-#include <gaittrust/trajectory.hpp>
+#include <gaittrust/slam/trajectory.hpp>
 #include <optional>
 #include <vector>
 

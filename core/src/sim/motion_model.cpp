@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
-#include <gaittrust/motion_model.hpp>
 #include <gaittrust/pose.hpp>
+#include <gaittrust/sim/motion_model.hpp>
 #include <numbers>
 #include <stdexcept>
 

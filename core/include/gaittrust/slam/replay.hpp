@@ -4,10 +4,10 @@
 // length, and with ground truth the ATE (SE(3) alignment, per-pose errors) and the RPE (K = 1).
 // The command line's `replay` and the workbench's replay panel both use it.
 #include <functional>
-#include <gaittrust/graph_gating.hpp>
-#include <gaittrust/metrics.hpp>
-#include <gaittrust/pose_graph.hpp>
-#include <gaittrust/trajectory.hpp>
+#include <gaittrust/slam/graph_gating.hpp>
+#include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
+#include <gaittrust/slam/trajectory.hpp>
 #include <gaittrust/trust.hpp>
 #include <optional>
 #include <vector>

@@ -1,7 +1,7 @@
 #include <algorithm>
-#include <gaittrust/gating.hpp>
-#include <gaittrust/graph_algebra.hpp>
-#include <gaittrust/replay.hpp>
+#include <gaittrust/slam/gating.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/replay.hpp>
 #include <limits>
 #include <map>
 #include <numeric>

@@ -1,33 +1,19 @@
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/gating.hpp>
 #include <gaittrust/io/atomic_file.hpp>
-#include <numbers>
+#include <gaittrust/io/phase_log_file.hpp>
+#include <gaittrust/trust.hpp>
 
 #include "io/text_lines.hpp"
 
-namespace gaittrust {
-
-std::optional<double> PhaseLog::phase_at(double t) const {
-  if (timestamp_s.empty() || t < timestamp_s.front() || t > timestamp_s.back()) {
-    return std::nullopt;
-  }
-  const auto it = std::upper_bound(timestamp_s.begin(), timestamp_s.end(), t);
-  if (it == timestamp_s.end()) {
-    return wrap_phase(unwrapped_phase.back());
-  }
-  const auto i = static_cast<std::size_t>(it - timestamp_s.begin());
-  const double f = (t - timestamp_s[i - 1]) / (timestamp_s[i] - timestamp_s[i - 1]);
-  return wrap_phase(unwrapped_phase[i - 1] + f * (unwrapped_phase[i] - unwrapped_phase[i - 1]));
-}
+namespace gaittrust::io {
 
 PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
   PhaseLog log;
   std::size_t line_no = 0, last_line = 1;
   bool header = false;
-  io::detail::TextLines lines(text);
+  detail::TextLines lines(text);
   std::string_view line;
   while (lines.next(line, line_no)) {
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) {
@@ -86,36 +72,7 @@ PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
 }
 
 PhaseLog read_phase_log(const std::string& path) {
-  return parse_phase_log(io::read_text_file(path), path);
+  return parse_phase_log(read_text_file(path), path);
 }
 
-std::function<std::optional<double>(double)> gait_phase_source(double temporal_freq_rad_s,
-                                                               double t0_s) {
-  return [=](double t) -> std::optional<double> {
-    return wrap_phase((t - t0_s) * temporal_freq_rad_s / (2.0 * std::numbers::pi));
-  };
-}
-
-GatedTrajectory gate_trajectory(const Trajectory& trajectory,
-                                const std::function<std::optional<double>(double)>& phase_at,
-                                const TrustTable& trust) {
-  GatedTrajectory out;
-  out.kept.stamped = trajectory.stamped;
-  for (const auto& p : trajectory.poses) {
-    const auto phase = phase_at(p.timestamp_s);
-    if (!phase) {
-      ++out.outside_phase_log;
-      continue;
-    }
-    const double g = trust.evaluate(*phase);
-    if (g <= 0.0) {
-      ++out.dropped;
-      continue;
-    }
-    out.kept.poses.push_back(p);
-    out.trust.push_back(g);
-  }
-  return out;
-}
-
-}  // namespace gaittrust
+}  // namespace gaittrust::io

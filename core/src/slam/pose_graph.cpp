@@ -1,4 +1,4 @@
-#include <gaittrust/pose_graph.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
 #include <set>
 
 namespace gaittrust {

@@ -1,6 +1,6 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <gaittrust/graph_algebra.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
 #include <map>
 #include <set>
 #include <stdexcept>

@@ -1,7 +1,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <gaittrust/metrics.hpp>
+#include <gaittrust/slam/metrics.hpp>
 #include <limits>
 #include <numbers>
 #include <stdexcept>

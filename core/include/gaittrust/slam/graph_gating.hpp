@@ -7,7 +7,7 @@
 // its two ends (the paper's eq. 3), so 0 < G < 1 weakens a constraint without removing it.
 #include <functional>
 #include <gaittrust/io/vertex_stamps.hpp>
-#include <gaittrust/pose_graph.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
 #include <gaittrust/trust.hpp>
 #include <map>
 #include <optional>

@@ -1,6 +1,6 @@
 #include <algorithm>
-#include <gaittrust/graph_algebra.hpp>
-#include <gaittrust/graph_gating.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/graph_gating.hpp>
 #include <optional>
 #include <stdexcept>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Trajectory metrics as the TUM benchmark and evo compute them: association by time stamps,
 // Umeyama alignment in SE(3) or Sim(3), absolute trajectory error and relative pose error.
-#include <gaittrust/trajectory.hpp>
+#include <gaittrust/slam/trajectory.hpp>
 #include <optional>
 #include <utility>
 #include <vector>

@@ -3,7 +3,8 @@
 // gets the gait phase at its time stamp, poses with G = 0 are dropped, the others keep G as a
 // weight (eq. 3 scales information by it).
 #include <functional>
-#include <gaittrust/trajectory.hpp>
+#include <gaittrust/slam/phase_log.hpp>
+#include <gaittrust/slam/trajectory.hpp>
 #include <gaittrust/trust.hpp>
 #include <optional>
 #include <string>
@@ -11,19 +12,6 @@
 #include <vector>
 
 namespace gaittrust {
-
-// A phase log (formats.md): `timestamp_s,phase` rows, time stamps strictly increasing, phase in
-// [0, 1). Phase between rows: linear interpolation of the unwrapped phase (steps taken the short
-// way round, so a row pair 0.95 -> 0.05 advances by 0.1).
-struct PhaseLog {
-  std::vector<double> timestamp_s;
-  std::vector<double> unwrapped_phase;
-  // The phase at t, or none outside the log's time span.
-  std::optional<double> phase_at(double t) const;
-};
-
-PhaseLog parse_phase_log(std::string_view text, const std::string& source);
-PhaseLog read_phase_log(const std::string& path);
 
 // phase(t) = frac((t - t0) * omega / 2 pi) for a gait's temporal frequency omega.
 std::function<std::optional<double>(double)> gait_phase_source(double temporal_freq_rad_s,

@@ -40,11 +40,3 @@ struct Scene {
 Scene default_scene();
 
 }  // namespace gaittrust
-
-namespace gaittrust::io {
-
-Scene parse_scene(std::string_view text, const std::string& source);
-Scene read_scene_file(const std::string& path);
-std::string format_scene(const Scene& scene);
-
-}  // namespace gaittrust::io

@@ -10,7 +10,7 @@
 // Sigma_ab = Ad(Z_b^-1) Sigma_a Ad(Z_b^-1)^T + Sigma_b.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <gaittrust/pose_graph.hpp>
+#include <gaittrust/slam/pose_graph.hpp>
 
 namespace gaittrust {
 
