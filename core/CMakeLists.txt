@@ -17,6 +17,7 @@ add_library(gaittrust_core
   src/curve_kernel.cpp
   src/trust.cpp
   src/intervals.cpp
+  src/parameter_registry.cpp
   src/sweep.cpp
   src/timing.cpp
   src/slam/metrics.cpp

@@ -1,6 +1,7 @@
 // `sweep --gait F --vary KEY=START:STOP:COUNT [--vary ...] --threshold-deg T [--samples S]
 //  [--threads N] [--out F]`.
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/parameter_registry.hpp>
 #include <gaittrust/sweep.hpp>
 #include <gaittrust/trust.hpp>
 #include <memory>
@@ -19,7 +20,9 @@ void add_sweep_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("sweep", "Deviation and trusted fraction over a parameter grid");
   cmd->add_option("--gait", opt->gait, "Base gait file (*.gait.json)")->required();
-  cmd->add_option("--vary", opt->vary, "KEY=START:STOP:COUNT, a gait-file key path; repeatable")
+  cmd->add_option("--vary", opt->vary,
+                  "KEY=START:STOP:COUNT, a gait-file key path, each key once; repeatable. KEY: " +
+                      parameter_key_list(gait_parameters()))
       ->required();
   cmd->add_option("--threshold-deg", opt->threshold_deg, "Trusted where the deviation is at most T")
       ->required();

@@ -1,42 +1,23 @@
 #include "gui/document.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/parameter_registry.hpp>
 #include <gaittrust/presets.hpp>
-#include <gaittrust/sweep.hpp>
 
 namespace gaittrust::gui {
 
 namespace {
 
-void set_rule_value(TrustRule& rule, const std::string& key, double v) {
-  if (key == "rule.kind") {
-    if (v != 0 && v != 1 && v != 2) {
-      throw InputError("--set", "key rule.kind",
-                       "expected 0 (threshold), 1 (window) or 2 (smooth)");
-    }
-    rule.kind = static_cast<TrustRuleKind>(static_cast<int>(v));
-  } else if (key == "rule.threshold_deg") {
-    rule.threshold_deg = v;
-  } else if (key == "rule.window") {
-    rule.window = v;
-  } else if (key == "rule.full_deg") {
-    rule.full_deg = v;
-  } else if (key == "rule.zero_deg") {
-    rule.zero_deg = v;
-  } else if (key == "rule.max_speed_deg_s") {
-    rule.max_speed_deg_s = v < 0 ? std::nullopt : std::optional<double>(v);
-  } else if (key == "rule.samples") {
-    if (v != std::round(v)) {
-      throw InputError("--set", "key rule.samples", "expected an integer");
-    }
-    rule.samples = static_cast<int>(v);
-  } else {
-    throw InputError("--set", "key " + key,
-                     "expected a gait key or a rule key (rule.kind, rule.threshold_deg, ...)");
+// The registry's entry for `key`, gait or rule; else InputError listing every key.
+const ParameterDef& parameter(const std::string& key, const std::string& source) {
+  if (const ParameterDef* def = find_parameter(key)) {
+    return *def;
   }
+  throw InputError(source, "key " + key,
+                   "expected a gait or rule key: one of " + parameter_key_list(gait_parameters()) +
+                       ", " + parameter_key_list(rule_parameters()));
 }
 
 TrustRule default_rule() {
@@ -72,12 +53,14 @@ void Document::push_undo(const std::string& key, double now_s) {
 }
 
 void Document::set_value(const std::string& key, double value, double now_s) {
+  const ParameterDef& def = parameter(key, "--set");
+  check_parameter_value(def, value, "--set");
   Snapshot next = current_;
-  if (key.rfind("rule.", 0) == 0) {
-    set_rule_value(next.rule, key, value);
+  if (def.owner == ParameterOwner::rule) {
+    def.set(next.rule, value);
     validate(next.rule, "--set " + key);
   } else {
-    set_gait_value(next.gait, key, value, "--set");
+    def.set(next.gait, value);
     validate(next.gait, "--set " + key);
   }
   if (next == current_) {
@@ -89,29 +72,8 @@ void Document::set_value(const std::string& key, double value, double now_s) {
 }
 
 double Document::value(const std::string& key) const {
-  const TrustRule& r = current_.rule;
-  if (key == "rule.kind") {
-    return static_cast<int>(r.kind);
-  }
-  if (key == "rule.threshold_deg") {
-    return r.threshold_deg;
-  }
-  if (key == "rule.window") {
-    return r.window;
-  }
-  if (key == "rule.full_deg") {
-    return r.full_deg;
-  }
-  if (key == "rule.zero_deg") {
-    return r.zero_deg;
-  }
-  if (key == "rule.max_speed_deg_s") {
-    return r.max_speed_deg_s.value_or(-1.0);
-  }
-  if (key == "rule.samples") {
-    return r.samples;
-  }
-  return get_gait_value(current_.gait, key, "document");
+  const ParameterDef& def = parameter(key, "document");
+  return def.owner == ParameterOwner::rule ? def.get(current_.rule) : def.get(current_.gait);
 }
 
 void Document::set_gait(const Gait& gait) {

@@ -25,9 +25,8 @@ class Document {
   // Grows on every change: views recompute when it moves.
   long long revision() const { return revision_; }
 
-  // Sets a value by key path: a gait-file key (see gait_value_keys()) or a rule key
-  // ("rule.kind" 0 threshold / 1 window / 2 smooth, "rule.threshold_deg", "rule.window",
-  // "rule.full_deg", "rule.zero_deg", "rule.max_speed_deg_s" (negative: none), "rule.samples").
+  // Sets a value by key path: a key of gait_parameters() or rule_parameters()
+  // (gaittrust/parameter_registry.hpp), checked against the registry's valid range.
   // Edits of the same key less than kMergeSeconds apart are one undo step (a slider drag).
   // Throws InputError (and changes nothing) when the result would be invalid.
   void set_value(const std::string& key, double value, double now_s);

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/gait.hpp>
+#include <gaittrust/io/number_format.hpp>
+#include <gaittrust/parameter_registry.hpp>
 #include <string>
 
 namespace gaittrust {
@@ -39,56 +41,19 @@ void Gait::joint_angles_rad(double phase, std::span<double> angles_rad) const {
   }
 }
 
-namespace {
-
-void check_finite_range(double value, double max_abs, const std::string& source,
-                        const std::string& key) {
-  if (!std::isfinite(value) || std::fabs(value) > max_abs) {
-    throw InputError(source, "key " + key,
-                     "expected a finite number with magnitude at most " +
-                         std::to_string(static_cast<long long>(max_abs)));
-  }
-}
-
-void validate_wave(const Wave& w, const std::string& source, const std::string& prefix) {
-  check_finite_range(w.offset_rad, kMaxAbsAngleRad, source, prefix + ".offset_rad");
-  check_finite_range(w.amplitude_rad, kMaxAbsAngleRad, source, prefix + ".amplitude_rad");
-  check_finite_range(w.amplitude_slope_rad, kMaxAbsAngleRad, source,
-                     prefix + ".amplitude_slope_rad");
-  check_finite_range(w.spatial_freq_rad, kMaxAbsAngleRad, source, prefix + ".spatial_freq_rad");
-  if (w.temporal_multiplier < 1 || w.temporal_multiplier > kMaxTemporalMultiplier) {
-    throw InputError(source, "key " + prefix + ".temporal_multiplier",
-                     "expected an integer in 1.." + std::to_string(kMaxTemporalMultiplier));
-  }
-}
-
-}  // namespace
-
 void validate(const Gait& gait, const std::string& source) {
-  const Robot& r = gait.robot;
-  if (r.joints < kMinJoints || r.joints > kMaxJoints) {
-    throw InputError(source, "key robot.joints",
-                     "expected an integer in " + std::to_string(kMinJoints) + ".." +
-                         std::to_string(kMaxJoints) + ", got " + std::to_string(r.joints));
-  }
-  if (!std::isfinite(r.module_length_m) || r.module_length_m <= 0.0 ||
-      r.module_length_m > kMaxModuleLengthM) {
-    throw InputError(source, "key robot.module_length_m",
-                     "expected a length in metres, greater than 0 and at most 100");
-  }
-  for (const auto& [value, key] : {std::pair{r.camera_mount.pitch_deg, "pitch_deg"},
-                                   std::pair{r.camera_mount.yaw_deg, "yaw_deg"}}) {
-    if (!std::isfinite(value) || std::fabs(value) > 180.0) {
-      throw InputError(source, std::string("key robot.camera_mount.") + key,
-                       "expected an angle in degrees in [-180, 180]");
+  // The ranges are the parameter registry's, checked in gait-file order; a second unit of one
+  // field (cycles of radians) is checked under the field's own key.
+  for (const ParameterDef& p : gait_parameters()) {
+    if (!p.same_field_as.empty()) {
+      continue;
+    }
+    const double v = p.get(gait);
+    if (!p.in_valid_range(v)) {
+      throw InputError(source, "key " + std::string(p.key),
+                       p.expected() + ", got " + io::format_number(v));
     }
   }
-  validate_wave(gait.lateral, source, "lateral");
-  validate_wave(gait.dorsal, source, "dorsal");
-  check_finite_range(gait.dorsal_phase_shift_rad, kMaxAbsAngleRad, source,
-                     "dorsal_phase_shift_rad");
-  check_finite_range(gait.temporal_freq_rad_s, kMaxAbsTemporalFreqRadS, source,
-                     "temporal_freq_rad_s");
 }
 
 }  // namespace gaittrust

@@ -6,6 +6,7 @@
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/parameter_registry.hpp>
 #include <gaittrust/sweep.hpp>
 #include <gaittrust/trust.hpp>
 #include <thread>
@@ -13,74 +14,6 @@
 namespace gaittrust {
 
 namespace {
-
-struct KeyAccess {
-  std::string key;
-  bool integer;
-  double (*get)(const Gait&);
-  void (*set)(Gait&, double);
-};
-
-#define GT_KEY(path, expr)                                                                   \
-  KeyAccess {                                                                                \
-    path, false, [](const Gait& g) { return g.expr; }, [](Gait& g, double v) { g.expr = v; } \
-  }
-#define GT_INT_KEY(path, expr)                                             \
-  KeyAccess {                                                              \
-    path, true, [](const Gait& g) { return static_cast<double>(g.expr); }, \
-        [](Gait& g, double v) { g.expr = static_cast<int>(v); }            \
-  }
-
-std::vector<KeyAccess> build_keys() {
-  std::vector<KeyAccess> keys = {
-      GT_INT_KEY("robot.joints", robot.joints),
-      GT_KEY("robot.module_length_m", robot.module_length_m),
-      GT_KEY("robot.camera_mount.pitch_deg", robot.camera_mount.pitch_deg),
-      GT_KEY("robot.camera_mount.yaw_deg", robot.camera_mount.yaw_deg),
-      GT_KEY("dorsal_phase_shift_rad", dorsal_phase_shift_rad),
-      GT_KEY("temporal_freq_rad_s", temporal_freq_rad_s),
-  };
-  const std::vector<KeyAccess> waves = {
-      GT_KEY("lateral.offset_rad", lateral.offset_rad),
-      GT_KEY("lateral.amplitude_rad", lateral.amplitude_rad),
-      GT_KEY("lateral.amplitude_slope_rad", lateral.amplitude_slope_rad),
-      GT_KEY("lateral.spatial_freq_rad", lateral.spatial_freq_rad),
-      KeyAccess{"lateral.spatial_freq_cycles", false,
-                [](const Gait& g) { return g.lateral.spatial_freq_cycles(); },
-                [](Gait& g, double v) { g.lateral.spatial_freq_rad = 2.0 * std::numbers::pi * v; }},
-      GT_INT_KEY("lateral.temporal_multiplier", lateral.temporal_multiplier),
-      GT_KEY("dorsal.offset_rad", dorsal.offset_rad),
-      GT_KEY("dorsal.amplitude_rad", dorsal.amplitude_rad),
-      GT_KEY("dorsal.amplitude_slope_rad", dorsal.amplitude_slope_rad),
-      GT_KEY("dorsal.spatial_freq_rad", dorsal.spatial_freq_rad),
-      KeyAccess{"dorsal.spatial_freq_cycles", false,
-                [](const Gait& g) { return g.dorsal.spatial_freq_cycles(); },
-                [](Gait& g, double v) { g.dorsal.spatial_freq_rad = 2.0 * std::numbers::pi * v; }},
-      GT_INT_KEY("dorsal.temporal_multiplier", dorsal.temporal_multiplier),
-  };
-  keys.insert(keys.end(), waves.begin(), waves.end());
-  return keys;
-}
-#undef GT_KEY
-#undef GT_INT_KEY
-
-const std::vector<KeyAccess>& key_table() {
-  static const std::vector<KeyAccess> keys = build_keys();
-  return keys;
-}
-
-const KeyAccess& find_key(const std::string& key_path, const std::string& source) {
-  for (const auto& k : key_table()) {
-    if (k.key == key_path) {
-      return k;
-    }
-  }
-  std::string all;
-  for (const auto& k : key_table()) {
-    all += (all.empty() ? "" : ", ") + k.key;
-  }
-  throw InputError(source, "key " + key_path, "expected a numeric gait key: one of " + all);
-}
 
 double parse_double(const std::string& text, const std::string& source, const std::string& what) {
   double v = 0.0;
@@ -93,36 +26,6 @@ double parse_double(const std::string& text, const std::string& source, const st
 }
 
 }  // namespace
-
-const std::vector<std::string>& gait_value_keys() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& k : key_table()) {
-      n.push_back(k.key);
-    }
-    return n;
-  }();
-  return names;
-}
-
-void set_gait_value(Gait& gait, const std::string& key_path, double value,
-                    const std::string& source) {
-  const KeyAccess& k = find_key(key_path, source);
-  if (!std::isfinite(value)) {
-    throw InputError(source, "key " + key_path, "expected a finite number");
-  }
-  if (k.integer) {
-    if (value != std::round(value) || std::fabs(value) > 1e6) {
-      throw InputError(source, "key " + key_path,
-                       "expected an integer, got " + io::format_number(value));
-    }
-  }
-  k.set(gait, value);
-}
-
-double get_gait_value(const Gait& gait, const std::string& key_path, const std::string& source) {
-  return find_key(key_path, source).get(gait);
-}
 
 double SweepAxis::value(int i) const {
   if (count == 1) {
@@ -143,7 +46,7 @@ SweepAxis parse_sweep_axis(const std::string& text, const std::string& source) {
   }
   SweepAxis axis;
   axis.key = text.substr(0, eq);
-  find_key(axis.key, source);
+  gait_parameter(axis.key, source);
   const std::string rest = text.substr(eq + 1);
   const auto c1 = rest.find(':');
   const auto c2 = c1 == std::string::npos ? std::string::npos : rest.find(':', c1 + 1);
@@ -166,6 +69,14 @@ SweepAxis parse_sweep_axis(const std::string& text, const std::string& source) {
 
 std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& axes,
                                 const SweepOptions& options) {
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (axes[j].key == axes[i].key) {
+        throw InputError("--vary " + axes[i].key, "",
+                         "expected each key once, got it twice (one --vary per key)");
+      }
+    }
+  }
   long long total = 1;
   for (const auto& a : axes) {
     total *= a.count;
@@ -174,9 +85,9 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
     }
   }
   // Key lookups once, not per row.
-  std::vector<const KeyAccess*> access;
+  std::vector<const ParameterDef*> access;
   for (const auto& a : axes) {
-    access.push_back(&find_key(a.key, "--vary"));
+    access.push_back(&gait_parameter(a.key, "--vary"));
   }
   // Row r's value index along each axis: first axis slowest. Every axis is set on every row, so
   // a worker's gait starts as the base once and needs no reset.
@@ -195,7 +106,9 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
   for (const auto& a : axes) {
     for (int i = 0; i < a.count; ++i) {
       Gait g = base;
-      set_gait_value(g, a.key, a.value(i), "--vary " + a.key);
+      const ParameterDef& def = gait_parameter(a.key, "--vary");
+      check_parameter_type(def, a.value(i), "--vary " + a.key);
+      def.set(g, a.value(i));
       validate(g, "--vary " + a.key + "=" + io::format_number(a.value(i)));
     }
   }

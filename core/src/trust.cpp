@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/number_format.hpp>
+#include <gaittrust/parameter_registry.hpp>
 #include <gaittrust/trust.hpp>
 #include <string>
 
@@ -12,10 +14,6 @@ void check(bool ok, const std::string& source, const std::string& key, const std
   if (!ok) {
     throw InputError(source, "key " + key, what);
   }
-}
-
-bool finite_nonneg(double v) {
-  return std::isfinite(v) && v >= 0.0;
 }
 
 // Samples whose angular speed is within the limit (all of them without a limit).
@@ -33,29 +31,19 @@ std::vector<bool> speed_mask(const DeviationCurve& curve, std::optional<double> 
 }  // namespace
 
 void validate(const TrustRule& rule, const std::string& source) {
-  check(
-      rule.samples >= kMinSamples && rule.samples <= kMaxSamples, source, "rule.samples",
-      "expected an integer in " + std::to_string(kMinSamples) + ".." + std::to_string(kMaxSamples));
-  switch (rule.kind) {
-    case TrustRuleKind::threshold:
-      check(std::isfinite(rule.threshold_deg) && rule.threshold_deg >= 0.0 &&
-                rule.threshold_deg <= 180.0,
-            source, "rule.threshold_deg", "expected degrees in [0, 180]");
-      break;
-    case TrustRuleKind::window:
-      check(std::isfinite(rule.window) && rule.window > 0.0 && rule.window <= 1.0, source,
-            "rule.window", "expected a phase width in (0, 1]");
-      break;
-    case TrustRuleKind::smooth:
-      check(std::isfinite(rule.full_deg) && rule.full_deg >= 0.0 && rule.full_deg <= 180.0, source,
-            "rule.full_deg", "expected degrees in [0, 180]");
-      check(std::isfinite(rule.zero_deg) && rule.zero_deg > rule.full_deg && rule.zero_deg <= 180.0,
-            source, "rule.zero_deg", "expected degrees in (full_deg, 180]");
-      break;
+  // The ranges are the parameter registry's; a kind's own values count only for that kind.
+  for (const ParameterDef& p : rule_parameters()) {
+    if ((p.rule_kind && *p.rule_kind != rule.kind) ||
+        (p.negative_means_none && !rule.max_speed_deg_s)) {
+      continue;
+    }
+    const double v = p.get(rule);
+    check(p.in_valid_range(v), source, std::string(p.key),
+          p.expected() + ", got " + io::format_number(v));
   }
-  if (rule.max_speed_deg_s) {
-    check(finite_nonneg(*rule.max_speed_deg_s) && *rule.max_speed_deg_s <= 1e9, source,
-          "rule.max_speed_deg_s", "expected a speed in deg/s, at least 0, or null");
+  if (rule.kind == TrustRuleKind::smooth) {
+    check(rule.zero_deg > rule.full_deg, source, "rule.zero_deg",
+          "expected degrees in (full_deg, 180]");
   }
 }
 

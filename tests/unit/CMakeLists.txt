@@ -1,6 +1,7 @@
 add_executable(gaittrust_unit_tests
   test_conventions.cpp
   test_trust.cpp
+  test_parameter_registry.cpp
   test_io_errors.cpp
   test_roundtrip.cpp
   test_cli.cpp

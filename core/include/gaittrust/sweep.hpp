@@ -1,5 +1,5 @@
 #pragma once
-// Parameter grids over gait key paths, evaluated on all cores.
+// Parameter grids over gait key paths (gait_parameters()), evaluated on all cores.
 #include <atomic>
 #include <functional>
 #include <gaittrust/gait.hpp>
@@ -7,15 +7,6 @@
 #include <vector>
 
 namespace gaittrust {
-
-// Sets a numeric gait value by its gait-file key path ("lateral.amplitude_rad", "robot.joints",
-// "dorsal.spatial_freq_cycles", ...). Throws InputError (source = `source`) on an unknown key or a
-// non-integer value for an integer key; does not check ranges (validate() does).
-void set_gait_value(Gait& gait, const std::string& key_path, double value,
-                    const std::string& source);
-double get_gait_value(const Gait& gait, const std::string& key_path, const std::string& source);
-// Every key path that set_gait_value accepts.
-const std::vector<std::string>& gait_value_keys();
 
 struct SweepAxis {
   std::string key;
@@ -25,7 +16,8 @@ struct SweepAxis {
   double value(int i) const;
 };
 
-// Parses "KEY=START:STOP:COUNT"; throws InputError naming `source` (the option).
+// Parses "KEY=START:STOP:COUNT" (KEY a gait parameter's key); throws InputError naming `source`
+// (the option).
 SweepAxis parse_sweep_axis(const std::string& text, const std::string& source);
 
 struct SweepRow {
@@ -44,7 +36,7 @@ struct SweepOptions {
 };
 
 // Row-major over the axes, first axis slowest. Every combination is validated before any work
-// starts (InputError names the combination's key and value).
+// starts (InputError names the combination's key and value); a key given twice is an error.
 std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& axes,
                                 const SweepOptions& options);
 
