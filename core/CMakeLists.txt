@@ -37,8 +37,10 @@ add_library(gaittrust_core
   src/io/vertex_stamps.cpp
   src/io/point_cloud_file.cpp
   src/io/atomic_file.cpp
+  src/io/text_file.cpp
   src/io/number_format.cpp
   src/io/json_reader.cpp
+  src/io/nesting_limit.cpp
   src/io/gait_file.cpp
   src/io/trust_file.cpp
   src/io/curve_csv.cpp

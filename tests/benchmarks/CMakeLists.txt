@@ -1,6 +1,7 @@
 # Speed is measured here and reported in docs/performance.md, never asserted in a test.
 find_package(benchmark REQUIRED)
-add_executable(gaittrust_benchmarks bench_curve.cpp bench_replay.cpp)
+add_executable(gaittrust_benchmarks bench_curve.cpp bench_replay.cpp
+  bench_trust_table.cpp)
 target_link_libraries(gaittrust_benchmarks PRIVATE gaittrust::core benchmark::benchmark gaittrust_warnings)
 # The synthetic inputs of the whole-process replay measurements (replay_speed.sh).
 add_executable(gaittrust_make_bench_data make_bench_data.cpp)

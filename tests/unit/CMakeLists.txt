@@ -10,6 +10,9 @@ add_executable(gaittrust_unit_tests
   test_gating.cpp
   test_graph_gating.cpp
   test_motion_model.cpp
+  test_bounded_reads.cpp
+  test_scene_file.cpp
+  test_atomic_file.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_unit_tests PRIVATE

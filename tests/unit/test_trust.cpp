@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <gaittrust/error.hpp>
 #include <gaittrust/filter.hpp>
 #include <gaittrust/presets.hpp>
 #include <gaittrust/timing.hpp>
 #include <gaittrust/trust.hpp>
 #include <gaittrust/trust_lookup.hpp>
+#include <random>
 
 using namespace gaittrust;
 
@@ -240,3 +242,52 @@ TEST(Timing, DwellSlowsTheTrustedShare) {
   EXPECT_NEAR(plain.trusted_frames_per_s, 3.0, 1e-12);
   EXPECT_EQ(dwell_timing(t, 0.0, 4.0, 30.0).cycle_time_s, 0.0);
 }
+
+namespace {
+
+// evaluate() searches the intervals (n log m for n lookups); a plain scan is the reference.
+TEST(TrustTableEvaluate, BinarySearchEqualsAPlainScan) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::uniform_int_distribution<int> count(0, 12);
+    std::vector<double> cuts(2 * static_cast<std::size_t>(count(rng)));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double& c : cuts) {
+      c = u(rng);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    if (cuts.size() % 2 == 1) {
+      cuts.pop_back();
+    }
+    gaittrust::TrustTable t;
+    t.default_trust = trial % 3 == 0 ? 0.25 : 0.0;
+    const bool wrap = trial % 2 == 1 && cuts.size() >= 2;
+    // With wrap, pair cut k with k+1 starting at 1: the last interval runs from the last cut
+    // through 0 to the first.
+    const std::size_t first = wrap ? 1 : 0;
+    for (std::size_t k = first; k + 1 < cuts.size(); k += 2) {
+      t.intervals.push_back({cuts[k], cuts[k + 1], 0.5 + 0.5 * u(rng)});
+    }
+    if (wrap) {
+      t.intervals.push_back({cuts.back(), cuts.front(), 0.75});
+    }
+    ASSERT_NO_THROW(gaittrust::validate(t, "random")) << trial;
+    for (int i = 0; i < 500; ++i) {
+      const double phase = 3.0 * u(rng) - 1.0;
+      double expected = t.default_trust;
+      for (const auto& iv : t.intervals) {
+        if (iv.contains(phase)) {
+          expected = iv.trust;
+          break;
+        }
+      }
+      ASSERT_EQ(t.evaluate(phase), expected) << "trial " << trial << " phase " << phase;
+    }
+    for (const auto& iv : t.intervals) {  // the edges themselves: begin in, end out
+      EXPECT_EQ(t.evaluate(iv.begin), iv.trust);
+    }
+  }
+}
+
+}  // namespace

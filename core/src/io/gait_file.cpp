@@ -85,7 +85,7 @@ Gait parse_gait(std::string_view text, const std::string& source) {
 }
 
 Gait read_gait_file(const std::string& path) {
-  return parse_gait(read_text_file(path), path);
+  return parse_gait(read_text_file(path, kSmallDocumentMaxBytes), path);
 }
 
 std::string format_gait(const Gait& g) {

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/text_file.hpp>
 #include <vector>
+
+#include "nesting_limit.hpp"
 
 namespace gaittrust::io::detail {
 
@@ -90,6 +93,9 @@ std::string type_name(const nlohmann::json& value) {
 }
 
 nlohmann::json parse_json(std::string_view text, const std::string& source) {
+  text = checked_text(text, source);
+  // Bounded before parsing: nlohmann builds, copies and prints trees recursively.
+  check_nesting(text, source, kMaxNestingDepth);
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     throw InputError(source, "line 1", "expected a JSON document, got an empty file");
   }

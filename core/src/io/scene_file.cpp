@@ -13,6 +13,19 @@ namespace {
 
 using detail::ObjectReader;
 
+// A lab, not a planet: every coordinate and size within 100 m (the robot moves centimetres a
+// second, and the renderer's textures and the map error's distance queries scale with them), and
+// at most 10 000 pipes.
+constexpr double kMaxSceneExtentM = 100.0;
+constexpr std::size_t kMaxCylinders = 10000;
+
+double coordinate(ObjectReader& r, const std::string& key, double v) {
+  if (!(std::abs(v) <= kMaxSceneExtentM)) {
+    r.fail(key, "expected a coordinate within [-100, 100] m");
+  }
+  return v;
+}
+
 std::array<unsigned char, 3> color_of(ObjectReader& r, const std::string& key,
                                       std::array<unsigned char, 3> fallback) {
   if (!r.has(key)) {
@@ -43,13 +56,25 @@ std::pair<double, double> range_of(ObjectReader& r, const std::string& key,
       !std::isfinite(v[1].get<double>())) {
     r.fail(key, "expected [min, max] with min < max");
   }
+  if (std::abs(v[0].get<double>()) > kMaxSceneExtentM ||
+      std::abs(v[1].get<double>()) > kMaxSceneExtentM) {
+    r.fail(key, "expected [min, max] within [-100, 100] m");
+  }
   return {v[0].get<double>(), v[1].get<double>()};
 }
 
 double positive(ObjectReader& r, const std::string& key, double fallback) {
   const double v = r.number_or(key, fallback);
-  if (!(v > 0.0)) {
+  if (!(v > 0.0) || !std::isfinite(v)) {
     r.fail(key, "expected a positive number");
+  }
+  return v;
+}
+
+double size_m(ObjectReader& r, const std::string& key, double fallback) {
+  const double v = positive(r, key, fallback);
+  if (v > kMaxSceneExtentM) {
+    r.fail(key, "expected a size of at most 100 m");
   }
   return v;
 }
@@ -89,9 +114,9 @@ Scene parse_scene(std::string_view text, const std::string& source) {
   }
   if (root.has("wall")) {
     ObjectReader w = root.object("wall");
-    s.wall_x_m = w.number_or("x_m", s.wall_x_m);
+    s.wall_x_m = coordinate(w, "x_m", w.number_or("x_m", s.wall_x_m));
     std::tie(s.wall_y_min_m, s.wall_y_max_m) = range_of(w, "y_m", {s.wall_y_min_m, s.wall_y_max_m});
-    s.wall_height_m = positive(w, "height_m", s.wall_height_m);
+    s.wall_height_m = size_m(w, "height_m", s.wall_height_m);
     s.wall_texture = texture_of(w, s.wall_texture);
     w.finish(nullptr);
   }
@@ -100,13 +125,18 @@ Scene parse_scene(std::string_view text, const std::string& source) {
     if (!list.is_array()) {
       root.fail("cylinders", "expected an array of cylinders");
     }
+    if (list.size() > kMaxCylinders) {
+      root.fail("cylinders",
+                "expected at most 10000 cylinders, got " + std::to_string(list.size()));
+    }
+    s.cylinders.reserve(list.size());
     for (std::size_t i = 0; i < list.size(); ++i) {
       ObjectReader c(list[i], source, "cylinders[" + std::to_string(i) + "]");
       SceneCylinder cyl;
-      cyl.x_m = c.number("x_m");
-      cyl.y_m = c.number("y_m");
-      cyl.radius_m = positive(c, "radius_m", cyl.radius_m);
-      cyl.height_m = positive(c, "height_m", cyl.height_m);
+      cyl.x_m = coordinate(c, "x_m", c.number("x_m"));
+      cyl.y_m = coordinate(c, "y_m", c.number("y_m"));
+      cyl.radius_m = size_m(c, "radius_m", cyl.radius_m);
+      cyl.height_m = size_m(c, "height_m", cyl.height_m);
       cyl.color = color_of(c, "color", cyl.color);
       c.finish(nullptr);
       s.cylinders.push_back(cyl);
@@ -117,7 +147,7 @@ Scene parse_scene(std::string_view text, const std::string& source) {
 }
 
 Scene read_scene_file(const std::string& path) {
-  return parse_scene(read_text_file(path), path);
+  return parse_scene(read_text_file(path, kSmallDocumentMaxBytes), path);
 }
 
 std::string format_scene(const Scene& s) {

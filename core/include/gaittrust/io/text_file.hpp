@@ -1,0 +1,26 @@
+#pragma once
+// Reading a whole text file with a size limit fitting its format: a gait file is kilobytes, a
+// trajectory may be gigabytes, and `/dev/zero` or a runaway FIFO must end in a clear error rather
+// than in an exhausted memory. Text is text: a NUL byte is an error (naming its line), and a UTF-8
+// byte-order mark, which editors on some systems write, is dropped.
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace gaittrust::io {
+
+// Limits per kind of file (docs/cli.md states them).
+inline constexpr std::size_t kSmallDocumentMaxBytes = std::size_t{16}
+                                                      << 20;           // gait, session, scene
+inline constexpr std::size_t kTableMaxBytes = std::size_t{256} << 20;  // trust/timing tables
+inline constexpr std::size_t kDataMaxBytes = std::size_t{4} << 30;     // trajectories, graphs, logs
+
+// Reads a whole file (a regular file, a FIFO or a device); throws InputError naming the file if
+// it cannot be opened or read, is larger than max_bytes, or holds a NUL byte.
+std::string read_text_file(const std::string& path, std::size_t max_bytes = kDataMaxBytes);
+
+// The checks read_text_file makes, for text that arrives another way; returns the text without a
+// leading byte-order mark.
+std::string_view checked_text(std::string_view text, const std::string& source);
+
+}  // namespace gaittrust::io

@@ -1,0 +1,169 @@
+// Readers bounded against hostile text: nesting, size, NUL bytes, byte-order marks, FIFOs.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/text_file.hpp>
+#include <gaittrust/presets.hpp>
+#include <string>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+using gaittrust::InputError;
+
+std::string scratch_path(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("gaittrust_bounded_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string preset_text() {
+  return gaittrust::io::format_gait(*gaittrust::find_preset("sidewind"));
+}
+
+// The message of the InputError f throws, or "" if it throws none.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BoundedReads, DeeplyNestedUserKeyIsAnErrorNotACrash) {
+  std::string text = preset_text();
+  const std::string nested = std::string(100000, '[') + std::string(100000, ']');
+  text.insert(text.find('{') + 1, "\"x-deep\": " + nested + ",");
+  const std::string msg = error_of([&] { gaittrust::io::parse_gait(text, "deep.gait.json"); });
+  EXPECT_NE(msg.find("deep.gait.json"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("nested at most"), std::string::npos) << msg;
+}
+
+TEST(BoundedReads, ModerateNestingInAUserKeyStillReads) {
+  std::string text = preset_text();
+  text.insert(text.find('{') + 1, "\"x-notes\": [[[{\"a\": [1, 2]}]]],");
+  EXPECT_NO_THROW(gaittrust::io::parse_gait(text, "ok.gait.json"));
+}
+
+TEST(BoundedReads, BracketsInsideStringsDoNotCount) {
+  std::string text = preset_text();
+  text.insert(text.find('{') + 1, "\"x-text\": \"" + std::string(1000, '[') + "\\\"\",");
+  EXPECT_NO_THROW(gaittrust::io::parse_gait(text, "ok.gait.json"));
+}
+
+TEST(BoundedReads, DevZeroEndsAtOnceWithAClearError) {
+  const std::string msg = error_of([] { gaittrust::io::read_text_file("/dev/zero"); });
+  EXPECT_NE(msg.find("/dev/zero"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("NUL byte"), std::string::npos) << msg;
+}
+
+TEST(BoundedReads, GaitFileFromDevZeroIsAnInputError) {
+  const std::string msg = error_of([] { gaittrust::io::read_gait_file("/dev/zero"); });
+  EXPECT_NE(msg.find("NUL byte"), std::string::npos) << msg;
+}
+
+TEST(BoundedReads, TextAfterANulByteIsRejectedWithItsLine) {
+  const std::string path = scratch_path("nul.gait.json");
+  write(path, preset_text() + std::string("\0garbage", 8));
+  const std::string msg = error_of([&] { gaittrust::io::read_gait_file(path); });
+  EXPECT_NE(msg.find("NUL byte"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line "), std::string::npos) << msg;
+  // The same text handed over directly is rejected too.
+  const std::string direct = error_of(
+      [&] { gaittrust::io::parse_gait(preset_text() + std::string("\0x", 2), "direct.json"); });
+  EXPECT_NE(direct.find("NUL byte"), std::string::npos) << direct;
+}
+
+TEST(BoundedReads, FileLargerThanItsFormatsLimitIsRejected) {
+  const std::string path = scratch_path("large.txt");
+  write(path, std::string(5000, 'a'));
+  const std::string msg = error_of([&] { gaittrust::io::read_text_file(path, 4096); });
+  EXPECT_NE(msg.find("at most"), std::string::npos) << msg;
+  EXPECT_EQ(gaittrust::io::read_text_file(path, 5000).size(), 5000u);
+}
+
+TEST(BoundedReads, FifoWithAWriterStillReads) {
+  const std::string path = scratch_path("pipe");
+  ::unlink(path.c_str());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  const std::string text = preset_text();
+  std::thread writer([&] { write(path, text); });
+  const auto gait = gaittrust::io::read_gait_file(path);
+  writer.join();
+  EXPECT_EQ(gaittrust::io::format_gait(gait), text);
+}
+
+TEST(BoundedReads, FifoBeyondTheLimitIsRejected) {
+  const std::string path = scratch_path("bigpipe");
+  ::unlink(path.c_str());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  // The reader stops early; without this the writer's broken pipe would end the whole test.
+  const auto previous = std::signal(SIGPIPE, SIG_IGN);
+  std::thread writer([&] {
+    std::ofstream out(path, std::ios::binary);
+    const std::string block(1 << 16, ' ');
+    for (int i = 0; i < 8 && out; ++i) {
+      out << block;
+    }
+  });
+  const std::string msg = error_of([&] { gaittrust::io::read_text_file(path, 1 << 17); });
+  writer.join();
+  std::signal(SIGPIPE, previous);
+  EXPECT_NE(msg.find("at most"), std::string::npos) << msg;
+}
+
+TEST(BoundedReads, ByteOrderMarkIsAccepted) {
+  const std::string path = scratch_path("bom.gait.json");
+  write(path, "\xEF\xBB\xBF" + preset_text());
+  EXPECT_EQ(gaittrust::io::format_gait(gaittrust::io::read_gait_file(path)), preset_text());
+  EXPECT_EQ(gaittrust::io::format_gait(
+                gaittrust::io::parse_gait("\xEF\xBB\xBF" + preset_text(), "bom.json")),
+            preset_text());
+}
+
+TEST(BoundedReads, DirectoryIsAnInputError) {
+  const std::string msg =
+      error_of([] { gaittrust::io::read_text_file(fs::temp_directory_path().string()); });
+  EXPECT_NE(msg.find("directory"), std::string::npos) << msg;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ErrorMessages, HugeQuotedTokenIsCutAndItsLengthSaid) {
+  const std::string token(100 << 20, '7');
+  const gaittrust::InputError e("f.txt", "line 3", "expected a finite number, got '" + token + "'");
+  const std::string msg = e.what();
+  EXPECT_LT(msg.size(), 400u);
+  EXPECT_NE(msg.find(std::to_string(token.size()) + " bytes"), std::string::npos) << msg;
+  EXPECT_EQ(msg.rfind("f.txt: line 3: expected a finite number, got '7777", 0), 0u) << msg;
+}
+
+TEST(ErrorMessages, ShortTokensAreQuotedWhole) {
+  const gaittrust::InputError e("f.txt", "line 3", "expected a number, got 'abc'");
+  EXPECT_STREQ(e.what(), "f.txt: line 3: expected a number, got 'abc'");
+}
+
+TEST(ErrorMessages, ControlBytesAreEscapedSoTheLineIsWhole) {
+  const gaittrust::InputError e("f.txt", "", std::string("got 'a\0b\nc'", 11) + " here");
+  const std::string msg = e.what();
+  EXPECT_EQ(msg, "f.txt: got 'a\\x00b\\x0ac' here");
+  EXPECT_EQ(msg.find('\0'), std::string::npos);
+}
+
+}  // namespace
