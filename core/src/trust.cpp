@@ -10,8 +10,7 @@ namespace gaittrust {
 
 namespace {
 
-void check(bool ok, const std::string &source, const std::string &key,
-           const std::string &what) {
+void check(bool ok, const std::string& source, const std::string& key, const std::string& what) {
   if (!ok) {
     throw InputError(source, "key " + key, what);
   }
@@ -19,8 +18,7 @@ void check(bool ok, const std::string &source, const std::string &key,
 
 // Samples whose angular speed is within the limit (all of them without a
 // limit).
-std::vector<bool> speed_mask(const DeviationCurve &curve,
-                             std::optional<double> max_speed_deg_s) {
+std::vector<bool> speed_mask(const DeviationCurve& curve, std::optional<double> max_speed_deg_s) {
   std::vector<bool> mask(static_cast<std::size_t>(curve.samples), true);
   if (!max_speed_deg_s) {
     return mask;
@@ -31,12 +29,12 @@ std::vector<bool> speed_mask(const DeviationCurve &curve,
   return mask;
 }
 
-} // namespace
+}  // namespace
 
-void validate(const TrustRule &rule, const std::string &source) {
+void validate(const TrustRule& rule, const std::string& source) {
   // The ranges are the parameter registry's; a kind's own values count only for
   // that kind.
-  for (const ParameterDef &p : rule_parameters()) {
+  for (const ParameterDef& p : rule_parameters()) {
     if ((p.rule_kind && *p.rule_kind != rule.kind) ||
         (p.negative_means_none && !rule.max_speed_deg_s)) {
       continue;
@@ -67,9 +65,9 @@ double TrustTable::evaluate(double phase) const {
   // if it wraps through 0. A binary search keeps gating n poses by m intervals
   // at n log m.
   const double p = wrap_phase(phase);
-  const auto after = std::upper_bound(
-      intervals.begin(), intervals.end(), p,
-      [](double v, const TrustInterval &iv) { return v < iv.begin; });
+  const auto after =
+      std::upper_bound(intervals.begin(), intervals.end(), p,
+                       [](double v, const TrustInterval& iv) { return v < iv.begin; });
   if (after != intervals.begin() && std::prev(after)->contains(p)) {
     return std::prev(after)->trust;
   }
@@ -98,7 +96,7 @@ double TrustTable::trusted_fraction() const {
     return covered / static_cast<double>(s);
   }
   double inside = 0.0, positive = 0.0;
-  for (const auto &iv : intervals) {
+  for (const auto& iv : intervals) {
     inside += iv.width();
     if (iv.trust > 0.0) {
       positive += iv.width();
@@ -107,52 +105,44 @@ double TrustTable::trusted_fraction() const {
   return default_trust > 0.0 ? positive + (1.0 - inside) : positive;
 }
 
-void validate(const TrustTable &t, const std::string &source) {
-  check(std::isfinite(t.default_trust) && t.default_trust >= 0.0 &&
-            t.default_trust <= 1.0,
-        source, "default", "expected a trust value in [0, 1]");
+void validate(const TrustTable& t, const std::string& source) {
+  check(std::isfinite(t.default_trust) && t.default_trust >= 0.0 && t.default_trust <= 1.0, source,
+        "default", "expected a trust value in [0, 1]");
   if (t.rule) {
     validate(*t.rule, source);
   }
   if (t.kind == TrustKind::sampled) {
-    check(t.samples.size() >= 2, source, "samples",
-          "expected at least 2 samples");
+    check(t.samples.size() >= 2, source, "samples", "expected at least 2 samples");
     for (std::size_t i = 0; i < t.samples.size(); ++i) {
-      check(std::isfinite(t.samples[i]) && t.samples[i] >= 0.0 &&
-                t.samples[i] <= 1.0,
-            source, "samples[" + std::to_string(i) + "]",
-            "expected a trust value in [0, 1]");
+      check(std::isfinite(t.samples[i]) && t.samples[i] >= 0.0 && t.samples[i] <= 1.0, source,
+            "samples[" + std::to_string(i) + "]", "expected a trust value in [0, 1]");
     }
     return;
   }
   for (std::size_t i = 0; i < t.intervals.size(); ++i) {
-    const auto &iv = t.intervals[i];
+    const auto& iv = t.intervals[i];
     const std::string key = "intervals[" + std::to_string(i) + "]";
     const bool full = iv.begin == 0.0 && iv.end == 1.0;
-    check(std::isfinite(iv.begin) && iv.begin >= 0.0 && iv.begin < 1.0, source,
-          key + ".begin", "expected a phase in [0, 1)");
-    check(std::isfinite(iv.end) && iv.end >= 0.0 && (iv.end < 1.0 || full),
-          source, key + ".end",
+    check(std::isfinite(iv.begin) && iv.begin >= 0.0 && iv.begin < 1.0, source, key + ".begin",
+          "expected a phase in [0, 1)");
+    check(std::isfinite(iv.end) && iv.end >= 0.0 && (iv.end < 1.0 || full), source, key + ".end",
           "expected a phase in [0, 1) (or 1 with begin 0 for the whole cycle)");
-    check(iv.begin != iv.end, source, key,
-          "expected begin != end (an empty interval)");
-    check(std::isfinite(iv.trust) && iv.trust >= 0.0 && iv.trust <= 1.0, source,
-          key + ".trust", "expected a trust value in [0, 1]");
+    check(iv.begin != iv.end, source, key, "expected begin != end (an empty interval)");
+    check(std::isfinite(iv.trust) && iv.trust >= 0.0 && iv.trust <= 1.0, source, key + ".trust",
+          "expected a trust value in [0, 1]");
     if (full) {
-      check(t.intervals.size() == 1, source, key,
-            "expected [0, 1) to be the only interval");
+      check(t.intervals.size() == 1, source, key, "expected [0, 1) to be the only interval");
     }
     if (i > 0) {
-      const auto &prev = t.intervals[i - 1];
-      check(iv.begin > prev.begin, source, key + ".begin",
-            "expected intervals sorted by begin");
+      const auto& prev = t.intervals[i - 1];
+      check(iv.begin > prev.begin, source, key + ".begin", "expected intervals sorted by begin");
       check(prev.begin < prev.end && iv.begin >= prev.end, source, key,
             "expected intervals not to overlap the one before");
     }
   }
   // Only the last interval may wrap, and it must end before the first begins.
   if (t.intervals.size() > 1) {
-    const auto &last = t.intervals.back();
+    const auto& last = t.intervals.back();
     if (last.begin > last.end) {
       check(last.end <= t.intervals.front().begin, source,
             "intervals[" + std::to_string(t.intervals.size() - 1) + "]",
@@ -161,8 +151,7 @@ void validate(const TrustTable &t, const std::string &source) {
   }
 }
 
-std::vector<bool> threshold_mask(const DeviationCurve &curve,
-                                 double threshold_deg,
+std::vector<bool> threshold_mask(const DeviationCurve& curve, double threshold_deg,
                                  std::optional<double> max_speed_deg_s) {
   std::vector<bool> mask = speed_mask(curve, max_speed_deg_s);
   for (int i = 0; i < curve.samples; ++i) {
@@ -171,50 +160,47 @@ std::vector<bool> threshold_mask(const DeviationCurve &curve,
   return mask;
 }
 
-TrustTable make_trust_table(const DeviationCurve &curve, const TrustRule &rule,
-                            const std::string &gait_name) {
+TrustTable make_trust_table(const DeviationCurve& curve, const TrustRule& rule,
+                            const std::string& gait_name) {
   TrustTable table;
   table.gait = gait_name;
   table.rule = rule;
   switch (rule.kind) {
-  case TrustRuleKind::threshold:
-    table.intervals = runs_to_intervals(
-        threshold_mask(curve, rule.threshold_deg, rule.max_speed_deg_s));
-    break;
-  case TrustRuleKind::window: {
-    std::vector<TrustInterval> windows;
-    const auto minima = local_minima(curve);
-    if (minima.empty() || rule.window >= 1.0) {
-      // A flat curve has no minima: every phase is as good as any other.
-      windows.push_back(TrustInterval{0.0, 1.0, 1.0});
-    }
-    for (const auto &m : minima) {
-      if (rule.window >= 1.0) {
-        break;
+    case TrustRuleKind::threshold:
+      table.intervals =
+          runs_to_intervals(threshold_mask(curve, rule.threshold_deg, rule.max_speed_deg_s));
+      break;
+    case TrustRuleKind::window: {
+      std::vector<TrustInterval> windows;
+      const auto minima = local_minima(curve);
+      if (minima.empty() || rule.window >= 1.0) {
+        // A flat curve has no minima: every phase is as good as any other.
+        windows.push_back(TrustInterval{0.0, 1.0, 1.0});
       }
-      windows.push_back(TrustInterval{wrap_phase(m.phase - 0.5 * rule.window),
-                                      wrap_phase(m.phase + 0.5 * rule.window),
-                                      1.0});
+      for (const auto& m : minima) {
+        if (rule.window >= 1.0) {
+          break;
+        }
+        windows.push_back(TrustInterval{wrap_phase(m.phase - 0.5 * rule.window),
+                                        wrap_phase(m.phase + 0.5 * rule.window), 1.0});
+      }
+      table.intervals = unite_intervals(windows);
+      if (rule.max_speed_deg_s) {
+        table.intervals = intersect_intervals(
+            table.intervals, runs_to_intervals(speed_mask(curve, rule.max_speed_deg_s)));
+      }
+      break;
     }
-    table.intervals = unite_intervals(windows);
-    if (rule.max_speed_deg_s) {
-      table.intervals = intersect_intervals(
-          table.intervals,
-          runs_to_intervals(speed_mask(curve, rule.max_speed_deg_s)));
+    case TrustRuleKind::smooth: {
+      table.kind = TrustKind::sampled;
+      const auto fast = speed_mask(curve, rule.max_speed_deg_s);
+      table.samples.resize(static_cast<std::size_t>(curve.samples));
+      for (int i = 0; i < curve.samples; ++i) {
+        const double g = (rule.zero_deg - curve.deviation_deg[i]) / (rule.zero_deg - rule.full_deg);
+        table.samples[i] = fast[i] ? std::clamp(g, 0.0, 1.0) : 0.0;
+      }
+      break;
     }
-    break;
-  }
-  case TrustRuleKind::smooth: {
-    table.kind = TrustKind::sampled;
-    const auto fast = speed_mask(curve, rule.max_speed_deg_s);
-    table.samples.resize(static_cast<std::size_t>(curve.samples));
-    for (int i = 0; i < curve.samples; ++i) {
-      const double g = (rule.zero_deg - curve.deviation_deg[i]) /
-                       (rule.zero_deg - rule.full_deg);
-      table.samples[i] = fast[i] ? std::clamp(g, 0.0, 1.0) : 0.0;
-    }
-    break;
-  }
   }
   return table;
 }
