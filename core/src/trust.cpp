@@ -204,3 +204,5 @@ TrustTable make_trust_table(const DeviationCurve& curve, const TrustRule& rule,
   }
   return table;
 }
+
+}  // namespace gaittrust
