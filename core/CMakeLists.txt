@@ -39,6 +39,7 @@ add_library(gaittrust_core
   src/io/atomic_file.cpp
   src/io/text_file.cpp
   src/io/number_format.cpp
+  src/io/tokens.cpp
   src/io/json_reader.cpp
   src/io/nesting_limit.cpp
   src/io/gait_file.cpp

@@ -10,11 +10,14 @@ add_executable(gaittrust_unit_tests
   test_gating.cpp
   test_graph_gating.cpp
   test_motion_model.cpp
+  test_tokens.cpp
   test_bounded_reads.cpp
   test_scene_file.cpp
   test_atomic_file.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
+# The tokenizer test reads core's private io/tokens.hpp.
+target_include_directories(gaittrust_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(gaittrust_unit_tests PRIVATE
   GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GAITTRUST_CLI="$<TARGET_FILE:gaittrust>")
