@@ -1,4 +1,3 @@
-#include <charconv>
 #include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
@@ -7,29 +6,11 @@
 #include <set>
 
 #include "io/text_lines.hpp"
+#include "io/tokens.hpp"
 
 namespace gaittrust::io {
 
 namespace {
-
-std::vector<std::string_view> tokens_of(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) {
-      ++i;
-    }
-    std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') {
-      ++j;
-    }
-    if (j > i) {
-      out.push_back(line.substr(i, j - i));
-    }
-    i = j;
-  }
-  return out;
-}
 
 struct LineReader {
   const std::string& source;
@@ -39,16 +20,14 @@ struct LineReader {
   }
   double number(std::string_view t) const {
     double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) {
+    if (!detail::parse_finite(t, v)) {
       fail("expected a finite number, got '" + std::string(t) + "'");
     }
     return v;
   }
   long long id(std::string_view t) const {
     long long v = 0;
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (ec != std::errc() || ptr != t.data() + t.size() || v < 0) {
+    if (!detail::parse_integer(t, v) || v < 0) {
       fail("expected a vertex id (a whole number >= 0), got '" + std::string(t) + "'");
     }
     return v;
@@ -79,7 +58,7 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
   detail::TextLines lines(text);
   std::string_view line;
   while (lines.next(line, line_no)) {
-    const auto t = tokens_of(line);
+    const auto t = detail::split_fields(line, detail::Separators::white_space);
     if (t.empty()) {
       continue;
     }
@@ -211,6 +190,20 @@ std::string format_g2o(const PoseGraph& g) {
     out += '\n';
   }
   return out;
+}
+
+bool looks_like_g2o(std::string_view text) {
+  detail::TextLines lines(text);
+  std::string_view line;
+  std::size_t n = 0;
+  while (lines.next(line, n)) {
+    const auto f = detail::split_fields(line);
+    if (f.empty() || f[0][0] == '#') {
+      continue;
+    }
+    return f[0].rfind("VERTEX", 0) == 0 || f[0].rfind("EDGE", 0) == 0 || f[0] == "FIX";
+  }
+  return false;
 }
 
 }  // namespace gaittrust::io

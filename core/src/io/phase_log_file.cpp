@@ -1,11 +1,10 @@
-#include <charconv>
-#include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/trust.hpp>
 
 #include "io/text_lines.hpp"
+#include "io/tokens.hpp"
 
 namespace gaittrust::io {
 
@@ -33,12 +32,8 @@ PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
     }
     const auto comma = line.find(',');
     double t = 0, p = 0;
-    auto num = [&](std::string_view s, double& v) {
-      const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
-    };
-    if (comma == std::string_view::npos || !num(line.substr(0, comma), t) ||
-        !num(line.substr(comma + 1), p)) {
+    if (comma == std::string_view::npos || !detail::parse_finite(line.substr(0, comma), t) ||
+        !detail::parse_finite(line.substr(comma + 1), p)) {
       throw InputError(source, where, "expected 'timestamp_s,phase' with two finite numbers");
     }
     if (p < 0.0 || p >= 1.0) {

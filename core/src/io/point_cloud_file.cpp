@@ -1,11 +1,9 @@
-#include <charconv>
-#include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/point_cloud_file.hpp>
-#include <sstream>
 
 #include "io/text_lines.hpp"
+#include "io/tokens.hpp"
 
 namespace gaittrust::io {
 
@@ -23,34 +21,24 @@ ColoredPoints parse_ply_ascii(std::string_view text, const std::string& source) 
   std::vector<std::string> properties;
   bool header_done = false;
   while (lines.next(line, n)) {
-    std::string l(line);
-    while (!l.empty() && (l.back() == '\r' || l.back() == ' ')) {
-      l.pop_back();
-    }
-    std::istringstream in(l);
-    std::string word;
-    in >> word;
+    const auto f = detail::split_fields(line, detail::Separators::white_space);
+    const std::string_view word = f.empty() ? std::string_view() : f[0];
+    auto field = [&f](std::size_t i) { return i < f.size() ? f[i] : std::string_view(); };
     if (word == "format") {
-      std::string kind;
-      in >> kind;
-      if (kind != "ascii") {
+      if (field(1) != "ascii") {
         fail("expected 'format ascii 1.0' (binary PLY is not read)");
       }
     } else if (word == "element") {
-      std::string what;
-      in >> what >> count;
-      if (what != "vertex" || count < 0) {
+      if (field(1) != "vertex" || !detail::parse_integer(field(2), count) || count < 0) {
         fail("expected 'element vertex N'");
       }
     } else if (word == "property") {
-      std::string type, name;
-      in >> type >> name;
-      properties.push_back(name);
+      properties.emplace_back(field(2));
     } else if (word == "end_header") {
       header_done = true;
       break;
     } else if (word != "comment" && !word.empty()) {
-      fail("expected a PLY header line, got '" + word + "'");
+      fail("expected a PLY header line, got '" + std::string(word) + "'");
     }
   }
   if (!header_done || count < 0) {
@@ -60,23 +48,20 @@ ColoredPoints parse_ply_ascii(std::string_view text, const std::string& source) 
     fail("expected the properties x y z red green blue");
   }
   ColoredPoints out;
+  std::vector<std::string_view> fields;
   out.positions.reserve(static_cast<std::size_t>(count));
   out.colors.reserve(static_cast<std::size_t>(count));
   for (long long i = 0; i < count; ++i) {
     if (!lines.next(line, n)) {
       fail("expected " + std::to_string(count) + " points");
     }
-    double v[6];
-    std::size_t pos = 0;
-    for (double& x : v) {
-      while (pos < line.size() && (line[pos] == ' ' || line[pos] == '\t')) {
-        ++pos;
-      }
-      const auto [ptr, ec] = std::from_chars(line.data() + pos, line.data() + line.size(), x);
-      if (ec != std::errc() || !std::isfinite(x)) {
+    // Fields after the sixth are ignored, as they always were.
+    detail::split_fields(line, fields, detail::Separators::white_space);
+    double v[6] = {};
+    for (std::size_t k = 0; k < 6; ++k) {
+      if (k >= fields.size() || !detail::parse_finite(fields[k], v[k])) {
         fail("expected x y z r g b numbers");
       }
-      pos = static_cast<std::size_t>(ptr - line.data());
     }
     for (int c = 3; c < 6; ++c) {
       if (v[c] < 0 || v[c] > 255) {

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
@@ -7,6 +6,7 @@
 #include <gaittrust/io/trajectory_file.hpp>
 
 #include "io/text_lines.hpp"
+#include "io/tokens.hpp"
 
 namespace gaittrust::io {
 
@@ -14,31 +14,16 @@ namespace {
 
 // Splits a line into numbers; throws naming the line on anything that is not a finite number.
 void numbers_of(std::string_view line, const std::string& source, std::size_t line_no,
-                std::vector<double>& out) {
+                std::vector<std::string_view>& fields, std::vector<double>& out) {
+  detail::split_fields(line, fields);
   out.clear();
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() &&
-           (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ',')) {
-      ++i;
-    }
-    if (i >= line.size()) {
-      break;
-    }
-    std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' &&
-           line[j] != ',') {
-      ++j;
-    }
+  for (const auto f : fields) {
     double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(line.data() + i, line.data() + j, v);
-    if (ec != std::errc() || ptr != line.data() + j || !std::isfinite(v)) {
-      throw InputError(
-          source, "line " + std::to_string(line_no),
-          "expected a finite number, got '" + std::string(line.substr(i, j - i)) + "'");
+    if (!detail::parse_finite(f, v)) {
+      throw InputError(source, "line " + std::to_string(line_no),
+                       "expected a finite number, got '" + std::string(f) + "'");
     }
     out.push_back(v);
-    i = j;
   }
 }
 
@@ -51,13 +36,14 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
   traj.poses.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   detail::TextLines lines(text);
   std::string_view line;
+  std::vector<std::string_view> fields;
   std::vector<double> v;
   while (lines.next(line, line_no)) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || line[first] == '#') {
       continue;
     }
-    numbers_of(line, source, line_no, v);
+    numbers_of(line, source, line_no, fields, v);
     if (width == 0) {
       if (v.size() != 8 && v.size() != 12) {
         throw InputError(source, "line " + std::to_string(line_no),

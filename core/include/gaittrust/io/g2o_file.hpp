@@ -12,4 +12,7 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source);
 PoseGraph read_g2o_file(const std::string& path);
 std::string format_g2o(const PoseGraph& graph);
 
+// Whether a text is a g2o graph (its first tag is VERTEX*, EDGE* or FIX) rather than a trajectory.
+bool looks_like_g2o(std::string_view text);
+
 }  // namespace gaittrust::io

@@ -17,7 +17,4 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
 VertexStamps read_vertex_stamps(const std::string& path,
                                 const std::vector<long long>& ids_in_order);
 
-// Whether a text is a g2o graph (its first tag is VERTEX*, EDGE* or FIX) rather than a trajectory.
-bool looks_like_g2o(std::string_view text);
-
 }  // namespace gaittrust::io
