@@ -4,6 +4,7 @@
 
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/point_cloud_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <string>
 
@@ -313,4 +314,29 @@ TEST(TrustErrors, ValidUtf8NamesAreKept) {
   const auto t =
       io::parse_trust(replace(kGoodCsv, "gait=sidewind", "gait=s\xc3\xa9rpent"), "u.csv");
   EXPECT_EQ(t.gait, "s\xc3\xa9rpent");
+}
+
+// The vertex count and the point numbers are whole tokens: a count that is not a number was
+// once read as 0 points, and "1-2" as the two numbers 1 and -2.
+TEST(PointCloudErrors, CountsAndNumbersAreWholeTokens) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex ";
+  const std::string props =
+      "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+      "property uchar green\nproperty uchar blue\nend_header\n";
+  EXPECT_EQ(io::parse_ply_ascii(head + "1" + props + "1 -2 3 4 5 6\n", "ok.ply").positions.size(),
+            1u);
+  for (const std::string count : {"abc", "1x", "1.0", "+1", ""}) {
+    EXPECT_NE(message_of([&] {
+                io::parse_ply_ascii(head + count + props, "c.ply");
+              }).find("c.ply: line 3"),
+              std::string::npos)
+        << "count '" << count << "'";
+  }
+  for (const std::string row : {"1-2 3 4 5 6", "1,2,3,4,5,6", "1 2 3 4 5", "1 2 3 4 5 x"}) {
+    EXPECT_NE(message_of([&] {
+                io::parse_ply_ascii(head + "1" + props + row + "\n", "p.ply");
+              }).find("p.ply: line 11: expected x y z r g b numbers"),
+              std::string::npos)
+        << "row '" << row << "'";
+  }
 }
