@@ -20,6 +20,7 @@ add_library(gaittrust_core
   src/parameter_registry.cpp
   src/sweep.cpp
   src/timing.cpp
+  src/slam/trajectory.cpp
   src/slam/metrics.cpp
   src/io/trajectory_file.cpp
   src/slam/pose_graph.cpp

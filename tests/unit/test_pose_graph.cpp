@@ -8,6 +8,7 @@
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
+#include <gaittrust/slam/vertex_trajectory.hpp>
 #include <sstream>
 
 using namespace gaittrust;
@@ -172,4 +173,28 @@ TEST(VertexStamps, BadInputNamesFileAndLine) {
     EXPECT_EQ(msg.rfind("bad.stamps: " + where, 0), 0u) << text << " -> " << msg;
     EXPECT_NE(msg.find("expected"), std::string::npos) << msg;
   }
+}
+
+TEST(StampedPose, FromAnIsometryAndBack) {
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  x.translation() = Eigen::Vector3d(1.5, -2.0, 0.25);
+  const StampedPose p = stamped_pose(3.25, x);
+  EXPECT_EQ(p.timestamp_s, 3.25);
+  EXPECT_EQ(p.position, x.translation());
+  EXPECT_NEAR(p.orientation.norm(), 1.0, 1e-15);
+  EXPECT_TRUE(p.isometry().isApprox(x, 1e-14));
+}
+
+TEST(VertexTrajectory, VerticesInTimeOrderAtTheirPoses) {
+  const PoseGraph g = io::parse_g2o(
+      "VERTEX_SE3:QUAT 0 1 2 3 0 0 0 1\nVERTEX_SE3:QUAT 1 4 5 6 0 0 0.6 0.8\n", "two.g2o");
+  const Trajectory t = vertex_trajectory(g, {{0, 2.0}, {1, 1.0}});
+  ASSERT_EQ(t.poses.size(), 2u);
+  EXPECT_EQ(t.poses[0].timestamp_s, 1.0);
+  EXPECT_EQ(t.poses[0].position, Eigen::Vector3d(4, 5, 6));
+  EXPECT_NEAR(t.poses[0].orientation.angularDistance(Eigen::Quaterniond(0.8, 0, 0, 0.6)), 0.0,
+              1e-12);
+  EXPECT_EQ(t.poses[1].timestamp_s, 2.0);
+  EXPECT_EQ(t.poses[1].position, Eigen::Vector3d(1, 2, 3));
 }

@@ -8,13 +8,6 @@
 
 namespace gaittrust {
 
-Eigen::Isometry3d StampedPose::isometry() const {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = orientation.toRotationMatrix();
-  t.translation() = position;
-  return t;
-}
-
 std::vector<std::pair<std::size_t, std::size_t>> associate(const Trajectory& est,
                                                            const Trajectory& gt, double max_dt_s) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;

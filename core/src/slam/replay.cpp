@@ -23,13 +23,8 @@ ReplaySide side_of(const PoseGraph& g, const io::VertexStamps& stamps) {
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   std::map<long long, std::size_t> index_of;
   for (const auto& [t, i] : order) {
-    StampedPose p;
-    p.timestamp_s = t;
-    const Eigen::Isometry3d x = pose_of(g.vertices[i].estimate, g.dimension);
-    p.position = x.translation();
-    p.orientation = Eigen::Quaterniond(x.linear()).normalized();
     index_of[g.vertices[i].id] = s.poses.poses.size();
-    s.poses.poses.push_back(p);
+    s.poses.poses.push_back(stamped_pose(t, pose_of(g.vertices[i].estimate, g.dimension)));
     s.ids.push_back(g.vertices[i].id);
   }
   // Sequential here means between poses next to each other in time, so that a bridge over

@@ -8,12 +8,8 @@ Trajectory vertex_trajectory(const PoseGraph& g, const VertexStamps& stamps) {
   Trajectory t;
   t.poses.reserve(g.vertices.size());
   for (const auto& v : g.vertices) {
-    StampedPose p;
-    p.timestamp_s = stamps.empty() ? static_cast<double>(v.id) : stamps.at(v.id);
-    const Eigen::Isometry3d x = pose_of(v.estimate, g.dimension);
-    p.position = x.translation();
-    p.orientation = Eigen::Quaterniond(x.linear()).normalized();
-    t.poses.push_back(p);
+    const double t_s = stamps.empty() ? static_cast<double>(v.id) : stamps.at(v.id);
+    t.poses.push_back(stamped_pose(t_s, pose_of(v.estimate, g.dimension)));
   }
   std::stable_sort(t.poses.begin(), t.poses.end(), [](const StampedPose& a, const StampedPose& b) {
     return a.timestamp_s < b.timestamp_s;

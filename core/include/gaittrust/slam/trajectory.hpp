@@ -13,6 +13,9 @@ struct StampedPose {
   Eigen::Isometry3d isometry() const;
 };
 
+// The stamped pose of a rigid transform (its rotation re-normalised as a unit quaternion).
+StampedPose stamped_pose(double timestamp_s, const Eigen::Isometry3d& pose);
+
 struct Trajectory {
   std::vector<StampedPose> poses;
   bool stamped = true;                // false: KITTI, associated by index
