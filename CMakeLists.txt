@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because Debian's VTK config needs it (MPI::MPI_C), see ../shared/notes/gui-stack.md.
+# C is enabled because Debian's VTK config needs it (its MPI::MPI_C target).
 project(gaittrust VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -22,7 +22,7 @@ target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render nlohmann_json::nlohmann_json gaittrust_warnings)
 install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The workbench GUI (issue 3).
+# The workbench GUI.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 find_package(OpenGL REQUIRED)

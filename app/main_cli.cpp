@@ -1,4 +1,4 @@
-// gaittrust: the command line (../shared/spec/cli.md). Exit 0 on success, 2 on bad usage or
+// gaittrust: the command line (docs/cli.md). Exit 0 on success, 2 on bad usage or
 // input (one line on stderr), 1 on an internal failure.
 #include <unistd.h>
 

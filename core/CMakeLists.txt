@@ -60,7 +60,7 @@ target_link_libraries(gaittrust_core
 target_compile_features(gaittrust_core PUBLIC cxx_std_20)
 
 # The curve kernel alone gets fast-math: GCC calls libmvec's vector sin/cos only under
-# __FAST_MATH__ (../shared/notes/performance.md). Readers that validate input never see it.
+# __FAST_MATH__ (docs/performance.md). Readers that validate input never see it.
 set_source_files_properties(src/curve_kernel.cpp PROPERTIES
   COMPILE_OPTIONS "-O3;-ffast-math;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 
@@ -69,7 +69,7 @@ install(TARGETS gaittrust_core EXPORT gaittrustTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/gaittrust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-# RGB-D visual odometry for the simulated Kinect experiment (issue 5): a library of its own, so
+# RGB-D visual odometry for the simulated Kinect experiment: a library of its own, so
 # gaittrust::core users need no OpenCV.
 find_package(OpenCV REQUIRED COMPONENTS core features2d calib3d)
 add_library(gaittrust_vision STATIC src/vision/visual_odometry.cpp)

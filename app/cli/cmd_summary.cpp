@@ -1,5 +1,5 @@
-// `summary [--gait F | --preset NAME] [--window W]`: what the README's run command shows until the
-// workbench lands: the gait's deviation summary, a text plot and its trust table.
+// `summary [--gait F | --preset NAME] [--window W]`: the gait's deviation summary, a text plot and
+// its trust table in the terminal, for a look at a gait without opening the workbench.
 #include <cstdio>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The vectorised numpy implementation of the deviation curve that issue 2 compares against.
+"""A vectorised numpy implementation of the deviation curve, the speed baseline for the C++ kernel.
 
-Written from ../shared/spec/conventions.md (vectorised over samples, one joint at a time), used
+Written from docs/conventions.md (vectorised over samples, one joint at a time), used
 only to measure the speed ratio reported in docs/performance.md; it is not part of the tests.
 Run: python3 tests/benchmarks/numpy_reference_curve.py [--gaits N]   (needs python3-numpy)
 """

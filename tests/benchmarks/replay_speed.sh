@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 4's speed measurements, whole process, on synthetic data of the named sizes (written by
+# Replay speed measurements, whole process, on synthetic data of the named sizes (written by
 # gaittrust_make_bench_data): `ate` with a 21k-pose ground truth and a 3k-pose estimate, loading
 # a cubicle-sized g2o graph (`graph info`), gating it (`replay`), and the replay panel's frame time
 # with 20k poses under Xvfb. Needs hyperfine and xvfb (Debian packages); run from the repository

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 2's speed comparison, whole process: `gaittrust sweep` over 2000 gaits x 1000 samples
+# The sweep's speed against numpy, whole process: `gaittrust sweep` over 2000 gaits x 1000 samples
 # against the vectorised numpy implementation (numpy_reference_curve.py), per gait.
 # Needs hyperfine and python3-numpy (Debian packages); run from the repository root after a build.
 set -euo pipefail

@@ -1,4 +1,4 @@
-// The simulated Kinect experiment as a user runs it (issue 5): short runs of `gaittrust simulate`
+// The simulated Kinect experiment as a user runs it: short runs of `gaittrust simulate`
 // under Xvfb, checked against `gaittrust ate` and `rpe` on the files it wrote.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -96,7 +96,8 @@ TEST(Cli, PresetWritesTheGaitFile) {
 }
 
 TEST(Cli, CurveAgreesWithIndependentImplementation) {
-  // Any valid gait file: deviation to 0.01 deg, angular speed to 0.5 % of its peak (issue 2).
+  // Any valid gait file: deviation to 0.01 deg, angular speed to 0.5 % of its peak (the accuracy
+  // the docs promise).
   std::mt19937 rng(53);
   for (int trial = 0; trial < 6; ++trial) {
     Gait g = test_support::random_gait(rng, 4 + 6 * trial);

@@ -226,8 +226,8 @@ TEST(GoldenValues, Slither) {
 }
 
 TEST(CrossCheck, KernelAgreesWithIndependentImplementation) {
-  // Deviation to 0.01 deg and angular speed to 0.5 % of its peak (issue 2), on random gaits and
-  // every preset; the observed agreement is far tighter.
+  // Deviation to 0.01 deg and angular speed to 0.5 % of its peak (the accuracy the docs promise),
+  // on random gaits and every preset; the observed agreement is far tighter.
   std::mt19937 rng(29);
   std::vector<Gait> gaits = presets();
   for (int trial = 0; trial < 12; ++trial)

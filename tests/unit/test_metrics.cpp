@@ -39,7 +39,7 @@ TEST(Metrics, ReproducesReferenceNumbers) {
     const Trajectory est = data(ref.estimate), gt = data(ref.groundtruth);
     const AteResult se3 = absolute_trajectory_error(est, gt, Alignment::se3);
     EXPECT_EQ(se3.pairs, ref.pairs) << ref.estimate;
-    // The table gives 6 decimals: agreement to 1e-5 m (issue 4), in fact to rounding.
+    // The table gives 6 decimals: agreement to 1e-5 m, in fact to rounding.
     EXPECT_NEAR(se3.rmse_m, ref.rmse, 1e-5) << ref.estimate;
     EXPECT_NEAR(se3.mean_m, ref.mean, 1e-5) << ref.estimate;
     EXPECT_NEAR(se3.median_m, ref.median, 1e-5) << ref.estimate;

@@ -1,4 +1,4 @@
-// The simulation's ground truth: the pseudo motion model of the paper (issue 5, point 1).
+// The simulation's ground truth: the pseudo motion model of the paper.
 #include <gtest/gtest.h>
 
 #include <gaittrust/curve.hpp>

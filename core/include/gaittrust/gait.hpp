@@ -1,6 +1,6 @@
 #pragma once
 // The gait model of the paper's eq. 1 with taper, temporal multipliers, robot geometry and camera
-// mount, exactly as ../shared/spec/conventions.md sections 1 and 2 (see docs/conventions.md).
+// mount, exactly as docs/conventions.md sections 1 and 2.
 #include <Eigen/Core>
 #include <map>
 #include <numbers>
