@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <gaittrust/version.hpp>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   }
   CLI::App app{"gaittrust: gait deviation curves and trust tables for snake-robot head cameras"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "gaittrust 0.1.0");
+  app.set_version_flag("--version", std::string("gaittrust ") + gaittrust::kVersion);
   gaittrust::cli::add_presets_commands(app);
   gaittrust::cli::add_curve_command(app);
   gaittrust::cli::add_trust_command(app);

@@ -5,6 +5,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GAITTRUST_LOOKU
 file(READ ${GAITTRUST_LOOKUP_HEADER} GAITTRUST_LOOKUP_SOURCE)
 configure_file(src/io/trust_lookup_source.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp @ONLY)
+# <gaittrust/version.hpp> carries the top-level project(VERSION) to the code.
+configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/gaittrust/version.hpp
+  @ONLY)
 
 add_library(gaittrust_core
   src/error.cpp
@@ -52,6 +55,7 @@ add_library(gaittrust::core ALIAS gaittrust_core)
 set_target_properties(gaittrust_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaittrust_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gaittrust_core
@@ -67,6 +71,8 @@ set_source_files_properties(src/curve_kernel.cpp PROPERTIES
 install(TARGETS gaittrust_core EXPORT gaittrustTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/include/gaittrust/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaittrust)
 install(DIRECTORY include/gaittrust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # RGB-D visual odometry for the simulated Kinect experiment: a library of its own, so

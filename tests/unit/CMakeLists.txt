@@ -20,6 +20,8 @@ target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json
 target_include_directories(gaittrust_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(gaittrust_unit_tests PRIVATE
   GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GAITTRUST_CLI="$<TARGET_FILE:gaittrust>")
-add_dependencies(gaittrust_unit_tests gaittrust)
+  GAITTRUST_CLI="$<TARGET_FILE:gaittrust>"
+  GAITTRUST_PROJECT_VERSION="${PROJECT_VERSION}")
+# The help test runs `gaittrust simulate --help`, which runs gaittrust-simulate.
+add_dependencies(gaittrust_unit_tests gaittrust gaittrust-simulate)
 gtest_discover_tests(gaittrust_unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,7 @@
 // The `gaittrust` program as a user runs it: outputs, exit codes, one-line errors, untouched files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,11 +10,13 @@
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/presets.hpp>
 #include <gaittrust/trust.hpp>
+#include <gaittrust/version.hpp>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
+#include "../support/run_program.hpp"
 #include "reference_model.hpp"
 #include "test_support.hpp"
 
@@ -23,34 +25,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    auto d = fs::temp_directory_path() / ("gaittrust_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result run(const std::string& args) {
-  const auto out = scratch() / "stdout", err = scratch() / "stderr";
-  const std::string cmd = std::string("'") + GAITTRUST_CLI + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+using Result = test_support::RunResult;
+using test_support::run;
+using test_support::scratch;
+using test_support::slurp;
 
 std::string write_gait(const Gait& g, const std::string& name) {
   const auto path = (scratch() / name).string();
@@ -170,12 +148,64 @@ TEST(Cli, SweepIsRowMajorWithFirstAxisSlowest) {
   }
 }
 
-TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "presets", "preset", "curve", "trust", "sweep", "summary"}) {
-    const Result r = run(std::string(sub) + " --help");
-    EXPECT_EQ(r.code, 0) << sub;
-    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << r.out;
+// The subcommand names a help text lists under "Subcommands:", read from the program itself so
+// that a new subcommand is covered without editing this test.
+std::vector<std::string> listed_subcommands(const std::string& help) {
+  std::vector<std::string> names;
+  std::istringstream in(help);
+  std::string line;
+  bool listing = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("Subcommands:", 0) == 0) {
+      listing = true;
+    } else if (listing && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') {
+      names.push_back(line.substr(2, line.find(' ', 2) - 2));
+    } else if (listing && !line.empty() && line[0] != ' ') {
+      listing = false;
+    }
   }
+  return names;
+}
+
+// The "Usage:" line of a help text.
+std::string usage_line(const std::string& help) {
+  const auto at = help.find("Usage:");
+  return at == std::string::npos ? "" : help.substr(at, help.find('\n', at) - at);
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  const Result top = run("--help");
+  ASSERT_EQ(top.code, 0) << top.err;
+  EXPECT_NE(usage_line(top.out).find(GAITTRUST_CLI), std::string::npos) << top.out;
+  // Every subcommand, nested ones too (graph info), breadth first from the top-level list.
+  std::vector<std::string> paths = listed_subcommands(top.out);
+  ASSERT_GE(paths.size(), 12u) << top.out;
+  for (const std::string name : {"presets", "sweep", "graph", "replay", "simulate"}) {
+    EXPECT_NE(std::find(paths.begin(), paths.end(), name), paths.end()) << name << top.out;
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::string path = paths[i];
+    const Result r = run(path + " --help");
+    EXPECT_EQ(r.code, 0) << path << r.err;
+    // The usage names the subcommand: "gaittrust graph info" (or gaittrust-simulate, which
+    // `gaittrust simulate` runs).
+    const std::string name =
+        path.substr(path.rfind(' ') == std::string::npos ? 0 : path.rfind(' ') + 1);
+    const std::string usage = usage_line(r.out);
+    const bool named = usage.find(" " + path + " ") != std::string::npos ||
+                       usage.find("-" + name + " ") != std::string::npos;
+    EXPECT_TRUE(named) << path << ": " << usage;
+    for (const auto& sub : listed_subcommands(r.out)) {
+      paths.push_back(path + " " + sub);
+    }
+  }
+}
+
+TEST(Cli, VersionIsTheProjectVersion) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, std::string("gaittrust ") + GAITTRUST_PROJECT_VERSION + "\n");
+  EXPECT_STREQ(gaittrust::kVersion, GAITTRUST_PROJECT_VERSION);
 }
 
 TEST(Cli, SummaryShowsTheDefaultGait) {
