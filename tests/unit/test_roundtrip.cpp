@@ -1,7 +1,9 @@
 // Write then read gives the same gait and the same table, for every format; presets on disk equal
 // the built-in ones.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
@@ -10,6 +12,7 @@
 #include <gaittrust/presets.hpp>
 #include <random>
 
+#include "../support/scratch_files.hpp"
 #include "test_support.hpp"
 
 using namespace gaittrust;
@@ -118,8 +121,37 @@ TEST(RoundTrip, FilesOnDiskViaAtomicWrite) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(AtomicWrite, FailureLeavesNoFileAndThrows) {
-  EXPECT_THROW(io::write_file_atomically("/nonexistent_dir_xyz/out.json", "x"), OutputError);
+// The write fails midway: the temporary file is open and partly written when the file size limit
+// (RLIMIT_FSIZE, SIGXFSZ ignored) makes write() fail. The old file must survive whole and no
+// temporary may be left beside it.
+TEST(AtomicWrite, FailureMidwayKeepsTheOldFileAndLeavesNoTemporary) {
+  const auto dir = test_support::fresh_dir("atomic_failure");
+  const auto path = (dir / "out.json").string();
+  io::write_file_atomically(path, "old contents");
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 4096;  // the new content is 1 MiB: the first 4 KiB land, then write() fails
+  const auto saved_handler = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message = "(no error)";
+  try {
+    io::write_file_atomically(path, std::string(1 << 20, 'x'));
+  } catch (const OutputError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, saved_handler);
+  EXPECT_NE(message.find("cannot write " + path), std::string::npos) << message;
+  EXPECT_EQ(test_support::slurp(path), "old contents");
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    left.push_back(e.path().filename().string());
+  }
+  EXPECT_EQ(left, std::vector<std::string>{"out.json"});
+  // A folder that does not exist fails before anything is written.
+  EXPECT_THROW(io::write_file_atomically((dir / "missing" / "out.json").string(), "x"),
+               OutputError);
 }
 
 TEST(AtomicWrite, ReplacesExistingContentWhole) {
