@@ -11,34 +11,21 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/run_program.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-fs::path scratch() {
-  static const fs::path dir = [] {
-    auto d = fs::temp_directory_path() / ("gaittrust_sim_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+using test_support::scratch;
+using test_support::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
+// Exit code; stdout then stderr into *out (for the failure message or the JSON).
 int run(const std::string& args, std::string* out = nullptr) {
-  const auto o = scratch() / "stdout";
-  const std::string cmd =
-      std::string("'") + GAITTRUST_CLI + "' " + args + " >'" + o.string() + "' 2>&1 </dev/null";
-  const int status = std::system(cmd.c_str());
-  if (out) *out = slurp(o);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = test_support::run(args);
+  if (out) *out = r.out + r.err;
+  return r.code;
 }
 
 // A short run: 2 s at 15 fps, 320x240, 3 sub-frames, slowed gait (the suite's short version).

@@ -12,26 +12,16 @@
 #include <string>
 #include <thread>
 
+#include "../support/scratch_files.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using gaittrust::OutputError;
 namespace io = gaittrust::io;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("gaittrust_atomic_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::fresh_dir;
+using test_support::slurp;
 
 void put(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
