@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <gaittrust/error.hpp>
@@ -34,6 +35,18 @@ std::string landing_path(const std::string& path) {
     p = to.is_absolute() ? to : p.parent_path() / to;
   }
   return p.string();
+}
+
+// Fault injection for the output-safety tests: with GAITTRUST_FAIL_OUTPUT_AFTER=N in the
+// environment, every output after the first N this process stages fails as a full disk would,
+// after its temporary file was opened and written.
+bool injected_failure() {
+  static const long limit = [] {
+    const char* v = std::getenv("GAITTRUST_FAIL_OUTPUT_AFTER");
+    return v != nullptr ? std::atol(v) : -1L;
+  }();
+  static std::atomic<long> staged{0};
+  return limit >= 0 && staged.fetch_add(1) >= limit;
 }
 
 bool write_all(int fd, std::string_view content) {
@@ -108,6 +121,10 @@ Staged stage(const std::string& path, std::string_view content) {
   }
   if (!write_all(fd, content)) {
     undo("write");
+  }
+  if (injected_failure()) {
+    errno = ENOSPC;
+    undo("write (injected failure)");
   }
   if (::fsync(fd) != 0) {
     undo("fsync");

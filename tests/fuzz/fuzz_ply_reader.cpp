@@ -1,0 +1,14 @@
+// Any bytes: the PLY reader returns a value or throws InputError, never crashes or hangs.
+#include <cstdint>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/point_cloud_file.hpp>
+#include <string_view>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    (void)gaittrust::io::parse_ply_ascii(text, "fuzz");
+  } catch (const gaittrust::InputError&) {
+  }
+  return 0;
+}
