@@ -149,3 +149,57 @@ TEST(PointCloudFile, ReadsTheSimulationsPlyAndRejectsBadOnes) {
     EXPECT_EQ(msg.rfind("bad.ply: " + where, 0), 0u) << text << " -> " << msg;
   }
 }
+
+TEST(MotionModel, DwellSlowsTheSampledTrustTableToo) {
+  // A sampled (smooth) table trusted on samples 20..30 of 100: with linear interpolation G > 0 on
+  // 12 of the 100 pieces, [0.19, 0.31). The dwell must slow exactly those, as for a step table:
+  // cycle 0.88 + 4 * 0.12 = 1.36 nominal cycles, trusted share 0.48 / 1.36 (dwell_timing).
+  Gait g = *find_preset("slither");
+  TrustTable t;
+  t.kind = TrustKind::sampled;
+  t.samples.assign(100, 0.0);
+  for (int i = 20; i <= 30; ++i) t.samples[static_cast<std::size_t>(i)] = 0.5 + 0.05 * (i - 20);
+  const MotionModel m(g, MotionDirection::forward, 0.05, 0.05, t, 4.0);
+  const double nominal_s = 2 * std::numbers::pi / g.temporal_freq_rad_s;
+  const DwellTiming d = dwell_timing(t, g.temporal_freq_rad_s, 4.0, 30.0);
+  EXPECT_NEAR(d.cycle_time_s, 1.36 * nominal_s, 1e-9);
+  // Phase 0.19 is reached at full speed, then 0.12 of phase takes 4 times as long.
+  EXPECT_NEAR(m.phase_at(0.19 * nominal_s), 0.19, 1e-9);
+  EXPECT_NEAR(m.phase_at(0.19 * nominal_s + 4 * 0.12 * nominal_s), 0.31, 1e-9);
+  const double end = m.phase_at(d.cycle_time_s);
+  EXPECT_NEAR(std::min(end, 1.0 - end), 0.0, 1e-9);
+  int trusted = 0;
+  const int n = 13600;
+  for (int k = 0; k < n; ++k) trusted += t.evaluate(m.phase_at(d.cycle_time_s * (k + 0.5) / n)) > 0;
+  EXPECT_NEAR(static_cast<double>(trusted) / n, d.trusted_time_share, 1e-3);
+}
+
+TEST(DwellWarp, TimeAndPhaseAreInversesWithTheDwellInsideTrustedPieces) {
+  // Step table trusted on [0.9, 0.1) (wrapping) and [0.4, 0.5) at G 0.5: factor 3 on 0.3 of the
+  // cycle, so a cycle lasts 0.7 + 0.9 = 1.6 nominal cycles.
+  TrustTable t;
+  t.intervals = {{0.4, 0.5, 0.5}, {0.9, 0.1, 1.0}};
+  const DwellWarp w(t, 3.0);
+  EXPECT_NEAR(w.cycle(), 1.6, 1e-12);
+  EXPECT_NEAR(w.trusted_time(), 0.9, 1e-12);
+  EXPECT_NEAR(w.time_at(0.1), 0.3, 1e-12);   // [0, 0.1) trusted
+  EXPECT_NEAR(w.time_at(0.4), 0.6, 1e-12);   // then 0.3 at full speed
+  EXPECT_NEAR(w.time_at(0.45), 0.75, 1e-12);  // inside [0.4, 0.5), three times slower
+  for (int k = 0; k < 1000; ++k) {
+    const double p = k / 1000.0;
+    EXPECT_NEAR(w.phase_at(w.time_at(p)), p, 1e-12) << p;
+    EXPECT_NEAR(w.phase_at(w.time_at(p) + 2 * w.cycle()), p, 1e-9) << p;  // periodic
+    // The local rate: dwell times slower exactly where G > 0.
+    const double dt = 1e-7, rate = (w.time_at(p + dt) - w.time_at(p)) / dt;
+    if (std::fmod(p, 0.1) > 1e-6 && std::fmod(p, 0.1) < 0.1 - 1e-6) {
+      EXPECT_NEAR(rate, t.evaluate(p) > 0 ? 3.0 : 1.0, 1e-6) << p;
+    }
+  }
+  // Playback across a boundary: from 0.35, 0.15 nominal cycles reach 0.4 after 0.05 and then
+  // 0.1 / 3 of phase inside the slow piece.
+  EXPECT_NEAR(w.advance(0.35, 0.15), 0.4 + 0.1 / 3.0, 1e-12);
+  // No dwell: the identity.
+  const DwellWarp id(t, 1.0);
+  EXPECT_NEAR(id.cycle(), 1.0, 1e-15);
+  EXPECT_NEAR(id.phase_at(2.25), 0.25, 1e-12);
+}

@@ -23,41 +23,15 @@ MotionModel::MotionModel(Gait gait, MotionDirection direction, double speed_m_s,
   if (!(cycles_per_s > 0.0)) {
     throw std::invalid_argument("MotionModel: the gait does not move");
   }
-  cycle_s_ = 1.0 / cycles_per_s;
+  nominal_cycle_s_ = 1.0 / cycles_per_s;
   if (dwell_table && dwell_factor > 1.0) {
-    // The time warp is piecewise linear with knots at the table's interval ends: each piece takes
-    // dwell_factor times longer where G > 0.
-    std::vector<double> knots{0.0, 1.0};
-    for (const auto& i : dwell_table->intervals) {
-      knots.push_back(wrap_phase(i.begin));
-      knots.push_back(wrap_phase(i.end));
-    }
-    std::sort(knots.begin(), knots.end());
-    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
-    knot_phase_ = {0.0};
-    knot_time_ = {0.0};
-    for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
-      const double a = knots[k], b = knots[k + 1];
-      const double f = dwell_table->evaluate(0.5 * (a + b)) > 0.0 ? dwell_factor : 1.0;
-      knot_phase_.push_back(b);
-      knot_time_.push_back(knot_time_.back() + (b - a) * cycle_s_ * f);
-    }
-    cycle_s_ = knot_time_.back();
+    dwell_.emplace(*dwell_table, dwell_factor);
   }
 }
 
 double MotionModel::phase_at(double t_s) const {
-  const double cycles = t_s / cycle_s_;
-  const double whole = std::floor(cycles);
-  double phase = cycles - whole;
-  if (!knot_time_.empty()) {
-    const double within = (cycles - whole) * cycle_s_;
-    const auto it = std::upper_bound(knot_time_.begin(), knot_time_.end(), within);
-    const auto k = static_cast<std::size_t>(
-        std::clamp<long>(it - knot_time_.begin() - 1, 0, static_cast<long>(knot_time_.size()) - 2));
-    const double a = knot_time_[k], b = knot_time_[k + 1];
-    phase = knot_phase_[k] + (within - a) / (b - a) * (knot_phase_[k + 1] - knot_phase_[k]);
-  }
+  const double cycles = t_s / nominal_cycle_s_;
+  double phase = dwell_ ? dwell_->phase_at(cycles) : cycles - std::floor(cycles);
   // A negative temporal frequency runs the phase backwards (conventions.md 2).
   if (gait_.temporal_freq_rad_s < 0.0) {
     phase = 1.0 - phase;

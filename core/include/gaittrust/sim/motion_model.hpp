@@ -9,6 +9,7 @@
 // head's camera frame, whose y is up, turned half a turn about z).
 #include <Eigen/Geometry>
 #include <gaittrust/gait.hpp>
+#include <gaittrust/timing.hpp>
 #include <gaittrust/trust.hpp>
 #include <optional>
 #include <vector>
@@ -37,9 +38,8 @@ class MotionModel {
   Gait gait_;
   MotionDirection direction_;
   double speed_m_s_, height_m_;
-  // With a dwell: the knots of the piecewise-linear time warp within one cycle (phase, time).
-  std::vector<double> knot_phase_, knot_time_;
-  double cycle_s_ = 1.0;
+  double nominal_cycle_s_ = 1.0;
+  std::optional<DwellWarp> dwell_;  // with a dwell: the time warp of timing.hpp
 };
 
 }  // namespace gaittrust
