@@ -47,7 +47,12 @@ add_library(gaittrust_core
   src/io/json_reader.cpp
   src/io/nesting_limit.cpp
   src/io/gait_file.cpp
+  src/io/trust_rule_codec.cpp
+  src/io/trust_document.cpp
   src/io/trust_file.cpp
+  src/io/trust_file_csv.cpp
+  src/io/trust_file_yaml.cpp
+  src/io/trust_file_cpp.cpp
   src/io/curve_csv.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <gaittrust/curve.hpp>
@@ -11,15 +10,15 @@
 #include <gaittrust/trust.hpp>
 #include <thread>
 
+#include "io/tokens.hpp"
+
 namespace gaittrust {
 
 namespace {
 
 double parse_double(const std::string& text, const std::string& source, const std::string& what) {
   double v = 0.0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) {
+  if (!io::detail::parse_finite(text, v)) {
     throw InputError(source, what, "expected a finite number, got '" + text + "'");
   }
   return v;
@@ -57,9 +56,7 @@ SweepAxis parse_sweep_axis(const std::string& text, const std::string& source) {
   axis.stop = parse_double(rest.substr(c1 + 1, c2 - c1 - 1), source, "STOP");
   const std::string count = rest.substr(c2 + 1);
   long long n = 0;
-  auto [ptr, ec] = std::from_chars(count.data(), count.data() + count.size(), n);
-  if (ec != std::errc() || ptr != count.data() + count.size() || n < 1 ||
-      n > kMaxSweepCombinations) {
+  if (!io::detail::parse_integer(count, n) || n < 1 || n > kMaxSweepCombinations) {
     throw InputError(source, "COUNT",
                      "expected a whole number from 1 to 100000000, got '" + count + "'");
   }

@@ -2,6 +2,8 @@ add_executable(gaittrust_unit_tests
   test_conventions.cpp
   test_trust.cpp
   test_parameter_registry.cpp
+  test_trust_rule_codec.cpp
+  test_sweep.cpp
   test_io_errors.cpp
   test_roundtrip.cpp
   test_cli.cpp

@@ -264,6 +264,8 @@ INSTANTIATE_TEST_SUITE_P(
         "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:3 --threshold-deg 5 --threads -1",
         "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:100000 --vary "
         "dorsal.amplitude_rad=0:1:100000 --threshold-deg 5",
+        "sweep --gait GOOD --vary lateral.amplitude_rad=0:1:3 --vary lateral.amplitude_rad=0:1:2 "
+        "--threshold-deg 5",
         "summary --preset nosuch",
         "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth DATA/KITTI_00_gt.txt",
         "ate --estimate DATA/freiburg1_xyz-rgbdslam.txt --groundtruth "

@@ -1,6 +1,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/parameter_registry.hpp>
 
 #include "json_reader.hpp"
 
@@ -10,34 +11,45 @@ namespace {
 
 using detail::ObjectReader;
 
-int checked_int(ObjectReader& r, const std::string& key, long long fallback, long long lo,
-                long long hi) {
-  const long long v = r.integer_or(key, fallback);
-  if (v < lo || v > hi) {
-    r.fail(key, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                    ", got " + std::to_string(v));
+// Reads the registry's values of `group` ("robot", "lateral", ...; "" for the top level) that
+// object `r` holds; an absent key keeps the gait's value. A second unit of one field
+// (spatial_freq_cycles) may stand for the field's key, not beside it.
+void read_values(ObjectReader& r, std::string_view group, Gait& g) {
+  for (const ParameterDef& p : gait_parameters()) {
+    const std::string key(p.field());
+    if (p.group() != group || !r.has(key)) {
+      continue;
+    }
+    if (!p.same_field_as.empty()) {
+      const std::string other(find_parameter(p.same_field_as)->field());
+      if (r.has(other)) {
+        r.fail(key, "expected " + other + " or " + key + ", not both");
+      }
+    }
+    if (p.is_integer) {
+      // Range-checked before it is narrowed to an int.
+      const long long v = r.integer(key);
+      if (v < static_cast<long long>(p.valid_min) || v > static_cast<long long>(p.valid_max)) {
+        r.fail(key, p.expected() + ", got " + std::to_string(v));
+      }
+      p.set(g, static_cast<double>(v));
+    } else {
+      p.set(g, r.number(key));
+    }
   }
-  return static_cast<int>(v);
 }
 
-Wave read_wave(ObjectReader r, std::map<std::string, std::string>* user_keys) {
-  Wave w;
-  w.offset_rad = r.number_or("offset_rad", 0.0);
-  w.amplitude_rad = r.number_or("amplitude_rad", 0.0);
-  w.amplitude_slope_rad = r.number_or("amplitude_slope_rad", 0.0);
-  const bool rad = r.has("spatial_freq_rad"), cycles = r.has("spatial_freq_cycles");
-  if (rad && cycles) {
-    r.fail("spatial_freq_cycles", "expected spatial_freq_rad or spatial_freq_cycles, not both");
+// The registry's stored values of `group`, in registry (file) order.
+nlohmann::ordered_json values_json(const Gait& g, std::string_view group) {
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  for (const ParameterDef& p : gait_parameters()) {
+    if (p.group() == group && p.same_field_as.empty()) {
+      const double v = p.get(g);
+      o[std::string(p.field())] = p.is_integer ? nlohmann::ordered_json(static_cast<long long>(v))
+                                               : nlohmann::ordered_json(v);
+    }
   }
-  if (rad) {
-    w.spatial_freq_rad = r.number("spatial_freq_rad");
-  }
-  if (cycles) {
-    w.spatial_freq_rad = 2.0 * std::numbers::pi * r.number("spatial_freq_cycles");
-  }
-  w.temporal_multiplier = checked_int(r, "temporal_multiplier", 1, 1, kMaxTemporalMultiplier);
-  r.finish(user_keys);
-  return w;
+  return o;
 }
 
 }  // namespace
@@ -57,8 +69,7 @@ Gait parse_gait(std::string_view text, const std::string& source) {
     if (!robot.has("joints")) {
       robot.fail("joints", "expected this key, it is missing");
     }
-    g.robot.joints = checked_int(robot, "joints", 0, kMinJoints, kMaxJoints);
-    g.robot.module_length_m = robot.number_or("module_length_m", g.robot.module_length_m);
+    read_values(robot, "robot", g);
     const std::string first = robot.string_or("first_joint", "lateral");
     if (first == "lateral") {
       g.robot.first_joint = WaveKind::lateral;
@@ -69,16 +80,17 @@ Gait parse_gait(std::string_view text, const std::string& source) {
     }
     if (robot.has("camera_mount")) {
       ObjectReader mount = robot.object("camera_mount");
-      g.robot.camera_mount.pitch_deg = mount.number_or("pitch_deg", 0.0);
-      g.robot.camera_mount.yaw_deg = mount.number_or("yaw_deg", 0.0);
+      read_values(mount, "robot.camera_mount", g);
       mount.finish(&g.user_keys);
     }
     robot.finish(&g.user_keys);
   }
-  g.lateral = read_wave(root.object("lateral"), &g.user_keys);
-  g.dorsal = read_wave(root.object("dorsal"), &g.user_keys);
-  g.dorsal_phase_shift_rad = root.number_or("dorsal_phase_shift_rad", 0.0);
-  g.temporal_freq_rad_s = root.number_or("temporal_freq_rad_s", g.temporal_freq_rad_s);
+  for (const char* wave : {"lateral", "dorsal"}) {
+    ObjectReader w = root.object(wave);
+    read_values(w, wave, g);
+    w.finish(&g.user_keys);
+  }
+  read_values(root, "", g);
   root.finish(&g.user_keys);
   validate(g, source);
   return g;
@@ -90,26 +102,17 @@ Gait read_gait_file(const std::string& path) {
 
 std::string format_gait(const Gait& g) {
   using J = nlohmann::ordered_json;
-  auto wave = [](const Wave& w) {
-    return J{{"offset_rad", w.offset_rad},
-             {"amplitude_rad", w.amplitude_rad},
-             {"amplitude_slope_rad", w.amplitude_slope_rad},
-             {"spatial_freq_rad", w.spatial_freq_rad},
-             {"temporal_multiplier", w.temporal_multiplier}};
-  };
   J doc;
   doc["format"] = kGaitFormat;
   doc["name"] = g.name;
   doc["description"] = g.description;
-  doc["robot"] = J{{"joints", g.robot.joints},
-                   {"module_length_m", g.robot.module_length_m},
-                   {"first_joint", g.robot.first_joint == WaveKind::lateral ? "lateral" : "dorsal"},
-                   {"camera_mount", J{{"pitch_deg", g.robot.camera_mount.pitch_deg},
-                                      {"yaw_deg", g.robot.camera_mount.yaw_deg}}}};
-  doc["lateral"] = wave(g.lateral);
-  doc["dorsal"] = wave(g.dorsal);
-  doc["dorsal_phase_shift_rad"] = g.dorsal_phase_shift_rad;
-  doc["temporal_freq_rad_s"] = g.temporal_freq_rad_s;
+  J robot = values_json(g, "robot");
+  robot["first_joint"] = g.robot.first_joint == WaveKind::lateral ? "lateral" : "dorsal";
+  robot["camera_mount"] = values_json(g, "robot.camera_mount");
+  doc["robot"] = robot;
+  doc["lateral"] = values_json(g, "lateral");
+  doc["dorsal"] = values_json(g, "dorsal");
+  doc.update(values_json(g, ""));
   detail::insert_user_keys(doc, g.user_keys);
   return doc.dump(2) + "\n";
 }
