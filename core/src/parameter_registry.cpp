@@ -160,11 +160,11 @@ std::vector<ParameterDef> build_gait_parameters() {
                              0.01, 0.5, "%.4f", nested_field<&Gait::robot, &Robot::module_length_m>,
                              set_nested_field<&Gait::robot, &Robot::module_length_m>)),
       gait_def("robot.camera_mount.pitch_deg", "camera pitch (deg)", "deg",
-               "Head camera tilted up (positive) from the head's axis", false, -180.0, 180.0, -90.0,
-               90.0, "%.1f", camera_pitch, set_camera_pitch),
+               "Head camera pitch in the head frame: M = Rot(z, yaw) Rot(x, -pitch)", false, -180.0,
+               180.0, -90.0, 90.0, "%.1f", camera_pitch, set_camera_pitch),
       gait_def("robot.camera_mount.yaw_deg", "camera yaw (deg)", "deg",
-               "Head camera turned left (positive) from the head's axis", false, -180.0, 180.0,
-               -90.0, 90.0, "%.1f", camera_yaw, set_camera_yaw),
+               "Head camera yaw in the head frame: M = Rot(z, yaw) Rot(x, -pitch)", false, -180.0,
+               180.0, -90.0, 90.0, "%.1f", camera_yaw, set_camera_yaw),
       GT_WAVE_ROWS("lateral", &Gait::lateral, "Lateral"),
       GT_WAVE_ROWS("dorsal", &Gait::dorsal, "Dorsal"),
       gait_def("dorsal_phase_shift_rad", "phase shift (rad)", "rad",
@@ -255,9 +255,6 @@ std::string ParameterDef::expected() const {
   if (!unit.empty()) {
     text += " " + std::string(unit);
   }
-  if (negative_means_none) {
-    text += ", or negative for none";
-  }
   return text;
 }
 
@@ -319,7 +316,8 @@ void check_parameter_value(const ParameterDef& def, double value, const std::str
   }
   if (!def.in_valid_range(value)) {
     throw InputError(source, "key " + std::string(def.key),
-                     def.expected() + ", got " + io::format_number(value));
+                     def.expected() + (def.negative_means_none ? ", or negative for none" : "") +
+                         ", got " + io::format_number(value));
   }
 }
 
