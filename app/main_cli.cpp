@@ -32,6 +32,39 @@ namespace {
   std::exit(1);
 }
 
+// A usage error like CLI11's own (exit 2, "see --help").
+struct UnknownSubcommand : CLI::ParseError {
+  explicit UnknownSubcommand(const std::string& message)
+      : CLI::ParseError("UnknownSubcommand", message, CLI::ExitCodes::ExtrasError) {}
+};
+
+// CLI11 reports a word that names no subcommand as "A subcommand is required". Walks the
+// subcommand words instead and names the first unknown one with the real ones (the levels that
+// have subcommands take only flags, so every word not starting with '-' is a subcommand's name).
+void check_subcommand_names(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* level = &app;
+  for (int i = 1; i < argc && !level->get_subcommands({}).empty(); ++i) {
+    const std::string word = argv[i];
+    if (word == "--") {
+      return;
+    }
+    if (word.empty() || word[0] == '-') {
+      continue;
+    }
+    const auto match =
+        level->get_subcommands([&word](const CLI::App* sub) { return sub->check_name(word); });
+    if (!match.empty()) {
+      level = match.front();
+      continue;
+    }
+    std::string names;
+    for (const CLI::App* sub : level->get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    throw UnknownSubcommand("unknown subcommand '" + word + "', expected one of: " + names);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,5 +88,8 @@ int main(int argc, char** argv) {
   app.add_subcommand("simulate",
                      "Simulated Kinect experiment: render, odometry, maps, report (--help for "
                      "its options)");
-  return gaittrust::cli::run_with_exit_codes(app, "gaittrust", [&] { app.parse(argc, argv); });
+  return gaittrust::cli::run_with_exit_codes(app, "gaittrust", [&] {
+    check_subcommand_names(app, argc, argv);
+    app.parse(argc, argv);
+  });
 }

@@ -201,6 +201,26 @@ TEST(Cli, HelpOnEverySubcommand) {
   }
 }
 
+TEST(Cli, UnknownSubcommandIsNamedWithTheRealOnes) {
+  const Result r = run("frobnicate");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;  // one line
+  EXPECT_NE(r.err.find("'frobnicate'"), std::string::npos) << r.err;
+  for (const std::string name : {"curve", "trust", "replay", "sweep", "simulate"}) {
+    EXPECT_NE(r.err.find(name), std::string::npos) << name << ": " << r.err;
+  }
+  // Nested: graph names its own subcommands.
+  const Result nested = run("graph frobnicate");
+  EXPECT_EQ(nested.code, 2);
+  EXPECT_NE(nested.err.find("'frobnicate'"), std::string::npos) << nested.err;
+  EXPECT_NE(nested.err.find("convert"), std::string::npos) << nested.err;
+  // No subcommand at all still says one is required; known ones still run.
+  EXPECT_NE(run("").err.find("subcommand is required"), std::string::npos);
+  EXPECT_EQ(run("presets").code, 0);
+}
+
 TEST(Cli, VersionIsTheProjectVersion) {
   const Result r = run("--version");
   EXPECT_EQ(r.code, 0) << r.err;

@@ -3,6 +3,7 @@
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/io/text_file.hpp>
 #include <set>
 
 #include "io/text_lines.hpp"
@@ -42,8 +43,9 @@ struct LineReader {
   void unit_quaternion(std::vector<double>& v, std::size_t at) const {
     const double n = std::sqrt(v[at] * v[at] + v[at + 1] * v[at + 1] + v[at + 2] * v[at + 2] +
                                v[at + 3] * v[at + 3]);
-    if (n < 1e-12) {
-      fail("expected a non-zero quaternion");
+    // Negated so that a norm that overflows (or is not a number) is refused too.
+    if (!(n >= 1e-12 && std::isfinite(n))) {
+      fail("expected a non-zero quaternion of finite length");
     }
   }
 };
@@ -51,6 +53,7 @@ struct LineReader {
 }  // namespace
 
 PoseGraph parse_g2o(std::string_view text, const std::string& source) {
+  text = checked_text(text, source);
   PoseGraph g;
   std::set<long long> vertex_ids;
   std::vector<std::pair<std::size_t, std::size_t>> edge_lines;  // edge index, line number
@@ -193,6 +196,9 @@ std::string format_g2o(const PoseGraph& g) {
 }
 
 bool looks_like_g2o(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    text.remove_prefix(3);  // a byte-order mark, which the readers accept
+  }
   detail::TextLines lines(text);
   std::string_view line;
   std::size_t n = 0;

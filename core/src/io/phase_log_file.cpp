@@ -1,6 +1,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
+#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/trust.hpp>
 
 #include "io/text_lines.hpp"
@@ -9,6 +10,7 @@
 namespace gaittrust::io {
 
 PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
+  text = checked_text(text, source);
   PhaseLog log;
   std::size_t line_no = 0, last_line = 1;
   bool header = false;
@@ -35,6 +37,11 @@ PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
     if (comma == std::string_view::npos || !detail::parse_finite(line.substr(0, comma), t) ||
         !detail::parse_finite(line.substr(comma + 1), p)) {
       throw InputError(source, where, "expected 'timestamp_s,phase' with two finite numbers");
+    }
+    if (!detail::parse_timestamp_s(line.substr(0, comma), t)) {
+      throw InputError(source, where,
+                       "expected a time stamp within -1e12 .. 1e12 s, got '" +
+                           std::string(line.substr(0, comma)) + "'");
     }
     if (p < 0.0 || p >= 1.0) {
       throw InputError(source, where, "expected a phase in [0, 1)");

@@ -19,6 +19,8 @@ class TextLines {
     line_no = ++count_;
     return true;
   }
+  // Where the next line starts, in bytes from the start of the text.
+  std::size_t offset() const { return pos_; }
 
  private:
   std::string_view text_;

@@ -69,6 +69,15 @@ bool parse_finite(std::string_view s, double& out) {
   return true;
 }
 
+bool parse_timestamp_s(std::string_view s, double& out) {
+  double v = 0.0;
+  if (!parse_finite(s, v) || std::fabs(v) > kMaxAbsTimestamp_s) {
+    return false;
+  }
+  out = v;
+  return true;
+}
+
 bool parse_integer(std::string_view s, long long& out) {
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);

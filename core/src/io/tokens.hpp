@@ -26,6 +26,12 @@ std::string_view trim(std::string_view s);
 bool parse_number(std::string_view s, double& out);
 // A finite double spelling the whole token.
 bool parse_finite(std::string_view s, double& out);
+// Time stamps are seconds within +-kMaxAbsTimestamp_s (about 31 700 years either side of zero,
+// which holds Unix time and any clock since boot): differences of two stamps and the phase
+// interpolated between them stay finite and precise to about 0.1 ms. docs/cli.md states it.
+inline constexpr double kMaxAbsTimestamp_s = 1e12;
+// A time stamp spelling the whole token, finite and within +-kMaxAbsTimestamp_s.
+bool parse_timestamp_s(std::string_view s, double& out);
 // A whole number spelling the whole token (an optional '-', digits), within long long.
 bool parse_integer(std::string_view s, long long& out);
 

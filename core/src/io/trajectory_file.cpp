@@ -3,6 +3,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 
 #include "io/text_lines.hpp"
@@ -30,10 +31,16 @@ void numbers_of(std::string_view line, const std::string& source, std::size_t li
 }  // namespace
 
 Trajectory parse_trajectory(std::string_view text, const std::string& source) {
+  text = checked_text(text, source);
   Trajectory traj;
   std::size_t line_no = 0;
   int width = 0;  // 8: TUM, 12: KITTI
-  traj.poses.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  // A pose line has at least 8 one-digit numbers ("0 0 0 0 0 0 0 1\n"): reserving by that, not by
+  // the line count, keeps a file of empty lines from reserving 64 bytes per byte.
+  constexpr std::size_t kMinPoseLineBytes = 16;
+  traj.poses.reserve(
+      std::min(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1,
+               text.size() / kMinPoseLineBytes + 1));
   detail::TextLines lines(text);
   std::string_view line;
   std::vector<std::string_view> fields;
@@ -60,12 +67,18 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
     }
     StampedPose p;
     if (width == 8) {
+      if (std::fabs(v[0]) > detail::kMaxAbsTimestamp_s) {
+        throw InputError(
+            source, "line " + std::to_string(line_no),
+            "expected a time stamp within -1e12 .. 1e12 s, got " + format_number(v[0]));
+      }
       p.timestamp_s = v[0];
       p.position = Eigen::Vector3d(v[1], v[2], v[3]);
       const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-      if (q.norm() < 1e-12) {
+      // A norm that overflows would normalise to the zero quaternion.
+      if (!(q.norm() >= 1e-12 && std::isfinite(q.norm()))) {
         throw InputError(source, "line " + std::to_string(line_no),
-                         "expected a non-zero quaternion");
+                         "expected a non-zero quaternion of finite length");
       }
       p.orientation = q.normalized();
       if (!traj.poses.empty()) {
@@ -88,7 +101,8 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
       r << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
       // Re-orthonormalise (files carry 9 digits): the nearest rotation by SVD-free quaternion.
       const Eigen::Quaterniond q(r);
-      if (std::fabs(r.determinant() - 1.0) > 1e-3) {
+      // Negated so that a determinant that is not a number (inf - inf) is refused too.
+      if (!(std::fabs(r.determinant() - 1.0) <= 1e-3)) {
         throw InputError(source, "line " + std::to_string(line_no),
                          "expected a rotation matrix (determinant 1)");
       }

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <stdexcept>
@@ -14,6 +15,7 @@ namespace gaittrust::io {
 
 VertexStamps parse_vertex_stamps(std::string_view text, const std::string& source,
                                  const std::vector<long long>& ids_in_order) {
+  text = checked_text(text, source);
   VertexStamps out;
   detail::TextLines lines(text);
   std::string_view line;
@@ -29,21 +31,37 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
     double t = 0.0;
     if (first) {
       first = false;
-      if (!detail::parse_number(f[0], t)) {
-        continue;  // a header such as `id,timestamp_s`
-      }
       tum = f.size() == 8;
+      if (!detail::parse_number(f[0], t)) {
+        // A header names the columns of one of the two forms, in words: anything else is not a
+        // header but a broken first row.
+        const bool words = std::none_of(f.begin(), f.end(), [](std::string_view w) {
+          double unused = 0.0;
+          return detail::parse_number(w, unused);
+        });
+        if (!words || (f.size() != 2 && f.size() != 8)) {
+          throw InputError(source, where,
+                           "expected 'id timestamp_s' rows or a TUM trajectory (an optional "
+                           "header line names 2 or 8 columns in words)");
+        }
+        continue;
+      }
     }
     if (tum) {
-      if (f.size() != 8 || !detail::parse_finite(f[0], t)) {
-        throw InputError(source, where, "expected a TUM row: timestamp tx ty tz qx qy qz qw");
+      // Every token of a TUM row is a finite number, though only the time stamp is used.
+      const bool numbers = f.size() == 8 && std::all_of(f.begin() + 1, f.end(), [](auto w) {
+                             double unused = 0.0;
+                             return detail::parse_finite(w, unused);
+                           });
+      if (!numbers || !detail::parse_finite(f[0], t)) {
+        throw InputError(source, where,
+                         "expected a TUM row: timestamp tx ty tz qx qy qz qw (8 finite numbers)");
       }
       if (rows >= ids_in_order.size()) {
         throw InputError(
             source, where,
             "expected one row per vertex (" + std::to_string(ids_in_order.size()) + "), got more");
       }
-      out[ids_in_order[rows]] = t;
     } else {
       long long id = 0;
       if (f.size() != 2 || !detail::parse_integer(f[0], id) || !detail::parse_finite(f[1], t)) {
@@ -52,6 +70,15 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
       if (!out.emplace(id, t).second) {
         throw InputError(source, where, "expected each vertex id once, got " + std::to_string(id));
       }
+    }
+    const std::string_view stamp = tum ? f[0] : f[1];
+    if (!detail::parse_timestamp_s(stamp, t)) {
+      throw InputError(
+          source, where,
+          "expected a time stamp within -1e12 .. 1e12 s, got '" + std::string(stamp) + "'");
+    }
+    if (tum) {
+      out[ids_in_order[rows]] = t;
     }
     ++rows;
   }

@@ -1,20 +1,33 @@
 #include <algorithm>
+#include <cmath>
 #include <gaittrust/slam/phase_log.hpp>
 #include <gaittrust/trust.hpp>
 
 namespace gaittrust {
 
 std::optional<double> PhaseLog::phase_at(double t) const {
-  if (timestamp_s.empty() || t < timestamp_s.front() || t > timestamp_s.back()) {
+  // A NaN time compares false with every bound, so it is tested apart.
+  if (timestamp_s.empty() || !std::isfinite(t) || t < timestamp_s.front() ||
+      t > timestamp_s.back()) {
     return std::nullopt;
   }
   const auto it = std::upper_bound(timestamp_s.begin(), timestamp_s.end(), t);
+  double phase = 0.0;
   if (it == timestamp_s.end()) {
-    return wrap_phase(unwrapped_phase.back());
+    phase = unwrapped_phase.back();
+  } else {
+    const auto i = static_cast<std::size_t>(it - timestamp_s.begin());
+    const double a = timestamp_s[i - 1], b = timestamp_s[i];
+    // b - a overflows for stamps of opposite sign near the largest double; their halves cannot.
+    const double f =
+        std::isfinite(b - a) ? (t - a) / (b - a) : (0.5 * t - 0.5 * a) / (0.5 * b - 0.5 * a);
+    phase = unwrapped_phase[i - 1] + f * (unwrapped_phase[i] - unwrapped_phase[i - 1]);
   }
-  const auto i = static_cast<std::size_t>(it - timestamp_s.begin());
-  const double f = (t - timestamp_s[i - 1]) / (timestamp_s[i] - timestamp_s[i - 1]);
-  return wrap_phase(unwrapped_phase[i - 1] + f * (unwrapped_phase[i] - unwrapped_phase[i - 1]));
+  // A log built in code may hold any numbers; a phase that is not a number is no phase.
+  if (!std::isfinite(phase)) {
+    return std::nullopt;
+  }
+  return wrap_phase(phase);
 }
 
 }  // namespace gaittrust
