@@ -236,3 +236,43 @@ TEST(ByteOrderMark, TrustCsvFile) {
   std::ofstream(path) << kBom << io::format_trust(table, io::TrustFileFormat::csv);
   EXPECT_EQ(io::read_trust_file(path.string()), table);
 }
+
+TEST(ByteOrderMark, TrustTextInEveryFormat) {
+  TrustTable table;
+  table.gait = "g";
+  table.intervals = {{0.1, 0.4, 1.0}, {0.6, 0.9, 0.5}};
+  for (const auto format :
+       {io::TrustFileFormat::json, io::TrustFileFormat::csv, io::TrustFileFormat::yaml}) {
+    EXPECT_EQ(io::parse_trust(kBom + io::format_trust(table, format), "t"), table)
+        << static_cast<int>(format);
+  }
+}
+
+// ---- YAML trust tables: nesting bounded like JSON's ----
+
+TEST(TrustYamlReader, DeepFlowNestingInAUserKeyIsAnErrorNamingTheLimit) {
+  TrustTable table;
+  table.gait = "g";
+  table.intervals = {{0.1, 0.4, 1.0}};
+  const std::string text = io::format_trust(table, io::TrustFileFormat::yaml) +
+                           "\nx-deep: " + std::string(100000, '[') + std::string(100000, ']') +
+                           "\n";
+  const std::string m = input_error_of([&] { io::parse_trust(text, "deep.yaml"); });
+  EXPECT_NE(m.find("deep.yaml: line"), std::string::npos) << m;
+  EXPECT_NE(m.find("nested at most"), std::string::npos) << m;
+}
+
+TEST(TrustYamlReader, DeepBlockNestingInAUserKeyIsAnErrorNamingTheLimit) {
+  TrustTable table;
+  table.gait = "g";
+  table.intervals = {{0.1, 0.4, 1.0}};
+  std::string deep = "x-deep:\n";
+  for (int level = 1; level <= 300; ++level) {
+    deep += std::string(static_cast<std::size_t>(2 * level), ' ') + "k:\n";
+  }
+  deep += std::string(602, ' ') + "k: 1\n";
+  const std::string m = input_error_of([&] {
+    io::parse_trust(io::format_trust(table, io::TrustFileFormat::yaml) + "\n" + deep, "deep.yaml");
+  });
+  EXPECT_NE(m.find("deep.yaml: line"), std::string::npos) << m;
+}

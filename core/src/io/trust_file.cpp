@@ -60,6 +60,7 @@ void write_trust_file(const std::string& path, const TrustTable& table, TrustFil
 }
 
 TrustTable parse_trust(std::string_view text, const std::string& source) {
+  text = checked_text(text, source);  // a byte-order mark would pass for YAML
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos) {
     throw InputError(source, "line 1",

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "json_reader.hpp"
+#include "nesting_limit.hpp"
 #include "tokens.hpp"
 #include "trust_document.hpp"
 
@@ -131,6 +132,8 @@ std::string format_trust_yaml(const TrustTable& t) {
 }
 
 TrustTable parse_trust_yaml(std::string_view text, const std::string& source) {
+  // yaml-cpp builds and yaml_to_json walks the tree recursively: bounded first, as JSON is.
+  check_yaml_nesting(text, source);
   YAML::Node node;
   try {
     node = YAML::Load(std::string(text));
