@@ -1,6 +1,6 @@
 # app/ wires the command line (and, later, the GUI) to core/.
 # Option checks, output and progress conventions shared by both programs.
-add_library(gaittrust_app_common STATIC cli/common.cpp cli/metrics_json.cpp)
+add_library(gaittrust_app_common STATIC cli/common.cpp)
 target_include_directories(gaittrust_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust_app_common PUBLIC gaittrust::core CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE gaittrust_warnings)
 
@@ -30,6 +30,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/document.cpp
   gui/workbench.cpp
   gui/replay_panel.cpp
+  gui/replay_model.cpp
   gui/session.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -39,12 +40,16 @@ add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp)
 target_link_libraries(gaittrust-gui PRIVATE gaittrust_gui_lib PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS} gaittrust_warnings)
 install(TARGETS gaittrust-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The simulated Kinect experiment (issue 5): VTK rendering, OpenCV odometry. A program of its own,
+# The simulated Kinect experiment: a library (app/sim/: noise model, point map, frame schedule,
+# the run itself; VTK rendering, OpenCV odometry) tested by tests/sim/, and a program of its own,
 # run by `gaittrust simulate`, so the other commands start without loading VTK and OpenCV.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-add_executable(gaittrust-simulate main_simulate.cpp sim/simulation.cpp sim/point_map.cpp
-  sim/kinect_noise.cpp)
-target_include_directories(gaittrust-simulate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(gaittrust-simulate PRIVATE gaittrust_app_common gaittrust_kinect
-  gaittrust_vision ${OpenCV_LIBS} nlohmann_json::nlohmann_json gaittrust_warnings)
+add_library(gaittrust_sim STATIC sim/simulation.cpp sim/point_map.cpp sim/kinect_noise.cpp
+  sim/frame_schedule.cpp)
+target_include_directories(gaittrust_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(gaittrust_sim PUBLIC gaittrust::core
+  PRIVATE gaittrust_kinect gaittrust_vision ${OpenCV_LIBS} gaittrust_warnings)
+add_executable(gaittrust-simulate main_simulate.cpp)
+target_link_libraries(gaittrust-simulate PRIVATE gaittrust_sim gaittrust_app_common gaittrust_warnings)
 install(TARGETS gaittrust-simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,5 @@
-// gaittrust-simulate (also run as `gaittrust simulate`): the simulated Kinect experiment of
-// issue 5. A program of its own so that the other commands do not load VTK and OpenCV.
+// gaittrust-simulate (also run as `gaittrust simulate`): the simulated Kinect experiment
+// (docs/experiment.md). A program of its own so that the other commands do not load VTK and OpenCV.
 //   gaittrust simulate --gait F (--trust F | --threshold-deg T) [--direction forward|sideways]
 //     [--speed-m-s V] [--duration S] [--fps F] [--scene F] [--seed N] [--save-frames] --out DIR
 #include <cstdio>

@@ -34,8 +34,13 @@ add_library(gaittrust_core
   src/slam/graph_algebra.cpp
   src/slam/graph_gating.cpp
   src/slam/replay.cpp
+  src/slam/replay_inputs.cpp
   src/sim/motion_model.cpp
   src/sim/scene.cpp
+  src/sim/simulation_folder.cpp
+  src/io/simulation_report_file.cpp
+  src/io/metrics_json.cpp
+  src/io/replay_report.cpp
   src/io/scene_file.cpp
   src/io/phase_log_file.cpp
   src/io/vertex_stamps.cpp
@@ -78,7 +83,9 @@ install(TARGETS gaittrust_core EXPORT gaittrustTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/include/gaittrust/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaittrust)
-install(DIRECTORY include/gaittrust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# gaittrust_vision is not installed (only the simulation uses it), so neither is its header.
+install(DIRECTORY include/gaittrust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN vision EXCLUDE)
 
 # RGB-D visual odometry for the simulated Kinect experiment: a library of its own, so
 # gaittrust::core users need no OpenCV.

@@ -18,11 +18,6 @@ add_library(gaittrust::render ALIAS gaittrust_render)
 target_include_directories(gaittrust_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gaittrust_render PUBLIC gaittrust::core PkgConfig::IMGUI PRIVATE PkgConfig::STB gaittrust_warnings)
 
-# The simulated Kinect (issue 5): the scene rendered offscreen with VTK. A library of its own, so
-# the workbench and the command line do not load VTK.
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources RenderingCore
-  RenderingOpenGL2)
-add_library(gaittrust_kinect STATIC src/kinect_renderer.cpp)
-target_include_directories(gaittrust_kinect PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gaittrust_kinect PUBLIC gaittrust::core PRIVATE ${VTK_LIBRARIES} gaittrust_warnings)
-vtk_module_autoinit(TARGETS gaittrust_kinect MODULES ${VTK_LIBRARIES})
+# The simulated Kinect's VTK renderer is a target and folder of its own (kinect/), so neither this
+# library nor the workbench and the command line see VTK.
+add_subdirectory(kinect)

@@ -1,10 +1,9 @@
 // `ate --estimate F --groundtruth F [--align se3|sim3|none] [--max-dt S]`: JSON on stdout.
+#include <gaittrust/io/metrics_json.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
-#include "cli/metrics_json.hpp"
 
 namespace gaittrust::cli {
 
@@ -26,7 +25,7 @@ void add_ate_command(CLI::App& app) {
     const auto [est, gt] = load_trajectory_pair(opt->estimate, opt->groundtruth);
     check_enough_pairs(associate(est, gt, opt->max_dt).size(), align);
     const AteResult r = absolute_trajectory_error(est, gt, align, opt->max_dt);
-    write_output("-", ate_json(r).dump() + "\n");
+    write_output("-", io::format_ate_json(r) + "\n");
   });
 }
 

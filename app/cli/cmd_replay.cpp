@@ -2,31 +2,17 @@
 //  [--groundtruth F] [--filtered-out F] [--report F]`: gates a TUM trajectory or a g2o graph by
 // the trust table and reports what it did (counts before and after, ATE and RPE of both).
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
-#include <gaittrust/io/phase_log_file.hpp>
+#include <gaittrust/io/replay_report.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/io/vertex_stamps.hpp>
-#include <gaittrust/slam/gating.hpp>
-#include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/replay.hpp>
+#include <gaittrust/slam/replay_inputs.hpp>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
-#include "cli/metrics_json.hpp"
 
 namespace gaittrust::cli {
-
-namespace {
-
-nlohmann::ordered_json counts(const ReplaySide& s) {
-  return {{"vertices", s.poses.poses.size()}, {"edges", s.edges.size()}};
-}
-
-}  // namespace
 
 void add_replay_command(CLI::App& app) {
   struct Options {
@@ -55,69 +41,27 @@ void add_replay_command(CLI::App& app) {
     if (!log->count() && !gait->count()) {
       throw InputError("replay", "", "expected --phase-log F or --gait F --t0 S");
     }
-    const std::string text = io::read_text_file(opt->trajectory);
-    ReplaySource src;
-    if (io::looks_like_g2o(text)) {
-      src.graph = io::parse_g2o(text, opt->trajectory);
-      initial_guess_from_sequential_edges(*src.graph);
-      src.stamps = load_vertex_stamps(opt->stamps, *src.graph);
-    } else {
-      if (!opt->stamps.empty()) {
-        throw InputError("--stamps", "", "expected a g2o graph with --stamps, got a trajectory");
-      }
-      src.trajectory = io::parse_trajectory(text, opt->trajectory);
-      for (const auto& w : src.trajectory->warnings) {
-        std::cerr << "gaittrust: " << w << "\n";
-      }
-      if (!src.trajectory->stamped) {
-        throw InputError(opt->trajectory, "", "expected time stamps (TUM), got KITTI poses");
-      }
+    ReplayPaths paths;
+    paths.input = opt->trajectory;
+    paths.stamps = opt->stamps;
+    paths.phase_source = log->count() ? ReplayPhaseSource::phase_log : ReplayPhaseSource::gait;
+    paths.phase_log = opt->phase_log;
+    paths.gait = opt->gait;
+    paths.t0_s = opt->t0;
+    paths.trust = opt->trust;
+    paths.groundtruth = opt->groundtruth;
+    const ReplayInputs in = load_replay_inputs(paths);
+    for (const auto& w : in.warnings) {
+      std::cerr << "gaittrust: " << w << "\n";
     }
-    const TrustTable trust = io::read_trust_file(opt->trust);
-    std::function<std::optional<double>(double)> phase_at;
-    PhaseLog phase_log;
-    if (log->count()) {
-      phase_log = io::read_phase_log(opt->phase_log);
-      phase_at = [&phase_log](double t) { return phase_log.phase_at(t); };
-    } else {
-      phase_at = gait_phase_source(load_gait(opt->gait).temporal_freq_rad_s, opt->t0);
-    }
-    std::optional<Trajectory> gt;
-    if (!opt->groundtruth.empty()) {
-      gt = io::read_trajectory_file(opt->groundtruth);
-      if (!gt->stamped) {
-        throw InputError(opt->groundtruth, "", "expected time stamps (TUM), got KITTI poses");
-      }
-    }
-    const bool graph = src.graph.has_value();
-    const Replay r = run_replay(src, phase_at, trust, gt ? &*gt : nullptr);
-
-    nlohmann::ordered_json report;
-    report["input"] = graph ? "g2o" : "tum";
-    report["before"] = counts(r.unfiltered);
-    report["after"] = counts(r.filtered);
-    report["dropped"] = r.dropped;
-    report["outside_phase_log"] = r.outside_phase_log;
-    if (graph) {
-      report["edges"] = {{"dropped", r.dropped_edges},
-                         {"scaled", r.scaled_edges},
-                         {"bridged", r.bridged_edges},
-                         {"unbridged_gaps", r.unbridged_gaps}};
-      report["fix_moved"] = r.fix_moved;
-    }
-    if (gt) {
-      for (const auto& [name, side] :
-           {std::pair<const char*, const ReplaySide*>{"unfiltered", &r.unfiltered},
-            {"filtered", &r.filtered}}) {
-        // Fewer than 3 associated poses: no alignment possible, null.
-        report["ate"][name] = side->ate ? ate_json(side->ate->summary) : nullptr;
-        report["rpe"][name] = side->rpe ? rpe_json(*side->rpe) : nullptr;
-      }
-    }
+    const std::optional<Trajectory>& gt = in.groundtruth;
+    // The gait source always has a gait file here (--t0 needs --gait), so its rate is used.
+    const Replay r = run_replay(in.source, in.phase_at(0.0), *in.trust, gt ? &*gt : nullptr);
+    const bool graph = r.graph_input;
     // Both outputs are built before either is written: a failure leaves no half result.
     const std::string filtered =
         graph ? io::format_g2o(r.filtered_graph) : io::format_tum(r.filtered.poses);
-    const std::string report_text = report.dump(2) + "\n";
+    const std::string report_text = io::format_replay_report(r, gt.has_value());
     if (!opt->filtered_out.empty()) {
       write_output(opt->filtered_out, filtered);
     }

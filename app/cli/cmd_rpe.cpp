@@ -1,11 +1,10 @@
 // `rpe --estimate F --groundtruth F [--delta K] [--align se3|sim3|none]`: JSON on stdout.
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/metrics_json.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
-#include "cli/metrics_json.hpp"
 
 namespace gaittrust::cli {
 
@@ -35,7 +34,7 @@ void add_rpe_command(CLI::App& app) {
     }
     const RpeResult r =
         relative_pose_error(est, gt, static_cast<int>(opt->delta), align, opt->max_dt);
-    write_output("-", rpe_json(r).dump() + "\n");
+    write_output("-", io::format_rpe_json(r) + "\n");
   });
 }
 

@@ -9,7 +9,7 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/io/vertex_stamps.hpp>
+#include <gaittrust/slam/replay_inputs.hpp>
 
 namespace gaittrust::cli {
 
@@ -89,21 +89,7 @@ Gait load_gait(const std::string& path) {
 }
 
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph) {
-  if (path.empty()) {
-    return {};
-  }
-  std::vector<long long> ids;
-  for (const auto& v : graph.vertices) {
-    ids.push_back(v.id);
-  }
-  std::sort(ids.begin(), ids.end());
-  auto stamps = io::read_vertex_stamps(path, ids);
-  for (long long id : ids) {
-    if (!stamps.count(id)) {
-      throw InputError(path, "", "expected a time stamp for vertex " + std::to_string(id));
-    }
-  }
-  return stamps;
+  return load_graph_vertex_stamps(path, graph);
 }
 
 void check_int_option(const std::string& option, long long value, long long lo, long long hi) {

@@ -3,289 +3,24 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/g2o_file.hpp>
-#include <gaittrust/io/phase_log_file.hpp>
-#include <gaittrust/io/point_cloud_file.hpp>
-#include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/render/colormap.hpp>
-#include <gaittrust/slam/graph_algebra.hpp>
-#include <nlohmann/json.hpp>
-#include <numbers>
-
-#include "cli/common.hpp"
+#include <cstdio>
+#include <gaittrust/render/pose_graph_view.hpp>
+#include <limits>
 
 namespace gaittrust::gui {
 
-namespace {
-
-// Each side is drawn in the ground truth's frame, moved by its own ATE alignment.
-Trajectory aligned(const ReplaySide& side) {
-  Trajectory t = side.poses;
-  if (!side.ate) {
-    return t;
-  }
-  const Similarity& s = side.ate->alignment;
-  const Eigen::Quaterniond r(s.rotation);
-  for (auto& p : t.poses) {
-    p.position = s.apply(p.position);
-    p.orientation = (r * p.orientation).normalized();
-  }
-  return t;
-}
-
-std::size_t visible_until(const Trajectory& t, double time_s) {
-  return static_cast<std::size_t>(
-      std::upper_bound(t.poses.begin(), t.poses.end(), time_s,
-                       [](double v, const StampedPose& p) { return v < p.timestamp_s; }) -
-      t.poses.begin());
-}
-
-const ImU32 kUnknown = IM_COL32(110, 110, 110, 255);
-
-}  // namespace
-
-void ReplayPanel::load(const TrustTable& workbench_table, double temporal_freq_rad_s) {
-  if (files.input.empty()) {
-    throw InputError("replay", "", "expected a trajectory or graph file");
-  }
-  if (std::filesystem::is_directory(files.input)) {
-    load_simulation_folder(workbench_table, temporal_freq_rad_s);
-    return;
-  }
-  // Everything is read before anything is replaced: a bad file leaves the loaded replay as it was.
-  const std::string text = io::read_text_file(files.input);
-  std::optional<Trajectory> trajectory;
-  std::optional<PoseGraph> graph;
-  io::VertexStamps stamps;
-  if (io::looks_like_g2o(text)) {
-    graph = io::parse_g2o(text, files.input);
-    initial_guess_from_sequential_edges(*graph);
-    stamps = cli::load_vertex_stamps(files.stamps, *graph);
-  } else {
-    trajectory = io::parse_trajectory(text, files.input);
-    if (!trajectory->stamped) {
-      throw InputError(files.input, "", "expected time stamps (TUM), got KITTI poses");
-    }
-  }
-  std::optional<PhaseLog> log;
-  if (files.use_phase_log) {
-    if (files.phase_log.empty()) {
-      throw InputError("replay", "", "expected a phase log file");
-    }
-    log = io::read_phase_log(files.phase_log);
-  }
-  std::optional<Trajectory> gt;
-  if (!files.groundtruth.empty()) {
-    gt = io::read_trajectory_file(files.groundtruth);
-    if (!gt->stamped) {
-      throw InputError(files.groundtruth, "", "expected time stamps (TUM), got KITTI poses");
-    }
-  }
-  std::optional<TrustTable> file_trust;
-  if (!files.use_workbench_trust) {
-    file_trust = io::read_trust_file(files.trust_file);
-  }
-  simulation_runs_.reset();
-  map_unfiltered_ = map_filtered_ = RunMap{};
-  source_.trajectory = std::move(trajectory);
-  source_.graph = std::move(graph);
-  source_.stamps = std::move(stamps);
-  source_changed_ = true;
-  phase_log_ = std::move(log);
-  groundtruth_ = std::move(gt);
-  file_trust_ = std::move(file_trust);
-  gate(workbench_table, temporal_freq_rad_s);
+std::vector<std::string> ReplayPanel::load(const TrustTable& workbench_table, double omega) {
+  auto warnings = model_.load(files, coloring, workbench_table, omega);
+  files = model_.files();
   if (export_path.empty()) {
-    export_path = source_.graph ? "filtered.g2o" : "filtered.tum";
+    export_path = model_.default_export_name();
   }
-}
-
-void ReplayPanel::load_simulation_folder(const TrustTable& workbench_table, double omega) {
-  // A folder written by `gaittrust simulate`: its two odometry runs, phase log and ground truth.
-  const std::filesystem::path dir = files.input;
-  if (!std::filesystem::exists(dir / "report.json")) {
-    throw InputError(files.input, "", "expected a simulation folder (with report.json)");
-  }
-  auto run = [&](const char* name) {
-    const auto path = dir / name;
-    return std::filesystem::exists(path) ? io::read_trajectory_file(path.string()) : Trajectory{};
-  };
-  std::pair<Trajectory, Trajectory> runs{run("unfiltered.tum"), run("filtered.tum")};
-  PhaseLog log = io::read_phase_log((dir / "phase.csv").string());
-  RunMap maps[2];
-  const nlohmann::json report =
-      nlohmann::json::parse(io::read_text_file((dir / "report.json").string()), nullptr, false);
-  const char* names[2] = {"unfiltered", "filtered"};
-  for (int i = 0; i < 2; ++i) {
-    const auto ply = dir / (std::string(names[i]) + ".ply");
-    if (std::filesystem::exists(ply)) {
-      io::ColoredPoints pts = io::read_ply_file(ply.string());
-      maps[i].points = std::move(pts.positions);
-      for (const auto& c : pts.colors) {
-        maps[i].colors.push_back(IM_COL32(c[0], c[1], c[2], 255));
-      }
-    }
-    if (report.is_object() && report.contains(names[i]) && report[names[i]].is_object() &&
-        report[names[i]].value("map_rms_m", nlohmann::json()).is_number()) {
-      maps[i].rms_m = report[names[i]]["map_rms_m"].get<double>();
-    }
-  }
-  Trajectory gt = io::read_trajectory_file((dir / "groundtruth.tum").string());
-  std::optional<TrustTable> file_trust;
-  if (!files.use_workbench_trust) {
-    file_trust = io::read_trust_file(files.trust_file);
-  }
-  simulation_runs_ = std::move(runs);
-  map_unfiltered_ = std::move(maps[0]);
-  map_filtered_ = std::move(maps[1]);
-  phase_log_ = std::move(log);
-  groundtruth_ = std::move(gt);
-  file_trust_ = std::move(file_trust);
-  files.phase_log = (dir / "phase.csv").string();
-  files.groundtruth = (dir / "groundtruth.tum").string();
-  files.use_phase_log = true;
-  source_changed_ = true;
-  gate(workbench_table, omega);
-  if (export_path.empty()) {
-    export_path = "filtered.tum";
-  }
-}
-
-void ReplayPanel::gate(const TrustTable& workbench_table, double omega) {
-  std::function<std::optional<double>(double)> phase_at;
-  if (phase_log_) {
-    phase_at = [this](double t) { return phase_log_->phase_at(t); };
-  } else {
-    phase_at = gait_phase_source(omega, files.t0_s);
-  }
-  const TrustTable& table = file_trust_ ? *file_trust_ : workbench_table;
-  // Only the trust or the phase changed since the last gating: the unfiltered side is reused.
-  const bool reuse = replay_ && !source_changed_;
-  const Trajectory* gt = groundtruth_ ? &*groundtruth_ : nullptr;
-  if (simulation_runs_) {
-    replay_ = compare_runs(simulation_runs_->first, simulation_runs_->second, phase_at, table, gt);
-  } else {
-    replay_ = run_replay(source_, phase_at, table, gt, 0.02, reuse ? &*replay_ : nullptr);
-  }
-  source_changed_ = false;
-  gated_rate_ = omega;
-  // A simulation's runs are already in the world frame (each starts at its true pose): drawn as
-  // they are, with their maps; other inputs are moved onto the ground truth by their ATE alignment.
-  if (simulation_runs_) {
-    shown_unfiltered_ = replay_->unfiltered.poses;
-    shown_filtered_ = replay_->filtered.poses;
-  } else {
-    if (!reuse) {
-      shown_unfiltered_ = aligned(replay_->unfiltered);
-    }
-    shown_filtered_ = aligned(replay_->filtered);
-  }
-  gt_edges_.clear();
-  if (groundtruth_) {
-    for (std::size_t i = 0; i + 1 < groundtruth_->poses.size(); ++i) {
-      gt_edges_.emplace_back(i, i + 1);
-    }
-  }
-  Trajectory map_extent;  // a simulation's view fits its maps too
-  for (const RunMap* m : {&map_unfiltered_, &map_filtered_}) {
-    for (const auto& p : m->points) {
-      StampedPose q;
-      q.position = p;
-      map_extent.poses.push_back(q);
-    }
-  }
-  bounds_ =
-      render::bounds_of({&shown_unfiltered_, groundtruth_ ? &*groundtruth_ : nullptr, &map_extent});
-  // Axes about the size of a typical step, but visible at the fitted zoom.
-  std::vector<double> steps;
-  const auto& p = shown_unfiltered_.poses;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    steps.push_back((p[i + 1].position - p[i].position).norm());
-  }
-  double step = bounds_.extent_m / 100.0;
-  if (!steps.empty()) {
-    std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2),
-                     steps.end());
-    step = steps[steps.size() / 2];
-  }
-  axis_length_m_ = std::clamp(1.5 * step, bounds_.extent_m / 200.0, bounds_.extent_m / 25.0);
-  recolor();
-}
-
-void ReplayPanel::recolor() {
-  colored_as_ = coloring;
-  if (!replay_) {
-    return;
-  }
-  const Replay& r = *replay_;
-  const std::size_t n = r.unfiltered.poses.poses.size();
-  double max_error = 0.0;
-  for (const ReplaySide* s : {&r.unfiltered, &r.filtered}) {
-    if (!s->ate) {
-      continue;
-    }
-    for (double e : s->ate->error_m) {
-      if (std::isfinite(e)) {
-        max_error = std::max(max_error, e);
-      }
-    }
-  }
-  auto color_of = [&](double phase, double g, const ReplaySide& side, std::size_t side_index) {
-    switch (coloring) {
-      case ReplayColoring::phase:
-        return std::isfinite(phase) ? render::cyclic_color(phase) : kUnknown;
-      case ReplayColoring::trust:
-        return render::trust_color(g);
-      case ReplayColoring::error:
-        if (!side.ate || !std::isfinite(side.ate->error_m[side_index]) || max_error <= 0.0) {
-          return kUnknown;
-        }
-        return render::viridis(side.ate->error_m[side_index] / max_error);
-    }
-    return kUnknown;
-  };
-  colors_unfiltered_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], r.unfiltered, i);
-  }
-  colors_filtered_.resize(r.filtered_phase.size());
-  for (std::size_t i = 0; i < r.filtered_phase.size(); ++i) {
-    colors_filtered_[i] = color_of(r.filtered_phase[i], r.filtered_trust[i], r.filtered, i);
-  }
+  return warnings;
 }
 
 void ReplayPanel::update(const TrustTable& workbench_table, long long revision, double omega) {
-  if (!replay_) {
-    return;
-  }
-  // A simulation's runs do not depend on the rule (only their colours do).
-  const bool table_moved = !file_trust_ && revision != gated_revision_;
-  const bool rate_moved = !phase_log_ && omega != gated_rate_;
-  if (table_moved || rate_moved) {
-    gate(workbench_table, omega);
-  }
-  gated_revision_ = revision;
-  if (coloring != colored_as_) {
-    recolor();
-  }
-}
-
-void ReplayPanel::export_filtered(const std::string& path) const {
-  if (!replay_) {
-    throw InputError("replay", "", "expected a loaded replay to export");
-  }
-  if (simulation_runs_) {
-    io::write_file_atomically(path, io::format_tum(simulation_runs_->second));
-    return;
-  }
-  io::write_file_atomically(path, replay_->graph_input ? io::format_g2o(replay_->filtered_graph)
-                                                       : io::format_tum(replay_->filtered.poses));
+  model_.update(workbench_table, revision, omega, coloring);
 }
 
 void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, double omega,
@@ -297,7 +32,7 @@ void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, do
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("##replay_views", ImVec2(0, 0), false);
-  if (replay_) {
+  if (model_.loaded()) {
     views(ImGui::GetContentRegionAvail());
   } else {
     ImGui::TextWrapped(
@@ -338,20 +73,22 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::PopItemWidth();
   if (ImGui::Button("Load")) {
     try {
-      load(workbench_table, omega);
-      gated_revision_ = -1;  // gate again with the live table next frame
+      const auto warnings = load(workbench_table, omega);
       status = "replay: loaded " + files.input;
+      for (const auto& w : warnings) {
+        status += "; warning: " + w;
+      }
     } catch (const std::exception& e) {
       status = e.what();
     }
   }
-  if (!replay_) {
+  if (!model_.loaded()) {
     return;
   }
   ImGui::SameLine();
-  ImGui::TextDisabled(simulation_runs_            ? "(simulation: its two odometry runs)"
-                      : files.use_workbench_trust ? "(gated live by the Trust panel's rule)"
-                                                  : "(gated by the table file)");
+  ImGui::TextDisabled(model_.is_simulation()    ? "(simulation: its two odometry runs)"
+                      : !model_.gated_by_file() ? "(gated live by the Trust panel's rule)"
+                                                : "(gated by the table file)");
   ImGui::Separator();
   int layout_i = static_cast<int>(layout);
   ImGui::RadioButton("overlaid", &layout_i, 0);
@@ -370,7 +107,7 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::Checkbox("pose axes", &axes);
   ImGui::SameLine();
   ImGui::Checkbox("ground truth", &show_groundtruth);
-  if (simulation_runs_) {
+  if (model_.is_simulation()) {
     ImGui::SameLine();
     ImGui::Checkbox("maps", &show_maps_);
   }
@@ -392,21 +129,20 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   }
 
   // Timeline: everything up to the chosen time is drawn; the last pose is marked.
-  const auto& up = replay_->unfiltered.poses.poses;
-  const double t_first = up.empty() ? 0.0 : up.front().timestamp_s;
-  const double t_last = up.empty() ? 0.0 : up.back().timestamp_s;
+  const Replay& r = model_.replay();
+  const auto [t_first, t_last] = model_.time_span_s();
   const double t_now = t_first + timeline * (t_last - t_first);
   char label[64];
   std::snprintf(label, sizeof label, "t = %.3f s", t_now);
   ImGui::SetNextItemWidth(-1);
   const double zero = 0.0, one = 1.0;
   ImGui::SliderScalar("##timeline", ImGuiDataType_Double, &timeline, &zero, &one, label);
-  const std::size_t shown = visible_until(replay_->unfiltered.poses, t_now);
+  const std::size_t shown = visible_until(r.unfiltered.poses, t_now);
   if (shown > 0) {
     const std::size_t i = shown - 1;
-    const double e = replay_->unfiltered.ate ? replay_->unfiltered.ate->error_m[i]
-                                             : std::numeric_limits<double>::quiet_NaN();
-    ImGui::Text("pose %zu: phase %.3f, G %.2f, error %s", i, replay_->phase[i], replay_->trust[i],
+    const double e =
+        r.unfiltered.ate ? r.unfiltered.ate->error_m[i] : std::numeric_limits<double>::quiet_NaN();
+    ImGui::Text("pose %zu: phase %.3f, G %.2f, error %s", i, r.phase[i], r.trust[i],
                 std::isfinite(e) ? (std::to_string(e).substr(0, 6) + " m").c_str() : "-");
   }
   ImGui::Separator();
@@ -426,111 +162,69 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
 }
 
 void ReplayPanel::statistics_table() const {
-  const Replay& r = *replay_;
-  if (!ImGui::BeginTable(
+  const ReplayStatistics st = model_.statistics();
+  if (ImGui::BeginTable(
           "##replay_stats", 3,
           ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
-    return;
+    ImGui::TableSetupColumn("");
+    ImGui::TableSetupColumn("unfiltered");
+    ImGui::TableSetupColumn("filtered");
+    ImGui::TableHeadersRow();
+    for (const auto& row : st.rows) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(row.name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(row.unfiltered.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(row.filtered.c_str());
+    }
+    ImGui::EndTable();
   }
-  ImGui::TableSetupColumn("");
-  ImGui::TableSetupColumn("unfiltered");
-  ImGui::TableSetupColumn("filtered");
-  ImGui::TableHeadersRow();
-  auto row = [](const char* name, const std::string& a, const std::string& b) {
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(name);
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(a.c_str());
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(b.c_str());
-  };
-  auto num = [](double v, const char* fmt) {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return std::string(buf);
-  };
-  auto loops = [](const ReplaySide& s) {
-    return static_cast<std::size_t>(std::count(s.loop.begin(), s.loop.end(), true));
-  };
-  const ReplaySide &u = r.unfiltered, &f = r.filtered;
-  row("poses", std::to_string(u.poses.poses.size()), std::to_string(f.poses.poses.size()));
-  row("edges (loops)", std::to_string(u.edges.size()) + " (" + std::to_string(loops(u)) + ")",
-      std::to_string(f.edges.size()) + " (" + std::to_string(loops(f)) + ")");
-  row("path length", num(u.path_length_m, "%.3f m"), num(f.path_length_m, "%.3f m"));
-  // Every error is shown with the number of associated pairs it was computed from.
-  auto ate = [&](const ReplaySide& s, double AteResult::*field) {
-    if (!s.ate) {
-      return std::string("-");
-    }
-    return num(s.ate->summary.*field, "%.4f m") + " [" + std::to_string(s.ate->summary.pairs) + "]";
-  };
-  row("ATE rmse [pairs]", ate(u, &AteResult::rmse_m), ate(f, &AteResult::rmse_m));
-  row("ATE median", ate(u, &AteResult::median_m), ate(f, &AteResult::median_m));
-  row("ATE max", ate(u, &AteResult::max_m), ate(f, &AteResult::max_m));
-  auto rpe = [&](const ReplaySide& s, bool rot) {
-    if (!s.rpe || s.rpe->pairs == 0) {
-      return std::string("-");
-    }
-    return num(rot ? s.rpe->rot_rmse_deg : s.rpe->trans_rmse_m, rot ? "%.3f deg" : "%.4f m") +
-           " [" + std::to_string(s.rpe->pairs) + "]";
-  };
-  row("RPE rmse [pairs]", rpe(u, false), rpe(f, false));
-  row("RPE rot rmse", rpe(u, true), rpe(f, true));
-  if (simulation_runs_) {
-    auto map = [&](const RunMap& m) {
-      return m.rms_m ? num(*m.rms_m, "%.4f m") + " [" + std::to_string(m.points.size()) + "]"
-                     : std::string("-");
-    };
-    row("map rms [points]", map(map_unfiltered_), map(map_filtered_));
-  }
-  ImGui::EndTable();
-  ImGui::Text("dropped %zu (no phase: %zu)", r.dropped, r.outside_phase_log);
-  if (r.graph_input) {
-    ImGui::Text("edges: %zu dropped, %zu bridged, %zu scaled", r.dropped_edges, r.bridged_edges,
-                r.scaled_edges);
-    if (r.unbridged_gaps) {
-      ImGui::Text("%zu gaps could not be bridged", r.unbridged_gaps);
-    }
+  for (const auto& note : st.notes) {
+    ImGui::TextUnformatted(note.c_str());
   }
 }
 
 void ReplayPanel::views(ImVec2 size) {
-  const auto& up = replay_->unfiltered.poses.poses;
-  const double t_first = up.empty() ? 0.0 : up.front().timestamp_s;
-  const double t_now = t_first + timeline * ((up.empty() ? 0.0 : up.back().timestamp_s) - t_first);
+  const Replay& r = model_.replay();
+  const auto [t_first, t_last] = model_.time_span_s();
+  const double t_now = t_first + timeline * (t_last - t_first);
+  const auto& truth = model_.groundtruth();
+  const Trajectory& shown_unfiltered = model_.shown_unfiltered();
+  const Trajectory& shown_filtered = model_.shown_filtered();
   render::PoseGraphLayer gt, unfiltered, filtered;
-  if (groundtruth_ && show_groundtruth) {
-    gt.poses = &*groundtruth_;
-    gt.edges = &gt_edges_;
+  if (truth && show_groundtruth) {
+    gt.poses = &*truth;
+    gt.edges = &model_.groundtruth_edges();
     gt.edge_color = IM_COL32(235, 235, 235, 255);
     gt.alpha = 0.5f;
     gt.axes = false;
-    gt.visible = visible_until(*groundtruth_, t_now);
+    gt.visible = visible_until(*truth, t_now);
   }
-  unfiltered.poses = &shown_unfiltered_;
-  unfiltered.edges = &replay_->unfiltered.edges;
-  unfiltered.loop = &replay_->unfiltered.loop;
-  unfiltered.marker_colors = &colors_unfiltered_;
+  unfiltered.poses = &shown_unfiltered;
+  unfiltered.edges = &r.unfiltered.edges;
+  unfiltered.loop = &r.unfiltered.loop;
+  unfiltered.marker_colors = &model_.colors_unfiltered();
   unfiltered.axes = axes;
   unfiltered.edge_color = IM_COL32(150, 160, 190, 255);
-  unfiltered.visible = visible_until(shown_unfiltered_, t_now);
-  filtered.poses = &shown_filtered_;
-  filtered.edges = &replay_->filtered.edges;
-  filtered.loop = &replay_->filtered.loop;
-  filtered.marker_colors = &colors_filtered_;
+  unfiltered.visible = visible_until(shown_unfiltered, t_now);
+  filtered.poses = &shown_filtered;
+  filtered.edges = &r.filtered.edges;
+  filtered.loop = &r.filtered.loop;
+  filtered.marker_colors = &model_.colors_filtered();
   filtered.axes = axes;
   filtered.edge_color = IM_COL32(90, 210, 240, 255);
-  filtered.visible = visible_until(shown_filtered_, t_now);
-  if (simulation_runs_ && show_maps_) {
+  filtered.visible = visible_until(shown_filtered, t_now);
+  if (model_.is_simulation() && show_maps_) {
     // The maps are in the world frame the runs started in (each run's first pose is true), so
     // they are drawn as they are, not moved by the runs' ATE alignments.
     if (layout == ReplayLayout::side_by_side) {  // overlaid, only the filtered map
-      unfiltered.map_points = &map_unfiltered_.points;
-      unfiltered.map_colors = &map_unfiltered_.colors;
+      unfiltered.map_points = &model_.map_unfiltered().points;
+      unfiltered.map_colors = &model_.map_unfiltered().colors;
     }
-    filtered.map_points = &map_filtered_.points;
-    filtered.map_colors = &map_filtered_.colors;
+    filtered.map_points = &model_.map_filtered().points;
+    filtered.map_colors = &model_.map_filtered().colors;
   }
   if (filtered.visible > 0) {
     filtered.highlight = filtered.visible - 1;
@@ -540,43 +234,45 @@ void ReplayPanel::views(ImVec2 size) {
   if (layout == ReplayLayout::overlay) {
     unfiltered.alpha = 0.3f;
     ImGui::Text("unfiltered (faded) and filtered (bright)%s",
-                simulation_runs_ ? ", world frame, ground truth white, filtered map"
-                : groundtruth_   ? ", aligned onto the ground truth (white)"
-                                 : "");
+                model_.is_simulation() ? ", world frame, ground truth white, filtered map"
+                : truth                ? ", aligned onto the ground truth (white)"
+                                       : "");
     std::vector<render::PoseGraphLayer> layers;
     if (gt.poses) {
       layers.push_back(gt);
     }
     layers.push_back(unfiltered);
     layers.push_back(filtered);
-    last_draw = render::draw_pose_graph_view("##replay_view", ImVec2(size.x, size.y - label_h),
-                                             layers, bounds_, axis_length_m_, camera, style, true);
+    last_draw =
+        render::draw_pose_graph_view("##replay_view", ImVec2(size.x, size.y - label_h), layers,
+                                     model_.bounds(), model_.axis_length_m(), camera, style, true);
   } else {
     const float w = 0.5f * (size.x - ImGui::GetStyle().ItemSpacing.x);
     if (unfiltered.visible > 0) {
       unfiltered.highlight = unfiltered.visible - 1;
     }
     ImGui::BeginGroup();
-    ImGui::Text("unfiltered: %zu poses", shown_unfiltered_.poses.size());
+    ImGui::Text("unfiltered: %zu poses", shown_unfiltered.poses.size());
     std::vector<render::PoseGraphLayer> left;
     if (gt.poses) {
       left.push_back(gt);
     }
     left.push_back(unfiltered);
-    const auto a = render::draw_pose_graph_view("##replay_left", ImVec2(w, size.y - label_h), left,
-                                                bounds_, axis_length_m_, camera, style, true);
+    const auto a =
+        render::draw_pose_graph_view("##replay_left", ImVec2(w, size.y - label_h), left,
+                                     model_.bounds(), model_.axis_length_m(), camera, style, true);
     ImGui::EndGroup();
     ImGui::SameLine();
     ImGui::BeginGroup();
-    ImGui::Text("filtered: %zu poses", shown_filtered_.poses.size());
+    ImGui::Text("filtered: %zu poses", shown_filtered.poses.size());
     std::vector<render::PoseGraphLayer> right;
     if (gt.poses) {
       right.push_back(gt);
     }
     right.push_back(filtered);
     const auto b =
-        render::draw_pose_graph_view("##replay_right", ImVec2(w, size.y - label_h), right, bounds_,
-                                     axis_length_m_, camera, style, true);
+        render::draw_pose_graph_view("##replay_right", ImVec2(w, size.y - label_h), right,
+                                     model_.bounds(), model_.axis_length_m(), camera, style, true);
     ImGui::EndGroup();
     last_draw = {a.axes_drawn + b.axes_drawn, a.edges_drawn + b.edges_drawn,
                  a.markers_drawn + b.markers_drawn, a.map_points_drawn + b.map_points_drawn};

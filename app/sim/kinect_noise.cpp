@@ -12,9 +12,11 @@ double kinect_depth_sigma_m(double z) {
 
 namespace {
 
-// Normal samples drawn from a table of 2^16 standard normals (made once from the seed's
-// generator) at positions from a fast 64-bit generator: a million samples a frame at a tenth of
-// std::normal_distribution's cost, still reproducible from the seed.
+// Normal samples drawn from a table of 2^16 standard normals at positions from a fast 64-bit
+// generator: a million samples a frame at a tenth of std::normal_distribution's cost. The table is
+// made once per process from a fixed seed (12345), so it is the same for every run; the run's seed
+// picks the positions (the fast generator starts from two draws of the run's generator), so the
+// samples are still reproducible from the seed.
 class FastNormal {
  public:
   explicit FastNormal(std::mt19937& rng)

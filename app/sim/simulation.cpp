@@ -4,19 +4,19 @@
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/render/kinect_renderer.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <gaittrust/vision/visual_odometry.hpp>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "cli/metrics_json.hpp"
+#include "sim/frame_schedule.hpp"
 #include "sim/kinect_noise.hpp"
 #include "sim/point_map.hpp"
 
@@ -109,10 +109,10 @@ void write_png(const fs::path& path, const cv::Mat& image) {
 
 std::string run_simulation(const SimulationOptions& o,
                            const std::function<void(long long, long long)>& progress) {
-  const fs::path out = o.out_dir;
-  fs::create_directories(out);
+  const SimulationFolder folder{o.out_dir};
+  fs::create_directories(folder.dir);
   if (o.save_frames) {
-    fs::create_directories(out / "frames");
+    fs::create_directories(folder.frames());
   }
   const MotionModel motion(o.gait, o.direction, o.speed_m_s, o.clearance_m,
                            o.dwell_factor > 1.0 ? std::optional<TrustTable>(o.trust) : std::nullopt,
@@ -124,26 +124,26 @@ std::string run_simulation(const SimulationOptions& o,
   std::mt19937 rng(o.seed);
   cv::setRNGSeed(static_cast<int>(o.seed));
 
-  const long long frames = static_cast<long long>(std::floor(o.duration_s * o.fps + 1e-9));
+  const FrameSchedule schedule(o.duration_s, o.fps, o.exposure_s, o.blur_subframes);
+  const long long frames = schedule.frames();
   Trajectory truth;
   std::string phase_csv = "timestamp_s,phase\n";
   long long trusted_frames = 0;
-  const int s = std::max(1, o.blur_subframes);
+  const int s = schedule.subframes();
   for (long long f = 0; f < frames; ++f) {
-    const double t = static_cast<double>(f) / o.fps;
+    const double t = schedule.frame_time_s(f);
     const double phase = motion.phase_at(t);
     const double g = o.trust.evaluate(phase);
-    // Motion blur: sub-frames across the exposure, centred on the frame's time, averaged; the
-    // depth is the middle sub-frame's (a Kinect's depth is not blurred the way its colour is).
+    // Motion blur: the sub-frames' colours averaged; the depth is the middle sub-frame's.
     std::vector<double> sum(static_cast<std::size_t>(k.width) * k.height * 3, 0.0);
     render::RgbdImage img;
     for (int j = 0; j < s; ++j) {
-      const double ts = t + (s == 1 ? 0.0 : (j - 0.5 * (s - 1)) / s * o.exposure_s);
-      render::RgbdImage sub = renderer.render(motion.world_from_camera(ts));
+      render::RgbdImage sub =
+          renderer.render(motion.world_from_camera(schedule.subframe_time_s(f, j)));
       for (std::size_t i = 0; i < sum.size(); ++i) {
         sum[i] += sub.rgb[i];
       }
-      if (j == s / 2) {
+      if (j == schedule.depth_subframe()) {
         img = std::move(sub);
       }
     }
@@ -171,14 +171,14 @@ std::string run_simulation(const SimulationOptions& o,
       cv::Mat rgb(k.height, k.width, CV_8UC3, img.rgb.data()), bgr;
       cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
       std::snprintf(name, sizeof name, "rgb_%06lld.png", f);
-      write_png(out / "frames" / name, bgr);
+      write_png(folder.frames() / name, bgr);
       cv::Mat depth_mm(k.height, k.width, CV_16UC1);
       for (int i = 0; i < k.width * k.height; ++i) {
         depth_mm.at<unsigned short>(i) = static_cast<unsigned short>(
             std::clamp(std::lround(img.depth_m[static_cast<std::size_t>(i)] * 1000.0), 0L, 65535L));
       }
       std::snprintf(name, sizeof name, "depth_%06lld.png", f);
-      write_png(out / "frames" / name, depth_mm);
+      write_png(folder.frames() / name, depth_mm);
     }
     if (progress) {
       progress(f + 1, frames);
@@ -188,32 +188,32 @@ std::string run_simulation(const SimulationOptions& o,
   // The files first; the report's metrics are computed from what the files read back as, so
   // `gaittrust ate` and `rpe` on them print exactly the report's numbers.
   const std::string truth_text = io::format_tum(truth);
-  io::write_file_atomically((out / "groundtruth.tum").string(), truth_text);
-  io::write_file_atomically((out / "phase.csv").string(), phase_csv);
+  io::write_file_atomically(folder.groundtruth().string(), truth_text);
+  io::write_file_atomically(folder.phase_log().string(), phase_csv);
   const Trajectory truth_read = io::parse_trajectory(truth_text, "groundtruth.tum");
-  nlohmann::ordered_json report;
-  report["format"] = "gaittrust.simulation/1";
-  report["gait"] = o.gait.name;
-  report["direction"] = o.direction == MotionDirection::forward ? "forward" : "sideways";
-  report["speed_m_s"] = o.speed_m_s;
-  report["duration_s"] = o.duration_s;
-  report["fps"] = o.fps;
-  report["seed"] = o.seed;
-  report["size"] = {k.width, k.height};
-  report["exposure_s"] = o.exposure_s;
-  report["blur_subframes"] = s;
-  report["dwell_factor"] = o.dwell_factor;
-  report["frames"] = frames;
-  report["trusted_frames"] = trusted_frames;
-  for (auto& [name, run] : {std::pair<const char*, Run*>{"unfiltered", &unfiltered},
-                            std::pair<const char*, Run*>{"filtered", &filtered}}) {
+  SimulationReport report;
+  report.gait = o.gait.name;
+  report.direction = o.direction;
+  report.speed_m_s = o.speed_m_s;
+  report.duration_s = o.duration_s;
+  report.fps = o.fps;
+  report.seed = o.seed;
+  report.width = k.width;
+  report.height = k.height;
+  report.exposure_s = o.exposure_s;
+  report.blur_subframes = s;
+  report.dwell_factor = o.dwell_factor;
+  report.frames = frames;
+  report.trusted_frames = trusted_frames;
+  for (SimulationRun which : kSimulationRuns) {
+    const Run* run = which == SimulationRun::unfiltered ? &unfiltered : &filtered;
+    const char* name = simulation_run_name(which);
     const std::string tum = run->trajectory.poses.empty() ? "" : io::format_tum(run->trajectory);
     if (!tum.empty()) {
-      io::write_file_atomically((out / (std::string(name) + ".tum")).string(), tum);
+      io::write_file_atomically(folder.trajectory(which).string(), tum);
     }
     if (!run->graph.vertices.empty()) {
-      io::write_file_atomically((out / (std::string(name) + ".g2o")).string(),
-                                io::format_g2o(run->graph));
+      io::write_file_atomically(folder.graph(which).string(), io::format_g2o(run->graph));
     }
     const auto points = run->map.points();
     double sum2 = 0.0;
@@ -221,35 +221,27 @@ std::string run_simulation(const SimulationOptions& o,
       const double d = o.scene.distance_to_surface_m(pt.position);
       sum2 += d * d;
     }
-    io::write_file_atomically((out / (std::string(name) + ".ply")).string(), run->map.format_ply());
-    nlohmann::ordered_json j;
-    j["frames_used"] = run->frames_used;
-    j["tracking_failures"] = run->failures;
-    j["failure_reasons"] = nlohmann::ordered_json::object();
-    for (const auto& [reason, n] : run->failure_reasons) {
-      j["failure_reasons"][reason] = n;
-    }
-    j["vertices"] = run->graph.vertices.size();
-    j["edges"] = run->graph.edges.size();
-    j["ate"] = nullptr;
-    j["rpe"] = nullptr;
+    io::write_file_atomically(folder.map(which).string(), run->map.format_ply());
+    SimulationRunReport& r = report.run(which);
+    r.frames_used = run->frames_used;
+    r.tracking_failures = run->failures;
+    r.failure_reasons = run->failure_reasons;
+    r.vertices = static_cast<long long>(run->graph.vertices.size());
+    r.edges = static_cast<long long>(run->graph.edges.size());
     if (!tum.empty()) {
       const Trajectory est = io::parse_trajectory(tum, name);
-      const std::size_t pairs = associate(est, truth_read).size();
-      if (pairs >= 3) {
-        j["ate"] = cli::ate_json(absolute_trajectory_error(est, truth_read, Alignment::se3));
-      }
-      if (pairs >= 3) {
-        j["rpe"] = cli::rpe_json(relative_pose_error(est, truth_read, 1, Alignment::se3));
+      if (associate(est, truth_read).size() >= 3) {
+        r.ate = absolute_trajectory_error(est, truth_read, Alignment::se3);
+        r.rpe = relative_pose_error(est, truth_read, 1, Alignment::se3);
       }
     }
-    j["map_points"] = points.size();
-    j["map_rms_m"] = points.empty() ? nlohmann::ordered_json(nullptr)
-                                    : nlohmann::ordered_json(std::sqrt(sum2 / points.size()));
-    report[name] = j;
+    r.map_points = static_cast<long long>(points.size());
+    if (!points.empty()) {
+      r.map_rms_m = std::sqrt(sum2 / static_cast<double>(points.size()));
+    }
   }
-  const std::string text = report.dump(2) + "\n";
-  io::write_file_atomically((out / "report.json").string(), text);
+  const std::string text = io::format_simulation_report(report);
+  io::write_file_atomically(folder.report().string(), text);
   return text;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The simulated Kinect experiment (issue 5, docs/experiment.md): the gait's pseudo motion model
+// The simulated Kinect experiment (docs/experiment.md): the gait's pseudo motion model
 // moves a Kinect-like RGB-D camera through a scene; frames are rendered (VTK), blurred over the
 // exposure and made noisy; two visual-odometry runs see them: `unfiltered` every frame, `filtered`
 // only the frames with G > 0. Each run's estimates chain into a trajectory and a pose graph, its
@@ -33,8 +33,9 @@ struct SimulationOptions {
   double map_voxel_m = 0.02;
 };
 
-// Runs the experiment and writes every output file into out_dir (created if missing); returns
-// the report's JSON text. progress(done, total) is called after each frame.
+// Runs the experiment and writes every output file into out_dir (created if missing; the file
+// names are SimulationFolder's); returns the report's JSON text. progress(done, total) is called
+// after each frame.
 std::string run_simulation(const SimulationOptions& options,
                            const std::function<void(long long, long long)>& progress);
 

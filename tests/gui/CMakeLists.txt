@@ -14,7 +14,7 @@ add_test(NAME render_without_display COMMAND ${gui_test} render)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
 
-add_executable(gaittrust_workbench_tests test_workbench.cpp)
+add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gaittrust_workbench_tests)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/presets.hpp>
 
 #include "gui/document.hpp"
@@ -278,7 +279,7 @@ TEST(ReplayPanel, OpensASimulationFolderWithBothRuns) {
     gt += std::to_string(i / 10.0) + " " + std::to_string(i / 10.0) + " 0 0 0 0 0 1\n";
     phase += std::to_string(i / 10.0) + "," + std::to_string(i / 10.0) + "\n";
   }
-  write("report.json", "{}\n");
+  write("report.json", io::format_simulation_report(SimulationReport{}));
   write("groundtruth.tum", gt);
   write("phase.csv", phase);
   write("unfiltered.tum",

@@ -13,6 +13,10 @@ foreach(f bin/gaittrust include/gaittrust/curve.hpp include/gaittrust/trust_look
     message(FATAL_ERROR "not installed: ${f}")
   endif()
 endforeach()
+# A header is installed only with its library: gaittrust_vision is not installed, nor its header.
+if(EXISTS ${prefix}/include/gaittrust/vision)
+  message(FATAL_ERROR "installed without its library: include/gaittrust/vision")
+endif()
 run(${prefix}/bin/gaittrust presets)
 run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/consumer -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)

@@ -1,3 +1,11 @@
+# The simulation's parts as a library (gaittrust_sim): noise model, point map, frame schedule. No
+# rendering, so no display needed.
+add_executable(gaittrust_sim_unit_tests test_kinect_noise.cpp test_point_map.cpp
+  test_frame_schedule.cpp)
+target_link_libraries(gaittrust_sim_unit_tests PRIVATE gaittrust_sim GTest::gtest_main
+  gaittrust_warnings)
+gtest_discover_tests(gaittrust_sim_unit_tests)
+
 # The simulated Kinect experiment, run for real: VTK needs an X display, so under xvfb-run.
 add_executable(gaittrust_sim_tests test_simulation.cpp)
 target_link_libraries(gaittrust_sim_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/presets.hpp>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -50,6 +51,10 @@ TEST(Simulate, ReportMatchesAteAndRpeOnTheWrittenFiles) {
   const fs::path dir =
       simulate(preset_file("slither"), "slither", "--threshold-deg 10 --cycles-per-s 0.25");
   const json report = json::parse(slurp(dir / "report.json"));
+  // What the simulator writes is what core's strict reader reads, key for key.
+  EXPECT_EQ(gaittrust::io::format_simulation_report(
+                gaittrust::io::read_simulation_report((dir / "report.json").string())),
+            slurp(dir / "report.json"));
   EXPECT_EQ(report["frames"], 30);
   for (const char* name : {"groundtruth.tum", "phase.csv", "unfiltered.tum", "unfiltered.g2o",
                            "unfiltered.ply", "filtered.ply", "report.json"})
@@ -97,15 +102,24 @@ TEST(Simulate, StraightSlowUnblurredRunTracksWithSmallError) {
   EXPECT_LT(r["map_rms_m"].get<double>(), 0.05);
 }
 
-TEST(Simulate, CameraSwingingAwayFromTheWallFailsToTrack) {
+TEST(Simulate, CameraSwingingAwayFromTheWallFailsToTrackWhileTrustedFramesFareBetter) {
   // Sidewinding's head sweeps up to 100 degrees off the body axis: looking away from the wall
-  // most frames have too few features; the trusted frames (within 20 degrees) fare better.
+  // most frames have too few features, so the unfiltered run loses track on most of them; the
+  // trusted frames (within 20 degrees) fare better: the filtered run, fed only those, fails on a
+  // smaller share of its frames. The report is read with core's strict reader.
   const fs::path dir =
       simulate(preset_file("sidewind"), "sidewind", "--threshold-deg 20 --cycles-per-s 0.25");
-  const json report = json::parse(slurp(dir / "report.json"));
-  const json& u = report["unfiltered"];
-  EXPECT_GT(u["tracking_failures"].get<double>(), 0.3 * u["frames_used"].get<double>());
-  EXPECT_GT(u["failure_reasons"].value("too few features", 0), 0);
+  const gaittrust::SimulationReport r =
+      gaittrust::io::read_simulation_report((dir / "report.json").string());
+  const auto share = [](const gaittrust::SimulationRunReport& run) {
+    return static_cast<double>(run.tracking_failures) / static_cast<double>(run.frames_used);
+  };
+  EXPECT_GT(share(r.unfiltered), 0.3);
+  EXPECT_GT(r.unfiltered.failure_reasons.count("too few features"), 0u);
+  ASSERT_EQ(r.filtered.frames_used, r.trusted_frames);
+  ASSERT_GE(r.filtered.frames_used, 3);  // enough trusted frames for the comparison to mean much
+  EXPECT_LT(share(r.filtered), 0.5 * share(r.unfiltered));
+  EXPECT_GT(r.filtered.vertices, 0);
 }
 
 TEST(Simulate, BadOptionsAreExitTwoWithTheReason) {

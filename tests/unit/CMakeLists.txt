@@ -12,6 +12,7 @@ add_executable(gaittrust_unit_tests
   test_gating.cpp
   test_graph_gating.cpp
   test_motion_model.cpp
+  test_replay_inputs.cpp
   test_tokens.cpp
   test_bounded_reads.cpp
   test_scene_file.cpp

@@ -1,0 +1,304 @@
+#include "gui/replay_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/g2o_file.hpp>
+#include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/render/colormap.hpp>
+
+namespace gaittrust::gui {
+
+namespace {
+
+// Each side is drawn in the ground truth's frame, moved by its own ATE alignment.
+Trajectory aligned(const ReplaySide& side) {
+  Trajectory t = side.poses;
+  if (!side.ate) {
+    return t;
+  }
+  const Similarity& s = side.ate->alignment;
+  const Eigen::Quaterniond r(s.rotation);
+  for (auto& p : t.poses) {
+    p.position = s.apply(p.position);
+    p.orientation = (r * p.orientation).normalized();
+  }
+  return t;
+}
+
+ReplayModel::RunMap run_map(io::ColoredPoints points, std::optional<double> rms_m) {
+  ReplayModel::RunMap m;
+  m.points = std::move(points.positions);
+  for (const auto& c : points.colors) {
+    m.colors.push_back(IM_COL32(c[0], c[1], c[2], 255));
+  }
+  m.rms_m = rms_m;
+  return m;
+}
+
+const ImU32 kUnknown = IM_COL32(110, 110, 110, 255);
+
+}  // namespace
+
+std::size_t visible_until(const Trajectory& t, double time_s) {
+  return static_cast<std::size_t>(
+      std::upper_bound(t.poses.begin(), t.poses.end(), time_s,
+                       [](double v, const StampedPose& p) { return v < p.timestamp_s; }) -
+      t.poses.begin());
+}
+
+std::vector<std::string> ReplayModel::load(const ReplayFiles& files, ReplayColoring coloring,
+                                           const TrustTable& workbench_table, double omega) {
+  if (files.input.empty()) {
+    throw InputError("replay", "", "expected a trajectory or graph file");
+  }
+  if (!files.use_workbench_trust && files.trust_file.empty()) {
+    throw InputError("replay", "", "expected a trust table file");
+  }
+  // Everything is read before anything is replaced: a bad file leaves the loaded replay as it was.
+  ReplayFiles loaded = files;
+  ReplayInputs in;
+  std::optional<std::pair<Trajectory, Trajectory>> simulation;
+  RunMap maps[2];
+  if (std::filesystem::is_directory(files.input)) {
+    // A folder written by `gaittrust simulate`: its two odometry runs, phase log and ground truth.
+    const SimulationFolder folder{files.input};
+    SimulationReplayInputs sim = load_simulation_inputs(folder);
+    if (!files.use_workbench_trust) {
+      in.trust = io::read_trust_file(files.trust_file);
+    }
+    simulation.emplace(std::move(sim.unfiltered), std::move(sim.filtered));
+    in.phase_log = std::move(sim.phase_log);
+    in.groundtruth = std::move(sim.groundtruth);
+    maps[0] = run_map(std::move(sim.unfiltered_map), sim.report.unfiltered.map_rms_m);
+    maps[1] = run_map(std::move(sim.filtered_map), sim.report.filtered.map_rms_m);
+    loaded.phase_log = folder.phase_log().string();
+    loaded.groundtruth = folder.groundtruth().string();
+    loaded.use_phase_log = true;
+  } else {
+    ReplayPaths paths;
+    paths.input = files.input;
+    paths.stamps = files.stamps;
+    paths.phase_source =
+        files.use_phase_log ? ReplayPhaseSource::phase_log : ReplayPhaseSource::gait;
+    paths.phase_log = files.phase_log;
+    paths.t0_s = files.t0_s;  // with the workbench gait's rate
+    paths.trust = files.use_workbench_trust ? "" : files.trust_file;
+    paths.groundtruth = files.groundtruth;
+    in = load_replay_inputs(paths);
+  }
+  files_ = std::move(loaded);
+  inputs_ = std::move(in);
+  simulation_ = std::move(simulation);
+  map_unfiltered_ = std::move(maps[0]);
+  map_filtered_ = std::move(maps[1]);
+  coloring_ = coloring;
+  source_changed_ = true;
+  gate(workbench_table, omega);
+  gated_revision_ = -1;  // gate again with the live table at the next update
+  return inputs_.warnings;
+}
+
+std::string ReplayModel::default_export_name() const {
+  return inputs_.source.graph && !simulation_ ? "filtered.g2o" : "filtered.tum";
+}
+
+void ReplayModel::gate(const TrustTable& workbench_table, double omega) {
+  const auto phase_at = inputs_.phase_at(omega);
+  const TrustTable& table = inputs_.trust ? *inputs_.trust : workbench_table;
+  // Only the trust or the phase changed since the last gating: the unfiltered side is reused.
+  const bool reuse = replay_ && !source_changed_;
+  const Trajectory* gt = inputs_.groundtruth ? &*inputs_.groundtruth : nullptr;
+  if (simulation_) {
+    replay_ = compare_runs(simulation_->first, simulation_->second, phase_at, table, gt);
+  } else {
+    replay_ = run_replay(inputs_.source, phase_at, table, gt, 0.02, reuse ? &*replay_ : nullptr);
+  }
+  source_changed_ = false;
+  gated_rate_ = omega;
+  // A simulation's runs are already in the world frame (each starts at its true pose): drawn as
+  // they are, with their maps; other inputs are moved onto the ground truth by their ATE alignment.
+  if (simulation_) {
+    shown_unfiltered_ = replay_->unfiltered.poses;
+    shown_filtered_ = replay_->filtered.poses;
+  } else {
+    if (!reuse) {
+      shown_unfiltered_ = aligned(replay_->unfiltered);
+    }
+    shown_filtered_ = aligned(replay_->filtered);
+  }
+  gt_edges_.clear();
+  if (gt) {
+    for (std::size_t i = 0; i + 1 < gt->poses.size(); ++i) {
+      gt_edges_.emplace_back(i, i + 1);
+    }
+  }
+  Trajectory map_extent;  // a simulation's view fits its maps too
+  for (const RunMap* m : {&map_unfiltered_, &map_filtered_}) {
+    for (const auto& p : m->points) {
+      StampedPose q;
+      q.position = p;
+      map_extent.poses.push_back(q);
+    }
+  }
+  bounds_ = render::bounds_of({&shown_unfiltered_, gt, &map_extent});
+  // Axes about the size of a typical step, but visible at the fitted zoom.
+  std::vector<double> steps;
+  const auto& p = shown_unfiltered_.poses;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    steps.push_back((p[i + 1].position - p[i].position).norm());
+  }
+  double step = bounds_.extent_m / 100.0;
+  if (!steps.empty()) {
+    std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2),
+                     steps.end());
+    step = steps[steps.size() / 2];
+  }
+  axis_length_m_ = std::clamp(1.5 * step, bounds_.extent_m / 200.0, bounds_.extent_m / 25.0);
+  recolor();
+}
+
+void ReplayModel::recolor() {
+  if (!replay_) {
+    return;
+  }
+  const Replay& r = *replay_;
+  const std::size_t n = r.unfiltered.poses.poses.size();
+  double max_error = 0.0;
+  for (const ReplaySide* s : {&r.unfiltered, &r.filtered}) {
+    if (!s->ate) {
+      continue;
+    }
+    for (double e : s->ate->error_m) {
+      if (std::isfinite(e)) {
+        max_error = std::max(max_error, e);
+      }
+    }
+  }
+  auto color_of = [&](double phase, double g, const ReplaySide& side, std::size_t side_index) {
+    switch (coloring_) {
+      case ReplayColoring::phase:
+        return std::isfinite(phase) ? render::cyclic_color(phase) : kUnknown;
+      case ReplayColoring::trust:
+        return render::trust_color(g);
+      case ReplayColoring::error:
+        if (!side.ate || !std::isfinite(side.ate->error_m[side_index]) || max_error <= 0.0) {
+          return kUnknown;
+        }
+        return render::viridis(side.ate->error_m[side_index] / max_error);
+    }
+    return kUnknown;
+  };
+  colors_unfiltered_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], r.unfiltered, i);
+  }
+  colors_filtered_.resize(r.filtered_phase.size());
+  for (std::size_t i = 0; i < r.filtered_phase.size(); ++i) {
+    colors_filtered_[i] = color_of(r.filtered_phase[i], r.filtered_trust[i], r.filtered, i);
+  }
+}
+
+void ReplayModel::update(const TrustTable& workbench_table, long long revision, double omega,
+                         ReplayColoring coloring) {
+  if (!replay_) {
+    return;
+  }
+  // A simulation's runs do not depend on the rule (only their colours do).
+  const bool table_moved = !inputs_.trust && revision != gated_revision_;
+  const bool rate_moved = !inputs_.phase_log && omega != gated_rate_;
+  const bool recolor_only = coloring != coloring_;
+  coloring_ = coloring;
+  if (table_moved || rate_moved) {
+    gate(workbench_table, omega);
+  } else if (recolor_only) {
+    recolor();
+  }
+  gated_revision_ = revision;
+}
+
+void ReplayModel::export_filtered(const std::string& path) const {
+  if (!replay_) {
+    throw InputError("replay", "", "expected a loaded replay to export");
+  }
+  if (simulation_) {
+    io::write_file_atomically(path, io::format_tum(simulation_->second));
+    return;
+  }
+  io::write_file_atomically(path, replay_->graph_input ? io::format_g2o(replay_->filtered_graph)
+                                                       : io::format_tum(replay_->filtered.poses));
+}
+
+std::pair<double, double> ReplayModel::time_span_s() const {
+  if (!replay_ || replay_->unfiltered.poses.poses.empty()) {
+    return {0.0, 0.0};
+  }
+  const auto& up = replay_->unfiltered.poses.poses;
+  return {up.front().timestamp_s, up.back().timestamp_s};
+}
+
+ReplayStatistics ReplayModel::statistics() const {
+  ReplayStatistics st;
+  if (!replay_) {
+    return st;
+  }
+  const Replay& r = *replay_;
+  auto row = [&](const char* name, std::string a, std::string b) {
+    st.rows.push_back({name, std::move(a), std::move(b)});
+  };
+  auto num = [](double v, const char* fmt) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return std::string(buf);
+  };
+  auto loops = [](const ReplaySide& s) {
+    return static_cast<std::size_t>(std::count(s.loop.begin(), s.loop.end(), true));
+  };
+  const ReplaySide &u = r.unfiltered, &f = r.filtered;
+  row("poses", std::to_string(u.poses.poses.size()), std::to_string(f.poses.poses.size()));
+  row("edges (loops)", std::to_string(u.edges.size()) + " (" + std::to_string(loops(u)) + ")",
+      std::to_string(f.edges.size()) + " (" + std::to_string(loops(f)) + ")");
+  row("path length", num(u.path_length_m, "%.3f m"), num(f.path_length_m, "%.3f m"));
+  auto ate = [&](const ReplaySide& s, double AteResult::*field) {
+    if (!s.ate) {
+      return std::string("-");
+    }
+    return num(s.ate->summary.*field, "%.4f m") + " [" + std::to_string(s.ate->summary.pairs) + "]";
+  };
+  row("ATE rmse [pairs]", ate(u, &AteResult::rmse_m), ate(f, &AteResult::rmse_m));
+  row("ATE median", ate(u, &AteResult::median_m), ate(f, &AteResult::median_m));
+  row("ATE max", ate(u, &AteResult::max_m), ate(f, &AteResult::max_m));
+  auto rpe = [&](const ReplaySide& s, bool rot) {
+    if (!s.rpe || s.rpe->pairs == 0) {
+      return std::string("-");
+    }
+    return num(rot ? s.rpe->rot_rmse_deg : s.rpe->trans_rmse_m, rot ? "%.3f deg" : "%.4f m") +
+           " [" + std::to_string(s.rpe->pairs) + "]";
+  };
+  row("RPE rmse [pairs]", rpe(u, false), rpe(f, false));
+  row("RPE rot rmse", rpe(u, true), rpe(f, true));
+  if (simulation_) {
+    auto map = [&](const RunMap& m) {
+      return m.rms_m ? num(*m.rms_m, "%.4f m") + " [" + std::to_string(m.points.size()) + "]"
+                     : std::string("-");
+    };
+    row("map rms [points]", map(map_unfiltered_), map(map_filtered_));
+  }
+  st.notes.push_back("dropped " + std::to_string(r.dropped) +
+                     " (no phase: " + std::to_string(r.outside_phase_log) + ")");
+  if (r.graph_input) {
+    st.notes.push_back("edges: " + std::to_string(r.dropped_edges) + " dropped, " +
+                       std::to_string(r.bridged_edges) + " bridged, " +
+                       std::to_string(r.scaled_edges) + " scaled");
+    if (r.unbridged_gaps) {
+      st.notes.push_back(std::to_string(r.unbridged_gaps) + " gaps could not be bridged");
+    }
+  }
+  return st;
+}
+
+}  // namespace gaittrust::gui

@@ -1,0 +1,111 @@
+#pragma once
+// The replay panel's model: the files it opened (a trajectory, a pose graph or a `gaittrust
+// simulate` folder, read by core's replay loader with the command line's rules), the replay gated
+// by the workbench's live trust table (or a trust file), what the view draws (each side aligned
+// onto the ground truth, colours by phase, trust or error, the maps of a simulation), the
+// statistics it lists, and the export of the filtered result. No ImGui calls: the view
+// (replay_panel.hpp) draws it, and the tests drive it headless.
+#include <gaittrust/render/pose_graph_view.hpp>
+#include <gaittrust/slam/replay.hpp>
+#include <gaittrust/slam/replay_inputs.hpp>
+#include <gaittrust/trust.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gaittrust::gui {
+
+struct ReplayFiles {
+  std::string input;      // TUM trajectory, g2o graph or simulation folder
+  std::string stamps;     // graph vertex times (optional)
+  std::string phase_log;  // used when use_phase_log
+  double t0_s = 0.0;      // else phase(t) = frac((t - t0) omega / 2 pi), omega of the gait
+  bool use_phase_log = true;
+  std::string groundtruth;  // optional
+  std::string trust_file;   // used when !use_workbench_trust
+  bool use_workbench_trust = true;
+};
+
+enum class ReplayColoring { phase, trust, error };
+
+// What the statistics table lists: one row a measure, unfiltered and filtered side by side, and
+// notes below it. Every error is shown with the number of pairs it was computed from.
+struct ReplayStatistics {
+  struct Row {
+    std::string name, unfiltered, filtered;
+  };
+  std::vector<Row> rows;
+  std::vector<std::string> notes;
+};
+
+// Poses of `t` (in time order) up to and including time_s.
+std::size_t visible_until(const Trajectory& t, double time_s);
+
+class ReplayModel {
+ public:
+  // Reads the files (InputError naming the file; a failure leaves the loaded replay as it was)
+  // and gates them. Returns the readers' warnings, for the caller to show.
+  std::vector<std::string> load(const ReplayFiles& files, ReplayColoring coloring,
+                                const TrustTable& workbench_table, double temporal_freq_rad_s);
+  // Gates again when the workbench's table (its revision) or the gait rate moved since the last
+  // gating and they are what the replay uses; recolours when the colouring changed.
+  void update(const TrustTable& workbench_table, long long revision, double temporal_freq_rad_s,
+              ReplayColoring coloring);
+  // Writes the filtered trajectory (TUM) or graph (g2o) atomically.
+  void export_filtered(const std::string& path) const;
+
+  bool loaded() const { return replay_.has_value(); }
+  const Replay& replay() const { return *replay_; }
+  // The files as loaded: a simulation folder's own phase log and ground truth filled in.
+  const ReplayFiles& files() const { return files_; }
+  bool is_simulation() const { return simulation_.has_value(); }
+  bool gated_by_file() const { return inputs_.trust.has_value(); }
+  // A file name for the export, by the input's kind.
+  std::string default_export_name() const;
+
+  // What the view draws.
+  const Trajectory& shown_unfiltered() const { return shown_unfiltered_; }
+  const Trajectory& shown_filtered() const { return shown_filtered_; }
+  const std::optional<Trajectory>& groundtruth() const { return inputs_.groundtruth; }
+  const std::vector<std::pair<std::size_t, std::size_t>>& groundtruth_edges() const {
+    return gt_edges_;
+  }
+  const std::vector<ImU32>& colors_unfiltered() const { return colors_unfiltered_; }
+  const std::vector<ImU32>& colors_filtered() const { return colors_filtered_; }
+  struct RunMap {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<ImU32> colors;
+    std::optional<double> rms_m;  // from the simulation's report
+  };
+  const RunMap& map_unfiltered() const { return map_unfiltered_; }
+  const RunMap& map_filtered() const { return map_filtered_; }
+  const render::SceneBounds& bounds() const { return bounds_; }
+  double axis_length_m() const { return axis_length_m_; }
+  // The unfiltered poses' time span (0, 0 when empty).
+  std::pair<double, double> time_span_s() const;
+
+  ReplayStatistics statistics() const;
+
+ private:
+  void gate(const TrustTable& workbench_table, double temporal_freq_rad_s);
+  void recolor();
+
+  ReplayFiles files_;
+  ReplayInputs inputs_;  // a simulation's phase log and ground truth too
+  // A simulation folder: its unfiltered and filtered odometry runs, compared as they are.
+  std::optional<std::pair<Trajectory, Trajectory>> simulation_;
+  RunMap map_unfiltered_, map_filtered_;
+  bool source_changed_ = true;
+  std::optional<Replay> replay_;
+  // What is drawn: each side aligned onto the ground truth when there is one.
+  Trajectory shown_unfiltered_, shown_filtered_;
+  std::vector<std::pair<std::size_t, std::size_t>> gt_edges_;
+  std::vector<ImU32> colors_unfiltered_, colors_filtered_;
+  render::SceneBounds bounds_;
+  double axis_length_m_ = 0.05;
+  long long gated_revision_ = -1;
+  double gated_rate_ = 0.0;
+  ReplayColoring coloring_ = ReplayColoring::phase;
+};
+
+}  // namespace gaittrust::gui

@@ -1,0 +1,115 @@
+#include <algorithm>
+#include <filesystem>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/g2o_file.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/phase_log_file.hpp>
+#include <gaittrust/io/simulation_report_file.hpp>
+#include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/io/vertex_stamps.hpp>
+#include <gaittrust/slam/gating.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/replay_inputs.hpp>
+
+namespace gaittrust {
+
+namespace {
+
+void require_stamped(const Trajectory& t, const std::string& path) {
+  if (!t.stamped) {
+    throw InputError(path, "", "expected time stamps (TUM), got KITTI poses");
+  }
+}
+
+}  // namespace
+
+VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& graph) {
+  if (path.empty()) {
+    return {};
+  }
+  std::vector<long long> ids;
+  for (const auto& v : graph.vertices) {
+    ids.push_back(v.id);
+  }
+  std::sort(ids.begin(), ids.end());
+  auto stamps = io::read_vertex_stamps(path, ids);
+  for (long long id : ids) {
+    if (!stamps.count(id)) {
+      throw InputError(path, "", "expected a time stamp for vertex " + std::to_string(id));
+    }
+  }
+  return stamps;
+}
+
+ReplayInputs load_replay_inputs(const ReplayPaths& paths) {
+  if (paths.input.empty()) {
+    throw InputError("replay", "", "expected a trajectory or graph file");
+  }
+  ReplayInputs in;
+  const std::string text = io::read_text_file(paths.input);
+  if (io::looks_like_g2o(text)) {
+    in.source.graph = io::parse_g2o(text, paths.input);
+    initial_guess_from_sequential_edges(*in.source.graph);
+    in.source.stamps = load_graph_vertex_stamps(paths.stamps, *in.source.graph);
+  } else {
+    if (!paths.stamps.empty()) {
+      throw InputError("--stamps", "", "expected a g2o graph with --stamps, got a trajectory");
+    }
+    in.source.trajectory = io::parse_trajectory(text, paths.input);
+    in.warnings = in.source.trajectory->warnings;
+    require_stamped(*in.source.trajectory, paths.input);
+  }
+  if (!paths.trust.empty()) {
+    in.trust = io::read_trust_file(paths.trust);
+  }
+  if (paths.phase_source == ReplayPhaseSource::phase_log) {
+    if (paths.phase_log.empty()) {
+      throw InputError("replay", "", "expected a phase log file");
+    }
+    in.phase_log = io::read_phase_log(paths.phase_log);
+  } else {
+    in.t0_s = paths.t0_s;
+    if (!paths.gait.empty()) {
+      in.gait_temporal_freq_rad_s = io::read_gait_file(paths.gait).temporal_freq_rad_s;
+    }
+  }
+  if (!paths.groundtruth.empty()) {
+    in.groundtruth = io::read_trajectory_file(paths.groundtruth);
+    require_stamped(*in.groundtruth, paths.groundtruth);
+  }
+  return in;
+}
+
+SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(folder.report())) {
+    throw InputError(folder.dir.string(), "", "expected a simulation folder (with report.json)");
+  }
+  SimulationReplayInputs in;
+  in.report = io::read_simulation_report(folder.report().string());
+  for (SimulationRun run : kSimulationRuns) {
+    const bool u = run == SimulationRun::unfiltered;
+    if (fs::exists(folder.trajectory(run))) {
+      (u ? in.unfiltered : in.filtered) = io::read_trajectory_file(folder.trajectory(run).string());
+    }
+    if (fs::exists(folder.map(run))) {
+      (u ? in.unfiltered_map : in.filtered_map) = io::read_ply_file(folder.map(run).string());
+    }
+  }
+  in.phase_log = io::read_phase_log(folder.phase_log().string());
+  in.groundtruth = io::read_trajectory_file(folder.groundtruth().string());
+  return in;
+}
+
+std::function<std::optional<double>(double)> ReplayInputs::phase_at(
+    double temporal_freq_rad_s) const {
+  if (phase_log) {
+    const PhaseLog* log = &*phase_log;
+    return [log](double t) { return log->phase_at(t); };
+  }
+  return gait_phase_source(gait_temporal_freq_rad_s.value_or(temporal_freq_rad_s), t0_s);
+}
+
+}  // namespace gaittrust

@@ -1,0 +1,214 @@
+// Replay inputs read once for the command line and the workbench (slam/replay_inputs.hpp), the
+// simulation folder's report (io/simulation_report_file.hpp) and the metrics JSON both embed.
+#include <gtest/gtest.h>
+
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/metrics_json.hpp>
+#include <gaittrust/io/replay_report.hpp>
+#include <gaittrust/io/simulation_report_file.hpp>
+#include <gaittrust/slam/replay_inputs.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../support/input_error_message.hpp"
+#include "../support/scratch_files.hpp"
+
+using namespace gaittrust;
+using test_support::fresh_dir;
+using test_support::input_error_of;
+
+namespace {
+
+std::string data(const std::string& name) {
+  return std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/" + name;
+}
+
+std::string write(const std::filesystem::path& dir, const std::string& name,
+                  const std::string& text) {
+  const auto p = dir / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+SimulationReport sample_report() {
+  SimulationReport s;
+  s.gait = "sidewind";
+  s.direction = MotionDirection::sideways;
+  s.speed_m_s = 0.05;
+  s.duration_s = 2.0;
+  s.fps = 15.0;
+  s.seed = 4294967295u;
+  s.width = 320;
+  s.height = 240;
+  s.exposure_s = 1.0 / 60.0;
+  s.blur_subframes = 3;
+  s.dwell_factor = 2.5;
+  s.frames = 30;
+  s.trusted_frames = 11;
+  s.unfiltered.frames_used = 30;
+  s.unfiltered.tracking_failures = 4;
+  s.unfiltered.failure_reasons = {{"too few features", 3}, {"pnp failed", 1}};
+  s.unfiltered.vertices = 26;
+  s.unfiltered.edges = 25;
+  s.unfiltered.ate = AteResult{26, 0.1, 0.09, 0.08, 0.3, 1.0};
+  s.unfiltered.rpe = RpeResult{25, 0.01, 0.009, 0.05, 0.7};
+  s.unfiltered.map_points = 1234;
+  s.unfiltered.map_rms_m = 0.0125;
+  s.filtered.frames_used = 11;  // tracked nothing: no metrics, no map
+  s.filtered.tracking_failures = 11;
+  return s;
+}
+
+}  // namespace
+
+TEST(ReplayInputs, StampsOnATrajectoryAreAnErrorAsOnTheCommandLine) {
+  ReplayPaths p;
+  p.input = data("freiburg1_xyz-rgbdslam.txt");
+  p.phase_log = data("freiburg1_xyz-phase.csv");
+  p.stamps = data("freiburg1_xyz-groundtruth.txt");
+  EXPECT_NE(input_error_of([&] { load_replay_inputs(p); }).find("--stamps"), std::string::npos);
+  p.stamps.clear();
+  const ReplayInputs in = load_replay_inputs(p);
+  ASSERT_TRUE(in.source.trajectory.has_value());
+  EXPECT_FALSE(in.source.graph.has_value());
+  EXPECT_EQ(in.source.trajectory->poses.size(), 788u);
+  EXPECT_FALSE(in.groundtruth.has_value());
+  EXPECT_FALSE(in.trust.has_value());
+}
+
+TEST(ReplayInputs, WarningsOfTheInputAreReturnedForTheCallerToShow) {
+  const auto dir = fresh_dir("replay_inputs_warnings");
+  ReplayPaths p;
+  p.input = write(dir, "t.tum", "1 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n2 2 0 0 0 0 0 1\n");
+  p.phase_source = ReplayPhaseSource::gait;
+  const ReplayInputs in = load_replay_inputs(p);
+  ASSERT_EQ(in.warnings.size(), 1u);
+  EXPECT_NE(in.warnings[0].find("t.tum: line 2"), std::string::npos) << in.warnings[0];
+  EXPECT_EQ(in.source.trajectory->poses.size(), 2u);
+}
+
+TEST(ReplayInputs, GraphGetsStampsAndEveryFileIsCheckedByName) {
+  const auto dir = fresh_dir("replay_inputs_graph");
+  ReplayPaths p;
+  p.input = write(dir, "g.g2o",
+                  "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n");
+  p.stamps = write(dir, "g.stamps", "0 10.0\n1 10.5\n");
+  p.phase_source = ReplayPhaseSource::gait;
+  p.gait = std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/sidewind.gait.json";
+  p.t0_s = 10.0;
+  const ReplayInputs in = load_replay_inputs(p);
+  ASSERT_TRUE(in.source.graph.has_value());
+  EXPECT_EQ(in.source.stamps.at(1), 10.5);
+  ASSERT_TRUE(in.gait_temporal_freq_rad_s.has_value());
+  // The gait file's rate wins over the caller's; phase 0 at t0.
+  const double omega = *in.gait_temporal_freq_rad_s;
+  EXPECT_NEAR(*in.phase_at(99.0)(10.0 + 0.25 * 2 * 3.14159265358979323846 / omega), 0.25, 1e-9);
+  // A vertex without a stamp, a KITTI ground truth, a missing phase log: InputErrors by name.
+  ReplayPaths q = p;
+  q.stamps = write(dir, "short.stamps", "0 10.0\n");
+  EXPECT_NE(input_error_of([&] { load_replay_inputs(q); }).find("vertex 1"), std::string::npos);
+  q = p;
+  q.groundtruth = write(dir, "kitti.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n");
+  EXPECT_EQ(input_error_of([&] { load_replay_inputs(q); }).rfind(q.groundtruth, 0), 0u);
+  q = p;
+  q.phase_source = ReplayPhaseSource::phase_log;
+  EXPECT_NE(input_error_of([&] { load_replay_inputs(q); }).find("expected a phase log"),
+            std::string::npos);
+}
+
+TEST(MetricsJson, ObjectsHaveTheKeysOfAteAndRpeInOrder) {
+  EXPECT_EQ(io::format_ate_json({3, 0.5, 0.25, 0.125, 1.0, 1.0}),
+            R"({"pairs":3,"rmse_m":0.5,"mean_m":0.25,"median_m":0.125,"max_m":1.0,"scale":1.0})");
+  EXPECT_EQ(io::format_rpe_json({2, 0.5, 0.25, 1.0, 2.0}),
+            R"({"pairs":2,"trans_rmse_m":0.5,"trans_mean_m":0.25,"trans_max_m":1.0,)"
+            R"("rot_rmse_deg":2.0})");
+}
+
+TEST(ReplayReport, EmbedsTheMetricsObjectsAndNullWithoutEnoughPairs) {
+  Replay r;
+  r.unfiltered.poses.poses.resize(4);
+  r.unfiltered.ate = AteDetail{{4, 0.5, 0.25, 0.125, 1.0, 1.0}, {}, {}};
+  r.unfiltered.rpe = RpeResult{3, 0.5, 0.25, 1.0, 2.0};
+  const auto j = nlohmann::json::parse(io::format_replay_report(r, true));
+  EXPECT_EQ(j["input"], "tum");
+  EXPECT_EQ(j["before"]["vertices"], 4);
+  EXPECT_EQ(j["ate"]["unfiltered"],
+            nlohmann::json::parse(io::format_ate_json(r.unfiltered.ate->summary)));
+  EXPECT_EQ(j["rpe"]["unfiltered"], nlohmann::json::parse(io::format_rpe_json(*r.unfiltered.rpe)));
+  EXPECT_TRUE(j["ate"]["filtered"].is_null());
+  EXPECT_FALSE(nlohmann::json::parse(io::format_replay_report(r, false)).contains("ate"));
+}
+
+TEST(SimulationReport, RoundTripsExactly) {
+  const SimulationReport s = sample_report();
+  const std::string text = io::format_simulation_report(s);
+  const SimulationReport back = io::parse_simulation_report(text, "report.json");
+  EXPECT_EQ(io::format_simulation_report(back), text);
+  EXPECT_EQ(back.seed, 4294967295u);
+  EXPECT_EQ(back.unfiltered.failure_reasons.at("pnp failed"), 1);
+  ASSERT_TRUE(back.unfiltered.ate.has_value());
+  EXPECT_EQ(back.unfiltered.ate->rmse_m, 0.1);
+  EXPECT_FALSE(back.filtered.ate.has_value());
+  EXPECT_FALSE(back.filtered.map_rms_m.has_value());
+  // The schema the simulation tests read: ATE and RPE objects are those of `ate` and `rpe`.
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["format"], "gaittrust.simulation/1");
+  EXPECT_EQ(j["size"], nlohmann::json::parse("[320, 240]"));
+  EXPECT_EQ(j["unfiltered"]["ate"], nlohmann::json::parse(io::format_ate_json(*s.unfiltered.ate)));
+  EXPECT_TRUE(j["filtered"]["rpe"].is_null());
+}
+
+TEST(SimulationReport, BrokenReportIsAnInputErrorNamingFileAndKey) {
+  auto j = nlohmann::ordered_json::parse(io::format_simulation_report(sample_report()));
+  auto broken = [&](const std::function<void(nlohmann::ordered_json&)>& edit) {
+    auto copy = j;
+    edit(copy);
+    return input_error_of([&] { io::parse_simulation_report(copy.dump(), "sim/report.json"); });
+  };
+  EXPECT_EQ(broken([](auto& d) { d.erase("fps"); }),
+            "sim/report.json: key fps: expected this key, it is missing");
+  EXPECT_EQ(broken([](auto& d) {
+              d["unfiltered"]["ate"]["rmse_m"] = "x";
+            }).rfind("sim/report.json: key unfiltered.ate.rmse_m: expected a number", 0),
+            0u);
+  EXPECT_EQ(broken([](auto& d) {
+              d["filtered"]["frames_used"] = -1;
+            }).rfind("sim/report.json: key filtered.frames_used: expected a count", 0),
+            0u);
+  EXPECT_EQ(broken([](auto& d) {
+              d["format"] = "gaittrust.simulation/2";
+            }).rfind("sim/report.json: key format:", 0),
+            0u);
+  EXPECT_EQ(broken([](auto& d) { d["size"] = {320}; }).rfind("sim/report.json: key size:", 0), 0u);
+  EXPECT_EQ(
+      broken([](auto& d) { d["direction"] = "up"; }).rfind("sim/report.json: key direction:", 0),
+      0u);
+  EXPECT_EQ(broken([](auto& d) {
+              d["unfiltered"]["extra"] = 1;
+            }).rfind("sim/report.json: key unfiltered.extra:", 0),
+            0u);
+  EXPECT_EQ(broken([](auto& d) {
+              d["unfiltered"]["failure_reasons"]["x"] = 0.5;
+            }).rfind("sim/report.json: key unfiltered.failure_reasons.x:", 0),
+            0u);
+  EXPECT_EQ(input_error_of([] {
+              io::parse_simulation_report("{}", "r.json");
+            }).rfind("r.json: key format", 0),
+            0u);
+  EXPECT_EQ(
+      input_error_of([] { io::parse_simulation_report("{", "r.json"); }).rfind("r.json: line 1", 0),
+      0u);
+}
+
+TEST(SimulationFolder, FileNamesOfTheFolder) {
+  const SimulationFolder f{"out"};
+  EXPECT_EQ(f.report(), std::filesystem::path("out/report.json"));
+  EXPECT_EQ(f.trajectory(SimulationRun::filtered), std::filesystem::path("out/filtered.tum"));
+  EXPECT_EQ(f.graph(SimulationRun::unfiltered), std::filesystem::path("out/unfiltered.g2o"));
+  EXPECT_EQ(f.map(SimulationRun::unfiltered), std::filesystem::path("out/unfiltered.ply"));
+  EXPECT_EQ(f.phase_log(), std::filesystem::path("out/phase.csv"));
+  EXPECT_EQ(f.groundtruth(), std::filesystem::path("out/groundtruth.tum"));
+  EXPECT_NE(input_error_of([] {
+              load_simulation_inputs(SimulationFolder{fresh_dir("empty_sim")});
+            }).find("expected a simulation folder"),
+            std::string::npos);
+}
