@@ -58,7 +58,8 @@ SweepAxis parse_sweep_axis(const std::string& text, const std::string& source) {
   long long n = 0;
   if (!io::detail::parse_integer(count, n) || n < 1 || n > kMaxSweepCombinations) {
     throw InputError(source, "COUNT",
-                     "expected a whole number from 1 to 100000000, got '" + count + "'");
+                     "expected a whole number from 1 to " + std::to_string(kMaxSweepCombinations) +
+                         ", got '" + count + "'");
   }
   axis.count = static_cast<int>(n);
   return axis;
@@ -78,7 +79,10 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
   for (const auto& a : axes) {
     total *= a.count;
     if (total > kMaxSweepCombinations) {
-      throw InputError("--vary", "", "expected at most 100000000 combinations in all");
+      throw InputError("--vary", "",
+                       "expected at most " + std::to_string(kMaxSweepCombinations) +
+                           " combinations in all (the rows are held in memory, about 250 bytes "
+                           "each)");
     }
   }
   // Key lookups once, not per row.

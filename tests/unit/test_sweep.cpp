@@ -32,3 +32,22 @@ TEST(Sweep, AxisKeysAreTheRegistrysGaitKeys) {
   EXPECT_THROW(parse_sweep_axis("robot.joints=2:4:1x", "--vary"), InputError);
   EXPECT_THROW(parse_sweep_axis("robot.joints=2:nan:3", "--vary"), InputError);
 }
+
+TEST(Sweep, MoreCombinationsThanMemoryHoldsHonestlyIsAnErrorBeforeAnyWork) {
+  // 10 000 x 1 001 is just over the limit: refused at once (it was accepted, and at the old
+  // limit of 10^8 rows the sweep ended in bad_alloc).
+  const std::vector<SweepAxis> axes = {parse_sweep_axis("lateral.amplitude_rad=0.1:0.6:10000", "a"),
+                                       parse_sweep_axis("dorsal.amplitude_rad=0.1:0.6:1001", "b")};
+  SweepOptions options;
+  options.threshold_deg = 10;
+  options.samples = 3;
+  options.threads = 1;
+  try {
+    run_sweep(*find_preset(kDefaultPreset), axes, options);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 10000000 combinations"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(parse_sweep_axis("lateral.amplitude_rad=0.1:0.6:10000001", "c"), InputError);
+}

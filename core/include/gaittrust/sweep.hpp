@@ -40,6 +40,9 @@ struct SweepOptions {
 std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& axes,
                                 const SweepOptions& options);
 
-inline constexpr long long kMaxSweepCombinations = 100'000'000;
+// The rows are kept in memory until the output is written whole (all or nothing), at about 250
+// bytes a combination with the CSV text: 10^7 needs about 2.5 GB. 10^8, the old limit, needed
+// about 25 GB and ended in bad_alloc.
+inline constexpr long long kMaxSweepCombinations = 10'000'000;
 
 }  // namespace gaittrust
