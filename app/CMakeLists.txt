@@ -29,9 +29,20 @@ find_package(OpenGL REQUIRED)
 add_library(gaittrust_gui_lib STATIC
   gui/document.cpp
   gui/workbench.cpp
+  gui/file_panel.cpp
+  gui/gait_editor_panel.cpp
+  gui/snake_view_panel.cpp
+  gui/deviation_panel.cpp
+  gui/trust_panel.cpp
+  gui/timing_panel.cpp
+  gui/status_bar.cpp
+  gui/unsaved_dialog.cpp
+  gui/shortcuts.cpp
+  gui/parameter_widgets.cpp
   gui/replay_panel.cpp
   gui/replay_model.cpp
   gui/session.cpp
+  gui/scripted_run.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render

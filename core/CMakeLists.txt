@@ -52,6 +52,7 @@ add_library(gaittrust_core
   src/io/json_reader.cpp
   src/io/nesting_limit.cpp
   src/io/gait_file.cpp
+  src/io/session_file.cpp
   src/io/trust_rule_codec.cpp
   src/io/trust_document.cpp
   src/io/trust_file.cpp

@@ -4,9 +4,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/io/trust_file.hpp>
-#include <nlohmann/json.hpp>
 
 namespace gaittrust::gui {
 
@@ -48,135 +45,149 @@ std::string resolved_against(const std::string& path, const std::string& dir) {
 
 }  // namespace
 
-std::string format_session(const Workbench& wb, const std::string& session_dir) {
-  using J = nlohmann::ordered_json;
-  J doc;
-  doc["format"] = "gaittrust.session/1";
-  doc["gait"] = J::parse(io::format_gait(wb.doc.gait()));
-  doc["gait_path"] = wb.doc.path();
-  doc["gait_unsaved"] = wb.doc.dirty();
-  const TrustRule& r = wb.doc.rule();
-  doc["rule"] = J{{"kind", static_cast<int>(r.kind)},
-                  {"threshold_deg", r.threshold_deg},
-                  {"window", r.window},
-                  {"full_deg", r.full_deg},
-                  {"zero_deg", r.zero_deg},
-                  {"max_speed_deg_s", r.max_speed_deg_s ? J(*r.max_speed_deg_s) : J(nullptr)},
-                  {"samples", r.samples}};
+io::Session session_of(const Workbench& wb, const std::string& session_dir) {
+  io::Session s;
+  s.gait = wb.doc.gait();
+  s.gait_path = wb.doc.path();
+  s.gait_unsaved = wb.doc.dirty();
+  s.rule = wb.doc.rule();
   const ViewState& v = wb.view;
-  doc["view"] = J{{"phase", v.phase},
-                  {"play_speed", v.play_speed},
-                  {"show_speed", v.show_speed},
-                  {"ghosts", v.ghosts},
-                  {"dwell_playback", v.dwell_playback},
-                  {"camera", J{{"yaw_deg", v.camera.yaw_deg},
-                               {"pitch_deg", v.camera.pitch_deg},
-                               {"zoom", v.camera.zoom},
-                               {"pan_x", v.camera.pan_x},
-                               {"pan_y", v.camera.pan_y}}}};
-  doc["timing"] =
-      J{{"dwell_factor", wb.timing.dwell_factor}, {"camera_rate_hz", wb.timing.camera_rate_hz}};
-  doc["export_path"] = wb.export_path;
-  doc["recent_files"] = wb.doc.recent_files();
+  s.view = {v.phase,
+            v.play_speed,
+            v.show_speed,
+            v.ghosts,
+            v.dwell_playback,
+            {v.camera.yaw_deg, v.camera.pitch_deg, v.camera.zoom, v.camera.pan_x, v.camera.pan_y}};
+  s.timing = {wb.timing.dwell_factor, wb.timing.camera_rate_hz};
+  s.export_path = wb.fields.export_path;
+  s.recent_files = wb.doc.recent_files();
   const ReplayFiles& f = wb.replay.files;
   auto rel = [&](const std::string& p) { return relative_to(p, session_dir); };
-  doc["replay"] = J{{"open", wb.replay.open},
-                    {"input", rel(f.input)},
-                    {"stamps", rel(f.stamps)},
-                    {"phase_log", rel(f.phase_log)},
-                    {"use_phase_log", f.use_phase_log},
-                    {"t0_s", f.t0_s},
-                    {"groundtruth", rel(f.groundtruth)},
-                    {"trust_file", rel(f.trust_file)},
-                    {"use_workbench_trust", f.use_workbench_trust},
-                    {"layout", static_cast<int>(wb.replay.layout)},
-                    {"coloring", static_cast<int>(wb.replay.coloring)},
-                    {"axes", wb.replay.axes},
-                    {"timeline", wb.replay.timeline}};
-  return doc.dump(2) + "\n";
+  io::SessionReplay& r = s.replay;
+  r.open = wb.replay.open;
+  r.input = rel(f.input);
+  r.stamps = rel(f.stamps);
+  r.phase_log = rel(f.phase_log);
+  r.use_phase_log = f.use_phase_log;
+  r.t0_s = f.t0_s;
+  r.groundtruth = rel(f.groundtruth);
+  r.trust_file = rel(f.trust_file);
+  r.use_workbench_trust = f.use_workbench_trust;
+  r.layout = static_cast<int>(wb.replay.layout);
+  r.coloring = static_cast<int>(wb.replay.coloring);
+  r.axes = wb.replay.axes;
+  r.timeline = wb.replay.timeline;
+  return s;
 }
 
-void apply_session(const std::string& text, const std::string& source, Workbench& wb) {
-  nlohmann::json doc;
+void apply_session(const io::Session& s, const std::string& session_path, Workbench& wb) {
+  // The file the gait came from, if it still reads; then the session's (possibly unsaved) gait.
+  if (!s.gait_path.empty() && std::filesystem::exists(s.gait_path)) {
+    try {
+      wb.open_now(s.gait_path);
+    } catch (const InputError&) {
+    }
+  }
+  wb.doc.set_recent_files(s.recent_files);
+  wb.doc.set_gait(s.gait);
+  wb.doc.set_rule(s.rule);
+  const io::SessionView& v = s.view;
+  wb.view.phase = wrap_phase(v.phase);
+  wb.view.play_speed = v.play_speed;
+  wb.view.show_speed = v.show_speed;
+  wb.view.ghosts = v.ghosts;
+  wb.view.dwell_playback = v.dwell_playback;
+  wb.view.camera = {v.camera.yaw_deg, v.camera.pitch_deg, v.camera.zoom, v.camera.pan_x,
+                    v.camera.pan_y};
+  wb.timing = {s.timing.dwell_factor, s.timing.camera_rate_hz};
+  wb.fields.export_path = s.export_path;
+
+  const io::SessionReplay& r = s.replay;
+  const std::string dir = std::filesystem::path(session_path).parent_path().string();
+  ReplayFiles& f = wb.replay.files;
+  f.input = resolved_against(r.input, dir);
+  f.stamps = resolved_against(r.stamps, dir);
+  f.phase_log = resolved_against(r.phase_log, dir);
+  f.use_phase_log = r.use_phase_log;
+  f.t0_s = r.t0_s;
+  f.groundtruth = resolved_against(r.groundtruth, dir);
+  f.trust_file = resolved_against(r.trust_file, dir);
+  f.use_workbench_trust = r.use_workbench_trust;
+  wb.replay.layout = r.layout == 1 ? ReplayLayout::side_by_side : ReplayLayout::overlay;
+  wb.replay.coloring = r.coloring == 1   ? ReplayColoring::trust
+                       : r.coloring == 2 ? ReplayColoring::error
+                                         : ReplayColoring::phase;
+  wb.replay.axes = r.axes;
+  wb.replay.timeline = r.timeline;
+  wb.replay.open = r.open;
+  // Files that moved or no longer read leave the panel empty with a message, not a failure.
+  if (wb.replay.open && !f.input.empty()) {
+    try {
+      wb.recompute();
+      wb.replay.load(wb.table, wb.doc.gait().temporal_freq_rad_s);
+    } catch (const std::exception& e) {
+      wb.status = std::string("replay not restored: ") + e.what();
+    }
+  }
+}
+
+bool restore_session(const std::string& path, Workbench& wb) {
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::exists(path, ec)) {
+    return false;
+  }
+  io::Session s;
   try {
-    doc = nlohmann::json::parse(text);
-    if (doc.value("format", "") != "gaittrust.session/1") {
-      throw InputError(source, "key format", "expected \"gaittrust.session/1\"");
-    }
-    const Gait gait = io::parse_gait(doc.at("gait").dump(), source + " (gait)");
-    TrustRule rule;
-    const auto& r = doc.at("rule");
-    rule.kind = static_cast<TrustRuleKind>(r.at("kind").get<int>());
-    rule.threshold_deg = r.at("threshold_deg").get<double>();
-    rule.window = r.at("window").get<double>();
-    rule.full_deg = r.at("full_deg").get<double>();
-    rule.zero_deg = r.at("zero_deg").get<double>();
-    if (!r.at("max_speed_deg_s").is_null()) {
-      rule.max_speed_deg_s = r.at("max_speed_deg_s").get<double>();
-    }
-    rule.samples = r.at("samples").get<int>();
-    validate(rule, source);
-    // The file the gait came from, if it still reads; then the session's (possibly unsaved) gait.
-    const std::string path = doc.value("gait_path", "");
-    if (!path.empty() && std::filesystem::exists(path)) {
-      try {
-        wb.doc.open(path);
-      } catch (const InputError&) {
-      }
-    }
-    wb.doc.set_recent_files(doc.value("recent_files", std::vector<std::string>{}));
-    wb.doc.set_gait(gait);
-    wb.doc.set_rule(rule);
-    const auto& v = doc.at("view");
-    wb.view.phase = wrap_phase(v.value("phase", 0.0));
-    wb.view.play_speed = v.value("play_speed", 0.25);
-    wb.view.show_speed = v.value("show_speed", true);
-    wb.view.ghosts = v.value("ghosts", true);
-    wb.view.dwell_playback = v.value("dwell_playback", false);
-    const auto& c = v.at("camera");
-    wb.view.camera.yaw_deg = c.value("yaw_deg", -60.0);
-    wb.view.camera.pitch_deg = c.value("pitch_deg", 30.0);
-    wb.view.camera.zoom = c.value("zoom", 1.0);
-    wb.view.camera.pan_x = c.value("pan_x", 0.0);
-    wb.view.camera.pan_y = c.value("pan_y", 0.0);
-    if (doc.contains("timing")) {
-      wb.timing.dwell_factor = doc["timing"].value("dwell_factor", 3.0);
-      wb.timing.camera_rate_hz = doc["timing"].value("camera_rate_hz", 30.0);
-    }
-    wb.export_path = doc.value("export_path", wb.export_path);
-    if (doc.contains("replay")) {
-      const auto& r = doc["replay"];
-      const std::string dir = std::filesystem::path(source).parent_path().string();
-      auto path = [&](const char* key) { return resolved_against(r.value(key, ""), dir); };
-      ReplayFiles& f = wb.replay.files;
-      f.input = path("input");
-      f.stamps = path("stamps");
-      f.phase_log = path("phase_log");
-      f.use_phase_log = r.value("use_phase_log", true);
-      f.t0_s = r.value("t0_s", 0.0);
-      f.groundtruth = path("groundtruth");
-      f.trust_file = path("trust_file");
-      f.use_workbench_trust = r.value("use_workbench_trust", true);
-      wb.replay.layout =
-          r.value("layout", 0) == 1 ? ReplayLayout::side_by_side : ReplayLayout::overlay;
-      const int c = r.value("coloring", 0);
-      wb.replay.coloring =
-          c == 1 ? ReplayColoring::trust : (c == 2 ? ReplayColoring::error : ReplayColoring::phase);
-      wb.replay.axes = r.value("axes", true);
-      wb.replay.timeline = std::clamp(r.value("timeline", 1.0), 0.0, 1.0);
-      wb.replay.open = r.value("open", false);
-      // Files that moved or no longer read leave the panel empty with a message, not a failure.
-      if (wb.replay.open && !f.input.empty()) {
-        try {
-          wb.recompute();
-          wb.replay.load(wb.table, wb.doc.gait().temporal_freq_rad_s);
-        } catch (const std::exception& e) {
-          wb.status = std::string("replay not restored: ") + e.what();
-        }
-      }
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(source, "", std::string("expected a gaittrust session (") + e.what() + ")");
+    s = io::read_session_file(path);
+  } catch (const InputError& e) {
+    // Kept for the user to look at or repair; the next save must not overwrite it with defaults.
+    const std::string bad = path + ".bad";
+    std::filesystem::rename(path, bad, ec);
+    wb.status =
+        std::string("last session not restored: ") + e.what() +
+        (ec ? " (could not set it aside: " + ec.message() + ")" : " (set aside as " + bad + ")");
+    return false;
+  }
+  wb.status = "restored the last session";
+  apply_session(s, path, wb);
+  return true;
+}
+
+SessionAutosave::SessionAutosave(std::string path) : path_(std::move(path)) {
+  if (!path_.empty()) {
+    dir_ = std::filesystem::path(path_).parent_path().string();
+  }
+}
+
+void SessionAutosave::write(Workbench& wb, io::Session session) {
+  try {
+    io::write_session_file(path_, session);
+  } catch (const std::exception& e) {
+    // Reported once: the next change tries again.
+    wb.status = std::string("session not saved: ") + e.what();
+  }
+  written_ = std::move(session);
+}
+
+void SessionAutosave::after_frame(Workbench& wb, double now_s) {
+  if (path_.empty() || now_s - last_write_s_ < kMinIntervalS) {
+    return;
+  }
+  io::Session now = session_of(wb, dir_);
+  if (written_ && *written_ == now) {
+    return;
+  }
+  last_write_s_ = now_s;
+  write(wb, std::move(now));
+}
+
+void SessionAutosave::flush(Workbench& wb) {
+  if (path_.empty()) {
+    return;
+  }
+  io::Session now = session_of(wb, dir_);
+  if (!written_ || !(*written_ == now)) {
+    write(wb, std::move(now));
   }
 }
 

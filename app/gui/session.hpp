@@ -1,7 +1,10 @@
 #pragma once
-// What the workbench restores on start (formats.md, `gaittrust.session/1`): the gait being edited
-// (even unsaved), its file, the trust rule, the view, the recent files, the replay panel's files. Stored in the user's config
-// directory ($XDG_CONFIG_HOME/gaittrust or ~/.config/gaittrust), beside ImGui's window layout.
+// The workbench's side of sessions (core's io/session_file.hpp reads and writes the file): the
+// mapping between the Workbench and io::Session, the restore of the last session on start, and
+// its saving on change. Sessions live in the user's config directory ($XDG_CONFIG_HOME/gaittrust
+// or ~/.config/gaittrust), beside ImGui's window layout.
+#include <gaittrust/io/session_file.hpp>
+#include <optional>
 #include <string>
 
 #include "gui/workbench.hpp"
@@ -11,10 +14,35 @@ namespace gaittrust::gui {
 std::string config_dir();  // created if missing; "" if there is no home
 
 // The replay panel's files are stored relative to session_dir (the session file's folder) when
-// given, so a session travels with its data; they are resolved against the session's folder on
-// apply.
-std::string format_session(const Workbench& wb, const std::string& session_dir = "");
-// Applies a session to the workbench; throws InputError on a malformed file.
-void apply_session(const std::string& text, const std::string& source, Workbench& wb);
+// given, so a session travels with its data.
+io::Session session_of(const Workbench& wb, const std::string& session_dir = "");
+// Applies a (valid) session; the replay files are resolved against the folder of session_path.
+// Replay files that no longer read leave the panel empty with a message in the status bar.
+void apply_session(const io::Session& session, const std::string& session_path, Workbench& wb);
+
+// Restores the session at `path` if there is one. A corrupt session (bad JSON, wrong types, values
+// out of range) is never applied, dropped or overwritten: it is renamed to PATH.bad, the status
+// bar says why, and the workbench starts clean. Returns whether a session was restored.
+bool restore_session(const std::string& path, Workbench& wb);
+
+// Saves the session when it changed (the document, the view, the timing inputs, the replay
+// panel's files), at most once every kMinIntervalS, so that a crash or a killed process loses at
+// most the last second; and on exit.
+class SessionAutosave {
+ public:
+  explicit SessionAutosave(std::string path);     // "" saves nothing
+  void after_frame(Workbench& wb, double now_s);  // a failed write goes to the status bar
+  void flush(Workbench& wb);                      // on exit: whatever changed since the last write
+  const std::string& path() const { return path_; }
+
+  static constexpr double kMinIntervalS = 1.0;
+
+ private:
+  void write(Workbench& wb, io::Session session);
+
+  std::string path_, dir_;
+  std::optional<io::Session> written_;
+  double last_write_s_ = -1e300;
+};
 
 }  // namespace gaittrust::gui

@@ -1,15 +1,18 @@
 #pragma once
 // The workbench: the document, what is derived from it (curve, trust table, poses), the view
-// state, and one function per panel. No GLFW and no OpenGL here: main_gui.cpp owns the window;
-// a frame is plain ImGui, so tests can drive it in a context without a window.
+// state, the action queue, and the frame that lays out the panels (one file each, panels.hpp).
+// No GLFW and no OpenGL here: main_gui.cpp owns the window; a frame is plain ImGui, so tests can
+// drive it in a context without a window.
 #include <gaittrust/curve.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/pose.hpp>
-#include <gaittrust/render/snake_view.hpp>
+#include <gaittrust/render/orbit_camera.hpp>
+#include <gaittrust/timing.hpp>
 #include <gaittrust/trust.hpp>
 #include <optional>
 #include <string>
 
+#include "gui/actions.hpp"
 #include "gui/document.hpp"
 #include "gui/replay_panel.hpp"
 
@@ -30,14 +33,36 @@ struct TimingInputs {
   double camera_rate_hz = 30.0;
 };
 
+// Text being typed into the panels' fields: not part of the document until an action uses it.
+struct FieldState {
+  std::string gait_path = "sidewind.gait.json";
+  std::string overlay_path;
+  std::string export_path = "trust.json";
+  io::TrustFileFormat export_format = io::TrustFileFormat::json;
+};
+
+// What the panels of the last frame read from the derived data, recorded as they drew it (tests
+// check that an edit shows in the frame that applied it).
+struct DrawnFrame {
+  long long plot_revision = -1;  // the document revision of the curve the plot drew
+  double plot_max_deviation_deg = 0.0;
+  long long trust_revision = -1;  // ... of the table the Trust panel listed
+  double trust_trusted_fraction = 0.0;
+  double view_deviation_deg = 0.0;  // the 3D view's pose
+};
+
 class Workbench {
  public:
   Workbench();
 
+  // Changed only by apply_actions() (and by open_now and the session's restore before the first
+  // frame); panels read it.
   Document doc;
   ViewState view;
   TimingInputs timing;
+  FieldState fields;
   ReplayPanel replay;
+  ActionQueue actions;
 
   // Derived from the document; recompute() refreshes them when its revision moved.
   DeviationCurve curve;
@@ -46,54 +71,64 @@ class Workbench {
   GaitPose pose, aligned_pose, deviated_pose;
   double curve_compute_ms = 0.0;
   double last_frame_ms = 0.0;
+  long long computed_revision() const { return computed_revision_; }
 
   std::optional<TrustTable> overlay;
   std::string overlay_path;
-  std::string export_path = "trust.json";
-  io::TrustFileFormat export_format = io::TrustFileFormat::json;
   std::string last_export;  // the path last written, shown in the panel
   std::string status;       // the last message (errors included)
+  DrawnFrame drawn;
 
-  // Draws every panel for one frame (the caller has called ImGui::NewFrame). now_s is the time
-  // used to merge slider edits into one undo step; dt_s advances playback.
+  // One frame (the caller has called ImGui::NewFrame): applies the queued actions, recomputes,
+  // advances playback by dt_s, then draws every panel from that one state. Panels queue what they
+  // change; now_s stamps their edits (slider drags merge into one undo step).
   void frame(double now_s, double dt_s);
+  // Applies the queued actions in order. `report`: a failing action leaves the document as it was
+  // and its message in `status`, and the others still apply. `rethrow`: the first failure throws
+  // (InputError / OutputError) and the rest of the queue is dropped (the command line's --set).
+  enum class OnError { report, rethrow };
+  void apply_actions(OnError on_error = OnError::report);
   void recompute();
 
-  // Writes the current trust table exactly as `gaittrust trust` would for this gait and rule.
-  void export_trust(const std::string& path, io::TrustFileFormat format);
-
-  // Quit and open go through here so unsaved changes are never lost silently.
-  void request_quit();
+  // Quit and open go through the queue so unsaved changes are never lost silently.
+  void request_quit() { actions.push(action::Quit{}); }
+  void request_open(const std::string& path) { actions.push(action::Open{path}); }
   bool quit_confirmed() const { return quit_confirmed_; }
-  // The unsaved-changes question is showing (or about to show).
+  // What the unsaved-changes question is about; none when it is not asked.
+  enum class Pending { none, quit, open };
+  Pending pending() const { return pending_; }
   bool asking_about_unsaved_changes() const { return pending_ != Pending::none; }
-  void request_open(const std::string& path);
-  // Opens at once (the command line's FILE); throws InputError.
+  // Opens at once (the command line's FILE, before the first frame); throws InputError.
   void open_now(const std::string& path);
 
  private:
-  void gait_editor_panel(double now_s);
-  void file_panel();
-  void view_panel();
-  void plot_panel(double now_s);
-  void trust_panel(double now_s);
-  void timing_panel();
-  void status_bar();
-  void unsaved_changes_modal();
-  void shortcuts();
+  void apply(const Action& a);
+  void apply_one(const action::SetValue& a);
+  void apply_one(const action::SetGait& a);
+  void apply_one(const action::SetRule& a);
+  void apply_one(const action::ResetToPreset& a);
+  void apply_one(const action::Undo& a);
+  void apply_one(const action::Redo& a);
+  void apply_one(const action::Open& a);
+  void apply_one(const action::Save& a);
+  void apply_one(const action::SaveAs& a);
+  void apply_one(const action::ExportTrust& a);
+  void apply_one(const action::LoadOverlay& a);
+  void apply_one(const action::ClearOverlay& a);
+  void apply_one(const action::Quit& a);
+  void apply_one(const action::AnswerUnsaved& a);
   void advance_playback(double dt_s);
-  void open_reporting(const std::string& path);  // open_now, with the outcome in the status bar
   void update_poses();
 
   CurveWorkspace workspace_;
+  std::optional<DwellWarp> dwell_warp_;  // playback slowed where trusted
+  long long warp_revision_ = -1;
+  double warp_factor_ = 0.0;
   long long computed_revision_ = -1;
   double posed_phase_ = -1.0;
-  std::string path_field_;
-  std::string overlay_field_;
-  enum class Pending { none, quit, open } pending_ = Pending::none;
+  Pending pending_ = Pending::none;
   std::string pending_path_;
   bool quit_confirmed_ = false;
-  bool open_modal_ = false;
 };
 
 }  // namespace gaittrust::gui

@@ -35,7 +35,7 @@ case "$what" in
     "$check" differ "$out/before.png" "$out/after.png" 445 470 845 715 0.01
     # The gait panel must not be what changed alone: the same --set through the slider path
     # shows the new amplitude in its slider.
-    "$check" differ "$out/before.png" "$out/after.png" 8 364 210 390 0.005
+    "$check" differ "$out/before.png" "$out/after.png" 8 390 210 416 0.005
     ;;
   export-matches-cli)
     g=$src/assets/gaits/slither.gait.json

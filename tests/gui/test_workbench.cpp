@@ -6,11 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/session_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <gaittrust/timing.hpp>
 
 #include "gui/document.hpp"
+#include "gui/scripted_run.hpp"
 #include "gui/session.hpp"
 #include "gui/workbench.hpp"
 
@@ -98,20 +102,36 @@ struct HeadlessImGui {
 }  // namespace
 
 TEST(Workbench, FramesRecomputeInTheSameFrame) {
+  // An edit queued before frame N (by a widget in frame N-1, a key, --set) is applied at the start
+  // of frame N: the curve the plot draws and the table the Trust panel lists in frame N are those
+  // of the edited gait, computed independently here. Were the recompute a frame late, frame N
+  // would draw the old curve.
   HeadlessImGui imgui;
   gui::Workbench wb;
   imgui.frame(wb, 0.0);
-  const double before = wb.curve.max_deviation_deg();
-  wb.doc.set_value("lateral.amplitude_rad", 0.9, 1.0);
+  const double before = wb.drawn.plot_max_deviation_deg;
+  EXPECT_EQ(before, wb.curve.max_deviation_deg());
+  wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.9, 1.0, ""});
+  EXPECT_EQ(wb.doc.gait().lateral.amplitude_rad, 0.6);  // queued, not applied yet
   imgui.frame(wb, 1.0);
-  EXPECT_NE(wb.curve.max_deviation_deg(), before);
-  EXPECT_EQ(wb.table.gait, wb.doc.gait().name);
+  ASSERT_EQ(wb.doc.gait().lateral.amplitude_rad, 0.9);
+  DeviationCurve expected;
+  CurveWorkspace ws;
+  compute_curve(wb.doc.gait(), wb.doc.rule().samples, ws, expected);
+  const TrustTable table = make_trust_table(expected, wb.doc.rule(), wb.doc.gait().name);
+  EXPECT_NE(expected.max_deviation_deg(), before);
+  EXPECT_EQ(wb.drawn.plot_revision, wb.doc.revision());
+  EXPECT_EQ(wb.drawn.plot_max_deviation_deg, expected.max_deviation_deg());
+  EXPECT_EQ(wb.drawn.trust_revision, wb.doc.revision());
+  EXPECT_EQ(wb.drawn.trust_trusted_fraction, table.trusted_fraction());
+  EXPECT_EQ(wb.drawn.view_deviation_deg, evaluate_pose(wb.doc.gait(), wb.view.phase).deviation_deg);
 }
 
 TEST(Workbench, QuitWithUnsavedChangesAsksFirst) {
   HeadlessImGui imgui;
   gui::Workbench wb;
   wb.request_quit();
+  imgui.frame(wb, 0.0);
   EXPECT_TRUE(wb.quit_confirmed());  // nothing to lose
   gui::Workbench dirty;
   dirty.doc.set_value("lateral.amplitude_rad", 0.9, 0.0);
@@ -120,6 +140,10 @@ TEST(Workbench, QuitWithUnsavedChangesAsksFirst) {
   imgui.frame(dirty, 0.1);
   EXPECT_FALSE(dirty.quit_confirmed());
   EXPECT_TRUE(dirty.asking_about_unsaved_changes());
+  // Discarding (the dialog's button queues the answer) quits.
+  dirty.actions.push(gui::action::AnswerUnsaved{gui::action::AnswerUnsaved::Choice::discard});
+  imgui.frame(dirty, 0.2);
+  EXPECT_TRUE(dirty.quit_confirmed());
 }
 
 TEST(Workbench, OpenWithUnsavedChangesAsksFirst) {
@@ -142,6 +166,43 @@ TEST(Workbench, PlaybackAdvancesThePhase) {
   EXPECT_NEAR(wb.view.phase, 0.5, 1e-9);
 }
 
+TEST(Workbench, DwellPlaybackTakesTheDwellCycleTime) {
+  // Slowed where trusted, one cycle of playback lasts the dwell timing's cycle time exactly, and
+  // the phase crosses the trusted intervals dwell_factor times slower than the rest.
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  imgui.frame(wb, 0.0);
+  wb.view.playing = true;
+  wb.view.play_speed = 1.0;
+  wb.view.dwell_playback = true;
+  wb.view.phase = 0.1;
+  wb.timing.dwell_factor = 3.0;
+  const DwellTiming t = dwell_timing(wb.table, wb.doc.gait().temporal_freq_rad_s, 3.0, 30.0);
+  ASSERT_GT(t.cycle_time_s, t.nominal_cycle_time_s);
+  const int frames = 97;  // not a divisor of anything in the table
+  double now = 0.0;
+  for (int i = 0; i < frames; ++i) {
+    ImGui::NewFrame();
+    wb.frame(now, t.cycle_time_s / frames);
+    ImGui::Render();
+    now += t.cycle_time_s / frames;
+  }
+  EXPECT_NEAR(wb.view.phase, 0.1, 1e-9);
+  // Inside the first trusted interval, one frame's step is a third of a step outside it.
+  auto step_from = [&](double phase) {
+    wb.view.phase = phase;
+    ImGui::NewFrame();
+    wb.frame(now += 0.01, 0.01);
+    ImGui::Render();
+    return wb.view.phase - phase;
+  };
+  ASSERT_FALSE(wb.table.intervals.empty());
+  const TrustInterval& iv = wb.table.intervals.front();
+  ASSERT_EQ(wb.table.evaluate(0.1), 0.0);
+  EXPECT_NEAR(step_from(0.1), 0.01, 1e-12);
+  EXPECT_NEAR(step_from(iv.begin + 0.25 * iv.width()), 0.01 / 3.0, 1e-12);
+}
+
 TEST(Session, RoundTripRestoresGaitRuleAndView) {
   gui::Workbench wb;
   wb.doc.set_value("lateral.amplitude_rad", 0.77, 0.0);
@@ -149,15 +210,22 @@ TEST(Session, RoundTripRestoresGaitRuleAndView) {
   wb.doc.set_value("rule.window", 0.02, 2.0);
   wb.view.phase = 0.3;
   wb.view.camera.yaw_deg = 12;
-  const std::string text = gui::format_session(wb);
+  const std::string text = io::format_session(gui::session_of(wb));
   gui::Workbench back;
-  gui::apply_session(text, "s.session.json", back);
+  gui::apply_session(io::parse_session(text, "s.session.json"), "s.session.json", back);
   EXPECT_EQ(back.doc.gait(), wb.doc.gait());
   EXPECT_EQ(back.doc.rule(), wb.doc.rule());
   EXPECT_DOUBLE_EQ(back.view.phase, 0.3);
   EXPECT_DOUBLE_EQ(back.view.camera.yaw_deg, 12);
-  EXPECT_THROW(gui::apply_session("{\"format\": \"x\"}", "bad.session.json", back), InputError);
-  EXPECT_THROW(gui::apply_session("not json", "bad.session.json", back), InputError);
+  EXPECT_EQ(io::parse_session(text, "s.session.json"), gui::session_of(back));
+  // Sessions written before the rule's kind was named (0, 1, 2) still read.
+  std::string numbered = text;
+  const std::string named = "\"kind\": \"window\"";
+  ASSERT_NE(numbered.find(named), std::string::npos) << text;
+  numbered.replace(numbered.find(named), named.size(), "\"kind\": 1");
+  EXPECT_EQ(io::parse_session(numbered, "old.session.json"), io::parse_session(text, "s"));
+  EXPECT_THROW(io::parse_session("{\"format\": \"x\"}", "bad.session.json"), InputError);
+  EXPECT_THROW(io::parse_session("not json", "bad.session.json"), InputError);
 }
 
 TEST(Workbench, CtrlZUndoesAndCtrlShiftZRedoes) {
@@ -170,7 +238,7 @@ TEST(Workbench, CtrlZUndoesAndCtrlShiftZRedoes) {
   auto press = [&](bool shift, double t) {
     io.KeyCtrl = true;
     io.KeyShift = shift;
-    io.KeysDown[90] = true;
+    io.KeysDown[90] = true;  // the shortcut queues the action; the next frame applies it
     imgui.frame(wb, t);
     io.KeysDown[90] = false;
     io.KeyCtrl = io.KeyShift = false;
@@ -250,10 +318,10 @@ TEST(Session, RestoresTheReplayPanelWithPathsRelativeToTheSession) {
   wb.replay.layout = gui::ReplayLayout::side_by_side;
   wb.replay.coloring = gui::ReplayColoring::error;
   const std::string dir = std::string(GAITTRUST_SOURCE_DIR) + "/tests";
-  const std::string text = gui::format_session(wb, dir);
+  const std::string text = io::format_session(gui::session_of(wb, dir));
   EXPECT_NE(text.find("\"data/freiburg1_xyz-rgbdslam.txt\""), std::string::npos) << text;
   gui::Workbench back;
-  gui::apply_session(text, dir + "/s.session.json", back);
+  gui::apply_session(io::parse_session(text, "s"), dir + "/s.session.json", back);
   ASSERT_TRUE(back.replay.open);
   ASSERT_TRUE(back.replay.loaded()) << back.status;
   EXPECT_EQ(back.replay.layout, gui::ReplayLayout::side_by_side);
@@ -261,7 +329,7 @@ TEST(Session, RestoresTheReplayPanelWithPathsRelativeToTheSession) {
   EXPECT_EQ(back.replay.replay().unfiltered.poses.poses.size(), 788u);
   // Moved data: the session still restores, the panel says why it is empty.
   gui::Workbench moved;
-  gui::apply_session(text, "/nonexistent/s.session.json", moved);
+  gui::apply_session(io::parse_session(text, "s"), "/nonexistent/s.session.json", moved);
   EXPECT_FALSE(moved.replay.loaded());
   EXPECT_NE(moved.status.find("replay not restored"), std::string::npos) << moved.status;
 }
@@ -303,4 +371,158 @@ TEST(ReplayPanel, OpensASimulationFolderWithBothRuns) {
   EXPECT_EQ(r.filtered.ate->summary.pairs, 3u);
   EXPECT_NEAR(r.filtered.ate->summary.rmse_m, 0.0, 1e-9);
   EXPECT_GT(r.unfiltered.ate->summary.rmse_m, 0.0);
+}
+
+namespace {
+
+std::filesystem::path scratch_dir(const char* name) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST(Session, CorruptSessionIsSetAsideAndTheWorkbenchStartsClean) {
+  const auto dir = scratch_dir("gaittrust_corrupt_session_test");
+  const std::string path = (dir / "last.session.json").string();
+  gui::Workbench edited;
+  edited.doc.set_value("lateral.amplitude_rad", 0.77, 0.0);
+  const std::string good = io::format_session(gui::session_of(edited));
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  // Each corrupt session, and the key (or line) its message must name.
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"{\"format\": \"gaittrust.session/1\", \"gait\": ", "line 1"},
+      {replaced("\"kind\": \"threshold\"", "\"kind\": \"sideways\""), "key rule.kind"},
+      {replaced("\"kind\": \"threshold\"", "\"kind\": 7"), "key rule.kind"},
+      {replaced("\"window\": 0.01", "\"window\": 0"), "key rule.window"},
+      {replaced("\"ghosts\": true", "\"ghosts\": \"yes\""), "key view.ghosts"},
+      {replaced("\"samples\": 1000", "\"samples\": 1000.5"), "key rule.samples"},
+      {replaced("\"timeline\": 1.0", "\"timeline\": 5"), "key replay.timeline"},
+      {replaced("\"coloring\": 0", "\"coloring\": 3"), "key replay.coloring"},
+      {replaced("\"axes\": true", "\"axes\": true, \"colour\": 1"), "key replay.colour"},
+      {replaced("\"amplitude_rad\": 0.77", "\"amplitude_rad\": \"big\""),
+       "key gait.lateral.amplitude_rad"},
+  };
+  for (const auto& [text, where] : cases) {
+    SCOPED_TRACE(where);
+    io::write_file_atomically(path, text);
+    std::filesystem::remove(path + ".bad");
+    gui::Workbench wb;
+    EXPECT_FALSE(gui::restore_session(path, wb));
+    // Reported with the file and the key, set aside byte for byte, nothing applied.
+    EXPECT_NE(wb.status.find(path), std::string::npos) << wb.status;
+    EXPECT_NE(wb.status.find(where), std::string::npos) << wb.status;
+    EXPECT_NE(wb.status.find(".bad"), std::string::npos) << wb.status;
+    EXPECT_FALSE(std::filesystem::exists(path));
+    EXPECT_EQ(slurp(path + ".bad"), text);
+    EXPECT_EQ(wb.doc.gait(), gui::Workbench().doc.gait());
+    EXPECT_EQ(wb.doc.rule(), gui::Workbench().doc.rule());
+    // The clean workbench's session goes to the usual place; the corrupt one stays aside.
+    gui::SessionAutosave autosave(path);
+    autosave.flush(wb);
+    EXPECT_EQ(slurp(path + ".bad"), text);
+    EXPECT_EQ(io::read_session_file(path), gui::session_of(wb, dir.string()));
+  }
+  // The good session restores.
+  io::write_file_atomically(path, good);
+  gui::Workbench wb;
+  EXPECT_TRUE(gui::restore_session(path, wb));
+  EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, 0.77);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Session, AChangeReachesTheFileWithoutACleanExit) {
+  // The view, the timing inputs and the replay panel's files change no document revision; each
+  // still reaches the session file within a second, with no flush (the exit) ever called.
+  const auto dir = scratch_dir("gaittrust_autosave_test");
+  const std::string path = (dir / "last.session.json").string();
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  gui::SessionAutosave autosave(path);
+  double t = 0.0;
+  auto frames_for = [&](double seconds) {
+    for (const double end = t + seconds; t < end; t += 0.1) {
+      imgui.frame(wb, t);
+      autosave.after_frame(wb, t);
+    }
+  };
+  frames_for(0.5);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  wb.view.camera.yaw_deg = 12.5;
+  frames_for(0.2);
+  const auto written = [&] { return io::read_session_file(path); };
+  EXPECT_NE(written().view.camera.yaw_deg, 12.5);  // at most one write a second
+  frames_for(1.0);
+  EXPECT_EQ(written().view.camera.yaw_deg, 12.5);
+  wb.timing.dwell_factor = 4.5;
+  wb.replay.files.input = (dir / "run.tum").string();
+  frames_for(1.2);
+  EXPECT_EQ(written().timing.dwell_factor, 4.5);
+  EXPECT_EQ(written().replay.input, "run.tum");  // relative to the session's folder
+  wb.actions.push(gui::action::SetValue{"dorsal.amplitude_rad", 0.25, t, ""});
+  frames_for(1.2);
+  EXPECT_EQ(written().gait.dorsal.amplitude_rad, 0.25);
+  EXPECT_TRUE(written().gait_unsaved);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScriptedRun, DragErrorsNameDragAndSetErrorsNameSet) {
+  gui::Workbench wb;
+  auto error_of = [&](const gui::ScriptOptions& opt) -> std::string {
+    try {
+      gui::ScriptedRun run(opt, wb);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  gui::ScriptOptions drag;
+  for (const char* bad : {"no.such.key=0:1", "robot.joints=1:5", "rule.threshold_deg=10:400",
+                          "lateral.amplitude_rad=0.4", "lateral.amplitude_rad=0.4:x"}) {
+    drag.drag = bad;
+    const std::string msg = error_of(drag);
+    EXPECT_EQ(msg.rfind("--drag", 0), 0u) << bad << ": " << msg;
+  }
+  gui::ScriptOptions set;
+  set.set = {"robot.joints=1"};
+  EXPECT_EQ(error_of(set).rfind("--set", 0), 0u) << error_of(set);
+  // A good drag starts at FROM and moves through the action path, one undo step.
+  drag.drag = "lateral.amplitude_rad=0.4:0.8";
+  gui::Workbench dragged;
+  gui::ScriptedRun run(drag, dragged);
+  EXPECT_DOUBLE_EQ(dragged.doc.gait().lateral.amplitude_rad, 0.4);
+  HeadlessImGui imgui;
+  for (int i = 0; i < 20; ++i) {
+    run.before_frame(i / 60.0);
+    imgui.frame(dragged, i / 60.0);
+    run.after_frame(1.0, 1.0, [](const std::string&) {});
+  }
+  const double f = 0.5 - 0.5 * std::cos(19 * 0.05);
+  EXPECT_DOUBLE_EQ(dragged.doc.gait().lateral.amplitude_rad, 0.4 + 0.4 * f);
+  ASSERT_TRUE(dragged.doc.undo());
+  EXPECT_DOUBLE_EQ(dragged.doc.gait().lateral.amplitude_rad, 0.6);
+  // An integer key moves in whole steps, as its slider does (a fraction would be rejected).
+  drag.drag = "robot.joints=8:20";
+  gui::Workbench joints;
+  gui::ScriptedRun joint_run(drag, joints);
+  for (int i = 0; i < 30; ++i) {
+    joint_run.before_frame(i / 60.0);
+    imgui.frame(joints, i / 60.0);
+    joint_run.after_frame(1.0, 1.0, [](const std::string&) {});
+  }
+  EXPECT_EQ(joints.status, "");
+  EXPECT_EQ(joints.doc.gait().robot.joints,
+            static_cast<int>(std::round(8 + 12 * (0.5 - 0.5 * std::cos(29 * 0.05)))));
 }

@@ -1,0 +1,50 @@
+#include <imgui.h>
+
+#include <cmath>
+#include <gaittrust/render/deviation_plot.hpp>
+#include <string>
+
+#include "gui/panels.hpp"
+#include "gui/parameter_widgets.hpp"
+
+namespace gaittrust::gui {
+
+void deviation_panel(PanelContext& c) {
+  const Workbench& wb = c.wb;
+  ViewState& view = c.view;
+  if (ImGui::Button(view.playing ? "Pause" : "Play")) {
+    view.playing = !view.playing;
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(140);
+  const double slow = 0.05, fast = 2.0;
+  ImGui::SliderScalar("##speed", ImGuiDataType_Double, &view.play_speed, &slow, &fast,
+                      "speed %.2fx");
+  ImGui::SameLine();
+  ImGui::Checkbox("slow down where trusted", &view.dwell_playback);
+  ImGui::SameLine();
+  ImGui::Checkbox("angular speed", &view.show_speed);
+  render::DeviationPlotInput in;
+  in.curve = &wb.curve;
+  in.trust = &wb.table;
+  in.overlay = wb.overlay ? &*wb.overlay : nullptr;
+  in.minima = &wb.minima;
+  in.show_speed = view.show_speed;
+  in.show_threshold = wb.doc.rule().kind == TrustRuleKind::threshold;
+  c.drawn.plot_revision = wb.computed_revision();
+  c.drawn.plot_max_deviation_deg = wb.curve.max_deviation_deg();
+  render::DeviationPlotState state{view.phase, wb.doc.rule().threshold_deg};
+  const auto change =
+      render::draw_deviation_plot("##deviation", ImGui::GetContentRegionAvail(), in, state, true);
+  if (change.cursor) {
+    view.phase = state.cursor_phase;
+  }
+  const ParameterDef* threshold = sole_parameter_of(TrustRuleKind::threshold);
+  if (change.threshold && threshold) {
+    // Dragging the threshold line: hundredths of a degree, as the slider shows them.
+    c.actions.push(action::SetValue{std::string(threshold->key),
+                                    std::round(state.threshold_deg * 100.0) / 100.0, c.now_s, ""});
+  }
+}
+
+}  // namespace gaittrust::gui

@@ -1,0 +1,104 @@
+#include <imgui.h>
+
+#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/presets.hpp>
+#include <string>
+
+#include "gui/panels.hpp"
+#include "gui/parameter_widgets.hpp"
+
+namespace gaittrust::gui {
+
+namespace {
+
+// The section of the editor a parameter goes in: the first part of its key path (robot, lateral,
+// dorsal), or the gait's own timing for top-level keys.
+std::string section_of(const ParameterDef& def) {
+  const auto dot = def.key.find('.');
+  return dot == std::string_view::npos ? "timing" : std::string(def.key.substr(0, dot));
+}
+
+std::string title_of(std::string section) {
+  section[0] = static_cast<char>(section[0] - 'a' + 'A');
+  return section;
+}
+
+// The first joint's wave is a choice, not a number: the registry has no row for it.
+void first_joint_combo(PanelContext& c) {
+  const Gait& g = c.wb.doc.gait();
+  int first = g.robot.first_joint == WaveKind::lateral ? 0 : 1;
+  ImGui::SetNextItemWidth(-150);
+  if (ImGui::Combo("first joint", &first, "lateral\0dorsal\0")) {
+    Gait next = g;
+    next.robot.first_joint = first == 0 ? WaveKind::lateral : WaveKind::dorsal;
+    c.actions.push(action::SetGait{std::move(next)});
+  }
+}
+
+void preset_and_history(PanelContext& c) {
+  const Document& doc = c.wb.doc;
+  const Gait& g = doc.gait();
+  if (ImGui::BeginCombo("preset", g.name.c_str())) {
+    for (const Gait& p : presets()) {
+      if (ImGui::Selectable(p.name.c_str(), p.name == g.name)) {
+        c.actions.push(action::SetGait{p});
+      }
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%s", p.description.c_str());
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  const auto preset = find_preset(g.name);
+  ImGui::BeginDisabled(!preset || *preset == g);
+  if (ImGui::Button("Reset")) {
+    c.actions.push(action::ResetToPreset{});
+  }
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(!doc.can_undo());
+  if (ImGui::Button("Undo")) {
+    c.actions.push(action::Undo{});
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!doc.can_redo());
+  if (ImGui::Button("Redo")) {
+    c.actions.push(action::Redo{});
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextDisabled("Ctrl+Z, Ctrl+Shift+Z");
+}
+
+}  // namespace
+
+void gait_editor_panel(PanelContext& c) {
+  preset_and_history(c);
+  // One collapsible section per key group, in the registry's (the gait file's) order.
+  std::string section;
+  bool open = false;
+  for (const ParameterDef& def : gait_parameters()) {
+    if (section_of(def) != section) {
+      if (open) {
+        ImGui::PopID();
+      }
+      section = section_of(def);
+      open = ImGui::CollapsingHeader(title_of(section).c_str(), ImGuiTreeNodeFlags_DefaultOpen);
+      if (open) {
+        ImGui::PushID(section.c_str());
+        if (section == "robot") {
+          first_joint_combo(c);
+        }
+      }
+    }
+    if (open) {
+      parameter_slider(c, def);
+    }
+  }
+  if (open) {
+    ImGui::PopID();
+  }
+}
+
+}  // namespace gaittrust::gui

@@ -1,0 +1,42 @@
+#pragma once
+// The workbench's panels, one file each. A panel reads the workbench (the document and what is
+// derived from it) read-only, changes only its own widget state (view, timing, typed fields)
+// directly, and queues everything that changes the document or touches a file as an Action.
+#include "gui/workbench.hpp"
+
+namespace gaittrust::gui {
+
+// The status bar's height; the panels above it share the rest of the window.
+inline constexpr float kStatusBarHeight = 28.0f;
+
+struct PanelContext {
+  const Workbench& wb;
+  ViewState& view;
+  TimingInputs& timing;
+  FieldState& fields;
+  bool& replay_open;
+  DrawnFrame& drawn;
+  ActionQueue& actions;
+  double now_s = 0.0;  // stamps value edits (a slider drag merges into one undo step)
+};
+
+// Open, save, recent files; the replay panel switch (gui/file_panel.cpp).
+void file_panel(PanelContext& c);
+// Preset, reset, undo/redo and one slider per gait parameter (gui/gait_editor_panel.cpp).
+void gait_editor_panel(PanelContext& c);
+// The snake in 3D with the most aligned and most deviated ghosts (gui/snake_view_panel.cpp).
+void snake_view_panel(PanelContext& c);
+// Playback controls and the deviation plot with its draggable threshold (gui/deviation_panel.cpp).
+void deviation_panel(PanelContext& c);
+// The trust rule, its intervals, export and overlay (gui/trust_panel.cpp).
+void trust_panel(PanelContext& c);
+// Dwell timing: cycle time and trusted frames with and without dwell (gui/timing_panel.cpp).
+void timing_panel(PanelContext& c);
+// The bottom line: curve cost, frame time, unsaved state, last message (gui/status_bar.cpp).
+void status_bar(PanelContext& c);
+// Save / discard / cancel when quitting or opening over unsaved changes (gui/unsaved_dialog.cpp).
+void unsaved_changes_dialog(PanelContext& c);
+// Keyboard shortcuts as actions (gui/shortcuts.cpp).
+void keyboard_shortcuts(PanelContext& c);
+
+}  // namespace gaittrust::gui

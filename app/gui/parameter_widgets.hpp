@@ -1,0 +1,18 @@
+#pragma once
+// A slider for one parameter of the registry (gaittrust/parameter_registry.hpp): its label, span,
+// display format and tooltip come from the table, its edits go into the action queue.
+#include <gaittrust/parameter_registry.hpp>
+
+#include "gui/panels.hpp"
+
+namespace gaittrust::gui {
+
+// Ctrl+click types a value; a value outside the valid range is rejected with a message in the
+// status bar when the action applies.
+void parameter_slider(PanelContext& c, const ParameterDef& def);
+
+// The rule parameter that belongs to `kind` alone (the threshold of the threshold rule); null if
+// that kind has none or several.
+const ParameterDef* sole_parameter_of(TrustRuleKind kind);
+
+}  // namespace gaittrust::gui

@@ -1,0 +1,183 @@
+#include "gui/scripted_run.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/parameter_registry.hpp>
+
+namespace gaittrust::gui {
+
+namespace {
+
+// A whole finite number ("0.4", "-1e-3"); else InputError naming the option and what it got.
+double parse_number(const std::string& text, const std::string& option, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+    throw InputError(option, "", "expected a number as " + what + ", got '" + text + "'");
+  }
+  return v;
+}
+
+}  // namespace
+
+void add_script_options(CLI::App& app, ScriptOptions& opt) {
+  app.add_option("--screenshot", opt.screenshot,
+                 "Render --frames frames, write the window as PNG, exit");
+  app.add_option("--frames", opt.frames, "Frames to render before the screenshot (default 3)");
+  app.add_option("--set", opt.set,
+                 "KEY=VALUE: set a gait or rule value as a slider would; repeatable");
+  app.add_option("--export-trust", opt.export_trust,
+                 "After --frames frames, export the trust table (format by extension)");
+  app.add_option("--frame-stats", opt.frame_stats,
+                 "After --frames frames, write frame-time statistics (JSON)");
+  app.add_option("--drag", opt.drag,
+                 "KEY=FROM:TO: move a value every frame, as a slider drag would");
+  app.add_option("--replay", opt.replay, "Open the replay panel on this trajectory or g2o graph");
+  app.add_option("--replay-stamps", opt.replay_stamps, "Vertex times of the graph");
+  app.add_option("--replay-phase-log", opt.replay_phase_log, "Phase log of the replay");
+  app.add_option("--replay-t0", opt.replay_t0, "Time of phase 0 (phase from the gait's rate)")
+      ->each([&opt](const std::string&) { opt.replay_t0_set = true; });
+  app.add_option("--replay-groundtruth", opt.replay_groundtruth, "Ground truth of the replay");
+  app.add_option("--replay-trust", opt.replay_trust,
+                 "Trust table file (default: the workbench's live rule)");
+  app.add_option("--replay-layout", opt.replay_layout, "overlay (default) or side-by-side");
+  app.add_option("--replay-color", opt.replay_color, "phase (default), trust or error");
+  app.add_option("--replay-view", opt.replay_view, "top (default), front or 3d");
+  app.add_flag("--replay-no-axes", opt.replay_no_axes, "Draw the poses without their axes");
+  app.add_option("--replay-timeline", opt.replay_timeline,
+                 "Fraction of the time span shown (0..1)");
+}
+
+ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), wb_(wb) {
+  // --set goes through the same action as a slider; the first bad one ends the run (exit 2).
+  for (const auto& s : opt.set) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) {
+      throw InputError("--set", "", "expected KEY=VALUE, got '" + s + "'");
+    }
+    const double v = parse_number(s.substr(eq + 1), "--set " + s, "VALUE after '='");
+    wb.actions.push(action::SetValue{s.substr(0, eq), v, -1e9, "--set"});
+  }
+  wb.apply_actions(Workbench::OnError::rethrow);
+
+  // --drag KEY=FROM:TO: both ends must be values the slider could set.
+  if (!opt.drag.empty()) {
+    const auto eq = opt.drag.find('=');
+    const auto colon = opt.drag.find(':', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || colon == std::string::npos) {
+      throw InputError("--drag", "", "expected KEY=FROM:TO, got '" + opt.drag + "'");
+    }
+    drag_key_ = opt.drag.substr(0, eq);
+    drag_from_ = parse_number(opt.drag.substr(eq + 1, colon - eq - 1), "--drag", "FROM");
+    drag_to_ = parse_number(opt.drag.substr(colon + 1), "--drag", "TO");
+    // Stamped at the time of the first frame, so that the drag is one undo step.
+    wb.actions.push(action::SetValue{drag_key_, drag_to_, 0.0, "--drag"});
+    wb.actions.push(action::SetValue{drag_key_, drag_from_, 0.0, "--drag"});
+    wb.apply_actions(Workbench::OnError::rethrow);
+    const ParameterDef* def = find_parameter(drag_key_);
+    drag_integer_ = def && def->is_integer;
+  }
+
+  if (!opt.replay.empty()) {
+    open_replay();
+  }
+}
+
+void ScriptedRun::open_replay() {
+  ReplayPanel& r = wb_.replay;
+  r.open = true;
+  r.files.input = opt_.replay;
+  r.files.stamps = opt_.replay_stamps;
+  r.files.phase_log = opt_.replay_phase_log;
+  r.files.use_phase_log = !opt_.replay_t0_set;
+  if (!std::filesystem::is_directory(opt_.replay) &&
+      opt_.replay_t0_set == !opt_.replay_phase_log.empty()) {
+    throw InputError("--replay", "", "expected one of --replay-phase-log F or --replay-t0 S");
+  }
+  r.files.t0_s = opt_.replay_t0;
+  r.files.groundtruth = opt_.replay_groundtruth;
+  r.files.trust_file = opt_.replay_trust;
+  r.files.use_workbench_trust = opt_.replay_trust.empty();
+  if (opt_.replay_layout == "overlay" || opt_.replay_layout == "side-by-side") {
+    r.layout = opt_.replay_layout == "overlay" ? ReplayLayout::overlay : ReplayLayout::side_by_side;
+  } else {
+    throw InputError("--replay-layout", "", "expected overlay or side-by-side");
+  }
+  const std::vector<std::string> colors{"phase", "trust", "error"};
+  const auto c = std::find(colors.begin(), colors.end(), opt_.replay_color);
+  if (c == colors.end()) {
+    throw InputError("--replay-color", "", "expected phase, trust or error");
+  }
+  r.coloring = static_cast<ReplayColoring>(c - colors.begin());
+  if (opt_.replay_view == "top") {
+    r.camera.top();
+  } else if (opt_.replay_view == "front") {
+    r.camera.front();
+  } else if (opt_.replay_view == "3d") {
+    r.camera = render::OrbitCamera{};
+  } else {
+    throw InputError("--replay-view", "", "expected 3d, top or front");
+  }
+  r.timeline = opt_.replay_timeline;
+  r.axes = !opt_.replay_no_axes;
+  wb_.recompute();
+  r.load(wb_.table, wb_.doc.gait().temporal_freq_rad_s);
+}
+
+void ScriptedRun::before_frame(double now_s) {
+  if (drag_key_.empty()) {
+    return;
+  }
+  const double f = 0.5 - 0.5 * std::cos(static_cast<double>(frame_) * 0.05);
+  double v = drag_from_ + (drag_to_ - drag_from_) * f;
+  if (drag_integer_) {
+    v = std::round(v);  // as an integer slider moves
+  }
+  wb_.actions.push(action::SetValue{drag_key_, v, now_s, "--drag"});
+}
+
+bool ScriptedRun::after_frame(double frame_ms, double cpu_ms,
+                              const std::function<void(const std::string&)>& write_png) {
+  ++frame_;
+  frame_ms_.push_back(frame_ms);
+  cpu_ms_.push_back(cpu_ms);
+  if (!scripted() || frame_ != opt_.frames) {
+    return false;
+  }
+  if (!opt_.screenshot.empty()) {
+    write_png(opt_.screenshot);
+  }
+  if (!opt_.export_trust.empty()) {
+    wb_.actions.push(
+        action::ExportTrust{opt_.export_trust, io::trust_file_format_for_path(opt_.export_trust)});
+    wb_.apply_actions(Workbench::OnError::rethrow);
+  }
+  return true;
+}
+
+void ScriptedRun::write_frame_stats(int width, int height) const {
+  if (opt_.frame_stats.empty() || frame_ms_.empty()) {
+    return;
+  }
+  // Median and 95th percentile, skipping the first frames (font upload, first-time setup).
+  const std::size_t skip = std::min<std::size_t>(10, frame_ms_.size() / 2);
+  std::vector<double> v(frame_ms_.begin() + static_cast<long>(skip), frame_ms_.end());
+  std::vector<double> c(cpu_ms_.begin() + static_cast<long>(skip), cpu_ms_.end());
+  std::sort(v.begin(), v.end());
+  std::sort(c.begin(), c.end());
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "{\"frames\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"cpu_median_ms\": %.3f, "
+                "\"curve_ms\": %.4f, \"width\": %d, \"height\": %d}\n",
+                v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 95 / 100)],
+                c[c.size() / 2], wb_.curve_compute_ms, width, height);
+  io::write_file_atomically(opt_.frame_stats, buf);
+}
+
+}  // namespace gaittrust::gui

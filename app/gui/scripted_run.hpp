@@ -1,0 +1,66 @@
+#pragma once
+// The workbench's scripted runs, for tests, measurements and figures: --set and --drag (edits
+// through the action path, as a slider makes them), --replay (the replay panel opened at start),
+// and after --frames frames a --screenshot, an --export-trust or --frame-stats. No window code:
+// main_gui.cpp runs the frames and hands over the framebuffer.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gui/workbench.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace gaittrust::gui {
+
+struct ScriptOptions {
+  std::string screenshot, export_trust, frame_stats, drag;
+  long long frames = 3;
+  std::vector<std::string> set;
+  // The replay panel, opened at start.
+  std::string replay, replay_stamps, replay_phase_log, replay_groundtruth, replay_trust;
+  std::string replay_layout = "overlay", replay_color = "phase", replay_view = "top";
+  double replay_t0 = 0.0, replay_timeline = 1.0;
+  bool replay_t0_set = false, replay_no_axes = false;
+
+  // Whether the run ends by itself after --frames frames (no session is read or written then).
+  bool scripted() const {
+    return !screenshot.empty() || !export_trust.empty() || !frame_stats.empty();
+  }
+};
+
+// The options above, on the program's command line.
+void add_script_options(CLI::App& app, ScriptOptions& opt);
+
+class ScriptedRun {
+ public:
+  // Applies --set, checks --drag (both through the workbench's action path, so a bad key or value
+  // is the InputError the slider would give, naming the option) and opens --replay.
+  ScriptedRun(const ScriptOptions& opt, Workbench& wb);
+
+  bool scripted() const { return opt_.scripted(); }
+  // Queues this frame's --drag value (a slider drag from FROM to TO and back).
+  void before_frame(double now_s);
+  // Counts the frame and its times (whole frame and CPU part, ms). At --frames frames of a
+  // scripted run: writes the screenshot (through write_png, the window's framebuffer), exports
+  // the trust table, and returns true (the run is done).
+  bool after_frame(double frame_ms, double cpu_ms,
+                   const std::function<void(const std::string&)>& write_png);
+  // Writes --frame-stats (median and 95th percentile, first frames skipped).
+  void write_frame_stats(int width, int height) const;
+
+ private:
+  void open_replay();
+
+  const ScriptOptions& opt_;
+  Workbench& wb_;
+  std::string drag_key_;
+  double drag_from_ = 0.0, drag_to_ = 0.0;
+  bool drag_integer_ = false;
+  long long frame_ = 0;
+  std::vector<double> frame_ms_, cpu_ms_;
+};
+
+}  // namespace gaittrust::gui

@@ -1,0 +1,231 @@
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/session_file.hpp>
+#include <gaittrust/parameter_registry.hpp>
+
+#include "json_reader.hpp"
+#include "trust_rule_codec.hpp"
+
+namespace gaittrust::io {
+
+namespace {
+
+using detail::ObjectReader;
+using J = nlohmann::ordered_json;
+
+bool boolean_or(ObjectReader& r, const std::string& key, bool fallback) {
+  if (!r.has(key)) {
+    return fallback;
+  }
+  const auto& v = r.get(key);
+  if (!v.is_boolean()) {
+    r.fail(key, "expected true or false, got " + detail::type_name(v));
+  }
+  return v.get<bool>();
+}
+
+int int_in_range(ObjectReader& r, const std::string& key, long long fallback, long long lo,
+                 long long hi) {
+  const long long v = r.integer_or(key, fallback);
+  if (v < lo || v > hi) {
+    r.fail(key, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                    ", got " + std::to_string(v));
+  }
+  return static_cast<int>(v);
+}
+
+double number_at_least(ObjectReader& r, const std::string& key, double fallback, double lo,
+                       bool exclusive, const std::string& expected) {
+  const double v = r.number_or(key, fallback);
+  if (exclusive ? !(v > lo) : !(v >= lo)) {
+    r.fail(key, expected);
+  }
+  return v;
+}
+
+std::vector<std::string> string_list(ObjectReader& r, const std::string& key) {
+  std::vector<std::string> out;
+  if (!r.has(key)) {
+    return out;
+  }
+  const auto& v = r.get(key);
+  if (!v.is_array()) {
+    r.fail(key, "expected an array of file paths, got " + detail::type_name(v));
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].is_string()) {
+      r.fail(key + "[" + std::to_string(i) + "]",
+             "expected a file path (a string), got " + detail::type_name(v[i]));
+    }
+    out.push_back(v[i].get<std::string>());
+  }
+  return out;
+}
+
+// The gait is a whole gait document inside the session: read by the gait reader, its errors
+// placed under the key "gait".
+Gait read_gait(ObjectReader& root, const std::string& source) {
+  const auto& value = root.get("gait");
+  if (!value.is_object()) {
+    root.fail("gait", "expected a gait object, got " + detail::type_name(value));
+  }
+  try {
+    return parse_gait(value.dump(), source);
+  } catch (const InputError& e) {
+    const std::string& where = e.where();
+    const std::string key =
+        where.rfind("key ", 0) == 0 ? "key gait." + where.substr(4) : "key gait";
+    throw InputError(source, key, e.expected());
+  }
+}
+
+// Every kind's values (switching the kind back restores them), through the one rule codec.
+// Sessions written before the kind was named carry it as 0, 1 or 2; they still read.
+TrustRule read_rule(ObjectReader& root) {
+  nlohmann::json rule = root.get("rule");
+  if (rule.is_object() && rule.contains("kind") && rule["kind"].is_number_integer()) {
+    const auto k = rule["kind"].get<long long>();
+    if (k < 0 || k > 2) {
+      root.fail("rule.kind",
+                "expected \"threshold\", \"window\" or \"smooth\" (or 0, 1, 2 of "
+                "earlier sessions), got " +
+                    std::to_string(k));
+    }
+    rule["kind"] = rule_kind_name(static_cast<TrustRuleKind>(k));
+  }
+  ObjectReader r(rule, root.source(), "rule");
+  return detail::read_trust_rule_settings(r, nullptr);
+}
+
+SessionView read_view(ObjectReader r) {
+  SessionView v;
+  v.phase = r.number_or("phase", v.phase);
+  v.play_speed = number_at_least(r, "play_speed", v.play_speed, 0.0, true,
+                                 "expected a positive number (times the gait's rate)");
+  v.show_speed = boolean_or(r, "show_speed", v.show_speed);
+  v.ghosts = boolean_or(r, "ghosts", v.ghosts);
+  v.dwell_playback = boolean_or(r, "dwell_playback", v.dwell_playback);
+  if (r.has("camera")) {
+    ObjectReader c = r.object("camera");
+    v.camera.yaw_deg = c.number_or("yaw_deg", v.camera.yaw_deg);
+    v.camera.pitch_deg = c.number_or("pitch_deg", v.camera.pitch_deg);
+    v.camera.zoom =
+        number_at_least(c, "zoom", v.camera.zoom, 0.0, true, "expected a positive zoom factor");
+    v.camera.pan_x = c.number_or("pan_x", v.camera.pan_x);
+    v.camera.pan_y = c.number_or("pan_y", v.camera.pan_y);
+    c.finish(nullptr);
+  }
+  r.finish(nullptr);
+  return v;
+}
+
+SessionTiming read_timing(ObjectReader r) {
+  SessionTiming t;
+  t.dwell_factor =
+      number_at_least(r, "dwell_factor", t.dwell_factor, 1.0, false, "expected a factor >= 1");
+  t.camera_rate_hz = number_at_least(r, "camera_rate_hz", t.camera_rate_hz, 0.0, true,
+                                     "expected a positive frame rate (Hz)");
+  r.finish(nullptr);
+  return t;
+}
+
+SessionReplay read_replay(ObjectReader r) {
+  SessionReplay p;
+  p.open = boolean_or(r, "open", p.open);
+  p.input = r.string_or("input", "");
+  p.stamps = r.string_or("stamps", "");
+  p.phase_log = r.string_or("phase_log", "");
+  p.use_phase_log = boolean_or(r, "use_phase_log", p.use_phase_log);
+  p.t0_s = r.number_or("t0_s", p.t0_s);
+  p.groundtruth = r.string_or("groundtruth", "");
+  p.trust_file = r.string_or("trust_file", "");
+  p.use_workbench_trust = boolean_or(r, "use_workbench_trust", p.use_workbench_trust);
+  p.layout = int_in_range(r, "layout", p.layout, 0, 1);
+  p.coloring = int_in_range(r, "coloring", p.coloring, 0, 2);
+  p.axes = boolean_or(r, "axes", p.axes);
+  p.timeline = r.number_or("timeline", p.timeline);
+  if (p.timeline < 0.0 || p.timeline > 1.0) {
+    r.fail("timeline", "expected a fraction of the time span in [0, 1]");
+  }
+  r.finish(nullptr);
+  return p;
+}
+
+}  // namespace
+
+Session parse_session(std::string_view text, const std::string& source) {
+  const nlohmann::json doc = detail::parse_json(text, source);
+  ObjectReader root(doc, source, "");
+  const std::string format = root.string("format");
+  if (format != kSessionFormat) {
+    root.fail("format", "expected \"" + std::string(kSessionFormat) + "\", got \"" + format + "\"");
+  }
+  Session s;
+  s.gait = read_gait(root, source);
+  s.gait_path = root.string_or("gait_path", "");
+  s.gait_unsaved = boolean_or(root, "gait_unsaved", false);
+  s.rule = read_rule(root);
+  if (root.has("view")) {
+    s.view = read_view(root.object("view"));
+  }
+  if (root.has("timing")) {
+    s.timing = read_timing(root.object("timing"));
+  }
+  s.export_path = root.string_or("export_path", s.export_path);
+  s.recent_files = string_list(root, "recent_files");
+  if (root.has("replay")) {
+    s.replay = read_replay(root.object("replay"));
+  }
+  root.finish(nullptr);
+  return s;
+}
+
+Session read_session_file(const std::string& path) {
+  return parse_session(read_text_file(path), path);
+}
+
+std::string format_session(const Session& s) {
+  J doc;
+  doc["format"] = kSessionFormat;
+  doc["gait"] = J::parse(format_gait(s.gait));
+  doc["gait_path"] = s.gait_path;
+  doc["gait_unsaved"] = s.gait_unsaved;
+  doc["rule"] = detail::write_trust_rule_settings(s.rule);
+  const SessionView& v = s.view;
+  doc["view"] = J{{"phase", v.phase},
+                  {"play_speed", v.play_speed},
+                  {"show_speed", v.show_speed},
+                  {"ghosts", v.ghosts},
+                  {"dwell_playback", v.dwell_playback},
+                  {"camera", J{{"yaw_deg", v.camera.yaw_deg},
+                               {"pitch_deg", v.camera.pitch_deg},
+                               {"zoom", v.camera.zoom},
+                               {"pan_x", v.camera.pan_x},
+                               {"pan_y", v.camera.pan_y}}}};
+  doc["timing"] =
+      J{{"dwell_factor", s.timing.dwell_factor}, {"camera_rate_hz", s.timing.camera_rate_hz}};
+  doc["export_path"] = s.export_path;
+  doc["recent_files"] = s.recent_files;
+  const SessionReplay& p = s.replay;
+  doc["replay"] = J{{"open", p.open},
+                    {"input", p.input},
+                    {"stamps", p.stamps},
+                    {"phase_log", p.phase_log},
+                    {"use_phase_log", p.use_phase_log},
+                    {"t0_s", p.t0_s},
+                    {"groundtruth", p.groundtruth},
+                    {"trust_file", p.trust_file},
+                    {"use_workbench_trust", p.use_workbench_trust},
+                    {"layout", p.layout},
+                    {"coloring", p.coloring},
+                    {"axes", p.axes},
+                    {"timeline", p.timeline}};
+  return doc.dump(2) + "\n";
+}
+
+void write_session_file(const std::string& path, const Session& session) {
+  write_file_atomically(path, format_session(session));
+}
+
+}  // namespace gaittrust::io
