@@ -63,7 +63,11 @@ std::vector<Command> writing_commands() {
 }
 
 std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "'" + std::string&&.
+  std::string q(1, '\'');
+  q += p.string();
+  q += '\'';
+  return q;
 }
 
 std::string with_inputs(std::string args) {
