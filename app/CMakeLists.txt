@@ -10,6 +10,7 @@ add_executable(gaittrust
   cli/cmd_presets.cpp
   cli/cmd_curve.cpp
   cli/cmd_trust.cpp
+  cli/cmd_timing.cpp
   cli/cmd_sweep.cpp
   cli/cmd_summary.cpp
   cli/cmd_render.cpp

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_presets_commands(app);
   gaittrust::cli::add_curve_command(app);
   gaittrust::cli::add_trust_command(app);
+  gaittrust::cli::add_timing_command(app);
   gaittrust::cli::add_sweep_command(app);
   gaittrust::cli::add_summary_command(app);
   gaittrust::cli::add_render_command(app);

@@ -5,6 +5,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GAITTRUST_LOOKU
 file(READ ${GAITTRUST_LOOKUP_HEADER} GAITTRUST_LOOKUP_SOURCE)
 configure_file(src/io/trust_lookup_source.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp @ONLY)
+# The cpp timing-table writer embeds timing_lookup.hpp the same way.
+set(GAITTRUST_TIMING_LOOKUP_HEADER ${CMAKE_CURRENT_SOURCE_DIR}/include/gaittrust/timing_lookup.hpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GAITTRUST_TIMING_LOOKUP_HEADER})
+file(READ ${GAITTRUST_TIMING_LOOKUP_HEADER} GAITTRUST_TIMING_LOOKUP_SOURCE)
+configure_file(src/io/timing_lookup_source.cpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp @ONLY)
 # <gaittrust/version.hpp> carries the top-level project(VERSION) to the code.
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/gaittrust/version.hpp
   @ONLY)
@@ -23,6 +29,7 @@ add_library(gaittrust_core
   src/parameter_registry.cpp
   src/sweep.cpp
   src/timing.cpp
+  src/timing_table.cpp src/timing_design.cpp src/io/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
   src/slam/trajectory.cpp
   src/slam/metrics.cpp
   src/io/trajectory_file.cpp

@@ -53,6 +53,7 @@ void check_enough_pairs(std::size_t pairs, Alignment alignment);
 void add_presets_commands(CLI::App& app);
 void add_curve_command(CLI::App& app);
 void add_trust_command(CLI::App& app);
+void add_timing_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_summary_command(CLI::App& app);
 void add_render_command(CLI::App& app);

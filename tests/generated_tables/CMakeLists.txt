@@ -24,3 +24,25 @@ target_link_libraries(gaittrust_generated_table_tests PRIVATE gaittrust::core GT
 target_compile_definitions(gaittrust_generated_table_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gaittrust_generated_table_tests gaittrust_generated_tables)
 gtest_discover_tests(gaittrust_generated_table_tests)
+
+# `gaittrust timing --format cpp` likewise: compiled as C++11 and compared knot by knot and
+# lookup by lookup with the JSON table the same command writes.
+set(timing_args --threshold-deg 20 --blur-px 5 --cycles-per-s 1)
+add_custom_command(
+  OUTPUT ${gen}/sidewind_timing.hpp ${gen}/sidewind.timing.json ${gen}/slither_timing.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+  COMMAND gaittrust timing --gait ${gaits}/sidewind.gait.json ${timing_args} --format cpp --out ${gen}/sidewind_timing.hpp
+  COMMAND gaittrust timing --gait ${gaits}/sidewind.gait.json ${timing_args} --out ${gen}/sidewind.timing.json
+  COMMAND gaittrust timing --gait ${gaits}/slither.gait.json --window 0.02 --max-speed-deg-s 25 --average-cycles-per-s 0.5 --format cpp --out ${gen}/slither_timing.hpp
+  DEPENDS gaittrust ${gaits}/sidewind.gait.json ${gaits}/slither.gait.json
+  COMMENT "Generating C++ timing tables with gaittrust")
+add_custom_target(gaittrust_generated_timings DEPENDS ${gen}/sidewind_timing.hpp ${gen}/sidewind.timing.json ${gen}/slither_timing.hpp)
+add_library(gaittrust_timings_cxx11 OBJECT timings_cxx11.cpp)
+set_target_properties(gaittrust_timings_cxx11 PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
+target_include_directories(gaittrust_timings_cxx11 PRIVATE ${gen})
+target_compile_options(gaittrust_timings_cxx11 PRIVATE -Wall -Wextra -Wpedantic -Werror)
+add_dependencies(gaittrust_timings_cxx11 gaittrust_generated_timings gaittrust_generated_tables)
+add_executable(gaittrust_generated_timing_tests test_generated_timings.cpp $<TARGET_OBJECTS:gaittrust_timings_cxx11>)
+target_link_libraries(gaittrust_generated_timing_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
+target_compile_definitions(gaittrust_generated_timing_tests PRIVATE GAITTRUST_GENERATED_DIR="${gen}")
+gtest_discover_tests(gaittrust_generated_timing_tests)

@@ -1,0 +1,267 @@
+#include <algorithm>
+#include <cmath>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/number_format.hpp>
+#include <gaittrust/timing_design.hpp>
+#include <numbers>
+
+namespace gaittrust {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// The lead-in before a trusted sample, as a share of a sample step.
+constexpr double kLeadInSteps = 0.01;
+// The limit is kept with this relative margin, so that another implementation of the curve,
+// rounding differently, still finds the speed within the limit.
+constexpr double kLimitMargin = 1e-6;
+
+// Every phase in [0, 1) where the trust table's G may change.
+std::vector<double> trust_boundaries(const TrustTable& trust) {
+  std::vector<double> out;
+  if (trust.kind == TrustKind::step) {
+    for (const auto& iv : trust.intervals) {
+      out.push_back(wrap_phase(iv.begin));
+      out.push_back(wrap_phase(iv.end));
+    }
+  } else {
+    const auto n = static_cast<double>(trust.samples.size());
+    for (std::size_t k = 0; k < trust.samples.size(); ++k) {
+      out.push_back(static_cast<double>(k) / n);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double rate_at(const TimingPiece& p, double base) {
+  return std::min(base, p.max_rate_cycles_per_s);
+}
+
+void check_base(double base) {
+  if (!(std::isfinite(base) && base > 0.0)) {
+    throw InputError("timing", "base rate",
+                     "expected a finite number of cycles/s > 0, got " + io::format_number(base));
+  }
+}
+
+}  // namespace
+
+double blur_limit_deg_s(double blur_px, double exposure_s, double focal_px) {
+  return blur_px / (focal_px * exposure_s) * kDegPerRad;
+}
+
+double blur_px(double speed_deg_s, double exposure_s, double focal_px) {
+  return speed_deg_s / kDegPerRad * exposure_s * focal_px;
+}
+
+TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& trust,
+                               double max_speed_deg_s)
+    : max_speed_deg_s_(max_speed_deg_s) {
+  if (!(std::isfinite(max_speed_deg_s) && max_speed_deg_s > 0.0)) {
+    throw InputError(
+        "timing", "speed limit",
+        "expected a finite speed > 0 deg/s, got " + io::format_number(max_speed_deg_s));
+  }
+  const int s = curve.samples;
+  if (s < 1 || curve.angular_speed_rad_cycle.size() != static_cast<std::size_t>(s)) {
+    throw InputError("timing", "curve", "expected a curve with its angular speeds");
+  }
+  speed_deg_cycle_.resize(s);
+  trusted_sample_.resize(s);
+  std::vector<double> allowed(s);  // V / w_i: the fastest phase rate at sample i
+  bool any = false;
+  for (int i = 0; i < s; ++i) {
+    speed_deg_cycle_[i] = curve.angular_speed_rad_cycle[i] * kDegPerRad;
+    allowed[i] = speed_deg_cycle_[i] > 0.0
+                     ? max_speed_deg_s * (1.0 - kLimitMargin) / speed_deg_cycle_[i]
+                     : kInf;
+    trusted_sample_[i] = trust.evaluate(curve.phase(i)) > 0.0;
+    any = any || trusted_sample_[i];
+  }
+  if (!any) {
+    throw InputError("timing", "trust",
+                     "expected a trusted interval (G > 0 at some sampled phase), got none");
+  }
+  const std::vector<double> bounds = trust_boundaries(trust);
+  const double step = 1.0 / s;
+  const double tiny = 1e-9 * step;  // boundaries closer than this to a sample are at the sample
+  std::size_t next_bound = 0;
+  cell_first_piece_.reserve(s + 1);
+  for (int i = 0; i < s; ++i) {
+    const int j = (i + 1) % s;
+    const double x0 = curve.phase(i);
+    const double x1 = i + 1 == s ? 1.0 : curve.phase(i + 1);
+    const double cell_limit = trusted_sample_[i] ? allowed[i] : kInf;
+    const bool lead_in = trusted_sample_[j] && allowed[j] < cell_limit;
+    const double lead_in_start = x1 - kLeadInSteps * step;
+    std::vector<double> cuts{x0};
+    while (next_bound < bounds.size() && bounds[next_bound] < x1 - tiny) {
+      if (bounds[next_bound] > x0 + tiny) {
+        cuts.push_back(bounds[next_bound]);
+      }
+      ++next_bound;
+    }
+    if (lead_in) {
+      cuts.push_back(lead_in_start);
+    }
+    // Sorted, without near-duplicates (two intervals may share an end), then the step's end.
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<double> distinct{x0};
+    for (double c : cuts) {
+      if (c > distinct.back() + tiny) {
+        distinct.push_back(c);
+      }
+    }
+    cuts.swap(distinct);
+    cuts.push_back(x1);
+    cell_first_piece_.push_back(pieces_.size());
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      TimingPiece p;
+      p.begin = cuts[k];
+      p.end = cuts[k + 1];
+      p.trusted = trust.evaluate(0.5 * (p.begin + p.end)) > 0.0;
+      p.max_rate_cycles_per_s =
+          lead_in && p.begin >= lead_in_start - tiny ? allowed[j] : cell_limit;
+      pieces_.push_back(p);
+    }
+  }
+  cell_first_piece_.push_back(pieces_.size());
+}
+
+double TimingDesigner::cycle_time_s(double base) const {
+  check_base(base);
+  double t = 0.0;
+  for (const auto& p : pieces_) {
+    t += (p.end - p.begin) / rate_at(p, base);
+  }
+  return t;
+}
+
+double TimingDesigner::trusted_time_s(double base) const {
+  check_base(base);
+  double t = 0.0;
+  for (const auto& p : pieces_) {
+    if (p.trusted) {
+      t += (p.end - p.begin) / rate_at(p, base);
+    }
+  }
+  return t;
+}
+
+bool TimingDesigner::is_identity(double base) const {
+  check_base(base);
+  return std::all_of(pieces_.begin(), pieces_.end(),
+                     [&](const TimingPiece& p) { return p.max_rate_cycles_per_s >= base; });
+}
+
+double TimingDesigner::min_cycle_time_s() const {
+  double t = 0.0;
+  for (const auto& p : pieces_) {
+    if (std::isfinite(p.max_rate_cycles_per_s)) {
+      t += (p.end - p.begin) / p.max_rate_cycles_per_s;
+    }
+  }
+  return t;
+}
+
+std::optional<double> TimingDesigner::base_rate_for_cycle_time(double target_s) const {
+  if (!(std::isfinite(target_s) && target_s > 0.0)) {
+    return std::nullopt;
+  }
+  // With the limited pieces sorted by their limit R_1 <= R_2 <= ..., for C in [R_k, R_{k+1}]
+  // the pieces up to k run at their limits and the rest at C: T(C) = P_k + Q_k / C, with P_k
+  // their time and Q_k the phase left. T falls as C grows, so one bracket holds the answer.
+  std::vector<std::pair<double, double>> limited;  // (R, width)
+  double rest = 0.0;
+  for (const auto& p : pieces_) {
+    if (std::isfinite(p.max_rate_cycles_per_s)) {
+      limited.emplace_back(p.max_rate_cycles_per_s, p.end - p.begin);
+    } else {
+      rest += p.end - p.begin;
+    }
+  }
+  // Below the C -> infinity limit nothing reaches (decided here, not by the sums' rounding).
+  const double least_s = min_cycle_time_s();
+  if (rest > 0.0 ? target_s <= least_s : target_s < least_s) {
+    return std::nullopt;
+  }
+  std::sort(limited.begin(), limited.end());
+  std::vector<double> suffix_phase(limited.size() + 1, rest);  // Q_k
+  for (std::size_t k = limited.size(); k-- > 0;) {
+    suffix_phase[k] = suffix_phase[k + 1] + limited[k].second;
+  }
+  double fixed_s = 0.0;  // P_k
+  for (std::size_t k = 0; k <= limited.size(); ++k) {
+    const double lo = k == 0 ? 0.0 : limited[k - 1].first;
+    const double hi = k < limited.size() ? limited[k].first : kInf;
+    const double free_phase = suffix_phase[k];
+    if (free_phase > 0.0 && target_s > fixed_s) {
+      const double c = free_phase / (target_s - fixed_s);
+      if (c <= hi) {
+        return std::max(c, lo);
+      }
+    } else if (free_phase <= 0.0 && lo > 0.0) {
+      return lo;  // every piece limited: any C >= the largest limit gives the least cycle
+    }
+    if (k < limited.size()) {
+      fixed_s += limited[k].second / limited[k].first;
+    }
+  }
+  return std::nullopt;
+}
+
+TimingTable TimingDesigner::design(double base, const std::string& gait,
+                                   const std::string& sensor) const {
+  check_base(base);
+  TimingTable t;
+  t.gait = gait;
+  t.sensor = sensor;
+  t.base_cycles_per_s = base;
+  t.max_speed_deg_s = max_speed_deg_s_;
+  t.knot_phase = {0.0};
+  t.knot_time_s = {0.0};
+  double trusted_s = 0.0;
+  std::size_t k = 0;
+  while (k < pieces_.size()) {
+    // One knot segment per run of pieces at the same rate.
+    const double rate = rate_at(pieces_[k], base);
+    const double begin = pieces_[k].begin;
+    std::size_t e = k;
+    while (e < pieces_.size() && rate_at(pieces_[e], base) == rate) {
+      if (pieces_[e].trusted) {
+        trusted_s += (pieces_[e].end - pieces_[e].begin) / rate;
+      }
+      ++e;
+    }
+    const double end = pieces_[e - 1].end;
+    t.knot_time_s.push_back(t.knot_time_s.back() + (end - begin) / rate);
+    t.knot_phase.push_back(end);
+    k = e;
+  }
+  t.cycle_time_s = t.knot_time_s.back();
+  t.trusted_time_share = std::clamp(trusted_s / t.cycle_time_s, 0.0, 1.0);
+  return t;
+}
+
+double TimingDesigner::peak_trusted_speed_deg_s(double base, bool warped) const {
+  check_base(base);
+  double peak = 0.0;
+  const std::size_t s = trusted_sample_.size();
+  for (std::size_t i = 0; i < s; ++i) {
+    if (!trusted_sample_[i]) {
+      continue;
+    }
+    double rate = base;
+    if (warped) {
+      const TimingPiece& right = pieces_[cell_first_piece_[i]];
+      const TimingPiece& left = pieces_[(i == 0 ? pieces_.size() : cell_first_piece_[i]) - 1];
+      rate = std::max(rate_at(right, base), rate_at(left, base));
+    }
+    peak = std::max(peak, speed_deg_cycle_[i] * rate);
+  }
+  return peak;
+}
+
+}  // namespace gaittrust
