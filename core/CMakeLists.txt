@@ -41,6 +41,9 @@ add_library(gaittrust_core
   src/slam/graph_algebra.cpp
   src/slam/graph_gating.cpp
   src/slam/replay.cpp
+  src/slam/graph_optimizer.cpp
+  src/io/g2o_line_numbers.cpp
+  src/io/optimization_json.cpp
   src/slam/replay_inputs.cpp
   src/sim/motion_model.cpp
   src/sim/scene.cpp
@@ -76,9 +79,12 @@ target_include_directories(gaittrust_core
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Ceres (Levenberg-Marquardt, sparse Cholesky) is private: no public header names it. A static
+# core still hands it to consumers' links, so the package config finds it too.
+find_package(Ceres 2.1 REQUIRED)
 target_link_libraries(gaittrust_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json yaml-cpp $<BUILD_INTERFACE:gaittrust_warnings>)
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp Ceres::ceres $<BUILD_INTERFACE:gaittrust_warnings>)
 target_compile_features(gaittrust_core PUBLIC cxx_std_20)
 
 # The curve kernel alone gets fast-math: GCC calls libmvec's vector sin/cos only under

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
-  libeigen3-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core

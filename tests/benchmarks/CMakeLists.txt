@@ -1,8 +1,10 @@
 # Speed is measured here and reported in docs/performance.md, never asserted in a test.
 find_package(benchmark REQUIRED)
 add_executable(gaittrust_benchmarks bench_curve.cpp bench_replay.cpp
-  bench_trust_table.cpp)
+  bench_trust_table.cpp bench_graph_optimizer.cpp)
 target_link_libraries(gaittrust_benchmarks PRIVATE gaittrust::core benchmark::benchmark gaittrust_warnings)
+# The graph optimiser's benchmarks read the shipped graphs in tests/data.
+target_compile_definitions(gaittrust_benchmarks PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The synthetic inputs of the whole-process replay measurements (replay_speed.sh).
 add_executable(gaittrust_make_bench_data make_bench_data.cpp)
 target_link_libraries(gaittrust_make_bench_data PRIVATE gaittrust::core gaittrust_warnings)

@@ -11,6 +11,7 @@ add_executable(gaittrust_unit_tests
   test_pose_graph.cpp
   test_gating.cpp
   test_graph_gating.cpp
+  test_graph_optimizer.cpp
   test_motion_model.cpp
   test_replay_inputs.cpp
   test_tokens.cpp
