@@ -171,6 +171,15 @@ void add_timing_command(CLI::App& app) {
          fmt("%.4g", blur_px(peak_uniform, opt->exposure_s, opt->focal_px)) + " px uniform (" +
          fmt("%.4g", opt->exposure_s) + " s exposure, " + fmt("%.4g", opt->focal_px) +
          " px focal length)\n";
+    if (a->count()) {
+      // The fair comparison at the same locomotion speed: the uniform gait at the average rate.
+      s += "  uniform at the average rate instead: " +
+           fmt("%.4g", trust.trusted_fraction() / opt->average * opt->fps) +
+           " trusted frames per cycle, worst blur " +
+           fmt("%.4g", blur_px(designer->peak_trusted_speed_deg_s(opt->average, false),
+                               opt->exposure_s, opt->focal_px)) +
+           " px\n";
+    }
     if (designer->is_identity(base)) {
       s += "  the gait already meets the limit at this rate: the warp is the identity\n";
     }

@@ -319,6 +319,7 @@ TEST(TimingCli, WritesTheLibrarysTableAndASummary) {
                                      "--average-cycles-per-s 0.5");
   ASSERT_EQ(avg.code, 0) << avg.err;
   EXPECT_NEAR(io::parse_timing(avg.out, "json").cycle_time_s, 2.0, 1e-12);
+  EXPECT_NE(avg.err.find("uniform at the average rate instead"), std::string::npos) << avg.err;
 }
 
 TEST(TimingCli, AMetLimitSaysIdentityAndExitsZero) {
