@@ -21,7 +21,7 @@ void optimize_file(benchmark::State& state, const char* name) {
   for (auto _ : state) {
     PoseGraph g = start;
     r = optimize_graph(g, {});
-    benchmark::DoNotOptimize(r.chi2_final);
+    benchmark::ClobberMemory();
   }
   // The last run's split (seconds) and result.
   state.counters["iterations"] = r.iterations;
