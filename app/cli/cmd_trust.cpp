@@ -1,5 +1,5 @@
 // `trust --gait F (--threshold-deg T | --window W | --smooth FULL ZERO) [--max-speed-deg-s V]
-//  [--samples S] [--format json|csv|yaml|cpp] [--out F]`.
+//  [--samples S] [--format json|csv|yaml|ros2|cpp] [--ros2-node NAME] [--out F]`.
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
@@ -12,7 +12,7 @@ namespace gaittrust::cli {
 
 void add_trust_command(CLI::App& app) {
   struct Options {
-    std::string gait, out, format;
+    std::string gait, out, format, ros2_node = std::string(io::kDefaultRos2Node);
     double threshold_deg = 0.0, window = 0.0, max_speed = 0.0;
     std::vector<double> smooth;
     long long samples = kDefaultSamples;
@@ -33,7 +33,11 @@ void add_trust_command(CLI::App& app) {
   auto* v = cmd->add_option("--max-speed-deg-s", opt->max_speed,
                             "Also untrusted where the head turns faster than this (deg/s)");
   cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
-  cmd->add_option("--format", opt->format, "json (default), csv, yaml or cpp");
+  cmd->add_option(
+      "--format", opt->format,
+      "json (default), csv, yaml (ROS 1 parameters), ros2 (ROS 2 parameter file) or cpp");
+  cmd->add_option("--ros2-node", opt->ros2_node,
+                  "Node name of --format ros2 (default " + std::string(io::kDefaultRos2Node) + ")");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
   cmd->callback([opt, t, w, s, v] {
     TrustRule rule;
@@ -73,10 +77,16 @@ void add_trust_command(CLI::App& app) {
             ? (opt->out.empty() || opt->out == "-" ? io::TrustFileFormat::json
                                                    : io::trust_file_format_for_path(opt->out))
             : io::parse_trust_file_format(opt->format, "--format");
+    if (format == io::TrustFileFormat::ros2 && !io::valid_ros2_node_name(opt->ros2_node)) {
+      throw InputError("--ros2-node", "",
+                       "expected a ROS 2 node name ([/namespace/]name of letters, digits and '_', "
+                       "not starting with a digit, or /**), got '" +
+                           opt->ros2_node + "'");
+    }
     const Gait gait = load_gait(opt->gait);
     const DeviationCurve curve = compute_curve(gait, rule.samples);
     const TrustTable table = make_trust_table(curve, rule, gait.name);
-    write_output(opt->out, io::format_trust(table, format));
+    write_output(opt->out, io::format_trust(table, format, opt->ros2_node));
   });
 }
 

@@ -18,7 +18,10 @@ TrustTable table_from_json(const nlohmann::json& doc, const std::string& source)
 std::string format_trust_csv(const TrustTable& table);
 TrustTable parse_trust_csv(std::string_view text, const std::string& source);
 std::string format_trust_yaml(const TrustTable& table);
+// Reads both YAML shapes: the ROS 1 one (format_trust_yaml; older files with `~` nulls too) and
+// the ROS 2 parameter file (format_trust_ros2), told apart by a lone node key over ros__parameters.
 TrustTable parse_trust_yaml(std::string_view text, const std::string& source);
+std::string format_trust_ros2(const TrustTable& table, const std::string& node_name);
 // A self-contained C++ header for robot controllers (write only).
 std::string format_trust_cpp(const TrustTable& table);
 

@@ -22,7 +22,11 @@ TrustFileFormat parse_trust_file_format(std::string_view name, const std::string
   if (name == "cpp") {
     return TrustFileFormat::cpp;
   }
-  throw InputError(source, "", "expected json, csv, yaml or cpp, got '" + std::string(name) + "'");
+  if (name == "ros2") {
+    return TrustFileFormat::ros2;
+  }
+  throw InputError(source, "",
+                   "expected json, csv, yaml, ros2 or cpp, got '" + std::string(name) + "'");
 }
 
 TrustFileFormat trust_file_format_for_path(std::string_view path) {
@@ -41,7 +45,33 @@ TrustFileFormat trust_file_format_for_path(std::string_view path) {
   return TrustFileFormat::json;
 }
 
-std::string format_trust(const TrustTable& table, TrustFileFormat format) {
+bool valid_ros2_node_name(std::string_view name) {
+  if (name == "/**") {
+    return true;
+  }
+  if (!name.empty() && name.front() == '/') {
+    name.remove_prefix(1);
+  }
+  bool token_start = true;
+  for (const char c : name) {
+    const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    const bool digit = c >= '0' && c <= '9';
+    if (c == '/') {
+      if (token_start) {
+        return false;
+      }
+      token_start = true;
+    } else if (letter || (digit && !token_start)) {
+      token_start = false;
+    } else {
+      return false;
+    }
+  }
+  return !token_start;
+}
+
+std::string format_trust(const TrustTable& table, TrustFileFormat format,
+                         std::string_view ros2_node) {
   switch (format) {
     case TrustFileFormat::json:
       return detail::table_to_json(table).dump(2) + "\n";
@@ -51,12 +81,21 @@ std::string format_trust(const TrustTable& table, TrustFileFormat format) {
       return detail::format_trust_yaml(table);
     case TrustFileFormat::cpp:
       return detail::format_trust_cpp(table);
+    case TrustFileFormat::ros2:
+      if (!valid_ros2_node_name(ros2_node)) {
+        throw InputError("ROS 2 node name", "",
+                         "expected a ROS 2 node name ([/namespace/]name of letters, digits and "
+                         "'_', not starting with a digit, or /**), got '" +
+                             std::string(ros2_node) + "'");
+      }
+      return detail::format_trust_ros2(table, std::string(ros2_node));
   }
   return {};
 }
 
-void write_trust_file(const std::string& path, const TrustTable& table, TrustFileFormat format) {
-  write_file_atomically(path, format_trust(table, format));
+void write_trust_file(const std::string& path, const TrustTable& table, TrustFileFormat format,
+                      std::string_view ros2_node) {
+  write_file_atomically(path, format_trust(table, format, ros2_node));
 }
 
 TrustTable parse_trust(std::string_view text, const std::string& source) {

@@ -1,4 +1,5 @@
-// The YAML trust table: the document model as a YAML mapping.
+// The YAML trust tables: the document model as a YAML mapping that ROS 1's rosparam loads, and
+// the same model reshaped into a ROS 2 parameter file (flat, homogeneous arrays, no lists of maps).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -40,7 +41,8 @@ void emit_yaml(YAML::Emitter& out, const J& v) {
   } else if (v.is_number_integer()) {
     out << v.get<long long>();
   } else if (v.is_number()) {
-    out << YAML::Value << format_number(v.get<double>());
+    // With a decimal point: rosparam (YAML 1.1) reads "1" as an int, "1e-06" as a string.
+    out << YAML::Value << format_real(v.get<double>());
   } else {
     out << YAML::DoubleQuoted << v.get<std::string>();
   }
@@ -123,12 +125,144 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& path,
   }
 }
 
+// The model's only null is rule.max_speed_deg_s (no limit): left out, which reads back as none,
+// because the parameter server cannot marshal None.
+J without_nulls(J doc) {
+  if (doc.contains("rule")) {
+    J& rule = doc["rule"];
+    for (auto it = rule.begin(); it != rule.end();) {
+      it = it.value().is_null() ? rule.erase(it) : std::next(it);
+    }
+  }
+  return doc;
+}
+
+// ROS 2 parameters are scalars or homogeneous arrays: every "x-" user value travels as its JSON
+// text, in any map.
+void user_values_to_text(J& map) {
+  for (auto& [key, v] : map.items()) {
+    if (key.rfind("x-", 0) == 0) {
+      v = v.dump();
+    } else if (v.is_object()) {
+      user_values_to_text(v);
+    }
+  }
+}
+
+void user_values_from_text(nlohmann::json& map, const std::string& path) {
+  for (auto& [key, v] : map.items()) {
+    const std::string sub = path.empty() ? key : path + "." + key;
+    if (key.rfind("x-", 0) == 0) {
+      if (!v.is_string()) {
+        throw InputError("", "key " + sub, "expected the user value's JSON text as a string");
+      }
+      try {
+        v = nlohmann::json::parse(v.get<std::string>());
+      } catch (const nlohmann::json::exception&) {
+        throw InputError("", "key " + sub, "expected the user value's JSON text");
+      }
+    } else if (v.is_object()) {
+      user_values_from_text(v, sub);
+    }
+  }
+}
+
+// intervals: {count: N, begin: [...], end: [...], value: [...]} back to the model's list of
+// {begin, end, trust}; the arrays are left out when N is 0 (ROS 2 cannot type an empty array).
+nlohmann::json intervals_from_columns(const nlohmann::json& columns) {
+  if (!columns.is_object()) {
+    throw InputError("", "key intervals",
+                     "expected a map of count, begin, end and value, got " + type_name(columns));
+  }
+  for (const auto& [key, v] : columns.items()) {
+    if (key != "count" && key != "begin" && key != "end" && key != "value") {
+      throw InputError("", "key intervals." + key, "expected count, begin, end or value");
+    }
+  }
+  if (!columns.contains("count") || !columns["count"].is_number_integer() ||
+      columns["count"].get<long long>() < 0) {
+    throw InputError("", "key intervals.count",
+                     "expected the number of intervals (an integer >= 0)");
+  }
+  const auto count = static_cast<std::size_t>(columns["count"].get<long long>());
+  nlohmann::json list = nlohmann::json::array();
+  auto column = [&](const char* name, bool required) -> const nlohmann::json* {
+    if (!columns.contains(name)) {
+      if (required && count > 0) {
+        throw InputError("", std::string("key intervals.") + name,
+                         "expected " + std::to_string(count) + " values (intervals.count)");
+      }
+      return nullptr;
+    }
+    const auto& a = columns[name];
+    if (!a.is_array() || a.size() != count) {
+      throw InputError("", std::string("key intervals.") + name,
+                       "expected an array of " + std::to_string(count) +
+                           " values (intervals.count), got " +
+                           (a.is_array() ? std::to_string(a.size()) + " values" : type_name(a)));
+    }
+    return &a;
+  };
+  const auto* begin = column("begin", true);
+  const auto* end = column("end", true);
+  const auto* value = column("value", false);
+  for (std::size_t i = 0; i < count; ++i) {
+    nlohmann::json iv = {{"begin", (*begin)[i]}, {"end", (*end)[i]}};
+    if (value) {
+      iv["trust"] = (*value)[i];
+    }
+    list.push_back(iv);
+  }
+  return list;
+}
+
+// A ROS 2 parameter file: a one-key map (the node) whose value holds ros__parameters.
+bool ros2_parameters(const YAML::Node& root, YAML::Node& parameters) {
+  if (root.size() != 1 || !root.begin()->first.IsScalar()) {
+    return false;
+  }
+  const YAML::Node node = root.begin()->second;
+  if (!node.IsMap() || !node["ros__parameters"]) {
+    return false;
+  }
+  parameters = node["ros__parameters"];
+  return true;
+}
+
+std::string emitted(const J& doc) {
+  YAML::Emitter out;
+  emit_yaml(out, doc);
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace
 
 std::string format_trust_yaml(const TrustTable& t) {
-  YAML::Emitter out;
-  emit_yaml(out, table_to_json(t));
-  return std::string(out.c_str()) + "\n";
+  return emitted(without_nulls(table_to_json(t)));
+}
+
+std::string format_trust_ros2(const TrustTable& t, const std::string& node_name) {
+  J params = without_nulls(table_to_json(t));
+  user_values_to_text(params);
+  if (t.kind == TrustKind::step) {
+    J columns = J::object();
+    columns["count"] = t.intervals.size();
+    if (!t.intervals.empty()) {
+      J begin = J::array(), end = J::array(), value = J::array();
+      for (const auto& iv : t.intervals) {
+        begin.push_back(iv.begin);
+        end.push_back(iv.end);
+        value.push_back(iv.trust);
+      }
+      columns["begin"] = begin;
+      columns["end"] = end;
+      columns["value"] = value;
+    }
+    params["intervals"] = columns;
+  }
+  J doc = J::object();
+  doc[node_name]["ros__parameters"] = params;
+  return emitted(doc);
 }
 
 TrustTable parse_trust_yaml(std::string_view text, const std::string& source) {
@@ -144,22 +278,13 @@ TrustTable parse_trust_yaml(std::string_view text, const std::string& source) {
   if (!node.IsMap()) {
     throw InputError(source, "line 1", "expected a YAML mapping of the trust table's keys");
   }
+  YAML::Node parameters;
+  const bool ros2 = ros2_parameters(node, parameters);
   std::map<std::string, int> lines;
-  nlohmann::json doc;
-  try {
-    doc = yaml_to_json(node, "", lines);
-  } catch (const InputError& e) {
-    throw e.with_source(source);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, "line " + std::to_string(e.mark.line + 1),
-                     "expected valid YAML (" + e.msg + ")");
-  }
-  try {
-    return table_from_json(doc, source);
-  } catch (const InputError& e) {
+  // "key a.b[2]" gains the line of the deepest key path of it that the document recorded.
+  auto located = [&](const InputError& e) {
     std::string where = e.where();
     if (where.rfind("key ", 0) == 0) {
-      // The deepest recorded key path that the message names gives the line.
       std::string path = where.substr(4);
       while (!path.empty() && !lines.count(path)) {
         const auto cut = path.find_last_of(".[");
@@ -167,7 +292,31 @@ TrustTable parse_trust_yaml(std::string_view text, const std::string& source) {
       }
       where = "line " + std::to_string(lines.count(path) ? lines[path] : 1) + ", " + where;
     }
-    throw InputError(source, where, e.expected());
+    return InputError(source, where, e.expected());
+  };
+  nlohmann::json doc;
+  try {
+    doc = yaml_to_json(ros2 ? parameters : node, "", lines);
+    if (ros2) {
+      if (!doc.is_object()) {
+        throw InputError("", "line " + std::to_string(parameters.Mark().line + 1),
+                         "expected ros__parameters to be a map of the trust table's keys");
+      }
+      user_values_from_text(doc, "");
+      if (doc.contains("intervals")) {
+        doc["intervals"] = intervals_from_columns(doc["intervals"]);
+      }
+    }
+  } catch (const InputError& e) {
+    throw located(e);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "line " + std::to_string(e.mark.line + 1),
+                     "expected valid YAML (" + e.msg + ")");
+  }
+  try {
+    return table_from_json(doc, source);
+  } catch (const InputError& e) {
+    throw located(e);
   }
 }
 
