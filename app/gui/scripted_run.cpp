@@ -55,6 +55,13 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
 }
 
 ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), wb_(wb) {
+  // Every output path is checked before any frame runs, so a bad one (a missing folder, a
+  // folder) ends the run before another output has replaced its file.
+  for (const std::string* out : {&opt.screenshot, &opt.export_trust, &opt.frame_stats}) {
+    if (!out->empty()) {
+      io::check_output_path(*out);
+    }
+  }
   // --set goes through the same action as a slider; the first bad one ends the run (exit 2).
   for (const auto& s : opt.set) {
     const auto eq = s.find('=');

@@ -11,6 +11,7 @@ add_test(NAME gui_set_changes_plot_and_3d COMMAND ${gui_test} set-changes-views)
 add_test(NAME gui_export_matches_cli COMMAND ${gui_test} export-matches-cli)
 add_test(NAME gui_replay_panel COMMAND ${gui_test} replay)
 add_test(NAME render_without_display COMMAND ${gui_test} render)
+add_test(NAME gui_outputs_checked_first COMMAND ${gui_test} outputs-checked-first)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
 

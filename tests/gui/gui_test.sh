@@ -5,6 +5,7 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR export-matches-cli  GUI export == `gaittrust trust`, byte for byte
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay              the replay panel on fr1/xyz with a phase log
 #   gui_test.sh BUILD_DIR SOURCE_DIR render              `gaittrust render` works with no display
+#   gui_test.sh BUILD_DIR SOURCE_DIR outputs-checked-first  a bad output path fails before any file is written
 set -euo pipefail
 build=$1 src=$2 what=$3
 gui=$build/app/gaittrust-gui cli=$build/app/gaittrust check=$build/tests/gui/png_check
@@ -36,6 +37,22 @@ case "$what" in
     # The gait panel must not be what changed alone: the same --set through the slider path
     # shows the new amplitude in its slider.
     "$check" differ "$out/before.png" "$out/after.png" 8 390 210 416 0.005
+    ;;
+  outputs-checked-first)
+    # --export-trust into a missing folder must fail (exit 2) before --screenshot replaces its file.
+    g=$src/assets/gaits/slither.gait.json
+    echo "old screenshot" > "$out/keep.png"
+    cp "$out/keep.png" "$out/keep.orig"
+    set +e
+    xvfb "$gui" "$g" --screenshot "$out/keep.png" --export-trust "$out/nodir/t.json" --frames 2 \
+      2> "$out/outputs-checked-first.err"
+    rc=$?
+    set -e
+    cat "$out/outputs-checked-first.err"
+    [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
+    grep -q "nodir" "$out/outputs-checked-first.err"
+    cmp -s "$out/keep.png" "$out/keep.orig" || { echo "the screenshot was replaced"; exit 1; }
+    echo "exit 2, screenshot untouched"
     ;;
   export-matches-cli)
     g=$src/assets/gaits/slither.gait.json
