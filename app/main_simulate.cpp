@@ -6,10 +6,13 @@
 #include <cstdlib>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/scene_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/sim/simulation_folder.hpp>
 
 #include "cli/common.hpp"
+#include "sim/frame_schedule.hpp"
 #include "sim/simulation.hpp"
 
 int main(int argc, char** argv) {
@@ -47,19 +50,53 @@ int main(int argc, char** argv) {
                                 "frequency); the trust table depends only on the phase");
   return cli::run_with_exit_codes(app, "gaittrust simulate", [&] {
     app.parse(argc, argv);
+    // Every number where it is read, then the output folder, before any file is read or any
+    // frame rendered.
+    if (!trust->count() && !threshold->count()) {
+      throw InputError("simulate", "", "expected --trust F or --threshold-deg T");
+    }
+    const auto check_range = [](const char* option, double v, SettingRange r) {
+      cli::check_number_option(option, v, r.lo, r.hi);
+    };
+    if (cycles->count()) {
+      cli::check_number_option("--cycles-per-s", opt.cycles_per_s, 0.001, 20.0);
+    }
+    if (threshold->count()) {
+      cli::check_number_option("--threshold-deg", opt.threshold_deg, 0.0, 180.0);
+    }
+    check_range("--speed-m-s", opt.speed, kSimulationSpeed_m_s);
+    check_range("--duration", opt.duration, kSimulationDuration_s);
+    check_range("--fps", opt.fps, kSimulationFps);
+    check_range("--exposure-s", opt.exposure, kSimulationExposure_s);
+    check_range("--dwell", opt.dwell, kSimulationDwellFactor);
+    cli::check_int_option("--seed", opt.seed, 0, 4294967295LL);
+    cli::check_int_option("--subframes", opt.subframes, 1, 33);
+    if (opt.subframes % 2 == 0) {
+      throw InputError("--subframes", "",
+                       "expected an odd number (the middle one gives the depth)");
+    }
+    if (sim::FrameSchedule(opt.duration, opt.fps, opt.exposure, 1).frames() < 1) {
+      throw InputError("--duration", "",
+                       "expected at least one frame, got none from " +
+                           io::format_number(opt.duration) + " s at " + io::format_number(opt.fps) +
+                           " fps");
+    }
+    if (opt.size != "640x480" && opt.size != "320x240") {
+      throw InputError("--size", "", "expected 640x480 or 320x240, got '" + opt.size + "'");
+    }
+    if (!opt.direction.empty() && opt.direction != "forward" && opt.direction != "sideways") {
+      throw InputError("--direction", "",
+                       "expected forward or sideways, got '" + opt.direction + "'");
+    }
+    check_simulation_output(opt.out);
     sim::SimulationOptions o;
     o.gait = cli::load_gait(opt.gait);
     if (cycles->count()) {
-      cli::check_number_option("--cycles-per-s", opt.cycles_per_s, 0.001, 20.0);
       o.gait.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * opt.cycles_per_s;
-    }
-    if (!trust->count() && !threshold->count()) {
-      throw InputError("simulate", "", "expected --trust F or --threshold-deg T");
     }
     if (trust->count()) {
       o.trust = io::read_trust_file(opt.trust);
     } else {
-      cli::check_number_option("--threshold-deg", opt.threshold_deg, 0.0, 180.0);
       TrustRule rule;
       rule.kind = TrustRuleKind::threshold;
       rule.threshold_deg = opt.threshold_deg;
@@ -68,24 +105,7 @@ int main(int argc, char** argv) {
     const std::string dir = opt.direction.empty()
                                 ? (o.gait.name.rfind("sidewind", 0) == 0 ? "sideways" : "forward")
                                 : opt.direction;
-    if (dir != "forward" && dir != "sideways") {
-      throw InputError("--direction", "", "expected forward or sideways, got '" + dir + "'");
-    }
     o.direction = dir == "forward" ? MotionDirection::forward : MotionDirection::sideways;
-    cli::check_number_option("--speed-m-s", opt.speed, 0.0, 2.0);
-    cli::check_number_option("--duration", opt.duration, 0.1, 3600.0);
-    cli::check_number_option("--fps", opt.fps, 1.0, 120.0);
-    cli::check_number_option("--exposure-s", opt.exposure, 0.0, 1.0);
-    cli::check_number_option("--dwell", opt.dwell, 1.0, 100.0);
-    cli::check_int_option("--seed", opt.seed, 0, 4294967295LL);
-    cli::check_int_option("--subframes", opt.subframes, 1, 33);
-    if (opt.subframes % 2 == 0) {
-      throw InputError("--subframes", "",
-                       "expected an odd number (the middle one gives the depth)");
-    }
-    if (opt.size != "640x480" && opt.size != "320x240") {
-      throw InputError("--size", "", "expected 640x480 or 320x240, got '" + opt.size + "'");
-    }
     o.width = opt.size == "640x480" ? 640 : 320;
     o.height = opt.size == "640x480" ? 480 : 240;
     o.speed_m_s = opt.speed;

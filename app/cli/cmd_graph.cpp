@@ -126,9 +126,20 @@ void add_optimize_command(CLI::App& graph) {
     const GraphOptimizationResult r = optimize_graph(g, opt);
     const std::string graph_text = io::format_g2o(g);
     const std::string report_text = io::format_optimization_json(r) + "\n";
-    write_output(o->out, graph_text);
-    if (!report.empty()) {
-      write_output(report, report_text);
+    // Both files together (the paths were checked above): a failed write leaves both as they were.
+    io::OutputBatch files;
+    if (!out_is_stdout) {
+      files.add(o->out, graph_text);
+    }
+    if (!report.empty() && report != "-") {
+      files.add(report, report_text);
+    }
+    files.commit();
+    if (out_is_stdout) {
+      write_output("-", graph_text);
+    }
+    if (report == "-") {
+      write_output("-", report_text);
     }
   });
 }

@@ -109,8 +109,9 @@ void write_png(const fs::path& path, const cv::Mat& image) {
 
 std::string run_simulation(const SimulationOptions& o,
                            const std::function<void(long long, long long)>& progress) {
-  const SimulationFolder folder{o.out_dir};
-  fs::create_directories(folder.dir);
+  // Every file goes into a staged folder that replaces out_dir only once all are written.
+  SimulationFolderWrite write(o.out_dir);
+  const SimulationFolder& folder = write.staged();
   if (o.save_frames) {
     fs::create_directories(folder.frames());
   }
@@ -242,6 +243,7 @@ std::string run_simulation(const SimulationOptions& o,
   }
   const std::string text = io::format_simulation_report(report);
   io::write_file_atomically(folder.report().string(), text);
+  write.commit();
   return text;
 }
 

@@ -33,9 +33,10 @@ struct SimulationOptions {
   double map_voxel_m = 0.02;
 };
 
-// Runs the experiment and writes every output file into out_dir (created if missing; the file
-// names are SimulationFolder's); returns the report's JSON text. progress(done, total) is called
-// after each frame.
+// Runs the experiment and writes every output file into a new folder that then replaces out_dir
+// as a whole (SimulationFolderWrite: out_dir missing, empty or a simulation folder; the file names
+// are SimulationFolder's); returns the report's JSON text. progress(done, total) is called after
+// each frame. On an error out_dir is left as it was.
 std::string run_simulation(const SimulationOptions& options,
                            const std::function<void(long long, long long)>& progress);
 

@@ -9,6 +9,7 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -142,4 +143,84 @@ TEST(Simulate, BadOptionsAreExitTwoWithTheReason) {
                 &out),
             2);
   EXPECT_NE(out.find("wall.height_m"), std::string::npos) << out;
+}
+
+namespace {
+
+// The shortest run that still tracks: 1 s at 10 fps, 320x240, no blur.
+std::string quick(const std::string& extra, const fs::path& out) {
+  return "simulate --gait '" + preset_file("slither") + "' " + extra +
+         " --cycles-per-s 0.25 --duration 1 --fps 10 --size 320x240 --subframes 1 --out '" +
+         out.string() + "'";
+}
+
+// Every file of a folder tree with its contents, and any staged folder left beside it.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    m[fs::relative(e.path(), dir).string()] = e.is_regular_file() ? slurp(e.path()) : "(folder)";
+  }
+  for (const auto& e : fs::directory_iterator(dir.parent_path())) {
+    if (e.path().filename().string().rfind(dir.filename().string() + ".tmp.", 0) == 0) {
+      m["(left beside) " + e.path().filename().string()] = "";
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(Simulate, TheFolderIsReplacedWholeSoNoStaleFileOrHalfWriteIsSeen) {
+  const fs::path parent = scratch() / "replace";
+  fs::remove_all(parent);
+  fs::create_directories(parent);
+  const fs::path dir = parent / "D";
+  std::string log;
+  ASSERT_EQ(run(quick("--threshold-deg 90", dir), &log), 0) << log;
+  ASSERT_TRUE(fs::exists(dir / "filtered.tum"));
+  // A run that tracks nothing filtered leaves no filtered.tum of the run before.
+  ASSERT_EQ(run(quick("--threshold-deg 0", dir), &log), 0) << log;
+  const auto report = gaittrust::io::read_simulation_report((dir / "report.json").string());
+  EXPECT_EQ(report.filtered.vertices, 0);
+  EXPECT_FALSE(fs::exists(dir / "filtered.tum"));
+  EXPECT_FALSE(fs::exists(dir / "filtered.g2o"));
+  const auto before = contents(dir);
+  EXPECT_EQ(before.count("unfiltered.tum"), 1u);
+  // A write that fails after two files leaves the folder as it was, and nothing beside it.
+  const auto r =
+      test_support::run_program("env", "GAITTRUST_FAIL_OUTPUT_AFTER=2 '" GAITTRUST_CLI "' " +
+                                           quick("--threshold-deg 90", dir));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("injected failure"), std::string::npos) << r.err;
+  EXPECT_EQ(contents(dir), before);
+}
+
+TEST(Simulate, AFolderItMustNotReplaceIsRefusedBeforeAnyWork) {
+  const fs::path parent = scratch() / "refuse";
+  fs::remove_all(parent);
+  fs::create_directories(parent / "old" / "report.json");  // a folder where the report goes
+  std::ofstream(parent / "old" / "groundtruth.tum") << "mine\n";
+  fs::create_directories(parent / "notes");
+  std::ofstream(parent / "notes" / "notes.txt") << "mine\n";
+  std::ofstream(parent / "file") << "mine\n";
+  for (const char* name : {"old", "notes"}) {
+    const fs::path out = parent / name;
+    const auto before = contents(out);
+    std::string log;
+    EXPECT_EQ(run(quick("--threshold-deg 10", out), &log), 2) << name;
+    EXPECT_NE(log.find("cannot write " + out.string() + ": "), std::string::npos) << log;
+    EXPECT_EQ(contents(out), before) << name;
+  }
+  std::string log;
+  EXPECT_EQ(run(quick("--threshold-deg 10", parent / "file"), &log), 2);
+  EXPECT_NE(log.find("it exists and is not a folder"), std::string::npos) << log;
+  EXPECT_EQ(slurp(parent / "file"), "mine\n");
+  // No frame at all would write a ground truth no reader takes: refused, nothing made.
+  EXPECT_EQ(run("simulate --gait '" + preset_file("slither") +
+                    "' --threshold-deg 10 --duration 0.1 --fps 1 --out '" +
+                    (parent / "none").string() + "'",
+                &log),
+            2);
+  EXPECT_NE(log.find("--duration: expected at least one frame"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(parent / "none"));
 }

@@ -14,6 +14,7 @@ add_executable(gaittrust_unit_tests
   test_graph_optimizer.cpp
   test_motion_model.cpp
   test_replay_inputs.cpp
+  test_command_outputs.cpp
   test_tokens.cpp
   test_bounded_reads.cpp
   test_scene_file.cpp

@@ -212,3 +212,104 @@ TEST(SimulationFolder, FileNamesOfTheFolder) {
             }).find("expected a simulation folder"),
             std::string::npos);
 }
+
+namespace {
+
+// A small simulation folder of good files: 4 frames of ground truth and phase, an unfiltered run
+// of 3 poses (0.1, 0.2, 0.3 s) with a map of 2 points, an empty filtered map.
+std::filesystem::path good_simulation_folder(const std::string& name) {
+  const auto dir = fresh_dir(name);
+  write(dir, "report.json", io::format_simulation_report(sample_report()));
+  std::string gt, phase = "timestamp_s,phase\n";
+  for (int i = 0; i < 4; ++i) {
+    gt += std::to_string(i / 10.0) + " " + std::to_string(i) + " 0 0 0 0 0 1\n";
+    phase += std::to_string(i / 10.0) + "," + std::to_string(i / 8.0) + "\n";
+  }
+  write(dir, "groundtruth.tum", gt);
+  write(dir, "phase.csv", phase);
+  write(dir, "unfiltered.tum", "0.1 1 0 0 0 0 0 1\n0.2 2 0 0 0 0 0 1\n0.3 3 0 0 0 0 0 1\n");
+  const std::string ply_header =
+      "ply\nformat ascii 1.0\nelement vertex N\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "end_header\n";
+  auto ply = [&](int n, const std::string& rows) {
+    std::string h = ply_header;
+    h.replace(h.find('N'), 1, std::to_string(n));
+    return h + rows;
+  };
+  write(dir, "unfiltered.ply", ply(2, "0 0 1 10 20 30\n0 1 1 10 20 30\n"));
+  write(dir, "filtered.ply", ply(0, ""));
+  return dir;
+}
+
+std::string folder_error(const std::filesystem::path& dir) {
+  return input_error_of([&] { load_simulation_inputs(SimulationFolder{dir}); });
+}
+
+}  // namespace
+
+TEST(SimulationFolder, RunsAndGroundTruthNeedTimeStampsAndABrokenReportIsNamed) {
+  namespace fs = std::filesystem;
+  const auto dir = good_simulation_folder("sim_consistent");
+  const SimulationReplayInputs in = load_simulation_inputs(SimulationFolder{dir});
+  EXPECT_EQ(in.unfiltered.poses.size(), 3u);
+  EXPECT_TRUE(in.filtered.poses.empty());
+  EXPECT_EQ(in.unfiltered_map.positions.size(), 2u);
+  EXPECT_EQ(in.groundtruth.poses.size(), 4u);
+
+  // A KITTI file under a TUM name: the review needs time stamps to pair poses with phases.
+  auto d = good_simulation_folder("sim_kitti_run");
+  write(d, "unfiltered.tum",
+        "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1 0 1 0 0 0 0 1 0\n1 0 0 2 0 1 0 0 0 0 1 0\n");
+  EXPECT_EQ(folder_error(d),
+            (d / "unfiltered.tum").string() + ": expected time stamps (TUM), got KITTI poses");
+  d = good_simulation_folder("sim_kitti_truth");
+  write(d, "groundtruth.tum",
+        "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1 0 1 0 0 0 0 1 0\n1 0 0 2 0 1 0 0 0 0 1 0\n"
+        "1 0 0 3 0 1 0 0 0 0 1 0\n");
+  EXPECT_EQ(folder_error(d).rfind((d / "groundtruth.tum").string() + ": expected time stamps", 0),
+            0u);
+
+  // A broken report: cut short, or a folder in its place; each names the report.
+  d = good_simulation_folder("sim_cut_report");
+  const std::string report = test_support::slurp(d / "report.json");
+  write(d, "report.json", report.substr(0, report.size() / 2));
+  EXPECT_EQ(folder_error(d).rfind((d / "report.json").string() + ": line ", 0), 0u)
+      << folder_error(d);
+  d = good_simulation_folder("sim_report_folder");
+  fs::remove(d / "report.json");
+  fs::create_directory(d / "report.json");
+  EXPECT_EQ(folder_error(d).rfind((d / "report.json").string() + ": ", 0), 0u) << folder_error(d);
+}
+
+TEST(SimulationReport, NumbersTheSimulationCannotHaveWrittenAreRefused) {
+  auto j = nlohmann::ordered_json::parse(io::format_simulation_report(sample_report()));
+  auto broken = [&](const std::function<void(nlohmann::ordered_json&)>& edit) {
+    auto copy = j;
+    edit(copy);
+    return input_error_of([&] { io::parse_simulation_report(copy.dump(), "r.json"); });
+  };
+  EXPECT_EQ(broken([](auto& d) { d["speed_m_s"] = 1e300; }),
+            "r.json: key speed_m_s: expected a number in [0, 2], got 1e+300");
+  EXPECT_EQ(broken([](auto& d) { d["fps"] = 0; }).rfind("r.json: key fps: expected a number", 0),
+            0u);
+  EXPECT_EQ(broken([](auto& d) { d["duration_s"] = -1; }).rfind("r.json: key duration_s:", 0), 0u);
+  EXPECT_EQ(broken([](auto& d) { d["exposure_s"] = 5; }).rfind("r.json: key exposure_s:", 0), 0u);
+  EXPECT_EQ(broken([](auto& d) { d["dwell_factor"] = 0.5; }).rfind("r.json: key dwell_factor:", 0),
+            0u);
+  EXPECT_EQ(broken([](auto& d) { d["trusted_frames"] = 31; }),
+            "r.json: key trusted_frames: expected at most frames (30), got 31");
+  EXPECT_EQ(broken([](auto& d) {
+              d["filtered"]["frames_used"] = d["filtered"]["tracking_failures"] = 12;
+            }).rfind("r.json: key filtered.frames_used: expected trusted_frames (11), got 12", 0),
+            0u);
+  EXPECT_EQ(
+      broken([](auto& d) {
+        d["unfiltered"]["vertices"] = 27;
+      }).rfind("r.json: key unfiltered.vertices: expected frames_used - tracking_failures (26", 0),
+      0u);
+  EXPECT_EQ(broken([](auto& d) {
+              d["unfiltered"]["tracking_failures"] = 31;
+            }).rfind("r.json: key unfiltered.tracking_failures: expected at most frames_used", 0),
+            0u);
+}

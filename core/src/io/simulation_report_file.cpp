@@ -1,5 +1,6 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <limits>
 
@@ -50,6 +51,25 @@ int int_in(detail::ObjectReader& o, const std::string& key, long long lo, long l
   return static_cast<int>(v.get<long long>());
 }
 
+double number_in(detail::ObjectReader& o, const std::string& key, SettingRange range) {
+  const double v = o.number(key);
+  if (!range.contains(v)) {
+    o.fail(key, "expected a number in [" + format_number(range.lo) + ", " +
+                    format_number(range.hi) + "], got " + format_number(v));
+  }
+  return v;
+}
+
+// Counts the simulation cannot have written (more trusted frames than frames, a run fed other
+// frames than its own) mean the report was edited or belongs elsewhere.
+void require_at_most(detail::ObjectReader& o, const std::string& key, long long value,
+                     const std::string& bound_key, long long bound) {
+  if (value > bound) {
+    o.fail(key, "expected at most " + bound_key + " (" + std::to_string(bound) + "), got " +
+                    std::to_string(value));
+  }
+}
+
 SimulationRunReport read_run(detail::ObjectReader o) {
   SimulationRunReport r;
   r.frames_used = count(o, "frames_used");
@@ -64,6 +84,12 @@ SimulationRunReport read_run(detail::ObjectReader o) {
   }
   r.vertices = count(o, "vertices");
   r.edges = count(o, "edges");
+  require_at_most(o, "tracking_failures", r.tracking_failures, "frames_used", r.frames_used);
+  if (r.vertices != r.frames_used - r.tracking_failures) {
+    o.fail("vertices", "expected frames_used - tracking_failures (" +
+                           std::to_string(r.frames_used - r.tracking_failures) +
+                           ": one per tracked frame), got " + std::to_string(r.vertices));
+  }
   if (!o.get("ate").is_null()) {
     auto a = o.object("ate");
     r.ate = detail::read_ate_json(a);
@@ -117,9 +143,9 @@ SimulationReport parse_simulation_report(std::string_view text, const std::strin
     o.fail("direction", "expected \"forward\" or \"sideways\", got \"" + direction + "\"");
   }
   s.direction = direction == "forward" ? MotionDirection::forward : MotionDirection::sideways;
-  s.speed_m_s = o.number("speed_m_s");
-  s.duration_s = o.number("duration_s");
-  s.fps = o.number("fps");
+  s.speed_m_s = number_in(o, "speed_m_s", kSimulationSpeed_m_s);
+  s.duration_s = number_in(o, "duration_s", kSimulationDuration_s);
+  s.fps = number_in(o, "fps", kSimulationFps);
   const nlohmann::json& seed = o.get("seed");
   constexpr unsigned long long kMaxSeed = std::numeric_limits<unsigned>::max();
   if (!seed.is_number_unsigned() || seed.get<unsigned long long>() > kMaxSeed) {
@@ -133,13 +159,23 @@ SimulationReport parse_simulation_report(std::string_view text, const std::strin
   }
   s.width = int_in(o, "size", 1, 1 << 16, size[0]);
   s.height = int_in(o, "size", 1, 1 << 16, size[1]);
-  s.exposure_s = o.number("exposure_s");
+  s.exposure_s = number_in(o, "exposure_s", kSimulationExposure_s);
   s.blur_subframes = int_in(o, "blur_subframes", 1, 1 << 16, o.get("blur_subframes"));
-  s.dwell_factor = o.number("dwell_factor");
+  s.dwell_factor = number_in(o, "dwell_factor", kSimulationDwellFactor);
   s.frames = count(o, "frames");
   s.trusted_frames = count(o, "trusted_frames");
+  require_at_most(o, "trusted_frames", s.trusted_frames, "frames", s.frames);
   for (SimulationRun run : kSimulationRuns) {
-    s.run(run) = read_run(o.object(simulation_run_name(run)));
+    const std::string name = simulation_run_name(run);
+    s.run(run) = read_run(o.object(name));
+    // The unfiltered run is fed every frame, the filtered one the trusted frames.
+    const bool u = run == SimulationRun::unfiltered;
+    const long long fed = u ? s.frames : s.trusted_frames;
+    if (s.run(run).frames_used != fed) {
+      o.fail(name + ".frames_used", std::string("expected ") + (u ? "frames" : "trusted_frames") +
+                                        " (" + std::to_string(fed) + "), got " +
+                                        std::to_string(s.run(run).frames_used));
+    }
   }
   o.finish(nullptr);
   return s;

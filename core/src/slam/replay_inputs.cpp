@@ -1,9 +1,11 @@
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
@@ -70,6 +72,11 @@ ReplayInputs load_replay_inputs(const ReplayPaths& paths) {
     }
     in.phase_log = io::read_phase_log(paths.phase_log);
   } else {
+    if (!(std::abs(paths.t0_s) <= kMaxAbsReplayT0_s)) {
+      throw InputError("t0", "",
+                       "expected the time of phase 0 within -1e12 .. 1e12 s, got " +
+                           io::format_number(paths.t0_s));
+    }
     in.t0_s = paths.t0_s;
     if (!paths.gait.empty()) {
       in.gait_temporal_freq_rad_s = io::read_gait_file(paths.gait).temporal_freq_rad_s;
@@ -92,7 +99,9 @@ SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder) {
   for (SimulationRun run : kSimulationRuns) {
     const bool u = run == SimulationRun::unfiltered;
     if (fs::exists(folder.trajectory(run))) {
-      (u ? in.unfiltered : in.filtered) = io::read_trajectory_file(folder.trajectory(run).string());
+      Trajectory& t = u ? in.unfiltered : in.filtered;
+      t = io::read_trajectory_file(folder.trajectory(run).string());
+      require_stamped(t, folder.trajectory(run).string());
     }
     if (fs::exists(folder.map(run))) {
       (u ? in.unfiltered_map : in.filtered_map) = io::read_ply_file(folder.map(run).string());
@@ -100,6 +109,7 @@ SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder) {
   }
   in.phase_log = io::read_phase_log(folder.phase_log().string());
   in.groundtruth = io::read_trajectory_file(folder.groundtruth().string());
+  require_stamped(in.groundtruth, folder.groundtruth().string());
   return in;
 }
 

@@ -18,6 +18,18 @@ inline constexpr SimulationRun kSimulationRuns[] = {SimulationRun::unfiltered,
                                                     SimulationRun::filtered};
 const char* simulation_run_name(SimulationRun run);  // "unfiltered", "filtered"
 
+// The settings a simulation runs with, and so the values its report may hold: `gaittrust
+// simulate` checks its options against these ranges, the report's reader its keys.
+struct SettingRange {
+  double lo, hi;
+  bool contains(double v) const { return v >= lo && v <= hi; }  // false for NaN
+};
+inline constexpr SettingRange kSimulationSpeed_m_s{0.0, 2.0};
+inline constexpr SettingRange kSimulationDuration_s{0.1, 3600.0};
+inline constexpr SettingRange kSimulationFps{1.0, 120.0};
+inline constexpr SettingRange kSimulationExposure_s{0.0, 1.0};
+inline constexpr SettingRange kSimulationDwellFactor{1.0, 100.0};
+
 struct SimulationFolder {
   std::filesystem::path dir;
 
@@ -32,6 +44,33 @@ struct SimulationFolder {
   std::filesystem::path map(SimulationRun run) const;
 };
 
+// Where a simulation writes its folder, as a whole: the files go into a new folder beside the
+// target (staged()), which commit() swaps in for the target in one rename, so a reader sees the
+// old folder or the new one, never a half-written one or a leftover of an earlier run beside the
+// new report. Destroyed without commit(), it removes the staged folder and the target stays as it
+// was. As the whole target is replaced, it must be missing, an empty folder or a simulation
+// folder (its report.json a file); a symlink is followed to the folder it names. OutputError
+// otherwise, from the constructor, before any work is done.
+class SimulationFolderWrite {
+ public:
+  explicit SimulationFolderWrite(const std::filesystem::path& target);
+  ~SimulationFolderWrite();
+  SimulationFolderWrite(const SimulationFolderWrite&) = delete;
+  SimulationFolderWrite& operator=(const SimulationFolderWrite&) = delete;
+
+  const SimulationFolder& staged() const { return staged_; }
+  void commit();  // throws OutputError; the target then stays as it was
+
+ private:
+  std::filesystem::path target_;
+  SimulationFolder staged_;
+  bool committed_ = false;
+};
+
+// The constructor's checks of `target` alone, creating nothing (a command checks its outputs
+// before it reads its inputs). Returns the folder that will be replaced (symlinks followed).
+std::filesystem::path check_simulation_output(const std::filesystem::path& target);
+
 struct SimulationRunReport {
   long long frames_used = 0, tracking_failures = 0;
   std::map<std::string, long long> failure_reasons;  // reason -> frames
@@ -45,7 +84,7 @@ struct SimulationRunReport {
 struct SimulationReport {
   std::string gait;
   MotionDirection direction = MotionDirection::forward;
-  double speed_m_s = 0.0, duration_s = 0.0, fps = 0.0;
+  double speed_m_s = 0.05, duration_s = 20.0, fps = 30.0;  // simulate's defaults, in range
   unsigned seed = 0;
   int width = 640, height = 480;
   double exposure_s = 0.0;

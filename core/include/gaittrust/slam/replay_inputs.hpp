@@ -23,13 +23,18 @@ namespace gaittrust {
 
 enum class ReplayPhaseSource { phase_log, gait };
 
+// The time of phase 0 lies where the readers accept time stamps: a NaN, an infinity or a time far
+// beyond (where a double has no fraction of a cycle left) would give every pose a meaningless
+// phase.
+inline constexpr double kMaxAbsReplayT0_s = 1e12;
+
 struct ReplayPaths {
   std::string input;   // TUM trajectory or g2o graph
   std::string stamps;  // graph vertex times (optional; with a trajectory an InputError)
   ReplayPhaseSource phase_source = ReplayPhaseSource::phase_log;
   std::string phase_log;    // phase_log source: required
   std::string gait;         // gait source: the gait file whose rate is used (empty: the caller's)
-  double t0_s = 0.0;        // gait source: the time of phase 0
+  double t0_s = 0.0;        // gait source: the time of phase 0, within +-kMaxAbsReplayT0_s
   std::string trust;        // trust table file (empty: the caller supplies the table)
   std::string groundtruth;  // optional
 };
@@ -60,7 +65,8 @@ struct SimulationReplayInputs {
   SimulationReport report;
 };
 
-// Throws InputError naming the folder when it has no report, else naming the bad file.
+// Throws InputError naming the folder when it has no report, else naming the bad file (a run or
+// the ground truth without time stamps, KITTI, is one: the review pairs poses with phases by time).
 SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder);
 
 // Vertex times for a graph from a stamps file (empty path: none, the id is the time); every vertex
