@@ -69,6 +69,7 @@ add_library(gaittrust_core
   src/io/trust_file_csv.cpp
   src/io/trust_file_yaml.cpp
   src/io/trust_file_cpp.cpp
+  src/io/cpp_identifier.cpp
   src/io/curve_csv.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )

@@ -3,6 +3,7 @@
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trust_file.hpp>
 
+#include "cpp_identifier.hpp"
 #include "trust_document.hpp"
 #include "trust_rule_codec.hpp"
 
@@ -10,21 +11,6 @@ namespace gaittrust::io::detail {
 
 // trust_lookup.hpp's text, embedded at configure time.
 extern const std::string_view kTrustLookupSource;
-
-namespace {
-
-std::string identifier(const std::string& s) {
-  std::string id;
-  for (char c : s) {
-    id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  }
-  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) {
-    id = "t_" + id;
-  }
-  return id;
-}
-
-}  // namespace
 
 std::string format_trust_cpp(const TrustTable& t) {
   std::string out;
@@ -34,7 +20,8 @@ std::string format_trust_cpp(const TrustTable& t) {
   if (t.rule) {
     out += "// rule: " + write_trust_rule(*t.rule).dump() + "\n";
   }
-  const std::string ns = identifier(t.gait.empty() ? "table" : t.gait) + "_" + identifier(t.sensor);
+  const std::string ns =
+      cpp_identifier(t.gait.empty() ? "table" : t.gait) + "_" + cpp_identifier(t.sensor);
   out += "// Use: gaittrust_tables::" + ns + "::trust(phase), phase in cycles (any real number).\n";
   out += "// Self-contained: C++11 or later, no allocation, no I/O.\n";
   out += "#pragma once\n\n";
