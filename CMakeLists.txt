@@ -13,6 +13,9 @@ option(GAITTRUST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITTRUST_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GAITTRUST_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(GAITTRUST_TEST_INSTALL "Test cmake --install with a find_package consumer" ON)
+# The simulated Kinect experiment (VTK, OpenCV): the sanitizer stage of CI builds without it.
+option(GAITTRUST_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+option(GAITTRUST_BUILD_SIMULATOR "Build gaittrust-simulate and its tests (VTK, OpenCV)" ON)
 
 include(GNUInstallDirs)
 
@@ -21,6 +24,13 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+if(GAITTRUST_BUILD_PYTHON)
+  # Debian's python3 (its numpy is python3-numpy), not whichever python3 is first on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the module and its tests")
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+endif()
 
 # Warnings for our own targets only.
 add_library(gaittrust_warnings INTERFACE)

@@ -52,6 +52,12 @@ add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp)
 target_link_libraries(gaittrust-gui PRIVATE gaittrust_gui_lib PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS} gaittrust_warnings)
 install(TARGETS gaittrust-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The Python module (app/python/).
+if(GAITTRUST_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(GAITTRUST_BUILD_SIMULATOR)
 # The simulated Kinect experiment: a library (app/sim/: noise model, point map, frame schedule,
 # the run itself; VTK rendering, OpenCV odometry) tested by tests/sim/, and a program of its own,
 # run by `gaittrust simulate`, so the other commands start without loading VTK and OpenCV.
@@ -65,3 +71,4 @@ target_link_libraries(gaittrust_sim PUBLIC gaittrust::core
 add_executable(gaittrust-simulate main_simulate.cpp)
 target_link_libraries(gaittrust-simulate PRIVATE gaittrust_sim gaittrust_app_common gaittrust_warnings)
 install(TARGETS gaittrust-simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

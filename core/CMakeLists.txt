@@ -104,9 +104,11 @@ install(DIRECTORY include/gaittrust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
 
 # RGB-D visual odometry for the simulated Kinect experiment: a library of its own, so
 # gaittrust::core users need no OpenCV.
+if(GAITTRUST_BUILD_SIMULATOR)
 find_package(OpenCV REQUIRED COMPONENTS core features2d calib3d)
 add_library(gaittrust_vision STATIC src/vision/visual_odometry.cpp)
 target_include_directories(gaittrust_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(gaittrust_vision PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS} gaittrust_warnings)
 target_compile_features(gaittrust_vision PUBLIC cxx_std_20)
+endif()

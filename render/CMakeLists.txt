@@ -20,4 +20,6 @@ target_link_libraries(gaittrust_render PUBLIC gaittrust::core PkgConfig::IMGUI P
 
 # The simulated Kinect's VTK renderer is a target and folder of its own (kinect/), so neither this
 # library nor the workbench and the command line see VTK.
-add_subdirectory(kinect)
+if(GAITTRUST_BUILD_SIMULATOR)
+  add_subdirectory(kinect)
+endif()

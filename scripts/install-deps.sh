@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libceres-dev
   python3-rosparam python3-rosmaster python3-rospy python3-numpy python3-yaml
+  pybind11-dev python3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core

@@ -27,6 +27,9 @@ double parse_double(const std::string& text, const std::string& source, const st
 }  // namespace
 
 double SweepAxis::value(int i) const {
+  if (!values.empty()) {
+    return values[static_cast<std::size_t>(i)];
+  }
   if (count == 1) {
     return start;
   }
@@ -77,6 +80,9 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
   }
   long long total = 1;
   for (const auto& a : axes) {
+    if (a.count < 1 || (!a.values.empty() && a.values.size() != static_cast<std::size_t>(a.count))) {
+      throw InputError("--vary " + a.key, "", "expected at least one value");
+    }
     total *= a.count;
     if (total > kMaxSweepCombinations) {
       throw InputError("--vary", "",

@@ -30,7 +30,11 @@ target_include_directories(gaittrust_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/co
 target_compile_definitions(gaittrust_unit_tests PRIVATE
   GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GAITTRUST_CLI="$<TARGET_FILE:gaittrust>"
-  GAITTRUST_PROJECT_VERSION="${PROJECT_VERSION}")
+  GAITTRUST_PROJECT_VERSION="${PROJECT_VERSION}"
+  GAITTRUST_HAVE_SIMULATOR=$<BOOL:${GAITTRUST_BUILD_SIMULATOR}>)
 # The help test runs `gaittrust simulate --help`, which runs gaittrust-simulate.
-add_dependencies(gaittrust_unit_tests gaittrust gaittrust-simulate)
+add_dependencies(gaittrust_unit_tests gaittrust)
+if(GAITTRUST_BUILD_SIMULATOR)
+  add_dependencies(gaittrust_unit_tests gaittrust-simulate)
+endif()
 gtest_discover_tests(gaittrust_unit_tests DISCOVERY_TIMEOUT 60)

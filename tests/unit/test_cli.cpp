@@ -185,6 +185,9 @@ TEST(Cli, HelpOnEverySubcommand) {
   }
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const std::string path = paths[i];
+    if (!GAITTRUST_HAVE_SIMULATOR && path == "simulate") {
+      continue;  // built without the simulator (the sanitizer stage of CI)
+    }
     const Result r = run(path + " --help");
     EXPECT_EQ(r.code, 0) << path << r.err;
     // The usage names the subcommand: "gaittrust graph info" (or gaittrust-simulate, which

@@ -13,6 +13,9 @@ struct SweepAxis {
   double start = 0.0;
   double stop = 0.0;
   int count = 1;
+  // Explicit values instead of the even spacing from start to stop (count must be their number):
+  // the Python module's numpy grids.
+  std::vector<double> values;
   double value(int i) const;
 };
 

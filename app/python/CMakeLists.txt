@@ -1,0 +1,16 @@
+# The Python module `gaittrust` (pybind11): built into build/python/, installed under the Python
+# site directory. Debian's /usr/bin/python3 by default, whose numpy is python3-numpy.
+# (Python3 is found in the top-level CMakeLists.txt, so the tests use the same interpreter.)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+# NO_EXTRAS: no link-time optimisation, which only slows the build of these thin wrappers.
+pybind11_add_module(gaittrust_python NO_EXTRAS module.cpp gait_bindings.cpp curve_bindings.cpp
+  trust_bindings.cpp metrics_bindings.cpp sweep_bindings.cpp)
+set_target_properties(gaittrust_python PROPERTIES OUTPUT_NAME gaittrust
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_link_libraries(gaittrust_python PRIVATE gaittrust::core gaittrust_warnings)
+# /usr/local/lib/python3.X/dist-packages is on Debian's sys.path for the default prefix.
+set(GAITTRUST_PYTHON_INSTALL_DIR
+  "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
+install(TARGETS gaittrust_python LIBRARY DESTINATION ${GAITTRUST_PYTHON_INSTALL_DIR})

@@ -1,0 +1,54 @@
+// The deviation curve as numpy arrays (the columns of `gaittrust curve`), handed over without a
+// copy: deviation_deg is the core's own buffer.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <gaittrust/curve.hpp>
+#include <gaittrust/error.hpp>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "numpy_views.hpp"
+
+namespace py = pybind11;
+
+namespace gaittrust::python {
+
+namespace {
+
+py::dict curve_arrays(const Gait& gait, int samples) {
+  if (samples < kMinSamples || samples > kMaxSamples) {
+    throw InputError("curve", "samples",
+                     "expected an integer in " + std::to_string(kMinSamples) + ".." +
+                         std::to_string(kMaxSamples) + ", got " + std::to_string(samples));
+  }
+  validate(gait, "curve");
+  DeviationCurve curve;
+  {
+    py::gil_scoped_release unlocked;  // pure C++ from here; other Python threads may run
+    curve = compute_curve(gait, samples);
+  }
+  std::vector<double> phase(static_cast<std::size_t>(samples));
+  std::vector<double> speed_deg_s(static_cast<std::size_t>(samples));
+  for (int i = 0; i < samples; ++i) {
+    phase[static_cast<std::size_t>(i)] = curve.phase(i);
+    speed_deg_s[static_cast<std::size_t>(i)] = curve.angular_speed_deg_s(i);
+  }
+  py::dict out;
+  out["phase"] = to_numpy(std::move(phase));
+  out["deviation_deg"] = to_numpy(std::move(curve.deviation_deg));
+  out["angular_speed_deg_s"] = to_numpy(std::move(speed_deg_s));
+  return out;
+}
+
+}  // namespace
+
+void bind_curve(py::module_& m) {
+  m.def("curve", &curve_arrays, py::arg("gait"), py::arg("samples") = kDefaultSamples,
+        "The head deviation curve over one cycle at phases i/samples: a dict of numpy arrays "
+        "'phase', 'deviation_deg', 'angular_speed_deg_s' (the columns of `gaittrust curve`)");
+  m.attr("DEFAULT_SAMPLES") = kDefaultSamples;
+}
+
+}  // namespace gaittrust::python

@@ -1,0 +1,231 @@
+"""The Python module against the command line and by properties (run by ctest with Debian's
+/usr/bin/python3; PYTHONPATH holds build/python, GAITTRUST_CLI the command-line program)."""
+import copy
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+import gaittrust
+
+CLI = os.environ["GAITTRUST_CLI"]
+DATA = os.environ["GAITTRUST_TEST_DATA"]
+GAITS = os.environ["GAITTRUST_GAITS"]
+
+
+def gait_file(name):
+    return os.path.join(GAITS, name + ".gait.json")
+
+
+def cli(*args):
+    return subprocess.run([CLI, *args], check=True, capture_output=True, text=True).stdout
+
+
+class GaitTest(unittest.TestCase):
+    def test_presets_match_the_cli(self):
+        names = gaittrust.presets()
+        self.assertIn("sidewind", names)
+        for name in names:
+            self.assertIn(name, cli("presets"))
+            self.assertEqual(gaittrust.preset(name).name, name)
+            self.assertEqual(gaittrust.read_gait(gait_file(name)), gaittrust.preset(name))
+
+    def test_unknown_preset_is_an_input_error_naming_it(self):
+        with self.assertRaises(gaittrust.InputError) as e:
+            gaittrust.preset("frobnicate")
+        self.assertIn("frobnicate", str(e.exception))
+        self.assertIn("sidewind", str(e.exception))
+        self.assertTrue(issubclass(gaittrust.InputError, ValueError))
+
+    def test_set_checks_the_range_and_leaves_the_gait_unchanged(self):
+        g = gaittrust.preset("sidewind")
+        before = g.get("lateral.amplitude_rad")
+        with self.assertRaises(gaittrust.InputError) as e:
+            g.set("robot.joints", 1)
+        self.assertIn("robot.joints", str(e.exception))
+        with self.assertRaises(gaittrust.InputError):
+            g.set("robot.joints", 10.5)
+        with self.assertRaises(gaittrust.InputError):
+            g.set("no.such_key", 1.0)
+        self.assertEqual(g, gaittrust.preset("sidewind"))
+        g.set("lateral.amplitude_rad", before + 0.1)
+        self.assertAlmostEqual(g.get("lateral.amplitude_rad"), before + 0.1)
+        self.assertIn("lateral.amplitude_rad", gaittrust.Gait.keys())
+
+    def test_gait_file_round_trip_and_errors_name_file_and_line(self):
+        g = gaittrust.preset("slither")
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "g.gait.json")
+            gaittrust.write_gait(path, g)
+            self.assertEqual(gaittrust.read_gait(path), g)
+            self.assertEqual(gaittrust.parse_gait(g.to_json()), g)
+            bad = os.path.join(d, "bad.gait.json")
+            with open(bad, "w") as f:
+                f.write('{\n  "format": "gaittrust.gait/1",\n  oops\n}\n')
+            with self.assertRaises(gaittrust.InputError) as e:
+                gaittrust.read_gait(bad)
+            self.assertIn("bad.gait.json", str(e.exception))
+            self.assertIn("line 3", str(e.exception))
+            with self.assertRaises(gaittrust.OutputError):
+                gaittrust.write_gait(os.path.join(d, "missing", "g.gait.json"), g)
+
+
+class CurveTest(unittest.TestCase):
+    def test_curve_equals_the_cli_csv(self):
+        c = gaittrust.curve(gaittrust.preset("sidewind"), 200)
+        rows = cli("curve", "--gait", gait_file("sidewind"), "--samples", "200").splitlines()
+        self.assertEqual(rows[0], "phase,deviation_deg,angular_speed_deg_s")
+        table = np.array([[float(x) for x in r.split(",")] for r in rows[1:]])
+        self.assertEqual(table.shape, (200, 3))
+        for k, column in enumerate(["phase", "deviation_deg", "angular_speed_deg_s"]):
+            np.testing.assert_allclose(c[column], table[:, k], rtol=1e-9, atol=1e-9)
+
+    def test_arrays_are_not_copies(self):
+        c = gaittrust.curve(gaittrust.preset("sidewind"), 50)
+        for a in c.values():
+            self.assertFalse(a.flags.owndata)  # a view on the C++ buffer, kept alive by its base
+            self.assertEqual(a.dtype, np.float64)
+
+    def test_straight_snake_has_zero_deviation(self):
+        g = gaittrust.preset("sidewind")
+        g.set("lateral.amplitude_rad", 0.0)
+        g.set("dorsal.amplitude_rad", 0.0)
+        c = gaittrust.curve(g, 64)
+        self.assertLess(np.max(np.abs(c["deviation_deg"])), 1e-9)
+
+    def test_bad_samples(self):
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.curve(gaittrust.preset("sidewind"), 2)
+
+
+class TrustTest(unittest.TestCase):
+    def test_table_equals_the_cli_byte_for_byte(self):
+        g = gaittrust.preset("slither")
+        t = gaittrust.trust_table(g, gaittrust.TrustRule(threshold_deg=10.0))
+        for fmt in ["json", "csv", "yaml", "ros2", "cpp"]:
+            expected = cli("trust", "--gait", gait_file("slither"), "--threshold-deg", "10", "--format", fmt)
+            self.assertEqual(t.format(fmt), expected, fmt)
+
+    def test_evaluate_vectorised_and_round_trip(self):
+        g = gaittrust.preset("sidewind")
+        t = gaittrust.trust_table(g, gaittrust.TrustRule(full_deg=5.0, zero_deg=20.0))
+        self.assertEqual(t.kind, "sampled")
+        phases = np.linspace(-1.0, 2.0, 301)
+        g_vec = t(phases)
+        self.assertEqual(g_vec.shape, phases.shape)
+        for p, v in zip(phases, g_vec):
+            self.assertEqual(v, t.evaluate(float(p)))
+            self.assertEqual(v, t.evaluate(float(p) + 1.0))  # periodic
+        self.assertTrue(np.all((g_vec >= 0.0) & (g_vec <= 1.0)))
+        with tempfile.TemporaryDirectory() as d:
+            for ext in ["json", "csv", "yaml"]:
+                path = os.path.join(d, "t." + ext)
+                t.write(path)
+                self.assertEqual(gaittrust.read_trust(path), t, ext)
+
+    def test_rule_needs_exactly_one_kind(self):
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.TrustRule()
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.TrustRule(threshold_deg=5.0, window=0.1)
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.TrustRule(full_deg=5.0)
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.TrustRule(threshold_deg=-1.0)
+
+    def test_bad_trust_text_names_source(self):
+        with self.assertRaises(gaittrust.InputError) as e:
+            gaittrust.parse_trust('{"format": "gaittrust.trust/1"}', "mine.json")
+        self.assertIn("mine.json", str(e.exception))
+
+
+class MetricsTest(unittest.TestCase):
+    gt = os.path.join(DATA, "freiburg1_xyz-groundtruth.txt")
+    est = os.path.join(DATA, "freiburg1_xyz-rgbdslam.txt")
+
+    def test_reference_numbers_from_files_and_arrays(self):
+        # tests/data/README.md: evo 1.36.5, 786 pairs, SE(3) rmse 0.013473, Sim(3) 0.013394.
+        for est, gt in [(self.est, self.gt),
+                        (gaittrust.read_trajectory(self.est), gaittrust.read_trajectory(self.gt))]:
+            r = gaittrust.ate(est, gt)
+            self.assertEqual(r["pairs"], 786)
+            self.assertAlmostEqual(r["rmse_m"], 0.013473, places=6)
+            self.assertAlmostEqual(gaittrust.ate(est, gt, align="sim3")["rmse_m"], 0.013394, places=6)
+            self.assertAlmostEqual(gaittrust.rpe(est, gt, align="none")["trans_rmse_m"], 0.005759,
+                                   places=6)
+        r = gaittrust.ate(self.est, self.gt)
+        self.assertEqual(r["error_m"].shape, (788,))
+        finite = r["error_m"][np.isfinite(r["error_m"])]
+        self.assertEqual(finite.size, 786)
+        self.assertAlmostEqual(math.sqrt(np.mean(finite ** 2)), r["rmse_m"], places=12)
+
+    def test_bad_arrays(self):
+        gt = gaittrust.read_trajectory(self.gt)
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.ate(np.zeros((5, 7)), gt)
+        bad = gt.copy()
+        bad[3, 2] = np.nan
+        with self.assertRaises(gaittrust.InputError) as e:
+            gaittrust.ate(bad, gt)
+        self.assertIn("row 3", str(e.exception))
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.ate(gt, gt, align="affine")
+        with self.assertRaises(gaittrust.InputError) as e:
+            gaittrust.ate("/no/such/file.txt", gt)
+        self.assertIn("/no/such/file.txt", str(e.exception))
+
+
+class SweepTest(unittest.TestCase):
+    def test_grid_shape_and_values_equal_single_curves(self):
+        g = gaittrust.preset("sidewind")
+        amplitudes = np.array([0.2, 0.5, 0.8])
+        lengths = np.array([0.05, 0.0639])
+        r = gaittrust.sweep(g, {"lateral.amplitude_rad": amplitudes,
+                                "robot.module_length_m": lengths}, threshold_deg=10.0, samples=200)
+        self.assertEqual(r["max_deviation_deg"].shape, (3, 2))
+        for i, a in enumerate(amplitudes):
+            for j, length in enumerate(lengths):
+                one = copy.copy(g)
+                one.set("lateral.amplitude_rad", float(a))
+                one.set("robot.module_length_m", float(length))
+                dev = gaittrust.curve(one, 200)["deviation_deg"]
+                self.assertAlmostEqual(r["max_deviation_deg"][i, j], dev.max(), places=9)
+                self.assertAlmostEqual(r["min_deviation_deg"][i, j], dev.min(), places=9)
+                self.assertAlmostEqual(r["trusted_fraction"][i, j], np.mean(dev <= 10.0), places=12)
+
+    def test_bad_grid(self):
+        g = gaittrust.preset("sidewind")
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.sweep(g, {})
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.sweep(g, {"lateral.amplitude_rad": np.array([[0.1, 0.2]])})
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.sweep(g, {"robot.joints": np.array([1.0])})
+
+
+class DocsTest(unittest.TestCase):
+    def test_the_examples_in_docs_python_md_run(self):
+        doc = os.path.join(os.path.dirname(DATA), "..", "docs", "python.md")
+        text = open(doc).read()
+        blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
+        self.assertGreaterEqual(len(blocks), 4)
+        scope = {}
+        with tempfile.TemporaryDirectory() as d:
+            cwd = os.getcwd()
+            os.chdir(d)
+            try:
+                for block in blocks:
+                    exec(compile(block, doc, "exec"), scope)
+            finally:
+                os.chdir(cwd)
+        self.assertEqual(scope["sweep"]["trusted_fraction"].shape, (5, 3))
+        self.assertEqual(scope["ate"]["pairs"], 786)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
