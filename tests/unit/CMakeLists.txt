@@ -23,6 +23,7 @@ add_executable(gaittrust_unit_tests
   test_reader_strictness.cpp
   test_output_safety.cpp
   test_ros_parameter_files.cpp
+  test_replay_optimization.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 # The tokenizer test reads core's private io/tokens.hpp.

@@ -10,15 +10,38 @@ namespace {
 
 void scale_information(GraphEdge& e, double g) {
   for (double& x : e.information) {
-    x *= g;
+    x = g == 0.0 ? 0.0 : x * g;  // no -0 in a written file
   }
 }
 
 }  // namespace
 
+const char* trust_weighting_name(TrustWeighting weighting) {
+  switch (weighting) {
+    case TrustWeighting::drop:
+      return "drop";
+    case TrustWeighting::scale:
+      return "scale";
+    default:
+      return "drop+scale";
+  }
+}
+
+std::optional<TrustWeighting> trust_weighting_of(const std::string& name) {
+  for (TrustWeighting w :
+       {TrustWeighting::drop, TrustWeighting::scale, TrustWeighting::drop_and_scale}) {
+    if (name == trust_weighting_name(w)) {
+      return w;
+    }
+  }
+  return std::nullopt;
+}
+
 GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
                       const std::function<std::optional<double>(double)>& phase_at,
-                      const TrustTable& trust) {
+                      const TrustTable& trust, TrustWeighting weighting) {
+  const bool drop = weighting != TrustWeighting::scale;
+  const bool scale = weighting != TrustWeighting::drop;
   if (in.vertices.empty() && !in.edges.empty()) {
     throw std::invalid_argument("gate_graph: the graph needs vertices (an initial guess) first");
   }
@@ -32,13 +55,13 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
       ++out.outside_phase_log;
     } else {
       g = trust.evaluate(*phase);
-      if (g <= 0.0) {
+      if (g <= 0.0 && drop) {
         ++out.dropped_vertices;
       }
     }
     g_of[v.id] = std::max(g, 0.0);
-    if (g > 0.0) {
-      out.trust[v.id] = g;
+    if (g > 0.0 || !drop) {
+      out.trust[v.id] = std::max(g, 0.0);
     }
   }
   auto kept = [&](long long id) { return out.trust.count(id) != 0; };
@@ -76,8 +99,8 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
           bridge = compose_edges(bridge, in.edges[sequential.at(ids[j])], in.dimension);
         }
         const double w = std::min(g_of.at(ids[*last]), g_of.at(ids[k]));
-        scale_information(bridge, w);
-        if (w < 1.0) {
+        if (scale && w < 1.0) {
+          scale_information(bridge, w);
           ++out.scaled_edges;
         }
         bridge_at.emplace(sequential.at(ids[*last]), std::move(bridge));
@@ -112,9 +135,10 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
         if (kept(e.from) && kept(e.to)) {
           GraphEdge copy = e;
           const double w = std::min(out.trust.at(e.from), out.trust.at(e.to));
-          if (w < 1.0) {
+          if (scale && w < 1.0) {
             scale_information(copy, w);
             ++out.scaled_edges;
+            out.zero_weight_edges += w == 0.0 ? 1 : 0;
           }
           g.order.emplace_back('e', g.edges.size());
           g.edges.push_back(std::move(copy));

@@ -2,6 +2,7 @@
 #include <ceres/product_manifold.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <gaittrust/error.hpp>
@@ -237,6 +238,40 @@ void check_connected(const PoseGraph& g, const GraphOptimizerOptions& o,
   }
 }
 
+bool has_information(const GraphEdge& e) {
+  return std::any_of(e.information.begin(), e.information.end(), [](double v) { return v != 0.0; });
+}
+
+// fix_each_part: the parts that edges with information make, each held at its first vertex (file
+// order) unless it holds a vertex of `gauge` already. Returns the number of parts.
+std::size_t hold_each_part(const PoseGraph& g,
+                           const std::unordered_map<long long, std::size_t>& index,
+                           std::vector<std::size_t>& gauge) {
+  DisjointSets sets(g.vertices.size());
+  for (const auto& e : g.edges) {
+    if (has_information(e)) {
+      sets.join(index.at(e.from), index.at(e.to));
+    }
+  }
+  std::vector<char> held(g.vertices.size(), 0), seen(g.vertices.size(), 0);
+  for (std::size_t i : gauge) {
+    held[sets.root(i)] = 1;
+  }
+  std::size_t parts = 0;
+  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+    const std::size_t r = sets.root(i);
+    if (!seen[r]) {
+      seen[r] = 1;
+      ++parts;
+      if (!held[r]) {
+        held[r] = 1;
+        gauge.push_back(i);
+      }
+    }
+  }
+  return parts;
+}
+
 }  // namespace
 
 const char* robust_kernel_name(RobustKernel kernel) {
@@ -331,8 +366,13 @@ GraphOptimizationResult optimize_graph(PoseGraph& g, const GraphOptimizerOptions
   for (std::size_t k = 0; k < g.edges.size(); ++k) {
     sqrt_information.push_back(sqrt_information_of(g.edges[k], g.dimension, o, k));
   }
-  const std::vector<std::size_t> gauge = gauge_of(g, o, index);
-  check_connected(g, o, index, gauge);
+  std::vector<std::size_t> gauge = gauge_of(g, o, index);
+  if (o.fix_each_part) {
+    res.parts = hold_each_part(g, index, gauge);
+  } else {
+    check_connected(g, o, index, gauge);
+    res.parts = 1;
+  }
   for (std::size_t i : gauge) {
     res.gauge.push_back(g.vertices[i].id);
   }

@@ -116,7 +116,7 @@ Replay compare_runs(const Trajectory& unfiltered, const Trajectory& filtered,
 Replay run_replay(const ReplaySource& src,
                   const std::function<std::optional<double>(double)>& phase_at,
                   const TrustTable& trust, const Trajectory* gt, double max_dt_s,
-                  const Replay* previous) {
+                  const Replay* previous, TrustWeighting weighting) {
   if (src.trajectory.has_value() == src.graph.has_value()) {
     throw std::invalid_argument("run_replay: expected a trajectory or a graph");
   }
@@ -132,7 +132,9 @@ Replay run_replay(const ReplaySource& src,
     if (!previous) {
       r.unfiltered = side_of(g, src.stamps);
     }
-    GatedGraph gated = gate_graph(g, src.stamps, phase_at, trust);
+    GatedGraph gated = gate_graph(g, src.stamps, phase_at, trust, weighting);
+    r.weighting = weighting;
+    r.zero_weight_edges = gated.zero_weight_edges;
     r.filtered = side_of(gated.graph, src.stamps);
     r.filtered_graph = std::move(gated.graph);
     r.dropped = gated.dropped_vertices;
@@ -178,6 +180,36 @@ Replay run_replay(const ReplaySource& src,
   }
   measure(r.filtered, gt, max_dt_s);
   return r;
+}
+
+OptimizedReplaySide optimize_replay_side(PoseGraph graph, const io::VertexStamps& stamps,
+                                         const Trajectory* gt, GraphOptimizerOptions options,
+                                         double max_dt_s) {
+  OptimizedReplaySide out;
+  options.fix_each_part = true;
+  out.result = optimize_graph(graph, options);
+  out.side = side_of(graph, stamps);
+  measure(out.side, gt, max_dt_s);
+  out.graph = std::move(graph);
+  return out;
+}
+
+void optimize_replay(Replay& r, const ReplaySource& src, const Trajectory* gt,
+                     const GraphOptimizerOptions& options, double max_dt_s,
+                     const Replay* previous) {
+  if (!r.graph_input || !src.graph) {
+    return;
+  }
+  if (previous && previous->unfiltered_optimized) {
+    r.unfiltered_optimized = previous->unfiltered_optimized;
+  } else {
+    r.unfiltered_optimized = optimize_replay_side(*src.graph, src.stamps, gt, options, max_dt_s);
+  }
+  // The gated graph's lines are not the file's: its edges are named by index and ids.
+  GraphOptimizerOptions gated = options;
+  gated.source = options.source + " (gated)";
+  gated.lines = nullptr;
+  r.filtered_optimized = optimize_replay_side(r.filtered_graph, src.stamps, gt, gated, max_dt_s);
 }
 
 }  // namespace gaittrust

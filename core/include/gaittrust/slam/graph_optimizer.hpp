@@ -29,6 +29,11 @@ struct GraphOptimizerOptions {
   double robust_width = 1.0;
   // The gauge when the graph has no FIX vertices; else the first vertex (file order) is held.
   std::vector<long long> fix;
+  // A graph in several parts (a replay's gated graph with gaps it could not bridge, or edges whose
+  // trust weight is 0): instead of the error for vertices not tied to the gauge, the first vertex
+  // (file order) of every part without a held vertex is held too. Parts are joined only by edges
+  // with some non-zero information (a zero-weight edge constrains nothing).
+  bool fix_each_part = false;
   int threads = 0;  // 0: every core
   // For error messages: the graph's file and, when it was read from one, where its edges and FIX
   // ids are (io::g2o_line_numbers); without lines the edge is named by its index and ids.
@@ -50,6 +55,7 @@ struct GraphOptimizationResult {
   RobustKernel robust = RobustKernel::none;
   double robust_width = 0.0;
   std::vector<long long> gauge;          // the vertices held fixed
+  std::size_t parts = 0;                 // fix_each_part: parts, each with its own gauge; else 1
   std::size_t initialised_vertices = 0;  // added by composing sequential edges (no VERTEX lines)
   // Where the solver's time went (seconds), and its own summary, for performance work.
   double linear_solver_s = 0.0, residual_s = 0.0, jacobian_s = 0.0, solver_total_s = 0.0;
