@@ -1,6 +1,7 @@
 #include "gui/replay_model.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/render/colormap.hpp>
+#include <mutex>
 
 namespace gaittrust::gui {
 
@@ -43,6 +45,76 @@ ReplayModel::RunMap run_map(io::ColoredPoints points, std::optional<double> rms_
 const ImU32 kUnknown = IM_COL32(110, 110, 110, 255);
 
 }  // namespace
+
+// One background run: copies of its inputs, its progress and results behind a mutex.
+struct ReplayModel::OptimizationJob {
+  std::optional<PoseGraph> unfiltered;  // empty: the previous gating's result is reused
+  std::optional<OptimizedReplaySide> reused_unfiltered;
+  PoseGraph filtered;
+  io::VertexStamps stamps;
+  std::optional<Trajectory> groundtruth;
+  std::string source;
+
+  mutable std::mutex mutex;
+  ReplayOptimizationProgress progress;
+  std::optional<OptimizedReplaySide> unfiltered_result, filtered_result;
+  bool stopped = false;  // a newer gating stopped it: its results are not taken in
+  std::atomic<bool> done{false};
+
+  void run(const std::stop_token& stop) {
+    auto side = [&](const char* name, PoseGraph graph,
+                    const std::string& source_name) -> std::optional<OptimizedReplaySide> {
+      GraphOptimizerOptions o;
+      o.source = source_name;
+      o.on_iteration = [&, name](const GraphOptimizerProgress& p) {
+        const std::lock_guard lock(mutex);
+        progress.side = name;
+        progress.iteration = p.iteration;
+        progress.objective = p.objective;
+        return !stop.stop_requested();
+      };
+      {
+        const std::lock_guard lock(mutex);
+        progress.side = name;
+        progress.iteration = 0;
+      }
+      OptimizedReplaySide r =
+          optimize_replay_side(std::move(graph), stamps, groundtruth ? &*groundtruth : nullptr, o);
+      if (r.result.stopped) {
+        return std::nullopt;
+      }
+      return r;
+    };
+    std::optional<OptimizedReplaySide> u = std::move(reused_unfiltered), f;
+    try {
+      if (unfiltered && !stop.stop_requested()) {
+        u = side("unfiltered", std::move(*unfiltered), source);
+      }
+      if (u && !stop.stop_requested()) {
+        f = side("filtered", std::move(filtered), source + " (gated)");
+      }
+    } catch (const std::exception& e) {
+      const std::lock_guard lock(mutex);
+      progress.error = e.what();
+    }
+    const std::lock_guard lock(mutex);
+    stopped = stop.stop_requested() || !u || !f;
+    unfiltered_result = std::move(u);
+    filtered_result = std::move(f);
+    progress.running = false;
+    done = true;
+  }
+};
+
+ReplayModel::ReplayModel() = default;
+
+ReplayModel::~ReplayModel() {
+  // Ask every run to stop first, then wait: each ends within one solver step.
+  thread_.request_stop();
+  for (auto& [job, t] : retiring_) {
+    t.request_stop();
+  }
+}
 
 std::size_t visible_until(const Trajectory& t, double time_s) {
   return static_cast<std::size_t>(
@@ -120,22 +192,37 @@ void ReplayModel::gate(const TrustTable& workbench_table, double omega) {
   }
   source_changed_ = false;
   gated_rate_ = omega;
+  gated_table_ = table;
+  gt_edges_.clear();
+  if (gt) {
+    for (std::size_t i = 0; i + 1 < gt->poses.size(); ++i) {
+      gt_edges_.emplace_back(i, i + 1);
+    }
+  }
+  start_optimization(reuse);
+  reshow(!reuse);
+}
+
+const ReplaySide& ReplayModel::drawn_unfiltered() const {
+  return showing_optimized() ? replay_->unfiltered_optimized->side : replay_->unfiltered;
+}
+
+const ReplaySide& ReplayModel::drawn_filtered() const {
+  return showing_optimized() ? replay_->filtered_optimized->side : replay_->filtered;
+}
+
+void ReplayModel::reshow(bool unfiltered_too) {
+  const Trajectory* gt = inputs_.groundtruth ? &*inputs_.groundtruth : nullptr;
   // A simulation's runs are already in the world frame (each starts at its true pose): drawn as
   // they are, with their maps; other inputs are moved onto the ground truth by their ATE alignment.
   if (simulation_) {
     shown_unfiltered_ = replay_->unfiltered.poses;
     shown_filtered_ = replay_->filtered.poses;
   } else {
-    if (!reuse) {
-      shown_unfiltered_ = aligned(replay_->unfiltered);
+    if (unfiltered_too) {
+      shown_unfiltered_ = aligned(drawn_unfiltered());
     }
-    shown_filtered_ = aligned(replay_->filtered);
-  }
-  gt_edges_.clear();
-  if (gt) {
-    for (std::size_t i = 0; i + 1 < gt->poses.size(); ++i) {
-      gt_edges_.emplace_back(i, i + 1);
-    }
+    shown_filtered_ = aligned(drawn_filtered());
   }
   Trajectory map_extent;  // a simulation's view fits its maps too
   for (const RunMap* m : {&map_unfiltered_, &map_filtered_}) {
@@ -162,6 +249,125 @@ void ReplayModel::gate(const TrustTable& workbench_table, double omega) {
   recolor();
 }
 
+bool ReplayModel::optimizable() const {
+  return replay_ && replay_->graph_input && !simulation_ && inputs_.source.graph;
+}
+
+void ReplayModel::stop_optimization() {
+  if (job_) {
+    thread_.request_stop();
+    if (!job_->done) {
+      ++superseded_;
+    }
+    retiring_.emplace_back(std::move(job_), std::move(thread_));
+    job_.reset();
+  }
+}
+
+void ReplayModel::start_optimization(bool same_source) {
+  // The unfiltered side does not depend on the trust: a finished result is kept across re-gates.
+  std::optional<OptimizedReplaySide> previous_unfiltered;
+  if (job_ && job_->done) {
+    const std::lock_guard lock(job_->mutex);
+    previous_unfiltered = job_->unfiltered_result;
+  }
+  stop_optimization();
+  if (!optimizable()) {
+    return;
+  }
+  if (!same_source) {
+    previous_unfiltered.reset();
+  }
+  auto job = std::make_shared<OptimizationJob>();
+  if (previous_unfiltered) {
+    job->reused_unfiltered = std::move(previous_unfiltered);
+  } else {
+    job->unfiltered = *inputs_.source.graph;
+  }
+  job->filtered = replay_->filtered_graph;
+  job->stamps = inputs_.source.stamps;
+  job->groundtruth = inputs_.groundtruth;
+  job->source = files_.input;
+  job->progress.running = true;
+  job_ = job;
+  thread_ = std::jthread([job](std::stop_token stop) { job->run(stop); });
+  ++started_;
+}
+
+bool ReplayModel::poll() {
+  // Superseded runs that have finished their last step are joined (at once) and forgotten.
+  std::erase_if(retiring_, [](const auto& r) { return r.first->done.load(); });
+  if (!job_ || !job_->done || !replay_ || replay_->filtered_optimized) {
+    return false;
+  }
+  {
+    const std::lock_guard lock(job_->mutex);
+    if (job_->stopped) {
+      return false;
+    }
+    replay_->unfiltered_optimized = job_->unfiltered_result;
+    replay_->filtered_optimized = job_->filtered_result;
+  }
+  if (show_optimized_) {
+    reshow(true);
+  }
+  return true;
+}
+
+bool ReplayModel::optimized() const {
+  return replay_ && replay_->unfiltered_optimized && replay_->filtered_optimized;
+}
+
+bool ReplayModel::showing_optimized() const {
+  return show_optimized_ && optimized();
+}
+
+ReplayOptimizationProgress ReplayModel::optimization_progress() const {
+  if (!job_) {
+    return {};
+  }
+  const std::lock_guard lock(job_->mutex);
+  return job_->progress;
+}
+
+std::size_t ReplayModel::optimizations_superseded() const {
+  return superseded_;
+}
+
+void ReplayModel::wait_for_optimization() {
+  if (thread_.joinable()) {
+    thread_.join();
+  }
+  for (auto& [job, t] : retiring_) {
+    if (t.joinable()) {
+      t.join();
+    }
+  }
+  poll();
+}
+
+void ReplayModel::set_show_optimized(bool on) {
+  if (on == show_optimized_) {
+    return;
+  }
+  const bool was = showing_optimized();
+  show_optimized_ = on;
+  if (replay_ && was != showing_optimized()) {
+    reshow(true);
+  }
+}
+
+void ReplayModel::export_optimized(const std::string& path, bool filtered) const {
+  if (!optimized()) {
+    throw InputError("replay", "",
+                     optimizable() ? "expected the optimisation to finish before the export"
+                                   : "expected a g2o graph (only a graph is optimised)");
+  }
+  const OptimizedReplaySide& s =
+      filtered ? *replay_->filtered_optimized : *replay_->unfiltered_optimized;
+  io::write_file_atomically(path, io::format_g2o(s.graph));
+}
+
 void ReplayModel::recolor() {
   if (!replay_) {
     return;
@@ -169,7 +375,8 @@ void ReplayModel::recolor() {
   const Replay& r = *replay_;
   const std::size_t n = r.unfiltered.poses.poses.size();
   double max_error = 0.0;
-  for (const ReplaySide* s : {&r.unfiltered, &r.filtered}) {
+  const ReplaySide &du = drawn_unfiltered(), &df = drawn_filtered();
+  for (const ReplaySide* s : {&du, &df}) {
     if (!s->ate) {
       continue;
     }
@@ -195,11 +402,11 @@ void ReplayModel::recolor() {
   };
   colors_unfiltered_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], r.unfiltered, i);
+    colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], du, i);
   }
   colors_filtered_.resize(r.filtered_phase.size());
   for (std::size_t i = 0; i < r.filtered_phase.size(); ++i) {
-    colors_filtered_[i] = color_of(r.filtered_phase[i], r.filtered_trust[i], r.filtered, i);
+    colors_filtered_[i] = color_of(r.filtered_phase[i], r.filtered_trust[i], df, i);
   }
 }
 
@@ -208,8 +415,12 @@ void ReplayModel::update(const TrustTable& workbench_table, long long revision, 
   if (!replay_) {
     return;
   }
+  poll();
   // A simulation's runs do not depend on the rule (only their colours do).
-  const bool table_moved = !inputs_.trust && revision != gated_revision_;
+  // Just loaded (no revision known yet) with the table it is showing: nothing to gate again, and
+  // the optimisation the load started goes on.
+  const bool loaded_with_it = gated_revision_ == -1 && gated_table_ == workbench_table;
+  const bool table_moved = !inputs_.trust && revision != gated_revision_ && !loaded_with_it;
   const bool rate_moved = !inputs_.phase_log && omega != gated_rate_;
   const bool recolor_only = coloring != coloring_;
   coloring_ = coloring;
@@ -281,6 +492,26 @@ ReplayStatistics ReplayModel::statistics() const {
   };
   row("RPE rmse [pairs]", rpe(u, false), rpe(f, false));
   row("RPE rot rmse", rpe(u, true), rpe(f, true));
+  if (optimized()) {
+    // Each side's optimisation: g2o's chi2 before and after, the solver's steps, its wall time.
+    const OptimizedReplaySide &uo = *r.unfiltered_optimized, &fo = *r.filtered_optimized;
+    auto chi2 = [&](const OptimizedReplaySide& o) {
+      return o.result.vertices == 0
+                 ? std::string("-")
+                 : num(o.result.chi2_initial, "%.4g") + " > " + num(o.result.chi2_final, "%.4g");
+    };
+    auto steps = [&](const OptimizedReplaySide& o) {  // no vertices: nothing was optimised
+      return o.result.vertices == 0 ? std::string("-")
+                                    : std::to_string(o.result.iterations) +
+                                          (o.result.converged ? "" : " (not converged)");
+    };
+    row("chi2 start > end", chi2(uo), chi2(fo));
+    row("iterations", steps(uo), steps(fo));
+    row("optimise time", num(uo.result.time_s, "%.3f s"), num(fo.result.time_s, "%.3f s"));
+    row("parts", std::to_string(uo.result.parts), std::to_string(fo.result.parts));
+    row("opt. ATE rmse", ate(uo.side, &AteResult::rmse_m), ate(fo.side, &AteResult::rmse_m));
+    row("opt. RPE rmse", rpe(uo.side, false), rpe(fo.side, false));
+  }
   if (simulation_) {
     auto map = [&](const RunMap& m) {
       return m.rms_m ? num(*m.rms_m, "%.4f m") + " [" + std::to_string(m.points.size()) + "]"
@@ -296,6 +527,15 @@ ReplayStatistics ReplayModel::statistics() const {
                        std::to_string(r.scaled_edges) + " scaled");
     if (r.unbridged_gaps) {
       st.notes.push_back(std::to_string(r.unbridged_gaps) + " gaps could not be bridged");
+    }
+  }
+  if (optimizable() && !optimized()) {
+    const ReplayOptimizationProgress p = optimization_progress();
+    if (!p.error.empty()) {
+      st.notes.push_back("not optimised: " + p.error);
+    } else if (p.running) {
+      st.notes.push_back("optimising " + p.side + ": step " + std::to_string(p.iteration) +
+                         ", chi2 " + num(p.objective, "%.4g"));
     }
   }
   return st;

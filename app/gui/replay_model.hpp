@@ -3,14 +3,18 @@
 // simulate` folder, read by core's replay loader with the command line's rules), the replay gated
 // by the workbench's live trust table (or a trust file), what the view draws (each side aligned
 // onto the ground truth, colours by phase, trust or error, the maps of a simulation), the
-// statistics it lists, and the export of the filtered result. No ImGui calls: the view
+// statistics it lists, and the export of the filtered result. A graph's two sides are optimised
+// in the background on every load and re-gate (a newer gating stops and supersedes an older
+// run); the view shows them before or after optimisation. No ImGui calls: the view
 // (replay_panel.hpp) draws it, and the tests drive it headless.
 #include <gaittrust/render/pose_graph_view.hpp>
 #include <gaittrust/slam/replay.hpp>
 #include <gaittrust/slam/replay_inputs.hpp>
 #include <gaittrust/trust.hpp>
+#include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace gaittrust::gui {
@@ -38,11 +42,26 @@ struct ReplayStatistics {
   std::vector<std::string> notes;
 };
 
+// Where the background optimisation is: running (which side, the solver's step and chi2), or
+// the error that stopped it (the optimiser refused a graph).
+struct ReplayOptimizationProgress {
+  bool running = false;
+  std::string side;  // "unfiltered" or "filtered" while running
+  int iteration = 0;
+  double objective = 0.0;
+  std::string error;
+};
+
 // Poses of `t` (in time order) up to and including time_s.
 std::size_t visible_until(const Trajectory& t, double time_s);
 
 class ReplayModel {
  public:
+  ReplayModel();
+  ~ReplayModel();  // stops the optimisations still running and waits for them
+  ReplayModel(const ReplayModel&) = delete;
+  ReplayModel& operator=(const ReplayModel&) = delete;
+
   // Reads the files (InputError naming the file; a failure leaves the loaded replay as it was)
   // and gates them. Returns the readers' warnings, for the caller to show.
   std::vector<std::string> load(const ReplayFiles& files, ReplayColoring coloring,
@@ -53,6 +72,25 @@ class ReplayModel {
               ReplayColoring coloring);
   // Writes the filtered trajectory (TUM) or graph (g2o) atomically.
   void export_filtered(const std::string& path) const;
+
+  // Optimisation (a graph only; a trajectory or a simulation has no graph to optimise). poll()
+  // takes a finished run's result in (update() calls it); returns true when one came in.
+  bool poll();
+  bool optimizable() const;  // a graph is loaded
+  bool optimized() const;    // both sides' results are in for the current gating
+  ReplayOptimizationProgress optimization_progress() const;
+  // Blocks until the current run ends, then polls (tests and scripted runs).
+  void wait_for_optimization();
+  // Draw (and colour by error) the optimised vertices when they are in, else the vertices as
+  // read and gated.
+  void set_show_optimized(bool on);
+  bool show_optimized() const { return show_optimized_; }
+  bool showing_optimized() const;  // show_optimized() and optimized()
+  // Writes one side's optimised graph (g2o) atomically; InputError before the result is in.
+  void export_optimized(const std::string& path, bool filtered) const;
+  // Runs started, and runs that a newer gating stopped before they finished (for tests).
+  std::size_t optimizations_started() const { return started_; }
+  std::size_t optimizations_superseded() const;
 
   bool loaded() const { return replay_.has_value(); }
   const Replay& replay() const { return *replay_; }
@@ -87,8 +125,14 @@ class ReplayModel {
   ReplayStatistics statistics() const;
 
  private:
+  struct OptimizationJob;
   void gate(const TrustTable& workbench_table, double temporal_freq_rad_s);
+  void reshow(bool unfiltered_too);
   void recolor();
+  void start_optimization(bool same_source);
+  void stop_optimization();
+  const ReplaySide& drawn_unfiltered() const;
+  const ReplaySide& drawn_filtered() const;
 
   ReplayFiles files_;
   ReplayInputs inputs_;  // a simulation's phase log and ground truth too
@@ -105,7 +149,15 @@ class ReplayModel {
   double axis_length_m_ = 0.05;
   long long gated_revision_ = -1;
   double gated_rate_ = 0.0;
+  std::optional<TrustTable> gated_table_;  // the table of the last gating
   ReplayColoring coloring_ = ReplayColoring::phase;
+  // The current run and the superseded ones still finishing their step (reaped by poll()). The
+  // job owns copies of its inputs, so a run never reads what the model replaces.
+  std::shared_ptr<OptimizationJob> job_;
+  std::jthread thread_;
+  std::vector<std::pair<std::shared_ptr<OptimizationJob>, std::jthread>> retiring_;
+  std::size_t started_ = 0, superseded_ = 0;
+  bool show_optimized_ = true;  // the result, once it is in
 };
 
 }  // namespace gaittrust::gui

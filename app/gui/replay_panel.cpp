@@ -104,6 +104,23 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::SameLine();
   ImGui::RadioButton("error", &color_i, 2);
   coloring = static_cast<ReplayColoring>(color_i);
+  if (model_.optimizable()) {
+    // Before or after optimisation, both runs at once; the optimised view waits for the result.
+    bool on = model_.show_optimized();
+    if (ImGui::Checkbox("optimised", &on)) {
+      model_.set_show_optimized(on);
+    }
+    ImGui::SameLine();
+    const ReplayOptimizationProgress p = model_.optimization_progress();
+    if (model_.optimized()) {
+      ImGui::TextDisabled("(both sides optimised)");
+    } else if (p.running) {
+      ImGui::TextDisabled("(optimising %s: step %d, chi2 %.4g)", p.side.c_str(), p.iteration,
+                          p.objective);
+    } else if (!p.error.empty()) {
+      ImGui::TextDisabled("(not optimised: see the notes)");
+    }
+  }
   ImGui::Checkbox("pose axes", &axes);
   ImGui::SameLine();
   ImGui::Checkbox("ground truth", &show_groundtruth);
@@ -157,6 +174,25 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
       status = "replay: wrote " + export_path;
     } catch (const std::exception& e) {
       status = e.what();
+    }
+  }
+  if (model_.optimizable()) {
+    ImGui::SetNextItemWidth(-150);
+    ImGui::InputText("##export_optimized", &optimized_export_path);
+    for (const bool filtered : {true, false}) {
+      ImGui::SameLine();
+      ImGui::BeginDisabled(!model_.optimized());
+      if (ImGui::Button(filtered ? "Opt. filtered" : "Opt. unfiltered")) {
+        try {
+          export_optimized(optimized_export_path, filtered);
+          status = "replay: wrote the optimised " +
+                   std::string(filtered ? "filtered" : "unfiltered") + " graph to " +
+                   optimized_export_path;
+        } catch (const std::exception& e) {
+          status = e.what();
+        }
+      }
+      ImGui::EndDisabled();
     }
   }
 }
@@ -233,7 +269,8 @@ void ReplayPanel::views(ImVec2 size) {
   const float label_h = ImGui::GetTextLineHeightWithSpacing();
   if (layout == ReplayLayout::overlay) {
     unfiltered.alpha = 0.3f;
-    ImGui::Text("unfiltered (faded) and filtered (bright)%s",
+    ImGui::Text("unfiltered (faded) and filtered (bright)%s%s",
+                model_.showing_optimized() ? ", optimised" : "",
                 model_.is_simulation() ? ", world frame, ground truth white, filtered map"
                 : truth                ? ", aligned onto the ground truth (white)"
                                        : "");
@@ -252,7 +289,8 @@ void ReplayPanel::views(ImVec2 size) {
       unfiltered.highlight = unfiltered.visible - 1;
     }
     ImGui::BeginGroup();
-    ImGui::Text("unfiltered: %zu poses", shown_unfiltered.poses.size());
+    ImGui::Text("unfiltered: %zu poses%s", shown_unfiltered.poses.size(),
+                model_.showing_optimized() ? ", optimised" : "");
     std::vector<render::PoseGraphLayer> left;
     if (gt.poses) {
       left.push_back(gt);
@@ -264,7 +302,8 @@ void ReplayPanel::views(ImVec2 size) {
     ImGui::EndGroup();
     ImGui::SameLine();
     ImGui::BeginGroup();
-    ImGui::Text("filtered: %zu poses", shown_filtered.poses.size());
+    ImGui::Text("filtered: %zu poses%s", shown_filtered.poses.size(),
+                model_.showing_optimized() ? ", optimised" : "");
     std::vector<render::PoseGraphLayer> right;
     if (gt.poses) {
       right.push_back(gt);

@@ -30,6 +30,7 @@ class ReplayPanel {
   double timeline = 1.0;                               // fraction of the time span shown
   render::OrbitCamera camera{-90.0, 90.0, 1.0, 0, 0};  // from the top
   std::string export_path;
+  std::string optimized_export_path = "optimized.g2o";
   render::PoseGraphViewStats last_draw;
 
   // Reads `files` (throws InputError naming the file; the loaded replay stays) and gates them;
@@ -42,6 +43,12 @@ class ReplayPanel {
   const ReplayModel& model() const { return model_; }
   // Writes the filtered trajectory (TUM) or graph (g2o) atomically.
   void export_filtered(const std::string& path) const { model_.export_filtered(path); }
+  // A graph's optimisation (in the background; the model's): shown or not, waited for, exported.
+  void set_show_optimized(bool on) { model_.set_show_optimized(on); }
+  void wait_for_optimization() { model_.wait_for_optimization(); }
+  void export_optimized(const std::string& path, bool filtered) const {
+    model_.export_optimized(path, filtered);
+  }
 
   // The panel's contents (the caller has begun a window). Messages go to `status`.
   void draw(const TrustTable& workbench_table, long long revision, double temporal_freq_rad_s,

@@ -50,6 +50,8 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
   app.add_option("--replay-color", opt.replay_color, "phase (default), trust or error");
   app.add_option("--replay-view", opt.replay_view, "top (default), front or 3d");
   app.add_flag("--replay-no-axes", opt.replay_no_axes, "Draw the poses without their axes");
+  app.add_flag("--replay-unoptimized", opt.replay_unoptimized,
+               "Draw a graph's vertices before optimisation (default: after, once optimised)");
   app.add_option("--replay-timeline", opt.replay_timeline,
                  "Fraction of the time span shown (0..1)");
 }
@@ -133,11 +135,16 @@ void ScriptedRun::open_replay() {
   }
   r.timeline = opt_.replay_timeline;
   r.axes = !opt_.replay_no_axes;
+  r.set_show_optimized(!opt_.replay_unoptimized);
   wb_.recompute();
   r.load(wb_.table, wb_.doc.gait().temporal_freq_rad_s);
 }
 
 void ScriptedRun::before_frame(double now_s) {
+  if (scripted() && wb_.replay.open && frame_ + 1 == opt_.frames) {
+    // The last frame of a scripted run draws the replay as optimised, not as it was meanwhile.
+    wb_.replay.wait_for_optimization();
+  }
   if (drag_key_.empty()) {
     return;
   }

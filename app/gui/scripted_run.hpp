@@ -23,7 +23,7 @@ struct ScriptOptions {
   std::string replay, replay_stamps, replay_phase_log, replay_groundtruth, replay_trust;
   std::string replay_layout = "overlay", replay_color = "phase", replay_view = "top";
   double replay_t0 = 0.0, replay_timeline = 1.0;
-  bool replay_t0_set = false, replay_no_axes = false;
+  bool replay_t0_set = false, replay_no_axes = false, replay_unoptimized = false;
 
   // Whether the run ends by itself after --frames frames (no session is read or written then).
   bool scripted() const {

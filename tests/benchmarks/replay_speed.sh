@@ -15,7 +15,7 @@ tmp=$(mktemp -d)
 hyperfine -N -w 3 -r 20 \
   "$G ate --estimate $tmp/est_3k.tum --groundtruth $tmp/gt_21k.tum" \
   "$G graph info $tmp/cubicle_like.g2o" \
-  "$G replay --trajectory $tmp/cubicle_like.g2o --stamps $tmp/cubicle_like.stamps --gait $tmp/sw.gait.json --t0 0 --trust $tmp/sw.trust.json --filtered-out $tmp/f.g2o --report $tmp/r.json"
+  "$G replay --trajectory $tmp/cubicle_like.g2o --stamps $tmp/cubicle_like.stamps --gait $tmp/sw.gait.json --t0 0 --trust $tmp/sw.trust.json --filtered-out $tmp/f.g2o --report $tmp/r.json --no-optimize"
 "$G" ate --estimate "$tmp/est_3k.tum" --groundtruth "$tmp/gt_21k.tum"
 cat "$tmp/r.json"
 # The replay panel with 20k poses (overlay of unfiltered and filtered, ground truth, axes), the

@@ -4,6 +4,7 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR set-changes-views   --set (the sliders' path) changes plot and 3D
 #   gui_test.sh BUILD_DIR SOURCE_DIR export-matches-cli  GUI export == `gaittrust trust`, byte for byte
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay              the replay panel on fr1/xyz with a phase log
+#   gui_test.sh BUILD_DIR SOURCE_DIR replay-optimized    a g2o graph optimised in the panel: before/after
 #   gui_test.sh BUILD_DIR SOURCE_DIR render              `gaittrust render` works with no display
 #   gui_test.sh BUILD_DIR SOURCE_DIR outputs-checked-first  a bad output path fails before any file is written
 set -euo pipefail
@@ -98,6 +99,22 @@ case "$what" in
     set -e
     echo "$msg"
     [ "$rc" = 2 ] && grep -q "bad_phase.csv: line 3" <<<"$msg" && [ ! -e "$out/never.png" ]
+    ;;
+  replay-optimized)
+    # intel.g2o, vertex i at (i + 0.5) / 50 s, phase from the sidewind gait's rate (1 cycle/s),
+    # gated by the workbench's rule: optimised in the background, the last frame waits for the
+    # result. Drawn after optimisation (the default) and before (--replay-unoptimized): the views
+    # differ (the optimised one lists chi2, iterations and time in the table).
+    g=$src/assets/gaits/sidewind.gait.json d=$src/tests/data
+    awk 'BEGIN { for (i = 0; i < 1728; ++i) printf "%d %.3f\n", i, (i + 0.5) / 50 }' \
+      > "$out/intel.stamps"
+    replay=(--replay "$d/intel.g2o" --replay-stamps "$out/intel.stamps" --replay-t0 0
+            --replay-layout side-by-side)
+    xvfb "$gui" "$g" "${replay[@]}" --screenshot "$out/replay_optimized.png" --frames 5
+    xvfb "$gui" "$g" "${replay[@]}" --replay-unoptimized --screenshot "$out/replay_unoptimized.png" \
+      --frames 5
+    "$check" size "$out/replay_optimized.png" 1280 800
+    "$check" differ "$out/replay_optimized.png" "$out/replay_unoptimized.png" 730 55 1270 760 0.02
     ;;
   render)
     g=$src/assets/gaits/sidewind.gait.json

@@ -3,10 +3,13 @@
 // statistics rows and a simulation folder read through core's SimulationFolder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <memory>
 
 #include "../support/input_error_message.hpp"
 #include "../support/scratch_files.hpp"
@@ -142,4 +145,113 @@ TEST(ReplayModel, OpensASimulationFolderWithItsMapsAndTheReportsErrors) {
             }).find("report.json: key gait"),
             std::string::npos);
   EXPECT_EQ(m.replay().filtered.poses.poses.size(), 3u);
+}
+
+namespace {
+
+// A shipped graph, vertex id as the time, one gait cycle per 100 vertices, phase 0 half a vertex
+// before vertex 0 (so no vertex sits on an interval's end): vertex i has phase (i + 0.5) / 100.
+ReplayFiles shipped_graph(const char* name) {
+  ReplayFiles f;
+  f.input = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/" + name;
+  f.use_phase_log = false;
+  f.t0_s = -0.5;
+  return f;
+}
+
+constexpr double kCyclePer100_rad_s = 2.0 * 3.141592653589793 / 100.0;
+
+TrustTable intervals_table(double end_full, double end_half) {
+  TrustTable t;
+  t.intervals = {{0.0, end_full, 1.0}, {end_full, end_half, 0.5}};
+  return t;
+}
+
+bool same_positions(const Trajectory& a, const Trajectory& b) {
+  if (a.poses.size() != b.poses.size()) return false;
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    if (a.poses[i].position != b.poses[i].position) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(ReplayModel, OptimisesAGraphInTheBackgroundAndTheToggleSwitchesTheDrawnPoses) {
+  ReplayModel m;
+  m.load(shipped_graph("intel.g2o"), ReplayColoring::phase, intervals_table(0.7, 0.8),
+         kCyclePer100_rad_s);
+  ASSERT_TRUE(m.optimizable());
+  EXPECT_EQ(m.optimizations_started(), 1u);
+  m.wait_for_optimization();
+  ASSERT_TRUE(m.optimized());
+  const Replay& r = m.replay();
+  const auto& fo = r.filtered_optimized->result;
+  EXPECT_TRUE(fo.converged);
+  EXPECT_LT(fo.chi2_final, fo.chi2_initial);
+  EXPECT_EQ(fo.vertices, static_cast<long long>(r.filtered_graph.vertices.size()));
+  EXPECT_LE(r.unfiltered_optimized->result.chi2_final, 45.004696 * (1 + 1e-7));  // data README
+  // Shown by default once in; the toggle switches both sides back to the vertices as gated.
+  EXPECT_TRUE(m.showing_optimized());
+  EXPECT_TRUE(same_positions(m.shown_filtered(), r.filtered_optimized->side.poses));
+  EXPECT_TRUE(same_positions(m.shown_unfiltered(), r.unfiltered_optimized->side.poses));
+  m.set_show_optimized(false);
+  EXPECT_TRUE(same_positions(m.shown_filtered(), r.filtered.poses));
+  EXPECT_TRUE(same_positions(m.shown_unfiltered(), r.unfiltered.poses));
+  EXPECT_FALSE(same_positions(r.filtered.poses, r.filtered_optimized->side.poses));
+  // The statistics list both sides' optimisation.
+  const gui::ReplayStatistics st = m.statistics();
+  std::vector<std::string> names;
+  for (const auto& row : st.rows) names.push_back(row.name);
+  for (const char* want : {"chi2 start > end", "iterations", "optimise time", "parts"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
+  }
+  // Both optimised graphs export as g2o, exactly the optimised graphs.
+  const auto path = (test_support::scratch() / "intel.optimized.g2o").string();
+  for (const bool filtered : {true, false}) {
+    m.export_optimized(path, filtered);
+    const PoseGraph back = io::read_g2o_file(path);
+    const PoseGraph& g = filtered ? r.filtered_optimized->graph : r.unfiltered_optimized->graph;
+    EXPECT_EQ(io::format_g2o(back), io::format_g2o(g));
+  }
+}
+
+TEST(ReplayModel, ANewerGatingStopsAndSupersedesTheRunningOptimisation) {
+  // sphere2500 takes a second or more per side: re-gating at once stops the runs already started
+  // (within one solver step) and only the newest gating's result is taken in.
+  auto m = std::make_unique<ReplayModel>();
+  m->load(shipped_graph("sphere2500.g2o"), ReplayColoring::phase, intervals_table(0.7, 0.8),
+          kCyclePer100_rad_s);
+  m->update(intervals_table(0.6, 0.7), 1, kCyclePer100_rad_s, ReplayColoring::phase);
+  m->update(intervals_table(0.5, 0.9), 2, kCyclePer100_rad_s, ReplayColoring::phase);
+  EXPECT_EQ(m->optimizations_started(), 3u);
+  EXPECT_GE(m->optimizations_superseded(), 1u);
+  m->wait_for_optimization();
+  ASSERT_TRUE(m->optimized());
+  const Replay& r = m->replay();
+  EXPECT_EQ(r.filtered_graph.vertices.size(), 25u * 90u);  // the newest table: [0, 0.9)
+  EXPECT_EQ(r.filtered_optimized->graph.vertices.size(), r.filtered_graph.vertices.size());
+  EXPECT_TRUE(r.filtered_optimized->result.converged);
+  // A re-gate after the result is in reuses the unfiltered optimisation.
+  const double unfiltered_chi2 = r.unfiltered_optimized->result.chi2_final;
+  m->update(intervals_table(0.7, 0.8), 3, kCyclePer100_rad_s, ReplayColoring::phase);
+  EXPECT_FALSE(m->optimized());
+  m->wait_for_optimization();
+  ASSERT_TRUE(m->optimized());
+  EXPECT_EQ(m->replay().unfiltered_optimized->result.chi2_final, unfiltered_chi2);
+  EXPECT_EQ(m->replay().filtered_graph.vertices.size(), 25u * 80u);
+  // Destroyed while a run is going: it is stopped and joined, nothing dangles.
+  m->update(intervals_table(0.4, 0.6), 4, kCyclePer100_rad_s, ReplayColoring::phase);
+  m.reset();
+}
+
+TEST(ReplayModel, ATrajectoryHasNothingToOptimise) {
+  ReplayModel m;
+  m.load(fr1(), ReplayColoring::phase, threshold_table(10.0), 1.0);
+  EXPECT_FALSE(m.optimizable());
+  EXPECT_EQ(m.optimizations_started(), 0u);
+  m.wait_for_optimization();
+  EXPECT_FALSE(m.optimized());
+  EXPECT_NE(input_error_of([&] { m.export_optimized("x.g2o", true); }).find("expected a g2o graph"),
+            std::string::npos);
 }
