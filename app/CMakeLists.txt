@@ -36,6 +36,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/deviation_panel.cpp
   gui/trust_panel.cpp
   gui/timing_panel.cpp
+  gui/timing_model.cpp
   gui/status_bar.cpp
   gui/unsaved_dialog.cpp
   gui/shortcuts.cpp

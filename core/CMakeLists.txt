@@ -30,6 +30,7 @@ add_library(gaittrust_core
   src/sweep.cpp
   src/timing.cpp
   src/timing_table.cpp src/timing_design.cpp src/io/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
+  src/timing_settings.cpp
   src/slam/trajectory.cpp
   src/slam/metrics.cpp
   src/io/trajectory_file.cpp

@@ -5,6 +5,7 @@
 // at one point of each frame (its start, before any panel reads the document), so every panel of
 // a frame draws the same state. The model is MuJoCo simulate's pending actions.
 #include <gaittrust/gait.hpp>
+#include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/trust.hpp>
 #include <string>
@@ -53,6 +54,11 @@ struct ExportTrust {
   std::string path;
   io::TrustFileFormat format = io::TrustFileFormat::json;
 };
+// Writes the Gait timing panel's table exactly as `gaittrust timing` would.
+struct ExportTiming {
+  std::string path;
+  io::TimingFileFormat format = io::TimingFileFormat::json;
+};
 // A trust table file drawn over the plot for comparison.
 struct LoadOverlay {
   std::string path;
@@ -67,10 +73,11 @@ struct AnswerUnsaved {
 
 }  // namespace action
 
-using Action = std::variant<action::SetValue, action::SetGait, action::SetRule,
-                            action::ResetToPreset, action::Undo, action::Redo, action::Open,
-                            action::Save, action::SaveAs, action::ExportTrust, action::LoadOverlay,
-                            action::ClearOverlay, action::Quit, action::AnswerUnsaved>;
+using Action =
+    std::variant<action::SetValue, action::SetGait, action::SetRule, action::ResetToPreset,
+                 action::Undo, action::Redo, action::Open, action::Save, action::SaveAs,
+                 action::ExportTrust, action::LoadOverlay, action::ClearOverlay, action::Quit,
+                 action::AnswerUnsaved, action::ExportTiming>;
 
 // First in, first out. Only the workbench takes from it.
 class ActionQueue {

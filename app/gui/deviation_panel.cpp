@@ -21,7 +21,7 @@ void deviation_panel(PanelContext& c) {
   ImGui::SliderScalar("##speed", ImGuiDataType_Double, &view.play_speed, &slow, &fast,
                       "speed %.2fx");
   ImGui::SameLine();
-  ImGui::Checkbox("slow down where trusted", &view.dwell_playback);
+  ImGui::Checkbox("follow the gait timing", &view.dwell_playback);
   ImGui::SameLine();
   ImGui::Checkbox("angular speed", &view.show_speed);
   render::DeviationPlotInput in;

@@ -16,8 +16,10 @@ const ParameterDef& parameter(const std::string& key, const std::string& source)
     return *def;
   }
   throw InputError(source, "key " + key,
-                   "expected a gait or rule key: one of " + parameter_key_list(gait_parameters()) +
-                       ", " + parameter_key_list(rule_parameters()));
+                   "expected a gait, rule or timing key: one of " +
+                       parameter_key_list(gait_parameters()) + ", " +
+                       parameter_key_list(rule_parameters()) + ", " +
+                       parameter_key_list(timing_parameters()));
 }
 
 TrustRule default_rule() {
@@ -59,6 +61,8 @@ void Document::set_value(const std::string& key, double value, double now_s) {
   if (def.owner == ParameterOwner::rule) {
     def.set(next.rule, value);
     validate(next.rule, "--set " + key);
+  } else if (def.owner == ParameterOwner::timing) {
+    def.set(next.timing, value);
   } else {
     def.set(next.gait, value);
     validate(next.gait, "--set " + key);
@@ -73,7 +77,15 @@ void Document::set_value(const std::string& key, double value, double now_s) {
 
 double Document::value(const std::string& key) const {
   const ParameterDef& def = parameter(key, "document");
-  return def.owner == ParameterOwner::rule ? def.get(current_.rule) : def.get(current_.gait);
+  switch (def.owner) {
+    case ParameterOwner::rule:
+      return def.get(current_.rule);
+    case ParameterOwner::timing:
+      return def.get(current_.timing);
+    case ParameterOwner::gait:
+      break;
+  }
+  return def.get(current_.gait);
 }
 
 void Document::set_gait(const Gait& gait) {
@@ -93,6 +105,16 @@ void Document::set_rule(const TrustRule& rule) {
   }
   push_undo("", 0.0);
   current_.rule = rule;
+  ++revision_;
+}
+
+void Document::set_timing(const TimingSettings& timing) {
+  validate(timing, "timing");
+  if (timing == current_.timing) {
+    return;
+  }
+  push_undo("", 0.0);
+  current_.timing = timing;
   ++revision_;
 }
 

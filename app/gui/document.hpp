@@ -4,6 +4,7 @@
 // headless, and the sliders, the command line's --set and the undo keys all go through it.
 #include <deque>
 #include <gaittrust/gait.hpp>
+#include <gaittrust/timing_settings.hpp>
 #include <gaittrust/trust.hpp>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@ namespace gaittrust::gui {
 struct Snapshot {
   Gait gait;
   TrustRule rule;
+  TimingSettings timing;  // the Gait timing panel's: undone with the rest, not in the gait file
   bool operator==(const Snapshot&) const = default;
 };
 
@@ -22,10 +24,11 @@ class Document {
 
   const Gait& gait() const { return current_.gait; }
   const TrustRule& rule() const { return current_.rule; }
+  const TimingSettings& timing() const { return current_.timing; }
   // Grows on every change: views recompute when it moves.
   long long revision() const { return revision_; }
 
-  // Sets a value by key path: a key of gait_parameters() or rule_parameters()
+  // Sets a value by key path: a key of gait_parameters(), rule_parameters() or timing_parameters()
   // (gaittrust/parameter_registry.hpp), checked against the registry's valid range.
   // Edits of the same key less than kMergeSeconds apart are one undo step (a slider drag).
   // Throws InputError (and changes nothing) when the result would be invalid.
@@ -34,6 +37,7 @@ class Document {
   // Replaces the whole gait or rule as one undo step (preset choice, reset).
   void set_gait(const Gait& gait);
   void set_rule(const TrustRule& rule);
+  void set_timing(const TimingSettings& timing);
   void set_name(const std::string& name);
 
   bool can_undo() const { return !undo_.empty(); }

@@ -12,7 +12,6 @@ inline constexpr float kStatusBarHeight = 28.0f;
 struct PanelContext {
   const Workbench& wb;
   ViewState& view;
-  TimingInputs& timing;
   FieldState& fields;
   bool& replay_open;
   DrawnFrame& drawn;
@@ -30,7 +29,8 @@ void snake_view_panel(PanelContext& c);
 void deviation_panel(PanelContext& c);
 // The trust rule, its intervals, export and overlay (gui/trust_panel.cpp).
 void trust_panel(PanelContext& c);
-// Dwell timing: cycle time and trusted frames with and without dwell (gui/timing_panel.cpp).
+// Gait timing: the designed warp (or a dwell factor), its cost, plots against time and export
+// (gui/timing_panel.cpp).
 void timing_panel(PanelContext& c);
 // The bottom line: curve cost, frame time, unsaved state, last message (gui/status_bar.cpp).
 void status_bar(PanelContext& c);

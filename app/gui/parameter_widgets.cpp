@@ -9,7 +9,7 @@ namespace gaittrust::gui {
 void parameter_slider(PanelContext& c, const ParameterDef& def) {
   const Document& doc = c.wb.doc;
   const std::string key(def.key), label(def.label), format(def.slider_format);
-  double v = def.owner == ParameterOwner::rule ? def.get(doc.rule()) : def.get(doc.gait());
+  double v = doc.value(key);
   ImGui::SetNextItemWidth(-150);
   bool changed = false;
   if (def.is_integer) {

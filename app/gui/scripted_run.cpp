@@ -31,9 +31,13 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
                  "Render --frames frames, write the window as PNG, exit");
   app.add_option("--frames", opt.frames, "Frames to render before the screenshot (default 3)");
   app.add_option("--set", opt.set,
-                 "KEY=VALUE: set a gait or rule value as a slider would; repeatable");
+                 "KEY=VALUE: set a gait, rule or timing value as a slider would; repeatable");
   app.add_option("--export-trust", opt.export_trust,
                  "After --frames frames, export the trust table (format by extension)");
+  app.add_option("--export-timing", opt.export_timing,
+                 "After --frames frames, export the Gait timing panel's table (format by "
+                 "extension: .json, .csv, .hpp)");
+  app.add_flag("--show-timing", opt.show_timing, "Start with the Gait timing tab in front");
   app.add_option("--frame-stats", opt.frame_stats,
                  "After --frames frames, write frame-time statistics (JSON)");
   app.add_option("--drag", opt.drag,
@@ -59,7 +63,8 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
 ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), wb_(wb) {
   // Every output path is checked before any frame runs, so a bad one (a missing folder, a
   // folder) ends the run before another output has replaced its file.
-  for (const std::string* out : {&opt.screenshot, &opt.export_trust, &opt.frame_stats}) {
+  for (const std::string* out :
+       {&opt.screenshot, &opt.export_trust, &opt.frame_stats, &opt.export_timing}) {
     if (!out->empty()) {
       io::check_output_path(*out);
     }
@@ -96,6 +101,7 @@ ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), w
   if (!opt.replay.empty()) {
     open_replay();
   }
+  wb.view.show_timing_tab = opt.show_timing;
 }
 
 void ScriptedRun::open_replay() {
@@ -170,6 +176,11 @@ bool ScriptedRun::after_frame(double frame_ms, double cpu_ms,
   if (!opt_.export_trust.empty()) {
     wb_.actions.push(
         action::ExportTrust{opt_.export_trust, io::trust_file_format_for_path(opt_.export_trust)});
+    wb_.apply_actions(Workbench::OnError::rethrow);
+  }
+  if (!opt_.export_timing.empty()) {
+    wb_.actions.push(action::ExportTiming{opt_.export_timing,
+                                          io::timing_file_format_for_path(opt_.export_timing)});
     wb_.apply_actions(Workbench::OnError::rethrow);
   }
   return true;

@@ -17,6 +17,8 @@ namespace gaittrust::gui {
 
 struct ScriptOptions {
   std::string screenshot, export_trust, frame_stats, drag;
+  std::string export_timing;  // the Gait timing panel's table (format by extension)
+  bool show_timing = false;   // the Gait timing tab in front
   long long frames = 3;
   std::vector<std::string> set;
   // The replay panel, opened at start.
@@ -27,7 +29,8 @@ struct ScriptOptions {
 
   // Whether the run ends by itself after --frames frames (no session is read or written then).
   bool scripted() const {
-    return !screenshot.empty() || !export_trust.empty() || !frame_stats.empty();
+    return !screenshot.empty() || !export_trust.empty() || !frame_stats.empty() ||
+           !export_timing.empty();
   }
 };
 

@@ -58,7 +58,7 @@ io::Session session_of(const Workbench& wb, const std::string& session_dir) {
             v.ghosts,
             v.dwell_playback,
             {v.camera.yaw_deg, v.camera.pitch_deg, v.camera.zoom, v.camera.pan_x, v.camera.pan_y}};
-  s.timing = {wb.timing.dwell_factor, wb.timing.camera_rate_hz};
+  s.timing = wb.doc.timing();
   s.export_path = wb.fields.export_path;
   s.recent_files = wb.doc.recent_files();
   const ReplayFiles& f = wb.replay.files;
@@ -91,6 +91,7 @@ void apply_session(const io::Session& s, const std::string& session_path, Workbe
   wb.doc.set_recent_files(s.recent_files);
   wb.doc.set_gait(s.gait);
   wb.doc.set_rule(s.rule);
+  wb.doc.set_timing(s.timing);
   const io::SessionView& v = s.view;
   wb.view.phase = wrap_phase(v.phase);
   wb.view.play_speed = v.play_speed;
@@ -99,7 +100,6 @@ void apply_session(const io::Session& s, const std::string& session_path, Workbe
   wb.view.dwell_playback = v.dwell_playback;
   wb.view.camera = {v.camera.yaw_deg, v.camera.pitch_deg, v.camera.zoom, v.camera.pan_x,
                     v.camera.pan_y};
-  wb.timing = {s.timing.dwell_factor, s.timing.camera_rate_hz};
   wb.fields.export_path = s.export_path;
 
   const io::SessionReplay& r = s.replay;

@@ -1,29 +1,214 @@
+// The Gait timing panel: the timing designer's settings (or the dwell factor), what the timing
+// costs against the uniform gait, the warped phase and the head's speed and blur against time
+// with the limit line (draggable), and the timing table's export. Every setting is a document
+// value edited through the action queue (undoable, in the session, --set timing.KEY=V).
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
-#include <gaittrust/timing.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/render/plot_widget.hpp>
+#include <string>
 
 #include "gui/panels.hpp"
+#include "gui/parameter_widgets.hpp"
 
 namespace gaittrust::gui {
 
+namespace {
+
+const ImU32 kTrusted = IM_COL32(80, 200, 120, 70);
+const ImU32 kUniform = IM_COL32(150, 150, 160, 200);
+const ImU32 kTimed = IM_COL32(90, 170, 255, 255);
+const ImU32 kLimit = IM_COL32(240, 90, 90, 255);
+const ImU32 kCursor = IM_COL32(250, 250, 250, 200);
+
+const ParameterDef& def(const char* key) {
+  return *find_parameter(key);
+}
+
+// Radio buttons for a two-way choice of the registry (timing.mode, .limit, .rate), as an edit.
+void choice(PanelContext& c, const char* key, const char* label, const char* first,
+            const char* second) {
+  const int now = static_cast<int>(c.wb.doc.value(key));
+  int v = now;
+  ImGui::TextUnformatted(label);
+  ImGui::SameLine(90);
+  ImGui::PushID(key);
+  ImGui::RadioButton(first, &v, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton(second, &v, 1);
+  ImGui::PopID();
+  if (v != now) {
+    c.actions.push(action::SetValue{key, static_cast<double>(v), c.now_s, ""});
+  }
+}
+
+void settings_controls(PanelContext& c) {
+  const TimingSettings& s = c.wb.doc.timing();
+  choice(c, "timing.mode", "timing", "dwell factor", "designed");
+  if (s.mode == TimingMode::dwell) {
+    parameter_slider(c, def("timing.dwell_factor"));
+  } else {
+    choice(c, "timing.limit", "limit", "blur (px)", "speed (deg/s)");
+    parameter_slider(
+        c, def(s.limit == TimingLimitKind::blur_px ? "timing.blur_px" : "timing.max_speed_deg_s"));
+  }
+  parameter_slider(c, def("timing.exposure_s"));
+  parameter_slider(c, def("timing.focal_px"));
+  parameter_slider(c, def("timing.camera_rate_hz"));
+  choice(c, "timing.rate", "rate", "base", "average");
+  parameter_slider(c, def(s.rate == TimingRateKind::base ? "timing.cycles_per_s"
+                                                         : "timing.average_cycles_per_s"));
+}
+
+void summary_lines(PanelContext& c) {
+  const TimingModel& m = c.wb.timing;
+  if (!m.table()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.55f, 0.45f, 1.0f));
+    ImGui::TextWrapped("%s", m.message().c_str());
+    ImGui::PopStyleColor();
+    return;
+  }
+  const TimingTable& t = *m.table();
+  const TimingSummary& s = m.summary();
+  const bool average = c.wb.doc.timing().rate == TimingRateKind::average;
+  ImGui::Text("cycle %.3f s, uniform %.3f s (x%.3f)", t.cycle_time_s, s.uniform_cycle_time_s,
+              t.cycle_time_s / s.uniform_cycle_time_s);
+  if (average) {
+    ImGui::Text("base rate %.4g cycles/s (found)", s.base_cycles_per_s);
+  }
+  ImGui::Text("time trusted %.1f %%, uniform %.1f %%", 100.0 * t.trusted_time_share,
+              100.0 * c.wb.table.trusted_fraction());
+  ImGui::Text("trusted frames/cycle %.2f, uniform %.2f", s.trusted_frames_per_cycle,
+              s.uniform_trusted_frames_per_cycle);
+  ImGui::Text("worst blur trusted %.2f px, uniform %.2f px", s.worst_blur_px,
+              s.uniform_worst_blur_px);
+  if (!m.message().empty()) {
+    ImGui::TextDisabled("%s", m.message().c_str());
+  }
+}
+
+void export_controls(PanelContext& c) {
+  FieldState& f = c.fields;
+  int format = static_cast<int>(f.timing_export_format);
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::Combo("##timing_format", &format, "JSON\0CSV\0C++ header\0")) {
+    f.timing_export_format = static_cast<io::TimingFileFormat>(format);
+    static const char* ext[] = {".json", ".csv", ".hpp"};
+    std::string& p = f.timing_export_path;
+    const auto dot = p.find_last_of('.');
+    p = (dot == std::string::npos ? p : p.substr(0, dot)) + ext[format];
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("##timing_export", &f.timing_export_path);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!c.wb.timing.table());
+  if (ImGui::Button("Export##timing")) {
+    c.actions.push(action::ExportTiming{f.timing_export_path, f.timing_export_format});
+  }
+  ImGui::EndDisabled();
+}
+
+// The phase cursor as a vertical line at its time; dragging it scrubs the phase.
+void time_cursor(PanelContext& c, render::Plot& plot, const TimingTable& t, const char* id) {
+  double x = t.time_at(c.view.phase);
+  if (plot.drag_vline(id, &x, kCursor)) {
+    c.view.phase = t.phase_at(std::min(x, std::nextafter(t.cycle_time_s, 0.0)));
+  }
+}
+
+void phase_plot(PanelContext& c, ImVec2 size) {
+  const TimingModel& m = c.wb.timing;
+  const TimingTable& t = *m.table();
+  render::Plot plot;
+  if (!plot.begin("##timing_phase", size, render::PlotAxis{0.0, t.cycle_time_s, "time (s)"},
+                  render::PlotAxis{0.0, 1.0, "phase"})) {
+    return;
+  }
+  plot.bands(m.series().trusted_s, kTrusted);
+  // The uniform gait with the same cycle time (the same locomotion speed): a straight line.
+  std::vector<double> uniform(m.series().phase.size());
+  for (std::size_t k = 0; k < uniform.size(); ++k) {
+    uniform[k] = static_cast<double>(k) / static_cast<double>(uniform.size());
+  }
+  plot.line(uniform, kUniform, 1.5f);
+  plot.line(m.series().phase, kTimed, 2.2f);
+  time_cursor(c, plot, t, "##phase_cursor");
+  plot.end();
+}
+
+void speed_plot(PanelContext& c, ImVec2 size) {
+  const TimingModel& m = c.wb.timing;
+  const TimingTable& t = *m.table();
+  const TimingSettings& s = c.wb.doc.timing();
+  const TimingSeries& series = m.series();
+  const double peak =
+      std::max(*std::max_element(series.unwarped_deg_s.begin(), series.unwarped_deg_s.end()),
+               m.summary().limit_deg_s);
+  const double top = std::max(1.0, peak * 1.1);
+  // Blur is speed times E * FX: the right axis is the left one in px.
+  const render::PlotAxis blur{0.0, blur_px(top, s.exposure_s, s.focal_px), "blur (px)"};
+  render::Plot plot;
+  if (!plot.begin("##timing_speed", size, render::PlotAxis{0.0, t.cycle_time_s, "time (s)"},
+                  render::PlotAxis{0.0, top, "head speed (deg/s)"}, &blur)) {
+    return;
+  }
+  plot.bands(series.trusted_s, kTrusted);
+  plot.line(series.unwarped_deg_s, kUniform, 1.5f);
+  plot.line(series.speed_deg_s, kTimed, 2.2f);
+  double limit = m.summary().limit_deg_s;
+  char label[96];
+  std::snprintf(label, sizeof label, "%s %.1f deg/s, %.2f px",
+                s.mode == TimingMode::designed ? "limit" : "worst trusted", limit,
+                blur_px(limit, s.exposure_s, s.focal_px));
+  if (plot.drag_hline("##limit", &limit, kLimit, label) && s.mode == TimingMode::designed &&
+      limit > 0.0) {
+    // Dragging the limit line: the limit in its own unit, to the slider's precision.
+    if (s.limit == TimingLimitKind::blur_px) {
+      const double px = std::round(blur_px(limit, s.exposure_s, s.focal_px) * 100.0) / 100.0;
+      c.actions.push(action::SetValue{"timing.blur_px", std::max(0.01, px), c.now_s, ""});
+    } else {
+      c.actions.push(action::SetValue{"timing.max_speed_deg_s",
+                                      std::max(0.1, std::round(limit * 10.0) / 10.0), c.now_s, ""});
+    }
+  }
+  time_cursor(c, plot, t, "##speed_cursor");
+  double hx = 0.0;
+  if (plot.hovered_x(&hx)) {
+    const int k = std::clamp(static_cast<int>(hx / t.cycle_time_s * TimingModel::kPlotSamples), 0,
+                             TimingModel::kPlotSamples - 1);
+    char l1[64], l2[64], l3[64];
+    std::snprintf(l1, sizeof l1, "time %.3f s, phase %.4f", hx, series.phase[k]);
+    std::snprintf(l2, sizeof l2, "head speed %.1f deg/s (%.1f uniform)", series.speed_deg_s[k],
+                  series.unwarped_deg_s[k]);
+    std::snprintf(l3, sizeof l3, "blur %.2f px",
+                  blur_px(series.speed_deg_s[k], s.exposure_s, s.focal_px));
+    plot.tooltip({l1, l2, l3});
+  }
+  plot.end();
+}
+
+}  // namespace
+
 void timing_panel(PanelContext& c) {
-  TimingInputs& timing = c.timing;
-  const double freq = c.wb.doc.gait().temporal_freq_rad_s;
-  ImGui::TextUnformatted("Gait timing (slow down where trusted)");
-  const double one = 1.0, ten = 10.0, lo_rate = 1.0, hi_rate = 120.0;
-  ImGui::SetNextItemWidth(-150);
-  ImGui::SliderScalar("dwell factor", ImGuiDataType_Double, &timing.dwell_factor, &one, &ten,
-                      "%.2fx");
-  ImGui::SetNextItemWidth(-150);
-  ImGui::SliderScalar("camera rate (Hz)", ImGuiDataType_Double, &timing.camera_rate_hz, &lo_rate,
-                      &hi_rate, "%.0f");
-  const DwellTiming t = dwell_timing(c.wb.table, freq, timing.dwell_factor, timing.camera_rate_hz);
-  const DwellTiming plain = dwell_timing(c.wb.table, freq, 1.0, timing.camera_rate_hz);
-  ImGui::Text("cycle time: %.3f s (without dwell %.3f s)", t.cycle_time_s, t.nominal_cycle_time_s);
-  ImGui::Text("time trusted: %.1f %% (without dwell %.1f %%)", 100.0 * t.trusted_time_share,
-              100.0 * plain.trusted_time_share);
-  ImGui::Text("trusted frames/s: %.2f (without dwell %.2f)", t.trusted_frames_per_s,
-              plain.trusted_frames_per_s);
+  settings_controls(c);
+  ImGui::Separator();
+  summary_lines(c);
+  export_controls(c);
+  if (!c.wb.last_export.empty() && c.wb.last_export == c.fields.timing_export_path) {
+    ImGui::TextDisabled("written: %s", c.wb.last_export.c_str());
+  }
+  if (!c.wb.timing.table()) {
+    return;
+  }
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float h = std::max(120.0f, avail.y * 0.5f - 4.0f);
+  phase_plot(c, ImVec2(avail.x, h));
+  speed_plot(c, ImVec2(avail.x, h));
 }
 
 }  // namespace gaittrust::gui

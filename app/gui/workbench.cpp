@@ -57,6 +57,7 @@ void Workbench::recompute() {
     computed_revision_ = doc.revision();
     posed_phase_ = -1.0;
   }
+  timing.update(computed_revision_, doc.gait().name, curve, table, doc.timing());
   update_poses();
 }
 
@@ -155,6 +156,16 @@ void Workbench::apply_one(const action::ExportTrust& a) {
   status = "exported " + a.path;
 }
 
+void Workbench::apply_one(const action::ExportTiming& a) {
+  recompute();
+  if (!timing.table()) {
+    throw InputError("export", a.path, "expected a timing to export (" + timing.message() + ")");
+  }
+  io::write_timing_file(a.path, *timing.table(), a.format);
+  last_export = a.path;
+  status = "exported " + a.path;
+}
+
 void Workbench::apply_one(const action::LoadOverlay& a) {
   overlay = io::read_trust_file(a.path);
   overlay_path = a.path;
@@ -202,18 +213,12 @@ void Workbench::advance_playback(double dt_s) {
     return;
   }
   const double cycles = view.play_speed * std::fabs(doc.gait().cycles_per_s()) * dt_s;
-  if (!view.dwell_playback) {
+  // Following the Gait timing panel's table, one cycle lasts its cycle time (times the speed).
+  if (!view.dwell_playback || !timing.table()) {
     view.phase = wrap_phase(view.phase + cycles);
     return;
   }
-  // Slowed where trusted exactly as the gait timing would run it (core's one dwell warp), rebuilt
-  // only when the table or the factor changed.
-  if (!dwell_warp_ || warp_revision_ != computed_revision_ || warp_factor_ != timing.dwell_factor) {
-    dwell_warp_.emplace(table, timing.dwell_factor);
-    warp_revision_ = computed_revision_;
-    warp_factor_ = timing.dwell_factor;
-  }
-  view.phase = dwell_warp_->advance(view.phase, cycles);
+  view.phase = advance_on_timing(*timing.table(), view.phase, view.play_speed * dt_s);
 }
 
 void Workbench::frame(double now_s, double dt_s) {
@@ -223,7 +228,7 @@ void Workbench::frame(double now_s, double dt_s) {
   advance_playback(dt_s);
   update_poses();
 
-  PanelContext c{*this, view, timing, fields, replay.open, drawn, actions, now_s};
+  PanelContext c{*this, view, fields, replay.open, drawn, actions, now_s};
   keyboard_shortcuts(c);
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoCollapse;
@@ -258,9 +263,18 @@ void Workbench::frame(double now_s, double dt_s) {
   ImGui::SetNextWindowPos(ImVec2(kLeftWidth + centre_w, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kRightWidth, body_h), ImGuiCond_FirstUseEver);
   if (ImGui::Begin("Trust", nullptr, fixed)) {
-    trust_panel(c);
-    ImGui::Separator();
-    timing_panel(c);
+    if (ImGui::BeginTabBar("##right")) {
+      if (ImGui::BeginTabItem("Trust")) {
+        trust_panel(c);
+        ImGui::EndTabItem();
+      }
+      const bool bring = std::exchange(view.show_timing_tab, false);
+      if (ImGui::BeginTabItem("Gait timing", nullptr, bring ? ImGuiTabItemFlags_SetSelected : 0)) {
+        timing_panel(c);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
   }
   ImGui::End();
 

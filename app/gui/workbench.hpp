@@ -4,6 +4,7 @@
 // No GLFW and no OpenGL here: main_gui.cpp owns the window; a frame is plain ImGui, so tests can
 // drive it in a context without a window.
 #include <gaittrust/curve.hpp>
+#include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/pose.hpp>
 #include <gaittrust/render/orbit_camera.hpp>
@@ -15,22 +16,19 @@
 #include "gui/actions.hpp"
 #include "gui/document.hpp"
 #include "gui/replay_panel.hpp"
+#include "gui/timing_model.hpp"
 
 namespace gaittrust::gui {
 
 struct ViewState {
   double phase = 0.0;
   bool playing = false;
-  double play_speed = 0.25;  // times the gait's own rate
-  bool dwell_playback = false;
+  double play_speed = 0.25;      // times the gait's own rate
+  bool dwell_playback = false;   // playback follows the Gait timing panel's timing
+  bool show_timing_tab = false;  // once: bring the Gait timing tab to the front (--show-timing)
   bool show_speed = true;
   bool ghosts = true;
   render::OrbitCamera camera;
-};
-
-struct TimingInputs {
-  double dwell_factor = 3.0;
-  double camera_rate_hz = 30.0;
 };
 
 // Text being typed into the panels' fields: not part of the document until an action uses it.
@@ -39,6 +37,8 @@ struct FieldState {
   std::string overlay_path;
   std::string export_path = "trust.json";
   io::TrustFileFormat export_format = io::TrustFileFormat::json;
+  std::string timing_export_path = "gait.timing.json";
+  io::TimingFileFormat timing_export_format = io::TimingFileFormat::json;
 };
 
 // What the panels of the last frame read from the derived data, recorded as they drew it (tests
@@ -59,7 +59,6 @@ class Workbench {
   // frame); panels read it.
   Document doc;
   ViewState view;
-  TimingInputs timing;
   FieldState fields;
   ReplayPanel replay;
   ActionQueue actions;
@@ -68,6 +67,7 @@ class Workbench {
   DeviationCurve curve;
   TrustTable table;
   std::vector<CurveMinimum> minima;
+  TimingModel timing;  // the Gait timing panel's table, summary and plots
   GaitPose pose, aligned_pose, deviated_pose;
   double curve_compute_ms = 0.0;
   double last_frame_ms = 0.0;
@@ -113,6 +113,7 @@ class Workbench {
   void apply_one(const action::Save& a);
   void apply_one(const action::SaveAs& a);
   void apply_one(const action::ExportTrust& a);
+  void apply_one(const action::ExportTiming& a);
   void apply_one(const action::LoadOverlay& a);
   void apply_one(const action::ClearOverlay& a);
   void apply_one(const action::Quit& a);
@@ -121,9 +122,6 @@ class Workbench {
   void update_poses();
 
   CurveWorkspace workspace_;
-  std::optional<DwellWarp> dwell_warp_;  // playback slowed where trusted
-  long long warp_revision_ = -1;
-  double warp_factor_ = 0.0;
   long long computed_revision_ = -1;
   double posed_phase_ = -1.0;
   Pending pending_ = Pending::none;

@@ -75,7 +75,21 @@ void set_rule_max_speed(TrustRule& r, double v) {
   r.max_speed_deg_s = v < 0.0 ? std::nullopt : std::optional<double>(v);
 }
 
-// One row; T (Gait or TrustRule) says which pair of accessors it fills.
+template <auto Member>
+double timing_field(const TimingSettings& t) {
+  return static_cast<double>(t.*Member);
+}
+template <auto Member>
+void set_timing_field(TimingSettings& t, double v) {
+  using T = std::remove_reference_t<decltype(t.*Member)>;
+  if constexpr (std::is_enum_v<T>) {
+    t.*Member = static_cast<T>(static_cast<int>(v));
+  } else {
+    t.*Member = static_cast<T>(v);
+  }
+}
+
+// One row; T (Gait, TrustRule or TimingSettings) says which pair of accessors it fills.
 template <class T>
 ParameterDef make_def(std::string_view key, std::string_view label, std::string_view unit,
                       std::string_view description, bool integer, double valid_min,
@@ -96,15 +110,20 @@ ParameterDef make_def(std::string_view key, std::string_view label, std::string_
     d.owner = ParameterOwner::gait;
     d.gait_get = get;
     d.gait_set = set;
-  } else {
+  } else if constexpr (std::is_same_v<T, TrustRule>) {
     d.owner = ParameterOwner::rule;
     d.rule_get = get;
     d.rule_set = set;
+  } else {
+    d.owner = ParameterOwner::timing;
+    d.timing_get = get;
+    d.timing_set = set;
   }
   return d;
 }
 constexpr auto gait_def = &make_def<Gait>;
 constexpr auto rule_def = &make_def<TrustRule>;
+constexpr auto timing_def = &make_def<TimingSettings>;
 
 constexpr double kA = kMaxAbsAngleRad;
 
@@ -218,6 +237,55 @@ std::vector<ParameterDef> build_rule_parameters() {
   };
 }
 
+// The ranges `gaittrust timing` accepts (every value > 0), bounded so a slider or a typed value
+// cannot make the designer's arithmetic overflow.
+std::vector<ParameterDef> build_timing_parameters() {
+  using S = TimingSettings;
+  return {
+      timing_def("timing.mode", "timing", "", "Timing: 0 constant dwell factor, 1 designed warp",
+                 true, 0, 1, 0, 1, "%.0f", timing_field<&S::mode>, set_timing_field<&S::mode>),
+      timing_def("timing.dwell_factor", "dwell factor", "",
+                 "Dwell timing: the phase advances this many times slower where trusted", false,
+                 1.0, 1000.0, 1.0, 10.0, "%.2fx", timing_field<&S::dwell_factor>,
+                 set_timing_field<&S::dwell_factor>),
+      exclusive_min(timing_def("timing.camera_rate_hz", "camera rate (fps)", "Hz",
+                               "Camera frame rate: trusted frames per cycle", false, 0.0, 1e4, 1.0,
+                               120.0, "%.0f", timing_field<&S::camera_rate_hz>,
+                               set_timing_field<&S::camera_rate_hz>)),
+      timing_def("timing.limit", "limit", "",
+                 "Designed timing: the limit as 0 a blur in px, 1 a head speed in deg/s", true, 0,
+                 1, 0, 1, "%.0f", timing_field<&S::limit>, set_timing_field<&S::limit>),
+      exclusive_min(timing_def("timing.blur_px", "blur limit (px)", "px",
+                               "Designed timing: at most this blur where trusted, B / (FX * E)",
+                               false, 0.0, 1e4, 0.1, 20.0, "%.2f", timing_field<&S::blur_px>,
+                               set_timing_field<&S::blur_px>)),
+      exclusive_min(timing_def("timing.max_speed_deg_s", "speed limit (deg/s)", "deg/s",
+                               "Designed timing: the head turns at most this fast where trusted",
+                               false, 0.0, 1e7, 1.0, 2000.0, "%.1f",
+                               timing_field<&S::max_speed_deg_s>,
+                               set_timing_field<&S::max_speed_deg_s>)),
+      exclusive_min(timing_def("timing.exposure_s", "exposure (s)", "s",
+                               "Camera exposure time E (the simulated Kinect: 1/60 s)", false, 0.0,
+                               10.0, 0.001, 0.05, "%.4f", timing_field<&S::exposure_s>,
+                               set_timing_field<&S::exposure_s>)),
+      exclusive_min(timing_def("timing.focal_px", "focal length (px)", "px",
+                               "Camera focal length FX (the simulated Kinect: 609 px)", false, 0.0,
+                               1e5, 100.0, 2000.0, "%.0f", timing_field<&S::focal_px>,
+                               set_timing_field<&S::focal_px>)),
+      timing_def("timing.rate", "rate", "",
+                 "Rate: 0 the base rate outside the slowed phases, 1 the average over a cycle",
+                 true, 0, 1, 0, 1, "%.0f", timing_field<&S::rate>, set_timing_field<&S::rate>),
+      exclusive_min(timing_def("timing.cycles_per_s", "base rate (cycles/s)", "cycles/s",
+                               "Phase rate outside the slowed phases", false, 0.0, 1e3, 0.05, 5.0,
+                               "%.3f", timing_field<&S::cycles_per_s>,
+                               set_timing_field<&S::cycles_per_s>)),
+      exclusive_min(timing_def("timing.average_cycles_per_s", "average rate (cycles/s)", "cycles/s",
+                               "Average rate: one warped cycle lasts 1/A s", false, 0.0, 1e3, 0.05,
+                               5.0, "%.3f", timing_field<&S::average_cycles_per_s>,
+                               set_timing_field<&S::average_cycles_per_s>)),
+  };
+}
+
 std::string range_text(const ParameterDef& d) {
   if (d.is_integer) {
     return std::to_string(static_cast<long long>(d.valid_min)) + ".." +
@@ -268,8 +336,13 @@ const std::vector<ParameterDef>& rule_parameters() {
   return table;
 }
 
+const std::vector<ParameterDef>& timing_parameters() {
+  static const std::vector<ParameterDef> table = build_timing_parameters();
+  return table;
+}
+
 const ParameterDef* find_parameter(std::string_view key) {
-  for (const auto* table : {&gait_parameters(), &rule_parameters()}) {
+  for (const auto* table : {&gait_parameters(), &rule_parameters(), &timing_parameters()}) {
     for (const auto& d : *table) {
       if (d.key == key) {
         return &d;

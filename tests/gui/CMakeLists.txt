@@ -9,6 +9,8 @@ foreach(preset slither sidewind rolling lateral_undulation linear_progression ro
 endforeach()
 add_test(NAME gui_set_changes_plot_and_3d COMMAND ${gui_test} set-changes-views)
 add_test(NAME gui_export_matches_cli COMMAND ${gui_test} export-matches-cli)
+add_test(NAME gui_timing_export_matches_cli COMMAND ${gui_test} timing-export-matches-cli)
+add_test(NAME gui_timing_panel COMMAND ${gui_test} timing-panel)
 add_test(NAME gui_replay_panel COMMAND ${gui_test} replay)
 add_test(NAME gui_replay_optimized COMMAND ${gui_test} replay-optimized)
 add_test(NAME render_without_display COMMAND ${gui_test} render)
@@ -16,7 +18,8 @@ add_test(NAME gui_outputs_checked_first COMMAND ${gui_test} outputs-checked-firs
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
 
-add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp)
+add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp
+  test_timing_panel.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gaittrust_workbench_tests)

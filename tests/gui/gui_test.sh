@@ -3,6 +3,8 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR screenshot PRESET   every preset renders, right size, not blank
 #   gui_test.sh BUILD_DIR SOURCE_DIR set-changes-views   --set (the sliders' path) changes plot and 3D
 #   gui_test.sh BUILD_DIR SOURCE_DIR export-matches-cli  GUI export == `gaittrust trust`, byte for byte
+#   gui_test.sh BUILD_DIR SOURCE_DIR timing-export-matches-cli  timing export == `gaittrust timing`
+#   gui_test.sh BUILD_DIR SOURCE_DIR timing-panel        the Gait timing tab renders its plots
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay              the replay panel on fr1/xyz with a phase log
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay-optimized    a g2o graph optimised in the panel: before/after
 #   gui_test.sh BUILD_DIR SOURCE_DIR render              `gaittrust render` works with no display
@@ -65,6 +67,56 @@ case "$what" in
       cmp "$out/gui.$fmt" "$out/cli.$fmt"
       echo "$fmt: identical ($(wc -c < "$out/cli.$fmt") bytes)"
     done
+    ;;
+  timing-export-matches-cli)
+    # The Gait timing panel's export, byte for byte what `gaittrust timing` writes for the same
+    # gait, trust and settings: every format, the blur and the speed limit, base and average rate,
+    # and a trust table with a speed limit passed to the command line as a file.
+    g=$src/assets/gaits/slither.gait.json
+    run() {  # NAME "GUI --set ..." "CLI options ..."
+      local name=$1 sets=$2 opts=$3
+      for fmt in json csv hpp; do
+        # shellcheck disable=SC2086
+        xvfb "$gui" "$g" $sets --export-timing "$out/gui-$name.timing.$fmt" \
+          --export-trust "$out/gui-$name.trust.json" --frames 2
+        f=$fmt; [ "$fmt" = hpp ] && f=cpp
+        # shellcheck disable=SC2086
+        "$cli" timing --gait "$g" $opts --format "$f" --out "$out/cli-$name.timing.$fmt" 2>/dev/null
+        cmp "$out/gui-$name.timing.$fmt" "$out/cli-$name.timing.$fmt"
+        echo "$name $fmt: identical ($(wc -c < "$out/cli-$name.timing.$fmt") bytes)"
+      done
+    }
+    run blur "--set rule.threshold_deg=3.5 --set timing.blur_px=1.5 --set timing.cycles_per_s=0.8" \
+      "--threshold-deg 3.5 --blur-px 1.5 --cycles-per-s 0.8"
+    run camera "--set rule.threshold_deg=4 --set timing.blur_px=2.5 --set timing.exposure_s=0.01 --set timing.focal_px=525 --set timing.rate=1 --set timing.average_cycles_per_s=0.4" \
+      "--threshold-deg 4 --blur-px 2.5 --exposure-s 0.01 --focal-px 525 --average-cycles-per-s 0.4"
+    run speed "--set rule.kind=1 --set rule.window=0.02 --set timing.limit=1 --set timing.max_speed_deg_s=40 --set timing.cycles_per_s=1.25" \
+      "--window 0.02 --max-speed-deg-s 40 --cycles-per-s 1.25"
+    xvfb "$gui" "$g" --set rule.threshold_deg=5 --set rule.max_speed_deg_s=300 --set timing.blur_px=3 \
+      --export-trust "$out/gui-file.trust.json" --export-timing "$out/gui-file.timing.json" --frames 2
+    "$cli" timing --gait "$g" --trust "$out/gui-file.trust.json" --blur-px 3 --cycles-per-s 0.5 \
+      --out "$out/cli-file.timing.json" 2>/dev/null
+    cmp "$out/gui-file.timing.json" "$out/cli-file.timing.json"
+    echo "trust file json: identical"
+    # A timing that does not exist (an average rate out of reach) is exit 2, and no file.
+    set +e
+    msg=$(xvfb "$gui" "$g" --set timing.rate=1 --set timing.average_cycles_per_s=100 \
+      --export-timing "$out/never.timing.json" --frames 2 2>&1)
+    rc=$?
+    set -e
+    echo "$msg"
+    [ "$rc" = 2 ] && grep -q "average rate below" <<<"$msg" && [ ! -e "$out/never.timing.json" ]
+    ;;
+  timing-panel)
+    # The Gait timing tab in front: its plots drawn (the limit line red, the timed speed blue) and
+    # a slider's value moving them.
+    g=$src/assets/gaits/sidewind.gait.json
+    xvfb "$gui" "$g" --show-timing --screenshot "$out/timing.png" --frames 5
+    "$check" size "$out/timing.png" 1280 800
+    "$check" count "$out/timing.png" 925 300 1275 770 240 90 90 300
+    "$check" count "$out/timing.png" 925 300 1275 770 90 170 255 800
+    xvfb "$gui" "$g" --show-timing --set timing.blur_px=6 --screenshot "$out/timing_6px.png" --frames 5
+    "$check" differ "$out/timing.png" "$out/timing_6px.png" 925 300 1275 770 0.01
     ;;
   replay)
     # A real trajectory (TUM fr1/xyz, RGBDSLAM) with a phase log and ground truth, gated live by

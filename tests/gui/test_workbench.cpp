@@ -17,6 +17,7 @@
 #include "gui/scripted_run.hpp"
 #include "gui/session.hpp"
 #include "gui/workbench.hpp"
+#include "headless_imgui.hpp"
 
 using namespace gaittrust;
 using gaittrust::gui::Document;
@@ -77,29 +78,7 @@ TEST(Document, DirtyUntilSavedAndOpenClearsHistory) {
   std::filesystem::remove_all(dir);
 }
 
-namespace {
-
-// A headless ImGui context: fonts built, no window, no GL.
-struct HeadlessImGui {
-  HeadlessImGui() {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(1280, 800);
-    io.DeltaTime = 1.0f / 60.0f;
-    unsigned char* px = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
-  }
-  ~HeadlessImGui() { ImGui::DestroyContext(); }
-  void frame(gui::Workbench& wb, double t) {
-    ImGui::NewFrame();
-    wb.frame(t, 1.0 / 60.0);
-    ImGui::Render();
-  }
-};
-
-}  // namespace
+using gaittrust::test_support::HeadlessImGui;
 
 TEST(Workbench, FramesRecomputeInTheSameFrame) {
   // An edit queued before frame N (by a widget in frame N-1, a key, --set) is applied at the start
@@ -176,7 +155,12 @@ TEST(Workbench, DwellPlaybackTakesTheDwellCycleTime) {
   wb.view.play_speed = 1.0;
   wb.view.dwell_playback = true;
   wb.view.phase = 0.1;
-  wb.timing.dwell_factor = 3.0;
+  TimingSettings dwell;
+  dwell.mode = TimingMode::dwell;
+  dwell.dwell_factor = 3.0;
+  dwell.cycles_per_s = 1.0;  // the gait's own rate: a cycle lasts the dwell timing's cycle time
+  wb.doc.set_timing(dwell);
+  wb.recompute();
   const DwellTiming t = dwell_timing(wb.table, wb.doc.gait().temporal_freq_rad_s, 3.0, 30.0);
   ASSERT_GT(t.cycle_time_s, t.nominal_cycle_time_s);
   const int frames = 97;  // not a divisor of anything in the table
@@ -466,7 +450,7 @@ TEST(Session, AChangeReachesTheFileWithoutACleanExit) {
   EXPECT_NE(written().view.camera.yaw_deg, 12.5);  // at most one write a second
   frames_for(1.0);
   EXPECT_EQ(written().view.camera.yaw_deg, 12.5);
-  wb.timing.dwell_factor = 4.5;
+  wb.actions.push(gui::action::SetValue{"timing.dwell_factor", 4.5, t, ""});
   wb.replay.files.input = (dir / "run.tum").string();
   frames_for(1.2);
   EXPECT_EQ(written().timing.dwell_factor, 4.5);

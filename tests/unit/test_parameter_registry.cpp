@@ -231,3 +231,41 @@ TEST(ParameterRegistry, RuleKindNames) {
   EXPECT_EQ(rule_kind_from_name("1"), std::nullopt);
   EXPECT_EQ(rule_kind_from_name(""), std::nullopt);
 }
+
+// The timing designer's settings: their own accessors, keys under "timing.", the defaults and the
+// slider ends valid, just past the valid maximum rejected by validate() naming the key.
+TEST(ParameterRegistry, EveryTimingKeyRoundTripsAndValidates) {
+  const TimingSettings defaults;
+  EXPECT_NO_THROW(validate(defaults, "t"));
+  EXPECT_EQ(timing_parameters().size(), 11u);
+  std::set<std::string_view> keys;
+  for (const ParameterDef& d : timing_parameters()) {
+    EXPECT_TRUE(keys.insert(d.key).second) << d.key;
+    EXPECT_EQ(find_parameter(d.key), &d) << d.key;
+    EXPECT_EQ(d.owner, ParameterOwner::timing) << d.key;
+    EXPECT_EQ(d.key.rfind("timing.", 0), 0u) << d.key;
+    EXPECT_TRUE(d.timing_get && d.timing_set && !d.gait_get && !d.rule_get) << d.key;
+    EXPECT_TRUE(d.in_valid_range(d.get(defaults))) << d.key;
+    EXPECT_TRUE(d.in_valid_range(d.slider_min) && d.in_valid_range(d.slider_max)) << d.key;
+    TimingSettings t = defaults;
+    const double v = d.is_integer ? 1.0 - d.get(t) : another_value(d, d.get(t));
+    d.set(t, v);
+    EXPECT_EQ(d.get(t), v) << d.key;
+    EXPECT_FALSE(t == defaults) << d.key;
+    d.set(t, d.get(defaults));
+    EXPECT_TRUE(t == defaults) << d.key;
+    d.set(t, d.is_integer ? d.valid_max + 1 : std::nextafter(d.valid_max, 1e300));
+    try {
+      validate(t, "t");
+      ADD_FAILURE() << d.key << " past its maximum passed";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), "key " + std::string(d.key));
+    }
+  }
+  // The blur limit is the command line's conversion: V = B / (FX * E) in deg/s.
+  TimingSettings b;
+  b.blur_px = 2.0;
+  EXPECT_EQ(b.limit_deg_s(), blur_limit_deg_s(2.0, kDefaultExposureS, kDefaultFocalPx));
+  b.limit = TimingLimitKind::speed_deg_s;
+  EXPECT_EQ(b.limit_deg_s(), b.max_speed_deg_s);
+}

@@ -4,6 +4,7 @@
 // for the workbench and a one-line description. The sweep's --vary keys, the workbench's --set
 // and sliders, gait validation and the rule codec all read it, so a key is spelled only here.
 #include <gaittrust/gait.hpp>
+#include <gaittrust/timing_settings.hpp>
 #include <gaittrust/trust.hpp>
 #include <optional>
 #include <string>
@@ -12,7 +13,7 @@
 
 namespace gaittrust {
 
-enum class ParameterOwner { gait, rule };
+enum class ParameterOwner { gait, rule, timing };
 
 struct ParameterDef {
   std::string_view key;          // key path: "lateral.amplitude_rad", "rule.threshold_deg"
@@ -37,16 +38,21 @@ struct ParameterDef {
   // Another unit of the field of that key (dorsal.spatial_freq_cycles of ..._rad): not stored.
   std::string_view same_field_as;
 
-  // Gait parameters read and write a Gait, rule parameters a TrustRule; the other pair is null.
+  // Gait parameters read and write a Gait, rule parameters a TrustRule, timing parameters the
+  // timing designer's TimingSettings; the other pairs are null.
   double (*gait_get)(const Gait&) = nullptr;
   void (*gait_set)(Gait&, double) = nullptr;
   double (*rule_get)(const TrustRule&) = nullptr;
   void (*rule_set)(TrustRule&, double) = nullptr;
+  double (*timing_get)(const TimingSettings&) = nullptr;
+  void (*timing_set)(TimingSettings&, double) = nullptr;
 
   double get(const Gait& gait) const { return gait_get(gait); }
   void set(Gait& gait, double value) const { gait_set(gait, value); }
   double get(const TrustRule& rule) const { return rule_get(rule); }
   void set(TrustRule& rule, double value) const { rule_set(rule, value); }
+  double get(const TimingSettings& t) const { return timing_get(t); }
+  void set(TimingSettings& t, double value) const { timing_set(t, value); }
 
   // "lateral" and "amplitude_rad" of "lateral.amplitude_rad"; "" and the key when top-level.
   std::string_view group() const;
@@ -60,7 +66,11 @@ struct ParameterDef {
 const std::vector<ParameterDef>& gait_parameters();
 // rule.kind (0 threshold, 1 window, 2 smooth), the kinds' values, max speed, samples.
 const std::vector<ParameterDef>& rule_parameters();
-// Either table; null for an unknown key.
+// The timing designer's settings (the workbench's Gait timing panel): timing.mode (0 dwell,
+// 1 designed), the dwell factor, the limit (timing.limit 0 blur px, 1 deg/s, and both values), the
+// camera, the rate (timing.rate 0 base, 1 average, and both values).
+const std::vector<ParameterDef>& timing_parameters();
+// Any of the three tables; null for an unknown key.
 const ParameterDef* find_parameter(std::string_view key);
 // The gait parameter of `key`; else throws InputError(source, "key KEY", ...) listing the keys.
 const ParameterDef& gait_parameter(std::string_view key, const std::string& source);

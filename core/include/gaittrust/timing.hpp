@@ -25,6 +25,9 @@ class DwellWarp {
   double phase_at(double time) const;
   // The phase reached from `phase` after `time` more nominal cycles (playback).
   double advance(double phase, double time) const { return phase_at(time_at(phase) + time); }
+  // The knots: phases from 0 to 1 and their times from 0 to cycle(), both increasing.
+  const std::vector<double>& knot_phase() const { return knot_phase_; }
+  const std::vector<double>& knot_time() const { return knot_time_; }
 
  private:
   std::vector<double> knot_phase_{0.0, 1.0}, knot_time_{0.0, 1.0};  // increasing, from 0 to 1

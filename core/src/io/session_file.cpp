@@ -1,6 +1,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/parameter_registry.hpp>
 
@@ -120,12 +121,41 @@ SessionView read_view(ObjectReader r) {
   return v;
 }
 
+// The timing settings by the registry's "timing." rows (their ranges are checked there); the three
+// choices by name. A section without "mode" was written before the designer: its timing was the
+// dwell factor, and it is restored as that.
+template <class Kind>
+Kind choice(ObjectReader& r, const std::string& key, Kind fallback,
+            std::string_view (*name)(Kind)) {
+  if (!r.has(key)) {
+    return fallback;
+  }
+  const std::string got = r.string(key);
+  for (const Kind k : {static_cast<Kind>(0), static_cast<Kind>(1)}) {
+    if (got == name(k)) {
+      return k;
+    }
+  }
+  r.fail(key, "expected \"" + std::string(name(static_cast<Kind>(0))) + "\" or \"" +
+                  std::string(name(static_cast<Kind>(1))) + "\", got \"" + got + "\"");
+}
+
 SessionTiming read_timing(ObjectReader r) {
   SessionTiming t;
-  t.dwell_factor =
-      number_at_least(r, "dwell_factor", t.dwell_factor, 1.0, false, "expected a factor >= 1");
-  t.camera_rate_hz = number_at_least(r, "camera_rate_hz", t.camera_rate_hz, 0.0, true,
-                                     "expected a positive frame rate (Hz)");
+  t.mode = r.has("mode") ? choice(r, "mode", t.mode, timing_mode_name) : TimingMode::dwell;
+  t.limit = choice(r, "limit", t.limit, timing_limit_name);
+  t.rate = choice(r, "rate", t.rate, timing_rate_name);
+  for (const ParameterDef& p : timing_parameters()) {
+    if (p.is_integer) {
+      continue;  // the choices above
+    }
+    const std::string key(p.field());
+    const double v = r.number_or(key, p.get(t));
+    if (!p.in_valid_range(v)) {
+      r.fail(key, p.expected() + ", got " + format_number(v));
+    }
+    p.set(t, v);
+  }
   r.finish(nullptr);
   return t;
 }
@@ -203,8 +233,16 @@ std::string format_session(const Session& s) {
                                {"zoom", v.camera.zoom},
                                {"pan_x", v.camera.pan_x},
                                {"pan_y", v.camera.pan_y}}}};
-  doc["timing"] =
-      J{{"dwell_factor", s.timing.dwell_factor}, {"camera_rate_hz", s.timing.camera_rate_hz}};
+  J timing;
+  timing["mode"] = timing_mode_name(s.timing.mode);
+  timing["limit"] = timing_limit_name(s.timing.limit);
+  timing["rate"] = timing_rate_name(s.timing.rate);
+  for (const ParameterDef& p : timing_parameters()) {
+    if (!p.is_integer) {
+      timing[std::string(p.field())] = p.get(s.timing);
+    }
+  }
+  doc["timing"] = timing;
   doc["export_path"] = s.export_path;
   doc["recent_files"] = s.recent_files;
   const SessionReplay& p = s.replay;

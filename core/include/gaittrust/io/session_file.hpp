@@ -1,11 +1,12 @@
 #pragma once
 // Workbench sessions (*.session.json, formats.md): format "gaittrust.session/1". What the
 // workbench restores on start: the gait being edited (even unsaved) and its file, the trust rule,
-// the view, the dwell timing inputs, the recent files and the replay panel's files. Plain data:
+// the view, the timing settings, the recent files and the replay panel's files. Plain data:
 // the workbench maps it to its own state; this file only reads and writes it, as strictly as
 // every other format (unknown keys, wrong types and out-of-range values are InputError naming the
 // file and the key path).
 #include <gaittrust/gait.hpp>
+#include <gaittrust/timing_settings.hpp>
 #include <gaittrust/trust.hpp>
 #include <string>
 #include <string_view>
@@ -34,11 +35,8 @@ struct SessionView {
   bool operator==(const SessionView&) const = default;
 };
 
-struct SessionTiming {
-  double dwell_factor = 3.0;     // >= 1
-  double camera_rate_hz = 30.0;  // > 0
-  bool operator==(const SessionTiming&) const = default;
-};
+// The Gait timing panel's settings (the timing designer's inputs, or the dwell factor).
+using SessionTiming = TimingSettings;
 
 // The replay panel's files as written (relative to the session file's folder, or absolute) and
 // its display.
