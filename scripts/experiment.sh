@@ -3,6 +3,8 @@
 # settings (the gait cycled slowly, 0.25 cycle/s; 30 fps; 640x480; 20 s), three seeds each, then
 # one factor at a time: gait speed, frame rate, threshold. Needs a build and an X display (or
 # xvfb-run) and python3 for the table. Usage: bash scripts/experiment.sh OUT_DIR
+# PAPER_ONLY=1: only the paper's settings (both gaits, 3 seeds). TABLE_ONLY=1: no runs, only the
+# table of the folders OUT_DIR holds.
 set -euo pipefail
 out=${1:?usage: experiment.sh OUT_DIR}
 G=${G:-build/app/gaittrust}
@@ -16,34 +18,50 @@ run() {  # name gait threshold extra...
   echo "$name $(echo "$(date +%s.%N) - $start" | bc) s" >> "$out/times.txt"
 }
 mkdir -p "$out"
-: > "$out/times.txt"
-for seed in 1 2 3; do
-  run "slither_s$seed" slither 10 --cycles-per-s 0.25 --seed "$seed"
-  run "sidewind_s$seed" sidewind 20 --cycles-per-s 0.25 --seed "$seed"
-done
-for c in 0.5 1.0; do
-  run "slither_c$c" slither 10 --cycles-per-s "$c"
-  run "sidewind_c$c" sidewind 20 --cycles-per-s "$c"
-done
-run slither_fps10 slither 10 --cycles-per-s 0.25 --fps 10
-run sidewind_fps10 sidewind 20 --cycles-per-s 0.25 --fps 10
-run slither_thr5 slither 5 --cycles-per-s 0.25
-run slither_thr20 slither 20 --cycles-per-s 0.25
-run sidewind_thr30 sidewind 30 --cycles-per-s 0.25
+if [ -z "${TABLE_ONLY:-}" ]; then
+  : > "$out/times.txt"
+  for seed in 1 2 3; do
+    run "slither_s$seed" slither 10 --cycles-per-s 0.25 --seed "$seed"
+    run "sidewind_s$seed" sidewind 20 --cycles-per-s 0.25 --seed "$seed"
+  done
+  if [ -z "${PAPER_ONLY:-}" ]; then
+    for c in 0.5 1.0; do
+      run "slither_c$c" slither 10 --cycles-per-s "$c"
+      run "sidewind_c$c" sidewind 20 --cycles-per-s "$c"
+    done
+    run slither_fps10 slither 10 --cycles-per-s 0.25 --fps 10
+    run sidewind_fps10 sidewind 20 --cycles-per-s 0.25 --fps 10
+    run slither_thr5 slither 5 --cycles-per-s 0.25
+    run slither_thr20 slither 20 --cycles-per-s 0.25
+    run sidewind_thr30 sidewind 30 --cycles-per-s 0.25
+  fi
+fi
+# The table: the odometry's numbers (as before the back end) and, after "->", the optimised
+# graph's; edges: odometry + recent keyframes + loop closures; outliers: edges the robust kernel
+# left beyond its width.
 python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 times = dict(l.split()[:2] for l in open(os.path.join(out, "times.txt")))
-print("| run | frames (trusted) | run | used | failures | ATE rmse m | RPE rmse m | map rms m | map points | time s |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-for name in sorted(d for d in os.listdir(out) if os.path.isdir(os.path.join(out, d))):
+print("| run | frames (trusted) | run | used | failures | edges odo+recent+loop | outliers "
+      "| ATE rmse m | RPE rmse m | map rms m | time s |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+def f(v, k=None):
+    if v is None:
+        return "-"
+    return "%.4f" % (v[k] if k else v)
+for name in sorted(d for d in os.listdir(out)
+                   if os.path.isfile(os.path.join(out, d, "report.json"))):
     r = json.load(open(os.path.join(out, name, "report.json")))
     for side in ("unfiltered", "filtered"):
         s = r[side]
-        f = lambda v, k: "-" if v is None else "%.4f" % v[k]
-        print("| %s | %d (%d) | %s | %d | %d | %s | %s | %s | %d | %s |" % (
+        o = s.get("optimized") or {"ate": None, "rpe": None, "map_rms_m": None, "outlier_edges": "-"}
+        k = s.get("edges_by_kind") or {"odometry": s["edges"], "recent_keyframe": 0, "loop_closure": 0}
+        print("| %s | %d (%d) | %s | %d | %d | %d+%d+%d | %s | %s -> %s | %s -> %s | %s -> %s | %s |" % (
             name, r["frames"], r["trusted_frames"], side, s["frames_used"], s["tracking_failures"],
-            f(s["ate"], "rmse_m"), f(s["rpe"], "trans_rmse_m"),
-            "-" if s["map_rms_m"] is None else "%.4f" % s["map_rms_m"], s["map_points"],
-            "%.0f" % float(times[name])))
+            k["odometry"], k["recent_keyframe"], k["loop_closure"], o["outlier_edges"],
+            f(s["ate"], "rmse_m"), f(o["ate"], "rmse_m"),
+            f(s["rpe"], "trans_rmse_m"), f(o["rpe"], "trans_rmse_m"),
+            f(s["map_rms_m"]), f(o["map_rms_m"]),
+            "%.0f" % float(times[name]) if name in times else "-"))
 PY

@@ -8,6 +8,7 @@
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/render/kinect_renderer.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/graph_optimizer.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <gaittrust/vision/visual_odometry.hpp>
 #include <map>
@@ -26,15 +27,61 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The depth frame as the map samples it: every 6th pixel of every 6th row, its depth (0 = none)
+// and colour, kept so that the map can be fused again from the optimised poses.
+constexpr int kMapStep = 6;
+
+struct MapSamples {
+  std::vector<float> depth_m;
+  std::vector<std::array<unsigned char, 3>> rgb;
+};
+
+MapSamples map_samples_of(const render::RgbdImage& img) {
+  MapSamples s;
+  for (int v = 0; v < img.height; v += kMapStep) {
+    for (int u = 0; u < img.width; u += kMapStep) {
+      const std::size_t i = static_cast<std::size_t>(v) * img.width + u;
+      s.depth_m.push_back(img.depth_m[i]);
+      s.rgb.push_back({img.rgb[i * 3], img.rgb[i * 3 + 1], img.rgb[i * 3 + 2]});
+    }
+  }
+  return s;
+}
+
+// The samples with a depth, lifted and moved by world_from_camera into the map.
+void fuse(PointMap& map, const MapSamples& s, const Eigen::Isometry3d& world_from_camera,
+          const render::CameraIntrinsics& k) {
+  std::size_t i = 0;
+  for (int v = 0; v < k.height; v += kMapStep) {
+    for (int u = 0; u < k.width; u += kMapStep, ++i) {
+      const double d = s.depth_m[i];
+      if (d <= 0.0) {
+        continue;
+      }
+      const Eigen::Vector3d c((u - k.cx) * d / k.fx, (v - k.cy) * d / k.fy, d);
+      map.add(world_from_camera * c, s.rgb[i]);
+    }
+  }
+}
+
 // One visual-odometry run: what it was fed, what it tracked, the graph and map it built.
 struct Run {
-  explicit Run(const vision::PinholeCamera& camera, double voxel_m) : vo(camera), map(voxel_m) {}
+  Run(const vision::PinholeCamera& camera, const vision::VoParams& params, double voxel_m)
+      : vo(camera, params), map(voxel_m) {}
   vision::VisualOdometry vo;
   Trajectory trajectory;
   PoseGraph graph;
   PointMap map;
   long long frames_used = 0, failures = 0;
   std::map<std::string, long long> failure_reasons;
+  SimulationEdgeKinds edge_kinds;
+  std::map<long long, MapSamples> samples;  // by vertex id (frame)
+
+  void add_edge(long long from, long long to, const Eigen::Isometry3d& measured,
+                const Eigen::Matrix<double, 6, 6>& information) {
+    graph.order.emplace_back('e', graph.edges.size());
+    graph.edges.push_back({from, to, g2o_pose_of(measured, 3), upper_triangle_of(information)});
+  }
 
   void feed(long long frame, double t_s, const render::RgbdImage& img,
             const std::vector<unsigned char>& gray, const Eigen::Isometry3d& truth,
@@ -59,33 +106,16 @@ struct Run {
       graph.fixed.push_back(frame);
     }
     if (r.keyframe_id >= 0 && r.keyframe_id != frame) {
-      // Information from the inlier count: sigma 1 cm and 0.5 deg at 50 inliers, shrinking as
-      // 1 / sqrt(inliers) (a heuristic; RGBDSLAM uses a fixed information matrix).
-      const double scale = static_cast<double>(r.inliers) / 50.0;
-      const double sigma_t = 0.01, sigma_q = 0.5 * 3.14159265358979 / 180.0 / 2.0;
-      Eigen::MatrixXd info = Eigen::MatrixXd::Zero(6, 6);
-      for (int i = 0; i < 3; ++i) {
-        info(i, i) = scale / (sigma_t * sigma_t);
-      }
-      for (int i = 3; i < 6; ++i) {
-        info(i, i) = scale / (sigma_q * sigma_q);
-      }
-      graph.order.emplace_back('e', graph.edges.size());
-      graph.edges.push_back(
-          {r.keyframe_id, frame, g2o_pose_of(r.keyframe_from_camera, 3), upper_triangle_of(info)});
+      add_edge(r.keyframe_id, frame, r.keyframe_from_camera, r.information);
+      ++edge_kinds.odometry;
     }
-    // The map: every 6th pixel with a depth, lifted and moved by the estimated pose.
-    for (int v = 0; v < img.height; v += 6) {
-      for (int u = 0; u < img.width; u += 6) {
-        const std::size_t i = static_cast<std::size_t>(v) * img.width + u;
-        const double d = img.depth_m[i];
-        if (d <= 0.0) {
-          continue;
-        }
-        const Eigen::Vector3d c((u - k.cx) * d / k.fx, (v - k.cy) * d / k.fy, d);
-        map.add(r.world_from_camera * c, {img.rgb[i * 3], img.rgb[i * 3 + 1], img.rgb[i * 3 + 2]});
-      }
+    for (const vision::KeyframeMatch& m : r.further_matches) {
+      add_edge(m.keyframe_id, frame, m.keyframe_from_camera, m.information);
+      ++(m.sampled ? edge_kinds.loop_closure : edge_kinds.recent_keyframe);
     }
+    MapSamples s = map_samples_of(img);
+    fuse(map, s, r.world_from_camera, k);
+    samples.emplace(frame, std::move(s));
   }
 };
 
@@ -105,6 +135,52 @@ void write_png(const fs::path& path, const cv::Mat& image) {
       path.string(), std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
+// ATE and RPE of a run's TUM text as written (none below 3 pairs), so that `gaittrust ate` and
+// `rpe` on the file print exactly these numbers.
+void measure_trajectory(const std::string& tum, const std::string& name, const Trajectory& truth,
+                        std::optional<AteResult>& ate, std::optional<RpeResult>& rpe) {
+  if (tum.empty()) {
+    return;
+  }
+  const Trajectory est = io::parse_trajectory(tum, name);
+  if (associate(est, truth).size() >= 3) {
+    ate = absolute_trajectory_error(est, truth, Alignment::se3);
+    rpe = relative_pose_error(est, truth, 1, Alignment::se3);
+  }
+}
+
+constexpr double kRobustWidth = 3.55;
+
+// Edges whose chi2 at the graph's vertices exceeds width^2.
+long long edges_beyond(const PoseGraph& g, double width) {
+  std::map<long long, const std::vector<double>*> at;
+  for (const GraphVertex& v : g.vertices) {
+    at.emplace(v.id, &v.estimate);
+  }
+  long long n = 0;
+  for (const GraphEdge& e : g.edges) {
+    const std::vector<double> err = g2o_edge_error(e, *at.at(e.from), *at.at(e.to), g.dimension);
+    const Eigen::Map<const Eigen::VectorXd> v(err.data(), static_cast<Eigen::Index>(err.size()));
+    n += v.dot(information_of(e, g.dimension) * v) > width * width;
+  }
+  return n;
+}
+
+// The map error: RMS distance of the map's points to the scene's surfaces, no alignment.
+void measure_map(const PointMap& map, const Scene& scene, long long& points,
+                 std::optional<double>& rms_m) {
+  const auto pts = map.points();
+  double sum2 = 0.0;
+  for (const auto& pt : pts) {
+    const double d = scene.distance_to_surface_m(pt.position);
+    sum2 += d * d;
+  }
+  points = static_cast<long long>(pts.size());
+  if (!pts.empty()) {
+    rms_m = std::sqrt(sum2 / static_cast<double>(pts.size()));
+  }
+}
+
 }  // namespace
 
 std::string run_simulation(const SimulationOptions& o,
@@ -121,7 +197,9 @@ std::string run_simulation(const SimulationOptions& o,
   const auto k = render::CameraIntrinsics::from_fov(o.width, o.height, o.vertical_fov_deg);
   render::KinectRenderer renderer(o.scene, k);
   const vision::PinholeCamera camera{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
-  Run unfiltered(camera, o.map_voxel_m), filtered(camera, o.map_voxel_m);
+  vision::VoParams vo_params;
+  vo_params.sample_seed = o.seed;
+  Run unfiltered(camera, vo_params, o.map_voxel_m), filtered(camera, vo_params, o.map_voxel_m);
   std::mt19937 rng(o.seed);
   cv::setRNGSeed(static_cast<int>(o.seed));
 
@@ -213,14 +291,9 @@ std::string run_simulation(const SimulationOptions& o,
     if (!tum.empty()) {
       io::write_file_atomically(folder.trajectory(which).string(), tum);
     }
-    if (!run->graph.vertices.empty()) {
-      io::write_file_atomically(folder.graph(which).string(), io::format_g2o(run->graph));
-    }
-    const auto points = run->map.points();
-    double sum2 = 0.0;
-    for (const auto& pt : points) {
-      const double d = o.scene.distance_to_surface_m(pt.position);
-      sum2 += d * d;
+    const std::string g2o = run->graph.vertices.empty() ? "" : io::format_g2o(run->graph);
+    if (!g2o.empty()) {
+      io::write_file_atomically(folder.graph(which).string(), g2o);
     }
     io::write_file_atomically(folder.map(which).string(), run->map.format_ply());
     SimulationRunReport& r = report.run(which);
@@ -229,17 +302,48 @@ std::string run_simulation(const SimulationOptions& o,
     r.failure_reasons = run->failure_reasons;
     r.vertices = static_cast<long long>(run->graph.vertices.size());
     r.edges = static_cast<long long>(run->graph.edges.size());
-    if (!tum.empty()) {
-      const Trajectory est = io::parse_trajectory(tum, name);
-      if (associate(est, truth_read).size() >= 3) {
-        r.ate = absolute_trajectory_error(est, truth_read, Alignment::se3);
-        r.rpe = relative_pose_error(est, truth_read, 1, Alignment::se3);
-      }
+    r.edges_by_kind = run->edge_kinds;
+    measure_trajectory(tum, name, truth_read, r.ate, r.rpe);
+    measure_map(run->map, o.scene, r.map_points, r.map_rms_m);
+    if (g2o.empty()) {
+      continue;
     }
-    r.map_points = static_cast<long long>(points.size());
-    if (!points.empty()) {
-      r.map_rms_m = std::sqrt(sum2 / static_cast<double>(points.size()));
+    // The back end: the graph as written, optimised (its FIX vertex, the first tracked frame,
+    // holds the gauge) with a Cauchy kernel of width^2 = 12.6, chi2's 95 % point for 6 degrees
+    // of freedom (experiment.md: a few matches are wrong by decimetres, far beyond their
+    // covariance); one thread, so that the same seed gives the same numbers.
+    const std::string graph_name = folder.graph(which).filename().string();
+    PoseGraph graph = io::parse_g2o(g2o, graph_name);
+    GraphOptimizerOptions oo;
+    oo.threads = 1;
+    oo.source = graph_name;
+    oo.robust = RobustKernel::cauchy;
+    oo.robust_width = kRobustWidth;
+    const GraphOptimizationResult res = optimize_graph(graph, oo);
+    io::write_file_atomically(folder.optimized_graph(which).string(), io::format_g2o(graph));
+    Trajectory optimized;
+    PointMap optimized_map(o.map_voxel_m);
+    std::map<long long, Eigen::Isometry3d> pose_by_id;
+    for (const GraphVertex& v : graph.vertices) {
+      pose_by_id.emplace(v.id, pose_of(v.estimate, 3));
     }
+    for (const auto& [id, pose] : pose_by_id) {  // ids are frames: time order
+      optimized.poses.push_back(stamped_pose(schedule.frame_time_s(id), pose));
+      fuse(optimized_map, run->samples.at(id), pose, k);
+    }
+    const std::string optimized_tum = io::format_tum(optimized);
+    io::write_file_atomically(folder.optimized_trajectory(which).string(), optimized_tum);
+    io::write_file_atomically(folder.optimized_map(which).string(), optimized_map.format_ply());
+    SimulationOptimizedRun& opt = r.optimized.emplace();
+    opt.chi2_initial = res.chi2_initial;
+    opt.chi2_final = res.chi2_final;
+    opt.iterations = res.iterations;
+    opt.converged = res.converged;
+    opt.robust = oo.robust;
+    opt.robust_width = oo.robust_width;
+    opt.outlier_edges = edges_beyond(graph, oo.robust_width);
+    measure_trajectory(optimized_tum, name, truth_read, opt.ate, opt.rpe);
+    measure_map(optimized_map, o.scene, opt.map_points, opt.map_rms_m);
   }
   const std::string text = io::format_simulation_report(report);
   io::write_file_atomically(folder.report().string(), text);

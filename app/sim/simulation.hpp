@@ -2,8 +2,10 @@
 // The simulated Kinect experiment (docs/experiment.md): the gait's pseudo motion model
 // moves a Kinect-like RGB-D camera through a scene; frames are rendered (VTK), blurred over the
 // exposure and made noisy; two visual-odometry runs see them: `unfiltered` every frame, `filtered`
-// only the frames with G > 0. Each run's estimates chain into a trajectory and a pose graph, its
-// depth frames into a point map; the report measures both against the ground truth.
+// only the frames with G > 0. Each run's estimates chain into a trajectory, its matches (odometry
+// and earlier keyframes) into a pose graph that is then optimised, its depth frames into a point
+// map (fused once from the odometry's poses, once from the optimised ones); the report measures
+// both against the ground truth.
 #include <functional>
 #include <gaittrust/gait.hpp>
 #include <gaittrust/sim/motion_model.hpp>

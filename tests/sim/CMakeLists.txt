@@ -1,9 +1,11 @@
 # The simulation's parts as a library (gaittrust_sim): noise model, point map, frame schedule. No
 # rendering, so no display needed.
 add_executable(gaittrust_sim_unit_tests test_kinect_noise.cpp test_point_map.cpp
-  test_frame_schedule.cpp)
-target_link_libraries(gaittrust_sim_unit_tests PRIVATE gaittrust_sim GTest::gtest_main
-  gaittrust_warnings)
+  test_frame_schedule.cpp test_simulation_report.cpp)
+target_link_libraries(gaittrust_sim_unit_tests PRIVATE gaittrust_sim nlohmann_json::nlohmann_json
+  GTest::gtest_main gaittrust_warnings)
+target_compile_definitions(gaittrust_sim_unit_tests PRIVATE
+  GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gaittrust_sim_unit_tests)
 
 # The simulated Kinect experiment, run for real: VTK needs an X display, so under xvfb-run.

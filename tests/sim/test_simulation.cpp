@@ -3,12 +3,18 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
+#include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/slam/graph_optimizer.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -57,8 +63,10 @@ TEST(Simulate, ReportMatchesAteAndRpeOnTheWrittenFiles) {
                 gaittrust::io::read_simulation_report((dir / "report.json").string())),
             slurp(dir / "report.json"));
   EXPECT_EQ(report["frames"], 30);
-  for (const char* name : {"groundtruth.tum", "phase.csv", "unfiltered.tum", "unfiltered.g2o",
-                           "unfiltered.ply", "filtered.ply", "report.json"})
+  for (const char* name :
+       {"groundtruth.tum", "phase.csv", "unfiltered.tum", "unfiltered.g2o", "unfiltered.ply",
+        "filtered.ply", "report.json", "unfiltered_optimized.tum", "unfiltered_optimized.g2o",
+        "unfiltered_optimized.ply"})
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   for (const std::string run_name : {"unfiltered", "filtered"}) {
     const json& r = report[run_name];
@@ -70,6 +78,32 @@ TEST(Simulate, ReportMatchesAteAndRpeOnTheWrittenFiles) {
     ASSERT_EQ(run("rpe " + files, &rpe), 0) << rpe;
     EXPECT_EQ(json::parse(ate), r["ate"]) << run_name;  // exactly the same numbers
     EXPECT_EQ(json::parse(rpe), r["rpe"]) << run_name;
+    // The optimised run: its .tum measured by the programs, its graph optimised by `graph
+    // optimize` with the same kernel from the file as written gives the same chi2.
+    const json& o = r["optimized"];
+    const std::string optimized = "--estimate '" + (dir / (run_name + "_optimized.tum")).string() +
+                                  "' --groundtruth '" + (dir / "groundtruth.tum").string() + "'";
+    ASSERT_EQ(run("ate " + optimized, &ate), 0) << ate;
+    ASSERT_EQ(run("rpe " + optimized, &rpe), 0) << rpe;
+    EXPECT_EQ(json::parse(ate), o["ate"]) << run_name;
+    EXPECT_EQ(json::parse(rpe), o["rpe"]) << run_name;
+    std::string opt;
+    const fs::path opt_report = scratch() / ("opt_" + run_name + ".json");
+    ASSERT_EQ(run("graph optimize '" + (dir / (run_name + ".g2o")).string() +
+                      "' --robust cauchy --robust-width 3.55 --out '" +
+                      (scratch() / "opt.g2o").string() + "' --report '" + opt_report.string() + "'",
+                  &opt),
+              0)
+        << opt;
+    const json cli = json::parse(slurp(opt_report));
+    EXPECT_EQ(cli["chi2_initial"], o["chi2_initial"]) << run_name;
+    EXPECT_NEAR(cli["chi2_final"].get<double>(), o["chi2_final"].get<double>(),
+                1e-6 * o["chi2_final"].get<double>())
+        << run_name;
+    EXPECT_EQ(r["edges"].get<long long>(),
+              r["edges_by_kind"]["odometry"].get<long long>() +
+                  r["edges_by_kind"]["recent_keyframe"].get<long long>() +
+                  r["edges_by_kind"]["loop_closure"].get<long long>());
     EXPECT_EQ(r["vertices"].get<long long>() + r["tracking_failures"].get<long long>(),
               r["frames_used"].get<long long>());
     EXPECT_GT(r["map_points"].get<long long>(), 100);
@@ -84,8 +118,68 @@ TEST(Simulate, SameSeedSameOutput) {
   const std::string args = "--threshold-deg 10 --cycles-per-s 0.25 --seed 7";
   const fs::path a = simulate(preset_file("slither"), "seed_a", args);
   const fs::path b = simulate(preset_file("slither"), "seed_b", args);
-  for (const char* name : {"report.json", "unfiltered.tum", "filtered.g2o", "groundtruth.tum"})
+  for (const char* name : {"report.json", "unfiltered.tum", "filtered.g2o", "groundtruth.tum",
+                           "unfiltered_optimized.g2o", "filtered_optimized.ply"})
     EXPECT_EQ(slurp(a / name), slurp(b / name)) << name;
+}
+
+namespace {
+
+// The chi2 of each edge of a run's graph at the true poses (vertex ids are frames, and the
+// ground truth has every frame): the information model is calibrated when most edges' chi2 is
+// that of 6 degrees of freedom (median 5.3).
+std::vector<double> chi2_at_truth(const fs::path& dir, const std::string& run_name) {
+  const gaittrust::PoseGraph g = gaittrust::io::read_g2o_file((dir / (run_name + ".g2o")).string());
+  const gaittrust::Trajectory truth =
+      gaittrust::io::read_trajectory_file((dir / "groundtruth.tum").string());
+  auto truth_of = [&](long long id) {
+    const auto& p = truth.poses.at(static_cast<std::size_t>(id));
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    x.linear() = p.orientation.toRotationMatrix();
+    x.translation() = p.position;
+    return gaittrust::g2o_pose_of(x, 3);
+  };
+  std::vector<double> chi2;
+  for (const auto& e : g.edges) {
+    const auto err = gaittrust::g2o_edge_error(e, truth_of(e.from), truth_of(e.to), 3);
+    const Eigen::Map<const Eigen::VectorXd> v(err.data(), 6);
+    chi2.push_back(v.dot(gaittrust::information_of(e, 3) * v));
+  }
+  std::sort(chi2.begin(), chi2.end());
+  return chi2;
+}
+
+}  // namespace
+
+TEST(Simulate, ACyclicGaitClosesLoopsAndTheOptimisedGraphBeatsTheOdometry) {
+  // Slither at 1 cycle/s for 2 s, unblurred: the head swings through the same views every cycle,
+  // so frames match keyframes of the cycle before (loop closures, edges spanning a cycle of 15
+  // frames or more); the odometry drifts (tens of centimetres), the optimised graph does not.
+  const fs::path dir = simulate(preset_file("slither"), "cyclic",
+                                "--threshold-deg 10 --cycles-per-s 1 --exposure-s 0");
+  const gaittrust::SimulationReport r =
+      gaittrust::io::read_simulation_report((dir / "report.json").string());
+  const gaittrust::SimulationRunReport& u = r.unfiltered;
+  ASSERT_TRUE(u.edges_by_kind && u.optimized && u.ate && u.optimized->ate);
+  EXPECT_GT(u.edges_by_kind->loop_closure, 5);
+  EXPECT_EQ(u.edges_by_kind->odometry, u.vertices - 1);
+  long long spanning_a_cycle = 0;
+  for (const auto& e : gaittrust::io::read_g2o_file((dir / "unfiltered.g2o").string()).edges)
+    spanning_a_cycle += e.to - e.from >= 15;
+  EXPECT_GT(spanning_a_cycle, 0);
+  const gaittrust::SimulationOptimizedRun& o = *u.optimized;
+  EXPECT_TRUE(std::isfinite(o.chi2_final) && std::isfinite(o.ate->rmse_m) &&
+              std::isfinite(o.rpe->trans_rmse_m) && std::isfinite(*o.map_rms_m));
+  EXPECT_LE(o.chi2_final, o.chi2_initial);
+  EXPECT_GT(o.iterations, 0);
+  EXPECT_LT(o.ate->rmse_m, u.ate->rmse_m);  // loop closures undo the drift
+  EXPECT_LT(*o.map_rms_m, *u.map_rms_m);
+  EXPECT_LT(o.outlier_edges, u.edges / 4);
+  // The information model: the median edge's chi2 at the true poses is that of 6 dof.
+  const std::vector<double> chi2 = chi2_at_truth(dir, "unfiltered");
+  const double median = chi2[chi2.size() / 2];
+  EXPECT_GT(median, 2.0);
+  EXPECT_LT(median, 12.0);
 }
 
 TEST(Simulate, StraightSlowUnblurredRunTracksWithSmallError) {

@@ -175,7 +175,7 @@ TEST(SimulationReport, BrokenReportIsAnInputErrorNamingFileAndKey) {
             }).rfind("sim/report.json: key filtered.frames_used: expected a count", 0),
             0u);
   EXPECT_EQ(broken([](auto& d) {
-              d["format"] = "gaittrust.simulation/2";
+              d["format"] = "gaittrust.simulation/3";
             }).rfind("sim/report.json: key format:", 0),
             0u);
   EXPECT_EQ(broken([](auto& d) { d["size"] = {320}; }).rfind("sim/report.json: key size:", 0), 0u);

@@ -26,6 +26,18 @@ std::filesystem::path SimulationFolder::map(SimulationRun run) const {
   return dir / (std::string(simulation_run_name(run)) + ".ply");
 }
 
+std::filesystem::path SimulationFolder::optimized_trajectory(SimulationRun run) const {
+  return dir / (std::string(simulation_run_name(run)) + "_optimized.tum");
+}
+
+std::filesystem::path SimulationFolder::optimized_graph(SimulationRun run) const {
+  return dir / (std::string(simulation_run_name(run)) + "_optimized.g2o");
+}
+
+std::filesystem::path SimulationFolder::optimized_map(SimulationRun run) const {
+  return dir / (std::string(simulation_run_name(run)) + "_optimized.ply");
+}
+
 namespace fs = std::filesystem;
 
 fs::path check_simulation_output(const fs::path& given) {

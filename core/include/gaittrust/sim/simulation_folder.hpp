@@ -5,6 +5,7 @@
 // io/simulation_report_file.hpp).
 #include <filesystem>
 #include <gaittrust/sim/motion_model.hpp>
+#include <gaittrust/slam/graph_optimizer.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <map>
 #include <optional>
@@ -42,6 +43,12 @@ struct SimulationFolder {
   std::filesystem::path trajectory(SimulationRun run) const;
   std::filesystem::path graph(SimulationRun run) const;
   std::filesystem::path map(SimulationRun run) const;
+  // The same after optimising the run's pose graph (`unfiltered_optimized.g2o` ...): the
+  // optimised vertices, their poses in time order, the map fused again with them. Absent with
+  // the graph.
+  std::filesystem::path optimized_trajectory(SimulationRun run) const;
+  std::filesystem::path optimized_graph(SimulationRun run) const;
+  std::filesystem::path optimized_map(SimulationRun run) const;
 };
 
 // Where a simulation writes its folder, as a whole: the files go into a new folder beside the
@@ -71,6 +78,31 @@ class SimulationFolderWrite {
 // before it reads its inputs). Returns the folder that will be replaced (symlinks followed).
 std::filesystem::path check_simulation_output(const std::filesystem::path& target);
 
+// A run's pose-graph edges by what the front end matched (experiment.md): the frame against the
+// odometry's keyframe, against one of the keyframes made just before that, or against one drawn
+// from the whole past (the loop closures).
+struct SimulationEdgeKinds {
+  long long odometry = 0, recent_keyframe = 0, loop_closure = 0;
+  long long total() const { return odometry + recent_keyframe + loop_closure; }
+};
+
+// The run after optimising its pose graph (graph_optimizer.hpp, from the graph file as written,
+// its first vertex fixed, a robust kernel against wrong matches): the solver's numbers (chi2 plain,
+// not robustified), how many edges end beyond the kernel's width (chi2 > width^2: the matches it
+// treated as outliers), and the measures of the optimised poses and map.
+struct SimulationOptimizedRun {
+  double chi2_initial = 0.0, chi2_final = 0.0;
+  int iterations = 0;
+  bool converged = false;
+  RobustKernel robust = RobustKernel::none;
+  double robust_width = 0.0;  // with a kernel
+  long long outlier_edges = 0;
+  std::optional<AteResult> ate;  // from the optimised .tum as written
+  std::optional<RpeResult> rpe;
+  long long map_points = 0;
+  std::optional<double> map_rms_m;
+};
+
 struct SimulationRunReport {
   long long frames_used = 0, tracking_failures = 0;
   std::map<std::string, long long> failure_reasons;  // reason -> frames
@@ -79,6 +111,10 @@ struct SimulationRunReport {
   std::optional<RpeResult> rpe;
   long long map_points = 0;
   std::optional<double> map_rms_m;  // distance of the map's points to the scene; none if empty
+  // Format 2 on (none when read from a report of format 1, whose graphs were odometry chains):
+  // edges by kind, and the optimised run (none when the run has no graph).
+  std::optional<SimulationEdgeKinds> edges_by_kind;
+  std::optional<SimulationOptimizedRun> optimized;
 };
 
 struct SimulationReport {
