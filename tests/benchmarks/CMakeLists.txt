@@ -5,6 +5,9 @@ add_executable(gaittrust_benchmarks bench_curve.cpp bench_replay.cpp
 target_link_libraries(gaittrust_benchmarks PRIVATE gaittrust::core benchmark::benchmark gaittrust_warnings)
 # The graph optimiser's benchmarks read the shipped graphs in tests/data.
 target_compile_definitions(gaittrust_benchmarks PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The Gait timing panel's per-frame cost (the workbench's TimingModel, in the GUI library).
+target_sources(gaittrust_benchmarks PRIVATE bench_timing_design.cpp)
+target_link_libraries(gaittrust_benchmarks PRIVATE gaittrust_gui_lib)
 # The synthetic inputs of the whole-process replay measurements (replay_speed.sh).
 add_executable(gaittrust_make_bench_data make_bench_data.cpp)
 target_link_libraries(gaittrust_make_bench_data PRIVATE gaittrust::core gaittrust_warnings)
