@@ -9,6 +9,7 @@ add_executable(gaittrust
   cli/ascii_plot.cpp
   cli/cmd_presets.cpp
   cli/cmd_curve.cpp
+  cli/curve_source.cpp
   cli/cmd_trust.cpp
   cli/cmd_timing.cpp
   cli/cmd_sweep.cpp

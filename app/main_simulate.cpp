@@ -2,12 +2,14 @@
 // (docs/experiment.md). A program of its own so that the other commands do not load VTK and OpenCV.
 //   gaittrust simulate --gait F (--trust F | --threshold-deg T) [--direction forward|sideways]
 //     [--speed-m-s V] [--duration S] [--fps F] [--scene F] [--seed N] [--save-frames] --out DIR
+//     [--motion constant|stride] [--stride-m M] [--timing F]
 #include <cstdio>
 #include <cstdlib>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/scene_file.hpp>
+#include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/sim/simulation_folder.hpp>
 
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
   app.name("gaittrust simulate");
   struct {
     std::string gait, trust, direction, scene, out, size = "640x480";
+    std::string motion = "constant", timing;
+    double stride_m = kDefaultStride_m;
     double threshold_deg = 0, speed = 0.05, duration = 20.0, fps = 30.0, exposure = 1.0 / 60.0;
     double dwell = 1.0, cycles_per_s = 0.0;
     long long seed = 1, subframes = 5;
@@ -34,7 +38,17 @@ int main(int argc, char** argv) {
   app.add_option(
       "--direction", opt.direction,
       "forward or sideways (default: sideways for a gait named sidewind*, else forward)");
-  app.add_option("--speed-m-s", opt.speed, "Chassis speed (default 0.05 m/s)");
+  auto* speed = app.add_option("--speed-m-s", opt.speed, "Chassis speed (default 0.05 m/s)");
+  app.add_option("--motion", opt.motion,
+                 "constant (default): the chassis moves at --speed-m-s whatever the phase does; "
+                 "stride: it moves --stride-m per cycle of phase progress");
+  auto* stride = app.add_option("--stride-m", opt.stride_m,
+                                "With --motion stride: metres per cycle (default 0.05, so a "
+                                "preset at its own 1 cycle/s moves 5 cm/s)");
+  speed->excludes(stride);
+  auto* timing = app.add_option("--timing", opt.timing,
+                                "Timing table (gaittrust timing, JSON or CSV): the phase follows "
+                                "its knots in time, cycle after cycle");
   app.add_option("--duration", opt.duration, "Seconds of motion (default 20)");
   app.add_option("--fps", opt.fps, "Camera frames per second (default 30)");
   app.add_option("--scene", opt.scene, "Scene file (default: the built-in lab, assets/scenes)");
@@ -44,10 +58,12 @@ int main(int argc, char** argv) {
   app.add_option("--size", opt.size, "640x480 (default) or 320x240");
   app.add_option("--exposure-s", opt.exposure, "Exposure for motion blur (default 1/60 s)");
   app.add_option("--subframes", opt.subframes, "Renders averaged per frame (default 5, odd)");
-  app.add_option("--dwell", opt.dwell, "Dwell factor: the phase slows this much where G > 0");
+  auto* dwell =
+      app.add_option("--dwell", opt.dwell, "Dwell factor: the phase slows this much where G > 0");
   auto* cycles = app.add_option("--cycles-per-s", opt.cycles_per_s,
                                 "Gait cycles per second (default: the gait file's temporal "
                                 "frequency); the trust table depends only on the phase");
+  timing->excludes(dwell)->excludes(cycles);
   return cli::run_with_exit_codes(app, "gaittrust simulate", [&] {
     app.parse(argc, argv);
     // Every number where it is read, then the output folder, before any file is read or any
@@ -65,6 +81,18 @@ int main(int argc, char** argv) {
       cli::check_number_option("--threshold-deg", opt.threshold_deg, 0.0, 180.0);
     }
     check_range("--speed-m-s", opt.speed, kSimulationSpeed_m_s);
+    if (opt.motion != "constant" && opt.motion != "stride") {
+      throw InputError("--motion", "", "expected constant or stride, got '" + opt.motion + "'");
+    }
+    if (opt.motion == "stride" && speed->count()) {
+      throw InputError("--speed-m-s", "",
+                       "expected no --speed-m-s with --motion stride (the speed follows the "
+                       "phase: give --stride-m)");
+    }
+    if (opt.motion != "stride" && stride->count()) {
+      throw InputError("--stride-m", "", "expected --motion stride with --stride-m");
+    }
+    check_range("--stride-m", opt.stride_m, kSimulationStride_m);
     check_range("--duration", opt.duration, kSimulationDuration_s);
     check_range("--fps", opt.fps, kSimulationFps);
     check_range("--exposure-s", opt.exposure, kSimulationExposure_s);
@@ -114,6 +142,17 @@ int main(int argc, char** argv) {
     o.exposure_s = opt.exposure;
     o.blur_subframes = static_cast<int>(opt.subframes);
     o.dwell_factor = opt.dwell;
+    o.motion = opt.motion == "stride" ? MotionKind::stride : MotionKind::constant;
+    o.stride_m = opt.stride_m;
+    if (timing->count()) {
+      o.timing = io::read_timing_file(opt.timing);
+      if (!o.timing->gait.empty() && o.timing->gait != o.gait.name) {
+        std::fprintf(
+            stderr,
+            "gaittrust simulate: warning: %s is a timing table of gait '%s', the gait is '%s'\n",
+            opt.timing.c_str(), o.timing->gait.c_str(), o.gait.name.c_str());
+      }
+    }
     o.seed = static_cast<unsigned>(opt.seed);
     o.scene = opt.scene.empty() ? default_scene() : io::read_scene_file(opt.scene);
     o.save_frames = opt.save_frames;

@@ -72,6 +72,8 @@ add_library(gaittrust_core
   src/io/trust_file_cpp.cpp
   src/io/cpp_identifier.cpp
   src/io/curve_csv.cpp
+  src/recorded_curve.cpp
+  src/io/recorded_curve_csv.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )
 add_library(gaittrust::core ALIAS gaittrust_core)

@@ -1,4 +1,5 @@
-// `timing --gait F (--trust F | --threshold-deg T | --window W)
+// `timing (--gait F | --curve F.csv [--curve-cycles-per-s R]) (--trust F | --threshold-deg T |
+// --window W)
 //  (--max-speed-deg-s V | --blur-px B [--exposure-s E] [--focal-px FX])
 //  (--cycles-per-s C | --average-cycles-per-s A) [--samples S] [--fps N]
 //  [--format json|csv|cpp] [--out F]`: the least-slowdown timing warp and its summary on stderr.
@@ -16,6 +17,7 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/curve_source.hpp"
 
 namespace gaittrust::cli {
 
@@ -36,7 +38,8 @@ std::string fmt(const char* spec, double v) {
 
 void add_timing_command(CLI::App& app) {
   struct Options {
-    std::string gait, trust, out, format;
+    std::string gait, curve, trust, out, format;
+    double curve_rate = 0.0;
     double threshold_deg = 0.0, window = 0.0, max_speed = 0.0, blur_px = 0.0;
     double exposure_s = kDefaultExposureS, focal_px = kDefaultFocalPx;
     double base = 0.0, average = 0.0, fps = kDefaultCameraFps;
@@ -45,7 +48,12 @@ void add_timing_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "timing", "Least-slowdown gait timing: the head turns at most V deg/s where trusted");
-  cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)")->required();
+  auto* g = cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)");
+  auto* cf = cmd->add_option("--curve", opt->curve,
+                             "Or: a curve CSV (gaittrust curve, of a gait or a recording)");
+  auto* cr = cmd->add_option("--curve-cycles-per-s", opt->curve_rate,
+                             "The rate a --curve CSV's angular speeds are at, for a CSV that "
+                             "does not say (gaittrust curve --gait: the gait's own rate)");
   auto* tf = cmd->add_option("--trust", opt->trust, "Trust table file (JSON, CSV or YAML)");
   auto* t = cmd->add_option("--threshold-deg", opt->threshold_deg,
                             "Trusted where the deviation is at most T degrees");
@@ -64,11 +72,11 @@ void add_timing_command(CLI::App& app) {
   auto* a = cmd->add_option("--average-cycles-per-s", opt->average,
                             "Average rate: the base rate is found so a cycle lasts 1/A s");
   c->excludes(a);
-  cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
+  auto* n = cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
   cmd->add_option("--fps", opt->fps, "Camera frame rate for the summary (default 30)");
   cmd->add_option("--format", opt->format, "json (default), csv or cpp");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
-  cmd->callback([opt, tf, t, w, v, b, c, a] {
+  cmd->callback([opt, g, cf, cr, n, tf, t, w, v, b, c, a] {
     if (!tf->count() && !t->count() && !w->count()) {
       throw InputError("timing", "", "expected one of --trust, --threshold-deg or --window");
     }
@@ -96,17 +104,43 @@ void add_timing_command(CLI::App& app) {
                                                    : io::timing_file_format_for_path(opt->out))
             : io::parse_timing_file_format(opt->format, "--format");
 
-    const Gait gait = load_gait(opt->gait);
+    if (cr->count()) {
+      if (!cf->count()) {
+        throw InputError("--curve-cycles-per-s", "", "expected --curve with --curve-cycles-per-s");
+      }
+      check_positive("--curve-cycles-per-s", opt->curve_rate);
+    }
+    CurveSource source = load_curve_source(g, opt->gait, cf, opt->curve, n, opt->samples);
+    if (source.from_csv) {
+      // The designer needs the head's turn per cycle: the CSV's deg/s over the rate they are at.
+      if (source.cycles_per_s && cr->count()) {
+        throw InputError("--curve-cycles-per-s", "",
+                         "expected no --curve-cycles-per-s: " + opt->curve + " gives its rate (" +
+                             io::format_number(*source.cycles_per_s) + " cycles/s)");
+      }
+      if (!source.cycles_per_s && !cr->count()) {
+        throw InputError(opt->curve, "",
+                         "expected the rate its angular speeds are at: this curve CSV does not "
+                         "say (a gaittrust curve --gait one), give --curve-cycles-per-s R (the "
+                         "gait's temporal frequency / 2 pi)");
+      }
+      const double from = source.cycles_per_s.value_or(1.0);
+      const double to = source.cycles_per_s.value_or(opt->curve_rate);
+      for (double& w_rad_cycle : source.curve.angular_speed_rad_cycle) {
+        w_rad_cycle *= from / to;
+      }
+      source.curve.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * to;
+    }
     TrustTable trust;
-    int samples = static_cast<int>(opt->samples);
+    const int samples = source.curve.samples;
     if (tf->count()) {
       trust = io::read_trust_file(opt->trust);
-      if (!trust.gait.empty() && trust.gait != gait.name) {
+      if (!source.from_csv && !trust.gait.empty() && trust.gait != source.name) {
         std::cerr << "gaittrust: warning: " << opt->trust << " is a trust table of gait '"
-                  << trust.gait << "', the gait is '" << gait.name << "'\n";
+                  << trust.gait << "', the gait is '" << source.name << "'\n";
       }
     }
-    const DeviationCurve curve = compute_curve(gait, samples);
+    const DeviationCurve& curve = source.curve;
     if (!tf->count()) {
       TrustRule rule;
       rule.kind = t->count() ? TrustRuleKind::threshold : TrustRuleKind::window;
@@ -118,7 +152,7 @@ void add_timing_command(CLI::App& app) {
       } catch (const InputError& e) {
         throw InputError(t->count() ? "--threshold-deg" : "--window", "", e.expected());
       }
-      trust = make_trust_table(curve, rule, gait.name);
+      trust = make_trust_table(curve, rule, source.name);
     }
     std::optional<TimingDesigner> designer;
     try {
@@ -142,15 +176,15 @@ void add_timing_command(CLI::App& app) {
       }
       base = *solved;
     }
-    const TimingTable table = designer->design(base, gait.name, trust.sensor);
+    const TimingTable table = designer->design(base, source.name, trust.sensor);
 
     // The summary: what the warp costs and what it buys.
     const double uniform_s = 1.0 / base;
     const double peak_uniform = designer->peak_trusted_speed_deg_s(base, false);
     const double peak_warped = designer->peak_trusted_speed_deg_s(base, true);
     const double trusted_s = designer->trusted_time_s(base);
-    std::string s = "timing: gait " + gait.name + ", head speed at most " +
-                    fmt("%.4g", limit_deg_s) + " deg/s where trusted";
+    std::string s = "timing: " + (source.from_csv ? "curve " + opt->curve : "gait " + source.name) +
+                    ", head speed at most " + fmt("%.4g", limit_deg_s) + " deg/s where trusted";
     if (b->count()) {
       s += " (blur " + fmt("%.4g", opt->blur_px) + " px)";
     }

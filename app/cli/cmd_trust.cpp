@@ -1,4 +1,5 @@
-// `trust --gait F (--threshold-deg T | --window W | --smooth FULL ZERO) [--max-speed-deg-s V]
+// `trust (--gait F | --curve F.csv) (--threshold-deg T | --window W | --smooth FULL ZERO)
+// [--max-speed-deg-s V]
 //  [--samples S] [--format json|csv|yaml|ros2|cpp] [--ros2-node NAME] [--out F]`.
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
@@ -7,19 +8,22 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/curve_source.hpp"
 
 namespace gaittrust::cli {
 
 void add_trust_command(CLI::App& app) {
   struct Options {
-    std::string gait, out, format, ros2_node = std::string(io::kDefaultRos2Node);
+    std::string gait, curve, out, format, ros2_node = std::string(io::kDefaultRos2Node);
     double threshold_deg = 0.0, window = 0.0, max_speed = 0.0;
     std::vector<double> smooth;
     long long samples = kDefaultSamples;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("trust", "Trust table of a gait under a rule");
-  cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)")->required();
+  auto* g = cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)");
+  auto* cf = cmd->add_option("--curve", opt->curve,
+                             "Or: a curve CSV (gaittrust curve, of a gait or a recording)");
   auto* t = cmd->add_option("--threshold-deg", opt->threshold_deg,
                             "Step: trusted where the deviation is at most T degrees");
   auto* w = cmd->add_option("--window", opt->window,
@@ -32,14 +36,14 @@ void add_trust_command(CLI::App& app) {
   w->excludes(s);
   auto* v = cmd->add_option("--max-speed-deg-s", opt->max_speed,
                             "Also untrusted where the head turns faster than this (deg/s)");
-  cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
+  auto* n = cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
   cmd->add_option(
       "--format", opt->format,
       "json (default), csv, yaml (ROS 1 parameters), ros2 (ROS 2 parameter file) or cpp");
   cmd->add_option("--ros2-node", opt->ros2_node,
                   "Node name of --format ros2 (default " + std::string(io::kDefaultRos2Node) + ")");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
-  cmd->callback([opt, t, w, s, v] {
+  cmd->callback([opt, g, cf, n, t, w, s, v] {
     TrustRule rule;
     if (t->count()) {
       rule.kind = TrustRuleKind::threshold;
@@ -83,9 +87,9 @@ void add_trust_command(CLI::App& app) {
                        "not starting with a digit, or /**), got '" +
                            opt->ros2_node + "'");
     }
-    const Gait gait = load_gait(opt->gait);
-    const DeviationCurve curve = compute_curve(gait, rule.samples);
-    const TrustTable table = make_trust_table(curve, rule, gait.name);
+    const CurveSource source = load_curve_source(g, opt->gait, cf, opt->curve, n, opt->samples);
+    rule.samples = source.curve.samples;  // a curve CSV's rows
+    const TrustTable table = make_trust_table(source.curve, rule, source.name);
     write_output(opt->out, io::format_trust(table, format, opt->ros2_node));
   });
 }

@@ -191,9 +191,18 @@ std::string run_simulation(const SimulationOptions& o,
   if (o.save_frames) {
     fs::create_directories(folder.frames());
   }
-  const MotionModel motion(o.gait, o.direction, o.speed_m_s, o.clearance_m,
-                           o.dwell_factor > 1.0 ? std::optional<TrustTable>(o.trust) : std::nullopt,
-                           o.dwell_factor);
+  MotionSettings ms;
+  ms.direction = o.direction;
+  ms.kind = o.motion;
+  ms.speed_m_s = o.speed_m_s;
+  ms.stride_m = o.stride_m;
+  ms.clearance_m = o.clearance_m;
+  if (o.dwell_factor > 1.0) {
+    ms.dwell_table = o.trust;
+  }
+  ms.dwell_factor = o.dwell_factor;
+  ms.timing = o.timing;
+  const MotionModel motion(o.gait, ms);
   const auto k = render::CameraIntrinsics::from_fov(o.width, o.height, o.vertical_fov_deg);
   render::KinectRenderer renderer(o.scene, k);
   const vision::PinholeCamera camera{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
@@ -282,6 +291,11 @@ std::string run_simulation(const SimulationOptions& o,
   report.exposure_s = o.exposure_s;
   report.blur_subframes = s;
   report.dwell_factor = o.dwell_factor;
+  report.motion = o.motion;
+  report.stride_m = o.stride_m;
+  if (o.timing) {
+    report.timing_cycle_time_s = o.timing->cycle_time_s;
+  }
   report.frames = frames;
   report.trusted_frames = trusted_frames;
   for (SimulationRun which : kSimulationRuns) {

@@ -32,6 +32,9 @@ struct SimulationOptions {
   int blur_subframes = 5;          // odd: the middle one is the frame's time (its depth is used)
   double clearance_m = 0.03;       // lowest module centre above the floor (a module's radius)
   double dwell_factor = 1.0;       // > 1: the phase slows inside trusted regions
+  MotionKind motion = MotionKind::constant;  // stride: stride_m per cycle of phase progress
+  double stride_m = kDefaultStride_m;
+  std::optional<TimingTable> timing;  // the phase follows this table (no dwell then)
   double map_voxel_m = 0.02;
 };
 

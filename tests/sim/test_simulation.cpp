@@ -10,9 +10,12 @@
 #include <fstream>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
+#include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>
 #include <map>
@@ -317,4 +320,76 @@ TEST(Simulate, AFolderItMustNotReplaceIsRefusedBeforeAnyWork) {
             2);
   EXPECT_NE(log.find("--duration: expected at least one frame"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(parent / "none"));
+}
+
+TEST(Simulate, StrideMotionUnderATimingTableMovesByThePhase) {
+  // A timing table slows slither where the head points along the travel; with --motion stride
+  // the ground truth is the motion model's with the same settings, the phase log is the table's
+  // phase, and the report says how it moved.
+  const std::string gait = preset_file("slither");
+  const fs::path table = scratch() / "slither.timing.json";
+  std::string log;
+  ASSERT_EQ(run("timing --gait '" + gait +
+                    "' --threshold-deg 10 --max-speed-deg-s 15 --cycles-per-s 0.5 --out '" +
+                    table.string() + "'",
+                &log),
+            0)
+      << log;
+  const fs::path out = scratch() / "stride_timing";
+  ASSERT_EQ(
+      run("simulate --gait '" + gait +
+              "' --threshold-deg 10 --motion stride --stride-m 0.1 "
+              "--timing '" +
+              table.string() + "' --duration 1 --fps 10 --size 320x240 --subframes 1 --out '" +
+              out.string() + "'",
+          &log),
+      0)
+      << log;
+  const gaittrust::TimingTable t = gaittrust::io::read_timing_file(table.string());
+  gaittrust::MotionSettings s;
+  s.kind = gaittrust::MotionKind::stride;
+  s.stride_m = 0.1;
+  s.timing = t;
+  const gaittrust::MotionModel m(*gaittrust::find_preset("slither"), s);
+  const auto truth = gaittrust::io::read_trajectory_file((out / "groundtruth.tum").string());
+  ASSERT_EQ(truth.poses.size(), 10u);
+  for (const auto& p : truth.poses) {
+    EXPECT_TRUE(p.position.isApprox(m.world_from_camera(p.timestamp_s).translation(), 1e-12))
+        << p.timestamp_s;
+  }
+  const auto phases = gaittrust::io::read_phase_log((out / "phase.csv").string());
+  for (std::size_t k = 0; k < phases.timestamp_s.size(); ++k) {
+    EXPECT_EQ(*phases.phase_at(phases.timestamp_s[k]), t.phase_at(phases.timestamp_s[k]));
+  }
+  const auto report = gaittrust::io::read_simulation_report((out / "report.json").string());
+  EXPECT_EQ(report.motion, gaittrust::MotionKind::stride);
+  EXPECT_EQ(report.stride_m, 0.1);
+  ASSERT_TRUE(report.timing_cycle_time_s);
+  EXPECT_EQ(*report.timing_cycle_time_s, t.cycle_time_s);
+  EXPECT_EQ(gaittrust::io::format_simulation_report(report), slurp(out / "report.json"));
+  // A constant-motion report has none of these keys.
+  const std::string plain =
+      slurp(simulate(gait, "plain_constant", "--threshold-deg 10") / "report.json");
+  EXPECT_EQ(plain.find("\"motion\""), std::string::npos);
+  EXPECT_EQ(plain.find("timing_cycle_time_s"), std::string::npos);
+}
+
+TEST(Simulate, MotionOptionsAreCheckedBeforeAnyWork) {
+  const std::string base = "simulate --gait '" + preset_file("slither") + "' --threshold-deg 10 ";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--motion walk", "--motion: expected constant or stride, got 'walk'"},
+      {"--motion stride --speed-m-s 0.1", "--speed-m-s: expected no --speed-m-s with --motion"},
+      {"--stride-m 0.1", "--stride-m: expected --motion stride with --stride-m"},
+      {"--motion stride --stride-m 3", "--stride-m"},
+      {"--timing x.json --dwell 2", "excludes"},
+      {"--timing x.json --cycles-per-s 2", "excludes"},
+      {"--timing /nonexistent/t.json", "/nonexistent/t.json"},
+  };
+  for (const auto& [args, expected] : bad) {
+    std::string out;
+    EXPECT_EQ(run(base + args + " --out '" + (scratch() / "never").string() + "'", &out), 2)
+        << args;
+    EXPECT_NE(out.find(expected), std::string::npos) << args << " -> " << out;
+  }
+  EXPECT_FALSE(fs::exists(scratch() / "never"));
 }

@@ -13,6 +13,7 @@ add_executable(gaittrust_unit_tests
   test_graph_gating.cpp
   test_graph_optimizer.cpp
   test_motion_model.cpp
+  test_recorded_curve.cpp
   test_replay_inputs.cpp
   test_command_outputs.cpp
   test_tokens.cpp

@@ -1,15 +1,19 @@
 // The simulation's ground truth: the pseudo motion model of the paper.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/point_cloud_file.hpp>
 #include <gaittrust/io/scene_file.hpp>
+#include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/pose.hpp>
 #include <gaittrust/presets.hpp>
 #include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/timing.hpp>
+#include <gaittrust/timing_design.hpp>
 #include <gaittrust/trust.hpp>
+#include <numbers>
 
 #include "reference_model.hpp"
 
@@ -182,8 +186,8 @@ TEST(DwellWarp, TimeAndPhaseAreInversesWithTheDwellInsideTrustedPieces) {
   const DwellWarp w(t, 3.0);
   EXPECT_NEAR(w.cycle(), 1.6, 1e-12);
   EXPECT_NEAR(w.trusted_time(), 0.9, 1e-12);
-  EXPECT_NEAR(w.time_at(0.1), 0.3, 1e-12);   // [0, 0.1) trusted
-  EXPECT_NEAR(w.time_at(0.4), 0.6, 1e-12);   // then 0.3 at full speed
+  EXPECT_NEAR(w.time_at(0.1), 0.3, 1e-12);    // [0, 0.1) trusted
+  EXPECT_NEAR(w.time_at(0.4), 0.6, 1e-12);    // then 0.3 at full speed
   EXPECT_NEAR(w.time_at(0.45), 0.75, 1e-12);  // inside [0.4, 0.5), three times slower
   for (int k = 0; k < 1000; ++k) {
     const double p = k / 1000.0;
@@ -202,4 +206,182 @@ TEST(DwellWarp, TimeAndPhaseAreInversesWithTheDwellInsideTrustedPieces) {
   const DwellWarp id(t, 1.0);
   EXPECT_NEAR(id.cycle(), 1.0, 1e-15);
   EXPECT_NEAR(id.phase_at(2.25), 0.25, 1e-12);
+}
+
+namespace {
+
+// FNV-1a of a text: a compact fingerprint of a whole trajectory file.
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h = (h ^ c) * 1099511628211ull;
+  }
+  return h;
+}
+
+// Ground truth as the simulator writes it: the camera at 30 fps for 10 s, as TUM text.
+std::string camera_track(const MotionModel& m) {
+  Trajectory t;
+  for (int k = 0; k < 300; ++k) {
+    t.poses.push_back(stamped_pose(k / 30.0, m.world_from_camera(k / 30.0)));
+  }
+  return io::format_tum(t);
+}
+
+// A designed timing table of the sidewind preset: slowed where trusted (threshold 20 deg) so the
+// head turns at most 25 deg/s, at a base rate of 1 cycle/s.
+TimingTable sidewind_timing() {
+  const Gait g = *find_preset("sidewind");
+  const DeviationCurve c = compute_curve(g, 1000);
+  TrustRule rule;
+  rule.kind = TrustRuleKind::threshold;
+  rule.threshold_deg = 20.0;
+  const TrustTable trust = make_trust_table(c, rule, g.name);
+  return TimingDesigner(c, trust, 25.0).design(1.0, g.name, "head_camera");
+}
+
+}  // namespace
+
+TEST(MotionModel, ConstantMotionReproducesTheEarlierModelBitForBit) {
+  // The fingerprints of the ground truth the model gave before stride motion and timing tables
+  // existed (made with that code, commit cbe3da8): slither forward, sidewind sideways with a
+  // dwell, and a gait whose phase runs backwards. Constant motion must give the same bytes.
+  const Gait slither = *find_preset("slither"), sidewind = *find_preset("sidewind");
+  TrustRule rule;
+  rule.kind = TrustRuleKind::threshold;
+  rule.threshold_deg = 14.0;
+  const TrustTable trust = make_trust_table(compute_curve(sidewind, 1000), rule, "sidewind");
+  Gait backwards = slither;
+  backwards.temporal_freq_rad_s = -2.0 * std::numbers::pi * 0.7;
+  const MotionModel a(slither, MotionDirection::forward, 0.05, 0.03);
+  const MotionModel b(sidewind, MotionDirection::sideways, 0.07, 0.03, trust, 3.0);
+  const MotionModel c(backwards, MotionDirection::forward, 0.05, 0.03);
+  EXPECT_EQ(fnv1a(camera_track(a)), 0xb7682cc7d6ecf892ull);
+  EXPECT_EQ(fnv1a(camera_track(b)), 0xebc71fd398a689afull);
+  EXPECT_EQ(fnv1a(camera_track(c)), 0x66d987dca262f308ull);
+  // The settings form with kind constant is the same model.
+  MotionSettings s;
+  s.direction = MotionDirection::sideways;
+  s.speed_m_s = 0.07;
+  s.dwell_table = trust;
+  s.dwell_factor = 3.0;
+  EXPECT_EQ(camera_track(MotionModel(sidewind, s)), camera_track(b));
+}
+
+TEST(MotionModel, StrideMovesOneStridePerCycleOfPhase) {
+  // Uniform phase at 0.7 cycles/s: after k cycles the chassis has gone k strides, and in between
+  // it moves at stride x rate, as a constant model at that speed would.
+  Gait g = *find_preset("slither");
+  g.temporal_freq_rad_s = 2.0 * std::numbers::pi * 0.7;
+  for (auto dir : {MotionDirection::forward, MotionDirection::sideways}) {
+    MotionSettings s;
+    s.direction = dir;
+    s.kind = MotionKind::stride;
+    s.stride_m = 0.08;
+    const MotionModel m(g, s);
+    const MotionModel constant(g, dir, 0.08 * 0.7, 0.03);
+    const int axis = dir == MotionDirection::forward ? 0 : 1;
+    for (int k = 0; k <= 12; ++k) {
+      EXPECT_NEAR(m.world_from_chassis(k / 0.7).translation()(axis), 0.08 * k, 1e-12) << k;
+      EXPECT_NEAR(m.world_from_chassis(k / 0.7).translation()(1 - axis), 0.0, 0.0);
+    }
+    for (double t : {0.1, 2.37, 9.9}) {
+      EXPECT_TRUE(m.world_from_camera(t).isApprox(constant.world_from_camera(t), 1e-12)) << t;
+    }
+  }
+  // The default stride moves a preset at its own rate (1 cycle/s) at the constant default 5 cm/s.
+  MotionSettings s;
+  s.kind = MotionKind::stride;
+  const MotionModel preset(*find_preset("slither"), s);
+  EXPECT_NEAR(preset.world_from_chassis(3.0).translation().x(), 0.15, 1e-12);
+  // A phase running backwards still counts cycles of progress: the robot goes forward.
+  Gait back = g;
+  back.temporal_freq_rad_s = -g.temporal_freq_rad_s;
+  s.stride_m = 0.08;
+  EXPECT_NEAR(MotionModel(back, s).world_from_chassis(5 / 0.7).translation().x(), 0.4, 1e-12);
+}
+
+TEST(MotionModel, WithADwellStrideMotionSlowsWhereThePhaseSlows) {
+  // Trusted [0.2, 0.3) at dwell 4: one cycle takes 1.3 nominal cycles and still moves one stride;
+  // inside the trusted stretch the chassis moves 4 times slower than outside.
+  const Gait g = *find_preset("sidewind");
+  TrustTable t;
+  t.intervals = {{0.2, 0.3, 1.0}};
+  MotionSettings s;
+  s.direction = MotionDirection::sideways;
+  s.kind = MotionKind::stride;
+  s.stride_m = 0.1;
+  s.dwell_table = t;
+  s.dwell_factor = 4.0;
+  const MotionModel m(g, s);
+  const double cycle_s = 1.3;  // the preset's nominal cycle is 1 s
+  for (int k = 0; k <= 5; ++k) {
+    EXPECT_NEAR(m.world_from_chassis(k * cycle_s).translation().y(), 0.1 * k, 1e-9) << k;
+    EXPECT_NEAR(m.cycles_at(k * cycle_s), k, 1e-9);
+  }
+  const auto speed = [&](double t_s) {
+    const double dt = 1e-4;
+    return (m.world_from_chassis(t_s + dt).translation().y() -
+            m.world_from_chassis(t_s - dt).translation().y()) /
+           (2 * dt);
+  };
+  EXPECT_NEAR(speed(cycle_s + 0.1), 0.1, 1e-9);              // phase 0.1: full speed
+  EXPECT_NEAR(speed(cycle_s + 0.2 + 0.2), 0.1 / 4.0, 1e-9);  // phase 0.25: four times slower
+  EXPECT_NEAR(m.phase_at(cycle_s + 0.4), 0.25, 1e-9);
+}
+
+TEST(MotionModel, ATimingTableGivesThePhaseAndStrideMotionFollowsIt) {
+  const TimingTable table = sidewind_timing();
+  ASSERT_GT(table.knot_phase.size(), 4u);
+  ASSERT_GT(table.cycle_time_s, 1.05);  // it does slow the gait
+  Gait g = *find_preset("sidewind");
+  g.temporal_freq_rad_s = 2.0 * std::numbers::pi * 3.0;  // not used with a table
+  MotionSettings s;
+  s.direction = MotionDirection::sideways;
+  s.kind = MotionKind::stride;
+  s.stride_m = 0.05;
+  s.timing = table;
+  const MotionModel m(g, s);
+  double previous = -1.0;
+  for (int k = 0; k < 4000; ++k) {
+    const double t = k * 0.00437;  // about 6 cycles
+    EXPECT_EQ(m.phase_at(t), table.phase_at(t)) << t;
+    const double cycles = m.cycles_at(t);
+    EXPECT_GT(cycles, previous) << t;
+    previous = cycles;
+    EXPECT_NEAR(cycles - std::floor(cycles), table.phase_at(t), 1e-12) << t;
+    EXPECT_NEAR(m.world_from_chassis(t).translation().y(), 0.05 * cycles, 1e-15) << t;
+  }
+  for (int k = 0; k <= 6; ++k) {
+    EXPECT_NEAR(m.world_from_chassis(k * table.cycle_time_s).translation().y(), 0.05 * k, 1e-12);
+  }
+  // Between knots the chassis moves at stride x the table's phase rate there: slowing the phase
+  // slows the robot.
+  double slowest = 1e9, fastest = 0.0;
+  for (std::size_t j = 0; j + 1 < table.knot_phase.size(); ++j) {
+    const double t0 = table.knot_time_s[j], t1 = table.knot_time_s[j + 1];
+    if (t1 - t0 < 1e-3) continue;
+    const double t = table.cycle_time_s + 0.5 * (t0 + t1), dt = 0.25 * (t1 - t0);
+    const double v = (m.world_from_chassis(t + dt).translation().y() -
+                      m.world_from_chassis(t - dt).translation().y()) /
+                     (2 * dt);
+    const double rate = table.rate_cycles_per_s(table.phase_at(t));
+    EXPECT_NEAR(v, 0.05 * rate, 1e-9) << j;
+    slowest = std::min(slowest, v);
+    fastest = std::max(fastest, v);
+  }
+  EXPECT_NEAR(fastest, 0.05 * table.base_cycles_per_s, 1e-9);
+  EXPECT_LT(slowest, 0.8 * fastest);
+  // Constant motion with a table: the phase follows the table, the chassis ignores it.
+  s.kind = MotionKind::constant;
+  s.speed_m_s = 0.04;
+  const MotionModel c(g, s);
+  for (double t : {0.3, 1.7, 4.4}) {
+    EXPECT_EQ(c.phase_at(t), table.phase_at(t));
+    EXPECT_NEAR(c.world_from_chassis(t).translation().y(), 0.04 * t, 1e-15);
+  }
+  // A dwell and a table together are refused.
+  s.dwell_table = TrustTable{};
+  s.dwell_factor = 2.0;
+  EXPECT_THROW(MotionModel(g, s), std::invalid_argument);
 }

@@ -232,6 +232,13 @@ std::string format_simulation_report(const SimulationReport& s) {
   report["exposure_s"] = s.exposure_s;
   report["blur_subframes"] = s.blur_subframes;
   report["dwell_factor"] = s.dwell_factor;
+  if (s.motion == MotionKind::stride) {
+    report["motion"] = "stride";
+    report["stride_m"] = s.stride_m;
+  }
+  if (s.timing_cycle_time_s) {
+    report["timing_cycle_time_s"] = *s.timing_cycle_time_s;
+  }
   report["frames"] = s.frames;
   report["trusted_frames"] = s.trusted_frames;
   for (SimulationRun run : kSimulationRuns) {
@@ -275,6 +282,22 @@ SimulationReport parse_simulation_report(std::string_view text, const std::strin
   s.exposure_s = number_in(o, "exposure_s", kSimulationExposure_s);
   s.blur_subframes = int_in(o, "blur_subframes", 1, 1 << 16, o.get("blur_subframes"));
   s.dwell_factor = number_in(o, "dwell_factor", kSimulationDwellFactor);
+  if (o.has("motion")) {
+    const std::string motion = o.string("motion");
+    if (motion != "stride") {
+      o.fail("motion",
+             "expected \"stride\" (constant motion writes no key), got \"" + motion + "\"");
+    }
+    s.motion = MotionKind::stride;
+    s.stride_m = number_in(o, "stride_m", kSimulationStride_m);
+  }
+  if (o.has("timing_cycle_time_s")) {
+    const double t = o.number("timing_cycle_time_s");
+    if (!(t > 0.0)) {
+      o.fail("timing_cycle_time_s", "expected a number > 0, got " + format_number(t));
+    }
+    s.timing_cycle_time_s = t;
+  }
   s.frames = count(o, "frames");
   s.trusted_frames = count(o, "trusted_frames");
   require_at_most(o, "trusted_frames", s.trusted_frames, "frames", s.frames);

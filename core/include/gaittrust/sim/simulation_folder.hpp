@@ -30,6 +30,7 @@ inline constexpr SettingRange kSimulationDuration_s{0.1, 3600.0};
 inline constexpr SettingRange kSimulationFps{1.0, 120.0};
 inline constexpr SettingRange kSimulationExposure_s{0.0, 1.0};
 inline constexpr SettingRange kSimulationDwellFactor{1.0, 100.0};
+inline constexpr SettingRange kSimulationStride_m{0.0, 2.0};  // metres per cycle
 
 struct SimulationFolder {
   std::filesystem::path dir;
@@ -126,6 +127,11 @@ struct SimulationReport {
   double exposure_s = 0.0;
   int blur_subframes = 1;
   double dwell_factor = 1.0;
+  // Written only when they differ from constant motion and the gait's own phase, so a report of
+  // constant motion is the one written before these existed.
+  MotionKind motion = MotionKind::constant;
+  double stride_m = kDefaultStride_m;         // with stride motion
+  std::optional<double> timing_cycle_time_s;  // with --timing: the table's cycle
   long long frames = 0, trusted_frames = 0;
   SimulationRunReport unfiltered, filtered;
 

@@ -1,0 +1,23 @@
+#pragma once
+// Where `trust` and `timing` get their curve: a gait file (`--gait`, computed at `--samples`) or
+// a curve CSV (`--curve`, the model's or a recorded one, read strictly; its rows are the samples).
+#include <CLI/CLI.hpp>
+#include <gaittrust/curve.hpp>
+#include <optional>
+#include <string>
+
+namespace gaittrust::cli {
+
+struct CurveSource {
+  DeviationCurve curve;
+  std::string name;                    // the gait's name; empty for a curve CSV
+  std::optional<double> cycles_per_s;  // the rate a curve CSV's speeds are at, when it says
+  bool from_csv = false;
+};
+
+// Exactly one of --gait and --curve (InputError otherwise); --samples only with --gait.
+CurveSource load_curve_source(const CLI::Option* gait_option, const std::string& gait_path,
+                              const CLI::Option* curve_option, const std::string& curve_path,
+                              const CLI::Option* samples_option, long long samples);
+
+}  // namespace gaittrust::cli
