@@ -46,11 +46,12 @@ add_library(gaittrust_gui_lib STATIC
   gui/replay_model.cpp
   gui/session.cpp
   gui/scripted_run.cpp
+  gui/panel_cover.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render
   PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)
-add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp)
+add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp gui/gl_clear_fill.cpp)
 target_link_libraries(gaittrust-gui PRIVATE gaittrust_gui_lib PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS} gaittrust_warnings)
 install(TARGETS gaittrust-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

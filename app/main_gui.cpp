@@ -5,14 +5,21 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <sys/resource.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/render/figure.hpp>
 
 #include "cli/common.hpp"
+#include "gui/gl_clear_fill.hpp"
 #include "gui/screenshot.hpp"
 #include "gui/scripted_run.hpp"
 #include "gui/session.hpp"
@@ -38,6 +45,69 @@ void on_close(GLFWwindow* window) {
   }
 }
 
+// The process's CPU time (every thread) and minor page faults so far.
+struct Usage {
+  double cpu_ms = 0.0;
+  long minor_faults = 0;
+};
+Usage usage_now() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return {ms(u.ru_utime) + ms(u.ru_stime), u.ru_minflt};
+}
+
+// What ImGui hands the renderer this frame.
+void count_draw_data(const ImDrawData& d, gaittrust::gui::FrameSample& s) {
+  s.vertices = d.TotalVtxCount;
+  s.indices = d.TotalIdxCount;
+  s.draw_cmds = 0;
+  double area = 0.0;
+  for (int i = 0; i < d.CmdListsCount; ++i) {
+    const ImDrawList& list = *d.CmdLists[i];
+    s.draw_cmds += list.CmdBuffer.Size;
+    // The pixels the triangles cover (before clipping; overlaps counted each time): the fill
+    // that llvmpipe's fragment shader and blending pay for.
+    for (const ImDrawCmd& cmd : list.CmdBuffer) {
+      for (unsigned e = 0; !cmd.UserCallback && e + 2 < cmd.ElemCount; e += 3) {
+        const ImDrawIdx* idx = list.IdxBuffer.Data + cmd.IdxOffset + e;
+        const ImDrawVert* v = list.VtxBuffer.Data + cmd.VtxOffset;
+        const ImVec2 a = v[idx[0]].pos, b = v[idx[1]].pos, c = v[idx[2]].pos;
+        area += 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+      }
+    }
+  }
+  s.covered_px = static_cast<long>(area);
+}
+
+// Input events since start, counted by GLFW callbacks that ImGui's backend chains (they are set
+// before it installs its own): a frame is drawn after each, and none while nothing happens.
+unsigned long g_events = 0;
+
+void count_events(GLFWwindow* window) {
+  glfwSetMouseButtonCallback(window, [](GLFWwindow*, int, int, int) { ++g_events; });
+  glfwSetScrollCallback(window, [](GLFWwindow*, double, double) { ++g_events; });
+  glfwSetKeyCallback(window, [](GLFWwindow*, int, int, int, int) { ++g_events; });
+  glfwSetCharCallback(window, [](GLFWwindow*, unsigned int) { ++g_events; });
+  glfwSetCursorEnterCallback(window, [](GLFWwindow*, int) { ++g_events; });
+  glfwSetWindowFocusCallback(window, [](GLFWwindow*, int) { ++g_events; });
+  // Not chained by ImGui 1.86 (it polls the cursor), so these stay ours.
+  glfwSetCursorPosCallback(window, [](GLFWwindow*, double, double) { ++g_events; });
+  glfwSetFramebufferSizeCallback(window, [](GLFWwindow*, int, int) { ++g_events; });
+  glfwSetWindowRefreshCallback(window, [](GLFWwindow*) { ++g_events; });
+}
+
+// llvmpipe (software OpenGL) mallocs its 64 KiB scene blocks every frame and frees them; glibc
+// then gives the top of the heap back to the kernel and the next frame faults ~3 MB in again
+// (~850 minor faults, about half of a frame on these VMs). Keep what the heap has grown to.
+void keep_heap_mapped() {
+#ifdef __GLIBC__
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  // Blocks up to 32 MiB (glibc's limit) from the heap too, not mapped and unmapped each time.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+#endif
+}
+
 bool is_session_file(const std::string& path) {
   const std::string tail = ".session.json";
   return path.size() > tail.size() &&
@@ -46,6 +116,7 @@ bool is_session_file(const std::string& path) {
 
 int run(const Options& opt) {
   using namespace gaittrust;
+  keep_heap_mapped();
   int width = 1280, height = 800;
   cli::parse_size(opt.size, &width, &height);
   cli::check_int_option("--frames", opt.script.frames, 1, 1000000);
@@ -89,6 +160,7 @@ int run(const Options& opt) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(scripted ? 0 : 1);
   glfwSetWindowCloseCallback(window, on_close);
+  count_events(window);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -104,6 +176,7 @@ int run(const Options& opt) {
   }
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 130");
+  gui::install_gl_clear_fill();
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -112,8 +185,37 @@ int run(const Options& opt) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
   };
   int fb_w = 0, fb_h = 0;
+  const bool frame_stats = !opt.script.frame_stats.empty();
+  // Frames drawn after an input event before the window sleeps again (ImGui settles hover,
+  // focus and layout over a couple of frames).
+  constexpr int kSettleFrames = 3;
+  int settle = kSettleFrames;
+  unsigned long seen_events = g_events;
   while (!wb.quit_confirmed()) {
-    glfwPollEvents();
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool mouse_held = std::any_of(std::begin(io.MouseDown), std::end(io.MouseDown),
+                                        [](bool down) { return down; });
+    const bool busy = scripted || settle > 0 || wb.animating() || mouse_held || !wb.actions.empty();
+    if (busy) {
+      glfwPollEvents();
+    } else {
+      // Nothing plays and nothing changed: sleep until an event, or until the autosave is due.
+      const double due_s = autosave.due_in_s(ms_since(start) / 1e3);
+      if (std::isinf(due_s)) {
+        glfwWaitEvents();
+      } else {
+        glfwWaitEventsTimeout(std::max(due_s, 1e-3));
+      }
+    }
+    if (g_events != seen_events) {
+      seen_events = g_events;
+      settle = kSettleFrames;
+    } else if (!busy && !wb.quit_confirmed()) {
+      autosave.after_frame(wb, ms_since(start) / 1e3);  // woken for the autosave alone
+      continue;
+    }
+    settle = std::max(0, settle - 1);
+    const Usage u0 = frame_stats ? usage_now() : Usage{};
     const auto t0 = Clock::now();
     const double now_s = std::chrono::duration<double>(t0 - start).count();
     const double dt = std::chrono::duration<double>(t0 - last).count();
@@ -122,20 +224,32 @@ int run(const Options& opt) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    wb.frame(now_s, scripted ? 1.0 / 60.0 : dt);
+    // After a sleep the first dt is the sleep: playback starts from where it was.
+    wb.frame(now_s, scripted ? 1.0 / 60.0 : std::min(dt, 0.1));
     ImGui::Render();
-    const double cpu_ms = ms_since(t0);
+    gui::FrameSample sample;
+    sample.cpu_ms = ms_since(t0);
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
     glViewport(0, 0, fb_w, fb_h);
     const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
     glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
+    const auto t_render = Clock::now();
+    gui::gl_clear_fill_before_render(*ImGui::GetDrawData(), fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (!opt.script.frame_stats.empty()) {
+    gui::gl_clear_fill_after_render();
+    if (frame_stats) {
+      sample.render_ms = ms_since(t_render);
+      const auto t_finish = Clock::now();
       glFinish();
+      sample.finish_ms = ms_since(t_finish);
+      const Usage u1 = usage_now();
+      sample.process_cpu_ms = u1.cpu_ms - u0.cpu_ms;
+      sample.minor_faults = u1.minor_faults - u0.minor_faults;
+      count_draw_data(*ImGui::GetDrawData(), sample);
     }
-    wb.last_frame_ms = ms_since(t0);
-    if (script.after_frame(wb.last_frame_ms, cpu_ms, [&](const std::string& path) {
+    wb.last_frame_ms = sample.frame_ms = ms_since(t0);
+    if (script.after_frame(sample, [&](const std::string& path) {
           gui::write_framebuffer_png(path, fb_w, fb_h);
         })) {
       break;

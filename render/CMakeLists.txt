@@ -13,6 +13,7 @@ add_library(gaittrust_render STATIC
   src/deviation_plot.cpp
   src/software_rasterizer.cpp
   src/figure.cpp
+  src/opaque_fill.cpp
 )
 add_library(gaittrust::render ALIAS gaittrust_render)
 target_include_directories(gaittrust_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -24,6 +24,8 @@ double parse_number(const std::string& text, const std::string& option, const st
   return v;
 }
 
+constexpr const char* kTimelineKey = "replay.timeline";
+
 }  // namespace
 
 void add_script_options(CLI::App& app, ScriptOptions& opt) {
@@ -41,7 +43,8 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
   app.add_option("--frame-stats", opt.frame_stats,
                  "After --frames frames, write frame-time statistics (JSON)");
   app.add_option("--drag", opt.drag,
-                 "KEY=FROM:TO: move a value every frame, as a slider drag would");
+                 "KEY=FROM:TO: move a value every frame, as a slider drag would "
+                 "(replay.timeline: the replay panel's timeline)");
   app.add_option("--replay", opt.replay, "Open the replay panel on this trajectory or g2o graph");
   app.add_option("--replay-stamps", opt.replay_stamps, "Vertex times of the graph");
   app.add_option("--replay-phase-log", opt.replay_phase_log, "Phase log of the replay");
@@ -90,10 +93,18 @@ ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), w
     drag_key_ = opt.drag.substr(0, eq);
     drag_from_ = parse_number(opt.drag.substr(eq + 1, colon - eq - 1), "--drag", "FROM");
     drag_to_ = parse_number(opt.drag.substr(colon + 1), "--drag", "TO");
-    // Stamped at the time of the first frame, so that the drag is one undo step.
-    wb.actions.push(action::SetValue{drag_key_, drag_to_, 0.0, "--drag"});
-    wb.actions.push(action::SetValue{drag_key_, drag_from_, 0.0, "--drag"});
-    wb.apply_actions(Workbench::OnError::rethrow);
+    if (drag_key_ == kTimelineKey) {
+      // The replay panel's timeline slider: a view value, not the document's.
+      if (!(drag_from_ >= 0.0 && drag_from_ <= 1.0 && drag_to_ >= 0.0 && drag_to_ <= 1.0)) {
+        throw InputError("--drag", "", "expected replay.timeline=FROM:TO within 0..1");
+      }
+      wb.replay.timeline = drag_from_;
+    } else {
+      // Stamped at the time of the first frame, so that the drag is one undo step.
+      wb.actions.push(action::SetValue{drag_key_, drag_to_, 0.0, "--drag"});
+      wb.actions.push(action::SetValue{drag_key_, drag_from_, 0.0, "--drag"});
+      wb.apply_actions(Workbench::OnError::rethrow);
+    }
     const ParameterDef* def = find_parameter(drag_key_);
     drag_integer_ = def && def->is_integer;
   }
@@ -159,14 +170,19 @@ void ScriptedRun::before_frame(double now_s) {
   if (drag_integer_) {
     v = std::round(v);  // as an integer slider moves
   }
+  if (drag_key_ == kTimelineKey) {
+    wb_.replay.timeline = v;
+    return;
+  }
   wb_.actions.push(action::SetValue{drag_key_, v, now_s, "--drag"});
 }
 
-bool ScriptedRun::after_frame(double frame_ms, double cpu_ms,
+bool ScriptedRun::after_frame(const FrameSample& sample,
                               const std::function<void(const std::string&)>& write_png) {
   ++frame_;
-  frame_ms_.push_back(frame_ms);
-  cpu_ms_.push_back(cpu_ms);
+  if (!opt_.frame_stats.empty()) {
+    samples_.push_back(sample);
+  }
   if (!scripted() || frame_ != opt_.frames) {
     return false;
   }
@@ -186,22 +202,51 @@ bool ScriptedRun::after_frame(double frame_ms, double cpu_ms,
   return true;
 }
 
+namespace {
+
+// The q-quantile (0..1) of one field over the samples.
+template <class Field>
+double quantile_of(const std::vector<FrameSample>& samples, Field field, double q) {
+  std::vector<double> v;
+  v.reserve(samples.size());
+  for (const FrameSample& s : samples) {
+    v.push_back(static_cast<double>(field(s)));
+  }
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(static_cast<double>(v.size()) * q))];
+}
+
+}  // namespace
+
 void ScriptedRun::write_frame_stats(int width, int height) const {
-  if (opt_.frame_stats.empty() || frame_ms_.empty()) {
+  if (opt_.frame_stats.empty() || samples_.empty()) {
     return;
   }
-  // Median and 95th percentile, skipping the first frames (font upload, first-time setup).
-  const std::size_t skip = std::min<std::size_t>(10, frame_ms_.size() / 2);
-  std::vector<double> v(frame_ms_.begin() + static_cast<long>(skip), frame_ms_.end());
-  std::vector<double> c(cpu_ms_.begin() + static_cast<long>(skip), cpu_ms_.end());
-  std::sort(v.begin(), v.end());
-  std::sort(c.begin(), c.end());
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "{\"frames\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"cpu_median_ms\": %.3f, "
-                "\"curve_ms\": %.4f, \"width\": %d, \"height\": %d}\n",
-                v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 95 / 100)],
-                c[c.size() / 2], wb_.curve_compute_ms, width, height);
+  // Skipping the first frames (font upload, first-time setup).
+  const std::size_t skip = std::min<std::size_t>(10, samples_.size() / 2);
+  const std::vector<FrameSample> s(samples_.begin() + static_cast<long>(skip), samples_.end());
+  auto median = [&](auto field) { return quantile_of(s, field, 0.5); };
+  char buf[768];
+  std::snprintf(
+      buf, sizeof buf,
+      "{\"frames\": %zu, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"cpu_median_ms\": %.3f, "
+      "\"render_median_ms\": %.3f, \"finish_median_ms\": %.3f, \"process_cpu_median_ms\": %.3f, "
+      "\"minor_faults_median\": %.0f, \"draw_cmds_median\": %.0f, \"vertices_median\": %.0f, "
+      "\"indices_median\": %.0f, \"covered_px_median\": %.0f, \"curve_ms\": %.4f, \"width\": %d, "
+      "\"height\": %d}\n",
+      s.size(), median([](const FrameSample& f) { return f.frame_ms; }),
+      quantile_of(
+          s, [](const FrameSample& f) { return f.frame_ms; }, 0.95),
+      median([](const FrameSample& f) { return f.cpu_ms; }),
+      median([](const FrameSample& f) { return f.render_ms; }),
+      median([](const FrameSample& f) { return f.finish_ms; }),
+      median([](const FrameSample& f) { return f.process_cpu_ms; }),
+      median([](const FrameSample& f) { return f.minor_faults; }),
+      median([](const FrameSample& f) { return f.draw_cmds; }),
+      median([](const FrameSample& f) { return f.vertices; }),
+      median([](const FrameSample& f) { return f.indices; }),
+      median([](const FrameSample& f) { return f.covered_px; }), wb_.curve_compute_ms, width,
+      height);
   io::write_file_atomically(opt_.frame_stats, buf);
 }
 

@@ -37,6 +37,16 @@ struct ScriptOptions {
 // The options above, on the program's command line.
 void add_script_options(CLI::App& app, ScriptOptions& opt);
 
+// What one frame cost, as main_gui.cpp measures it: the whole frame (input to glFinish), its parts
+// (ImGui and the workbench; ImGui_ImplOpenGL3_RenderDrawData; glFinish, the rasteriser threads),
+// the process's CPU time over the frame (every thread, llvmpipe's included: on a loaded machine
+// a better guide than the wall time), its minor page faults (getrusage) and what ImGui drew.
+struct FrameSample {
+  double frame_ms = 0.0, cpu_ms = 0.0, render_ms = 0.0, finish_ms = 0.0, process_cpu_ms = 0.0;
+  long minor_faults = 0, covered_px = 0;
+  int draw_cmds = 0, vertices = 0, indices = 0;
+};
+
 class ScriptedRun {
  public:
   // Applies --set, checks --drag (both through the workbench's action path, so a bad key or value
@@ -46,12 +56,13 @@ class ScriptedRun {
   bool scripted() const { return opt_.scripted(); }
   // Queues this frame's --drag value (a slider drag from FROM to TO and back).
   void before_frame(double now_s);
-  // Counts the frame and its times (whole frame and CPU part, ms). At --frames frames of a
-  // scripted run: writes the screenshot (through write_png, the window's framebuffer), exports
-  // the trust table, and returns true (the run is done).
-  bool after_frame(double frame_ms, double cpu_ms,
+  // Counts the frame and what it cost. At --frames frames of a scripted run: writes the
+  // screenshot (through write_png, the window's framebuffer), exports the trust table, and
+  // returns true (the run is done).
+  bool after_frame(const FrameSample& sample,
                    const std::function<void(const std::string&)>& write_png);
-  // Writes --frame-stats (median and 95th percentile, first frames skipped).
+  // Writes --frame-stats: median and 95th percentile of the frame, medians of its parts and
+  // counts (first frames skipped).
   void write_frame_stats(int width, int height) const;
 
  private:
@@ -63,7 +74,7 @@ class ScriptedRun {
   double drag_from_ = 0.0, drag_to_ = 0.0;
   bool drag_integer_ = false;
   long long frame_ = 0;
-  std::vector<double> frame_ms_, cpu_ms_;
+  std::vector<FrameSample> samples_;
 };
 
 }  // namespace gaittrust::gui

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <gaittrust/error.hpp>
+#include <limits>
 
 namespace gaittrust::gui {
 
@@ -170,15 +171,27 @@ void SessionAutosave::write(Workbench& wb, io::Session session) {
 }
 
 void SessionAutosave::after_frame(Workbench& wb, double now_s) {
-  if (path_.empty() || now_s - last_write_s_ < kMinIntervalS) {
+  if (path_.empty()) {
     return;
   }
+  pending_ = true;
+  if (now_s - last_check_s_ < kMinIntervalS) {
+    return;
+  }
+  last_check_s_ = now_s;
+  pending_ = false;
   io::Session now = session_of(wb, dir_);
   if (written_ && *written_ == now) {
     return;
   }
-  last_write_s_ = now_s;
   write(wb, std::move(now));
+}
+
+double SessionAutosave::due_in_s(double now_s) const {
+  if (path_.empty() || !pending_) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::max(0.0, last_check_s_ + kMinIntervalS - now_s);
 }
 
 void SessionAutosave::flush(Workbench& wb) {

@@ -26,13 +26,18 @@ void apply_session(const io::Session& session, const std::string& session_path, 
 bool restore_session(const std::string& path, Workbench& wb);
 
 // Saves the session when it changed (the document, the view, the timing inputs, the replay
-// panel's files), at most once every kMinIntervalS, so that a crash or a killed process loses at
-// most the last second; and on exit.
+// panel's files), so that a crash or a killed process loses at most the last second; and on exit.
+// Driven by the frames that run: the workbench draws frames only after input or while something
+// plays, and each one may have changed the session; it is compared at most once every
+// kMinIntervalS (so at most one write a second), and an idle window calls nothing at all.
 class SessionAutosave {
  public:
   explicit SessionAutosave(std::string path);     // "" saves nothing
   void after_frame(Workbench& wb, double now_s);  // a failed write goes to the status bar
   void flush(Workbench& wb);                      // on exit: whatever changed since the last write
+  // Seconds from now_s until after_frame would compare a frame that ran since the last
+  // comparison (0: now); infinity when no frame ran since then. An idle loop sleeps that long.
+  double due_in_s(double now_s) const;
   const std::string& path() const { return path_; }
 
   static constexpr double kMinIntervalS = 1.0;
@@ -42,7 +47,8 @@ class SessionAutosave {
 
   std::string path_, dir_;
   std::optional<io::Session> written_;
-  double last_write_s_ = -1e300;
+  double last_check_s_ = -1e300;
+  bool pending_ = false;  // a frame ran since the last comparison
 };
 
 }  // namespace gaittrust::gui

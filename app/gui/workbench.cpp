@@ -235,55 +235,71 @@ void Workbench::frame(double now_s, double dt_s) {
   const float body_h = display.y - kStatusBarHeight;
   const float centre_w = std::max(200.0f, display.x - kLeftWidth - kRightWidth);
 
-  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, body_h), ImGuiCond_FirstUseEver);
   const std::string title =
       std::string("Gait") + (doc.dirty() ? " (unsaved changes)" : "") + "###gait";
-  if (ImGui::Begin(title.c_str(), nullptr, fixed)) {
-    file_panel(c);
-    ImGui::Separator();
-    gait_editor_panel(c);
+  // The frame is cleared to the panels' colour: backgrounds only where panels overlap, and no
+  // drawing of a panel the replay panel covers (measured: docs/performance.md).
+  cover_.plan({title, "3D view", "Deviation", "Trust", "Replay"});
+  auto begin = [&](const std::string& name, bool* open = nullptr) {
+    return ImGui::Begin(name.c_str(), open, fixed | cover_.background_flags(name));
+  };
+
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, body_h), ImGuiCond_FirstUseEver);
+  if (!cover_.hidden(title)) {
+    if (begin(title)) {
+      file_panel(c);
+      ImGui::Separator();
+      gait_editor_panel(c);
+    }
+    ImGui::End();
   }
-  ImGui::End();
 
   ImGui::SetNextWindowPos(ImVec2(kLeftWidth, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(centre_w, body_h * 0.52f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("3D view", nullptr, fixed)) {
-    snake_view_panel(c);
+  if (!cover_.hidden("3D view")) {
+    if (begin("3D view")) {
+      snake_view_panel(c);
+    }
+    ImGui::End();
   }
-  ImGui::End();
 
   ImGui::SetNextWindowPos(ImVec2(kLeftWidth, body_h * 0.52f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(centre_w, body_h * 0.48f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Deviation", nullptr, fixed)) {
-    deviation_panel(c);
+  if (!cover_.hidden("Deviation")) {
+    if (begin("Deviation")) {
+      deviation_panel(c);
+    }
+    ImGui::End();
   }
-  ImGui::End();
 
   ImGui::SetNextWindowPos(ImVec2(kLeftWidth + centre_w, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kRightWidth, body_h), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Trust", nullptr, fixed)) {
-    if (ImGui::BeginTabBar("##right")) {
-      if (ImGui::BeginTabItem("Trust")) {
-        trust_panel(c);
-        ImGui::EndTabItem();
+  if (!cover_.hidden("Trust")) {
+    if (begin("Trust")) {
+      if (ImGui::BeginTabBar("##right")) {
+        if (ImGui::BeginTabItem("Trust")) {
+          trust_panel(c);
+          ImGui::EndTabItem();
+        }
+        const bool bring = std::exchange(view.show_timing_tab, false);
+        if (ImGui::BeginTabItem("Gait timing", nullptr,
+                                bring ? ImGuiTabItemFlags_SetSelected : 0)) {
+          timing_panel(c);
+          ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
       }
-      const bool bring = std::exchange(view.show_timing_tab, false);
-      if (ImGui::BeginTabItem("Gait timing", nullptr, bring ? ImGuiTabItemFlags_SetSelected : 0)) {
-        timing_panel(c);
-        ImGui::EndTabItem();
-      }
-      ImGui::EndTabBar();
     }
+    ImGui::End();
   }
-  ImGui::End();
 
   // The replay panel covers the 3D view and the plot; the gait and its trust rule stay in reach.
   if (replay.open) {
     ImGui::SetNextWindowPos(ImVec2(kLeftWidth, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(display.x - kLeftWidth, body_h), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the panels under it must not show through
-    if (ImGui::Begin("Replay", &replay.open, fixed)) {
+    ImGui::SetNextWindowBgAlpha(1.0f);  // where it has one: the panels under it must not show
+    if (begin("Replay", &replay.open)) {
       replay.draw(table, doc.revision(), doc.gait().temporal_freq_rad_s, status);
     }
     ImGui::End();

@@ -15,6 +15,7 @@
 
 #include "gui/actions.hpp"
 #include "gui/document.hpp"
+#include "gui/panel_cover.hpp"
 #include "gui/replay_panel.hpp"
 #include "gui/timing_model.hpp"
 
@@ -94,6 +95,8 @@ class Workbench {
   void request_quit() { actions.push(action::Quit{}); }
   void request_open(const std::string& path) { actions.push(action::Open{path}); }
   bool quit_confirmed() const { return quit_confirmed_; }
+  // Whether frames must keep coming with no input (playback): else the window sleeps.
+  bool animating() const { return view.playing; }
   // What the unsaved-changes question is about; none when it is not asked.
   enum class Pending { none, quit, open };
   Pending pending() const { return pending_; }
@@ -122,6 +125,7 @@ class Workbench {
   void update_poses();
 
   CurveWorkspace workspace_;
+  PanelCover cover_;  // panels that need no background or are hidden under another
   long long computed_revision_ = -1;
   double posed_phase_ = -1.0;
   Pending pending_ = Pending::none;

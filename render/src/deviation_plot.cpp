@@ -62,9 +62,9 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     plot.bands(trusted_ranges(*in.overlay), IM_COL32(200, 120, 240, 60));
   }
   if (!speed.empty()) {
-    plot.line(speed, IM_COL32(150, 150, 160, 200), 1.5f, 1);
+    plot.line(speed, IM_COL32(150, 150, 160, 200), 1.0f, 1);
   }
-  plot.line(c.deviation_deg, IM_COL32(90, 170, 255, 255), 2.2f);
+  plot.line(c.deviation_deg, IM_COL32(90, 170, 255, 255), 2.0f);
   if (in.minima) {
     char label[64];
     for (const auto& m : *in.minima) {

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <gaittrust/render/opaque_fill.hpp>
 #include <gaittrust/render/plot_widget.hpp>
 
 namespace gaittrust::render {
@@ -54,7 +55,11 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
   const ImU32 frame = ImGui::GetColorU32(ImGuiCol_FrameBg);
   const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border);
   const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
-  draw_->AddRectFilled(min_, max_, frame);
+  // The frame colour over the window's background, to which the frame is cleared where a panel
+  // has none: one opaque colour, the same pixels (a plot in a popup would need PopupBg here).
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  fill_opaque(draw_, min_, max_,
+              blend_over(frame, ImGui::ColorConvertFloat4ToU32(ImVec4(bg.x, bg.y, bg.z, 1.0f))));
   char buf[32];
   for (double t : nice_ticks(x_.min, x_.max, 10)) {
     const ImVec2 p = to_screen(t, y_.min);

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <gaittrust/render/opaque_fill.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
 
 namespace gaittrust::render {
@@ -55,7 +56,7 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(min, max, true);
-  dl->AddRectFilled(min, max, style.background);
+  fill_opaque(dl, min, max, style.background);
   const OrbitProjection view = make_projection(camera, min, size, bounds.extent_m * 1.1);
   auto at = [&](const Eigen::Vector3d& p) { return view.project(p - bounds.centre); };
   auto inside = [&](ImVec2 p) {
@@ -141,8 +142,10 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
       }
     }
     // Poses: axes (red x, green y, blue z) where they would not overlap the last drawn ones.
-    if (layer.axes) {
-      const float axis_px = static_cast<float>(axis_length_m * view.scale);
+    const bool markers = layer.marker_colors && layer.marker_colors->size() >= n;
+    const float axis_px = static_cast<float>(axis_length_m * view.scale);
+    // Axes no longer than a marker's half width lie under the pose's own marker: not drawn.
+    if (layer.axes && !(markers && axis_px <= style.marker_px)) {
       const float spacing2 = std::max(lod2, 0.25f * axis_px * axis_px);
       std::optional<ImVec2> last;
       ImU32 colors[3];
@@ -162,7 +165,7 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
         ++stats.axes_drawn;
       }
     }
-    if (layer.marker_colors && layer.marker_colors->size() >= n) {
+    if (markers) {
       const float m = style.marker_px;
       std::optional<ImVec2> last;
       for (std::size_t i = 0; i < n; ++i) {

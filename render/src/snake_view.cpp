@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <gaittrust/render/opaque_fill.hpp>
 #include <gaittrust/render/snake_view.hpp>
 #include <numbers>
 
@@ -77,7 +78,7 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(min, max, true);
-  dl->AddRectFilled(min, max, style.background);
+  fill_opaque(dl, min, max, style.background);
   const double len = module_length_m;
   // Fit the farthest module (of the pose and its ghosts) from the chassis origin, plus a module.
   double radius = 0.0;

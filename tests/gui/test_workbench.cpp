@@ -491,7 +491,7 @@ TEST(ScriptedRun, DragErrorsNameDragAndSetErrorsNameSet) {
   for (int i = 0; i < 20; ++i) {
     run.before_frame(i / 60.0);
     imgui.frame(dragged, i / 60.0);
-    run.after_frame(1.0, 1.0, [](const std::string&) {});
+    run.after_frame({}, [](const std::string&) {});
   }
   const double f = 0.5 - 0.5 * std::cos(19 * 0.05);
   EXPECT_DOUBLE_EQ(dragged.doc.gait().lateral.amplitude_rad, 0.4 + 0.4 * f);
@@ -504,7 +504,7 @@ TEST(ScriptedRun, DragErrorsNameDragAndSetErrorsNameSet) {
   for (int i = 0; i < 30; ++i) {
     joint_run.before_frame(i / 60.0);
     imgui.frame(joints, i / 60.0);
-    joint_run.after_frame(1.0, 1.0, [](const std::string&) {});
+    joint_run.after_frame({}, [](const std::string&) {});
   }
   EXPECT_EQ(joints.status, "");
   EXPECT_EQ(joints.doc.gait().robot.joints,
