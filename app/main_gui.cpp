@@ -191,11 +191,18 @@ int run(const Options& opt) {
   constexpr int kSettleFrames = 3;
   int settle = kSettleFrames;
   unsigned long seen_events = g_events;
+  bool was_animating = false;
   while (!wb.quit_confirmed()) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool mouse_held = std::any_of(std::begin(io.MouseDown), std::end(io.MouseDown),
                                         [](bool down) { return down; });
-    const bool busy = scripted || settle > 0 || wb.animating() || mouse_held || !wb.actions.empty();
+    // The frame after an animation ends shows its end (the optimisation's result, say).
+    const bool animating = wb.animating();
+    if (was_animating && !animating) {
+      settle = kSettleFrames;
+    }
+    was_animating = animating;
+    const bool busy = scripted || settle > 0 || animating || mouse_held || !wb.actions.empty();
     if (busy) {
       glfwPollEvents();
     } else {

@@ -95,8 +95,11 @@ class Workbench {
   void request_quit() { actions.push(action::Quit{}); }
   void request_open(const std::string& path) { actions.push(action::Open{path}); }
   bool quit_confirmed() const { return quit_confirmed_; }
-  // Whether frames must keep coming with no input (playback): else the window sleeps.
-  bool animating() const { return view.playing; }
+  // Whether frames must keep coming with no input (playback, the replay panel's background
+  // optimisation showing its progress): else the window sleeps.
+  bool animating() const {
+    return view.playing || (replay.open && replay.model().optimization_progress().running);
+  }
   // What the unsaved-changes question is about; none when it is not asked.
   enum class Pending { none, quit, open };
   Pending pending() const { return pending_; }
