@@ -61,3 +61,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gaittrustConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/gaittrustConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gaittrust)
 install(DIRECTORY assets/gaits DESTINATION ${CMAKE_INSTALL_DATADIR}/gaittrust)
+# The same for pkg-config users, next to the CMake package: lib/pkgconfig/gaittrust.pc, with the
+# prefix found from the file's own place (${pcfiledir}), so `cmake --install --prefix P` works.
+file(RELATIVE_PATH GAITTRUST_PC_TO_PREFIX /root/${CMAKE_INSTALL_LIBDIR}/pkgconfig /root)
+configure_file(cmake/gaittrust.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gaittrust.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gaittrust.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -17,6 +17,8 @@ add_executable(gaittrust
   cli/cmd_render.cpp
   cli/cmd_ate.cpp
   cli/cmd_rpe.cpp
+  cli/cmd_ape.cpp
+  cli/evo_forms.cpp
   cli/cmd_graph.cpp
   cli/cmd_replay.cpp
 )

@@ -55,6 +55,11 @@ void check_subcommand_names(const CLI::App& app, int argc, char** argv) {
         level->get_subcommands([&word](const CLI::App* sub) { return sub->check_name(word); });
     if (!match.empty()) {
       level = match.front();
+      // `ate` and `rpe` take options with values and, optionally, evo's forms as subcommands:
+      // their words are not all subcommand names, so CLI11 judges them.
+      if (level->get_require_subcommand_min() == 0) {
+        return;
+      }
       continue;
     }
     std::string names;
@@ -83,6 +88,7 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_render_command(app);
   gaittrust::cli::add_ate_command(app);
   gaittrust::cli::add_rpe_command(app);
+  gaittrust::cli::add_ape_command(app);
   gaittrust::cli::add_graph_command(app);
   gaittrust::cli::add_replay_command(app);
   // Listed for --help; the command itself is gaittrust-simulate (exec_simulate above).

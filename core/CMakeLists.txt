@@ -33,6 +33,11 @@ add_library(gaittrust_core
   src/timing_settings.cpp
   src/slam/trajectory.cpp
   src/slam/metrics.cpp
+  src/slam/evo_metrics.cpp
+  src/io/python_float.cpp
+  src/io/npy_array.cpp
+  src/io/zip_archive.cpp
+  src/io/evo_result_file.cpp
   src/io/trajectory_file.cpp
   src/slam/pose_graph.cpp
   src/io/g2o_file.cpp

@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libceres-dev
   python3-rosparam python3-rosmaster python3-rospy python3-numpy python3-yaml
   pybind11-dev python3-dev
+  python3-jsonschema
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core

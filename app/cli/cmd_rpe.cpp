@@ -1,10 +1,12 @@
-// `rpe --estimate F --groundtruth F [--delta K] [--align se3|sim3|none]`: JSON on stdout.
+// `rpe --estimate F --groundtruth F [--delta K] [--align se3|sim3|none]`: JSON on stdout; and
+// evo's `rpe tum|kitti|euroc REF EST [--delta N] [--delta_unit f|m] ...` (cli/evo_forms.cpp).
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/metrics_json.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/evo_forms.hpp"
 
 namespace gaittrust::cli {
 
@@ -16,12 +18,19 @@ void add_rpe_command(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("rpe", "Relative pose error over associated pairs K apart (JSON)");
-  cmd->add_option("--estimate", opt->estimate, "Estimated trajectory (TUM or KITTI)")->required();
-  cmd->add_option("--groundtruth", opt->groundtruth, "Ground truth (TUM or KITTI)")->required();
+  // Required unless one of evo's forms (a subcommand) is used: checked in the callback.
+  cmd->add_option("--estimate", opt->estimate, "Estimated trajectory (TUM, KITTI or EuRoC)");
+  cmd->add_option("--groundtruth", opt->groundtruth, "Ground truth (TUM, KITTI or EuRoC)");
   cmd->add_option("--delta", opt->delta, "Pairs K apart (default 1)");
   cmd->add_option("--align", opt->align, "se3 (default), sim3 or none");
   cmd->add_option("--max-dt", opt->max_dt, "Association window in seconds (default 0.02)");
-  cmd->callback([opt] {
+  add_evo_forms(*cmd, EvoMetric::rpe);
+  cmd->callback([opt, cmd] {
+    if (!cmd->get_subcommands().empty()) {
+      return;  // evo's form ran
+    }
+    require_option("--estimate", opt->estimate);
+    require_option("--groundtruth", opt->groundtruth);
     const Alignment align = parse_alignment(opt->align);
     check_int_option("--delta", opt->delta, 1, 1000000);
     check_number_option("--max-dt", opt->max_dt, 1e-9, 1e6);

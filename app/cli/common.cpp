@@ -75,6 +75,12 @@ std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estima
   return {std::move(est), std::move(gt)};
 }
 
+void require_option(const std::string& name, const std::string& value) {
+  if (value.empty()) {
+    throw CLI::RequiredError(name);
+  }
+}
+
 void check_enough_pairs(std::size_t pairs, Alignment alignment) {
   const std::size_t need = alignment == Alignment::none ? 1 : 3;
   if (pairs < need) {

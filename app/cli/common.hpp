@@ -46,6 +46,8 @@ std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estima
 // Vertex times for a graph from `--stamps` (empty path: none, the id is the time); every vertex
 // must have one (InputError naming the file and the vertex).
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph);
+// CLI11's "--name is required" for an option that is required only in some forms of a command.
+void require_option(const std::string& name, const std::string& value);
 // Alignment needs at least 3 associated pairs, any metric at least 1.
 void check_enough_pairs(std::size_t pairs, Alignment alignment);
 
@@ -58,6 +60,7 @@ void add_sweep_command(CLI::App& app);
 void add_summary_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_ate_command(CLI::App& app);
+void add_ape_command(CLI::App& app);
 void add_rpe_command(CLI::App& app);
 void add_graph_command(CLI::App& app);
 void add_replay_command(CLI::App& app);

@@ -3,6 +3,7 @@
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
     -DCONSUMER_DIR=${PROJECT_SOURCE_DIR}/tests/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)

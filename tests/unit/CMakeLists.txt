@@ -25,6 +25,9 @@ add_executable(gaittrust_unit_tests
   test_output_safety.cpp
   test_ros_parameter_files.cpp
   test_replay_optimization.cpp
+  test_evo_metrics.cpp
+  test_evo_cli.cpp
+  test_ply_binary.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 # The tokenizer test reads core's private io/tokens.hpp.

@@ -44,14 +44,23 @@ std::string_view checked_text(std::string_view text, const std::string& source) 
   return text;
 }
 
-std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+namespace {
+
+// The whole file in chunks; after each chunk is appended, `check(out, chunk)` returns the limit in
+// force (at most max_bytes), so a file past its limit ends within one chunk.
+std::string read_whole(
+    const std::string& path, std::size_t max_bytes,
+    const std::function<std::size_t(std::string_view, std::string_view)>& check) {
   const Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
   if (file.fd < 0) {
     throw InputError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
   }
-  auto too_large = [&] {
-    throw InputError(path, "",
-                     "expected a file of at most " + size_text(max_bytes) + " for this format");
+  auto too_large = [&](std::size_t limit) {
+    throw InputError(
+        path, "",
+        limit == max_bytes
+            ? "expected a file of at most " + size_text(max_bytes) + " for this format"
+            : "expected " + std::to_string(limit) + " bytes as its header declares, got more");
   };
   std::string out;
   struct stat st {};
@@ -60,7 +69,7 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   }
   if (S_ISREG(st.st_mode)) {
     if (static_cast<unsigned long long>(st.st_size) > max_bytes) {
-      too_large();
+      too_large(max_bytes);
     }
     // One read into a buffer of the file's size: a stringstream copies a large file several times.
     out.reserve(static_cast<std::size_t>(st.st_size));
@@ -78,20 +87,39 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
       break;
     }
     const std::string_view chunk(buf, static_cast<std::size_t>(n));
-    // Checked as it arrives, so /dev/zero stops at its first block.
-    if (const auto nul = chunk.find('\0'); nul != std::string_view::npos) {
-      out.append(chunk.substr(0, nul));
-      nul_byte(out, out.size(), path);
-    }
     if (out.size() + chunk.size() > max_bytes) {
-      too_large();
+      too_large(max_bytes);
     }
     out.append(chunk);
+    const std::size_t limit = std::min(max_bytes, check(out, chunk));
+    if (out.size() > limit) {
+      too_large(limit);
+    }
   }
+  return out;
+}
+
+}  // namespace
+
+std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  std::string out = read_whole(path, max_bytes, [&](std::string_view all, std::string_view chunk) {
+    // Checked as it arrives, so /dev/zero stops at its first block.
+    if (const auto nul = chunk.find('\0'); nul != std::string_view::npos) {
+      nul_byte(all, all.size() - chunk.size() + nul, path);
+    }
+    return max_bytes;
+  });
   if (std::string_view(out).substr(0, kByteOrderMark.size()) == kByteOrderMark) {
     out.erase(0, kByteOrderMark.size());
   }
   return out;
+}
+
+std::string read_binary_file(const std::string& path, std::size_t max_bytes,
+                             const std::function<std::size_t(std::string_view)>& limit) {
+  return read_whole(path, max_bytes, [&](std::string_view all, std::string_view) {
+    return limit ? limit(all) : max_bytes;
+  });
 }
 
 }  // namespace gaittrust::io

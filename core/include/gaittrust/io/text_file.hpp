@@ -4,6 +4,7 @@
 // than in an exhausted memory. Text is text: a NUL byte is an error (naming its line), and a UTF-8
 // byte-order mark, which editors on some systems write, is dropped.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -18,6 +19,12 @@ inline constexpr std::size_t kDataMaxBytes = std::size_t{4} << 30;     // trajec
 // Reads a whole file (a regular file, a FIFO or a device); throws InputError naming the file if
 // it cannot be opened or read, is larger than max_bytes, or holds a NUL byte.
 std::string read_text_file(const std::string& path, std::size_t max_bytes = kDataMaxBytes);
+
+// The bytes of a file in a binary format (binary PLY): read_text_file's limits and errors, but NUL
+// bytes are data and no byte-order mark is dropped. `limit`, called with the bytes read so far,
+// may lower max_bytes once the content tells its own size (so /dev/zero stops at once).
+std::string read_binary_file(const std::string& path, std::size_t max_bytes,
+                             const std::function<std::size_t(std::string_view)>& limit = {});
 
 // The checks read_text_file makes, for text that arrives another way; returns the text without a
 // leading byte-order mark.
