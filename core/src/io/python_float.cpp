@@ -36,15 +36,23 @@ std::string format_python_float(double value) {
     }
     const int a = std::abs(exp10);
     out += exp10 < 0 ? "e-" : "e+";
-    out += (a < 10 ? "0" : "") + std::to_string(a);
+    if (a < 10) {
+      out += '0';  // two exponent digits at least, as Python
+    }
+    out += std::to_string(a);
     return out;
   }
   const int point = exp10 + 1;  // digits before the decimal point
   std::string out;
   if (point <= 0) {
-    out = "0." + std::string(static_cast<std::size_t>(-point), '0') + digits;
+    // Piece by piece: GCC 12 warns falsely (-Wrestrict) on "0." + std::string(...).
+    out = "0.";
+    out.append(static_cast<std::size_t>(-point), '0');
+    out += digits;
   } else if (static_cast<std::size_t>(point) >= digits.size()) {
-    out = digits + std::string(static_cast<std::size_t>(point) - digits.size(), '0') + ".0";
+    out = digits;
+    out.append(static_cast<std::size_t>(point) - digits.size(), '0');
+    out += ".0";
   } else {
     out = digits.substr(0, static_cast<std::size_t>(point)) + "." +
           digits.substr(static_cast<std::size_t>(point));
