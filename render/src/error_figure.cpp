@@ -159,6 +159,9 @@ RgbaImage render_error_figure(const ErrorFigureInput& in) {
   io.IniFilename = nullptr;
   io.DisplaySize = ImVec2(static_cast<float>(in.width), static_cast<float>(in.height));
   io.DeltaTime = 1.0f / 60.0f;
+  // Trajectories of thousands of poses need more than 2^16 vertices in one draw list: ImGui then
+  // starts new commands at a vertex offset, which the rasteriser honours.
+  io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
   load_ui_font(io, 17.0f);
   unsigned char* font = nullptr;
   int fw = 0, fh = 0;

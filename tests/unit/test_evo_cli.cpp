@@ -226,4 +226,10 @@ TEST(EvoCli, PlotWritesAPngAndResultsAZipTogether) {
           .code,
       0);
   EXPECT_EQ(slurp(again), slurp(zip));
+  // KITTI 00: 4541 poses, more vertices than one 16-bit ImGui draw list holds (it aborted before).
+  const auto k = scratch() / "kitti_rpe.png";
+  const auto kr = run("rpe kitti " + kData + "KITTI_00_gt.txt " + kData +
+                      "KITTI_00_ORB.txt -a --plot '" + k.string() + "' --silent");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  EXPECT_EQ(slurp(k).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
