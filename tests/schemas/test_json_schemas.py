@@ -140,6 +140,15 @@ with zipfile.ZipFile(zpath) as z:
 sim = load(os.path.join(src, "tests", "fuzz", "corpus", "simulation_report", "default.report.json"))
 validate("simulation-report", sim, "simulation report (its writer's seed)")
 must_reject("simulation-report", {**sim, "direction": "up"}, "direction up")
+# Format 2 (GraphSLAM runs): the seed with the keys format 2 adds, as its writer sets them.
+sim2 = copy.deepcopy(sim)
+sim2["format"] = "gaittrust.simulation/2"
+for run_name in ("unfiltered", "filtered"):
+    sim2[run_name]["edges_by_kind"] = {"odometry": 0, "recent_keyframe": 0, "loop_closure": 0}
+    sim2[run_name]["optimized"] = None
+validate("simulation-report", sim2, "simulation report, format 2")
+must_reject("simulation-report", {**sim, "format": "gaittrust.simulation/2"},
+            "format 2 without its keys")
 validate("session", load(os.path.join(src, "tests", "fuzz", "corpus", "session",
                                       "default.session.json")), "session (its writer's seed)")
 for scene in glob.glob(os.path.join(src, "assets", "scenes", "*.scene.json")):
