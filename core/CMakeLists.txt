@@ -29,7 +29,7 @@ add_library(gaittrust_core
   src/parameter_registry.cpp
   src/sweep.cpp
   src/timing.cpp
-  src/timing_table.cpp src/timing_design.cpp src/io/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
+  src/timing_table.cpp src/timing_design.cpp src/io/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp src/io/timing_file_yaml.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
   src/timing_settings.cpp
   src/slam/trajectory.cpp
   src/slam/metrics.cpp
@@ -74,6 +74,7 @@ add_library(gaittrust_core
   src/io/trust_file.cpp
   src/io/trust_file_csv.cpp
   src/io/trust_file_yaml.cpp
+  src/io/yaml_document.cpp
   src/io/trust_file_cpp.cpp
   src/io/cpp_identifier.cpp
   src/io/curve_csv.cpp

@@ -15,6 +15,7 @@
 #include <memory>
 #include <tuple>
 
+#include "cli/bag_options.hpp"
 #include "cli/common.hpp"
 
 namespace gaittrust::cli {
@@ -37,6 +38,7 @@ void add_replay_command(CLI::App& app) {
     std::string weighting = "drop+scale", optimized_out;
     bool no_optimize = false;
     double t0 = 0.0;
+    BagOptions bag;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("replay",
@@ -44,7 +46,8 @@ void add_replay_command(CLI::App& app) {
                                  "and, with ground truth, ATE and RPE of both. A g2o graph is "
                                  "also optimised, unfiltered and gated (--no-optimize: not); a "
                                  "TUM trajectory is only gated (it has no graph to optimise)");
-  cmd->add_option("--trajectory", opt->trajectory, "TUM trajectory or g2o pose graph")->required();
+  auto* traj = cmd->add_option("--trajectory", opt->trajectory, "TUM trajectory or g2o pose graph");
+  add_bag_options(cmd, opt->bag, true, false);
   auto* log = cmd->add_option("--phase-log", opt->phase_log, "Phase log: timestamp_s,phase");
   auto* gait =
       cmd->add_option("--gait", opt->gait, "Gait file: phase(t) = frac((t - t0) omega / 2 pi)");
@@ -67,14 +70,19 @@ void add_replay_command(CLI::App& app) {
   auto* optimized_out = cmd->add_option("--optimized-out", opt->optimized_out,
                                         "g2o only: write the optimised gated graph (g2o)");
   optimized_out->excludes("--no-optimize");
-  cmd->callback([opt, log, gait, t0, weighting, optimized_out] {
+  cmd->callback([opt, traj, log, gait, t0, weighting, optimized_out] {
     const auto w = trust_weighting_of(opt->weighting);
     if (!w) {
       throw InputError("--weighting", "",
                        "expected drop, scale or drop+scale, got '" + opt->weighting + "'");
     }
-    if (!log->count() && !gait->count()) {
-      throw InputError("replay", "", "expected --phase-log F or --gait F --t0 S");
+    if (!traj->count() == !opt->bag.given()) {
+      throw InputError("replay", "", "expected --trajectory F or --bag F --pose-topic T");
+    }
+    const bool phase_topic = !opt->bag.phase_topic.empty();
+    if (int(log->count() > 0) + int(gait->count() > 0) + int(phase_topic) != 1) {
+      throw InputError("replay", "",
+                       "expected one of --phase-log F, --gait F --t0 S or --phase-topic T");
     }
     if (t0->count()) {
       check_number_option("--t0", opt->t0, -kMaxAbsReplayT0_s, kMaxAbsReplayT0_s);
@@ -114,7 +122,13 @@ void add_replay_command(CLI::App& app) {
     ReplayPaths paths;
     paths.input = opt->trajectory;
     paths.stamps = opt->stamps;
-    paths.phase_source = log->count() ? ReplayPhaseSource::phase_log : ReplayPhaseSource::gait;
+    paths.phase_source = gait->count() ? ReplayPhaseSource::gait : ReplayPhaseSource::phase_log;
+    if (opt->bag.given()) {
+      paths.input_trajectory = load_bag_trajectory(opt->bag);
+    }
+    if (phase_topic) {
+      paths.phase_log_values = load_bag_phase_log(opt->bag);
+    }
     paths.phase_log = opt->phase_log;
     paths.gait = opt->gait;
     paths.t0_s = opt->t0;

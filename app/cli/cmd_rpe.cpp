@@ -5,6 +5,7 @@
 #include <gaittrust/slam/metrics.hpp>
 #include <memory>
 
+#include "cli/bag_options.hpp"
 #include "cli/common.hpp"
 #include "cli/evo_forms.hpp"
 
@@ -15,12 +16,14 @@ void add_rpe_command(CLI::App& app) {
     std::string estimate, groundtruth, align = "se3";
     long long delta = 1;
     double max_dt = 0.02;
+    BagOptions bag;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("rpe", "Relative pose error over associated pairs K apart (JSON)");
   // Required unless one of evo's forms (a subcommand) is used: checked in the callback.
   cmd->add_option("--estimate", opt->estimate, "Estimated trajectory (TUM, KITTI or EuRoC)");
   cmd->add_option("--groundtruth", opt->groundtruth, "Ground truth (TUM, KITTI or EuRoC)");
+  add_bag_options(cmd, opt->bag, false, true);
   cmd->add_option("--delta", opt->delta, "Pairs K apart (default 1)");
   cmd->add_option("--align", opt->align, "se3 (default), sim3 or none");
   cmd->add_option("--max-dt", opt->max_dt, "Association window in seconds (default 0.02)");
@@ -29,12 +32,14 @@ void add_rpe_command(CLI::App& app) {
     if (!cmd->get_subcommands().empty()) {
       return;  // evo's form ran
     }
-    require_option("--estimate", opt->estimate);
-    require_option("--groundtruth", opt->groundtruth);
+    if (!opt->bag.given()) {  // with --bag, load_estimate_and_groundtruth checks the sides
+      require_option("--estimate", opt->estimate);
+      require_option("--groundtruth", opt->groundtruth);
+    }
     const Alignment align = parse_alignment(opt->align);
     check_int_option("--delta", opt->delta, 1, 1000000);
     check_number_option("--max-dt", opt->max_dt, 1e-9, 1e6);
-    const auto [est, gt] = load_trajectory_pair(opt->estimate, opt->groundtruth);
+    const auto [est, gt] = load_estimate_and_groundtruth(opt->bag, opt->estimate, opt->groundtruth);
     const std::size_t pairs = associate(est, gt, opt->max_dt).size();
     check_enough_pairs(pairs, align);
     if (pairs <= static_cast<std::size_t>(opt->delta)) {

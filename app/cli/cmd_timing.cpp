@@ -2,7 +2,8 @@
 // --window W)
 //  (--max-speed-deg-s V | --blur-px B [--exposure-s E] [--focal-px FX])
 //  (--cycles-per-s C | --average-cycles-per-s A) [--samples S] [--fps N]
-//  [--format json|csv|cpp] [--out F]`: the least-slowdown timing warp and its summary on stderr.
+//  [--format json|csv|yaml|ros2|cpp] [--ros2-node NAME] [--out F]`: the least-slowdown timing warp
+//  and its summary on stderr.
 #include <cmath>
 #include <cstdio>
 #include <gaittrust/curve.hpp>
@@ -38,7 +39,8 @@ std::string fmt(const char* spec, double v) {
 
 void add_timing_command(CLI::App& app) {
   struct Options {
-    std::string gait, curve, trust, out, format;
+    std::string gait, curve, trust, out, format,
+        ros2_node = std::string(io::kDefaultTimingRos2Node);
     double curve_rate = 0.0;
     double threshold_deg = 0.0, window = 0.0, max_speed = 0.0, blur_px = 0.0;
     double exposure_s = kDefaultExposureS, focal_px = kDefaultFocalPx;
@@ -74,7 +76,12 @@ void add_timing_command(CLI::App& app) {
   c->excludes(a);
   auto* n = cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
   cmd->add_option("--fps", opt->fps, "Camera frame rate for the summary (default 30)");
-  cmd->add_option("--format", opt->format, "json (default), csv or cpp");
+  cmd->add_option(
+      "--format", opt->format,
+      "json (default), csv, yaml (ROS 1 parameters), ros2 (ROS 2 parameter file) or cpp");
+  cmd->add_option(
+      "--ros2-node", opt->ros2_node,
+      "Node name of --format ros2 (default " + std::string(io::kDefaultTimingRos2Node) + ")");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
   cmd->callback([opt, g, cf, cr, n, tf, t, w, v, b, c, a] {
     if (!tf->count() && !t->count() && !w->count()) {
@@ -103,6 +110,9 @@ void add_timing_command(CLI::App& app) {
             ? (opt->out.empty() || opt->out == "-" ? io::TimingFileFormat::json
                                                    : io::timing_file_format_for_path(opt->out))
             : io::parse_timing_file_format(opt->format, "--format");
+    if (format == io::TimingFileFormat::ros2) {
+      check_ros2_node_option(opt->ros2_node);
+    }
 
     if (cr->count()) {
       if (!cf->count()) {
@@ -218,7 +228,7 @@ void add_timing_command(CLI::App& app) {
       s += "  the gait already meets the limit at this rate: the warp is the identity\n";
     }
     // After the output, so a failed write leaves one error line and no summary.
-    write_output(opt->out, io::format_timing(table, format));
+    write_output(opt->out, io::format_timing(table, format, opt->ros2_node));
     std::cerr << s;
   });
 }

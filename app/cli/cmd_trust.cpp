@@ -81,11 +81,8 @@ void add_trust_command(CLI::App& app) {
             ? (opt->out.empty() || opt->out == "-" ? io::TrustFileFormat::json
                                                    : io::trust_file_format_for_path(opt->out))
             : io::parse_trust_file_format(opt->format, "--format");
-    if (format == io::TrustFileFormat::ros2 && !io::valid_ros2_node_name(opt->ros2_node)) {
-      throw InputError("--ros2-node", "",
-                       "expected a ROS 2 node name ([/namespace/]name of letters, digits and '_', "
-                       "not starting with a digit, or /**), got '" +
-                           opt->ros2_node + "'");
+    if (format == io::TrustFileFormat::ros2) {
+      check_ros2_node_option(opt->ros2_node);
     }
     const CurveSource source = load_curve_source(g, opt->gait, cf, opt->curve, n, opt->samples);
     rule.samples = source.curve.samples;  // a curve CSV's rows

@@ -9,6 +9,7 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/slam/replay_inputs.hpp>
 
 namespace gaittrust::cli {
@@ -96,6 +97,15 @@ Gait load_gait(const std::string& path) {
 
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph) {
   return load_graph_vertex_stamps(path, graph);
+}
+
+void check_ros2_node_option(const std::string& name) {
+  if (!io::valid_ros2_node_name(name)) {
+    throw InputError("--ros2-node", "",
+                     "expected a ROS 2 node name ([/namespace/]name of letters, digits and '_', "
+                     "not starting with a digit, or /**), got '" +
+                         name + "'");
+  }
 }
 
 void check_int_option(const std::string& option, long long value, long long lo, long long hi) {

@@ -18,6 +18,8 @@ Gait load_gait(const std::string& path);
 
 // Throws InputError naming the option when value is outside [lo, hi].
 void check_int_option(const std::string& option, long long value, long long lo, long long hi);
+// --ros2-node: a valid ROS 2 node name (io::valid_ros2_node_name), else InputError.
+void check_ros2_node_option(const std::string& name);
 void check_number_option(const std::string& option, double value, double lo, double hi);
 
 // A progress bar on stderr, only when stderr is a terminal.

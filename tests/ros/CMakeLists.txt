@@ -1,6 +1,23 @@
 # Trust tables loaded by the real ROS 1 tooling (Debian's python3-rosparam) and checked against the
-# ROS 2 parameter-file rules. Exit 77 (rosparam not importable) counts as skipped.
+# ROS 2 parameter-file rules (trust and timing tables). Exit 77 (rosparam not importable) counts as skipped.
 add_test(NAME ros_parameter_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rosparam_load.py
           $<TARGET_FILE:gaittrust> ${PROJECT_SOURCE_DIR}/assets/gaits/lateral_undulation.gait.json)
 set_tests_properties(ros_parameter_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# rosbag input: bags written by Debian's python3-rosbag, read by replay, ate and rpe (skipped,
+# 77, when the Python modules are missing or the CLI was built without rosbag support).
+add_test(NAME ros_bag_input
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bag_input.py
+          $<TARGET_FILE:gaittrust> ${PROJECT_SOURCE_DIR}/tests/data
+          ${PROJECT_SOURCE_DIR}/assets/gaits/lateral_undulation.gait.json)
+set_tests_properties(ros_bag_input PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
+
+# The gaittrust_gate node against a real rosmaster on a free port, fed by rospy.
+if(TARGET gaittrust_gate)
+  add_test(NAME ros_gate_node
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_gate_node.py
+            $<TARGET_FILE:gaittrust_gate> $<TARGET_FILE:gaittrust>
+            ${PROJECT_SOURCE_DIR}/assets/gaits/lateral_undulation.gait.json)
+  set_tests_properties(ros_gate_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

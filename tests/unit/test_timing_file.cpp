@@ -1,4 +1,4 @@
-// Timing tables in JSON and CSV: exact round trips (every number, odd names, user keys), and
+// Timing tables in JSON, CSV and the ROS parameter files: exact round trips (every number, odd names, user keys), and
 // strict readers that name the line or key of what is wrong.
 #include <gtest/gtest.h>
 
@@ -70,7 +70,8 @@ TEST(TimingFile, JsonAndCsvRoundTripExactly) {
     if (n < 4) t.gait = odd[n];
     if (n == 4) t.user_keys["x-note"] = "{\"by\":\"me\",\"n\":[1,2]}";
     if (n == 5) t.sensor = odd[3];
-    for (auto f : {io::TimingFileFormat::json, io::TimingFileFormat::csv}) {
+    for (auto f : {io::TimingFileFormat::json, io::TimingFileFormat::csv,
+                   io::TimingFileFormat::yaml, io::TimingFileFormat::ros2}) {
       const std::string text = io::format_timing(t, f);
       const TimingTable back = io::parse_timing(text, "rt");
       EXPECT_EQ(back, t) << text;
@@ -82,14 +83,16 @@ TEST(TimingFile, JsonAndCsvRoundTripExactly) {
 TEST(TimingFile, WritesAndReadsFiles) {
   std::mt19937 rng(4);
   const TimingTable t = random_table(rng);
-  for (const char* name : {"a.timing.json", "a.timing.csv"}) {
+  for (const char* name : {"a.timing.json", "a.timing.csv", "a.timing.yaml"}) {
     const auto path = (test_support::scratch() / name).string();
     io::write_timing_file(path, t, io::timing_file_format_for_path(path));
     EXPECT_EQ(io::read_timing_file(path), t);
   }
   EXPECT_EQ(io::timing_file_format_for_path("x.hpp"), io::TimingFileFormat::cpp);
   EXPECT_EQ(io::parse_timing_file_format("csv", "--format"), io::TimingFileFormat::csv);
-  EXPECT_THROW(io::parse_timing_file_format("yaml", "--format"), InputError);
+  EXPECT_EQ(io::timing_file_format_for_path("x.yml"), io::TimingFileFormat::yaml);
+  EXPECT_EQ(io::parse_timing_file_format("ros2", "--format"), io::TimingFileFormat::ros2);
+  EXPECT_THROW(io::parse_timing_file_format("xml", "--format"), InputError);
 }
 
 TEST(TimingFile, TheGoodDocumentReads) {
@@ -159,6 +162,35 @@ TEST(TimingFile, CsvErrorsNameTheLine) {
       {replaced(good, "gait=g", "gait=\"open"), "line 1"},
       {replaced(good, " trusted_time_share=0.5", ""), "line 1"},
       {head + "phase,time_s\n0,0\n", "line 1"},  // one knot
+  };
+  for (const auto& [text, where] : cases) {
+    const InputError e = parse_error(text);
+    EXPECT_EQ(e.where().rfind(where, 0), 0u) << e.what() << "\n" << text;
+  }
+}
+
+TEST(TimingFile, RosParameterFilesNameTheLine) {
+  const TimingTable good = io::parse_timing(kGood, "t");
+  const std::string yaml = io::format_timing(good, io::TimingFileFormat::yaml);
+  const std::string ros2 = io::format_timing(good, io::TimingFileFormat::ros2, "/robot/timing");
+  // rosparam (YAML 1.1) reads "1" as an integer: every real carries a decimal point.
+  EXPECT_NE(yaml.find("base_cycles_per_s: 1.0\n"), std::string::npos) << yaml;
+  EXPECT_NE(ros2.find("/robot/timing:\n  ros__parameters:\n"), std::string::npos) << ros2;
+  EXPECT_NE(ros2.find("phase: [0.0, 0.5, 1.0]"), std::string::npos) << ros2;
+  EXPECT_EQ(io::parse_timing(yaml, "t"), good);
+  EXPECT_EQ(io::parse_timing(ros2, "t"), good);
+  const std::pair<std::string, std::string> cases[] = {
+      {replaced(yaml, "cycle_time_s: 2.0", "cycle_time_s: two"), "line 6, key cycle_time_s"},
+      {replaced(yaml, "time_s: 1.5", "time_s: 0.0"), "line 11, key knots[1].time_s"},
+      {replaced(yaml, "gait: \"g\"", "gate: \"g\""), "line 2, key gate"},
+      {replaced(yaml, "knots:", "knots: [\n"), "line 9"},
+      {replaced(ros2, "time_s: [0.0, 1.5, 2.0]", "time_s: [0.0, 1.5]"),
+       "line 11, key knots.time_s"},
+      {replaced(ros2, "time_s: [0.0, 1.5, 2.0]", "time_s: 2.0"), "line 11, key knots.time_s"},
+      {replaced(ros2, "time_s: [0.0, 1.5, 2.0]", "time_s: [0.0, 1.5, 2.0]\n      speed: [1]"),
+       "line 12, key knots.speed"},
+      {replaced(ros2, "    format:", "    formatted: 1\n    format:"), "line 3, key formatted"},
+      {"- 1\n- 2\n", "line 1"},
   };
   for (const auto& [text, where] : cases) {
     const InputError e = parse_error(text);

@@ -49,20 +49,7 @@ PhaseLog parse_phase_log(std::string_view text, const std::string& source) {
     if (!log.timestamp_s.empty() && t <= log.timestamp_s.back()) {
       throw InputError(source, where, "expected strictly increasing time stamps");
     }
-    double u = p;
-    if (!log.unwrapped_phase.empty()) {
-      const double prev = log.unwrapped_phase.back();
-      double step = p - wrap_phase(prev);
-      if (step > 0.5) {
-        step -= 1.0;
-      }
-      if (step <= -0.5) {
-        step += 1.0;
-      }
-      u = prev + step;
-    }
-    log.timestamp_s.push_back(t);
-    log.unwrapped_phase.push_back(u);
+    log.append(t, p);
   }
   if (!header) {
     throw InputError(source, "line 1", "expected the header 'timestamp_s,phase'");

@@ -1,5 +1,6 @@
-// Timing tables as JSON and CSV (the C++ header is in timing_file_cpp.cpp). Both readers build
-// the same JSON document and check it in one place, so the formats reject alike.
+// Timing tables as JSON and CSV (the C++ header is in timing_file_cpp.cpp, the ROS parameter files
+// in timing_file_yaml.cpp). Every reader builds the same JSON document and checks it in one place,
+// so the formats reject alike.
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/number_format.hpp>
@@ -9,12 +10,44 @@
 #include "json_reader.hpp"
 #include "key_value_line.hpp"
 #include "text_lines.hpp"
+#include "timing_document.hpp"
 #include "tokens.hpp"
 
 namespace gaittrust::io {
 
 namespace detail {
-std::string format_timing_cpp(const TimingTable& table);
+
+TimingTable timing_from_json(const nlohmann::json& doc, const std::string& source) {
+  detail::ObjectReader root(doc, source, "");
+  TimingTable t;
+  const std::string format = root.string("format");
+  if (format != kTimingFormat) {
+    root.fail("format", "expected \"" + std::string(kTimingFormat) + "\", got \"" + format + "\"");
+  }
+  t.gait = root.string_or("gait", "");
+  t.sensor = root.string_or("sensor", "head_camera");
+  t.base_cycles_per_s = root.number("base_cycles_per_s");
+  t.max_speed_deg_s = root.number("max_speed_deg_s");
+  t.cycle_time_s = root.number("cycle_time_s");
+  t.trusted_time_share = root.number("trusted_time_share");
+  const nlohmann::json& knots = root.get("knots");
+  if (!knots.is_array()) {
+    root.fail("knots",
+              "expected an array of {\"phase\", \"time_s\"}, got " + detail::type_name(knots));
+  }
+  t.knot_phase.clear();
+  t.knot_time_s.clear();
+  for (std::size_t k = 0; k < knots.size(); ++k) {
+    detail::ObjectReader knot(knots[k], source, "knots[" + std::to_string(k) + "]");
+    t.knot_phase.push_back(knot.number("phase"));
+    t.knot_time_s.push_back(knot.number("time_s"));
+    knot.finish(nullptr);
+  }
+  root.finish(&t.user_keys);
+  validate(t, source);
+  return t;
+}
+
 }  // namespace detail
 
 namespace {
@@ -68,37 +101,6 @@ std::string format_csv(const TimingTable& t) {
   return out;
 }
 
-TimingTable table_from_json(const J& doc, const std::string& source) {
-  detail::ObjectReader root(doc, source, "");
-  TimingTable t;
-  const std::string format = root.string("format");
-  if (format != kTimingFormat) {
-    root.fail("format", "expected \"" + std::string(kTimingFormat) + "\", got \"" + format + "\"");
-  }
-  t.gait = root.string_or("gait", "");
-  t.sensor = root.string_or("sensor", "head_camera");
-  t.base_cycles_per_s = root.number("base_cycles_per_s");
-  t.max_speed_deg_s = root.number("max_speed_deg_s");
-  t.cycle_time_s = root.number("cycle_time_s");
-  t.trusted_time_share = root.number("trusted_time_share");
-  const J& knots = root.get("knots");
-  if (!knots.is_array()) {
-    root.fail("knots",
-              "expected an array of {\"phase\", \"time_s\"}, got " + detail::type_name(knots));
-  }
-  t.knot_phase.clear();
-  t.knot_time_s.clear();
-  for (std::size_t k = 0; k < knots.size(); ++k) {
-    detail::ObjectReader knot(knots[k], source, "knots[" + std::to_string(k) + "]");
-    t.knot_phase.push_back(knot.number("phase"));
-    t.knot_time_s.push_back(knot.number("time_s"));
-    knot.finish(nullptr);
-  }
-  root.finish(&t.user_keys);
-  validate(t, source);
-  return t;
-}
-
 TimingTable parse_csv(std::string_view text, const std::string& source) {
   detail::TextLines lines(text);
   std::string_view line;
@@ -143,7 +145,7 @@ TimingTable parse_csv(std::string_view text, const std::string& source) {
   }
   doc["knots"] = std::move(knots);
   try {
-    return table_from_json(doc, source);
+    return detail::timing_from_json(doc, source);
   } catch (const InputError& e) {
     // Point at the CSV line: a knot's row, or the comment line for the other keys.
     const std::string& where = e.where();
@@ -169,7 +171,14 @@ TimingFileFormat parse_timing_file_format(std::string_view name, const std::stri
   if (name == "cpp") {
     return TimingFileFormat::cpp;
   }
-  throw InputError(source, "", "expected json, csv or cpp, got '" + std::string(name) + "'");
+  if (name == "yaml") {
+    return TimingFileFormat::yaml;
+  }
+  if (name == "ros2") {
+    return TimingFileFormat::ros2;
+  }
+  throw InputError(source, "",
+                   "expected json, csv, yaml, ros2 or cpp, got '" + std::string(name) + "'");
 }
 
 TimingFileFormat timing_file_format_for_path(std::string_view path) {
@@ -182,10 +191,14 @@ TimingFileFormat timing_file_format_for_path(std::string_view path) {
   if (ends(".hpp") || ends(".h")) {
     return TimingFileFormat::cpp;
   }
+  if (ends(".yaml") || ends(".yml")) {
+    return TimingFileFormat::yaml;
+  }
   return TimingFileFormat::json;
 }
 
-std::string format_timing(const TimingTable& table, TimingFileFormat format) {
+std::string format_timing(const TimingTable& table, TimingFileFormat format,
+                          std::string_view ros2_node) {
   switch (format) {
     case TimingFileFormat::json:
       return format_json(table);
@@ -193,28 +206,32 @@ std::string format_timing(const TimingTable& table, TimingFileFormat format) {
       return format_csv(table);
     case TimingFileFormat::cpp:
       return detail::format_timing_cpp(table);
+    case TimingFileFormat::yaml:
+      return detail::format_timing_yaml(table);
+    case TimingFileFormat::ros2:
+      return detail::format_timing_ros2(table, std::string(ros2_node));
   }
   return {};
 }
 
-void write_timing_file(const std::string& path, const TimingTable& table, TimingFileFormat format) {
-  write_file_atomically(path, format_timing(table, format));
+void write_timing_file(const std::string& path, const TimingTable& table, TimingFileFormat format,
+                       std::string_view ros2_node) {
+  write_file_atomically(path, format_timing(table, format, ros2_node));
 }
 
 TimingTable parse_timing(std::string_view text, const std::string& source) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos) {
-    throw InputError(source, "line 1", "expected a timing table (JSON or CSV), got an empty file");
+    throw InputError(source, "line 1",
+                     "expected a timing table (JSON, CSV or YAML), got an empty file");
   }
   if (text[first] == '{') {
-    return table_from_json(detail::parse_json(text, source), source);
+    return detail::timing_from_json(detail::parse_json(text, source), source);
   }
   if (text.rfind("# " + std::string(kTimingFormat), 0) == 0) {
     return parse_csv(text, source);
   }
-  throw InputError(source, "line 1",
-                   "expected a timing table: JSON ('{') or CSV (a '# " +
-                       std::string(kTimingFormat) + " ...' line)");
+  return detail::parse_timing_yaml(text, source);
 }
 
 TimingTable read_timing_file(const std::string& path) {

@@ -5,6 +5,24 @@
 
 namespace gaittrust {
 
+void PhaseLog::append(double t, double phase) {
+  const double p = wrap_phase(phase);
+  double u = p;
+  if (!unwrapped_phase.empty()) {
+    const double prev = unwrapped_phase.back();
+    double step = p - wrap_phase(prev);
+    if (step > 0.5) {
+      step -= 1.0;
+    }
+    if (step <= -0.5) {
+      step += 1.0;
+    }
+    u = prev + step;
+  }
+  timestamp_s.push_back(t);
+  unwrapped_phase.push_back(u);
+}
+
 std::optional<double> PhaseLog::phase_at(double t) const {
   // A NaN time compares false with every bound, so it is tested apart.
   if (timestamp_s.empty() || !std::isfinite(t) || t < timestamp_s.front() ||

@@ -46,12 +46,18 @@ VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& 
 }
 
 ReplayInputs load_replay_inputs(const ReplayPaths& paths) {
-  if (paths.input.empty()) {
+  if (paths.input.empty() && !paths.input_trajectory) {
     throw InputError("replay", "", "expected a trajectory or graph file");
   }
   ReplayInputs in;
-  const std::string text = io::read_text_file(paths.input);
-  if (io::looks_like_g2o(text)) {
+  const std::string text = paths.input_trajectory ? "" : io::read_text_file(paths.input);
+  if (paths.input_trajectory) {
+    if (!paths.stamps.empty()) {
+      throw InputError("--stamps", "", "expected a g2o graph with --stamps, got a trajectory");
+    }
+    in.source.trajectory = *paths.input_trajectory;
+    in.warnings = in.source.trajectory->warnings;
+  } else if (io::looks_like_g2o(text)) {
     in.source.graph = io::parse_g2o(text, paths.input);
     initial_guess_from_sequential_edges(*in.source.graph);
     in.source.stamps = load_graph_vertex_stamps(paths.stamps, *in.source.graph);
@@ -67,10 +73,13 @@ ReplayInputs load_replay_inputs(const ReplayPaths& paths) {
     in.trust = io::read_trust_file(paths.trust);
   }
   if (paths.phase_source == ReplayPhaseSource::phase_log) {
-    if (paths.phase_log.empty()) {
+    if (paths.phase_log_values) {
+      in.phase_log = *paths.phase_log_values;
+    } else if (paths.phase_log.empty()) {
       throw InputError("replay", "", "expected a phase log file");
+    } else {
+      in.phase_log = io::read_phase_log(paths.phase_log);
     }
-    in.phase_log = io::read_phase_log(paths.phase_log);
   } else {
     if (!(std::abs(paths.t0_s) <= kMaxAbsReplayT0_s)) {
       throw InputError("t0", "",

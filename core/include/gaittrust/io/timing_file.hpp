@@ -1,7 +1,7 @@
 #pragma once
-// Timing tables (formats.md, gaittrust.timing/1): JSON, CSV, and a C++ header for robot
-// controllers. Every number is written in its shortest round-trip form, so a table read back is
-// equal to the one written.
+// Timing tables (formats.md, gaittrust.timing/1): JSON, CSV, YAML (a ROS 1 parameter file), a ROS 2
+// parameter file, and a C++ header for robot controllers. Every number is written in its shortest
+// round-trip form, so a table read back is equal to the one written.
 #include <gaittrust/timing_table.hpp>
 #include <string>
 #include <string_view>
@@ -10,17 +10,25 @@ namespace gaittrust::io {
 
 inline constexpr std::string_view kTimingFormat = "gaittrust.timing/1";
 
-enum class TimingFileFormat { json, csv, cpp };
+enum class TimingFileFormat { json, csv, cpp, yaml, ros2 };
 
-// "json", "csv", "cpp"; throws InputError naming `source` otherwise.
+// The ROS 2 parameter file's node name unless one is given (checked by valid_ros2_node_name in
+// io/trust_file.hpp).
+inline constexpr std::string_view kDefaultTimingRos2Node = "gaittrust_timing";
+
+// "json", "csv", "cpp", "yaml", "ros2"; throws InputError naming `source` otherwise.
 TimingFileFormat parse_timing_file_format(std::string_view name, const std::string& source);
-// By extension: .csv, .hpp/.h, else json.
+// By extension: .csv, .hpp/.h, .yaml/.yml, else json (ros2 only by name).
 TimingFileFormat timing_file_format_for_path(std::string_view path);
 
-std::string format_timing(const TimingTable& table, TimingFileFormat format);
-void write_timing_file(const std::string& path, const TimingTable& table, TimingFileFormat format);
+// `ros2_node` names the ROS 2 file's node; the other formats ignore it.
+std::string format_timing(const TimingTable& table, TimingFileFormat format,
+                          std::string_view ros2_node = kDefaultTimingRos2Node);
+void write_timing_file(const std::string& path, const TimingTable& table, TimingFileFormat format,
+                       std::string_view ros2_node = kDefaultTimingRos2Node);
 
-// Reads JSON or CSV (by content: '{' starts JSON, the "# gaittrust.timing/1" line CSV). Strict:
+// Reads JSON, CSV or YAML, ROS 2 parameter files too (by content: '{' starts JSON, the
+// "# gaittrust.timing/1" line CSV, else YAML). Strict:
 // unknown keys other than "x-" ones, bad numbers and broken knots are InputError naming the
 // source and the line or key.
 TimingTable parse_timing(std::string_view text, const std::string& source);

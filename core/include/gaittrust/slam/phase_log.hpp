@@ -11,6 +11,9 @@ namespace gaittrust {
 struct PhaseLog {
   std::vector<double> timestamp_s;
   std::vector<double> unwrapped_phase;
+  // Appends a row at a time after the last: `phase` in cycles (its fraction is used), unwrapped
+  // from the previous row the short way round.
+  void append(double t, double phase);
   // The phase at t, or none outside the log's time span.
   std::optional<double> phase_at(double t) const;
 };

@@ -37,6 +37,10 @@ struct ReplayPaths {
   double t0_s = 0.0;        // gait source: the time of phase 0, within +-kMaxAbsReplayT0_s
   std::string trust;        // trust table file (empty: the caller supplies the table)
   std::string groundtruth;  // optional
+  // Read elsewhere (a ROS bag): used instead of the `input` file (as a trajectory) and of the
+  // `phase_log` file.
+  std::optional<Trajectory> input_trajectory;
+  std::optional<PhaseLog> phase_log_values;
 };
 
 struct ReplayInputs {

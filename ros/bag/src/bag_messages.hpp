@@ -1,0 +1,45 @@
+#pragma once
+// ROS 1 messages decoded from their serialised bytes (internal): little-endian, strings and arrays
+// as a uint32 length and their elements, a Header as seq, stamp (sec, nsec), frame_id. Only the
+// types the bag readers take; each decoder throws MessageTooShort when the bytes end early.
+#include <cstddef>
+#include <cstdint>
+#include <gaittrust/slam/trajectory.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gaittrust::bag::detail {
+
+struct MessageTooShort : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class PoseType { pose_stamped, pose_with_covariance_stamped, odometry, tf };
+
+// The type by name and md5 sum (tf/tfMessage and tf2_msgs/TFMessage share a layout); false for
+// any other, with the list of what is taken in `expected`.
+bool pose_type_of(std::string_view datatype, std::string_view md5sum, PoseType& type);
+inline constexpr const char* kPoseTypes =
+    "geometry_msgs/PoseStamped, geometry_msgs/PoseWithCovarianceStamped, nav_msgs/Odometry or "
+    "tf2_msgs/TFMessage";
+
+struct FramedPose {
+  std::string parent_frame, child_frame;  // leading '/' removed; child empty for PoseStamped
+  StampedPose pose;                       // at the header stamp; quaternion as stored
+};
+
+// One pose (tf: every transform of the message).
+std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, std::size_t size);
+
+bool is_float64(std::string_view datatype, std::string_view md5sum);
+double decode_float64(const std::uint8_t* data, std::size_t size);
+
+// A definition whose first two fields are `Header header` and `float64 NAME` (comments, constants
+// and blank lines skipped): a stamped phase.
+bool is_stamped_float64(std::string_view definition);
+// {header stamp, value}.
+std::pair<double, double> decode_stamped_float64(const std::uint8_t* data, std::size_t size);
+
+}  // namespace gaittrust::bag::detail

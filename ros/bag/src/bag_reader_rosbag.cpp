@@ -1,0 +1,225 @@
+// The bag readers on Debian's rosbag_storage: the messages of one topic as raw bytes, decoded by
+// bag_messages.cpp.
+#include <ros/serialization.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <algorithm>
+#include <cmath>
+#include <gaittrust/bag/bag_reader.hpp>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/number_format.hpp>
+#include <map>
+#include <set>
+
+#include "bag_messages.hpp"
+
+namespace gaittrust::bag {
+
+namespace {
+
+std::string without_slash(const std::string& topic) {
+  return !topic.empty() && topic.front() == '/' ? topic.substr(1) : topic;
+}
+
+struct RawMessage {
+  double receive_time_s = 0.0;
+  std::vector<std::uint8_t> data;
+};
+
+struct TopicMessages {
+  std::string datatype, md5sum, definition;
+  std::vector<RawMessage> messages;
+};
+
+// Every message of `topic` in the bag's (receive time) order. InputError naming the bag and the
+// topic when the bag does not read, lacks the topic or mixes types on it.
+TopicMessages read_topic(const std::string& bag_path, const std::string& topic) {
+  const std::string where = "topic " + topic;
+  try {
+    rosbag::Bag bag;
+    bag.open(bag_path, rosbag::bagmode::Read);
+    const std::string wanted = without_slash(topic);
+    rosbag::View view(bag, [&wanted](const rosbag::ConnectionInfo* c) {
+      return without_slash(c->topic) == wanted;
+    });
+    const auto connections = view.getConnections();
+    if (connections.empty()) {
+      std::set<std::string> topics;
+      rosbag::View all(bag);
+      for (const auto* c : all.getConnections()) {
+        topics.insert(c->topic + " (" + c->datatype + ")");
+      }
+      std::string list;
+      for (const auto& t : topics) {
+        list += (list.empty() ? "" : ", ") + t;
+      }
+      throw InputError(bag_path, where,
+                       "expected the topic in the bag, which has " +
+                           (list.empty() ? std::string("no topics") : list));
+    }
+    TopicMessages out;
+    out.datatype = connections.front()->datatype;
+    out.md5sum = connections.front()->md5sum;
+    out.definition = connections.front()->msg_def;
+    for (const auto* c : connections) {
+      if (c->datatype != out.datatype || c->md5sum != out.md5sum) {
+        throw InputError(
+            bag_path, where,
+            "expected one message type on the topic, got " + out.datatype + " and " + c->datatype);
+      }
+    }
+    for (const rosbag::MessageInstance& m : view) {
+      RawMessage raw;
+      raw.receive_time_s = m.getTime().toSec();
+      raw.data.resize(m.size());
+      ros::serialization::OStream stream(raw.data.data(), static_cast<uint32_t>(raw.data.size()));
+      m.write(stream);
+      out.messages.push_back(std::move(raw));
+    }
+    if (out.messages.empty()) {
+      throw InputError(bag_path, where, "expected messages on the topic, got none");
+    }
+    return out;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // rosbag's own exceptions (a file that is not a bag, truncated, unindexed, a bad chunk) and
+    // those of its decompressors.
+    throw InputError(bag_path, where,
+                     std::string("expected a readable ROS 1 bag (rosbag: ") + e.what() + ")");
+  }
+}
+
+std::string message_where(const std::string& topic, std::size_t k, double receive_time_s) {
+  return "topic " + topic + ", message " + std::to_string(k) + " (received at " +
+         io::format_number(receive_time_s) + " s)";
+}
+
+}  // namespace
+
+bool rosbag_support() {
+  return true;
+}
+
+Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& query) {
+  const TopicMessages msgs = read_topic(bag_path, query.topic);
+  const std::string where = "topic " + query.topic;
+  detail::PoseType type{};
+  if (!detail::pose_type_of(msgs.datatype, msgs.md5sum, type)) {
+    throw InputError(bag_path, where,
+                     std::string("expected ") + detail::kPoseTypes + ", got " + msgs.datatype);
+  }
+  const bool tf = type == detail::PoseType::tf;
+  if (tf && (query.parent_frame.empty() || query.child_frame.empty())) {
+    throw InputError(bag_path, where,
+                     "expected --frames PARENT CHILD to pick a transform from " + msgs.datatype);
+  }
+  if (!tf && !(query.parent_frame.empty() && query.child_frame.empty())) {
+    throw InputError(bag_path, where,
+                     "expected --frames only with a tf topic, got " + msgs.datatype);
+  }
+  const std::string parent = without_slash(query.parent_frame);
+  const std::string child = without_slash(query.child_frame);
+  std::vector<StampedPose> poses;
+  std::set<std::string> pairs_seen;  // for the message when no transform matches
+  for (std::size_t k = 0; k < msgs.messages.size(); ++k) {
+    const RawMessage& m = msgs.messages[k];
+    std::vector<detail::FramedPose> decoded;
+    try {
+      decoded = detail::decode_poses(type, m.data.data(), m.data.size());
+    } catch (const detail::MessageTooShort& e) {
+      throw InputError(bag_path, message_where(query.topic, k, m.receive_time_s),
+                       "expected a whole " + msgs.datatype + ": " + e.what());
+    }
+    for (auto& f : decoded) {
+      if (tf && (f.parent_frame != parent || f.child_frame != child)) {
+        if (pairs_seen.size() < 20) {
+          pairs_seen.insert(f.parent_frame + " -> " + f.child_frame);
+        }
+        continue;
+      }
+      const Eigen::Quaterniond& q = f.pose.orientation;
+      if (!f.pose.position.allFinite() || !(q.norm() >= 1e-12 && std::isfinite(q.norm()))) {
+        throw InputError(bag_path, message_where(query.topic, k, m.receive_time_s),
+                         "expected a finite position and a non-zero quaternion of finite length");
+      }
+      f.pose.orientation.normalize();
+      poses.push_back(f.pose);
+    }
+  }
+  if (poses.empty()) {
+    std::string list;
+    for (const auto& p : pairs_seen) {
+      list += (list.empty() ? "" : ", ") + p;
+    }
+    throw InputError(bag_path, where,
+                     "expected transforms from " + parent + " to " + child + ", got only " +
+                         (list.empty() ? std::string("empty messages") : list));
+  }
+  // Header stamps, not arrival order, place the poses.
+  std::stable_sort(poses.begin(), poses.end(), [](const StampedPose& a, const StampedPose& b) {
+    return a.timestamp_s < b.timestamp_s;
+  });
+  Trajectory traj;
+  for (const auto& p : poses) {
+    if (!traj.poses.empty() && traj.poses.back().timestamp_s == p.timestamp_s) {
+      traj.warnings.push_back(bag_path + ": " + where + ": repeated stamp " +
+                              io::format_number(p.timestamp_s) + ", keeping the later message");
+      traj.poses.back() = p;
+      continue;
+    }
+    traj.poses.push_back(p);
+  }
+  return traj;
+}
+
+PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topic) {
+  const TopicMessages msgs = read_topic(bag_path, topic);
+  const std::string where = "topic " + topic;
+  const bool plain = detail::is_float64(msgs.datatype, msgs.md5sum);
+  if (!plain && !detail::is_stamped_float64(msgs.definition)) {
+    throw InputError(bag_path, where,
+                     "expected std_msgs/Float64 or a stamped phase (Header header, then float64), "
+                     "got " +
+                         msgs.datatype);
+  }
+  std::vector<std::pair<double, double>> rows;  // time, phase
+  for (std::size_t k = 0; k < msgs.messages.size(); ++k) {
+    const RawMessage& m = msgs.messages[k];
+    std::pair<double, double> row;
+    try {
+      row = plain
+                ? std::pair{m.receive_time_s, detail::decode_float64(m.data.data(), m.data.size())}
+                : detail::decode_stamped_float64(m.data.data(), m.data.size());
+    } catch (const detail::MessageTooShort& e) {
+      throw InputError(bag_path, message_where(topic, k, m.receive_time_s),
+                       "expected a whole " + msgs.datatype + ": " + e.what());
+    }
+    if (!std::isfinite(row.second) || std::fabs(row.second) > 1e12) {
+      throw InputError(bag_path, message_where(topic, k, m.receive_time_s),
+                       "expected a finite phase (in cycles), got " + io::format_number(row.second));
+    }
+    rows.push_back(row);
+  }
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::pair<double, double>> unique;  // the later message of one instant kept
+  for (const auto& r : rows) {
+    if (!unique.empty() && unique.back().first == r.first) {
+      unique.back() = r;
+    } else {
+      unique.push_back(r);
+    }
+  }
+  PhaseLog log;
+  for (const auto& [t, value] : unique) {
+    log.append(t, value);
+  }
+  if (log.timestamp_s.size() < 2) {
+    throw InputError(bag_path, where, "expected at least two phase messages at different times");
+  }
+  return log;
+}
+
+}  // namespace gaittrust::bag
