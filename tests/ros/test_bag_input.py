@@ -12,6 +12,7 @@ Usage: test_bag_input.py GAITTRUST_CLI TESTS_DATA_DIR GAIT_FILE
 """
 import json
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -219,13 +220,21 @@ def main():
         for i in range(len(data) // 2, len(data) // 2 + 64):
             flipped[i] ^= 0x5A
         damaged["64 bytes flipped mid-bag"] = bytes(flipped)
+        # Bytes changed at random places (seeded): a length in a record header that points past
+        # its chunk made rosbag_storage read out of bounds before the reader checked them.
+        rng = random.Random(7)
+        for k in range(12):
+            b = bytearray(data)
+            for _ in range(rng.choice([1, 8, 64])):
+                b[rng.randrange(len(b))] = rng.randrange(256)
+            damaged[f"random bytes changed ({k})"] = bytes(b)
         for name, content in damaged.items():
             path = os.path.join(tmp, "damaged.bag")
             with open(path, "wb") as f:
                 f.write(content)
             r = run(["ate", "--bag", path, "--pose-topic", "/est/pose", "--groundtruth", GT])
-            # A flip may land in data and still read; anything but exit 0 or 2 is a defect.
-            if name.startswith("64 bytes") and r.returncode == 0:
+            # A change may land in data and still read; anything but exit 0 or 2 is a defect.
+            if not name.startswith(("empty", "text", "header", "truncated")) and r.returncode == 0:
                 continue
             check(r.returncode == 2, f"{name}: exit 2 expected, got {r.returncode}: "
                   f"{r.stderr.strip()[:300]}")

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <gaittrust/bag/bag_reader.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/number_format.hpp>
@@ -13,6 +14,77 @@
 #include <set>
 
 #include "bag_messages.hpp"
+
+namespace gaittrust::bag {
+
+// The bytes of one message, taken out of its chunk by the bounds-checked copy below.
+struct MessageBytes {
+  std::vector<std::uint8_t> data;
+};
+
+}  // namespace gaittrust::bag
+
+namespace rosbag {
+
+// rosbag_storage's own copy (Bag::readMessageDataIntoStream, and MessageInstance::size()) trusts
+// the record's lengths: in a damaged bag they point past the chunk, and it reads there (found with
+// AddressSanitizer on a bag with flipped bytes). This specialisation for our stream type does
+// what the original does, with every length checked against the chunk first.
+template <>
+void Bag::readMessageDataIntoStream<gaittrust::bag::MessageBytes>(
+    IndexEntry const& index_entry, gaittrust::bag::MessageBytes& out) const {
+  if (version_ != 200) {  // 1.2 bags: one record read from the file, its size known
+    ros::Header header;
+    readMessageDataRecord102(index_entry.chunk_pos, header);
+    const std::uint8_t* d = record_buffer_.getData();
+    out.data.assign(d, d + record_buffer_.getSize());
+    return;
+  }
+  decompressChunk(index_entry.chunk_pos);
+  const std::uint8_t* buf = current_buffer_->getData();
+  const std::uint64_t size = current_buffer_->getSize();
+  std::uint64_t off = index_entry.offset;
+  auto u32_at = [&](std::uint64_t at) {
+    if (at + 4 > size) {
+      throw BagFormatException("record header beyond the end of its chunk");
+    }
+    std::uint32_t v = 0;
+    std::memcpy(&v, buf + at, 4);
+    return v;
+  };
+  for (;;) {
+    const std::uint64_t header_len = u32_at(off);
+    const std::uint64_t fields_end = off + 4 + header_len;
+    const std::uint64_t data_size = u32_at(fields_end);  // checks the header's end too
+    const std::uint64_t data_at = fields_end + 4;
+    // The header: fields of a uint32 length and "name=value", within header_len.
+    int op = -1;
+    for (std::uint64_t f = off + 4; f < fields_end;) {
+      const std::uint64_t len = u32_at(f);
+      if (f + 4 + len > fields_end) {
+        throw BagFormatException("record header field beyond its header");
+      }
+      const char* field = reinterpret_cast<const char*>(buf + f + 4);
+      if (len == 4 && std::memcmp(field, "op=", 3) == 0) {
+        op = static_cast<unsigned char>(field[3]);
+      }
+      f += 4 + len;
+    }
+    if (op == OP_MSG_DATA) {
+      if (data_at + data_size > size) {
+        throw BagFormatException("message data beyond the end of its chunk");
+      }
+      out.data.assign(buf + data_at, buf + data_at + data_size);
+      return;
+    }
+    if (op != OP_MSG_DEF && op != OP_CONNECTION) {
+      throw BagFormatException("Expected MSG_DATA op not found");
+    }
+    off = data_at;  // as the original: the next header follows this one's data size field
+  }
+}
+
+}  // namespace rosbag
 
 namespace gaittrust::bag {
 
@@ -72,9 +144,9 @@ TopicMessages read_topic(const std::string& bag_path, const std::string& topic) 
     for (const rosbag::MessageInstance& m : view) {
       RawMessage raw;
       raw.receive_time_s = m.getTime().toSec();
-      raw.data.resize(m.size());
-      ros::serialization::OStream stream(raw.data.data(), static_cast<uint32_t>(raw.data.size()));
-      m.write(stream);
+      MessageBytes bytes;  // not m.size(): it reads the record's lengths unchecked
+      m.write(bytes);
+      raw.data = std::move(bytes.data);
       out.messages.push_back(std::move(raw));
     }
     if (out.messages.empty()) {
