@@ -365,6 +365,6 @@ INSTANTIATE_TEST_SUITE_P(
         "--threshold-deg 20 --window 0.01 --max-speed-deg-s 10 --cycles-per-s 1",
         "--threshold-deg 20 --max-speed-deg-s 10 --blur-px 1 --cycles-per-s 1",
         "--trust /nonexistent.trust.json --max-speed-deg-s 10 --cycles-per-s 1",
-        "--threshold-deg 20 --max-speed-deg-s 10 --cycles-per-s 1 --format yaml",
+        "--threshold-deg 20 --max-speed-deg-s 10 --cycles-per-s 1 --format xml",
         "--threshold-deg 20 --max-speed-deg-s 10 --cycles-per-s 1 --samples 2",
         "--threshold-deg 20 --max-speed-deg-s 10 --cycles-per-s 1 --out /nonexistent_dir/t.json"));

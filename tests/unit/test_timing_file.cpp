@@ -181,14 +181,14 @@ TEST(TimingFile, RosParameterFilesNameTheLine) {
   EXPECT_EQ(io::parse_timing(ros2, "t"), good);
   const std::pair<std::string, std::string> cases[] = {
       {replaced(yaml, "cycle_time_s: 2.0", "cycle_time_s: two"), "line 6, key cycle_time_s"},
-      {replaced(yaml, "time_s: 1.5", "time_s: 0.0"), "line 11, key knots[1].time_s"},
+      {replaced(yaml, "time_s: 1.5", "time_s: 0.0"), "line 12, key knots[1].time_s"},
       {replaced(yaml, "gait: \"g\"", "gate: \"g\""), "line 2, key gate"},
-      {replaced(yaml, "knots:", "knots: [\n"), "line 9"},
+      {replaced(yaml, "knots:", "knots: [\n"), "line 10"},
       {replaced(ros2, "time_s: [0.0, 1.5, 2.0]", "time_s: [0.0, 1.5]"),
-       "line 11, key knots.time_s"},
-      {replaced(ros2, "time_s: [0.0, 1.5, 2.0]", "time_s: 2.0"), "line 11, key knots.time_s"},
+       "line 12, key knots.time_s"},
+      {replaced(ros2, "time_s: [0.0, 1.5, 2.0]", "time_s: 2.0"), "line 12, key knots.time_s"},
       {replaced(ros2, "time_s: [0.0, 1.5, 2.0]", "time_s: [0.0, 1.5, 2.0]\n      speed: [1]"),
-       "line 12, key knots.speed"},
+       "line 13, key knots.speed"},
       {replaced(ros2, "    format:", "    formatted: 1\n    format:"), "line 3, key formatted"},
       {"- 1\n- 2\n", "line 1"},
   };
