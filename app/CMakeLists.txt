@@ -52,6 +52,12 @@ add_library(gaittrust_gui_lib STATIC
   gui/session.cpp
   gui/scripted_run.cpp
   gui/panel_cover.cpp
+  gui/menu_bar.cpp
+  gui/help_windows.cpp
+  gui/file_dialog.cpp
+  gui/dropped_file.cpp
+  gui/ui_theme.cpp
+  gui/probe.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render

@@ -14,15 +14,21 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/render/figure.hpp>
+#include <vector>
 
 #include "cli/common.hpp"
 #include "gui/gl_clear_fill.hpp"
+#include "gui/probe.hpp"
 #include "gui/screenshot.hpp"
 #include "gui/scripted_run.hpp"
 #include "gui/session.hpp"
+#include "gui/ui_theme.hpp"
 #include "gui/workbench.hpp"
 
 namespace {
@@ -31,6 +37,8 @@ struct Options {
   std::string file;
   std::string size = "1280x800";
   bool no_session = false;
+  std::string theme, probe, control;
+  double ui_scale = -1.0;
   gaittrust::gui::ScriptOptions script;
 };
 
@@ -108,6 +116,65 @@ void keep_heap_mapped() {
 #endif
 }
 
+// Files dropped on the window: one action, which tells each by its content.
+void on_drop(GLFWwindow*, int count, const char** paths) {
+  if (g_workbench) {
+    g_workbench->actions.push(
+        gaittrust::gui::action::DropFiles{std::vector<std::string>(paths, paths + count)});
+  }
+}
+
+// Another monitor or a new desktop scale: the UI is rebuilt at the new scale (unless overridden).
+void on_content_scale(GLFWwindow*, float x_scale, float) {
+  if (g_workbench) {
+    g_workbench->actions.push(gaittrust::gui::action::MonitorScaleChanged{x_scale});
+  }
+}
+
+// --control FILE, for tests that drive the real window: between frames, when FILE exists, its
+// lines are run and it is removed. `drop PATH...` calls the drop callback exactly as a drop from
+// the desktop does (one path a line after the word: `drop` then `+ PATH` lines); `screenshot PNG`
+// writes the frame just drawn.
+void run_control_file(const std::string& control, GLFWwindow* window, int fb_w, int fb_h) {
+  std::error_code ec;
+  if (control.empty() || !std::filesystem::exists(control, ec)) {
+    return;
+  }
+  std::ifstream in(control);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+  }
+  in.close();
+  std::filesystem::remove(control, ec);
+  std::vector<std::string> drop;
+  bool dropping = false;
+  auto flush_drop = [&] {
+    if (dropping) {
+      std::vector<const char*> paths;
+      for (const auto& p : drop) {
+        paths.push_back(p.c_str());
+      }
+      on_drop(window, static_cast<int>(paths.size()), paths.data());
+    }
+    drop.clear();
+    dropping = false;
+  };
+  for (const auto& line : lines) {
+    if (line.rfind("+ ", 0) == 0 && dropping) {
+      drop.push_back(line.substr(2));
+      continue;
+    }
+    flush_drop();
+    if (line == "drop") {
+      dropping = true;
+    } else if (line.rfind("screenshot ", 0) == 0) {
+      gaittrust::gui::write_framebuffer_png(line.substr(11), fb_w, fb_h);
+    }
+  }
+  flush_drop();
+}
+
 bool is_session_file(const std::string& path) {
   const std::string tail = ".session.json";
   return path.size() > tail.size() &&
@@ -139,6 +206,21 @@ int run(const Options& opt) {
     gui::restore_session(session_path, wb);
   }
   gui::ScriptedRun script(opt.script, wb);
+  // --theme and --ui-scale go through the View menu's actions (a bad value is exit 2).
+  if (!opt.theme.empty()) {
+    if (opt.theme != "dark" && opt.theme != "light") {
+      throw InputError("--theme", "", "expected dark or light, got '" + opt.theme + "'");
+    }
+    wb.actions.push(
+        gui::action::SetTheme{opt.theme == "light" ? gui::Theme::light : gui::Theme::dark});
+  }
+  if (opt.ui_scale >= 0.0) {
+    wb.actions.push(gui::action::SetUiScale{opt.ui_scale});
+  }
+  wb.apply_actions(gui::Workbench::OnError::rethrow);
+  if (!opt.probe.empty()) {
+    io::check_output_path(opt.probe);
+  }
   // The session is saved whenever it changes (at most once a second) and on exit, so a crash or
   // a killed process loses at most the last second of view, timing and replay state.
   gui::SessionAutosave autosave(session_path);
@@ -161,6 +243,11 @@ int run(const Options& opt) {
   glfwSwapInterval(scripted ? 0 : 1);
   glfwSetWindowCloseCallback(window, on_close);
   count_events(window);
+  glfwSetDropCallback(window, on_drop);
+  glfwSetWindowContentScaleCallback(window, on_content_scale);
+  float x_scale = 1.0f, y_scale = 1.0f;
+  glfwGetWindowContentScale(window, &x_scale, &y_scale);
+  wb.monitor_scale = x_scale > 0.0f ? x_scale : 1.0f;
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -169,14 +256,19 @@ int run(const Options& opt) {
   static std::string ini;
   ini = (use_session && !config.empty()) ? config + "/imgui.ini" : "";
   io.IniFilename = ini.empty() ? nullptr : ini.c_str();
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().WindowRounding = 3.0f;
-  if (render::load_ui_font(io, 16.0f).empty()) {
+  // The theme and the scale (the monitor's, or View > UI scale): style and font atlas, rebuilt
+  // between frames whenever either changes; the first time before the GL texture exists.
+  gui::Theme look_theme = wb.ui.theme;
+  double look_scale = wb.ui_scale();
+  wb.data_paths = {config, session_path, ini, gui::apply_look(look_theme, look_scale)};
+  wb.layout_scale = static_cast<float>(look_scale);
+  if (wb.data_paths.font_file.empty()) {
     wb.status = "DejaVu Sans not found (fonts-dejavu-core); using the built-in font";
   }
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 130");
   gui::install_gl_clear_fill();
+  std::string probe_written;
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -202,7 +294,10 @@ int run(const Options& opt) {
       settle = kSettleFrames;
     }
     was_animating = animating;
-    const bool busy = scripted || settle > 0 || animating || mouse_held || !wb.actions.empty();
+    // A --control file is polled every frame (tests drive the window through it), so it never
+    // sleeps.
+    const bool busy = scripted || !opt.control.empty() || settle > 0 || animating || mouse_held ||
+                      !wb.actions.empty();
     if (busy) {
       glfwPollEvents();
     } else {
@@ -228,6 +323,14 @@ int run(const Options& opt) {
     const double dt = std::chrono::duration<double>(t0 - last).count();
     last = t0;
     script.before_frame(now_s);
+    if (wb.ui.theme != look_theme || wb.ui_scale() != look_scale) {
+      look_theme = wb.ui.theme;
+      look_scale = wb.ui_scale();
+      wb.data_paths.font_file = gui::apply_look(look_theme, look_scale);
+      wb.layout_scale = static_cast<float>(look_scale);
+      ImGui_ImplOpenGL3_DestroyFontsTexture();
+      ImGui_ImplOpenGL3_CreateFontsTexture();
+    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -256,6 +359,7 @@ int run(const Options& opt) {
       count_draw_data(*ImGui::GetDrawData(), sample);
     }
     wb.last_frame_ms = sample.frame_ms = ms_since(t0);
+    run_control_file(opt.control, window, fb_w, fb_h);
     if (script.after_frame(sample, [&](const std::string& path) {
           gui::write_framebuffer_png(path, fb_w, fb_h);
         })) {
@@ -263,6 +367,12 @@ int run(const Options& opt) {
     }
     glfwSwapBuffers(window);
     autosave.after_frame(wb, now_s);
+    if (!opt.probe.empty()) {
+      if (std::string text = gui::probe_text(wb); text != probe_written) {
+        io::write_file_atomically(opt.probe, text);
+        probe_written = std::move(text);
+      }
+    }
   }
   autosave.flush(wb);
   script.write_frame_stats(width, height);
@@ -282,6 +392,13 @@ int main(int argc, char** argv) {
   app.add_option("FILE", opt.file, "A gait file (*.gait.json) or a session (*.session.json)");
   app.add_option("--size", opt.size, "Window size WIDTHxHEIGHT (default 1280x800)");
   app.add_flag("--no-session", opt.no_session, "Neither restore nor save the last session");
+  app.add_option("--theme", opt.theme, "dark or light (View > Theme; saved in the session)");
+  app.add_option("--ui-scale", opt.ui_scale,
+                 "UI scale factor in [0.5, 4], 0 for the monitor's (View > UI scale)");
+  app.add_option("--probe", opt.probe,
+                 "For tests: keep the workbench's state and widget places in this file");
+  app.add_option("--control", opt.control,
+                 "For tests: run the commands in this file when it appears (drop, screenshot)");
   gaittrust::gui::add_script_options(app, opt.script);
   int code = 0;
   const int status = gaittrust::cli::run_with_exit_codes(app, "gaittrust-gui", [&] {

@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core
-  xvfb xauth libgl1-mesa-dri
+  xvfb xauth libgl1-mesa-dri xdotool
 )
 # The simulated Kinect experiment (VTK rendering, OpenCV odometry), installed with their
 # recommended packages: VTK's CMake package refers to several of them (MPI, HDF5, ...).

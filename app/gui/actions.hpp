@@ -13,6 +13,9 @@
 #include <variant>
 #include <vector>
 
+#include "gui/file_dialog.hpp"
+#include "gui/ui_settings.hpp"
+
 namespace gaittrust::gui {
 
 namespace action {
@@ -38,7 +41,8 @@ struct SetRule {
 struct ResetToPreset {};
 struct Undo {};
 struct Redo {};
-// Opens a gait file; asks first when the gait has unsaved changes.
+// Opens a gait file or a session (*.session.json, or by its format); asks first when the gait has
+// unsaved changes.
 struct Open {
   std::string path;
 };
@@ -71,13 +75,89 @@ struct AnswerUnsaved {
   enum class Choice { save, discard, cancel } choice = Choice::cancel;
 };
 
+// ---- menus, keys, dialogs and drops ----
+
+// A new, unsaved document holding the preset of this name; asks first when the gait has unsaved
+// changes.
+struct NewFromPreset {
+  std::string name;
+};
+// Asks for a file for `purpose` (the desktop's chooser, else a typed path); the answer becomes the
+// purpose's action (Open, SaveAs, ExportTrust, ...) in a later frame.
+struct ChooseFile {
+  FilePurpose purpose = FilePurpose::open;
+};
+// The 3D view and the deviation plot as a PNG, as `gaittrust render` draws them.
+struct ExportFigure {
+  std::string path;
+};
+// The deviation curve as `gaittrust curve` writes it.
+struct ExportCurveCsv {
+  std::string path;
+};
+// Opens the replay panel on a TUM/KITTI trajectory, a g2o graph or a simulation folder and loads
+// it (with the panel's phase source; the gait's rate and t0 when no phase log is given).
+struct OpenReplay {
+  std::string path;
+  std::string groundtruth;  // optional: dropped together with the input
+};
+// The replay's phase log (a dropped `timestamp_s,phase` file); reloads a loaded replay.
+struct SetReplayPhaseLog {
+  std::string path;
+};
+// Files dropped on the window, each opened by what its content is (gui/dropped_file.hpp).
+struct DropFiles {
+  std::vector<std::string> paths;
+};
+// The replay's graphs drawn after their background optimisation (on) or as gated (off).
+struct ShowOptimizedReplay {
+  bool shown = true;
+};
+struct TogglePlay {};
+// Moves the phase cursor by `delta` cycles (wrapped), or to `to` (Home, End).
+struct StepPhase {
+  double delta = 0.0;
+};
+struct SetPhase {
+  double to = 0.0;
+};
+struct SetTheme {
+  Theme theme = Theme::dark;
+};
+// 0 follows the monitor; else in [UiSettings::kMinScale, kMaxScale].
+struct SetUiScale {
+  double scale = 0.0;
+};
+// The window's content scale changed (another monitor, a desktop setting).
+struct MonitorScaleChanged {
+  double scale = 1.0;
+};
+struct ShowPanel {
+  Panel panel = Panel::gait;
+  bool shown = true;
+};
+// Every panel shown, at its default place and size.
+struct ResetLayout {};
+enum class HelpWindow { shortcuts, about };
+struct ShowHelp {
+  HelpWindow window = HelpWindow::shortcuts;
+  bool shown = true;
+};
+// Closes the error message (its text stays in the status bar).
+struct DismissMessage {};
+
 }  // namespace action
 
 using Action =
     std::variant<action::SetValue, action::SetGait, action::SetRule, action::ResetToPreset,
                  action::Undo, action::Redo, action::Open, action::Save, action::SaveAs,
                  action::ExportTrust, action::LoadOverlay, action::ClearOverlay, action::Quit,
-                 action::AnswerUnsaved, action::ExportTiming>;
+                 action::AnswerUnsaved, action::ExportTiming, action::NewFromPreset, action::ChooseFile,
+                 action::ExportFigure, action::ExportCurveCsv, action::OpenReplay,
+                 action::SetReplayPhaseLog, action::ShowOptimizedReplay, action::DropFiles, action::TogglePlay,
+                 action::StepPhase, action::SetPhase, action::SetTheme, action::SetUiScale,
+                 action::MonitorScaleChanged, action::ShowPanel, action::ResetLayout,
+                 action::ShowHelp, action::DismissMessage>;
 
 // First in, first out. Only the workbench takes from it.
 class ActionQueue {

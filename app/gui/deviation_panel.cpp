@@ -16,7 +16,7 @@ void deviation_panel(PanelContext& c) {
     view.playing = !view.playing;
   }
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(140);
+  ImGui::SetNextItemWidth(8.75f * ImGui::GetFontSize());  // 140 px at 16 px
   const double slow = 0.05, fast = 2.0;
   ImGui::SliderScalar("##speed", ImGuiDataType_Double, &view.play_speed, &slow, &fast,
                       "speed %.2fx");

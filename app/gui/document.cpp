@@ -171,6 +171,17 @@ void Document::open(const std::string& path) {
   ++revision_;
 }
 
+void Document::start_new(const Gait& gait) {
+  validate(gait, "gait");
+  current_.gait = gait;
+  saved_gait_ = gait;
+  undo_.clear();
+  redo_.clear();
+  last_key_.clear();
+  path_.clear();
+  ++revision_;
+}
+
 void Document::save_as(const std::string& path) {
   if (path.empty()) {
     throw InputError("save", "", "expected a file path");

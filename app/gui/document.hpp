@@ -55,6 +55,9 @@ class Document {
   void open(const std::string& path);
   void save_as(const std::string& path);
   void save() { save_as(path_); }
+  // A new document holding `gait` with no file yet (history cleared, nothing unsaved); the recent
+  // files stay. Throws InputError (and changes nothing) for an invalid gait.
+  void start_new(const Gait& gait);
   void set_recent_files(std::vector<std::string> files) { recent_ = std::move(files); }
 
   static constexpr double kMergeSeconds = 0.5;

@@ -27,7 +27,7 @@ std::string title_of(std::string section) {
 void first_joint_combo(PanelContext& c) {
   const Gait& g = c.wb.doc.gait();
   int first = g.robot.first_joint == WaveKind::lateral ? 0 : 1;
-  ImGui::SetNextItemWidth(-150);
+  ImGui::SetNextItemWidth(-9.375f * ImGui::GetFontSize());  // as the sliders below
   if (ImGui::Combo("first joint", &first, "lateral\0dorsal\0")) {
     Gait next = g;
     next.robot.first_joint = first == 0 ? WaveKind::lateral : WaveKind::dorsal;

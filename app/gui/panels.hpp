@@ -2,12 +2,20 @@
 // The workbench's panels, one file each. A panel reads the workbench (the document and what is
 // derived from it) read-only, changes only its own widget state (view, timing, typed fields)
 // directly, and queues everything that changes the document or touches a file as an Action.
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
 #include "gui/workbench.hpp"
 
 namespace gaittrust::gui {
 
-// The status bar's height; the panels above it share the rest of the window.
+// The status bar's height at scale 1; the panels above it share the rest of the window.
 inline constexpr float kStatusBarHeight = 28.0f;
+inline float status_bar_height(const Workbench& wb) {
+  return kStatusBarHeight * wb.layout_scale;
+}
 
 struct PanelContext {
   const Workbench& wb;
@@ -18,6 +26,12 @@ struct PanelContext {
   ActionQueue& actions;
   double now_s = 0.0;  // stamps value edits (a slider drag merges into one undo step)
 };
+
+// Records where the last item was drawn under `name` (DrawnFrame::items).
+inline void note_item(PanelContext& c, const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  c.drawn.items[name] = {a.x, a.y, b.x, b.y};
+}
 
 // Open, save, recent files; the replay panel switch (gui/file_panel.cpp).
 void file_panel(PanelContext& c);
@@ -38,5 +52,17 @@ void status_bar(PanelContext& c);
 void unsaved_changes_dialog(PanelContext& c);
 // Keyboard shortcuts as actions (gui/shortcuts.cpp).
 void keyboard_shortcuts(PanelContext& c);
+// The keys, as Help > Keyboard shortcuts and the user guide list them (gui/shortcuts.cpp).
+struct ShortcutInfo {
+  const char* keys;
+  const char* what;
+};
+const std::vector<ShortcutInfo>& shortcut_list();
+// File, Edit, View, Replay, Help; returns the bar's height (gui/menu_bar.cpp).
+float main_menu_bar(PanelContext& c);
+// Help > Keyboard shortcuts and Help > About (gui/help_windows.cpp).
+void help_windows(PanelContext& c);
+// The last error, naming its file and line, until dismissed (gui/status_bar.cpp).
+void message_window(PanelContext& c);
 
 }  // namespace gaittrust::gui

@@ -4,13 +4,23 @@
 
 #include <string>
 
+#include "gui/panels.hpp"
+
 namespace gaittrust::gui {
+
+namespace {
+
+// When the slider being dragged was grabbed (one ImGui item is active at a time). Every edit of
+// one drag carries that time, so the drag is one undo step however slowly its frames come.
+double g_drag_started_s = 0.0;
+
+}  // namespace
 
 void parameter_slider(PanelContext& c, const ParameterDef& def) {
   const Document& doc = c.wb.doc;
   const std::string key(def.key), label(def.label), format(def.slider_format);
   double v = doc.value(key);
-  ImGui::SetNextItemWidth(-150);
+  ImGui::SetNextItemWidth(-9.375f * ImGui::GetFontSize());  // 150 px at 16 px, scaled
   bool changed = false;
   if (def.is_integer) {
     int i = static_cast<int>(v);
@@ -21,6 +31,7 @@ void parameter_slider(PanelContext& c, const ParameterDef& def) {
     changed = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &def.slider_min,
                                   &def.slider_max, format.c_str());
   }
+  note_item(c, key);
   if (ImGui::IsItemHovered()) {
     std::string range = def.expected();  // "expected a number in [0, 1]" -> "a number in [0, 1]"
     if (range.rfind("expected ", 0) == 0) {
@@ -30,8 +41,12 @@ void parameter_slider(PanelContext& c, const ParameterDef& def) {
                       static_cast<int>(def.description.size()), def.description.data(), key.c_str(),
                       range.c_str());
   }
+  if (ImGui::IsItemActivated()) {
+    g_drag_started_s = c.now_s;
+  }
   if (changed) {
-    c.actions.push(action::SetValue{key, v, c.now_s, ""});
+    const double stamp = ImGui::IsItemActive() ? g_drag_started_s : c.now_s;
+    c.actions.push(action::SetValue{key, v, stamp, ""});
   }
 }
 

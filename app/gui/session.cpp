@@ -78,6 +78,12 @@ io::Session session_of(const Workbench& wb, const std::string& session_dir) {
   r.coloring = static_cast<int>(wb.replay.coloring);
   r.axes = wb.replay.axes;
   r.timeline = wb.replay.timeline;
+  const UiSettings& ui = wb.ui;
+  s.ui.light_theme = ui.theme == Theme::light;
+  s.ui.ui_scale = ui.ui_scale;
+  s.ui.panels = {ui.panels.gait, ui.panels.view3d, ui.panels.deviation, ui.panels.trust,
+                 ui.panels.status_bar};
+  s.ui.last_folder = ui.last_folder;
   return s;
 }
 
@@ -121,6 +127,12 @@ void apply_session(const io::Session& s, const std::string& session_path, Workbe
   wb.replay.axes = r.axes;
   wb.replay.timeline = r.timeline;
   wb.replay.open = r.open;
+  UiSettings& ui = wb.ui;
+  ui.theme = s.ui.light_theme ? Theme::light : Theme::dark;
+  ui.ui_scale = s.ui.ui_scale;
+  const io::SessionPanels& p = s.ui.panels;
+  ui.panels = {p.gait, p.view3d, p.deviation, p.trust, p.status_bar};
+  ui.last_folder = s.ui.last_folder;
   // Files that moved or no longer read leave the panel empty with a message, not a failure.
   if (wb.replay.open && !f.input.empty()) {
     try {
@@ -128,6 +140,7 @@ void apply_session(const io::Session& s, const std::string& session_path, Workbe
       wb.replay.load(wb.table, wb.doc.gait().temporal_freq_rad_s);
     } catch (const std::exception& e) {
       wb.status = std::string("replay not restored: ") + e.what();
+      wb.message = wb.status;
     }
   }
 }
@@ -147,6 +160,7 @@ bool restore_session(const std::string& path, Workbench& wb) {
     wb.status =
         std::string("last session not restored: ") + e.what() +
         (ec ? " (could not set it aside: " + ec.message() + ")" : " (set aside as " + bad + ")");
+    wb.message = wb.status;
     return false;
   }
   wb.status = "restored the last session";

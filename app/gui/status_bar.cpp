@@ -7,15 +7,50 @@ namespace gaittrust::gui {
 void status_bar(PanelContext& c) {
   const Workbench& wb = c.wb;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(0, display.y - kStatusBarHeight));
-  ImGui::SetNextWindowSize(ImVec2(display.x, kStatusBarHeight));
+  const float h = status_bar_height(wb);
+  ImGui::SetNextWindowPos(ImVec2(0, display.y - h));
+  ImGui::SetNextWindowSize(ImVec2(display.x, h));
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
   ImGui::Text("curve: %d joints x %d samples in %.3f ms  |  frame %.1f ms  |  %s%s",
               wb.doc.gait().robot.joints, wb.curve.samples, wb.curve_compute_ms, wb.last_frame_ms,
               wb.doc.dirty() ? "unsaved changes  |  " : "", wb.status.c_str());
+  if (ImGui::IsWindowHovered() && !wb.status.empty()) {
+    ImGui::SetTooltip("%s", wb.status.c_str());  // a long message cut off at the window's edge
+  }
   ImGui::End();
+}
+
+void message_window(PanelContext& c) {
+  const Workbench& wb = c.wb;
+  if (wb.message.empty()) {
+    return;
+  }
+  // Not modal: the workbench stays usable; Escape, OK or the close button dismiss it.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.25f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(display.x * 0.8f, display.y * 0.6f));
+  bool open = true;
+  if (ImGui::Begin("Error###message", &open,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                       ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::PushTextWrapPos(display.x * 0.75f);
+    ImGui::TextUnformatted(wb.message.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK")) {
+      open = false;
+    }
+    note_item(c, "message OK");
+    if (ImGui::IsWindowFocused() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      open = false;
+    }
+  }
+  ImGui::End();
+  if (!open) {
+    c.actions.push(action::DismissMessage{});
+  }
 }
 
 }  // namespace gaittrust::gui

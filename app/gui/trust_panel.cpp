@@ -114,7 +114,7 @@ void export_controls(PanelContext& c) {
     f.export_path =
         (dot == std::string::npos ? f.export_path : f.export_path.substr(0, dot)) + ext[format];
   }
-  ImGui::SetNextItemWidth(-70);
+  ImGui::SetNextItemWidth(-4.375f * ImGui::GetFontSize());  // room for the button (70 px at 16)
   ImGui::InputText("##export", &f.export_path);
   ImGui::SameLine();
   if (ImGui::Button("Export")) {
@@ -127,7 +127,7 @@ void export_controls(PanelContext& c) {
 
 void overlay_controls(PanelContext& c) {
   ImGui::TextUnformatted("Overlay a trust table");
-  ImGui::SetNextItemWidth(-70);
+  ImGui::SetNextItemWidth(-4.375f * ImGui::GetFontSize());  // room for the button (70 px at 16)
   ImGui::InputTextWithHint("##overlay", "*.trust.json / .csv / .yaml", &c.fields.overlay_path);
   ImGui::SameLine();
   if (ImGui::Button("Load")) {

@@ -18,8 +18,9 @@ void unsaved_changes_dialog(PanelContext& c) {
   }
   ImGui::Text("The gait has unsaved changes%s.",
               wb.doc.path().empty() ? "" : (" to " + wb.doc.path()).c_str());
-  ImGui::TextUnformatted(wb.pending() == Workbench::Pending::quit
-                             ? "Save them before quitting?"
+  ImGui::TextUnformatted(wb.pending() == Workbench::Pending::quit ? "Save them before quitting?"
+                         : wb.pending() == Workbench::Pending::new_document
+                             ? "Save them before starting a new gait?"
                              : "Save them before opening another file?");
   auto answer = [&](Choice choice) {
     c.actions.push(action::AnswerUnsaved{choice});
@@ -27,6 +28,10 @@ void unsaved_changes_dialog(PanelContext& c) {
   };
   if (ImGui::Button("Save")) {
     answer(Choice::save);
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%s", wb.doc.path().empty() ? "To the typed path in the Gait panel"
+                                                  : wb.doc.path().c_str());
   }
   ImGui::SameLine();
   if (ImGui::Button("Discard changes")) {

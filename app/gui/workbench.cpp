@@ -5,12 +5,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/curve_csv.hpp>
+#include <gaittrust/io/session_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <gaittrust/render/figure.hpp>
 #include <gaittrust/timing.hpp>
 
+#include "gui/dropped_file.hpp"
 #include "gui/panels.hpp"
+#include "gui/session.hpp"
 
 namespace gaittrust::gui {
 
@@ -27,6 +33,30 @@ InputError blamed_on(const InputError& e, const std::string& origin) {
     return e;
   }
   return e.with_source(origin + source.substr(5));
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A session by its name, else by its content (a file that cannot be told is opened as a gait,
+// whose reader then names what is wrong).
+bool is_session(const std::string& path) {
+  if (ends_with(path, ".session.json")) {
+    return true;
+  }
+  try {
+    return classify_dropped_file(path) == DroppedKind::session;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+// Ground truth, when several trajectories are dropped together, is the one that says so.
+bool named_as_groundtruth(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  return name.find("groundtruth") != std::string::npos ||
+         name.find("ground_truth") != std::string::npos;
 }
 
 }  // namespace
@@ -74,6 +104,26 @@ void Workbench::open_now(const std::string& path) {
   fields.gait_path = path;
 }
 
+double Workbench::ui_scale() const {
+  return effective_ui_scale(ui, monitor_scale);
+}
+
+void Workbench::open_document(const std::string& path) {
+  if (is_session(path)) {
+    apply_session(io::read_session_file(path), path, *this);
+    status = "opened session " + path;
+  } else {
+    open_now(path);
+    status = "opened " + path;
+  }
+}
+
+void Workbench::report_error(const std::string& what) {
+  status = what;
+  // Several errors of one frame (a drop of many files) are listed together.
+  message = message.empty() ? what : message + "\n" + what;
+}
+
 // ---- the one action path ----
 
 void Workbench::apply_actions(OnError on_error) {
@@ -84,7 +134,7 @@ void Workbench::apply_actions(OnError on_error) {
       if (on_error == OnError::rethrow) {
         throw;
       }
-      status = e.what();
+      report_error(e.what());
     }
   }
 }
@@ -136,8 +186,7 @@ void Workbench::apply_one(const action::Open& a) {
     pending_path_ = a.path;
     return;
   }
-  open_now(a.path);
-  status = "opened " + a.path;
+  open_document(a.path);
 }
 
 void Workbench::apply_one(const action::Save& a) {
@@ -200,10 +249,270 @@ void Workbench::apply_one(const action::AnswerUnsaved& a) {
   const Pending what = std::exchange(pending_, Pending::none);
   if (what == Pending::quit) {
     quit_confirmed_ = true;
+  } else if (what == Pending::new_document) {
+    doc.start_new(*find_preset(pending_path_));
+    status = "new gait from the preset " + pending_path_;
   } else {
-    open_now(pending_path_);
-    status = "opened " + pending_path_;
+    open_document(pending_path_);
   }
+}
+
+// ---- menus, keys, dialogs and drops ----
+
+void Workbench::apply_one(const action::NewFromPreset& a) {
+  if (!find_preset(a.name)) {
+    throw InputError("New from preset", "", "expected a preset name, got '" + a.name + "'");
+  }
+  if (doc.dirty()) {
+    pending_ = Pending::new_document;
+    pending_path_ = a.name;
+    return;
+  }
+  doc.start_new(*find_preset(a.name));
+  status = "new gait from the preset " + a.name;
+}
+
+std::string Workbench::initial_path_for(FilePurpose p) const {
+  std::error_code ec;
+  std::filesystem::path dir = ui.last_folder;
+  if (dir.empty() || !std::filesystem::is_directory(dir, ec)) {
+    dir = std::filesystem::current_path(ec);
+  }
+  const std::string name = doc.gait().name.empty() ? "gait" : doc.gait().name;
+  auto file = [&](const std::string& f) { return (dir / f).string(); };
+  switch (p) {
+    case FilePurpose::save_as:
+      return file(doc.path().empty() ? name + ".gait.json"
+                                     : std::filesystem::path(doc.path()).filename().string());
+    case FilePurpose::export_trust:
+      return file(std::filesystem::path(fields.export_path).filename().string());
+    case FilePurpose::export_figure:
+      return file(name + ".png");
+    case FilePurpose::export_curve_csv:
+      return file(name + ".curve.csv");
+    default:
+      return dir.string() + "/";
+  }
+}
+
+void Workbench::apply_one(const action::ChooseFile& a) {
+  dialog.ask(a.purpose, initial_path_for(a.purpose));
+}
+
+// The dialog's answer becomes its purpose's action, applied at the start of the next frame.
+void Workbench::take_file_choice() {
+  const auto choice = dialog.frame();
+  if (!choice) {
+    return;
+  }
+  const std::string& path = choice->path;
+  std::error_code ec;
+  const auto abs = std::filesystem::absolute(path, ec);
+  if (!ec) {
+    ui.last_folder = abs.parent_path().string();
+  }
+  switch (choice->purpose) {
+    case FilePurpose::open:
+      fields.gait_path = path;
+      actions.push(action::Open{path});
+      break;
+    case FilePurpose::save_as:
+      fields.gait_path = path;
+      actions.push(action::SaveAs{path});
+      break;
+    case FilePurpose::export_trust:
+      fields.export_path = path;
+      fields.export_format = io::trust_file_format_for_path(path);
+      actions.push(action::ExportTrust{path, fields.export_format});
+      break;
+    case FilePurpose::export_figure:
+      actions.push(action::ExportFigure{path});
+      break;
+    case FilePurpose::export_curve_csv:
+      actions.push(action::ExportCurveCsv{path});
+      break;
+    case FilePurpose::load_overlay:
+      fields.overlay_path = path;
+      actions.push(action::LoadOverlay{path});
+      break;
+    case FilePurpose::open_replay:
+    case FilePurpose::open_replay_folder:
+      actions.push(action::OpenReplay{path, ""});
+      break;
+  }
+}
+
+void Workbench::apply_one(const action::ExportFigure& a) {
+  render::FigureOptions fo;
+  fo.phase = view.phase;
+  fo.ghosts = view.ghosts;
+  const auto png = render::encode_png(render::render_figure(doc.gait(), doc.rule(), fo));
+  io::write_file_atomically(
+      a.path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  status = "exported the figure " + a.path;
+}
+
+void Workbench::apply_one(const action::ExportCurveCsv& a) {
+  recompute();
+  io::write_file_atomically(a.path, io::format_curve_csv(curve));
+  status = "exported the curve " + a.path;
+}
+
+void Workbench::load_replay() {
+  replay.open = true;
+  recompute();
+  const auto warnings = replay.load(table, doc.gait().temporal_freq_rad_s);
+  status = "replay: loaded " + replay.files.input;
+  for (const auto& w : warnings) {
+    status += "; warning: " + w;
+  }
+}
+
+void Workbench::apply_one(const action::OpenReplay& a) {
+  ReplayFiles& f = replay.files;
+  if (f.input != a.path) {
+    // Stamps, phase log and ground truth belong to the input they came with: a new input starts
+    // without them (a simulation folder brings its own), with the phase from the gait's rate.
+    f.stamps.clear();
+    f.groundtruth.clear();
+    f.phase_log.clear();
+    f.use_phase_log = false;
+  }
+  f.input = a.path;
+  if (!a.groundtruth.empty()) {
+    f.groundtruth = a.groundtruth;
+  }
+  load_replay();
+  if (!f.use_phase_log && !replay.model().is_simulation()) {
+    status += "; phase from the gait's rate with t0 = " + std::to_string(f.t0_s) +
+              " s (a phase log can be dropped or set in the panel)";
+  }
+}
+
+void Workbench::apply_one(const action::SetReplayPhaseLog& a) {
+  replay.files.phase_log = a.path;
+  replay.files.use_phase_log = true;
+  replay.open = true;
+  if (replay.files.input.empty()) {
+    status = "replay: phase log " + a.path + " (open a trajectory or graph next)";
+    return;
+  }
+  load_replay();
+}
+
+void Workbench::apply_one(const action::ShowOptimizedReplay& a) {
+  replay.set_show_optimized(a.shown);
+}
+
+void Workbench::apply_one(const action::DropFiles& a) {
+  // Told by content; each becomes the action its menu item would queue, applied next frame in
+  // this order: the document, the overlay, then the replay's phase log, ground truth and input.
+  std::vector<Action> document, overlay, replay_actions;
+  std::string input, phase_log, groundtruth;
+  for (const std::string& path : a.paths) {
+    try {
+      switch (classify_dropped_file(path)) {
+        case DroppedKind::gait:
+        case DroppedKind::session:
+          fields.gait_path = path;
+          document.push_back(action::Open{path});
+          break;
+        case DroppedKind::trust_table:
+          fields.overlay_path = path;
+          overlay.push_back(action::LoadOverlay{path});
+          break;
+        case DroppedKind::phase_log:
+          phase_log = path;
+          break;
+        case DroppedKind::replay_input:
+          (named_as_groundtruth(path) && a.paths.size() > 1 ? groundtruth : input) = path;
+          break;
+        case DroppedKind::replay_folder:
+          input = path;
+          break;
+      }
+    } catch (const InputError& e) {
+      report_error(e.what());
+    }
+  }
+  for (auto& x : document) actions.push(std::move(x));
+  for (auto& x : overlay) actions.push(std::move(x));
+  if (!input.empty()) {
+    actions.push(action::OpenReplay{input, groundtruth});
+  } else if (!groundtruth.empty()) {
+    // Ground truth alone: for the run already open (or the next one's panel).
+    actions.push(action::OpenReplay{replay.files.input.empty() ? groundtruth : replay.files.input,
+                                    replay.files.input.empty() ? "" : groundtruth});
+  }
+  if (!phase_log.empty()) {
+    actions.push(action::SetReplayPhaseLog{phase_log});
+  }
+}
+
+void Workbench::apply_one(const action::TogglePlay&) {
+  view.playing = !view.playing;
+}
+
+void Workbench::apply_one(const action::StepPhase& a) {
+  view.phase = wrap_phase(view.phase + a.delta);
+}
+
+void Workbench::apply_one(const action::SetPhase& a) {
+  view.phase = wrap_phase(a.to);
+}
+
+void Workbench::apply_one(const action::SetTheme& a) {
+  ui.theme = a.theme;
+}
+
+void Workbench::apply_one(const action::SetUiScale& a) {
+  if (a.scale != 0.0 && !(a.scale >= UiSettings::kMinScale && a.scale <= UiSettings::kMaxScale)) {
+    throw InputError("UI scale", "", "expected 0 (the monitor's) or a factor in [0.5, 4]");
+  }
+  ui.ui_scale = a.scale;
+}
+
+void Workbench::apply_one(const action::MonitorScaleChanged& a) {
+  if (std::isfinite(a.scale) && a.scale > 0.0) {
+    monitor_scale = a.scale;
+  }
+}
+
+void Workbench::apply_one(const action::ShowPanel& a) {
+  PanelVisibility& p = ui.panels;
+  switch (a.panel) {
+    case Panel::gait:
+      p.gait = a.shown;
+      break;
+    case Panel::view3d:
+      p.view3d = a.shown;
+      break;
+    case Panel::deviation:
+      p.deviation = a.shown;
+      break;
+    case Panel::trust:
+      p.trust = a.shown;
+      break;
+    case Panel::status_bar:
+      p.status_bar = a.shown;
+      break;
+    case Panel::replay:
+      replay.open = a.shown;
+      break;
+  }
+}
+
+void Workbench::apply_one(const action::ResetLayout&) {
+  ui.panels = PanelVisibility{};
+  reset_layout_ = true;
+}
+
+void Workbench::apply_one(const action::ShowHelp& a) {
+  (a.window == action::HelpWindow::shortcuts ? show_shortcuts : show_about) = a.shown;
+}
+
+void Workbench::apply_one(const action::DismissMessage&) {
+  message.clear();
 }
 
 // ---- the frame ----
@@ -227,86 +536,104 @@ void Workbench::frame(double now_s, double dt_s) {
   recompute();
   advance_playback(dt_s);
   update_poses();
+  if (layout_scale != laid_out_scale_) {
+    // A new scale (another monitor, View > UI scale): the panels move to the layout of that scale.
+    reset_layout_ = reset_layout_ || laid_out_scale_ > 0.0f;
+    laid_out_scale_ = layout_scale;
+  }
 
   PanelContext c{*this, view, fields, replay.open, drawn, actions, now_s};
   keyboard_shortcuts(c);
+  const float menu_h = main_menu_bar(c);
+  layout_panels(c, menu_h);
+  if (ui.panels.status_bar) {
+    status_bar(c);
+  }
+  unsaved_changes_dialog(c);
+  help_windows(c);
+  message_window(c);
+  take_file_choice();
+  reset_layout_ = false;
+}
+
+void Workbench::layout_panels(PanelContext& c, float top) {
+  const float s = layout_scale;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoCollapse;
-  const float body_h = display.y - kStatusBarHeight;
-  const float centre_w = std::max(200.0f, display.x - kLeftWidth - kRightWidth);
+  const ImGuiCond cond = reset_layout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const float left_w = kLeftWidth * s, right_w = kRightWidth * s;
+  const float body_h = display.y - top - (ui.panels.status_bar ? status_bar_height(*this) : 0.0f);
+  const float centre_w = std::max(200.0f * s, display.x - left_w - right_w);
 
   const std::string title =
       std::string("Gait") + (doc.dirty() ? " (unsaved changes)" : "") + "###gait";
   // The frame is cleared to the panels' colour: backgrounds only where panels overlap, and no
   // drawing of a panel the replay panel covers (measured: docs/performance.md).
   cover_.plan({title, "3D view", "Deviation", "Trust", "Replay"});
-  auto begin = [&](const std::string& name, bool* open = nullptr) {
-    return ImGui::Begin(name.c_str(), open, fixed | cover_.background_flags(name));
+  // A panel's close button is a ShowPanel action, as its View menu item is.
+  auto panel = [&](const std::string& name, bool shown, Panel id, ImVec2 pos, ImVec2 size,
+                   auto&& draw) {
+    if (!shown || cover_.hidden(name)) {
+      return;
+    }
+    ImGui::SetNextWindowPos(pos, cond);
+    ImGui::SetNextWindowSize(size, cond);
+    bool open = true;
+    if (ImGui::Begin(name.c_str(), &open, fixed | cover_.background_flags(name))) {
+      draw();
+    }
+    ImGui::End();
+    if (!open) {
+      actions.push(action::ShowPanel{id, false});
+    }
   };
 
-  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, body_h), ImGuiCond_FirstUseEver);
-  if (!cover_.hidden(title)) {
-    if (begin(title)) {
-      file_panel(c);
-      ImGui::Separator();
-      gait_editor_panel(c);
-    }
-    ImGui::End();
-  }
+  panel(title, ui.panels.gait, Panel::gait, ImVec2(0, top), ImVec2(left_w, body_h), [&] {
+    file_panel(c);
+    ImGui::Separator();
+    gait_editor_panel(c);
+  });
+  panel("3D view", ui.panels.view3d, Panel::view3d, ImVec2(left_w, top),
+        ImVec2(centre_w, body_h * 0.52f), [&] { snake_view_panel(c); });
+  panel("Deviation", ui.panels.deviation, Panel::deviation, ImVec2(left_w, top + body_h * 0.52f),
+        ImVec2(centre_w, body_h * 0.48f), [&] { deviation_panel(c); });
+  panel("Trust", ui.panels.trust, Panel::trust, ImVec2(left_w + centre_w, top),
+        ImVec2(right_w, body_h), [&] {
+          if (ImGui::BeginTabBar("##right")) {
+            if (ImGui::BeginTabItem("Trust")) {
+              trust_panel(c);
+              ImGui::EndTabItem();
+            }
+            const bool bring = std::exchange(view.show_timing_tab, false);
+            if (ImGui::BeginTabItem("Gait timing", nullptr,
+                                    bring ? ImGuiTabItemFlags_SetSelected : 0)) {
+              timing_panel(c);
+              ImGui::EndTabItem();
+            }
+            ImGui::EndTabBar();
+          }
+        });
 
-  ImGui::SetNextWindowPos(ImVec2(kLeftWidth, 0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(centre_w, body_h * 0.52f), ImGuiCond_FirstUseEver);
-  if (!cover_.hidden("3D view")) {
-    if (begin("3D view")) {
-      snake_view_panel(c);
-    }
-    ImGui::End();
-  }
-
-  ImGui::SetNextWindowPos(ImVec2(kLeftWidth, body_h * 0.52f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(centre_w, body_h * 0.48f), ImGuiCond_FirstUseEver);
-  if (!cover_.hidden("Deviation")) {
-    if (begin("Deviation")) {
-      deviation_panel(c);
-    }
-    ImGui::End();
-  }
-
-  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + centre_w, 0), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kRightWidth, body_h), ImGuiCond_FirstUseEver);
-  if (!cover_.hidden("Trust")) {
-    if (begin("Trust")) {
-      if (ImGui::BeginTabBar("##right")) {
-        if (ImGui::BeginTabItem("Trust")) {
-          trust_panel(c);
-          ImGui::EndTabItem();
+  // The replay panel covers the 3D view and the plot; the gait and its trust rule stay in reach.
+  if (replay.open) {
+    ImGui::SetNextWindowPos(ImVec2(left_w, top), cond);
+    ImGui::SetNextWindowSize(ImVec2(display.x - left_w, body_h), cond);
+    ImGui::SetNextWindowBgAlpha(1.0f);  // where it has one: the panels under it must not show
+    if (ImGui::Begin("Replay", &replay.open, fixed | cover_.background_flags("Replay"))) {
+      // The panel's own Load and Export report here: errors (the readers' "file: line N: ...")
+      // also go to the dismissable message, its own "replay: ..." notes only to the status bar.
+      std::string said;
+      replay.draw(table, doc.revision(), doc.gait().temporal_freq_rad_s, said);
+      if (!said.empty()) {
+        if (said.rfind("replay: ", 0) == 0) {
+          status = said;
+        } else {
+          report_error(said);
         }
-        const bool bring = std::exchange(view.show_timing_tab, false);
-        if (ImGui::BeginTabItem("Gait timing", nullptr,
-                                bring ? ImGuiTabItemFlags_SetSelected : 0)) {
-          timing_panel(c);
-          ImGui::EndTabItem();
-        }
-        ImGui::EndTabBar();
       }
     }
     ImGui::End();
   }
-
-  // The replay panel covers the 3D view and the plot; the gait and its trust rule stay in reach.
-  if (replay.open) {
-    ImGui::SetNextWindowPos(ImVec2(kLeftWidth, 0), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(display.x - kLeftWidth, body_h), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(1.0f);  // where it has one: the panels under it must not show
-    if (begin("Replay", &replay.open)) {
-      replay.draw(table, doc.revision(), doc.gait().temporal_freq_rad_s, status);
-    }
-    ImGui::End();
-  }
-
-  status_bar(c);
-  unsaved_changes_dialog(c);
 }
 
 }  // namespace gaittrust::gui

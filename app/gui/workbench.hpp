@@ -3,6 +3,7 @@
 // state, the action queue, and the frame that lays out the panels (one file each, panels.hpp).
 // No GLFW and no OpenGL here: main_gui.cpp owns the window; a frame is plain ImGui, so tests can
 // drive it in a context without a window.
+#include <array>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
@@ -10,14 +11,17 @@
 #include <gaittrust/render/orbit_camera.hpp>
 #include <gaittrust/timing.hpp>
 #include <gaittrust/trust.hpp>
+#include <map>
 #include <optional>
 #include <string>
 
 #include "gui/actions.hpp"
 #include "gui/document.hpp"
+#include "gui/file_dialog.hpp"
 #include "gui/panel_cover.hpp"
 #include "gui/replay_panel.hpp"
 #include "gui/timing_model.hpp"
+#include "gui/ui_settings.hpp"
 
 namespace gaittrust::gui {
 
@@ -50,6 +54,16 @@ struct DrawnFrame {
   long long trust_revision = -1;  // ... of the table the Trust panel listed
   double trust_trusted_fraction = 0.0;
   double view_deviation_deg = 0.0;  // the 3D view's pose
+  // Where named widgets (menus, menu items, sliders by key) were last drawn, in pixels: min x, min
+  // y, max x, max y. Tests that click with real input events (xdotool) read them (--probe).
+  std::map<std::string, std::array<float, 4>> items;
+};
+
+struct PanelContext;
+
+// Where the workbench keeps its files, for Help > About (set by main_gui.cpp).
+struct DataPaths {
+  std::string config_dir, session_file, layout_file, font_file;
 };
 
 class Workbench {
@@ -80,6 +94,17 @@ class Workbench {
   std::string status;       // the last message (errors included)
   DrawnFrame drawn;
 
+  // Menus, dialogs, look. `ui` is saved with the session; the rest is this run's.
+  UiSettings ui;
+  double monitor_scale = 1.0;  // the window's content scale (GLFW), 1 without a window
+  float layout_scale = 1.0f;   // the scale the style and fonts were last built at (main_gui.cpp)
+  FileDialog dialog;
+  std::string message;  // an error shown in a dismissable window until DismissMessage
+  bool show_shortcuts = false, show_about = false;
+  DataPaths data_paths;
+  // The scale the UI should be drawn at now (the override, else the monitor's).
+  double ui_scale() const;
+
   // One frame (the caller has called ImGui::NewFrame): applies the queued actions, recomputes,
   // advances playback by dt_s, then draws every panel from that one state. Panels queue what they
   // change; now_s stamps their edits (slider drags merge into one undo step).
@@ -96,12 +121,14 @@ class Workbench {
   void request_open(const std::string& path) { actions.push(action::Open{path}); }
   bool quit_confirmed() const { return quit_confirmed_; }
   // Whether frames must keep coming with no input (playback, the replay panel's background
-  // optimisation showing its progress): else the window sleeps.
+  // optimisation showing its progress, a file chooser whose answer is awaited): else the window
+  // sleeps.
   bool animating() const {
-    return view.playing || (replay.open && replay.model().optimization_progress().running);
+    return view.playing || dialog.asking() ||
+           (replay.open && replay.model().optimization_progress().running);
   }
   // What the unsaved-changes question is about; none when it is not asked.
-  enum class Pending { none, quit, open };
+  enum class Pending { none, quit, open, new_document };
   Pending pending() const { return pending_; }
   bool asking_about_unsaved_changes() const { return pending_ != Pending::none; }
   // Opens at once (the command line's FILE, before the first frame); throws InputError.
@@ -124,6 +151,31 @@ class Workbench {
   void apply_one(const action::ClearOverlay& a);
   void apply_one(const action::Quit& a);
   void apply_one(const action::AnswerUnsaved& a);
+  void apply_one(const action::NewFromPreset& a);
+  void apply_one(const action::ChooseFile& a);
+  void apply_one(const action::ExportFigure& a);
+  void apply_one(const action::ExportCurveCsv& a);
+  void apply_one(const action::OpenReplay& a);
+  void apply_one(const action::SetReplayPhaseLog& a);
+  void apply_one(const action::ShowOptimizedReplay& a);
+  void apply_one(const action::DropFiles& a);
+  void apply_one(const action::TogglePlay& a);
+  void apply_one(const action::StepPhase& a);
+  void apply_one(const action::SetPhase& a);
+  void apply_one(const action::SetTheme& a);
+  void apply_one(const action::SetUiScale& a);
+  void apply_one(const action::MonitorScaleChanged& a);
+  void apply_one(const action::ShowPanel& a);
+  void apply_one(const action::ResetLayout& a);
+  void apply_one(const action::ShowHelp& a);
+  void apply_one(const action::DismissMessage& a);
+  // Opens a gait file or a session at once (after the unsaved-changes question).
+  void open_document(const std::string& path);
+  void load_replay();
+  void report_error(const std::string& what);
+  std::string initial_path_for(FilePurpose p) const;
+  void take_file_choice();
+  void layout_panels(PanelContext& c, float top);
   void advance_playback(double dt_s);
   void update_poses();
 
@@ -132,7 +184,9 @@ class Workbench {
   long long computed_revision_ = -1;
   double posed_phase_ = -1.0;
   Pending pending_ = Pending::none;
-  std::string pending_path_;
+  std::string pending_path_;  // the file to open, or the preset of a new document
+  bool reset_layout_ = false;
+  float laid_out_scale_ = -1.0f;
   bool quit_confirmed_ = false;
 };
 

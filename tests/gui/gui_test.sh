@@ -34,12 +34,12 @@ case "$what" in
     xvfb "$gui" "$g" --screenshot "$out/before.png" --frames 3
     xvfb "$gui" "$g" --set lateral.amplitude_rad=1.0 --set dorsal.spatial_freq_cycles=0.08 \
       --screenshot "$out/after.png" --frames 3
-    # The 3D view and the deviation plot areas of the default 1280x800 layout.
+    # The 3D view and the deviation plot areas of the default 1280x800 layout (below the menu bar).
     "$check" differ "$out/before.png" "$out/after.png" 380 60 910 390 0.01
     "$check" differ "$out/before.png" "$out/after.png" 445 470 845 715 0.01
     # The gait panel must not be what changed alone: the same --set through the slider path
     # shows the new amplitude in its slider.
-    "$check" differ "$out/before.png" "$out/after.png" 8 390 210 416 0.005
+    "$check" differ "$out/before.png" "$out/after.png" 8 414 210 436 0.005
     ;;
   outputs-checked-first)
     # --export-trust into a missing folder must fail (exit 2) before --screenshot replaces its file.

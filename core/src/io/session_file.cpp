@@ -182,6 +182,32 @@ SessionReplay read_replay(ObjectReader r) {
   return p;
 }
 
+SessionUi read_ui(ObjectReader r) {
+  SessionUi u;
+  const std::string theme = r.string_or("theme", "dark");
+  if (theme != "dark" && theme != "light") {
+    r.fail("theme", "expected \"dark\" or \"light\", got \"" + theme + "\"");
+  }
+  u.light_theme = theme == "light";
+  u.ui_scale = r.number_or("ui_scale", u.ui_scale);
+  if (u.ui_scale != 0.0 && !(u.ui_scale >= 0.5 && u.ui_scale <= 4.0)) {
+    r.fail("ui_scale", "expected 0 (the monitor's scale) or a factor in [0.5, 4]");
+  }
+  if (r.has("panels")) {
+    ObjectReader p = r.object("panels");
+    SessionPanels& v = u.panels;
+    v.gait = boolean_or(p, "gait", v.gait);
+    v.view3d = boolean_or(p, "view3d", v.view3d);
+    v.deviation = boolean_or(p, "deviation", v.deviation);
+    v.trust = boolean_or(p, "trust", v.trust);
+    v.status_bar = boolean_or(p, "status_bar", v.status_bar);
+    p.finish(nullptr);
+  }
+  u.last_folder = r.string_or("last_folder", "");
+  r.finish(nullptr);
+  return u;
+}
+
 }  // namespace
 
 Session parse_session(std::string_view text, const std::string& source) {
@@ -206,6 +232,9 @@ Session parse_session(std::string_view text, const std::string& source) {
   s.recent_files = string_list(root, "recent_files");
   if (root.has("replay")) {
     s.replay = read_replay(root.object("replay"));
+  }
+  if (root.has("ui")) {
+    s.ui = read_ui(root.object("ui"));
   }
   root.finish(nullptr);
   return s;
@@ -259,6 +288,15 @@ std::string format_session(const Session& s) {
                     {"coloring", p.coloring},
                     {"axes", p.axes},
                     {"timeline", p.timeline}};
+  const SessionUi& u = s.ui;
+  doc["ui"] = J{{"theme", u.light_theme ? "light" : "dark"},
+                {"ui_scale", u.ui_scale},
+                {"panels", J{{"gait", u.panels.gait},
+                             {"view3d", u.panels.view3d},
+                             {"deviation", u.panels.deviation},
+                             {"trust", u.panels.trust},
+                             {"status_bar", u.panels.status_bar}}},
+                {"last_folder", u.last_folder}};
   return doc.dump(2) + "\n";
 }
 

@@ -54,6 +54,20 @@ struct SessionReplay {
   bool operator==(const SessionReplay&) const = default;
 };
 
+// The workbench's look and panels, and where its file chooser starts.
+struct SessionPanels {
+  bool gait = true, view3d = true, deviation = true, trust = true, status_bar = true;
+  bool operator==(const SessionPanels&) const = default;
+};
+
+struct SessionUi {
+  bool light_theme = false;  // "theme": "dark" or "light"
+  double ui_scale = 0.0;     // 0: the monitor's content scale; else a factor in [0.5, 4]
+  SessionPanels panels;
+  std::string last_folder;
+  bool operator==(const SessionUi&) const = default;
+};
+
 struct Session {
   Gait gait;
   std::string gait_path;  // "" when the gait was never saved
@@ -64,6 +78,7 @@ struct Session {
   std::string export_path = "trust.json";
   std::vector<std::string> recent_files;
   SessionReplay replay;
+  SessionUi ui;
   bool operator==(const Session&) const = default;
 };
 

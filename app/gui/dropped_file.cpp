@@ -1,0 +1,121 @@
+#include "gui/dropped_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/g2o_file.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/session_file.hpp>
+#include <gaittrust/io/text_file.hpp>
+#include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/sim/simulation_folder.hpp>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+namespace gaittrust::gui {
+
+namespace {
+
+constexpr const char* kKinds =
+    "a gait file, a session, a trust table, a phase log, a TUM or KITTI trajectory, a g2o graph "
+    "or a simulation folder";
+
+bool ends_with(std::string_view s, std::string_view tail) {
+  return s.size() >= tail.size() && s.substr(s.size() - tail.size()) == tail;
+}
+
+// The file's first bytes, enough to tell the formats apart without reading a large trajectory.
+std::string head_of(const std::string& path, std::size_t max_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path, "", "expected a readable file (" + std::string(kKinds) + ")");
+  }
+  std::string text(max_bytes, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(max_bytes));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
+// The first line that is not blank or a '#' comment.
+std::string_view first_data_line(std::string_view text) {
+  while (!text.empty()) {
+    const auto nl = text.find('\n');
+    std::string_view line = text.substr(0, nl);
+    const auto start = line.find_first_not_of(" \t\r");
+    if (start != std::string_view::npos && line[start] != '#') {
+      return line.substr(start);
+    }
+    if (nl == std::string_view::npos) {
+      break;
+    }
+    text.remove_prefix(nl + 1);
+  }
+  return {};
+}
+
+DroppedKind json_kind(const std::string& path) {
+  const std::string text = io::read_text_file(path, io::kTableMaxBytes);
+  const auto doc = nlohmann::json::parse(text, nullptr, false);
+  std::string format;
+  if (doc.is_object() && doc.contains("format") && doc["format"].is_string()) {
+    format = doc["format"].get<std::string>();
+  }
+  if (format == io::kSessionFormat || (format.empty() && ends_with(path, ".session.json"))) {
+    return DroppedKind::session;
+  }
+  if (format == io::kTrustFormat || (format.empty() && ends_with(path, ".trust.json"))) {
+    return DroppedKind::trust_table;
+  }
+  if (format == "gaittrust.gait/1" || format.empty()) {
+    // A gait file, or JSON that is not: the gait reader says where and what it expected.
+    return DroppedKind::gait;
+  }
+  throw InputError(path, "key format",
+                   "expected a gait file, a session or a trust table, got \"" + format + "\"");
+}
+
+}  // namespace
+
+DroppedKind classify_dropped_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    if (std::filesystem::is_regular_file(SimulationFolder{path}.report(), ec)) {
+      return DroppedKind::replay_folder;
+    }
+    throw InputError(path, "", "expected a simulation folder (one with a report.json)");
+  }
+  std::string head = head_of(path, 64 * 1024);
+  if (head.find('\0') != std::string::npos) {
+    throw InputError(path, "", std::string("expected a text file: ") + kKinds);
+  }
+  if (std::string_view(head).substr(0, 3) == "\xEF\xBB\xBF") {
+    head.erase(0, 3);
+  }
+  const std::string_view first = first_data_line(head);
+  if (!first.empty() && first[0] == '{') {
+    return json_kind(path);
+  }
+  if (head.find(io::kTrustFormat) != std::string::npos) {
+    return DroppedKind::trust_table;  // CSV's comment line, YAML's or ROS 2's format key
+  }
+  if (first.rfind("timestamp_s", 0) == 0 && first.find("phase") != std::string_view::npos) {
+    return DroppedKind::phase_log;
+  }
+  if (io::looks_like_g2o(head)) {
+    return DroppedKind::replay_input;
+  }
+  // A trajectory: its first complete lines must read as TUM or KITTI.
+  const auto last_nl = head.rfind('\n');
+  const std::string lines = last_nl == std::string::npos ? head : head.substr(0, last_nl + 1);
+  try {
+    io::parse_trajectory(lines, path);
+  } catch (const InputError& e) {
+    throw InputError(
+        path, e.where(),
+        std::string("expected ") + kKinds + " (read as a trajectory: " + e.expected() + ")");
+  }
+  return DroppedKind::replay_input;
+}
+
+}  // namespace gaittrust::gui

@@ -1,0 +1,302 @@
+#include "gui/file_dialog.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+extern char** environ;
+
+namespace gaittrust::gui {
+
+const char* purpose_title(FilePurpose p) {
+  switch (p) {
+    case FilePurpose::open:
+      return "Open a gait file or a session";
+    case FilePurpose::save_as:
+      return "Save the gait as";
+    case FilePurpose::export_trust:
+      return "Export the trust table (.json, .csv, .yaml, .hpp)";
+    case FilePurpose::export_figure:
+      return "Export the figure (PNG)";
+    case FilePurpose::export_curve_csv:
+      return "Export the deviation curve (CSV)";
+    case FilePurpose::load_overlay:
+      return "Overlay a trust table";
+    case FilePurpose::open_replay:
+      return "Open a trajectory (TUM, KITTI) or a g2o graph";
+    case FilePurpose::open_replay_folder:
+      return "Open a simulation folder";
+  }
+  return "Choose a file";
+}
+
+bool purpose_writes(FilePurpose p) {
+  return p == FilePurpose::save_as || p == FilePurpose::export_trust ||
+         p == FilePurpose::export_figure || p == FilePurpose::export_curve_csv;
+}
+
+bool purpose_wants_folder(FilePurpose p) {
+  return p == FilePurpose::open_replay_folder;
+}
+
+const char* chooser_name(Chooser c) {
+  switch (c) {
+    case Chooser::zenity:
+      return "zenity";
+    case Chooser::kdialog:
+      return "kdialog";
+    case Chooser::typed:
+      break;
+  }
+  return "typed path";
+}
+
+namespace {
+
+bool on_path(const char* program) {
+  const char* path = std::getenv("PATH");
+  if (!path) {
+    return false;
+  }
+  std::string dirs(path);
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
+    const std::string file = dir + "/" + program;
+    if (::access(file.c_str(), X_OK) == 0 && !std::filesystem::is_directory(file)) {
+      return true;
+    }
+    start = end + 1;
+  }
+  return false;
+}
+
+}  // namespace
+
+Chooser detect_chooser() {
+  if (const char* forced = std::getenv("GAITTRUST_FILE_CHOOSER"); forced && *forced) {
+    const std::string f(forced);
+    if (f == "zenity") return Chooser::zenity;
+    if (f == "kdialog") return Chooser::kdialog;
+    return Chooser::typed;
+  }
+  if (on_path("zenity")) return Chooser::zenity;
+  if (on_path("kdialog")) return Chooser::kdialog;
+  return Chooser::typed;
+}
+
+std::vector<std::string> chooser_command(Chooser c, FilePurpose p, const std::string& initial) {
+  const std::string title = purpose_title(p);
+  if (c == Chooser::zenity) {
+    std::vector<std::string> argv{"zenity", "--file-selection", "--title=" + title};
+    if (purpose_wants_folder(p)) {
+      argv.push_back("--directory");
+    }
+    if (purpose_writes(p)) {
+      argv.push_back("--save");
+      argv.push_back("--confirm-overwrite");
+    }
+    if (!initial.empty()) {
+      argv.push_back("--filename=" + initial);
+    }
+    return argv;
+  }
+  if (c == Chooser::kdialog) {
+    const char* what = purpose_wants_folder(p) ? "--getexistingdirectory"
+                       : purpose_writes(p)     ? "--getsavefilename"
+                                               : "--getopenfilename";
+    return {"kdialog", "--title", title, what, initial.empty() ? "." : initial};
+  }
+  return {};
+}
+
+// A desktop chooser running as a child process: a thread reads its standard output (the chosen
+// path) and waits for its exit, so the frame loop never blocks on it.
+struct FileDialog::Child {
+  pid_t pid = -1;
+  std::thread reader;
+  std::atomic<bool> done{false};
+  std::mutex mutex;
+  std::string output;
+  int status = -1;
+
+  bool start(const std::vector<std::string>& argv) {
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      return false;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    posix_spawn_file_actions_addclose(&actions, fds[1]);
+    std::vector<char*> args;
+    for (const auto& a : argv) {
+      args.push_back(const_cast<char*>(a.c_str()));
+    }
+    args.push_back(nullptr);
+    const int rc = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    if (rc != 0) {
+      ::close(fds[0]);
+      pid = -1;
+      return false;
+    }
+    reader = std::thread([this, fd = fds[0]] {
+      std::string text;
+      char buf[4096];
+      ssize_t n;
+      while ((n = ::read(fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR)) {
+        if (n > 0) {
+          text.append(buf, static_cast<std::size_t>(n));
+        }
+      }
+      ::close(fd);
+      int st = 0;
+      while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      output = std::move(text);
+      status = st;
+      done = true;
+    });
+    return true;
+  }
+
+  ~Child() {
+    if (reader.joinable()) {
+      if (!done) {
+        ::kill(pid, SIGTERM);
+      }
+      reader.join();
+    }
+  }
+};
+
+FileDialog::FileDialog() = default;
+FileDialog::~FileDialog() = default;
+
+bool FileDialog::asking() const {
+  return purpose_.has_value();
+}
+std::optional<FilePurpose> FileDialog::purpose() const {
+  return purpose_;
+}
+
+void FileDialog::ask(FilePurpose p, const std::string& initial_path) {
+  child_.reset();
+  purpose_ = p;
+  typed_path = initial_path;
+  typed_ = false;
+  fallback_reason_.clear();
+  if (!chooser) {
+    chooser = detect_chooser();
+  }
+  if (*chooser == Chooser::typed) {
+    typed_ = true;
+    focus_field_ = true;
+    return;
+  }
+  child_ = std::make_unique<Child>();
+  if (!child_->start(chooser_command(*chooser, p, initial_path))) {
+    fall_back(std::string(chooser_name(*chooser)) + " could not be started");
+  }
+}
+
+void FileDialog::fall_back(const std::string& why) {
+  child_.reset();
+  typed_ = true;
+  focus_field_ = true;
+  fallback_reason_ = why;
+}
+
+std::optional<FileChoice> FileDialog::frame() {
+  if (!purpose_) {
+    return std::nullopt;
+  }
+  if (child_) {
+    if (!child_->done) {
+      return std::nullopt;
+    }
+    std::string out;
+    int st = 0;
+    {
+      std::lock_guard<std::mutex> lock(child_->mutex);
+      out = child_->output;
+      st = child_->status;
+    }
+    const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) {
+      out.pop_back();
+    }
+    if (code == 0 && !out.empty()) {
+      child_.reset();
+      const FilePurpose p = *std::exchange(purpose_, std::nullopt);
+      return FileChoice{p, out};
+    }
+    if (code == 1) {  // zenity and kdialog: cancelled
+      child_.reset();
+      purpose_.reset();
+      return std::nullopt;
+    }
+    // Not there after all (exec failed: 127), no display, a crash: the typed path takes over.
+    fall_back(std::string(chooser_name(*chooser)) + " failed (exit " + std::to_string(code) + ")");
+  }
+  return typed_frame();
+}
+
+std::optional<FileChoice> FileDialog::typed_frame() {
+  const char* id = "Choose a file###file_dialog";
+  if (!ImGui::IsPopupOpen(id)) {
+    ImGui::OpenPopup(id);
+  }
+  std::optional<FileChoice> chosen;
+  const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.4f);
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    return chosen;
+  }
+  ImGui::TextUnformatted(purpose_title(*purpose_));
+  if (!fallback_reason_.empty()) {
+    ImGui::TextDisabled("%s; type the path instead.", fallback_reason_.c_str());
+  }
+  if (focus_field_) {
+    ImGui::SetKeyboardFocusHere();
+    focus_field_ = false;
+  }
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 36.0f);
+  const bool enter = ImGui::InputTextWithHint(
+      "##path", purpose_wants_folder(*purpose_) ? "folder path" : "file path", &typed_path,
+      ImGuiInputTextFlags_EnterReturnsTrue);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Relative paths are relative to the folder the workbench was started in");
+  }
+  const bool ok = ImGui::Button(purpose_writes(*purpose_) ? "Save" : "Open") || enter;
+  ImGui::SameLine();
+  const bool cancel =
+      ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
+  if ((ok && !typed_path.empty()) || cancel) {
+    if (ok && !cancel) {
+      chosen = FileChoice{*purpose_, typed_path};
+    }
+    purpose_.reset();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  return chosen;
+}
+
+}  // namespace gaittrust::gui

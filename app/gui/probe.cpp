@@ -1,0 +1,63 @@
+#include "gui/probe.hpp"
+
+#include <cstdio>
+#include <gaittrust/parameter_registry.hpp>
+
+namespace gaittrust::gui {
+
+namespace {
+
+std::string line_of(const std::string& s) {
+  const auto nl = s.find('\n');
+  return nl == std::string::npos ? s : s.substr(0, nl);
+}
+
+}  // namespace
+
+std::string probe_text(const Workbench& wb) {
+  std::string out;
+  char buf[512];
+  auto add = [&](const char* key, const std::string& value) {
+    out += key;
+    out += ' ';
+    out += value;
+    out += '\n';
+  };
+  auto num = [&](const char* key, double v) {
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    add(key, buf);
+  };
+  num("revision", static_cast<double>(wb.doc.revision()));
+  num("plot_revision", static_cast<double>(wb.drawn.plot_revision));
+  num("plot_max_deviation_deg", wb.drawn.plot_max_deviation_deg);
+  for (const ParameterDef& def : gait_parameters()) {
+    const std::string key = "value " + std::string(def.key);
+    num(key.c_str(), def.get(wb.doc.gait()));
+  }
+  add("gait", wb.doc.gait().name);
+  num("dirty", wb.doc.dirty());
+  num("can_undo", wb.doc.can_undo());
+  add("path", wb.doc.path());
+  num("phase", wb.view.phase);
+  num("playing", wb.view.playing);
+  add("overlay", wb.overlay ? wb.overlay_path : "");
+  num("replay_open", wb.replay.open);
+  num("replay_loaded", wb.replay.loaded());
+  add("replay_input", wb.replay.files.input);
+  add("theme", wb.ui.theme == Theme::light ? "light" : "dark");
+  num("ui_scale", wb.ui.ui_scale);
+  num("layout_scale", wb.layout_scale);
+  num("dialog", wb.dialog.asking());
+  num("asking_unsaved", wb.asking_about_unsaved_changes());
+  num("show_shortcuts", wb.show_shortcuts);
+  add("message", line_of(wb.message));
+  add("status", line_of(wb.status));
+  for (const auto& [name, r] : wb.drawn.items) {
+    std::snprintf(buf, sizeof buf, "item %s %.0f %.0f %.0f %.0f\n", name.c_str(), r[0], r[1], r[2],
+                  r[3]);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace gaittrust::gui

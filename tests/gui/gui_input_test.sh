@@ -1,0 +1,194 @@
+#!/usr/bin/env bash
+# The workbench driven as a user drives it: a real window under Xvfb and real X input events
+# (xdotool, through the XTEST extension), checked through the workbench's --probe file (its state
+# and where its widgets are) and the files it writes. Usage:
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR slider-undo   drag a gait slider: the plot changes,
+#                                                       Ctrl+Z restores both
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR ctrl-s        an edit, Ctrl+S: the file on disk has it
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR drop          files through the drop callback: gait,
+#                                                       trust overlay, trajectory + phase log
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR menu-export   File > Export figure..., Enter on the
+#                                                       typed path
+# Every wait polls (the window, the probe) with a generous limit: CI machines are loaded.
+set -euo pipefail
+build=$1 src=$2 what=$3
+if [ -z "${GAITTRUST_IN_XVFB:-}" ]; then
+  command -v xvfb-run >/dev/null || { echo "xvfb-run not installed"; exit 77; }
+  command -v xdotool >/dev/null || { echo "xdotool not installed"; exit 77; }
+  GAITTRUST_IN_XVFB=1 exec xvfb-run -a -s "-screen 0 1280x800x24" bash "$0" "$@"
+fi
+gui=$build/app/gaittrust-gui check=$build/tests/gui/png_check
+out=$build/tests/gui/out/input-$what
+rm -rf "$out"
+mkdir -p "$out/home"
+export HOME=$out/home GAITTRUST_FILE_CHOOSER=typed  # never the user's session; no desktop chooser
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"  # Mesa's, see gui_test.sh
+probe=$out/probe.txt control=$out/control.txt
+limit_s=${GAITTRUST_INPUT_TIMEOUT_S:-90}
+pid=""
+cleanup() { [ -n "$pid" ] && kill "$pid" 2>/dev/null || true; }
+trap cleanup EXIT
+
+fail() {
+  echo "FAIL: $*"
+  [ -f "$probe" ] && grep -v '^item ' "$probe"
+  if [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; then
+    # What the window showed, for whoever reads the log.
+    printf 'screenshot %s\n' "$out/failure.png" > "$control.tmp" && mv "$control.tmp" "$control"
+    for _ in $(seq 100); do [ -s "$out/failure.png" ] && break; sleep 0.1; done
+    echo "window at the failure: $out/failure.png"
+  fi
+  exit 1
+}
+value() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$probe" 2>/dev/null; }
+gait_value() { awk -v k="$1" '$1 == "value" && $2 == k { print $3; exit }' "$probe" 2>/dev/null; }
+# Polls until the command succeeds, for at most limit_s seconds.
+wait_until() {
+  local what=$1
+  shift
+  local end=$((SECONDS + limit_s))
+  until "$@"; do
+    [ "$SECONDS" -lt "$end" ] || fail "timed out waiting for $what"
+    sleep 0.05
+  done
+}
+has_item() { grep -q "^item $1 " "$probe" 2>/dev/null; }
+# Conditions for wait_until: evaluated on every poll.
+is() { [ "$(value "$1")" = "$2" ]; }
+plot_current() { [ "$(value plot_revision)" = "$(value revision)" ]; }
+has_message() { [ -n "$(value message)" ]; }
+isnt() { [ "$(value "$1")" != "$2" ]; }
+# The centre of a named widget, in window pixels.
+centre() {
+  awk -v n="$1" '$1 == "item" { name = $2; for (i = 3; i <= NF - 4; ++i) name = name " " $i
+    if (name == n) { printf "%d %d\n", ($(NF-3) + $(NF-1)) / 2, ($(NF-2) + $NF) / 2; exit } }' "$probe"
+}
+# A widget that just appeared may move once more (auto-sized windows settle in their second
+# frame): its place is taken when two polls agree.
+settled() {
+  local a b
+  a=$(centre "$1")
+  sleep 0.1
+  b=$(centre "$1")
+  [ -n "$a" ] && [ "$a" = "$b" ]
+}
+click() {
+  wait_until "item '$1'" has_item "$1"
+  wait_until "item '$1' to settle" settled "$1"
+  # shellcheck disable=SC2046
+  xdotool mousemove --window "$wid" $(centre "$1") click 1
+}
+
+start() {
+  "$gui" --no-session --probe "$probe" --control "$control" "$@" &
+  pid=$!
+  wid=$(timeout "$limit_s" xdotool search --sync --name '^gaittrust workbench$' | head -1)
+  [ -n "$wid" ] || fail "no window"
+  wait_until "the probe file" test -s "$probe"
+  wait_until "the menu bar" has_item File
+  # Keyboard focus follows the pointer (no window manager): keep it over the window.
+  xdotool mousemove --window "$wid" 640 400
+}
+# ImGui 1.86 reads a key's state once a frame: a press and release between two frames is never
+# seen (1.87 added an input queue). So a key is held down until what it does has happened.
+hold() {
+  local keys=$1
+  shift
+  xdotool keydown "$keys"
+  wait_until "$keys to take effect" "$@"
+  xdotool keyup "$keys"
+}
+running() { kill -0 "$pid" 2>/dev/null; }
+stopped() { ! running; }
+quit() {
+  hold ctrl+q stopped
+  wait "$pid"
+  pid=""
+}
+send_control() {
+  printf '%s\n' "$@" > "$control.tmp"
+  mv "$control.tmp" "$control"  # whole, never half a command
+}
+drag_slider() {
+  local key=$1 dx=$2
+  wait_until "slider $key" has_item "$key"
+  read -r x y < <(centre "$key")
+  xdotool mousemove --window "$wid" "$x" "$y" mousedown 1
+  for step in 1 2 3 4 5 6; do
+    xdotool mousemove --window "$wid" $((x + dx * step / 6)) "$y"
+    sleep 0.03  # a drag is movement over frames; each step is drawn before the next
+  done
+  xdotool mouseup 1
+}
+json_amplitude() {
+  python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["lateral"]["amplitude_rad"])' "$1"
+}
+
+gait=$out/sidewind.gait.json
+cp "$src/assets/gaits/sidewind.gait.json" "$gait"
+case "$what" in
+  slider-undo|ctrl-s)
+    start "$gait"
+    wait_until "the first plot" isnt plot_revision -1
+    a0=$(gait_value lateral.amplitude_rad) d0=$(value plot_max_deviation_deg)
+    drag_slider lateral.amplitude_rad 60
+    moved() { [ "$(gait_value lateral.amplitude_rad)" != "$a0" ]; }
+    wait_until "the slider to move" moved
+    wait_until "the plot to show the edit" plot_current
+    a1=$(gait_value lateral.amplitude_rad) d1=$(value plot_max_deviation_deg)
+    echo "amplitude $a0 -> $a1 rad, plot max $d0 -> $d1 deg"
+    [ "$d1" != "$d0" ] || fail "the plot did not change"
+    is dirty 1 || fail "not marked unsaved"
+    if [ "$what" = slider-undo ]; then
+      undone() { [ "$(gait_value lateral.amplitude_rad)" = "$a0" ]; }
+      hold ctrl+z undone
+      wait_until "the plot after undo" plot_current
+      [ "$(value plot_max_deviation_deg)" = "$d0" ] || fail "undo did not restore the plot"
+      is dirty 0 || fail "still unsaved after undo"
+      echo "undo: amplitude $a0 rad, plot max $(value plot_max_deviation_deg) deg"
+    else
+      hold ctrl+s is dirty 0
+      a1=$(gait_value lateral.amplitude_rad)  # the value saved (the drag's last step included)
+      saved=$(json_amplitude "$gait")
+      echo "on disk: lateral.amplitude_rad = $saved"
+      python3 -c 'import sys; sys.exit(abs(float(sys.argv[1]) - float(sys.argv[2])) > 1e-12)' \
+        "$saved" "$a1" || fail "the file has $saved, the workbench $a1"
+    fi
+    quit
+    ;;
+  drop)
+    d=$src/tests/data
+    "$build/app/gaittrust" trust --gait "$src/assets/gaits/slither.gait.json" --threshold-deg 5 \
+      --format csv --out "$out/slither.trust.csv"
+    start --ui-scale 1
+    send_control drop "+ $src/assets/gaits/rolling.gait.json" "+ $out/slither.trust.csv" \
+      "+ $d/freiburg1_xyz-rgbdslam.txt" "+ $d/freiburg1_xyz-phase.csv"
+    wait_until "the gait" is path "$src/assets/gaits/rolling.gait.json"
+    wait_until "the overlay" is overlay "$out/slither.trust.csv"
+    wait_until "the replay" is replay_loaded 1
+    is replay_input "$d/freiburg1_xyz-rgbdslam.txt" || fail "replay input $(value replay_input)"
+    echo "dropped: gait $(value gait), overlay $(value overlay), replay $(value replay_input)"
+    # Something the workbench cannot open: the message names the file and line.
+    printf 'hello\n' > "$out/junk.txt"
+    send_control drop "+ $out/junk.txt"
+    wait_until "the message" has_message
+    value message | grep -q "junk.txt: line 1" || fail "message: $(value message)"
+    click "message OK"
+    wait_until "the message to close" is message ""
+    quit
+    ;;
+  menu-export)
+    # The typed path starts as FOLDER/GAIT.png, the folder the workbench was started in.
+    cd "$out"
+    start "$gait"
+    click File
+    click "Export figure..."
+    wait_until "the file dialog" is dialog 1
+    hold Return test -s "$out/sidewind.png"
+    "$check" size "$out/sidewind.png" 1200 800
+    wait_until "the status" is status "exported the figure $out/sidewind.png"
+    quit
+    ;;
+  *) echo "unknown test $what"; exit 2 ;;
+esac
+echo "ok: $what"

@@ -1,0 +1,361 @@
+// Menus, shortcuts, file choosers, dropped files and the look, headless: every one goes through
+// the workbench's action queue, so these drive the same path the window does.
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/curve_csv.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/session_file.hpp>
+#include <gaittrust/io/simulation_report_file.hpp>
+#include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/presets.hpp>
+#include <thread>
+
+#include "gui/dropped_file.hpp"
+#include "gui/file_dialog.hpp"
+#include "gui/session.hpp"
+#include "gui/workbench.hpp"
+#include "headless_imgui.hpp"
+
+using namespace gaittrust;
+using gaittrust::test_support::HeadlessImGui;
+using gui::DroppedKind;
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+const std::string kData = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/";
+const std::string kGaits = std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/";
+
+std::filesystem::path scratch(const char* name) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+void write(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+}  // namespace
+
+TEST(DroppedFile, EachKindIsToldByItsContent) {
+  const auto dir = scratch("gaittrust_drop_kinds");
+  gui::Workbench wb;
+  // Names that say nothing: the content decides.
+  write(dir / "a", slurp(kGaits + "slither.gait.json"));
+  write(dir / "b", io::format_session(gui::session_of(wb)));
+  write(dir / "c", io::format_trust(wb.table, io::TrustFileFormat::json));
+  write(dir / "d", io::format_trust(wb.table, io::TrustFileFormat::csv));
+  write(dir / "e", io::format_trust(wb.table, io::TrustFileFormat::yaml));
+  write(dir / "f", io::format_trust(wb.table, io::TrustFileFormat::ros2));
+  EXPECT_EQ(gui::classify_dropped_file((dir / "a").string()), DroppedKind::gait);
+  EXPECT_EQ(gui::classify_dropped_file((dir / "b").string()), DroppedKind::session);
+  for (const char* t : {"c", "d", "e", "f"}) {
+    EXPECT_EQ(gui::classify_dropped_file((dir / t).string()), DroppedKind::trust_table) << t;
+  }
+  EXPECT_EQ(gui::classify_dropped_file(kData + "freiburg1_xyz-phase.csv"), DroppedKind::phase_log);
+  for (const char* f :
+       {"freiburg1_xyz-rgbdslam.txt", "KITTI_00_gt.txt", "intel.g2o", "smallGrid3D.g2o"}) {
+    EXPECT_EQ(gui::classify_dropped_file(kData + f), DroppedKind::replay_input) << f;
+  }
+  std::filesystem::create_directories(dir / "sim");
+  write(dir / "sim" / "report.json", io::format_simulation_report(SimulationReport{}));
+  EXPECT_EQ(gui::classify_dropped_file((dir / "sim").string()), DroppedKind::replay_folder);
+}
+
+TEST(DroppedFile, AnythingElseIsAnErrorNamingTheFileAndLine) {
+  const auto dir = scratch("gaittrust_drop_bad");
+  write(dir / "picture.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
+  write(dir / "notes.txt", "1 2 3 4 5 6 7 8\nhello world\n");  // line 1 reads as TUM
+  write(dir / "words.txt", "hello world\n");
+  auto message = [](const std::filesystem::path& p) -> std::string {
+    try {
+      gui::classify_dropped_file(p.string());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message(dir / "picture.png").find("picture.png"), std::string::npos);
+  const std::string notes = message(dir / "notes.txt");
+  EXPECT_NE(notes.find("notes.txt"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("line 2"), std::string::npos) << notes;
+  EXPECT_NE(message(dir / "words.txt").find("words.txt: line 1"), std::string::npos);
+  EXPECT_NE(message(dir).find("simulation folder"), std::string::npos);  // no report.json
+  EXPECT_NE(message(dir / "missing").find("missing"), std::string::npos);
+}
+
+TEST(DropFiles, OpenEachKindWhereItsMenuItemWould) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  const auto dir = scratch("gaittrust_drop_open");
+  const std::string trust = (dir / "t.trust.csv").string();
+  io::write_trust_file(trust, wb.table, io::TrustFileFormat::csv);
+  wb.actions.push(gui::action::DropFiles{
+      {kGaits + "rolling.gait.json", trust, kData + "freiburg1_xyz-rgbdslam.txt",
+       kData + "freiburg1_xyz-groundtruth.txt", kData + "freiburg1_xyz-phase.csv"}});
+  for (int i = 0; i < 4; ++i) imgui.frame(wb, i);
+  EXPECT_EQ(wb.message, "");
+  EXPECT_EQ(wb.doc.path(), kGaits + "rolling.gait.json");
+  EXPECT_EQ(wb.overlay_path, trust);
+  ASSERT_TRUE(wb.overlay.has_value());
+  EXPECT_TRUE(wb.replay.open);
+  ASSERT_TRUE(wb.replay.loaded());
+  EXPECT_EQ(wb.replay.files.input, kData + "freiburg1_xyz-rgbdslam.txt");
+  EXPECT_EQ(wb.replay.files.groundtruth, kData + "freiburg1_xyz-groundtruth.txt");
+  EXPECT_TRUE(wb.replay.files.use_phase_log);
+  EXPECT_TRUE(wb.replay.model().groundtruth().has_value());
+
+  // A gait dropped over unsaved changes asks first, as File > Open does.
+  wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.3, 100.0, ""});
+  wb.actions.push(gui::action::DropFiles{{kGaits + "slither.gait.json"}});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, 101 + i);
+  EXPECT_TRUE(wb.asking_about_unsaved_changes());
+  EXPECT_EQ(wb.doc.path(), kGaits + "rolling.gait.json");
+  wb.actions.push(gui::action::AnswerUnsaved{gui::action::AnswerUnsaved::Choice::discard});
+  imgui.frame(wb, 110);
+  EXPECT_EQ(wb.doc.path(), kGaits + "slither.gait.json");
+
+  // A file that is none of them: the status bar and the message name it; the rest still opens.
+  write(dir / "junk.txt", "hello\n");
+  wb.actions.push(gui::action::DropFiles{{(dir / "junk.txt").string(), kData + "intel.g2o"}});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, 120 + i);
+  EXPECT_NE(wb.message.find("junk.txt: line 1"), std::string::npos) << wb.message;
+  EXPECT_NE(wb.status.find("intel.g2o"), std::string::npos) << wb.status;
+  EXPECT_EQ(wb.replay.files.input, kData + "intel.g2o");
+  EXPECT_FALSE(wb.replay.files.use_phase_log);  // the old run's phase log is not the graph's
+  wb.actions.push(gui::action::DismissMessage{});
+  imgui.frame(wb, 130);
+  EXPECT_EQ(wb.message, "");
+}
+
+TEST(Menus, ExportsWriteWhatTheCommandLineWrites) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  const auto dir = scratch("gaittrust_menu_exports");
+  wb.actions.push(gui::action::ExportFigure{(dir / "f.png").string()});
+  wb.actions.push(gui::action::ExportCurveCsv{(dir / "c.csv").string()});
+  wb.actions.push(gui::action::ExportFigure{(dir / "missing" / "f.png").string()});
+  imgui.frame(wb, 0.0);
+  const std::string png = slurp(dir / "f.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(slurp(dir / "c.csv"), io::format_curve_csv(wb.curve));
+  EXPECT_NE(wb.message.find("missing"), std::string::npos) << wb.message;
+}
+
+TEST(Menus, NewFromPresetAsksAboutUnsavedChangesAndHasNoFile) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.open_now(kGaits + "sidewind.gait.json");
+  wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.3, 0.0, ""});
+  wb.actions.push(gui::action::NewFromPreset{"rolling"});
+  imgui.frame(wb, 0.0);
+  EXPECT_EQ(wb.pending(), gui::Workbench::Pending::new_document);
+  wb.actions.push(gui::action::AnswerUnsaved{gui::action::AnswerUnsaved::Choice::discard});
+  imgui.frame(wb, 1.0);
+  EXPECT_EQ(wb.doc.gait(), *find_preset("rolling"));
+  EXPECT_TRUE(wb.doc.path().empty());
+  EXPECT_FALSE(wb.doc.dirty());
+  EXPECT_FALSE(wb.doc.can_undo());
+  EXPECT_EQ(wb.doc.recent_files().front(), kGaits + "sidewind.gait.json");
+  wb.actions.push(gui::action::NewFromPreset{"no such preset"});
+  imgui.frame(wb, 2.0);
+  EXPECT_NE(wb.message.find("no such preset"), std::string::npos);
+}
+
+TEST(Menus, ViewSettingsRoundTripThroughTheSession) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.actions.push(gui::action::SetTheme{gui::Theme::light});
+  wb.actions.push(gui::action::SetUiScale{1.5});
+  wb.actions.push(gui::action::ShowPanel{gui::Panel::trust, false});
+  wb.actions.push(gui::action::SetUiScale{9.0});  // refused, with a message
+  imgui.frame(wb, 0.0);
+  EXPECT_EQ(wb.ui.ui_scale, 1.5);
+  EXPECT_NE(wb.message.find("UI scale"), std::string::npos);
+  wb.ui.last_folder = "/tmp";
+  const io::Session s = io::parse_session(io::format_session(gui::session_of(wb)), "s");
+  gui::Workbench restored;
+  gui::apply_session(s, "s.session.json", restored);
+  EXPECT_EQ(restored.ui, wb.ui);
+  EXPECT_EQ(restored.ui.theme, gui::Theme::light);
+  EXPECT_FALSE(restored.ui.panels.trust);
+  // Out-of-range values in the file are errors naming the key.
+  std::string text = io::format_session(s);
+  text.replace(text.find("\"ui_scale\": 1.5"), 15, "\"ui_scale\": 7");
+  try {
+    io::parse_session(text, "s");
+    ADD_FAILURE() << "ui_scale 7 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key ui.ui_scale"), std::string::npos) << e.what();
+  }
+  wb.actions.push(gui::action::ResetLayout{});
+  imgui.frame(wb, 1.0);
+  EXPECT_TRUE(wb.ui.panels.trust);
+}
+
+TEST(Shortcuts, KeysQueueTheMenusActions) {
+  HeadlessImGui imgui;
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[ImGuiKey_Space] = 32;  // as the GLFW backend maps them
+  io.KeyMap[ImGuiKey_RightArrow] = 262;
+  io.KeyMap[ImGuiKey_End] = 269;
+  const auto dir = scratch("gaittrust_shortcuts");
+  const std::string path = (dir / "g.gait.json").string();
+  io::write_gait_file(path, *find_preset("slither"));
+  gui::Workbench wb;
+  wb.open_now(path);
+  imgui.frame(wb, 0.0);
+  double t = 1.0;
+  auto press = [&](int key, bool ctrl = false) {
+    io.KeyCtrl = ctrl;
+    io.KeysDown[key] = true;
+    imgui.frame(wb, t += 0.1);
+    io.KeysDown[key] = false;
+    io.KeyCtrl = false;
+    imgui.frame(wb, t += 0.1);
+  };
+  press(32);
+  EXPECT_TRUE(wb.view.playing);
+  press(32);
+  EXPECT_FALSE(wb.view.playing);
+  const double phase = wb.view.phase;
+  press(262);
+  EXPECT_NEAR(wb.view.phase, phase + 0.01, 1e-12);
+  press(269);
+  EXPECT_NEAR(wb.view.phase, 1.0 - 1.0 / wb.curve.samples, 1e-12);
+  press(290);  // F1
+  EXPECT_TRUE(wb.show_shortcuts);
+  // Ctrl+S saves to the gait's file; Ctrl+E exports to the Trust panel's path.
+  wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.25, t, ""});
+  imgui.frame(wb, t += 0.1);
+  ASSERT_TRUE(wb.doc.dirty());
+  press('S', true);
+  EXPECT_FALSE(wb.doc.dirty());
+  EXPECT_EQ(io::read_gait_file(path).lateral.amplitude_rad, 0.25);
+  wb.fields.export_path = (dir / "t.yaml").string();
+  wb.fields.export_format = io::TrustFileFormat::yaml;
+  press('E', true);
+  EXPECT_EQ(slurp(dir / "t.yaml"), io::format_trust(wb.table, io::TrustFileFormat::yaml));
+  // Ctrl+O asks for a file (the typed path here); no shortcut fires while it asks.
+  wb.dialog.chooser = gui::Chooser::typed;
+  press('O', true);
+  EXPECT_TRUE(wb.dialog.asking());
+  press(32);
+  EXPECT_FALSE(wb.view.playing);
+  press('Q', true);
+  EXPECT_FALSE(wb.quit_confirmed());
+}
+
+namespace {
+
+// A stand-in for zenity on PATH: prints `answer` and exits with `code`, as the real one does.
+std::string fake_chooser(const std::filesystem::path& dir, const std::string& answer, int code) {
+  const auto bin = dir / "bin";
+  std::filesystem::create_directories(bin);
+  write(bin / "zenity", "#!/bin/sh\necho \"$@\" > " + (dir / "args").string() + "\nprintf '" +
+                            answer + "\\n'\nexit " + std::to_string(code) + "\n");
+  ::chmod((bin / "zenity").c_str(), 0755);
+  return bin.string();
+}
+
+struct PathGuard {
+  std::string old = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ~PathGuard() { ::setenv("PATH", old.c_str(), 1); }
+};
+
+}  // namespace
+
+TEST(FileDialog, TheDesktopChooserRunsBesideTheFrameLoop) {
+  HeadlessImGui imgui;
+  PathGuard guard;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  const auto dir = scratch("gaittrust_fake_zenity");
+  const std::string out = (dir / "chosen.png").string();
+  ::setenv("PATH", (fake_chooser(dir, out, 0) + ":" + guard.old).c_str(), 1);
+  EXPECT_EQ(gui::detect_chooser(), gui::Chooser::zenity);
+  gui::Workbench wb;
+  wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::export_figure});
+  // Frames keep running while the chooser is open; its answer becomes the export.
+  for (int i = 0; i < 400 && !std::filesystem::exists(out); ++i) {
+    imgui.frame(wb, i * 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(std::filesystem::exists(out)) << wb.status;
+  EXPECT_NE(slurp(dir / "args").find("--save"), std::string::npos);
+  EXPECT_EQ(wb.ui.last_folder, dir.string());
+
+  // Cancelled (exit 1): nothing. Failed (exit 5): the typed path takes over, saying why.
+  ::setenv("PATH", (fake_chooser(dir, "", 1) + ":" + guard.old).c_str(), 1);
+  gui::FileDialog cancelled;
+  cancelled.ask(gui::FilePurpose::open, "/tmp/");
+  for (int i = 0; i < 400 && cancelled.asking(); ++i) {
+    imgui.frame(wb, 10 + i * 0.01);
+    cancelled.frame();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_FALSE(cancelled.asking());
+  ::setenv("PATH", (fake_chooser(dir, "", 5) + ":" + guard.old).c_str(), 1);
+  gui::FileDialog failed;
+  failed.ask(gui::FilePurpose::open, "/tmp/");
+  for (int i = 0; i < 400 && failed.fallback_reason().empty(); ++i) {
+    ImGui::NewFrame();
+    failed.frame();
+    ImGui::Render();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_TRUE(failed.asking());
+  EXPECT_NE(failed.fallback_reason().find("exit 5"), std::string::npos);
+}
+
+TEST(FileDialog, ChooserCommandsAskForTheRightKind) {
+  using gui::Chooser, gui::FilePurpose;
+  const auto z = gui::chooser_command(Chooser::zenity, FilePurpose::open_replay_folder, "/d/");
+  EXPECT_NE(std::find(z.begin(), z.end(), "--directory"), z.end());
+  const auto k = gui::chooser_command(Chooser::kdialog, FilePurpose::save_as, "/d/g.gait.json");
+  EXPECT_EQ(k[3], "--getsavefilename");
+  EXPECT_EQ(k[4], "/d/g.gait.json");
+  EXPECT_TRUE(gui::chooser_command(Chooser::typed, FilePurpose::open, "").empty());
+}
+
+TEST(Sliders, ADragIsOneUndoStepHoweverSlowItsFrames) {
+  // Frames a second apart (a loaded machine): each edit of the drag is more than
+  // Document::kMergeSeconds after the previous one, yet the drag is one step, as the user made it.
+  // Before the fix, the edits were stamped with their frame's time and undo went back one frame.
+  HeadlessImGui imgui;
+  ImGuiIO& io = ImGui::GetIO();
+  gui::Workbench wb;
+  imgui.frame(wb, 0.0);
+  imgui.frame(wb, 0.1);
+  const auto& r = wb.drawn.items.at("lateral.amplitude_rad");
+  const float y = 0.5f * (r[1] + r[3]);
+  const double a0 = wb.doc.gait().lateral.amplitude_rad;
+  double t = 1.0;
+  for (const float dx : {10.0f, 40.0f, 70.0f, 100.0f}) {
+    io.MousePos = ImVec2(r[0] + dx, y);
+    io.MouseDown[0] = true;
+    imgui.frame(wb, t += 1.0);
+  }
+  io.MouseDown[0] = false;
+  imgui.frame(wb, t += 1.0);
+  imgui.frame(wb, t += 1.0);
+  ASSERT_NE(wb.doc.gait().lateral.amplitude_rad, a0);
+  wb.actions.push(gui::action::Undo{});
+  imgui.frame(wb, t += 1.0);
+  EXPECT_EQ(wb.doc.gait().lateral.amplitude_rad, a0);
+  EXPECT_FALSE(wb.doc.can_undo());
+}
