@@ -79,6 +79,14 @@ PhaseLog load_bag_phase_log(const BagOptions& o) {
   return bag::read_bag_phase_log(o.bag, o.phase_topic);
 }
 
+void require_estimate_and_groundtruth(const BagOptions& o, const std::string& estimate,
+                                      const std::string& groundtruth) {
+  if (!o.given()) {
+    require_option("--estimate", estimate);
+    require_option("--groundtruth", groundtruth);
+  }
+}
+
 std::pair<Trajectory, Trajectory> load_estimate_and_groundtruth(const BagOptions& o,
                                                                 const std::string& estimate,
                                                                 const std::string& groundtruth) {

@@ -26,6 +26,11 @@ void add_bag_options(CLI::App* cmd, BagOptions& o, bool with_phase, bool with_gr
 Trajectory load_bag_trajectory(const BagOptions& o);
 PhaseLog load_bag_phase_log(const BagOptions& o);
 
+// ate, rpe, before their other checks: without --bag, --estimate and --groundtruth are required
+// (with it, load_estimate_and_groundtruth checks the sides).
+void require_estimate_and_groundtruth(const BagOptions& o, const std::string& estimate,
+                                      const std::string& groundtruth);
+
 // ate, rpe: the estimate from --estimate or the bag's --pose-topic, the ground truth from
 // --groundtruth or the bag's --groundtruth-topic (exactly one of each); warnings on stderr.
 std::pair<Trajectory, Trajectory> load_estimate_and_groundtruth(const BagOptions& o,

@@ -30,10 +30,7 @@ void add_ate_command(CLI::App& app) {
     if (!cmd->get_subcommands().empty()) {
       return;  // evo's form ran
     }
-    if (!opt->bag.given()) {  // with --bag, load_estimate_and_groundtruth checks the sides
-      require_option("--estimate", opt->estimate);
-      require_option("--groundtruth", opt->groundtruth);
-    }
+    require_estimate_and_groundtruth(opt->bag, opt->estimate, opt->groundtruth);
     const Alignment align = parse_alignment(opt->align);
     check_number_option("--max-dt", opt->max_dt, 1e-9, 1e6);
     const auto [est, gt] = load_estimate_and_groundtruth(opt->bag, opt->estimate, opt->groundtruth);
