@@ -4,6 +4,7 @@
 #include <gaittrust/render/deviation_plot.hpp>
 #include <string>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 #include "gui/parameter_widgets.hpp"
 
@@ -15,15 +16,21 @@ void deviation_panel(PanelContext& c) {
   if (ImGui::Button(view.playing ? "Pause" : "Play")) {
     view.playing = !view.playing;
   }
+  item_tooltip("Animate the phase cursor and the 3D view through the cycle (Space)");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(8.75f * ImGui::GetFontSize());  // 140 px at 16 px
   const double slow = 0.05, fast = 2.0;
   ImGui::SliderScalar("##speed", ImGuiDataType_Double, &view.play_speed, &slow, &fast,
                       "speed %.2fx");
+  item_tooltip("Playback speed, a fraction of the gait's own rate (Ctrl+click to type)");
   ImGui::SameLine();
   ImGui::Checkbox("follow the gait timing", &view.dwell_playback);
+  item_tooltip(
+      "Play on the Gait timing tab's timing: one cycle lasts its cycle time over the "
+      "speed");
   ImGui::SameLine();
   ImGui::Checkbox("angular speed", &view.show_speed);
+  item_tooltip("The head's angular speed (grey, right axis, deg/s)");
   render::DeviationPlotInput in;
   in.curve = &wb.curve;
   in.trust = &wb.table;

@@ -1,19 +1,10 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 
 namespace gaittrust::gui {
-
-namespace {
-
-void tooltip(const char* text) {
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("%s", text);
-  }
-}
-
-}  // namespace
 
 // The typed path, which always works, beside File > Open and the desktop's chooser ("...").
 void file_panel(PanelContext& c) {
@@ -21,26 +12,26 @@ void file_panel(PanelContext& c) {
   const float browse_w = ImGui::GetFrameHeight() * 1.6f;
   ImGui::SetNextItemWidth(-browse_w - ImGui::GetStyle().ItemSpacing.x);
   ImGui::InputTextWithHint("##path", "gait file path", &c.fields.gait_path);
-  tooltip("The file Open reads and Save / Save as write (a gait file or, to open, a session)");
+  item_tooltip("The file Open reads and Save / Save as write (a gait file or, to open, a session)");
   ImGui::SameLine();
   if (ImGui::Button("...", ImVec2(browse_w, 0))) {
     c.actions.push(action::ChooseFile{FilePurpose::open});
   }
-  tooltip("Choose a file to open (Ctrl+O)");
+  item_tooltip("Choose a file to open (Ctrl+O)");
   if (ImGui::Button("Open")) {
     c.actions.push(action::Open{c.fields.gait_path});
   }
-  tooltip("Open the typed path (asks first about unsaved changes)");
+  item_tooltip("Open the typed path (asks first about unsaved changes)");
   ImGui::SameLine();
   if (ImGui::Button("Save")) {
     c.actions.push(action::Save{c.fields.gait_path});
   }
-  tooltip("Save to the gait's file, or to the typed path if it has none yet (Ctrl+S)");
+  item_tooltip("Save to the gait's file, or to the typed path if it has none yet (Ctrl+S)");
   ImGui::SameLine();
   if (ImGui::Button("Save as")) {
     c.actions.push(action::SaveAs{c.fields.gait_path});
   }
-  tooltip("Save to the typed path (atomically: a temporary file, then a rename)");
+  item_tooltip("Save to the typed path (atomically: a temporary file, then a rename)");
   ImGui::SameLine();
   if (ImGui::BeginCombo("##recent", "Recent",
                         ImGuiComboFlags_NoPreview | ImGuiComboFlags_PopupAlignLeft)) {
@@ -55,7 +46,7 @@ void file_panel(PanelContext& c) {
     }
     ImGui::EndCombo();
   }
-  tooltip("The last ten files opened or saved");
+  item_tooltip("The last ten files opened or saved");
   ImGui::TextDisabled("%s%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str(),
                       doc.dirty() ? "  *" : "");
   bool replay_open = c.replay_open;
@@ -65,7 +56,7 @@ void file_panel(PanelContext& c) {
       ImGui::SetWindowFocus("Replay");
     }
   }
-  tooltip("Review a SLAM run gated by this trust rule (also Replay in the menu bar)");
+  item_tooltip("Review a SLAM run gated by this trust rule (also Replay in the menu bar)");
 }
 
 }  // namespace gaittrust::gui

@@ -4,6 +4,7 @@
 #include <gaittrust/presets.hpp>
 #include <string>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 #include "gui/parameter_widgets.hpp"
 
@@ -33,6 +34,7 @@ void first_joint_combo(PanelContext& c) {
     next.robot.first_joint = first == 0 ? WaveKind::lateral : WaveKind::dorsal;
     c.actions.push(action::SetGait{std::move(next)});
   }
+  item_tooltip("The wave that drives the first joint; the joints alternate lateral and dorsal");
 }
 
 void preset_and_history(PanelContext& c) {
@@ -49,6 +51,9 @@ void preset_and_history(PanelContext& c) {
     }
     ImGui::EndCombo();
   }
+  item_tooltip(
+      "One of the shipped gaits (hover an entry for its source); choosing one replaces "
+      "the gait, one undo step");
   ImGui::SameLine();
   const auto preset = find_preset(g.name);
   ImGui::BeginDisabled(!preset || *preset == g);
@@ -56,17 +61,21 @@ void preset_and_history(PanelContext& c) {
     c.actions.push(action::ResetToPreset{});
   }
   ImGui::EndDisabled();
+  item_tooltip(!preset ? "The gait's name is not a preset's: nothing to reset to"
+                       : "Every value back to the preset of the gait's name (one undo step)");
   ImGui::BeginDisabled(!doc.can_undo());
   if (ImGui::Button("Undo")) {
     c.actions.push(action::Undo{});
   }
   ImGui::EndDisabled();
+  item_tooltip("Undo the last edit (Ctrl+Z); a slider drag is one step");
   ImGui::SameLine();
   ImGui::BeginDisabled(!doc.can_redo());
   if (ImGui::Button("Redo")) {
     c.actions.push(action::Redo{});
   }
   ImGui::EndDisabled();
+  item_tooltip("Redo the edit undone last (Ctrl+Shift+Z or Ctrl+Y)");
   ImGui::SameLine();
   ImGui::TextDisabled("Ctrl+Z, Ctrl+Shift+Z");
 }

@@ -8,17 +8,12 @@
 #include <string>
 #include <utility>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 
 namespace gaittrust::gui {
 
 namespace {
-
-void tooltip(const char* text) {
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    ImGui::SetTooltip("%s", text);
-  }
-}
 
 // A menu item that queues `a` when chosen; its place is recorded for the tests' real clicks.
 bool item(PanelContext& c, const char* label, const char* keys, Action a, bool enabled = true,
@@ -26,7 +21,7 @@ bool item(PanelContext& c, const char* label, const char* keys, Action a, bool e
   const bool chosen = ImGui::MenuItem(label, keys, false, enabled);
   note_item(c, label);
   if (tip) {
-    tooltip(tip);
+    item_tooltip(tip);
   }
   if (chosen) {
     c.actions.push(std::move(a));
@@ -61,7 +56,7 @@ void file_menu(PanelContext& c) {
     }
     ImGui::EndMenu();
   }
-  tooltip("A new, unsaved gait holding a preset (asks first about unsaved changes)");
+  item_tooltip("A new, unsaved gait holding a preset (asks first about unsaved changes)");
   item(c, "Open...", "Ctrl+O", action::ChooseFile{FilePurpose::open}, true,
        "A gait file (*.gait.json) or a session (*.session.json)");
   if (begin_menu(c, "Open recent")) {
@@ -75,7 +70,8 @@ void file_menu(PanelContext& c) {
   }
   ImGui::Separator();
   save_item(c);
-  item(c, "Save as...", "Ctrl+Shift+S", action::ChooseFile{FilePurpose::save_as});
+  item(c, "Save as...", "Ctrl+Shift+S", action::ChooseFile{FilePurpose::save_as}, true,
+       "Asks for a file and saves there; later saves go to it");
   ImGui::Separator();
   item(c, "Export trust table...", nullptr, action::ChooseFile{FilePurpose::export_trust}, true,
        "The trust table exactly as `gaittrust trust` writes it; the format by the extension "
@@ -151,7 +147,7 @@ void view_menu(PanelContext& c) {
       c.actions.push(action::SetUiScale{0.0});
     }
     note_item(c, "Monitor's");
-    tooltip("Follow the window's content scale (HiDPI monitors, the desktop's text scale)");
+    item_tooltip("Follow the window's content scale (HiDPI monitors, the desktop's text scale)");
     for (const double s : {1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0}) {
       std::snprintf(label, sizeof label, "%.0f %%", 100.0 * s);
       if (ImGui::MenuItem(label, nullptr, wb.ui.ui_scale == s)) {
@@ -185,11 +181,11 @@ void replay_menu(PanelContext& c) {
     c.actions.push(action::ShowOptimizedReplay{!model.show_optimized()});
   }
   note_item(c, "Show optimised graphs");
-  tooltip(optimizable
-              ? "A graph's two sides are optimised in the background on load and on every "
-                "re-gate (Ceres, g2o's chi2): drawn after optimisation, or as gated"
-              : "Only a g2o graph is optimised (open one first); a trajectory or a simulation "
-                "folder has no graph to optimise");
+  item_tooltip(optimizable
+                   ? "A graph's two sides are optimised in the background on load and on every "
+                     "re-gate (Ceres, g2o's chi2): drawn after optimisation, or as gated"
+                   : "Only a g2o graph is optimised (open one first); a trajectory or a simulation "
+                     "folder has no graph to optimise");
   ImGui::Separator();
   panel_item(c, "Replay panel", Panel::replay, c.wb.replay.open);
   ImGui::EndMenu();
@@ -201,7 +197,8 @@ void help_menu(PanelContext& c) {
   }
   item(c, "Keyboard shortcuts", "F1",
        action::ShowHelp{action::HelpWindow::shortcuts, !c.wb.show_shortcuts});
-  item(c, "About", nullptr, action::ShowHelp{action::HelpWindow::about, true});
+  item(c, "About", nullptr, action::ShowHelp{action::HelpWindow::about, true}, true,
+       "Version, configuration folder, session and layout files, font and file chooser");
   ImGui::EndMenu();
 }
 

@@ -2,8 +2,10 @@
 
 #include <imgui.h>
 
+#include <map>
 #include <string>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 
 namespace gaittrust::gui {
@@ -13,6 +15,22 @@ namespace {
 // When the slider being dragged was grabbed (one ImGui item is active at a time). Every edit of
 // one drag carries that time, so the drag is one undo step however slowly its frames come.
 double g_drag_started_s = 0.0;
+
+// The registry's description, key and valid range with its unit: the same for the whole run, so
+// built once per parameter.
+const std::string& slider_tooltip(const ParameterDef& def) {
+  static std::map<std::string_view, std::string> cache;
+  auto [it, fresh] = cache.try_emplace(def.key);
+  if (fresh) {
+    std::string range = def.expected();  // "expected a number in [0, 1]" -> "a number in [0, 1]"
+    if (range.rfind("expected ", 0) == 0) {
+      range.erase(0, 9);
+    }
+    it->second = std::string(def.description) + "\n" + std::string(def.key) + ": " + range +
+                 " (Ctrl+click to type a value)";
+  }
+  return it->second;
+}
 
 }  // namespace
 
@@ -32,15 +50,7 @@ void parameter_slider(PanelContext& c, const ParameterDef& def) {
                                   &def.slider_max, format.c_str());
   }
   note_item(c, key);
-  if (ImGui::IsItemHovered()) {
-    std::string range = def.expected();  // "expected a number in [0, 1]" -> "a number in [0, 1]"
-    if (range.rfind("expected ", 0) == 0) {
-      range.erase(0, 9);
-    }
-    ImGui::SetTooltip("%.*s\n%s: %s (Ctrl+click to type a value)",
-                      static_cast<int>(def.description.size()), def.description.data(), key.c_str(),
-                      range.c_str());
-  }
+  item_tooltip(slider_tooltip(def));
   if (ImGui::IsItemActivated()) {
     g_drag_started_s = c.now_s;
   }

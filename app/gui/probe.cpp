@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <gaittrust/parameter_registry.hpp>
 
+#include "gui/item_tooltip.hpp"
+
 namespace gaittrust::gui {
 
 namespace {
@@ -52,6 +54,7 @@ std::string probe_text(const Workbench& wb) {
   num("show_shortcuts", wb.show_shortcuts);
   add("message", line_of(wb.message));
   add("status", line_of(wb.status));
+  add("tooltip", line_of(shown_tooltip()));  // the first line of the tooltip shown, "" for none
   for (const auto& [name, r] : wb.drawn.items) {
     std::snprintf(buf, sizeof buf, "item %s %.0f %.0f %.0f %.0f\n", name.c_str(), r[0], r[1], r[2],
                   r[3]);

@@ -8,6 +8,8 @@
 #include <gaittrust/render/pose_graph_view.hpp>
 #include <limits>
 
+#include "gui/item_tooltip.hpp"
+
 namespace gaittrust::gui {
 
 std::vector<std::string> ReplayPanel::load(const TrustTable& workbench_table, double omega) {
@@ -46,29 +48,43 @@ void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, do
 void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std::string& status) {
   ImGui::PushItemWidth(-90);
   ImGui::InputTextWithHint("input", "TUM, g2o or a simulation folder", &files.input);
+  item_tooltip(
+      "A TUM or KITTI trajectory, a g2o pose graph (2D or 3D) or a folder written by "
+      "`gaittrust simulate`");
   ImGui::InputTextWithHint("stamps", "graph vertex times (optional)", &files.stamps);
+  item_tooltip(
+      "A graph's vertex times: id,timestamp_s rows or a TUM file (without it the vertex "
+      "id is the time)");
   if (ImGui::RadioButton("phase log", files.use_phase_log)) {
     files.use_phase_log = true;
   }
+  item_tooltip("The gait phase of each pose from a timestamp_s,phase log");
   ImGui::SameLine();
   if (ImGui::RadioButton("gait + t0", !files.use_phase_log)) {
     files.use_phase_log = false;
   }
+  item_tooltip("The phase from this gait's temporal frequency and the time t0 of phase 0");
   if (files.use_phase_log) {
     ImGui::InputTextWithHint("log", "timestamp_s,phase CSV", &files.phase_log);
+    item_tooltip("The phase log file: timestamp_s,phase rows");
   } else {
     ImGui::InputDouble("t0 (s)", &files.t0_s, 0.0, 0.0, "%.6f");
+    item_tooltip("The time (s, the input's clock) at which the gait's phase is 0");
   }
   ImGui::InputTextWithHint("truth", "ground truth (optional)", &files.groundtruth);
+  item_tooltip("A ground-truth TUM trajectory: both runs are aligned onto it and get ATE and RPE");
   if (ImGui::RadioButton("workbench rule", files.use_workbench_trust)) {
     files.use_workbench_trust = true;
   }
+  item_tooltip("Gate by the Trust panel's table, again on every edit of the gait or the rule");
   ImGui::SameLine();
   if (ImGui::RadioButton("trust file", !files.use_workbench_trust)) {
     files.use_workbench_trust = false;
   }
+  item_tooltip("Gate by a trust table file (JSON, CSV or YAML)");
   if (!files.use_workbench_trust) {
     ImGui::InputTextWithHint("table", "trust table file", &files.trust_file);
+    item_tooltip("The trust table file that gates the run");
   }
   ImGui::PopItemWidth();
   if (ImGui::Button("Load")) {
@@ -82,6 +98,7 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
       status = e.what();
     }
   }
+  item_tooltip("Read the files above; poses where G = 0 are dropped, a graph's gaps bridged");
   if (!model_.loaded()) {
     return;
   }
@@ -92,17 +109,24 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::Separator();
   int layout_i = static_cast<int>(layout);
   ImGui::RadioButton("overlaid", &layout_i, 0);
+  item_tooltip("The filtered run drawn over the unfiltered one (faded)");
   ImGui::SameLine();
   ImGui::RadioButton("side by side", &layout_i, 1);
+  item_tooltip("Unfiltered left, filtered right, one camera for both");
   layout = static_cast<ReplayLayout>(layout_i);
   int color_i = static_cast<int>(coloring);
   ImGui::Text("colour by");
   ImGui::SameLine();
   ImGui::RadioButton("phase", &color_i, 0);
+  item_tooltip("Each pose's marker by its gait phase (a cyclic map)");
   ImGui::SameLine();
   ImGui::RadioButton("trust", &color_i, 1);
+  item_tooltip("Each pose's marker by its trust G: grey 0 to green 1");
   ImGui::SameLine();
   ImGui::RadioButton("error", &color_i, 2);
+  item_tooltip(
+      "Each pose's marker by its ATE error (viridis, 0 to the largest of either run; "
+      "needs ground truth)");
   coloring = static_cast<ReplayColoring>(color_i);
   if (model_.optimizable()) {
     // Before or after optimisation, both runs at once; the optimised view waits for the result.
@@ -110,6 +134,9 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     if (ImGui::Checkbox("optimised", &on)) {
       model_.set_show_optimized(on);
     }
+    item_tooltip(
+        "Draw the vertices after the background optimisation (Ceres, g2o's chi2), "
+        "off: as read and gated");
     ImGui::SameLine();
     const ReplayOptimizationProgress p = model_.optimization_progress();
     if (model_.optimized()) {
@@ -122,28 +149,35 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     }
   }
   ImGui::Checkbox("pose axes", &axes);
+  item_tooltip("Each pose as small axes: x red, y green, z blue");
   ImGui::SameLine();
   ImGui::Checkbox("ground truth", &show_groundtruth);
+  item_tooltip("The ground truth in white, where the runs are aligned onto it");
   if (model_.is_simulation()) {
     ImGui::SameLine();
     ImGui::Checkbox("maps", &show_maps_);
+    item_tooltip("The simulation's map points (overlaid: the filtered map only)");
   }
   if (ImGui::Button("3D")) {
     camera = render::OrbitCamera{};
   }
+  item_tooltip("The default oblique view (left drag orbits, right drag pans, the wheel zooms)");
   ImGui::SameLine();
   if (ImGui::Button("Top")) {
     camera.top();
   }
+  item_tooltip("Look along -z");
   ImGui::SameLine();
   if (ImGui::Button("Front")) {
     camera.front();
   }
+  item_tooltip("Look along -x");
   ImGui::SameLine();
   if (ImGui::Button("Fit")) {
     camera.zoom = 1.0;
     camera.pan_x = camera.pan_y = 0.0;
   }
+  item_tooltip("Zoom and pan back so every pose is in view, the direction kept");
 
   // Timeline: everything up to the chosen time is drawn; the last pose is marked.
   const Replay& r = model_.replay();
@@ -154,6 +188,7 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::SetNextItemWidth(-1);
   const double zero = 0.0, one = 1.0;
   ImGui::SliderScalar("##timeline", ImGuiDataType_Double, &timeline, &zero, &one, label);
+  item_tooltip("Draw the runs up to this time; the last pose is marked (large axes in a circle)");
   const std::size_t shown = visible_until(r.unfiltered.poses, t_now);
   if (shown > 0) {
     const std::size_t i = shown - 1;
@@ -167,6 +202,7 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::Separator();
   ImGui::SetNextItemWidth(-90);
   ImGui::InputText("##export", &export_path);
+  item_tooltip("The file Export writes the filtered run to");
   ImGui::SameLine();
   if (ImGui::Button("Export")) {
     try {
@@ -176,9 +212,11 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
       status = e.what();
     }
   }
+  item_tooltip("Write the filtered run: a trajectory as TUM, a graph as g2o (atomically)");
   if (model_.optimizable()) {
     ImGui::SetNextItemWidth(-150);
     ImGui::InputText("##export_optimized", &optimized_export_path);
+    item_tooltip("The file the optimised graph buttons write (g2o)");
     for (const bool filtered : {true, false}) {
       ImGui::SameLine();
       ImGui::BeginDisabled(!model_.optimized());
@@ -193,6 +231,9 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
         }
       }
       ImGui::EndDisabled();
+      item_tooltip(!model_.optimized() ? "Waits for the background optimisation to finish"
+                   : filtered          ? "Write the optimised filtered graph (g2o, atomically)"
+                                       : "Write the optimised unfiltered graph (g2o, atomically)");
     }
   }
 }

@@ -2,6 +2,7 @@
 
 #include <gaittrust/render/snake_view.hpp>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 
 namespace gaittrust::gui {
@@ -11,16 +12,22 @@ void snake_view_panel(PanelContext& c) {
   if (ImGui::Button("Top")) {
     c.view.camera.top();
   }
+  item_tooltip("Look down from above (left drag orbits, right drag pans, the wheel zooms)");
   ImGui::SameLine();
   if (ImGui::Button("Side")) {
     c.view.camera.side();
   }
+  item_tooltip("Look from the side, the view level");
   ImGui::SameLine();
   if (ImGui::Button("Front")) {
     c.view.camera.front();
   }
+  item_tooltip("Look from the front, the view level");
   ImGui::SameLine();
   ImGui::Checkbox("ghosts (most aligned, most deviated)", &c.view.ghosts);
+  item_tooltip(
+      "Also draw, faded, the poses of the cycle with the least and the largest head "
+      "deviation");
   ImGui::SameLine();
   ImGui::TextDisabled("phase %.3f  deviation %.2f deg", c.view.phase, wb.pose.deviation_deg);
   std::vector<const GaitPose*> ghosts;

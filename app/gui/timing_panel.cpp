@@ -12,18 +12,23 @@
 #include <gaittrust/render/plot_widget.hpp>
 #include <string>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 #include "gui/parameter_widgets.hpp"
+#include "gui/ui_theme.hpp"
 
 namespace gaittrust::gui {
 
 namespace {
 
-const ImU32 kTrusted = IM_COL32(80, 200, 120, 70);
-const ImU32 kUniform = IM_COL32(150, 150, 160, 200);
-const ImU32 kTimed = IM_COL32(90, 170, 255, 255);
-const ImU32 kLimit = IM_COL32(240, 90, 90, 255);
-const ImU32 kCursor = IM_COL32(250, 250, 250, 200);
+// Widths in font heights (the px they had at 16 px), so they follow the UI scale.
+constexpr float kLabelColumnEm = 5.625f;   // 90 px: where a choice's radio buttons start
+constexpr float kFormatComboEm = 6.875f;   // 110 px
+constexpr float kExportButtonEm = 4.375f;  // 70 px: room left for the Export button
+
+const ThemeColors& colors(const PanelContext& c) {
+  return theme_colors(c.wb.ui.theme);
+}
 
 const ParameterDef& def(const char* key) {
   return *find_parameter(key);
@@ -31,15 +36,17 @@ const ParameterDef& def(const char* key) {
 
 // Radio buttons for a two-way choice of the registry (timing.mode, .limit, .rate), as an edit.
 void choice(PanelContext& c, const char* key, const char* label, const char* first,
-            const char* second) {
+            const char* second, const char* first_tip, const char* second_tip) {
   const int now = static_cast<int>(c.wb.doc.value(key));
   int v = now;
   ImGui::TextUnformatted(label);
-  ImGui::SameLine(90);
+  ImGui::SameLine(kLabelColumnEm * ImGui::GetFontSize());
   ImGui::PushID(key);
   ImGui::RadioButton(first, &v, 0);
+  item_tooltip(first_tip);
   ImGui::SameLine();
   ImGui::RadioButton(second, &v, 1);
+  item_tooltip(second_tip);
   ImGui::PopID();
   if (v != now) {
     c.actions.push(action::SetValue{key, static_cast<double>(v), c.now_s, ""});
@@ -48,18 +55,25 @@ void choice(PanelContext& c, const char* key, const char* label, const char* fir
 
 void settings_controls(PanelContext& c) {
   const TimingSettings& s = c.wb.doc.timing();
-  choice(c, "timing.mode", "timing", "dwell factor", "designed");
+  choice(c, "timing.mode", "timing", "dwell factor", "designed",
+         "The phase runs a constant factor slower wherever G > 0",
+         "The least slowdown that keeps the head's angular speed within the limit where trusted, "
+         "the base rate elsewhere");
   if (s.mode == TimingMode::dwell) {
     parameter_slider(c, def("timing.dwell_factor"));
   } else {
-    choice(c, "timing.limit", "limit", "blur (px)", "speed (deg/s)");
+    choice(c, "timing.limit", "limit", "blur (px)", "speed (deg/s)",
+           "The limit as motion blur in pixels, V = B / (focal length x exposure)",
+           "The limit as the head's angular speed");
     parameter_slider(
         c, def(s.limit == TimingLimitKind::blur_px ? "timing.blur_px" : "timing.max_speed_deg_s"));
   }
   parameter_slider(c, def("timing.exposure_s"));
   parameter_slider(c, def("timing.focal_px"));
   parameter_slider(c, def("timing.camera_rate_hz"));
-  choice(c, "timing.rate", "rate", "base", "average");
+  choice(c, "timing.rate", "rate", "base", "average", "The gait's rate outside the slowed phases",
+         "The average rate: one warped cycle lasts 1 / rate, the locomotion speed kept (the base "
+         "rate is found)");
   parameter_slider(c, def(s.rate == TimingRateKind::base ? "timing.cycles_per_s"
                                                          : "timing.average_cycles_per_s"));
 }
@@ -67,7 +81,7 @@ void settings_controls(PanelContext& c) {
 void summary_lines(PanelContext& c) {
   const TimingModel& m = c.wb.timing;
   if (!m.table()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.55f, 0.45f, 1.0f));
+    ImGui::PushStyleColor(ImGuiCol_Text, colors(c).warning_text);
     ImGui::TextWrapped("%s", m.message().c_str());
     ImGui::PopStyleColor();
     return;
@@ -94,7 +108,7 @@ void summary_lines(PanelContext& c) {
 void export_controls(PanelContext& c) {
   FieldState& f = c.fields;
   int format = static_cast<int>(f.timing_export_format);
-  ImGui::SetNextItemWidth(110);
+  ImGui::SetNextItemWidth(kFormatComboEm * ImGui::GetFontSize());
   if (ImGui::Combo("##timing_format", &format, "JSON\0CSV\0C++ header\0")) {
     f.timing_export_format = static_cast<io::TimingFileFormat>(format);
     static const char* ext[] = {".json", ".csv", ".hpp"};
@@ -102,21 +116,29 @@ void export_controls(PanelContext& c) {
     const auto dot = p.find_last_of('.');
     p = (dot == std::string::npos ? p : p.substr(0, dot)) + ext[format];
   }
+  item_tooltip(
+      "The timing table's format (gaittrust.timing/1, docs/formats.md); the path's "
+      "extension follows it");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(-70);
+  ImGui::SetNextItemWidth(-kExportButtonEm * ImGui::GetFontSize());
   ImGui::InputText("##timing_export", &f.timing_export_path);
+  item_tooltip("The file Export writes");
   ImGui::SameLine();
   ImGui::BeginDisabled(!c.wb.timing.table());
   if (ImGui::Button("Export##timing")) {
     c.actions.push(action::ExportTiming{f.timing_export_path, f.timing_export_format});
   }
   ImGui::EndDisabled();
+  item_tooltip(c.wb.timing.table()
+                   ? "Write the timing table as `gaittrust timing` writes it for this gait, rule "
+                     "and settings (atomically)"
+                   : "No timing table: the settings above give none (see the message)");
 }
 
 // The phase cursor as a vertical line at its time; dragging it scrubs the phase.
 void time_cursor(PanelContext& c, render::Plot& plot, const TimingTable& t, const char* id) {
   double x = t.time_at(c.view.phase);
-  if (plot.drag_vline(id, &x, kCursor)) {
+  if (plot.drag_vline(id, &x, colors(c).plot_cursor)) {
     c.view.phase = t.phase_at(std::min(x, std::nextafter(t.cycle_time_s, 0.0)));
   }
 }
@@ -129,14 +151,15 @@ void phase_plot(PanelContext& c, ImVec2 size) {
                   render::PlotAxis{0.0, 1.0, "phase"})) {
     return;
   }
-  plot.bands(m.series().trusted_s, kTrusted);
+  const ThemeColors& tc = colors(c);
+  plot.bands(m.series().trusted_s, tc.plot_trusted);
   // The uniform gait with the same cycle time (the same locomotion speed): a straight line.
   std::vector<double> uniform(m.series().phase.size());
   for (std::size_t k = 0; k < uniform.size(); ++k) {
     uniform[k] = static_cast<double>(k) / static_cast<double>(uniform.size());
   }
-  plot.line(uniform, kUniform, 1.5f);
-  plot.line(m.series().phase, kTimed, 2.2f);
+  plot.line(uniform, tc.plot_second, 1.5f);
+  plot.line(m.series().phase, tc.plot_main, 2.2f);
   time_cursor(c, plot, t, "##phase_cursor");
   plot.end();
 }
@@ -157,15 +180,16 @@ void speed_plot(PanelContext& c, ImVec2 size) {
                   render::PlotAxis{0.0, top, "head speed (deg/s)"}, &blur)) {
     return;
   }
-  plot.bands(series.trusted_s, kTrusted);
-  plot.line(series.unwarped_deg_s, kUniform, 1.5f);
-  plot.line(series.speed_deg_s, kTimed, 2.2f);
+  const ThemeColors& tc = colors(c);
+  plot.bands(series.trusted_s, tc.plot_trusted);
+  plot.line(series.unwarped_deg_s, tc.plot_second, 1.5f);
+  plot.line(series.speed_deg_s, tc.plot_main, 2.2f);
   double limit = m.summary().limit_deg_s;
   char label[96];
   std::snprintf(label, sizeof label, "%s %.1f deg/s, %.2f px",
                 s.mode == TimingMode::designed ? "limit" : "worst trusted", limit,
                 blur_px(limit, s.exposure_s, s.focal_px));
-  if (plot.drag_hline("##limit", &limit, kLimit, label) && s.mode == TimingMode::designed &&
+  if (plot.drag_hline("##limit", &limit, tc.plot_limit, label) && s.mode == TimingMode::designed &&
       limit > 0.0) {
     // Dragging the limit line: the limit in its own unit, to the slider's precision.
     if (s.limit == TimingLimitKind::blur_px) {

@@ -5,6 +5,7 @@
 #include <gaittrust/parameter_registry.hpp>
 #include <string>
 
+#include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 #include "gui/parameter_widgets.hpp"
 
@@ -42,6 +43,11 @@ void rule_controls(PanelContext& c) {
     }
     const std::string name(rule_kind_name(k));
     kind_changed |= ImGui::RadioButton(name.c_str(), &kind, static_cast<int>(k));
+    item_tooltip(k == TrustRuleKind::threshold ? "Trusted where the deviation is at most the "
+                                                 "threshold (drag the red line on the plot)"
+                 : k == TrustRuleKind::window
+                     ? "Trusted in a window of the given phase width around each deviation minimum"
+                     : "G falls linearly from 1 to 0 between two deviations");
   }
   if (kind_changed) {
     TrustRule next = rule;
@@ -62,6 +68,7 @@ void rule_controls(PanelContext& c) {
         def.set(next, on ? kFirstLimitDegS : -1.0);
         c.actions.push(action::SetRule{next});
       }
+      item_tooltip("Also untrusted where the head turns faster than a limit (deg/s)");
       if (!on) {
         continue;
       }
@@ -114,12 +121,20 @@ void export_controls(PanelContext& c) {
     f.export_path =
         (dot == std::string::npos ? f.export_path : f.export_path.substr(0, dot)) + ext[format];
   }
+  item_tooltip(
+      "The table's format: JSON, CSV, YAML (a ROS parameter file) or a self-contained C++ "
+      "header; the path's extension follows it");
   ImGui::SetNextItemWidth(-4.375f * ImGui::GetFontSize());  // room for the button (70 px at 16)
   ImGui::InputText("##export", &f.export_path);
+  item_tooltip("The file Export (and Ctrl+E) writes");
   ImGui::SameLine();
   if (ImGui::Button("Export")) {
     c.actions.push(action::ExportTrust{f.export_path, f.export_format});
   }
+  note_item(c, "trust Export");
+  item_tooltip(
+      "Write the trust table as `gaittrust trust` writes it for this gait and rule "
+      "(atomically; Ctrl+E)");
   if (!c.wb.last_export.empty()) {
     ImGui::TextWrapped("written: %s", c.wb.last_export.c_str());
   }
@@ -129,16 +144,20 @@ void overlay_controls(PanelContext& c) {
   ImGui::TextUnformatted("Overlay a trust table");
   ImGui::SetNextItemWidth(-4.375f * ImGui::GetFontSize());  // room for the button (70 px at 16)
   ImGui::InputTextWithHint("##overlay", "*.trust.json / .csv / .yaml", &c.fields.overlay_path);
+  item_tooltip("A trust table file to draw over the plot (JSON, CSV or YAML)");
   ImGui::SameLine();
   if (ImGui::Button("Load")) {
     c.actions.push(action::LoadOverlay{c.fields.overlay_path});
   }
+  item_tooltip(
+      "Draw the table's trusted phases in purple on the plot, to compare it with the rule");
   if (c.wb.overlay) {
     ImGui::TextDisabled("overlay (purple): %s", c.wb.overlay_path.c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("clear")) {
       c.actions.push(action::ClearOverlay{});
     }
+    item_tooltip("Remove the overlay from the plot");
   }
 }
 

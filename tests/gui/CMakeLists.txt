@@ -19,11 +19,13 @@ set(input_test bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_input_test.sh ${PROJECT_BINA
 foreach(what slider-undo ctrl-s drop menu-export)
   add_test(NAME gui_input_${what} COMMAND ${input_test} ${what})
 endforeach()
+add_test(NAME gui_input_tooltip_light COMMAND ${input_test} tooltip-light)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
 
 add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp
-  test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp)
+  test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp
+  test_theme_tooltips.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

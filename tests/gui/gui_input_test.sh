@@ -9,6 +9,8 @@
 #                                                       trust overlay, trajectory + phase log
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR menu-export   File > Export figure..., Enter on the
 #                                                       typed path
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR tooltip-light light theme: the pointer on the Trust
+#                                                       panel's Export button shows its tooltip
 # Every wait polls (the window, the probe) with a generous limit: CI machines are loaded.
 set -euo pipefail
 build=$1 src=$2 what=$3
@@ -187,6 +189,23 @@ case "$what" in
     hold Return test -s "$out/sidewind.png"
     "$check" size "$out/sidewind.png" 1200 800
     wait_until "the status" is status "exported the figure $out/sidewind.png"
+    quit
+    ;;
+  tooltip-light)
+    start --theme light "$gait"
+    wait_until "the Export button" has_item "trust Export"
+    wait_until "the Export button to settle" settled "trust Export"
+    # shellcheck disable=SC2046
+    xdotool mousemove --window "$wid" $(centre "trust Export")
+    wait_until "the tooltip" is tooltip \
+      'Write the trust table as `gaittrust trust` writes it for this gait and rule (atomically; Ctrl+E)'
+    send_control "screenshot $out/tooltip-light.png"
+    wait_until "the screenshot" test -s "$out/tooltip-light.png"
+    "$check" size "$out/tooltip-light.png" 1280 800
+    # Off the button, the tooltip goes.
+    xdotool mousemove --window "$wid" 640 400
+    wait_until "the tooltip to close" is tooltip ""
+    echo "tooltip shown and gone; screenshot $out/tooltip-light.png"
     quit
     ;;
   *) echo "unknown test $what"; exit 2 ;;

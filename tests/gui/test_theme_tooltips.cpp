@@ -1,0 +1,125 @@
+// Tooltips and the themes' own colours, headless: the pointer on a replay or export control shows
+// that control's tooltip window (and off it, none), and every colour the panels draw themselves
+// reads on its theme's plot and window backgrounds by a minimum contrast ratio.
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+
+#include "gui/item_tooltip.hpp"
+#include "gui/ui_theme.hpp"
+#include "gui/workbench.hpp"
+#include "headless_imgui.hpp"
+
+using namespace gaittrust;
+using gaittrust::test_support::HeadlessImGui;
+
+namespace {
+
+const std::string kData = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/";
+
+// The item whose tooltip starts with `prefix`, in the frame just drawn.
+std::optional<gui::TooltipItem> item_with(const std::string& prefix) {
+  for (const auto& it : gui::tooltip_items()) {
+    if (it.text.rfind(prefix, 0) == 0) {
+      return it;
+    }
+  }
+  return std::nullopt;
+}
+
+// Whether ImGui drew a tooltip window in the frame just rendered.
+bool tooltip_window_drawn() {
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  return std::any_of(g.Windows.begin(), g.Windows.end(), [](const ImGuiWindow* w) {
+    return (w->Flags & ImGuiWindowFlags_Tooltip) && w->Active;
+  });
+}
+
+// Hovers the item with the tooltip starting with `prefix` and returns the tooltip shown.
+std::string hover(HeadlessImGui& imgui, gui::Workbench& wb, const std::string& prefix, double& t) {
+  const auto it = item_with(prefix);
+  if (!it) {
+    ADD_FAILURE() << "no item with a tooltip starting '" << prefix << "'";
+    return "";
+  }
+  EXPECT_LT(it->rect[3], ImGui::GetIO().DisplaySize.y) << prefix << ": not on screen";
+  ImGui::GetIO().MousePos =
+      ImVec2(0.5f * (it->rect[0] + it->rect[2]), 0.5f * (it->rect[1] + it->rect[3]));
+  for (int i = 0; i < 2; ++i) imgui.frame(wb, t += 1.0);
+  EXPECT_TRUE(tooltip_window_drawn()) << prefix;
+  return gui::shown_tooltip();
+}
+
+ImVec4 over(const ImVec4& top, const ImVec4& below) {
+  const float a = top.w;
+  return ImVec4(top.x * a + below.x * (1 - a), top.y * a + below.y * (1 - a),
+                top.z * a + below.z * (1 - a), 1.0f);
+}
+ImVec4 over(ImU32 top, const ImVec4& below) {
+  return over(ImGui::ColorConvertU32ToFloat4(top), below);
+}
+
+}  // namespace
+
+TEST(Tooltips, ReplayAndExportControlsShowTheirTooltipWhenHovered) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  double t = 0.0;
+  imgui.frame(wb, t);
+  // The Trust panel's export: its tooltip under the pointer, none elsewhere.
+  const std::string trust_export = "Write the trust table as `gaittrust trust` writes it";
+  EXPECT_EQ(hover(imgui, wb, trust_export, t).rfind(trust_export, 0), 0u);
+  ImGui::GetIO().MousePos = ImVec2(-1000, -1000);
+  for (int i = 0; i < 2; ++i) imgui.frame(wb, t += 1.0);
+  EXPECT_FALSE(tooltip_window_drawn());
+  EXPECT_EQ(gui::shown_tooltip(), "");
+
+  // The replay panel on a TUM run: its Load and Export buttons and the timeline.
+  wb.actions.push(gui::action::DropFiles{
+      {kData + "freiburg1_xyz-rgbdslam.txt", kData + "freiburg1_xyz-phase.csv"}});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 1.0);
+  ASSERT_TRUE(wb.replay.loaded()) << wb.message;
+  for (const std::string prefix :
+       {"Write the filtered run", "Read the files above", "Draw the runs up to this time"}) {
+    EXPECT_EQ(hover(imgui, wb, prefix, t).rfind(prefix, 0), 0u) << prefix;
+  }
+  // A parameter slider's tooltip is the registry's description, key and range with its unit.
+  EXPECT_EQ(hover(imgui, wb, "Lateral wave: amplitude A", t),
+            "Lateral wave: amplitude A at the wave's first joint\n"
+            "lateral.amplitude_rad: a number in [-1000, 1000] rad (Ctrl+click to type a value)");
+}
+
+TEST(Theme, PanelColoursContrastWithTheirBackgroundsInBothThemes) {
+  HeadlessImGui imgui;
+  for (const gui::Theme theme : {gui::Theme::dark, gui::Theme::light}) {
+    SCOPED_TRACE(theme == gui::Theme::light ? "light" : "dark");
+    gui::apply_style(theme, 1.0);
+    const ImVec4* col = ImGui::GetStyle().Colors;
+    const ImVec4 window = over(col[ImGuiCol_WindowBg], ImVec4(0, 0, 0, 1));
+    const ImVec4 plot = over(col[ImGuiCol_FrameBg], window);  // as render::Plot fills its frame
+    const gui::ThemeColors& c = gui::theme_colors(theme);
+    // Text: WCAG 2's 4.5 for normal text. Lines: 3, WCAG 2.1's for graphics.
+    EXPECT_GE(gui::contrast_ratio(over(c.plot_label, plot), plot), 4.5);
+    EXPECT_GE(gui::contrast_ratio(c.warning_text, window), 4.5);
+    EXPECT_GE(gui::contrast_ratio(over(c.plot_limit, plot), plot), 3.0);
+    EXPECT_GE(gui::contrast_ratio(over(c.plot_cursor, plot), plot), 3.0);
+    EXPECT_GE(gui::contrast_ratio(over(c.plot_main, plot), plot), 3.0);
+    EXPECT_GE(gui::contrast_ratio(over(c.plot_second, plot), plot), 2.0);
+    if (theme == gui::Theme::light) {
+      // The light theme needs colours of its own: the dark theme's yellow label and white cursor
+      // do not read on it (what the light theme drew before).
+      const gui::ThemeColors& dark = gui::theme_colors(gui::Theme::dark);
+      EXPECT_LT(gui::contrast_ratio(over(dark.plot_label, plot), plot), 2.0);
+      EXPECT_LT(gui::contrast_ratio(over(dark.plot_cursor, plot), plot), 1.5);
+      EXPECT_GE(gui::contrast_ratio(over(c.plot_limit, plot), plot), 4.5);
+    }
+  }
+  // The ratio itself, on WCAG's end points.
+  EXPECT_NEAR(gui::contrast_ratio(ImVec4(0, 0, 0, 1), ImVec4(1, 1, 1, 1)), 21.0, 1e-9);
+  EXPECT_NEAR(gui::contrast_ratio(ImVec4(0.5f, 0.5f, 0.5f, 1), ImVec4(0.5f, 0.5f, 0.5f, 1)), 1.0,
+              1e-12);
+}
