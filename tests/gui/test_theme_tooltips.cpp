@@ -1,6 +1,7 @@
-// Tooltips and the themes' own colours, headless: the pointer on a replay or export control shows
-// that control's tooltip window (and off it, none), and every colour the panels draw themselves
-// reads on its theme's plot and window backgrounds by a minimum contrast ratio.
+// Tooltips, the themes' own colours and the UI scale, headless: the pointer on a replay or export
+// control shows that control's tooltip window (and off it, none); every colour the panels draw
+// themselves reads on its theme's plot and window backgrounds by a minimum contrast ratio; the
+// Gait timing panel's widths follow the font size.
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "gui/item_tooltip.hpp"
 #include "gui/ui_theme.hpp"
@@ -122,4 +124,30 @@ TEST(Theme, PanelColoursContrastWithTheirBackgroundsInBothThemes) {
   EXPECT_NEAR(gui::contrast_ratio(ImVec4(0, 0, 0, 1), ImVec4(1, 1, 1, 1)), 21.0, 1e-9);
   EXPECT_NEAR(gui::contrast_ratio(ImVec4(0.5f, 0.5f, 0.5f, 1), ImVec4(0.5f, 0.5f, 0.5f, 1)), 1.0,
               1e-12);
+}
+
+TEST(UiScale, TimingPanelWidthsFollowTheFontSize) {
+  // The format combo's width and where the radio buttons start, at scale 1 and 2 (fonts scaled
+  // as View > UI scale does, here by ImGui's global font scale: the headless atlas is fixed).
+  auto measure = [](float scale) {
+    HeadlessImGui imgui;
+    ImGui::GetIO().DisplaySize = ImVec2(1280 * scale, 800 * scale);
+    gui::apply_style(gui::Theme::dark, scale);
+    ImGui::GetIO().FontGlobalScale = scale;
+    gui::Workbench wb;
+    wb.layout_scale = scale;
+    wb.view.show_timing_tab = true;
+    for (int i = 0; i < 3; ++i) imgui.frame(wb, i);
+    const auto combo = item_with("The timing table's format");
+    const auto dwell = item_with("The phase runs a constant factor slower");
+    EXPECT_TRUE(combo && dwell);
+    return std::pair{combo ? combo->rect[2] - combo->rect[0] : 0.0f,
+                     combo && dwell ? dwell->rect[0] - combo->rect[0] : 0.0f};
+  };
+  const auto [combo1, column1] = measure(1.0f);
+  const auto [combo2, column2] = measure(2.0f);
+  ASSERT_GT(combo1, 0.0f);
+  ASSERT_GT(column1, 0.0f);
+  EXPECT_NEAR(combo2 / combo1, 2.0f, 0.05f);
+  EXPECT_NEAR(column2 / column1, 2.0f, 0.1f);
 }
