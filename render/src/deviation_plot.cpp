@@ -36,6 +36,18 @@ std::vector<std::pair<double, double>> trusted_ranges(const TrustTable& table) {
   return out;
 }
 
+namespace {
+
+// One colour per series, shared by the series and its legend entry.
+constexpr ImU32 kDeviationColor = IM_COL32(90, 170, 255, 255);
+constexpr ImU32 kSpeedColor = IM_COL32(150, 150, 160, 200);
+constexpr ImU32 kTrustColor = IM_COL32(80, 200, 120, 70);
+constexpr ImU32 kOverlayColor = IM_COL32(200, 120, 240, 60);
+constexpr ImU32 kThresholdColor = IM_COL32(240, 90, 90, 255);
+constexpr ImU32 kMinimumColor = IM_COL32(255, 210, 80, 255);
+
+}  // namespace
+
 DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
                                         DeviationPlotState& state, bool interactive) {
   DeviationPlotChange change;
@@ -55,21 +67,33 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
                   PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2)) {
     return change;
   }
+  plot.legend_entry("head deviation", kDeviationColor);
+  if (!speed.empty()) {
+    plot.legend_entry("angular speed (right axis)", kSpeedColor);
+  }
   if (in.trust) {
-    plot.bands(trusted_ranges(*in.trust), IM_COL32(80, 200, 120, 70));
+    plot.bands(trusted_ranges(*in.trust), kTrustColor);
+    plot.legend_entry("trusted (G > 0)", kTrustColor, LegendMark::band);
   }
   if (in.overlay) {
-    plot.bands(trusted_ranges(*in.overlay), IM_COL32(200, 120, 240, 60));
+    plot.bands(trusted_ranges(*in.overlay), kOverlayColor);
+    plot.legend_entry("overlay table", kOverlayColor, LegendMark::band);
+  }
+  if (in.show_threshold) {
+    plot.legend_entry("threshold", kThresholdColor);
+  }
+  if (in.minima && !in.minima->empty()) {
+    plot.legend_entry("local minima", kMinimumColor, LegendMark::dot);
   }
   if (!speed.empty()) {
-    plot.line(speed, IM_COL32(150, 150, 160, 200), 1.0f, 1);
+    plot.line(speed, kSpeedColor, 1.0f, 1);
   }
-  plot.line(c.deviation_deg, IM_COL32(90, 170, 255, 255), 2.0f);
+  plot.line(c.deviation_deg, kDeviationColor, 2.0f);
   if (in.minima) {
     char label[64];
     for (const auto& m : *in.minima) {
       std::snprintf(label, sizeof label, "%.4f, %.2f deg", m.phase, m.deviation_deg);
-      plot.marker(m.phase, m.deviation_deg, IM_COL32(255, 210, 80, 255), label);
+      plot.marker(m.phase, m.deviation_deg, kMinimumColor, label);
     }
   }
   if (in.show_threshold) {
@@ -77,10 +101,10 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     std::snprintf(label, sizeof label, "threshold %.2f deg", state.threshold_deg);
     if (interactive) {
       change.threshold =
-          plot.drag_hline("##threshold", &state.threshold_deg, IM_COL32(240, 90, 90, 255), label);
+          plot.drag_hline("##threshold", &state.threshold_deg, kThresholdColor, label);
     } else {
       double t = state.threshold_deg;
-      plot.drag_hline("##threshold", &t, IM_COL32(240, 90, 90, 255), label);
+      plot.drag_hline("##threshold", &t, kThresholdColor, label);
     }
   }
   double cursor = state.cursor_phase;

@@ -91,6 +91,7 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
   }
   draw_->PushClipRect(min_, max_, true);
   dragging_any_ = false;
+  legend_count_ = 0;
   return true;
 }
 
@@ -243,8 +244,60 @@ void Plot::tooltip(const std::vector<std::string>& lines) {
   ImGui::EndTooltip();
 }
 
+void Plot::legend_entry(const char* name, ImU32 color, LegendMark mark) {
+  if (!draw_ || legend_count_ >= kMaxLegend) {
+    return;
+  }
+  LegendEntry& e = legend_[legend_count_++];
+  std::snprintf(e.name.data(), e.name.size(), "%s", name);
+  e.color = color;
+  e.mark = mark;
+}
+
+void Plot::draw_legend() {
+  if (legend_count_ == 0) {
+    return;
+  }
+  const float font = ImGui::GetFontSize();
+  const float pad = std::round(font * 0.3f), swatch = std::round(font * 1.2f);
+  float text_w = 0.0f;
+  for (int i = 0; i < legend_count_; ++i) {
+    text_w = std::max(text_w, ImGui::CalcTextSize(legend_[i].name.data()).x);
+  }
+  const float row = std::round(font * 1.15f);
+  const ImVec2 b(max_.x - pad, min_.y + pad + 2 * pad + row * legend_count_);
+  const ImVec2 a(b.x - (3 * pad + swatch + text_w), min_.y + pad);
+  // Translucent, so a curve under the legend still shows through.
+  ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_PopupBg];
+  bg.w = 0.8f;
+  draw_->AddRectFilled(a, b, ImGui::ColorConvertFloat4ToU32(bg));
+  draw_->AddRect(a, b, ImGui::GetColorU32(ImGuiCol_Border));
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+  for (int i = 0; i < legend_count_; ++i) {
+    const LegendEntry& e = legend_[i];
+    const float y0 = a.y + pad + row * i, yc = std::round(y0 + row * 0.5f);
+    const float x0 = a.x + pad;
+    switch (e.mark) {
+      case LegendMark::line:
+        draw_->AddLine(ImVec2(x0, yc), ImVec2(x0 + swatch, yc), e.color, 2.0f);
+        break;
+      case LegendMark::band:
+        // Bands are faint by design: the swatch gets an opaque outline of the same hue.
+        draw_->AddRectFilled(ImVec2(x0, y0 + 2), ImVec2(x0 + swatch, y0 + row - 2), e.color);
+        draw_->AddRect(ImVec2(x0, y0 + 2), ImVec2(x0 + swatch, y0 + row - 2),
+                       e.color | IM_COL32_A_MASK);
+        break;
+      case LegendMark::dot:
+        draw_->AddCircleFilled(ImVec2(x0 + swatch * 0.5f, yc), 4.0f, e.color);
+        break;
+    }
+    draw_->AddText(ImVec2(x0 + swatch + pad, y0 + (row - font) * 0.5f), text, e.name.data());
+  }
+}
+
 void Plot::end() {
   if (draw_) {
+    draw_legend();
     draw_->PopClipRect();
     draw_->AddRect(min_, max_, ImGui::GetColorU32(ImGuiCol_Border));
     ImGui::SetCursorScreenPos(ImVec2(outer_min_.x, outer_max_.y));

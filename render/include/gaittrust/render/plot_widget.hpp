@@ -5,10 +5,14 @@
 // mode: call begin(), then the items, then end(), every frame.
 #include <imgui.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace gaittrust::render {
+
+// How a legend entry shows its series: a line, a shaded band, or a dot (markers).
+enum class LegendMark { line, band, dot };
 
 struct PlotAxis {
   double min = 0.0;
@@ -31,6 +35,11 @@ class Plot {
   void marker(double x, double y, ImU32 color, const std::string& label);
   // Call after the items: a tooltip line per entry when the mouse is over the plot area.
   void tooltip(const std::vector<std::string>& lines);
+  // Names a series in the legend, which end() draws in the plot area's top-right corner, one row
+  // per entry in the order given. `name` is copied (up to 47 bytes); entries beyond kMaxLegend are
+  // dropped. Fixed storage: no allocation a frame.
+  static constexpr int kMaxLegend = 12;
+  void legend_entry(const char* name, ImU32 color, LegendMark mark = LegendMark::line);
   // The x under the mouse, if it is over the plot area.
   bool hovered_x(double* x) const;
   void end();
@@ -41,6 +50,15 @@ class Plot {
 
  private:
   bool drag_line(const char* id, double* value, bool horizontal, ImU32 color);
+  void draw_legend();
+
+  struct LegendEntry {
+    std::array<char, 48> name{};
+    ImU32 color = 0;
+    LegendMark mark = LegendMark::line;
+  };
+  std::array<LegendEntry, kMaxLegend> legend_{};
+  int legend_count_ = 0;
 
   ImDrawList* draw_ = nullptr;
   ImVec2 outer_min_, outer_max_, min_, max_;  // whole widget and the plotting area
