@@ -7,6 +7,7 @@
 #include <gaittrust/gait.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/render/plot_widget.hpp>
 #include <gaittrust/trust.hpp>
 #include <string>
 #include <utility>
@@ -95,6 +96,14 @@ struct ExportFigure {
 struct ExportCurveCsv {
   std::string path;
 };
+// What the deviation plot shows, from its right-click menu: a PNG figure of the plot in `view`, or
+// the rows of the curve CSV whose phase lies in the visible phase range.
+enum class PlotExportFormat { png, csv };
+struct ExportPlot {
+  std::string path;
+  PlotExportFormat format = PlotExportFormat::csv;
+  render::PlotView view;
+};
 // Opens the replay panel on a TUM/KITTI trajectory, a g2o graph or a simulation folder and loads
 // it (with the panel's phase source; the gait's rate and t0 when no phase log is given).
 struct OpenReplay {
@@ -157,7 +166,8 @@ using Action =
                  action::SetReplayPhaseLog, action::ShowOptimizedReplay, action::DropFiles, action::TogglePlay,
                  action::StepPhase, action::SetPhase, action::SetTheme, action::SetUiScale,
                  action::MonitorScaleChanged, action::ShowPanel, action::ResetLayout,
-                 action::ShowHelp, action::DismissMessage>;
+                 action::ShowHelp, action::DismissMessage,
+                 action::ExportPlot>;
 
 // First in, first out. Only the workbench takes from it.
 class ActionQueue {

@@ -40,9 +40,29 @@ void deviation_panel(PanelContext& c) {
   in.show_threshold = wb.doc.rule().kind == TrustRuleKind::threshold;
   c.drawn.plot_revision = wb.computed_revision();
   c.drawn.plot_max_deviation_deg = wb.curve.max_deviation_deg();
-  render::DeviationPlotState state{view.phase, wb.doc.rule().threshold_deg};
+  render::DeviationPlotState state{view.phase, wb.doc.rule().threshold_deg, view.plot};
   const auto change =
       render::draw_deviation_plot("##deviation", ImGui::GetContentRegionAvail(), in, state, true);
+  note_item(c, "deviation plot");  // the plot area: the last item the plot submits
+  view.plot = state.view;          // zoom and pan are the panel's, never the document's
+  if (change.context_menu) {
+    ImGui::OpenPopup("##plot menu");
+  }
+  if (ImGui::BeginPopup("##plot menu")) {
+    // What is shown: the visible phase range, asked for a file, exported by an action.
+    if (ImGui::MenuItem("Export PNG...")) {
+      c.actions.push(action::ChooseFile{FilePurpose::export_plot_png});
+    }
+    note_item(c, "Export PNG...");
+    if (ImGui::MenuItem("Export CSV...")) {
+      c.actions.push(action::ChooseFile{FilePurpose::export_plot_csv});
+    }
+    note_item(c, "Export CSV...");
+    if (ImGui::MenuItem("Full range", nullptr, false, !view.plot.full())) {
+      view.plot = render::PlotView{};
+    }
+    ImGui::EndPopup();
+  }
   if (change.cursor) {
     view.phase = state.cursor_phase;
   }

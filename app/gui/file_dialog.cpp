@@ -37,13 +37,18 @@ const char* purpose_title(FilePurpose p) {
       return "Open a trajectory (TUM, KITTI) or a g2o graph";
     case FilePurpose::open_replay_folder:
       return "Open a simulation folder";
+    case FilePurpose::export_plot_png:
+      return "Export the plot's visible range (PNG)";
+    case FilePurpose::export_plot_csv:
+      return "Export the plot's visible range (curve CSV)";
   }
   return "Choose a file";
 }
 
 bool purpose_writes(FilePurpose p) {
   return p == FilePurpose::save_as || p == FilePurpose::export_trust ||
-         p == FilePurpose::export_figure || p == FilePurpose::export_curve_csv;
+         p == FilePurpose::export_figure || p == FilePurpose::export_curve_csv ||
+         p == FilePurpose::export_plot_png || p == FilePurpose::export_plot_csv;
 }
 
 bool purpose_wants_folder(FilePurpose p) {

@@ -21,6 +21,8 @@ enum class FilePurpose {
   load_overlay,      // a trust table drawn over the plot
   open_replay,       // a TUM/KITTI trajectory or a g2o graph
   open_replay_folder,
+  export_plot_png,  // the deviation plot's visible range as a figure
+  export_plot_csv,  // ... as the curve CSV's rows in that range
 };
 
 enum class Chooser { typed, zenity, kdialog };

@@ -41,6 +41,9 @@ std::string probe_text(const Workbench& wb) {
   num("can_undo", wb.doc.can_undo());
   add("path", wb.doc.path());
   num("phase", wb.view.phase);
+  std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g", wb.view.plot.x_lo, wb.view.plot.x_hi,
+                wb.view.plot.y_lo, wb.view.plot.y_hi);
+  add("plot_view", buf);
   num("playing", wb.view.playing);
   add("overlay", wb.overlay ? wb.overlay_path : "");
   num("replay_open", wb.replay.open);

@@ -290,6 +290,10 @@ std::string Workbench::initial_path_for(FilePurpose p) const {
       return file(name + ".png");
     case FilePurpose::export_curve_csv:
       return file(name + ".curve.csv");
+    case FilePurpose::export_plot_png:
+      return file(name + ".plot.png");
+    case FilePurpose::export_plot_csv:
+      return file(name + ".plot.csv");
     default:
       return dir.string() + "/";
   }
@@ -339,6 +343,15 @@ void Workbench::take_file_choice() {
     case FilePurpose::open_replay_folder:
       actions.push(action::OpenReplay{path, ""});
       break;
+    case FilePurpose::export_plot_png:
+    case FilePurpose::export_plot_csv:
+      // The range in view when the file was chosen.
+      actions.push(action::ExportPlot{path,
+                                      choice->purpose == FilePurpose::export_plot_png
+                                          ? action::PlotExportFormat::png
+                                          : action::PlotExportFormat::csv,
+                                      view.plot});
+      break;
   }
 }
 
@@ -356,6 +369,31 @@ void Workbench::apply_one(const action::ExportCurveCsv& a) {
   recompute();
   io::write_file_atomically(a.path, io::format_curve_csv(curve));
   status = "exported the curve " + a.path;
+}
+
+void Workbench::apply_one(const action::ExportPlot& a) {
+  recompute();
+  const double lo = a.view.x_min(0.0, 1.0), hi = a.view.x_max(0.0, 1.0);
+  if (a.format == action::PlotExportFormat::csv) {
+    io::write_file_atomically(a.path, io::format_curve_csv_range(curve, lo, hi));
+    status = "exported the plot's phases " + std::to_string(lo) + " to " + std::to_string(hi) +
+             " as CSV " + a.path;
+    return;
+  }
+  // The figure's own plot, drawn by the same code in the same view (render/src/figure.cpp).
+  render::FigureOptions fo;
+  fo.view = render::FigureView::curve;
+  fo.width = 1200;
+  fo.height = 600;
+  fo.phase = view.phase;
+  fo.plot_view = a.view;
+  fo.show_speed = view.show_speed;
+  fo.overlay = overlay ? &*overlay : nullptr;
+  const auto png = render::encode_png(render::render_figure(doc.gait(), doc.rule(), fo));
+  io::write_file_atomically(
+      a.path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  status = "exported the plot's phases " + std::to_string(lo) + " to " + std::to_string(hi) +
+           " as PNG " + a.path;
 }
 
 void Workbench::load_replay() {

@@ -34,6 +34,7 @@ struct ViewState {
   bool show_speed = true;
   bool ghosts = true;
   render::OrbitCamera camera;
+  render::PlotView plot;  // the deviation plot's zoom and pan (not the document's)
 };
 
 // Text being typed into the panels' fields: not part of the document until an action uses it.
@@ -169,6 +170,7 @@ class Workbench {
   void apply_one(const action::ResetLayout& a);
   void apply_one(const action::ShowHelp& a);
   void apply_one(const action::DismissMessage& a);
+  void apply_one(const action::ExportPlot& a);
   // Opens a gait file or a session at once (after the unsaved-changes question).
   void open_document(const std::string& path);
   void load_replay();

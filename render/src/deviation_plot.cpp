@@ -48,6 +48,17 @@ constexpr ImU32 kMinimumColor = IM_COL32(255, 210, 80, 255);
 
 }  // namespace
 
+double sample_at_phase(const std::vector<double>& y, double phase) {
+  if (y.empty()) {
+    return 0.0;
+  }
+  const int n = static_cast<int>(y.size());
+  const double at = (phase - std::floor(phase)) * n;
+  const int i = std::min(static_cast<int>(at), n - 1);
+  const double f = at - i;
+  return y[i] + (y[(i + 1) % n] - y[i]) * f;
+}
+
 DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
                                         DeviationPlotState& state, bool interactive) {
   DeviationPlotChange change;
@@ -64,7 +75,8 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
   }
   Plot plot;
   if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"},
-                  PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2)) {
+                  PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2,
+                  &state.view)) {
     return change;
   }
   plot.legend_entry("head deviation", kDeviationColor);
@@ -115,20 +127,31 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
   }
   double hx = 0.0;
   if (interactive && plot.hovered_x(&hx)) {
-    const int i = std::clamp(static_cast<int>(hx * c.samples), 0, c.samples - 1);
+    // The readout at the hovered phase itself, between samples: the curve as drawn.
+    const double dev = sample_at_phase(c.deviation_deg, hx);
+    plot.crosshair();
+    plot.point(hx, dev, kDeviationColor);
     char l1[64], l2[64], l3[64];
-    std::snprintf(l1, sizeof l1, "phase %.4f", c.phase(i));
-    std::snprintf(l2, sizeof l2, "deviation %.3f deg", c.deviation_deg[i]);
+    std::snprintf(l1, sizeof l1, "phase %.4f", hx);
+    std::snprintf(l2, sizeof l2, "deviation %.3f deg", dev);
     std::vector<std::string> lines = {l1, l2};
-    if (!speed.empty()) {
-      std::snprintf(l3, sizeof l3, "angular speed %.1f deg/s", speed[i]);
+    if (!c.angular_speed_rad_cycle.empty()) {
+      const int i0 = std::min(static_cast<int>(hx * c.samples), c.samples - 1);
+      const double f = hx * c.samples - i0;
+      const double w0 = c.angular_speed_deg_s(i0), w1 = c.angular_speed_deg_s((i0 + 1) % c.samples);
+      std::snprintf(l3, sizeof l3, "angular speed %.1f deg/s", w0 + (w1 - w0) * f);
       lines.emplace_back(l3);
     }
     if (in.trust) {
-      std::snprintf(l3, sizeof l3, "G = %.3g", in.trust->evaluate(c.phase(i)));
+      std::snprintf(l3, sizeof l3, "G = %.3g", in.trust->evaluate(hx));
       lines.emplace_back(l3);
     }
     plot.tooltip(lines);
+  }
+  if (interactive) {
+    const PlotGestures g = plot.gestures(state.view);
+    change.view = g.view_changed;
+    change.context_menu = g.context_menu;
   }
   plot.end();
   return change;

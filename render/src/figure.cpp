@@ -78,8 +78,10 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
     in.curve = &curve;
     in.trust = &table;
     in.minima = &minima;
+    in.overlay = o.overlay;
+    in.show_speed = o.show_speed;
     in.show_threshold = rule.kind == TrustRuleKind::threshold;
-    DeviationPlotState state{o.phase, rule.threshold_deg};
+    DeviationPlotState state{o.phase, rule.threshold_deg, o.plot_view};
     draw_deviation_plot("curve", ImGui::GetContentRegionAvail(), in, state, false);
   }
   ImGui::End();

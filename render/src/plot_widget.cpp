@@ -26,7 +26,38 @@ std::vector<double> nice_ticks(double min, double max, int count) {
   return ticks;
 }
 
-bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const PlotAxis* y2) {
+void zoom_view(PlotView& v, int axis, double about, double factor) {
+  double& lo = axis == 0 ? v.x_lo : v.y_lo;
+  double& hi = axis == 0 ? v.x_hi : v.y_hi;
+  const double span = hi - lo;
+  const double at = lo + std::clamp(about, 0.0, 1.0) * span;
+  const double next = std::clamp(span * factor, kMinViewSpan, 1.0);
+  lo = std::clamp(at - (at - lo) / span * next, 0.0, 1.0 - next);
+  hi = lo + next;
+}
+
+void pan_view(PlotView& v, double dx, double dy) {
+  auto move = [](double& lo, double& hi, double d) {
+    const double span = hi - lo;
+    lo = std::clamp(lo + d * span, 0.0, 1.0 - span);
+    hi = lo + span;
+  };
+  move(v.x_lo, v.x_hi, dx);
+  move(v.y_lo, v.y_hi, dy);
+}
+
+namespace {
+
+void show_window(PlotAxis& a, double lo, double hi) {
+  const double min = a.min, span = a.max - a.min;
+  a.min = min + lo * span;
+  a.max = min + hi * span;
+}
+
+}  // namespace
+
+bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const PlotAxis* y2,
+                 const PlotView* view) {
   x_ = std::move(x);
   y_ = std::move(y);
   has_y2_ = y2 != nullptr;
@@ -38,6 +69,13 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
   }
   if (has_y2_ && !(y2_.max > y2_.min)) {
     y2_.max = y2_.min + 1.0;
+  }
+  full_x_min_ = x_.min;
+  full_x_max_ = x_.max;
+  if (view) {
+    show_window(x_, view->x_lo, view->x_hi);
+    show_window(y_, view->y_lo, view->y_hi);
+    show_window(y2_, view->y_lo, view->y_hi);
   }
   draw_ = ImGui::GetWindowDrawList();
   outer_min_ = ImGui::GetCursorScreenPos();
@@ -125,8 +163,8 @@ void Plot::bands(const std::vector<std::pair<double, double>>& ranges, ImU32 col
     if (a < b) {
       band(a, b);
     } else {
-      band(a, x_.max);
-      band(x_.min, b);
+      band(a, full_x_max_);
+      band(full_x_min_, b);
     }
   }
 }
@@ -136,24 +174,30 @@ void Plot::line(const std::vector<double>& y, ImU32 color, float thickness, int 
     return;
   }
   const int n = static_cast<int>(y.size());
+  const double full = full_x_max_ - full_x_min_;
+  // Only the samples in view (and one either side), so a zoomed plot costs less, not more.
+  const int i0 = std::clamp(static_cast<int>(std::floor((x_.min - full_x_min_) / full * n)), 0, n);
+  const int i1 = std::clamp(static_cast<int>(std::ceil((x_.max - full_x_min_) / full * n)), i0, n);
+  const int shown = i1 - i0;
   const int pixels = std::max(1, static_cast<int>(max_.x - min_.x));
-  std::vector<ImVec2> pts;
-  if (n <= 2000 || n <= 2 * pixels) {
-    pts.reserve(n + 1);
-    for (int i = 0; i <= n; ++i) {
-      pts.push_back(to_screen(x_.min + (x_.max - x_.min) * i / n, y[i % n], axis));
+  // Reused from frame to frame: no allocation once it has grown.
+  thread_local std::vector<ImVec2> pts;
+  pts.clear();
+  if (shown <= 2000 || shown <= 2 * pixels) {
+    for (int i = i0; i <= i1; ++i) {
+      pts.push_back(to_screen(full_x_min_ + full * i / n, y[i % n], axis));
     }
   } else {
     // Above 2000 points (shared/notes: cost on llvmpipe), min and max per pixel column keep every
     // peak and dip of a long series.
-    pts.reserve(2 * pixels);
     for (int c = 0; c < pixels; ++c) {
-      const int s0 = static_cast<int>(static_cast<long long>(c) * n / pixels);
-      const int s1 = std::max(s0 + 1, static_cast<int>(static_cast<long long>(c + 1) * n / pixels));
-      double lo = y[s0], hi = y[s0];
+      const int s0 = i0 + static_cast<int>(static_cast<long long>(c) * shown / pixels);
+      const int s1 =
+          std::max(s0 + 1, i0 + static_cast<int>(static_cast<long long>(c + 1) * shown / pixels));
+      double lo = y[s0 % n], hi = y[s0 % n];
       for (int s = s0; s < s1; ++s) {
-        lo = std::min(lo, y[s]);
-        hi = std::max(hi, y[s]);
+        lo = std::min(lo, y[s % n]);
+        hi = std::max(hi, y[s % n]);
       }
       const double x = x_.min + (x_.max - x_.min) * (c + 0.5) / pixels;
       pts.push_back(to_screen(x, lo, axis));
@@ -242,6 +286,65 @@ void Plot::tooltip(const std::vector<std::string>& lines) {
     ImGui::TextUnformatted(l.c_str());
   }
   ImGui::EndTooltip();
+}
+
+void Plot::point(double x, double y, ImU32 color, int axis) {
+  if (draw_) {
+    draw_->AddCircleFilled(to_screen(x, y, axis), 4.0f, color);
+  }
+}
+
+void Plot::crosshair() {
+  double x = 0.0;
+  if (!hovered_x(&x) || dragging_any_) {
+    return;
+  }
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  const float mx = std::floor(m.x) + 0.5f, my = std::floor(m.y) + 0.5f;  // one pixel, crisp
+  ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_Text];
+  c.w = 0.45f;
+  const ImU32 col = ImGui::ColorConvertFloat4ToU32(c);
+  draw_->AddLine(ImVec2(mx, min_.y), ImVec2(mx, max_.y), col, 1.0f);
+  draw_->AddLine(ImVec2(min_.x, my), ImVec2(max_.x, my), col, 1.0f);
+}
+
+PlotGestures Plot::gestures(PlotView& view) {
+  PlotGestures g;
+  if (!draw_) {
+    return g;
+  }
+  // Submitted after the plot's items, so a draggable line under the mouse keeps it; the area
+  // takes the left button too, so a drag on the plot never moves the window.
+  ImGui::SetCursorScreenPos(min_);
+  ImGui::InvisibleButton("##area", ImVec2(max_.x - min_.x, max_.y - min_.y),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
+  const ImGuiIO& io = ImGui::GetIO();
+  const double w = max_.x - min_.x, h = max_.y - min_.y;
+  const PlotView before = view;
+  if (hovered && io.MouseWheel != 0.0f) {
+    // One wheel notch shows 80 % of the range (zoom in), or 125 % of it (out).
+    const double factor = std::pow(0.8, static_cast<double>(io.MouseWheel));
+    if (io.KeyShift) {
+      zoom_view(view, 1, (max_.y - io.MousePos.y) / h, factor);
+    } else {
+      zoom_view(view, 0, (io.MousePos.x - min_.x) / w, factor);
+    }
+  }
+  const bool panning = active && (io.MouseDown[2] || (io.MouseDown[0] && io.KeyCtrl));
+  if (panning && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+    // The data follows the mouse.
+    pan_view(view, -io.MouseDelta.x / w, io.MouseDelta.y / h);
+  }
+  if (hovered && io.MouseDoubleClicked[0]) {
+    view = PlotView{};
+  }
+  const float drag = io.MouseDragThreshold;
+  g.context_menu =
+      hovered && ImGui::IsMouseReleased(1) && io.MouseDragMaxDistanceSqr[1] < drag * drag;
+  g.view_changed = !(view == before);
+  return g;
 }
 
 void Plot::legend_entry(const char* name, ImU32 color, LegendMark mark) {

@@ -25,7 +25,8 @@ set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RES
 
 add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp
   test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp
-  test_theme_tooltips.cpp)
+  test_theme_tooltips.cpp
+  test_plot_view.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,4 +17,22 @@ std::string format_curve_csv(const DeviationCurve& curve) {
   return out;
 }
 
+std::string format_curve_csv_range(const DeviationCurve& curve, double phase_min,
+                                   double phase_max) {
+  // Rows cut from the whole file, so they stay whatever format_curve_csv writes.
+  const std::string all = format_curve_csv(curve);
+  std::size_t at = all.find('\n') + 1;
+  std::string out = all.substr(0, at);
+  const double eps = 1e-12;
+  for (int i = 0; i < curve.samples && at < all.size(); ++i) {
+    const std::size_t next = all.find('\n', at) + 1;
+    const double p = curve.phase(i);
+    if (p >= phase_min - eps && p <= phase_max + eps) {
+      out.append(all, at, next - at);
+    }
+    at = next;
+  }
+  return out;
+}
+
 }  // namespace gaittrust::io

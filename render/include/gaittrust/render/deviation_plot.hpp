@@ -20,12 +20,19 @@ struct DeviationPlotInput {
 struct DeviationPlotState {
   double cursor_phase = 0.0;
   double threshold_deg = 0.0;
+  PlotView view;  // the part shown; zoomed and panned with the mouse when interactive
 };
 
 struct DeviationPlotChange {
   bool threshold = false;
   bool cursor = false;
+  bool view = false;
+  bool context_menu = false;  // right-clicked: the caller opens its menu
 };
+
+// A periodic sampled curve (sample i at phase i / n) at any phase, linearly interpolated: the
+// crosshair's readout.
+double sample_at_phase(const std::vector<double>& y, double phase);
 
 DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
                                         DeviationPlotState& state, bool interactive);

@@ -2,6 +2,7 @@
 // Headless figures for papers and docs: the workbench's 3D snake view and/or deviation plot,
 // drawn with the same code as the GUI and rasterised on the CPU (no display, no OpenGL).
 #include <gaittrust/gait.hpp>
+#include <gaittrust/render/plot_widget.hpp>
 #include <gaittrust/render/software_rasterizer.hpp>
 #include <gaittrust/trust.hpp>
 #include <string>
@@ -16,6 +17,11 @@ struct FigureOptions {
   double phase = 0.0;
   FigureView view = FigureView::both;
   bool ghosts = true;
+  // The deviation plot as the workbench shows it: the part in view, the angular speed, a second
+  // trust table drawn over it (not owned; null for none).
+  PlotView plot_view;
+  bool show_speed = true;
+  const TrustTable* overlay = nullptr;
 };
 
 RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOptions& options);

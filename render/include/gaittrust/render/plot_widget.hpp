@@ -1,8 +1,9 @@
 #pragma once
 // A small, reusable 2D plot on ImGui draw lists (ImPlot is not packaged for Debian 12): x in a
 // fixed range, a left and an optional right y axis, line series decimated to min/max per pixel,
-// shaded x bands, draggable horizontal and vertical lines, markers, and a tooltip. Immediate
-// mode: call begin(), then the items, then end(), every frame.
+// shaded x bands, draggable horizontal and vertical lines, markers, a legend, a crosshair and a
+// tooltip; optionally zoomed and panned with the mouse (PlotView, gestures()). Immediate mode:
+// call begin(), then the items, then end(), every frame.
 #include <imgui.h>
 
 #include <array>
@@ -20,10 +21,40 @@ struct PlotAxis {
   std::string label;
 };
 
+// The visible part of a plot, kept by its caller between frames (a panel's view state, never a
+// document). Each axis is a window [lo, hi] on the full range begin() is given, in fractions of
+// it: 0..1 shows everything. The y window applies to both y axes alike, so a zoomed axis keeps
+// following its data when the data's range changes.
+struct PlotView {
+  double x_lo = 0.0, x_hi = 1.0;
+  double y_lo = 0.0, y_hi = 1.0;
+  bool operator==(const PlotView&) const = default;
+  bool full() const { return *this == PlotView{}; }
+  // The visible part of [min, max] on x (data units).
+  double x_min(double min, double max) const { return min + x_lo * (max - min); }
+  double x_max(double min, double max) const { return min + x_hi * (max - min); }
+};
+
+// The narrowest window a zoom goes to, as a fraction of the full range.
+inline constexpr double kMinViewSpan = 1e-4;
+// Zooms one axis (0 = x, 1 = y) by `factor` (< 1 zooms in) about the point at fraction `about`
+// of the visible window, which stays where it is; the window stays inside the full range.
+void zoom_view(PlotView& v, int axis, double about, double factor);
+// Moves the window by (dx, dy) visible widths and heights, stopping at the full range's ends.
+void pan_view(PlotView& v, double dx, double dy);
+
+// What the mouse did to the plot area in gestures().
+struct PlotGestures {
+  bool view_changed = false;
+  bool context_menu = false;  // right click (released without a drag) over the plot area
+};
+
 class Plot {
  public:
-  // Returns false (and draws nothing more) when the plot is clipped away.
-  bool begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const PlotAxis* y2 = nullptr);
+  // Returns false (and draws nothing more) when the plot is clipped away. `view`: the part of the
+  // axes shown (all of them without one).
+  bool begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const PlotAxis* y2 = nullptr,
+             const PlotView* view = nullptr);
   // Vertical bands [begin, end) in x (begin > end wraps around the x range), one strip each.
   void bands(const std::vector<std::pair<double, double>>& ranges, ImU32 color);
   // y[i] at x = x_min + (x_max - x_min) * i / n (a periodic sampled curve); axis 1 = right.
@@ -35,6 +66,16 @@ class Plot {
   void marker(double x, double y, ImU32 color, const std::string& label);
   // Call after the items: a tooltip line per entry when the mouse is over the plot area.
   void tooltip(const std::vector<std::string>& lines);
+  // A thin vertical and horizontal line through the mouse while it is over the plot area (and no
+  // line is dragged).
+  void crosshair();
+  // A dot at (x, y) on an axis, no label.
+  void point(double x, double y, ImU32 color, int axis = 0);
+  // The mouse gestures of a zoomable plot; call last, just before end() (the plot area takes the
+  // mouse where no item above it does). Wheel: zoom x about the cursor; Shift+wheel: zoom y;
+  // middle drag, or Ctrl+left drag: pan; double click: the full range again. Left click and drag
+  // stay with the items (the draggable lines). The new view shows from the next frame.
+  PlotGestures gestures(PlotView& view);
   // Names a series in the legend, which end() draws in the plot area's top-right corner, one row
   // per entry in the order given. `name` is copied (up to 47 bytes); entries beyond kMaxLegend are
   // dropped. Fixed storage: no allocation a frame.
@@ -61,8 +102,9 @@ class Plot {
   int legend_count_ = 0;
 
   ImDrawList* draw_ = nullptr;
-  ImVec2 outer_min_, outer_max_, min_, max_;  // whole widget and the plotting area
-  PlotAxis x_, y_, y2_;
+  ImVec2 outer_min_, outer_max_, min_, max_;    // whole widget and the plotting area
+  PlotAxis x_, y_, y2_;                         // the visible ranges
+  double full_x_min_ = 0.0, full_x_max_ = 1.0;  // the data's x range (line() samples span it)
   bool has_y2_ = false;
   bool dragging_any_ = false;
 };
