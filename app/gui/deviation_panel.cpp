@@ -54,13 +54,16 @@ void deviation_panel(PanelContext& c) {
       c.actions.push(action::ChooseFile{FilePurpose::export_plot_png});
     }
     note_item(c, "Export PNG...");
+    item_tooltip("The plot as shown (the zoomed phase range) as a PNG figure");
     if (ImGui::MenuItem("Export CSV...")) {
       c.actions.push(action::ChooseFile{FilePurpose::export_plot_csv});
     }
     note_item(c, "Export CSV...");
+    item_tooltip("The curve CSV's rows whose phase is in view (phase, deviation, speed)");
     if (ImGui::MenuItem("Full range", nullptr, false, !view.plot.full())) {
       view.plot = render::PlotView{};
     }
+    item_tooltip("Show the whole cycle again (or double-click the plot)");
     ImGui::EndPopup();
   }
   if (change.cursor) {
