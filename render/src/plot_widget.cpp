@@ -253,6 +253,9 @@ void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
   if (!draw_) {
     return;
   }
+  if (x < x_.min || x > x_.max) {
+    return;  // zoomed away: its label would otherwise be pushed in at the edge
+  }
   const ImVec2 p = to_screen(x, y);
   draw_->AddCircleFilled(p, 4.5f, color);
   // Above and to the right, kept inside the plot area (minima sit near its bottom edge).
@@ -300,7 +303,8 @@ void Plot::crosshair() {
     return;
   }
   const ImVec2 m = ImGui::GetIO().MousePos;
-  const float mx = std::floor(m.x) + 0.5f, my = std::floor(m.y) + 0.5f;  // one pixel, crisp
+  // Whole pixels: AddLine adds the half pixel itself, so the lines stay one pixel wide.
+  const float mx = std::floor(m.x), my = std::floor(m.y);
   ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_Text];
   c.w = 0.45f;
   const ImU32 col = ImGui::ColorConvertFloat4ToU32(c);

@@ -270,3 +270,26 @@ TEST(PlotView, RightClickMenuExportsTheVisibleRangeThroughTheAction) {
   EXPECT_EQ(b.wb.view.plot, v);
   EXPECT_FALSE(b.wb.doc.dirty());
 }
+
+TEST(PlotView, MarkersZoomedAwayAreNotDrawn) {
+  // Before the fix, a minimum outside the visible range still drew its dot and, pushed in at the
+  // plot's edge, its label over the minima in view.
+  HeadlessImGui imgui;
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(800, 400));
+  ImGui::Begin("plot");
+  render::Plot plot;
+  const PlotView view{0.0, 0.5, 0.0, 1.0};
+  ASSERT_TRUE(plot.begin("##p", ImVec2(780, 360), render::PlotAxis{0.0, 1.0, "x"},
+                         render::PlotAxis{0.0, 1.0, "y"}, nullptr, &view));
+  const ImDrawList* dl = ImGui::GetWindowDrawList();
+  const int v0 = dl->VtxBuffer.Size;
+  plot.marker(0.75, 0.5, IM_COL32_WHITE, "0.75 out of view");
+  EXPECT_EQ(dl->VtxBuffer.Size, v0);
+  plot.marker(0.25, 0.5, IM_COL32_WHITE, "0.25 in view");
+  EXPECT_GT(dl->VtxBuffer.Size, v0);
+  plot.end();
+  ImGui::End();
+  ImGui::Render();
+}
