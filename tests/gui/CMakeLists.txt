@@ -20,6 +20,7 @@ foreach(what slider-undo ctrl-s drop menu-export)
   add_test(NAME gui_input_${what} COMMAND ${input_test} ${what})
 endforeach()
 add_test(NAME gui_input_tooltip_light COMMAND ${input_test} tooltip-light)
+add_test(NAME gui_input_plot_zoom COMMAND ${input_test} plot-zoom)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
 

@@ -9,6 +9,9 @@
 #                                                       trust overlay, trajectory + phase log
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR menu-export   File > Export figure..., Enter on the
 #                                                       typed path
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR plot-zoom     wheel zoom, middle-drag pan, hover
+#                                                       (screenshot), right-click Export CSV...,
+#                                                       double click back to the whole cycle
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR tooltip-light light theme: the pointer on the Trust
 #                                                       panel's Export button shows its tooltip
 # Every wait polls (the window, the probe) with a generous limit: CI machines are loaded.
@@ -206,6 +209,57 @@ case "$what" in
     xdotool mousemove --window "$wid" 640 400
     wait_until "the tooltip to close" is tooltip ""
     echo "tooltip shown and gone; screenshot $out/tooltip-light.png"
+    quit
+    ;;
+  plot-zoom)
+    # The deviation plot as PlotJuggler's: the wheel zooms about the cursor, a middle drag pans,
+    # hovering shows the crosshair and readout beside the legend (the screenshot), the right-click
+    # menu's Export CSV... writes the visible rows, a double click shows the whole cycle again.
+    cd "$out"
+    start "$gait"
+    wait_until "the plot" has_item "deviation plot"
+    wait_until "the plot to settle" settled "deviation plot"
+    read -r x y < <(centre "deviation plot")
+    xdotool mousemove --window "$wid" $((x - 120)) "$y"
+    sleep 0.2
+    for _ in 1 2 3 4 5; do
+      xdotool click 4  # wheel up
+      sleep 0.05
+    done
+    zoomed() { [ "$(value plot_view | cut -d' ' -f1-2)" != "0 1" ]; }
+    wait_until "the zoom" zoomed
+    v1=$(value plot_view)
+    xdotool mousedown 2
+    for step in 1 2 3 4 5 6; do
+      xdotool mousemove --window "$wid" $((x - 120 + 15 * step)) "$y"
+      sleep 0.05
+    done
+    xdotool mouseup 2
+    wait_until "the pan" isnt plot_view "$v1"
+    echo "view (x_lo x_hi y_lo y_hi): zoomed $v1, panned $(value plot_view)"
+    xdotool mousemove --window "$wid" $((x - 50)) $((y + 10))
+    sleep 0.5
+    send_control "screenshot $out/plot-zoomed.png"
+    wait_until "the screenshot" test -s "$out/plot-zoomed.png"
+    read -r lo hi _ < <(value plot_view)
+    xdotool click 3
+    click "Export CSV..."
+    wait_until "the file dialog" is dialog 1
+    hold Return test -s "$out/sidewind.plot.csv"
+    "$build/app/gaittrust" curve --gait "$gait" --out "$out/whole.csv"
+    python3 - "$out/sidewind.plot.csv" "$out/whole.csv" "$lo" "$hi" <<'PY' || fail "the CSV rows"
+import sys
+got = open(sys.argv[1]).read().splitlines()
+whole = open(sys.argv[2]).read().splitlines()
+lo, hi = float(sys.argv[3]), float(sys.argv[4])
+want = [whole[0]] + [r for r in whole[1:] if lo - 1e-12 <= float(r.split(",")[0]) <= hi + 1e-12]
+assert got == want, (len(got), len(want))
+assert 1 < len(got) < len(whole), len(got)
+print(f"exported {len(got) - 1} of {len(whole) - 1} rows, phases {lo:.4f} to {hi:.4f}")
+PY
+    is dirty 0 || fail "the zoom marked the gait unsaved"
+    xdotool mousemove --window "$wid" "$x" "$y" click --repeat 2 --delay 120 1
+    wait_until "the whole cycle" is plot_view "0 1 0 1"
     quit
     ;;
   *) echo "unknown test $what"; exit 2 ;;
