@@ -15,6 +15,7 @@ add_executable(gaittrust
   cli/cmd_sweep.cpp
   cli/cmd_summary.cpp
   cli/cmd_render.cpp
+  cli/cmd_plot.cpp
   cli/cmd_ate.cpp
   cli/cmd_rpe.cpp
   cli/cmd_ape.cpp

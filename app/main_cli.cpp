@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_sweep_command(app);
   gaittrust::cli::add_summary_command(app);
   gaittrust::cli::add_render_command(app);
+  gaittrust::cli::add_plot_command(app);
   gaittrust::cli::add_ate_command(app);
   gaittrust::cli::add_rpe_command(app);
   gaittrust::cli::add_ape_command(app);

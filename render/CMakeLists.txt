@@ -15,6 +15,7 @@ add_library(gaittrust_render STATIC
   src/figure.cpp
   src/opaque_fill.cpp
   src/error_figure.cpp
+  src/xy_figure.cpp
 )
 add_library(gaittrust::render ALIAS gaittrust_render)
 target_include_directories(gaittrust_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

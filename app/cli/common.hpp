@@ -61,6 +61,7 @@ void add_timing_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_summary_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 void add_ate_command(CLI::App& app);
 void add_ape_command(CLI::App& app);
 void add_rpe_command(CLI::App& app);

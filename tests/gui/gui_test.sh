@@ -8,6 +8,7 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay              the replay panel on fr1/xyz with a phase log
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay-optimized    a g2o graph optimised in the panel: before/after
 #   gui_test.sh BUILD_DIR SOURCE_DIR render              `gaittrust render` works with no display
+#   gui_test.sh BUILD_DIR SOURCE_DIR plot                `gaittrust plot`: size, series colours, errors
 #   gui_test.sh BUILD_DIR SOURCE_DIR outputs-checked-first  a bad output path fails before any file is written
 set -euo pipefail
 build=$1 src=$2 what=$3
@@ -174,6 +175,38 @@ case "$what" in
     "$check" size "$out/render_both.png" 1200 800
     env -u DISPLAY "$cli" render --gait "$g" --out "$out/render_curve.png" --view curve --size 800x400 --threshold-deg 20
     "$check" size "$out/render_curve.png" 800 400
+    ;;
+  plot)
+    # Two panels, three series (one of them only in the first panel), two rows at one point.
+    printf '%s\n' gait,variant,speed,ate slither,a,0.025,0.010 slither,a,0.025,0.014 \
+      slither,a,0.05,0.03 slither,b,0.025,0.008 slither,b,0.05,0.012 slither,c,0.05,0.007 \
+      sidewind,a,0.025,0.02 sidewind,b,0.025,0.04 sidewind,c,0.025, > "$out/plot.csv"
+    env -u DISPLAY "$cli" plot --csv "$out/plot.csv" --x speed --y ate --series variant \
+      --panel gait --dodge 0.03 --size 900x450 --out "$out/plot.png"
+    "$check" size "$out/plot.png" 900 450
+    # The first three palette colours (render::xy_series_colour) are drawn, the fourth is not.
+    "$check" count "$out/plot.png" 0 0 900 450 230 159 0 200
+    "$check" count "$out/plot.png" 0 0 900 450 86 180 233 200
+    "$check" count "$out/plot.png" 0 0 900 450 0 200 140 100
+    if "$check" count "$out/plot.png" 0 0 900 450 240 228 66 1; then exit 1; fi
+    # Only series a: the second colour is gone.
+    env -u DISPLAY "$cli" plot --csv "$out/plot.csv" --x speed --y ate --series variant \
+      --where variant=a --size 900x450 --out "$out/plot_a.png"
+    "$check" count "$out/plot_a.png" 0 0 900 450 230 159 0 200
+    if "$check" count "$out/plot_a.png" 0 0 900 450 86 180 233 1; then exit 1; fi
+    # Bad input: exit 2 naming what was wrong, no file written.
+    for bad in "--x speed --y nope:'nope'" "--x gait --y ate:line 2" \
+      "--x speed --y ate --where variant=z:--where"; do
+      set +e
+      # shellcheck disable=SC2086
+      "$cli" plot --csv "$out/plot.csv" ${bad%%:*} --out "$out/bad.png" 2> "$out/plot.err"
+      rc=$?
+      set -e
+      cat "$out/plot.err"
+      [ "$rc" -eq 2 ] || { echo "exit $rc for ${bad%%:*}, expected 2"; exit 1; }
+      grep -q -- "${bad#*:}" "$out/plot.err"
+      [ ! -e "$out/bad.png" ] || { echo "bad.png written"; exit 1; }
+    done
     ;;
   *) echo "unknown test $what"; exit 2 ;;
 esac

@@ -23,7 +23,7 @@ namespace {
 
 struct Command {
   std::string name;
-  std::string args;  // everything but `--out FILE`; @GAIT@ and @G2O@ stand for the inputs
+  std::string args;  // everything but `--out FILE`; @GAIT@, @G2O@, @CSV@ stand for the inputs
 };
 
 void PrintTo(const Command& c, std::ostream* os) {
@@ -38,6 +38,7 @@ const fs::path& inputs() {
     EXPECT_EQ(r.code, 0) << r.err;
     std::ofstream(d / "g.g2o") << "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n"
                                   "EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n";
+    std::ofstream(d / "t.csv") << "x,y\n0,1\n1,2\n";
     return d;
   }();
   return dir;
@@ -53,6 +54,7 @@ std::vector<Command> writing_commands() {
                     " --vary lateral.amplitude_rad=0.2:0.6:3 --threshold-deg 10 "
                     "--samples 100 --threads 1"},
       {"render", "render " + gait + " --size 200x150"},
+      {"plot", "plot --csv @CSV@ --x x --y y --size 200x150"},
       {"graph convert", "graph convert @G2O@"},
   };
   for (const std::string format : {"json", "csv", "yaml", "cpp"}) {
@@ -71,8 +73,9 @@ std::string quoted(const fs::path& p) {
 }
 
 std::string with_inputs(std::string args) {
-  for (const auto& [mark, file] :
-       {std::pair<std::string, std::string>{"@GAIT@", "g.gait.json"}, {"@G2O@", "g.g2o"}}) {
+  for (const auto& [mark, file] : {std::pair<std::string, std::string>{"@GAIT@", "g.gait.json"},
+                                   {"@G2O@", "g.g2o"},
+                                   {"@CSV@", "t.csv"}}) {
     if (const auto at = args.find(mark); at != std::string::npos) {
       args.replace(at, mark.size(), quoted(inputs() / file));
     }
