@@ -68,6 +68,7 @@ for name in sorted(os.listdir(runs)):
                          reasons=s["failure_reasons"], ate_opt=opt[0], rpe_opt=opt[1],
                          map_opt=opt[2], ate_odo=odo[0], rpe_odo=odo[1], map_odo=odo[2]))
 
+rows.sort(key=lambda r: (r["gait"], r["pitch"], r["rate"], r["variant"], r["seed"]))
 cols = ["gait", "pitch", "rate", "variant", "seed", "cycle_s", "stride_m", "speed_m_s",
         "measured_speed_m_s", "frames", "trusted", "used", "tracked", "failures", "ate_opt",
         "rpe_opt", "map_opt", "ate_odo", "rpe_odo", "map_odo"]
@@ -80,10 +81,13 @@ with open(os.path.join(out, "runs.csv"), "w") as f:
 
 
 def mm(values):
+    """Mean +- sample sd in mm; "(n=K)" when only K of the seeds have the measure (ATE and RPE
+    need 3 tracked poses)."""
     v = [x * 1000 for x in values if x is not None]
     if not v:
         return "-"
-    return "%.1f" % statistics.mean(v) + ("" if len(v) == 1 else " ±%.1f" % statistics.stdev(v))
+    return ("%.1f" % statistics.mean(v) + ("" if len(v) == 1 else " ±%.1f" % statistics.stdev(v)) +
+            ("" if len(v) == len(values) else " (n=%d)" % len(v)))
 
 
 print("| gait | pitch deg | cycles/s | m/s (measured) | variant | cycle s | frames (trusted) | used"
@@ -104,7 +108,10 @@ for key in sorted(keys):
     gait, npitch, rate, variant = key
     if key not in groups:
         msg = open(os.path.join(out, "timing", "%s_p%d_a%g.txt" % (gait, -npitch, rate))).read()
-        why = msg.strip().split("expected ")[-1].split(":")[0]
+        # "expected an average rate below R cycles/s: ..." -> the highest reachable rate
+        below = msg.split("rate below ")[1].split()[0] if "rate below " in msg else None
+        why = ("no designed timing reaches it (at most %.3g cycles/s)" % float(below) if below
+               else msg.strip())
         print("| %s | %d | %g | - | c | - | not run: %s | | | | | | | | | | 0 |"
               % (gait, -npitch, rate, why))
         continue

@@ -73,10 +73,15 @@ void draw_panel(const XyFigureInput& in, const XyPanel& panel, Range rx, ImVec2 
   if (!non_negative) {
     ry.lo -= 0.08 * y_span;
   }
+  // The y label on the title line: the plot widget would put it over the top tick's label.
   ImGui::TextUnformatted(panel.title.c_str());
+  if (!in.y_label.empty()) {
+    ImGui::SameLine(0, ImGui::GetFontSize() * 2);
+    ImGui::TextDisabled("y: %s", in.y_label.c_str());
+  }
   Plot plot;
   if (!plot.begin(panel.title.c_str(), ImVec2(size.x, size.y - ImGui::GetFrameHeightWithSpacing()),
-                  {rx.lo, rx.hi, in.x_label}, {ry.lo, ry.hi, in.y_label})) {
+                  {rx.lo, rx.hi, in.x_label}, {ry.lo, ry.hi, ""})) {
     return;
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
