@@ -224,8 +224,22 @@ TEST(PlotView, ExportedCsvHoldsExactlyTheVisibleRows) {
   wb.actions.push(gui::action::ExportPlot{png, gui::action::PlotExportFormat::png, view});
   wb.apply_actions(gui::Workbench::OnError::rethrow);
   const std::string bytes = slurp(png);
-  ASSERT_GT(bytes.size(), 8u);
+  ASSERT_GT(bytes.size(), 24u);
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  // IHDR: width and height, big endian, at bytes 16 and 20.
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 1200u);
+  EXPECT_EQ(be32(20), 600u);
+  // The range is drawn: the whole cycle is another picture.
+  const std::string whole = (dir / "whole.png").string();
+  wb.actions.push(gui::action::ExportPlot{whole, gui::action::PlotExportFormat::png, PlotView{}});
+  wb.apply_actions(gui::Workbench::OnError::rethrow);
+  EXPECT_NE(slurp(whole), bytes);
 
   // A file that cannot be written: the status bar and the message say so, nothing throws.
   wb.actions.push(gui::action::ExportPlot{(dir / "no" / "such" / "x.csv").string(),
