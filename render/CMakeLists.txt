@@ -16,6 +16,9 @@ add_library(gaittrust_render STATIC
   src/opaque_fill.cpp
   src/error_figure.cpp
   src/xy_figure.cpp
+  src/ground_grid.cpp
+  src/axis_gizmo.cpp
+  src/colour_legend.cpp
 )
 add_library(gaittrust::render ALIAS gaittrust_render)
 target_include_directories(gaittrust_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,6 +12,46 @@
 
 namespace gaittrust::gui {
 
+namespace {
+
+// The legend of the markers' colours. Errors are mapped from 0 to the largest error of the two
+// drawn sides (as the model colours them: the optimised ones when shown); the data's own
+// smallest and largest error are written under the bar.
+render::ColourLegend marker_legend(const ReplayModel& m, ReplayColoring coloring) {
+  render::ColourLegend legend;
+  if (coloring == ReplayColoring::trust) {
+    legend.map = render::LegendMap::trust;
+    legend.title = "trust G";
+  } else if (coloring == ReplayColoring::error) {
+    legend.map = render::LegendMap::error;
+    legend.title = "ATE error (m)";
+    const Replay& r = m.replay();
+    const bool opt = m.showing_optimized();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const ReplaySide* s : {opt ? &r.unfiltered_optimized->side : &r.unfiltered,
+                                opt ? &r.filtered_optimized->side : &r.filtered}) {
+      if (!s->ate) {
+        continue;
+      }
+      for (const double e : s->ate->error_m) {
+        if (std::isfinite(e)) {
+          lo = std::min(lo, e);
+          hi = std::max(hi, e);
+        }
+      }
+    }
+    legend.hi = hi > 0.0 ? hi : 1.0;
+    legend.data_range = hi >= lo;
+    legend.data_min = lo;
+    legend.data_max = hi;
+  } else {
+    legend.title = "phase (cyclic)";
+  }
+  return legend;
+}
+
+}  // namespace
+
 std::vector<std::string> ReplayPanel::load(const TrustTable& workbench_table, double omega) {
   auto warnings = model_.load(files, coloring, workbench_table, omega);
   files = model_.files();
@@ -307,6 +347,7 @@ void ReplayPanel::views(ImVec2 size) {
     filtered.highlight = filtered.visible - 1;
   }
   const render::PoseGraphViewStyle style;
+  const render::ColourLegend legend = marker_legend(model_, coloring);
   const float label_h = ImGui::GetTextLineHeightWithSpacing();
   if (layout == ReplayLayout::overlay) {
     unfiltered.alpha = 0.3f;
@@ -321,9 +362,9 @@ void ReplayPanel::views(ImVec2 size) {
     }
     layers.push_back(unfiltered);
     layers.push_back(filtered);
-    last_draw =
-        render::draw_pose_graph_view("##replay_view", ImVec2(size.x, size.y - label_h), layers,
-                                     model_.bounds(), model_.axis_length_m(), camera, style, true);
+    last_draw = render::draw_pose_graph_view("##replay_view", ImVec2(size.x, size.y - label_h),
+                                             layers, model_.bounds(), model_.axis_length_m(),
+                                             camera, style, true, &legend);
   } else {
     const float w = 0.5f * (size.x - ImGui::GetStyle().ItemSpacing.x);
     if (unfiltered.visible > 0) {
@@ -337,9 +378,9 @@ void ReplayPanel::views(ImVec2 size) {
       left.push_back(gt);
     }
     left.push_back(unfiltered);
-    const auto a =
-        render::draw_pose_graph_view("##replay_left", ImVec2(w, size.y - label_h), left,
-                                     model_.bounds(), model_.axis_length_m(), camera, style, true);
+    const auto a = render::draw_pose_graph_view("##replay_left", ImVec2(w, size.y - label_h), left,
+                                                model_.bounds(), model_.axis_length_m(), camera,
+                                                style, true, &legend);
     ImGui::EndGroup();
     ImGui::SameLine();
     ImGui::BeginGroup();
@@ -350,9 +391,9 @@ void ReplayPanel::views(ImVec2 size) {
       right.push_back(gt);
     }
     right.push_back(filtered);
-    const auto b =
-        render::draw_pose_graph_view("##replay_right", ImVec2(w, size.y - label_h), right,
-                                     model_.bounds(), model_.axis_length_m(), camera, style, true);
+    const auto b = render::draw_pose_graph_view("##replay_right", ImVec2(w, size.y - label_h),
+                                                right, model_.bounds(), model_.axis_length_m(),
+                                                camera, style, true, &legend);
     ImGui::EndGroup();
     last_draw = {a.axes_drawn + b.axes_drawn, a.edges_drawn + b.edges_drawn,
                  a.markers_drawn + b.markers_drawn, a.map_points_drawn + b.map_points_drawn};

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <gaittrust/render/axis_gizmo.hpp>
 #include <gaittrust/render/opaque_fill.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
 
@@ -45,7 +46,7 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
                                         const std::vector<PoseGraphLayer>& layers,
                                         const SceneBounds& bounds, double axis_length_m,
                                         OrbitCamera& camera, const PoseGraphViewStyle& style,
-                                        bool interactive) {
+                                        bool interactive, const ColourLegend* legend) {
   PoseGraphViewStats stats;
   const ImVec2 min = ImGui::GetCursorScreenPos();
   const ImVec2 max(min.x + size.x, min.y + size.y);
@@ -63,18 +64,9 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
     return p.x >= min.x - 2 && p.x <= max.x + 2 && p.y >= min.y - 2 && p.y <= max.y + 2;
   };
 
-  // A scale bar: a round length near a fifth of the view.
-  {
-    const double target_m = 0.2 * size.x / view.scale;
-    const double p10 = std::pow(10.0, std::floor(std::log10(target_m)));
-    const double bar_m = target_m >= 5 * p10 ? 5 * p10 : (target_m >= 2 * p10 ? 2 * p10 : p10);
-    const float px = static_cast<float>(bar_m * view.scale);
-    const ImVec2 a(min.x + 12, max.y - 14), b(a.x + px, a.y);
-    dl->AddLine(a, b, IM_COL32(220, 220, 220, 255), 2.0f);
-    char label[32];
-    std::snprintf(label, sizeof label, bar_m >= 1 ? "%.0f m" : "%.2g m", bar_m);
-    dl->AddText(ImVec2(a.x, a.y - 16), IM_COL32(220, 220, 220, 255), label);
-  }
+  // The ground grid under everything: the world's z = 0 plane, lines through its origin
+  // (docs/conventions.md), its spacing written bottom-left.
+  draw_ground_grid(dl, view, GroundPlane{-bounds.centre}, min, max, style.grid);
 
   const ImU32 axis_colors[3] = {IM_COL32(235, 60, 60, 255), IM_COL32(60, 200, 70, 255),
                                 IM_COL32(70, 120, 245, 255)};
@@ -188,6 +180,10 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
       }
       dl->AddCircle(screen[i], 7.0f, IM_COL32(255, 255, 255, 255), 16, 2.0f);
     }
+  }
+  draw_axis_gizmo(dl, view, max);
+  if (legend) {
+    draw_colour_legend(dl, *legend, min, max);
   }
   dl->PopClipRect();
   return stats;

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <gaittrust/render/axis_gizmo.hpp>
+#include <gaittrust/render/ground_grid.hpp>
 #include <gaittrust/render/opaque_fill.hpp>
 #include <gaittrust/render/snake_view.hpp>
 #include <numbers>
@@ -15,6 +17,23 @@ ImU32 shade(ImU32 color, double light, float alpha) {
   return IM_COL32(ch(IM_COL32_R_SHIFT), ch(IM_COL32_G_SHIFT), ch(IM_COL32_B_SHIFT), a);
 }
 
+// Half the sides of a module's box (its long side along the module's z).
+Eigen::Vector3d module_half_extents(double len) {
+  return Eigen::Vector3d(0.32 * len, 0.32 * len, 0.46 * len);
+}
+
+// The lowest point (chassis z) of the pose's module boxes: where the ground grid goes.
+double lowest_z(const GaitPose& pose, const Eigen::Vector3d& half) {
+  const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
+  double z = 1e300;
+  for (std::size_t m = 0; m < pose.chain.positions.size(); ++m) {
+    const Eigen::Vector3d c = vt * (pose.chain.positions[m] - pose.chassis.origin);
+    const Eigen::Matrix3d a = vt * pose.chain.rotations[m];
+    z = std::min(z, c.z() - a.row(2).cwiseAbs().transpose().dot(half));
+  }
+  return z;
+}
+
 struct Face {
   double depth;
   ImVec2 corners[4];
@@ -25,7 +44,7 @@ struct Face {
 void collect_faces(const GaitPose& pose, double len, const OrbitProjection& view,
                    const SnakeViewStyle& style, float alpha, std::vector<Face>& faces) {
   const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
-  const Eigen::Vector3d half(0.32 * len, 0.32 * len, 0.46 * len);
+  const Eigen::Vector3d half = module_half_extents(len);
   const Eigen::Vector3d light = (view.toward + 0.6 * view.up).normalized();
   for (std::size_t m = 0; m < pose.chain.positions.size(); ++m) {
     const Eigen::Vector3d c = vt * (pose.chain.positions[m] - pose.chassis.origin);
@@ -92,6 +111,17 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   }
   const OrbitProjection view = make_projection(camera, min, size, 2.0 * (radius + len));
 
+  // The ground grid: the chassis x-y plane, lowered to the underside of the lowest module (of
+  // the pose and its ghosts) so that it never cuts the body; drawn first, under everything.
+  if (style.ground_grid) {
+    const Eigen::Vector3d half = module_half_extents(len);
+    double z = lowest_z(pose, half);
+    for (const GaitPose* g : ghosts) {
+      z = std::min(z, lowest_z(*g, half));
+    }
+    draw_ground_grid(dl, view, GroundPlane{Eigen::Vector3d(0.0, 0.0, z)}, min, max);
+  }
+
   std::vector<Face> faces;
   for (const GaitPose* g : ghosts) {
     collect_faces(*g, len, view, style, style.ghost_alpha, faces);
@@ -127,6 +157,9 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
   arrow(dl, view.project(head), view.project(head + dir * 5.0 * len), IM_COL32(250, 220, 60, 255),
         2.5f);
   dl->AddText(view.project(head + dir * 5.0 * len), IM_COL32(250, 220, 60, 255), "camera");
+  if (style.axis_gizmo) {
+    draw_axis_gizmo(dl, view, max);
+  }
   dl->PopClipRect();
 }
 

@@ -15,6 +15,7 @@ add_test(NAME gui_replay_panel COMMAND ${gui_test} replay)
 add_test(NAME gui_replay_optimized COMMAND ${gui_test} replay-optimized)
 add_test(NAME render_without_display COMMAND ${gui_test} render)
 add_test(NAME plot_without_display COMMAND ${gui_test} plot)
+add_test(NAME gui_view_overlays COMMAND ${gui_test} view-overlays)
 add_test(NAME gui_outputs_checked_first COMMAND ${gui_test} outputs-checked-first)
 set(input_test bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_input_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 foreach(what slider-undo ctrl-s drop menu-export)
@@ -28,7 +29,8 @@ set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RES
 add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp
   test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp
   test_theme_tooltips.cpp
-  test_plot_view.cpp)
+  test_plot_view.cpp
+  test_view_overlays.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR timing-panel        the Gait timing tab renders its plots
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay              the replay panel on fr1/xyz with a phase log
 #   gui_test.sh BUILD_DIR SOURCE_DIR replay-optimized    a g2o graph optimised in the panel: before/after
+#   gui_test.sh BUILD_DIR SOURCE_DIR view-overlays       the 3D views' ground grid, axis gizmo and legend
 #   gui_test.sh BUILD_DIR SOURCE_DIR render              `gaittrust render` works with no display
 #   gui_test.sh BUILD_DIR SOURCE_DIR plot                `gaittrust plot`: size, series colours, errors
 #   gui_test.sh BUILD_DIR SOURCE_DIR outputs-checked-first  a bad output path fails before any file is written
@@ -129,9 +130,10 @@ case "$what" in
     "$check" size "$out/replay.png" 1280 800
     # The pose-graph view: each pose's red and blue axes are drawn (coloured by trust, grey to
     # green, no marker is red or blue; green would not tell axes from markers).
+    # (Above the axis gizmo in the view's bottom-right corner, which has red and blue too.)
     for rgb in "235 60 60" "70 120 245"; do
       # shellcheck disable=SC2086
-      "$check" count "$out/replay.png" 730 55 1270 760 $rgb 40
+      "$check" count "$out/replay.png" 730 55 1270 680 $rgb 40
     done
     # ... and they are what the axes switch turns off (the marked current pose keeps its own).
     xvfb "$gui" "$g" "${replay[@]}" --replay-color trust --replay-no-axes \
@@ -168,6 +170,37 @@ case "$what" in
       --frames 5
     "$check" size "$out/replay_optimized.png" 1280 800
     "$check" differ "$out/replay_optimized.png" "$out/replay_unoptimized.png" 730 55 1270 760 0.02
+    ;;
+  view-overlays)
+    # The snake view (default camera, 30 deg above the ground) and the replay's pose-graph view
+    # (from the top, and in 3D coloured by error): the ground grid's lines where nothing else is
+    # drawn, its label bottom-left, the gizmo's red x and blue z bottom-right, the legend's bar.
+    g=$src/assets/gaits/sidewind.gait.json d=$src/tests/data
+    xvfb "$gui" "$g" --screenshot "$out/overlays_snake.png" --frames 5
+    grid="62 68 80" label="200 200 205"
+    # shellcheck disable=SC2086
+    {
+      "$check" count "$out/overlays_snake.png" 385 290 520 365 $grid 300
+      "$check" count "$out/overlays_snake.png" 385 365 470 392 $label 40
+      "$check" count "$out/overlays_snake.png" 850 320 910 400 230 60 60 20
+      "$check" count "$out/overlays_snake.png" 850 320 910 400 80 130 240 15
+    }
+    replay=(--replay "$d/freiburg1_xyz-rgbdslam.txt" --replay-phase-log "$d/freiburg1_xyz-phase.csv"
+            --replay-groundtruth "$d/freiburg1_xyz-groundtruth.txt")
+    xvfb "$gui" "$g" "${replay[@]}" --replay-color trust --screenshot "$out/overlays_top.png" --frames 5
+    xvfb "$gui" "$g" "${replay[@]}" --replay-color error --replay-view 3d \
+      --screenshot "$out/overlays_3d.png" --frames 5
+    for f in overlays_top overlays_3d; do
+      # shellcheck disable=SC2086
+      {
+        "$check" count "$out/$f.png" 790 600 900 720 $grid 200
+        "$check" count "$out/$f.png" 785 725 880 755 $label 40
+        "$check" count "$out/$f.png" 1200 660 1275 760 230 60 60 15
+      }
+    done
+    # The legend: trust's green top (G = 1) and viridis' yellow top (the largest error).
+    "$check" count "$out/overlays_top.png" 1235 105 1270 135 51 217 77 40
+    "$check" count "$out/overlays_3d.png" 1235 105 1270 135 253 231 37 40
     ;;
   render)
     g=$src/assets/gaits/sidewind.gait.json

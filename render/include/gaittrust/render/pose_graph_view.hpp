@@ -8,6 +8,8 @@
 #include <imgui.h>
 
 #include <Eigen/Core>
+#include <gaittrust/render/colour_legend.hpp>
+#include <gaittrust/render/ground_grid.hpp>
 #include <gaittrust/render/orbit_camera.hpp>
 #include <gaittrust/slam/trajectory.hpp>
 #include <optional>
@@ -33,7 +35,7 @@ struct PoseGraphLayer {
 
 struct PoseGraphViewStyle {
   ImU32 background = IM_COL32(30, 32, 38, 255);
-  ImU32 grid = IM_COL32(60, 64, 72, 255);
+  GroundGridStyle grid;
   float marker_px = 2.5f;
   float lod_px = 1.5f;  // minimum screen distance between drawn axes / edge ends
 };
@@ -50,11 +52,13 @@ struct PoseGraphViewStats {
   std::size_t axes_drawn = 0, edges_drawn = 0, markers_drawn = 0, map_points_drawn = 0;
 };
 
-// axis_length_m: the length of each pose's axes. Returns what was drawn.
+// axis_length_m: the length of each pose's axes. Under the layers the ground grid (the world's
+// z = 0 plane, ground_grid.hpp), over them the axis gizmo and, when given, the legend of the
+// markers' colours. Returns what was drawn.
 PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
                                         const std::vector<PoseGraphLayer>& layers,
                                         const SceneBounds& bounds, double axis_length_m,
                                         OrbitCamera& camera, const PoseGraphViewStyle& style,
-                                        bool interactive);
+                                        bool interactive, const ColourLegend* legend = nullptr);
 
 }  // namespace gaittrust::render

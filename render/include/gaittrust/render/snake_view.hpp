@@ -2,8 +2,9 @@
 // The 3D view of the snake at one phase, drawn on an ImGui draw list: modules as shaded boxes
 // (painter's algorithm), the virtual chassis axes at its centre (x red, y green, z blue), the
 // camera's view direction from the head, and optional ghost poses. Everything is shown in the
-// chassis frame, so the body stays put while its shape changes. Orthographic camera with orbit,
-// pan and zoom.
+// chassis frame, so the body stays put while its shape changes. Under the body a ground grid (the
+// chassis x-y plane at the body's underside, its spacing written bottom-left), in the corner an
+// axis gizmo. Orthographic camera with orbit, pan and zoom.
 #include <imgui.h>
 
 #include <gaittrust/pose.hpp>
@@ -17,6 +18,8 @@ struct SnakeViewStyle {
   ImU32 head = IM_COL32(235, 150, 60, 255);
   ImU32 background = IM_COL32(30, 32, 38, 255);
   float ghost_alpha = 0.22f;
+  bool ground_grid = true;  // the chassis x-y plane under the body (ground_grid.hpp)
+  bool axis_gizmo = true;   // the chassis frame's triad in the bottom-right corner
 };
 
 // Draws into a region of `size` at the cursor; with `interactive`, mouse drags orbit (left), pan
