@@ -170,6 +170,8 @@ std::vector<std::string> ReplayModel::load(const ReplayFiles& files, ReplayColor
   map_filtered_ = std::move(maps[1]);
   coloring_ = coloring;
   source_changed_ = true;
+  phases_rate_.reset();
+  phases_.clear();
   gate(workbench_table, omega);
   gated_revision_ = -1;  // gate again with the live table at the next update
   return inputs_.warnings;
@@ -179,8 +181,22 @@ std::string ReplayModel::default_export_name() const {
   return inputs_.source.graph && !simulation_ ? "filtered.g2o" : "filtered.tum";
 }
 
+std::function<std::optional<double>(double)> ReplayModel::phase_source(double omega) {
+  // The phases of the last gating hold while the source and its phase source stay: a phase log
+  // does not move until the next load, the gait's phase moves with its rate.
+  phases_reused_ = !source_changed_ && phases_rate_ && !phases_.empty() &&
+                   (inputs_.phase_log || *phases_rate_ == omega);
+  if (phases_reused_) {
+    return phases_.lookup(inputs_.phase_at(omega));
+  }
+  phases_.clear();
+  phases_rate_.reset();
+  return inputs_.phase_at(omega);
+}
+
 void ReplayModel::gate(const TrustTable& workbench_table, double omega) {
-  const auto phase_at = inputs_.phase_at(omega);
+  ++gatings_;
+  const auto phase_at = phase_source(omega);
   const TrustTable& table = inputs_.trust ? *inputs_.trust : workbench_table;
   // Only the trust or the phase changed since the last gating: the unfiltered side is reused.
   const bool reuse = replay_ && !source_changed_;
@@ -191,6 +207,15 @@ void ReplayModel::gate(const TrustTable& workbench_table, double omega) {
     replay_ = run_replay(inputs_.source, phase_at, table, gt, 0.02, reuse ? &*replay_ : nullptr);
   }
   source_changed_ = false;
+  if (!phases_reused_) {
+    std::vector<double> times_s;
+    times_s.reserve(replay_->unfiltered.poses.poses.size());
+    for (const auto& p : replay_->unfiltered.poses.poses) {
+      times_s.push_back(p.timestamp_s);
+    }
+    phases_.remember(times_s, phase_at);
+    phases_rate_ = omega;
+  }
   gated_rate_ = omega;
   gated_table_ = table;
   gt_edges_.clear();
@@ -223,6 +248,12 @@ void ReplayModel::reshow(bool unfiltered_too) {
       shown_unfiltered_ = aligned(drawn_unfiltered());
     }
     shown_filtered_ = aligned(drawn_filtered());
+  }
+  if (!unfiltered_too) {
+    // The bounds and the axis length follow the unfiltered side, the ground truth and the maps
+    // alone, none of which a re-gate changes.
+    recolor(!phases_reused_ || coloring_ != ReplayColoring::phase);
+    return;
   }
   Trajectory map_extent;  // a simulation's view fits its maps too
   for (const RunMap* m : {&map_unfiltered_, &map_filtered_}) {
@@ -368,7 +399,7 @@ void ReplayModel::export_optimized(const std::string& path, bool filtered) const
   io::write_file_atomically(path, io::format_g2o(s.graph));
 }
 
-void ReplayModel::recolor() {
+void ReplayModel::recolor(bool unfiltered_too) {
   if (!replay_) {
     return;
   }
@@ -400,9 +431,13 @@ void ReplayModel::recolor() {
     }
     return kUnknown;
   };
-  colors_unfiltered_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], du, i);
+  // Coloured by phase, the unfiltered side keeps its colours while its phases stay.
+  if (unfiltered_too || colors_unfiltered_.size() != n || unfiltered_colored_by_ != coloring_) {
+    colors_unfiltered_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      colors_unfiltered_[i] = color_of(r.phase[i], r.trust[i], du, i);
+    }
+    unfiltered_colored_by_ = coloring_;
   }
   colors_filtered_.resize(r.filtered_phase.size());
   for (std::size_t i = 0; i < r.filtered_phase.size(); ++i) {
@@ -419,8 +454,11 @@ void ReplayModel::update(const TrustTable& workbench_table, long long revision, 
   // A simulation's runs do not depend on the rule (only their colours do).
   // Just loaded (no revision known yet) with the table it is showing: nothing to gate again, and
   // the optimisation the load started goes on.
-  const bool loaded_with_it = gated_revision_ == -1 && gated_table_ == workbench_table;
-  const bool table_moved = !inputs_.trust && revision != gated_revision_ && !loaded_with_it;
+  // A new revision re-gates only when its table differs from the one the replay was gated by (an
+  // edit of the timing or of the gait's name leaves the table as it was). Just loaded, the table
+  // is the one it shows, and the optimisation the load started goes on.
+  const bool table_moved =
+      !inputs_.trust && revision != gated_revision_ && gated_table_ != workbench_table;
   const bool rate_moved = !inputs_.phase_log && omega != gated_rate_;
   const bool recolor_only = coloring != coloring_;
   coloring_ = coloring;

@@ -7,6 +7,7 @@
 // in the background on every load and re-gate (a newer gating stops and supersedes an older
 // run); the view shows them before or after optimisation. No ImGui calls: the view
 // (replay_panel.hpp) draws it, and the tests drive it headless.
+#include <functional>
 #include <gaittrust/render/pose_graph_view.hpp>
 #include <gaittrust/slam/replay.hpp>
 #include <gaittrust/slam/replay_inputs.hpp>
@@ -16,6 +17,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "gui/phase_memo.hpp"
 
 namespace gaittrust::gui {
 
@@ -66,8 +69,9 @@ class ReplayModel {
   // and gates them. Returns the readers' warnings, for the caller to show.
   std::vector<std::string> load(const ReplayFiles& files, ReplayColoring coloring,
                                 const TrustTable& workbench_table, double temporal_freq_rad_s);
-  // Gates again when the workbench's table (its revision) or the gait rate moved since the last
-  // gating and they are what the replay uses; recolours when the colouring changed.
+  // Gates again when the workbench's table (a new revision whose table differs from the one last
+  // used) or the gait rate moved since the last gating and they are what the replay uses;
+  // recolours when the colouring changed. Nothing else is recomputed a frame.
   void update(const TrustTable& workbench_table, long long revision, double temporal_freq_rad_s,
               ReplayColoring coloring);
   // Writes the filtered trajectory (TUM) or graph (g2o) atomically.
@@ -91,6 +95,8 @@ class ReplayModel {
   // Runs started, and runs that a newer gating stopped before they finished (for tests).
   std::size_t optimizations_started() const { return started_; }
   std::size_t optimizations_superseded() const;
+  // Gatings done since construction (load and re-gates; for tests of what a frame recomputes).
+  std::size_t gatings() const { return gatings_; }
 
   bool loaded() const { return replay_.has_value(); }
   const Replay& replay() const { return *replay_; }
@@ -128,7 +134,8 @@ class ReplayModel {
   struct OptimizationJob;
   void gate(const TrustTable& workbench_table, double temporal_freq_rad_s);
   void reshow(bool unfiltered_too);
-  void recolor();
+  void recolor(bool unfiltered_too = true);
+  std::function<std::optional<double>(double)> phase_source(double temporal_freq_rad_s);
   void start_optimization(bool same_source);
   void stop_optimization();
   const ReplaySide& drawn_unfiltered() const;
@@ -150,7 +157,14 @@ class ReplayModel {
   long long gated_revision_ = -1;
   double gated_rate_ = 0.0;
   std::optional<TrustTable> gated_table_;  // the table of the last gating
+  std::size_t gatings_ = 0;
+  // phase_at of each unfiltered pose's time, kept while the source and the phase source stay
+  // (a re-gate for a new table asks for the same times again).
+  PhaseMemo phases_;
+  std::optional<double> phases_rate_;  // the rate they were computed at; empty: none kept
+  bool phases_reused_ = false;         // the last gating took its phases from phases_
   ReplayColoring coloring_ = ReplayColoring::phase;
+  ReplayColoring unfiltered_colored_by_ = ReplayColoring::phase;  // colors_unfiltered_'s colouring
   // The current run and the superseded ones still finishing their step (reaped by poll()). The
   // job owns copies of its inputs, so a run never reads what the model replaces.
   std::shared_ptr<OptimizationJob> job_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/g2o_file.hpp>
@@ -254,4 +255,84 @@ TEST(ReplayModel, ATrajectoryHasNothingToOptimise) {
   EXPECT_FALSE(m.optimized());
   EXPECT_NE(input_error_of([&] { m.export_optimized("x.g2o", true); }).find("expected a g2o graph"),
             std::string::npos);
+}
+
+namespace {
+
+bool same_numbers(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
+           return x == y || (std::isnan(x) && std::isnan(y));
+         });
+}
+
+// What `m` shows after its re-gates is what a model loaded afresh with the same table, rate and
+// colouring shows (the kept phases and colours are the ones a new gating computes).
+void expect_as_loaded_afresh(ReplayModel& m, const ReplayFiles& files, const TrustTable& table,
+                             double omega, ReplayColoring coloring) {
+  ReplayModel fresh;
+  fresh.load(files, coloring, table, omega);
+  fresh.set_show_optimized(false);
+  m.set_show_optimized(false);
+  const Replay &a = m.replay(), &b = fresh.replay();
+  EXPECT_TRUE(same_numbers(a.phase, b.phase));
+  EXPECT_TRUE(same_numbers(a.trust, b.trust));
+  EXPECT_TRUE(same_numbers(a.filtered_phase, b.filtered_phase));
+  EXPECT_TRUE(same_numbers(a.filtered_trust, b.filtered_trust));
+  EXPECT_EQ(a.kept, b.kept);
+  EXPECT_TRUE(same_positions(m.shown_unfiltered(), fresh.shown_unfiltered()));
+  EXPECT_TRUE(same_positions(m.shown_filtered(), fresh.shown_filtered()));
+  EXPECT_EQ(m.colors_unfiltered(), fresh.colors_unfiltered());
+  EXPECT_EQ(m.colors_filtered(), fresh.colors_filtered());
+  EXPECT_EQ(m.bounds().centre, fresh.bounds().centre);
+  EXPECT_EQ(m.bounds().extent_m, fresh.bounds().extent_m);
+  EXPECT_EQ(m.axis_length_m(), fresh.axis_length_m());
+}
+
+}  // namespace
+
+TEST(ReplayModel, FramesWithNothingChangedDoNotGateAndANewTableGatesOnce) {
+  ReplayModel m;
+  const TrustTable t10 = threshold_table(10.0), t25 = threshold_table(25.0);
+  m.load(fr1(), ReplayColoring::phase, t10, 1.0);
+  ASSERT_EQ(m.gatings(), 1u);  // the load's own
+  for (int frame = 0; frame < 50; ++frame) {
+    m.update(t10, 1, 1.0, ReplayColoring::phase);
+  }
+  EXPECT_EQ(m.gatings(), 1u);
+  // A new revision whose table is the same (a timing edit, the gait's name): nothing to gate.
+  m.update(t10, 2, 1.0, ReplayColoring::phase);
+  EXPECT_EQ(m.gatings(), 1u);
+  // The rate does not move a phase log's phases.
+  m.update(t10, 2, 2.0, ReplayColoring::phase);
+  EXPECT_EQ(m.gatings(), 1u);
+  // Another table gates once, however many frames show it.
+  for (int frame = 0; frame < 50; ++frame) {
+    m.update(t25, 3, 2.0, ReplayColoring::phase);
+  }
+  EXPECT_EQ(m.gatings(), 2u);
+  expect_as_loaded_afresh(m, m.files(), t25, 2.0, ReplayColoring::phase);
+  // Recolouring is no gating.
+  m.update(t25, 3, 2.0, ReplayColoring::trust);
+  EXPECT_EQ(m.gatings(), 2u);
+  expect_as_loaded_afresh(m, m.files(), t25, 2.0, ReplayColoring::trust);
+  m.update(t10, 4, 2.0, ReplayColoring::phase);
+  EXPECT_EQ(m.gatings(), 3u);
+  expect_as_loaded_afresh(m, m.files(), t10, 2.0, ReplayColoring::phase);
+}
+
+TEST(ReplayModel, TheGaitsRateRegatesAGraphWithItsNewPhases) {
+  // A graph phased by the gait: the rate moves every vertex's phase, a new table only its trust.
+  ReplayModel m;
+  const ReplayFiles f = shipped_graph("intel.g2o");
+  const TrustTable a = intervals_table(0.7, 0.8), b = intervals_table(0.3, 0.5);
+  m.load(f, ReplayColoring::phase, a, kCyclePer100_rad_s);
+  m.update(b, 1, kCyclePer100_rad_s, ReplayColoring::phase);
+  EXPECT_EQ(m.gatings(), 2u);
+  expect_as_loaded_afresh(m, f, b, kCyclePer100_rad_s, ReplayColoring::phase);
+  m.update(b, 1, 1.5 * kCyclePer100_rad_s, ReplayColoring::phase);
+  EXPECT_EQ(m.gatings(), 3u);
+  expect_as_loaded_afresh(m, f, b, 1.5 * kCyclePer100_rad_s, ReplayColoring::phase);
+  m.update(a, 2, 1.5 * kCyclePer100_rad_s, ReplayColoring::error);
+  EXPECT_EQ(m.gatings(), 4u);
+  expect_as_loaded_afresh(m, f, a, 1.5 * kCyclePer100_rad_s, ReplayColoring::error);
 }

@@ -67,20 +67,54 @@ void measure(ReplaySide& s, const Trajectory* gt, double max_dt_s) {
 
 namespace {
 
+void fill_phase_and_trust(const Trajectory& t,
+                          const std::function<std::optional<double>(double)>& phase_at,
+                          const TrustTable& trust, std::vector<double>& phase,
+                          std::vector<double>& g) {
+  phase.assign(t.poses.size(), std::numeric_limits<double>::quiet_NaN());
+  g.assign(t.poses.size(), 0.0);
+  for (std::size_t i = 0; i < t.poses.size(); ++i) {
+    if (const auto p = phase_at(t.poses[i].timestamp_s)) {
+      phase[i] = *p;
+      g[i] = std::max(0.0, trust.evaluate(*p));
+    }
+  }
+}
+
 void fill_phase_and_trust(Replay& r, const std::function<std::optional<double>(double)>& phase_at,
                           const TrustTable& trust) {
-  auto fill = [&](const Trajectory& t, std::vector<double>& phase, std::vector<double>& g) {
-    phase.assign(t.poses.size(), std::numeric_limits<double>::quiet_NaN());
-    g.assign(t.poses.size(), 0.0);
-    for (std::size_t i = 0; i < t.poses.size(); ++i) {
-      if (const auto p = phase_at(t.poses[i].timestamp_s)) {
-        phase[i] = *p;
-        g[i] = std::max(0.0, trust.evaluate(*p));
-      }
+  fill_phase_and_trust(r.unfiltered.poses, phase_at, trust, r.phase, r.trust);
+  fill_phase_and_trust(r.filtered.poses, phase_at, trust, r.filtered_phase, r.filtered_trust);
+}
+
+// The index among `all` (unique ids) of each of `kept`'s ids. The kept ids are usually in the
+// same order as all of them (gating keeps the time order): one walk finds them; a map otherwise.
+std::vector<std::size_t> kept_indices(const std::vector<long long>& all,
+                                      const std::vector<long long>& kept) {
+  std::vector<std::size_t> out;
+  out.reserve(kept.size());
+  std::size_t i = 0;
+  for (long long id : kept) {
+    while (i < all.size() && all[i] != id) {
+      ++i;
     }
-  };
-  fill(r.unfiltered.poses, r.phase, r.trust);
-  fill(r.filtered.poses, r.filtered_phase, r.filtered_trust);
+    if (i == all.size()) {
+      break;
+    }
+    out.push_back(i++);
+  }
+  if (out.size() == kept.size()) {
+    return out;
+  }
+  std::map<long long, std::size_t> index_of;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    index_of[all[k]] = k;
+  }
+  out.clear();
+  for (long long id : kept) {
+    out.push_back(index_of.at(id));
+  }
+  return out;
 }
 
 }  // namespace
@@ -167,13 +201,14 @@ Replay run_replay(const ReplaySource& src,
   if (previous) {
     r.unfiltered = previous->unfiltered;
   }
-  fill_phase_and_trust(r, phase_at, trust);  // per input pose, for colouring
-  std::map<long long, std::size_t> index_of;
-  for (std::size_t i = 0; i < r.unfiltered.ids.size(); ++i) {
-    index_of[r.unfiltered.ids[i]] = i;
-  }
-  for (long long id : r.filtered.ids) {
-    r.kept.push_back(index_of.at(id));
+  r.kept = kept_indices(r.unfiltered.ids, r.filtered.ids);
+  // Per input pose, for colouring; a filtered pose has its input pose's time, phase and trust.
+  fill_phase_and_trust(r.unfiltered.poses, phase_at, trust, r.phase, r.trust);
+  r.filtered_phase.clear();
+  r.filtered_trust.clear();
+  for (std::size_t i : r.kept) {
+    r.filtered_phase.push_back(r.phase[i]);
+    r.filtered_trust.push_back(r.trust[i]);
   }
   if (!previous) {
     measure(r.unfiltered, gt, max_dt_s);
