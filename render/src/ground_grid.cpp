@@ -91,7 +91,9 @@ GridLines visible_grid_lines(const OrbitProjection& view, const GroundPlane& pla
 
 double draw_ground_grid(ImDrawList* dl, const OrbitProjection& view, const GroundPlane& plane,
                         ImVec2 min, ImVec2 max, const GroundGridStyle& style) {
-  const double step = grid_step_m(view.scale, style.target_px);
+  // The target spacing and the label's place follow the UI scale (target_px at a 16 px font).
+  const float font = ImGui::GetFontSize();
+  const double step = grid_step_m(view.scale, style.target_px * font / 16.0f);
   // Full strength from 25 degrees of elevation over the plane, gone below about 6 degrees, where
   // the lines would crowd into a band.
   const double facing = std::abs(plane.u.cross(plane.v).dot(view.toward));
@@ -113,9 +115,9 @@ double draw_ground_grid(ImDrawList* dl, const OrbitProjection& view, const Groun
   char label[32];
   format_grid_label(step, label, sizeof label);
   const float px = static_cast<float>(step * view.scale);
-  const ImVec2 a(min.x + 12.0f, max.y - 14.0f);
+  const ImVec2 a(min.x + 0.75f * font, max.y - 0.9f * font);
   dl->AddLine(a, ImVec2(a.x + std::min(px, 0.5f * (max.x - min.x)), a.y), style.label, 2.0f);
-  dl->AddText(ImVec2(a.x, a.y - 17.0f), style.label, label);
+  dl->AddText(ImVec2(a.x, a.y - 1.1f * font), style.label, label);
   return step;
 }
 

@@ -40,12 +40,12 @@ struct GroundGridStyle {
   ImU32 line = IM_COL32(62, 68, 80, 255);
   ImU32 origin_line = IM_COL32(88, 96, 112, 255);  // the two lines through the plane's origin
   ImU32 label = IM_COL32(200, 200, 205, 255);
-  float target_px = 30.0f;
+  float target_px = 30.0f;  // at a 16 px font: scaled with the font (the UI scale)
   long max_lines = 80;
 };
 
 // Draws the grid (1 px lines) and its label into [min, max] (the caller clips); returns the
-// spacing.
+// spacing. Needs an ImGui frame (the font size scales the target spacing and the label).
 double draw_ground_grid(ImDrawList* dl, const OrbitProjection& view, const GroundPlane& plane,
                         ImVec2 min, ImVec2 max, const GroundGridStyle& style = {});
 
