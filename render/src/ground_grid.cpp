@@ -104,12 +104,17 @@ double draw_ground_grid(ImDrawList* dl, const OrbitProjection& view, const Groun
     auto at = [&](double a, double b) {
       return view.project(plane.origin + a * plane.u + b * plane.v);
     };
+    // Without anti-aliasing: a 1 px line is then a 1 px quad instead of a 3 px one with its
+    // fringe, a third of the pixels the rasteriser shades (the grid crosses the whole view).
+    const ImDrawListFlags flags = dl->Flags;
+    dl->Flags &= ~ImDrawListFlags_AntiAliasedLines;
     for (long i = g.i0; i <= g.i1; ++i) {
       dl->AddLine(at(i * step, g.v_lo), at(i * step, g.v_hi), i == 0 ? axis : line, 1.0f);
     }
     for (long j = g.j0; j <= g.j1; ++j) {
       dl->AddLine(at(g.u_lo, j * step), at(g.u_hi, j * step), j == 0 ? axis : line, 1.0f);
     }
+    dl->Flags = flags;
   }
   // The label over a bar one spacing long, bottom-left.
   char label[32];
