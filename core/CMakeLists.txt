@@ -24,6 +24,7 @@ add_library(gaittrust_core
   src/pose.cpp
   src/curve.cpp
   src/curve_kernel.cpp
+  src/curve_spikes.cpp
   src/trust.cpp
   src/intervals.cpp
   src/parameter_registry.cpp

@@ -1,7 +1,9 @@
-// `curve --gait F [--samples S] [--out F]`: the model's curve; `curve --recording TRAJ
+// `curve --gait F [--samples S] [--flag-spikes] [--out F]`: the model's curve (with a speed_spike
+// column under --flag-spikes, conventions.md 17); `curve --recording TRAJ
 // --phase-log P [--sensor-axis +z] [--reference travel|+x|-z|...] [--bins S] [--pose-rate-hz R]
 // [--out F]`: the curve of recorded motion (conventions.md 15).
 #include <gaittrust/curve.hpp>
+#include <gaittrust/curve_spikes.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/curve_csv.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
@@ -36,6 +38,7 @@ void add_curve_command(CLI::App& app) {
     std::string gait, out, recording, phase_log, sensor_axis = "+z", reference = "travel";
     long long samples = kDefaultSamples, bins = kDefaultRecordedBins;
     double pose_rate_hz = 0.0;
+    bool flag_spikes = false;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -57,9 +60,13 @@ void add_curve_command(CLI::App& app) {
   auto* bins = cmd->add_option("--bins", opt->bins, "With --recording: phase bins (default 100)");
   auto* rate = cmd->add_option("--pose-rate-hz", opt->pose_rate_hz,
                                "With a KITTI recording: poses per second (row k at k / R s)");
+  auto* spikes = cmd->add_flag(
+      "--flag-spikes", opt->flag_spikes,
+      "With --gait: a fourth column speed_spike, 1 where the speed is an artefact of the chassis' "
+      "axes (a flip of the long axis), else 0");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
   g->excludes(r);
-  cmd->callback([opt, g, samples, r, p, axis, ref, bins, rate] {
+  cmd->callback([opt, g, samples, r, p, axis, ref, bins, rate, spikes] {
     if (!r->count()) {
       if (!g->count()) {
         throw InputError("curve", "", "expected --gait F or --recording F --phase-log P");
@@ -72,8 +79,14 @@ void add_curve_command(CLI::App& app) {
       check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
       const Gait gait = load_gait(opt->gait);
       const DeviationCurve curve = compute_curve(gait, static_cast<int>(opt->samples));
-      write_output(opt->out, io::format_curve_csv(curve));
+      write_output(opt->out, opt->flag_spikes
+                                 ? io::format_curve_csv(curve, flag_speed_spikes(curve))
+                                 : io::format_curve_csv(curve));
       return;
+    }
+    if (spikes->count()) {
+      throw InputError("--flag-spikes", "",
+                       "expected --gait with --flag-spikes (a recorded curve has no chassis)");
     }
     if (samples->count()) {
       throw InputError("--samples", "", "expected --bins with --recording");

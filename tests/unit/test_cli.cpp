@@ -422,3 +422,35 @@ TEST(Cli, ReplayBridgesAGraphByHand) {
   EXPECT_NE(text.find("FIX 0\n# a comment\nPARAMS_X 1 2\n"), std::string::npos) << text;
   EXPECT_NE(text.find("EDGE_SE2 5 6 1 0 0 50 0 0 50 0 200\n"), std::string::npos) << text;
 }
+
+TEST(Cli, CurveFlagSpikesAddsAColumnAndTheDefaultIsUnchanged) {
+  const std::string d = GAITTRUST_SOURCE_DIR "/tests/data/";
+  const std::string gait = d + "sidewind_lateral_slope_0.2.gait.json";
+  // The default CSV: byte for byte what `curve` wrote before the option existed.
+  const Result plain = run("curve --gait '" + gait + "' --samples 200");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(plain.out, slurp(d + "sidewind_lateral_slope_0.2.curve_200.csv"));
+  const Result flagged = run("curve --gait '" + gait + "' --samples 200 --flag-spikes");
+  ASSERT_EQ(flagged.code, 0) << flagged.err;
+  std::istringstream a(plain.out), b(flagged.out);
+  std::string la, lb;
+  std::getline(a, la);
+  std::getline(b, lb);
+  EXPECT_EQ(lb, la + ",speed_spike");
+  std::vector<int> spikes;
+  for (int i = 0; std::getline(a, la); ++i) {
+    ASSERT_TRUE(std::getline(b, lb)) << i;
+    // The same three columns, then 0 or 1.
+    ASSERT_EQ(lb.substr(0, la.size()), la) << i;
+    const std::string flag = lb.substr(la.size());
+    ASSERT_TRUE(flag == ",0" || flag == ",1") << i << ": " << lb;
+    if (flag == ",1") spikes.push_back(i);
+  }
+  EXPECT_FALSE(std::getline(b, lb));
+  // The long axis flips over the steps 99 -> 100 and 199 -> 0 (half-turn steps, conventions.md 17).
+  EXPECT_EQ(spikes, (std::vector<int>{99, 199}));
+  // Only for a model curve.
+  const Result recorded = run("curve --recording x.tum --phase-log p.csv --flag-spikes");
+  EXPECT_EQ(recorded.code, 2);
+  EXPECT_NE(recorded.err.find("--flag-spikes"), std::string::npos) << recorded.err;
+}

@@ -3,8 +3,11 @@
 
 namespace gaittrust::io {
 
-std::string format_curve_csv(const DeviationCurve& curve) {
-  std::string out = "phase,deviation_deg,angular_speed_deg_s\n";
+namespace {
+
+std::string format_rows(const DeviationCurve& curve, const std::vector<char>* spikes) {
+  std::string out = spikes ? "phase,deviation_deg,angular_speed_deg_s,speed_spike\n"
+                           : "phase,deviation_deg,angular_speed_deg_s\n";
   out.reserve(out.size() + static_cast<std::size_t>(curve.samples) * 64);
   for (int i = 0; i < curve.samples; ++i) {
     out += format_number(curve.phase(i));
@@ -12,9 +15,22 @@ std::string format_curve_csv(const DeviationCurve& curve) {
     out += format_number(curve.deviation_deg[i]);
     out += ',';
     out += format_number(curve.angular_speed_deg_s(i));
+    if (spikes) {
+      out += (*spikes)[static_cast<std::size_t>(i)] ? ",1" : ",0";
+    }
     out += '\n';
   }
   return out;
+}
+
+}  // namespace
+
+std::string format_curve_csv(const DeviationCurve& curve) {
+  return format_rows(curve, nullptr);
+}
+
+std::string format_curve_csv(const DeviationCurve& curve, const std::vector<char>& spikes) {
+  return format_rows(curve, &spikes);
 }
 
 std::string format_curve_csv_range(const DeviationCurve& curve, double phase_min,
