@@ -69,6 +69,12 @@ struct LoadOverlay {
   std::string path;
 };
 struct ClearOverlay {};
+// A curve CSV (`gaittrust curve --recording`, or a model's) drawn over the deviation plot: its
+// mean deviation as a line and, for a recorded curve, the band from its min to its max.
+struct LoadRecordedCurve {
+  std::string path;
+};
+struct ClearRecordedCurve {};
 // Quits; asks first when the gait has unsaved changes.
 struct Quit {};
 // The answer to the unsaved-changes question (asked by Open or Quit).
@@ -166,8 +172,8 @@ using Action =
                  action::SetReplayPhaseLog, action::ShowOptimizedReplay, action::DropFiles, action::TogglePlay,
                  action::StepPhase, action::SetPhase, action::SetTheme, action::SetUiScale,
                  action::MonitorScaleChanged, action::ShowPanel, action::ResetLayout,
-                 action::ShowHelp, action::DismissMessage,
-                 action::ExportPlot>;
+                 action::ShowHelp, action::DismissMessage, action::ExportPlot,
+                 action::LoadRecordedCurve, action::ClearRecordedCurve>;
 
 // First in, first out. Only the workbench takes from it.
 class ActionQueue {

@@ -31,11 +31,25 @@ void deviation_panel(PanelContext& c) {
   ImGui::SameLine();
   ImGui::Checkbox("angular speed", &view.show_speed);
   item_tooltip("The head's angular speed (grey, right axis, deg/s)");
+  if (wb.recorded_curve) {
+    // On the same row when it fits.
+    const char* clear = "clear recorded curve";
+    ImGui::SameLine();
+    if (ImGui::GetContentRegionAvail().x <
+        ImGui::CalcTextSize(clear).x + 2.0f * ImGui::GetStyle().FramePadding.x) {
+      ImGui::NewLine();
+    }
+    if (ImGui::SmallButton(clear)) {
+      c.actions.push(action::ClearRecordedCurve{});
+    }
+    item_tooltip("Remove the recorded curve " + wb.recorded_curve_path + " from the plot");
+  }
   render::DeviationPlotInput in;
   in.curve = &wb.curve;
   in.trust = &wb.table;
   in.overlay = wb.overlay ? &*wb.overlay : nullptr;
   in.minima = &wb.minima;
+  in.recorded = wb.recorded_curve ? &*wb.recorded_curve : nullptr;
   in.show_speed = view.show_speed;
   in.show_threshold = wb.doc.rule().kind == TrustRuleKind::threshold;
   c.drawn.plot_revision = wb.computed_revision();
@@ -43,6 +57,9 @@ void deviation_panel(PanelContext& c) {
   render::DeviationPlotState state{view.phase, wb.doc.rule().threshold_deg, view.plot};
   const auto change =
       render::draw_deviation_plot("##deviation", ImGui::GetContentRegionAvail(), in, state, true);
+  c.drawn.plot_speed_spikes = change.speed_spikes;
+  c.drawn.plot_speed_axis_max_deg_s = change.speed_axis_max_deg_s;
+  c.drawn.plot_recorded_bins = change.recorded_bins;
   note_item(c, "deviation plot");  // the plot area: the last item the plot submits
   view.plot = state.view;          // zoom and pan are the panel's, never the document's
   if (change.context_menu) {

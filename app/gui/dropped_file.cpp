@@ -5,6 +5,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
@@ -18,8 +19,8 @@ namespace gaittrust::gui {
 namespace {
 
 constexpr const char* kKinds =
-    "a gait file, a session, a trust table, a phase log, a TUM or KITTI trajectory, a g2o graph "
-    "or a simulation folder";
+    "a gait file, a session, a trust table, a curve CSV, a phase log, a TUM or KITTI trajectory, "
+    "a g2o graph or a simulation folder";
 
 bool ends_with(std::string_view s, std::string_view tail) {
   return s.size() >= tail.size() && s.substr(s.size() - tail.size()) == tail;
@@ -98,6 +99,10 @@ DroppedKind classify_dropped_file(const std::string& path) {
   }
   if (head.find(io::kTrustFormat) != std::string::npos) {
     return DroppedKind::trust_table;  // CSV's comment line, YAML's or ROS 2's format key
+  }
+  if (head.rfind("# " + std::string(io::kCurveFormat), 0) == 0 ||
+      first.rfind("phase,deviation_deg,angular_speed_deg_s", 0) == 0) {
+    return DroppedKind::curve_csv;  // the recorded curve's comment line, or either header
   }
   if (first.rfind("timestamp_s", 0) == 0 && first.find("phase") != std::string_view::npos) {
     return DroppedKind::phase_log;

@@ -33,6 +33,8 @@ const char* purpose_title(FilePurpose p) {
       return "Export the deviation curve (CSV)";
     case FilePurpose::load_overlay:
       return "Overlay a trust table";
+    case FilePurpose::load_recorded_curve:
+      return "Overlay a recorded curve (CSV of gaittrust curve --recording)";
     case FilePurpose::open_replay:
       return "Open a trajectory (TUM, KITTI) or a g2o graph";
     case FilePurpose::open_replay_folder:

@@ -13,13 +13,14 @@ namespace gaittrust::gui {
 
 // What the file is for; the answer becomes that purpose's action.
 enum class FilePurpose {
-  open,              // a gait file or a session
-  save_as,           // the gait
-  export_trust,      // the trust table (format by extension)
-  export_figure,     // PNG
-  export_curve_csv,  // the deviation curve
-  load_overlay,      // a trust table drawn over the plot
-  open_replay,       // a TUM/KITTI trajectory or a g2o graph
+  open,                 // a gait file or a session
+  save_as,              // the gait
+  export_trust,         // the trust table (format by extension)
+  export_figure,        // PNG
+  export_curve_csv,     // the deviation curve
+  load_overlay,         // a trust table drawn over the plot
+  load_recorded_curve,  // a curve CSV drawn over the plot
+  open_replay,          // a TUM/KITTI trajectory or a g2o graph
   open_replay_folder,
   export_plot_png,  // the deviation plot's visible range as a figure
   export_plot_csv,  // ... as the curve CSV's rows in that range

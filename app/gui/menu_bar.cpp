@@ -88,6 +88,12 @@ void file_menu(PanelContext& c) {
        "writes them");
   item(c, "Overlay a trust table...", nullptr, action::ChooseFile{FilePurpose::load_overlay}, true,
        "Draws a table file in purple over the plot, to compare");
+  item(c, "Overlay a recorded curve...", nullptr,
+       action::ChooseFile{FilePurpose::load_recorded_curve}, true,
+       "A curve CSV (gaittrust curve --recording) drawn in orange over the deviation plot: its "
+       "mean deviation and the band from its min to its max over the recorded cycles");
+  item(c, "Clear the recorded curve", nullptr, action::ClearRecordedCurve{},
+       c.wb.recorded_curve.has_value(), "Removes the recorded curve from the plot");
   ImGui::Separator();
   item(c, "Quit", "Ctrl+Q", action::Quit{}, true, "Asks first when the gait has unsaved changes");
   ImGui::EndMenu();

@@ -46,6 +46,9 @@ std::string probe_text(const Workbench& wb) {
   add("plot_view", buf);
   num("playing", wb.view.playing);
   add("overlay", wb.overlay ? wb.overlay_path : "");
+  add("recorded_curve", wb.recorded_curve ? wb.recorded_curve_path : "");
+  num("plot_recorded_bins", wb.drawn.plot_recorded_bins);
+  num("plot_speed_spikes", wb.drawn.plot_speed_spikes);
   num("replay_open", wb.replay.open);
   num("replay_loaded", wb.replay.loaded());
   add("replay_input", wb.replay.files.input);

@@ -45,6 +45,8 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
   app.add_option("--drag", opt.drag,
                  "KEY=FROM:TO: move a value every frame, as a slider drag would "
                  "(replay.timeline: the replay panel's timeline)");
+  app.add_option("--recorded-curve", opt.recorded_curve,
+                 "A curve CSV (gaittrust curve --recording) drawn over the deviation plot");
   app.add_option("--replay", opt.replay, "Open the replay panel on this trajectory or g2o graph");
   app.add_option("--replay-stamps", opt.replay_stamps, "Vertex times of the graph");
   app.add_option("--replay-phase-log", opt.replay_phase_log, "Phase log of the replay");
@@ -80,6 +82,9 @@ ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), w
     }
     const double v = parse_number(s.substr(eq + 1), "--set " + s, "VALUE after '='");
     wb.actions.push(action::SetValue{s.substr(0, eq), v, -1e9, "--set"});
+  }
+  if (!opt.recorded_curve.empty()) {
+    wb.actions.push(action::LoadRecordedCurve{opt.recorded_curve});
   }
   wb.apply_actions(Workbench::OnError::rethrow);
 

@@ -225,6 +225,17 @@ void Workbench::apply_one(const action::ClearOverlay&) {
   overlay.reset();
 }
 
+void Workbench::apply_one(const action::LoadRecordedCurve& a) {
+  recorded_curve = io::read_curve_csv(a.path);  // InputError names the file and line
+  recorded_curve_path = a.path;
+  status = "recorded curve " + a.path;
+}
+
+void Workbench::apply_one(const action::ClearRecordedCurve&) {
+  recorded_curve.reset();
+  recorded_curve_path.clear();
+}
+
 void Workbench::apply_one(const action::Quit&) {
   if (doc.dirty()) {
     pending_ = Pending::quit;
@@ -338,6 +349,9 @@ void Workbench::take_file_choice() {
     case FilePurpose::load_overlay:
       fields.overlay_path = path;
       actions.push(action::LoadOverlay{path});
+      break;
+    case FilePurpose::load_recorded_curve:
+      actions.push(action::LoadRecordedCurve{path});
       break;
     case FilePurpose::open_replay:
     case FilePurpose::open_replay_folder:
@@ -458,6 +472,9 @@ void Workbench::apply_one(const action::DropFiles& a) {
         case DroppedKind::trust_table:
           fields.overlay_path = path;
           overlay.push_back(action::LoadOverlay{path});
+          break;
+        case DroppedKind::curve_csv:
+          overlay.push_back(action::LoadRecordedCurve{path});
           break;
         case DroppedKind::phase_log:
           phase_log = path;

@@ -5,6 +5,7 @@
 // drive it in a context without a window.
 #include <array>
 #include <gaittrust/curve.hpp>
+#include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/pose.hpp>
@@ -52,6 +53,9 @@ struct FieldState {
 struct DrawnFrame {
   long long plot_revision = -1;  // the document revision of the curve the plot drew
   double plot_max_deviation_deg = 0.0;
+  int plot_speed_spikes = 0;  // speed samples the plot marked as artefacts (conventions.md 17)
+  double plot_speed_axis_max_deg_s = 0.0;
+  int plot_recorded_bins = 0;     // the recorded curve's bins the plot drew (0: none)
   long long trust_revision = -1;  // ... of the table the Trust panel listed
   double trust_trusted_fraction = 0.0;
   double view_deviation_deg = 0.0;  // the 3D view's pose
@@ -91,6 +95,8 @@ class Workbench {
 
   std::optional<TrustTable> overlay;
   std::string overlay_path;
+  std::optional<io::CurveCsv> recorded_curve;  // drawn over the deviation plot
+  std::string recorded_curve_path;
   std::string last_export;  // the path last written, shown in the panel
   std::string status;       // the last message (errors included)
   DrawnFrame drawn;
@@ -150,6 +156,8 @@ class Workbench {
   void apply_one(const action::ExportTiming& a);
   void apply_one(const action::LoadOverlay& a);
   void apply_one(const action::ClearOverlay& a);
+  void apply_one(const action::LoadRecordedCurve& a);
+  void apply_one(const action::ClearRecordedCurve& a);
   void apply_one(const action::Quit& a);
   void apply_one(const action::AnswerUnsaved& a);
   void apply_one(const action::NewFromPreset& a);

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <gaittrust/curve_spikes.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
 
 namespace gaittrust::render {
@@ -45,6 +46,9 @@ constexpr ImU32 kTrustColor = IM_COL32(80, 200, 120, 70);
 constexpr ImU32 kOverlayColor = IM_COL32(200, 120, 240, 60);
 constexpr ImU32 kThresholdColor = IM_COL32(240, 90, 90, 255);
 constexpr ImU32 kMinimumColor = IM_COL32(255, 210, 80, 255);
+constexpr ImU32 kRecordedColor = IM_COL32(255, 150, 60, 255);
+constexpr ImU32 kRecordedBandColor = IM_COL32(255, 150, 60, 70);
+constexpr ImU32 kSpikeColor = IM_COL32(255, 80, 200, 255);
 
 }  // namespace
 
@@ -59,19 +63,46 @@ double sample_at_phase(const std::vector<double>& y, double phase) {
   return y[i] + (y[(i + 1) % n] - y[i]) * f;
 }
 
+double speed_axis_max_deg_s(const std::vector<double>& speed_deg_s,
+                            const std::vector<char>& flags) {
+  double top = 0.0;
+  for (std::size_t i = 0; i < speed_deg_s.size(); ++i) {
+    if (i >= flags.size() || !flags[i]) {
+      top = std::max(top, speed_deg_s[i]);
+    }
+  }
+  return std::max(1.0, top * 1.1);
+}
+
 DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
                                         DeviationPlotState& state, bool interactive) {
   DeviationPlotChange change;
   const DeviationCurve& c = *in.curve;
-  const double top = std::max(5.0, std::ceil(c.max_deviation_deg() * 1.1 / 5.0) * 5.0);
+  double highest_deg = c.max_deviation_deg();
+  if (in.recorded) {
+    const auto& r =
+        in.recorded->recorded ? in.recorded->deviation_max_deg : in.recorded->curve.deviation_deg;
+    for (double v : r) {
+      highest_deg = std::max(highest_deg, v);
+    }
+  }
+  const double top = std::max(5.0, std::ceil(std::min(180.0, highest_deg * 1.1) / 5.0) * 5.0);
   std::vector<double> speed;
+  std::vector<char> spikes;
+  std::vector<double> spike_phases;
   PlotAxis y2{0.0, 1.0, "angular speed (deg/s)"};
   if (in.show_speed && !c.angular_speed_rad_cycle.empty()) {
     speed.resize(static_cast<std::size_t>(c.samples));
     for (int i = 0; i < c.samples; ++i) {
       speed[i] = c.angular_speed_deg_s(i);
     }
-    y2.max = std::max(1.0, *std::max_element(speed.begin(), speed.end()) * 1.1);
+    spikes = flag_speed_spikes(c);
+    for (int i = 0; i < c.samples; ++i) {
+      if (spikes[i]) {
+        spike_phases.push_back(c.phase(i));
+      }
+    }
+    y2.max = speed_axis_max_deg_s(speed, spikes);
   }
   Plot plot;
   if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"},
@@ -79,9 +110,21 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
                   &state.view)) {
     return change;
   }
+  change.speed_axis_max_deg_s = speed.empty() ? 0.0 : y2.max;
   plot.legend_entry("head deviation", kDeviationColor);
   if (!speed.empty()) {
     plot.legend_entry("angular speed (right axis)", kSpeedColor);
+  }
+  if (in.recorded) {
+    plot.legend_entry(in.recorded->recorded ? "recorded mean, min..max" : "loaded curve",
+                      kRecordedColor, in.recorded->recorded ? LegendMark::band : LegendMark::line);
+  }
+  if (!spike_phases.empty()) {
+    // Off the speed axis' top by construction: said in the legend, marked at the top edge.
+    char name[48];
+    std::snprintf(name, sizeof name, "%zu speed sample%s off-scale (axis flips)",
+                  spike_phases.size(), spike_phases.size() == 1 ? "" : "s");
+    plot.legend_entry(name, kSpikeColor, LegendMark::dot);
   }
   if (in.trust) {
     plot.bands(trusted_ranges(*in.trust), kTrustColor);
@@ -100,7 +143,19 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
   if (!speed.empty()) {
     plot.line(speed, kSpeedColor, 1.0f, 1);
   }
+  if (in.recorded) {
+    if (in.recorded->recorded) {
+      plot.fill_between(in.recorded->deviation_min_deg, in.recorded->deviation_max_deg,
+                        kRecordedBandColor);
+    }
+    plot.line(in.recorded->curve.deviation_deg, kRecordedColor, 2.0f);
+    change.recorded_bins = in.recorded->curve.samples;
+  }
   plot.line(c.deviation_deg, kDeviationColor, 2.0f);
+  if (!spike_phases.empty()) {
+    plot.top_marks(spike_phases, kSpikeColor);
+    change.speed_spikes = static_cast<int>(spike_phases.size());
+  }
   if (in.minima) {
     char label[64];
     for (const auto& m : *in.minima) {
@@ -139,7 +194,19 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
       const int i0 = std::min(static_cast<int>(hx * c.samples), c.samples - 1);
       const double f = hx * c.samples - i0;
       const double w0 = c.angular_speed_deg_s(i0), w1 = c.angular_speed_deg_s((i0 + 1) % c.samples);
-      std::snprintf(l3, sizeof l3, "angular speed %.1f deg/s", w0 + (w1 - w0) * f);
+      std::snprintf(l3, sizeof l3, "angular speed %.1f deg/s%s", w0 + (w1 - w0) * f,
+                    !spikes.empty() && spikes[i0] ? " (artefact: chassis axis flip)" : "");
+      lines.emplace_back(l3);
+    }
+    if (in.recorded) {
+      const io::CurveCsv& r = *in.recorded;
+      const int k = std::clamp(static_cast<int>(hx * r.curve.samples), 0, r.curve.samples - 1);
+      if (r.recorded) {
+        std::snprintf(l3, sizeof l3, "recorded %.3f deg (%.3f .. %.3f)", r.curve.deviation_deg[k],
+                      r.deviation_min_deg[k], r.deviation_max_deg[k]);
+      } else {
+        std::snprintf(l3, sizeof l3, "loaded curve %.3f deg", r.curve.deviation_deg[k]);
+      }
       lines.emplace_back(l3);
     }
     if (in.trust) {

@@ -207,6 +207,51 @@ void Plot::line(const std::vector<double>& y, ImU32 color, float thickness, int 
   draw_->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, ImDrawFlags_None, thickness);
 }
 
+void Plot::fill_between(const std::vector<double>& lo, const std::vector<double>& hi, ImU32 color,
+                        int axis) {
+  if (!draw_ || lo.empty() || lo.size() != hi.size()) {
+    return;
+  }
+  const int n = static_cast<int>(lo.size());
+  const int pixels = std::max(1, static_cast<int>(max_.x - min_.x));
+  // One quad a segment, or a column a pixel for long series (the extremes of its samples).
+  const int columns = std::min(n, pixels);
+  auto at = [&](int c, const std::vector<double>& y, bool low) {
+    const int s0 = static_cast<int>(static_cast<long long>(c) * n / columns) % n;
+    const int s1 = std::max(s0 + 1, static_cast<int>(static_cast<long long>(c + 1) * n / columns));
+    double v = y[s0];
+    for (int s = s0; s < std::min(s1, n); ++s) {
+      v = low ? std::min(v, y[s]) : std::max(v, y[s]);
+    }
+    return v;
+  };
+  // Without the anti-aliased fringe: adjacent quads would double it into visible seams.
+  const ImDrawListFlags flags = draw_->Flags;
+  draw_->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+  for (int c = 0; c < columns; ++c) {
+    const int d = (c + 1) % columns;
+    // Over the data's x range (line() samples span it); the clip rectangle keeps the view.
+    const double x0 = full_x_min_ + (full_x_max_ - full_x_min_) * c / columns;
+    const double x1 = full_x_min_ + (full_x_max_ - full_x_min_) * (c + 1) / columns;
+    draw_->AddQuadFilled(to_screen(x0, at(c, lo, true), axis), to_screen(x1, at(d, lo, true), axis),
+                         to_screen(x1, at(d, hi, false), axis),
+                         to_screen(x0, at(c, hi, false), axis), color);
+  }
+  draw_->Flags = flags;
+}
+
+void Plot::top_marks(const std::vector<double>& xs, ImU32 color) {
+  if (!draw_) {
+    return;
+  }
+  const float h = std::max(7.0f, ImGui::GetFontSize() * 0.7f);
+  for (double x : xs) {
+    const float sx = to_screen(x, y_.min).x;
+    draw_->AddTriangleFilled(ImVec2(sx - h * 0.6f, min_.y), ImVec2(sx + h * 0.6f, min_.y),
+                             ImVec2(sx, min_.y + h), color);
+  }
+}
+
 bool Plot::drag_line(const char* id, double* value, bool horizontal, ImU32 color) {
   if (!draw_) {
     return false;

@@ -17,6 +17,7 @@ add_test(NAME render_without_display COMMAND ${gui_test} render)
 add_test(NAME plot_without_display COMMAND ${gui_test} plot)
 add_test(NAME gui_view_overlays COMMAND ${gui_test} view-overlays)
 add_test(NAME gui_outputs_checked_first COMMAND ${gui_test} outputs-checked-first)
+add_test(NAME gui_recorded_overlay COMMAND ${gui_test} recorded-overlay)
 set(input_test bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_input_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 foreach(what slider-undo ctrl-s drop menu-export)
   add_test(NAME gui_input_${what} COMMAND ${input_test} ${what})
@@ -30,7 +31,8 @@ add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cp
   test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp
   test_theme_tooltips.cpp
   test_plot_view.cpp
-  test_view_overlays.cpp)
+  test_view_overlays.cpp
+  test_recorded_overlay.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR render              `gaittrust render` works with no display
 #   gui_test.sh BUILD_DIR SOURCE_DIR plot                `gaittrust plot`: size, series colours, errors
 #   gui_test.sh BUILD_DIR SOURCE_DIR outputs-checked-first  a bad output path fails before any file is written
+#   gui_test.sh BUILD_DIR SOURCE_DIR recorded-overlay    a recorded curve's band and the speed artefacts' marks
 set -euo pipefail
 build=$1 src=$2 what=$3
 gui=$build/app/gaittrust-gui cli=$build/app/gaittrust check=$build/tests/gui/png_check
@@ -42,6 +43,38 @@ case "$what" in
     # The gait panel must not be what changed alone: the same --set through the slider path
     # shows the new amplitude in its slider.
     "$check" differ "$out/before.png" "$out/after.png" 8 414 210 436 0.005
+    ;;
+  recorded-overlay)
+    # Sidewind with a lateral slope of 0.2 rad/joint (two speed artefacts a cycle, marked at the
+    # plot's top edge) and a recorded curve over it. The recorded curve is made up here from the
+    # model's own curve at 100 bins (the mean shifted up 3 deg, a band 1.5 + 4 % either side), so
+    # band and mean are visibly apart from the model's line.
+    g=$src/assets/gaits/sidewind.gait.json
+    "$cli" curve --gait "$src/tests/data/sidewind_lateral_slope_0.2.gait.json" --samples 100 |
+      awk -F, 'NR == 1 { print "# gaittrust.curve/1 source=recording cycles_per_s=1 sensor_axis=+z reference=+x recorded_cycles=10 poses=3000";
+                         print "phase,deviation_deg,angular_speed_deg_s,deviation_min_deg,deviation_max_deg,cycles"; next }
+                       { d = $2 + 3; w = 1.5 + 0.04 * d; lo = d - w; if (lo < 0) lo = 0;
+                         printf "%s,%.6f,%s,%.6f,%.6f,10\n", $1, d, $3, lo, d + w }' > "$out/recorded.curve.csv"
+    xvfb "$gui" "$g" --set lateral.amplitude_slope_rad=0.2 --screenshot "$out/spikes.png" --frames 3
+    xvfb "$gui" "$g" --set lateral.amplitude_slope_rad=0.2 --recorded-curve "$out/recorded.curve.csv" \
+      --screenshot "$out/recorded-overlay.png" --frames 3
+    "$check" size "$out/recorded-overlay.png" 1280 800
+    # The two artefacts' triangles (magenta) along the plot's top edge (57 pixels; none without
+    # the slope: 0 there in sidewind's own plot), the legend's off-scale entry below them, the
+    # recorded mean and band (orange) in the plot, and the plot's area changed by the overlay.
+    "$check" count "$out/spikes.png" 440 476 850 487 255 80 200 30
+    "$check" count "$out/spikes.png" 440 476 850 545 255 80 200 80
+    "$check" count "$out/recorded-overlay.png" 440 495 850 720 255 150 60 500
+    "$check" differ "$out/spikes.png" "$out/recorded-overlay.png" 445 470 845 715 0.01
+    # A file that is not a curve: exit 2, the file and line named.
+    printf 'phase,deviation_deg,angular_speed_deg_s\n0,1,2\n' > "$out/short.curve.csv"
+    set +e
+    xvfb "$gui" "$g" --recorded-curve "$out/short.curve.csv" --frames 1 2> "$out/recorded-bad.err"
+    rc=$?
+    set -e
+    cat "$out/recorded-bad.err"
+    [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
+    grep -q "short.curve.csv: line" "$out/recorded-bad.err"
     ;;
   outputs-checked-first)
     # --export-trust into a missing folder must fail (exit 2) before --screenshot replaces its file.

@@ -59,6 +59,11 @@ class Plot {
   void bands(const std::vector<std::pair<double, double>>& ranges, ImU32 color);
   // y[i] at x = x_min + (x_max - x_min) * i / n (a periodic sampled curve); axis 1 = right.
   void line(const std::vector<double>& y, ImU32 color, float thickness = 2.0f, int axis = 0);
+  // The band between lo[i] and hi[i], sampled as line() samples (the same n for both).
+  void fill_between(const std::vector<double>& lo, const std::vector<double>& hi, ImU32 color,
+                    int axis = 0);
+  // Small triangles pointing down from the plot area's top edge at these x: samples off the top.
+  void top_marks(const std::vector<double>& xs, ImU32 color);
   // A draggable horizontal line on the left axis; returns true while it moved this frame.
   bool drag_hline(const char* id, double* y, ImU32 color, const char* label);
   // A draggable vertical line; returns true while it moved this frame.
