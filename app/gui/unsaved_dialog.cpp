@@ -30,8 +30,9 @@ void unsaved_changes_dialog(PanelContext& c) {
     answer(Choice::save);
   }
   if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("%s", wb.doc.path().empty() ? "To the typed path in the Gait panel"
-                                                  : wb.doc.path().c_str());
+    ImGui::SetTooltip("%s", wb.doc.path().empty()
+                                ? "The gait has no file yet: asks for one, then goes on"
+                                : wb.doc.path().c_str());
   }
   ImGui::SameLine();
   if (ImGui::Button("Discard changes")) {

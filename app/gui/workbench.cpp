@@ -196,6 +196,9 @@ void Workbench::apply_one(const action::Save& a) {
 void Workbench::apply_one(const action::SaveAs& a) {
   doc.save_as(a.path);
   status = "saved " + doc.path();
+  if (std::exchange(saving_before_pending_, false)) {
+    go_on_with_pending();
+  }
 }
 
 void Workbench::apply_one(const action::ExportTrust& a) {
@@ -254,9 +257,20 @@ void Workbench::apply_one(const action::AnswerUnsaved& a) {
     return;
   }
   if (a.choice == Choice::save) {
+    if (doc.path().empty()) {
+      // Never the typed path: a chosen or dropped file may already stand there, and saving the
+      // untitled gait over it would lose that file.
+      saving_before_pending_ = true;
+      dialog.ask(FilePurpose::save_as, initial_path_for(FilePurpose::save_as));
+      return;
+    }
     // A failed save keeps the question open: the dialog shows again with the message.
-    apply_one(action::Save{fields.gait_path});
+    apply_one(action::Save{doc.path()});
   }
+  go_on_with_pending();
+}
+
+void Workbench::go_on_with_pending() {
   const Pending what = std::exchange(pending_, Pending::none);
   if (what == Pending::quit) {
     quit_confirmed_ = true;
@@ -318,6 +332,9 @@ void Workbench::apply_one(const action::ChooseFile& a) {
 void Workbench::take_file_choice() {
   const auto choice = dialog.frame();
   if (!choice) {
+    if (saving_before_pending_ && !dialog.asking()) {
+      saving_before_pending_ = false;  // the chooser was cancelled: ask the question again
+    }
     return;
   }
   const std::string& path = choice->path;
@@ -328,7 +345,7 @@ void Workbench::take_file_choice() {
   }
   switch (choice->purpose) {
     case FilePurpose::open:
-      fields.gait_path = path;
+      // The Gait panel's path follows once the file is open (open_now), not before the question.
       actions.push(action::Open{path});
       break;
     case FilePurpose::save_as:
@@ -466,7 +483,6 @@ void Workbench::apply_one(const action::DropFiles& a) {
       switch (classify_dropped_file(path)) {
         case DroppedKind::gait:
         case DroppedKind::session:
-          fields.gait_path = path;
           document.push_back(action::Open{path});
           break;
         case DroppedKind::trust_table:

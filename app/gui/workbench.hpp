@@ -137,7 +137,10 @@ class Workbench {
   // What the unsaved-changes question is about; none when it is not asked.
   enum class Pending { none, quit, open, new_document };
   Pending pending() const { return pending_; }
-  bool asking_about_unsaved_changes() const { return pending_ != Pending::none; }
+  // Not while the Save answer of an untitled gait waits for its file chooser.
+  bool asking_about_unsaved_changes() const {
+    return pending_ != Pending::none && !saving_before_pending_;
+  }
   // Opens at once (the command line's FILE, before the first frame); throws InputError.
   void open_now(const std::string& path);
 
@@ -195,6 +198,10 @@ class Workbench {
   double posed_phase_ = -1.0;
   Pending pending_ = Pending::none;
   std::string pending_path_;  // the file to open, or the preset of a new document
+  // "Save" answered for a gait with no file: the save-as chooser is asked, and the pending
+  // action goes on only once that save succeeded (cancelled or failed: the question again).
+  bool saving_before_pending_ = false;
+  void go_on_with_pending();
   bool reset_layout_ = false;
   float laid_out_scale_ = -1.0f;
   bool quit_confirmed_ = false;

@@ -359,3 +359,77 @@ TEST(Sliders, ADragIsOneUndoStepHoweverSlowItsFrames) {
   EXPECT_EQ(wb.doc.gait().lateral.amplitude_rad, a0);
   EXPECT_FALSE(wb.doc.can_undo());
 }
+
+namespace {
+// Presses Enter in the typed-path chooser until it answers (or 10 tries).
+void press_enter_in_chooser(HeadlessImGui& imgui, gui::Workbench& wb, double& t) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[ImGuiKey_Enter] = 257;
+  for (int i = 0; i < 10 && wb.dialog.asking(); ++i) {
+    io.KeysDown[257] = true;
+    imgui.frame(wb, t += 0.1);
+    io.KeysDown[257] = false;
+    imgui.frame(wb, t += 0.1);
+  }
+}
+}  // namespace
+
+TEST(UnsavedChanges, SaveOfAnUntitledGaitNeverWritesOverTheFileBeingOpened) {
+  // Before the fix, "Save" saved the untitled gait to the Gait panel's path, which the drop (or
+  // the Open chooser) had already set to the incoming file: that file was overwritten.
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.dialog.chooser = gui::Chooser::typed;
+  const auto dir = scratch("gaittrust_unsaved_untitled");
+  wb.ui.last_folder = dir.string();
+  const std::string victim = (dir / "victim.gait.json").string();
+  write(victim, slurp(kGaits + "sidewind.gait.json"));
+  const std::string victim_bytes = slurp(victim);
+  double t = 0.0;
+  wb.actions.push(gui::action::NewFromPreset{"slither"});
+  wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.9, t, ""});
+  imgui.frame(wb, t += 0.1);
+  ASSERT_TRUE(wb.doc.path().empty());
+  ASSERT_TRUE(wb.doc.dirty());
+  const std::string typed_before = wb.fields.gait_path;
+
+  wb.actions.push(gui::action::DropFiles{{victim}});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 0.1);
+  ASSERT_TRUE(wb.asking_about_unsaved_changes());
+  EXPECT_EQ(wb.fields.gait_path, typed_before);  // not the incoming file before the answer
+  wb.actions.push(gui::action::AnswerUnsaved{gui::action::AnswerUnsaved::Choice::save});
+  imgui.frame(wb, t += 0.1);
+  EXPECT_EQ(slurp(victim), victim_bytes);
+  ASSERT_TRUE(wb.dialog.asking());  // a file for the untitled gait is asked for
+  EXPECT_EQ(wb.dialog.purpose(), gui::FilePurpose::save_as);
+  EXPECT_FALSE(wb.asking_about_unsaved_changes());
+
+  // Cancelling that chooser asks the question again; nothing is written or opened.
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[ImGuiKey_Escape] = 256;
+  for (int i = 0; i < 10 && wb.dialog.asking(); ++i) {
+    io.KeysDown[256] = true;
+    imgui.frame(wb, t += 0.1);
+    io.KeysDown[256] = false;
+    imgui.frame(wb, t += 0.1);
+  }
+  imgui.frame(wb, t += 0.1);
+  EXPECT_TRUE(wb.asking_about_unsaved_changes());
+  EXPECT_TRUE(wb.doc.path().empty());
+  EXPECT_EQ(slurp(victim), victim_bytes);
+
+  // Save again, choose a new file: the gait is saved there, then the dropped file opens.
+  wb.actions.push(gui::action::AnswerUnsaved{gui::action::AnswerUnsaved::Choice::save});
+  imgui.frame(wb, t += 0.1);
+  ASSERT_TRUE(wb.dialog.asking());
+  const std::string mine = (dir / "mine.gait.json").string();
+  wb.dialog.typed_path = mine;
+  press_enter_in_chooser(imgui, wb, t);
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 0.1);
+  EXPECT_EQ(slurp(victim), victim_bytes);
+  ASSERT_TRUE(std::filesystem::exists(mine)) << wb.status << wb.message;
+  EXPECT_EQ(io::read_gait_file(mine).lateral.amplitude_rad, 0.9);
+  EXPECT_EQ(wb.doc.path(), victim);
+  EXPECT_FALSE(wb.asking_about_unsaved_changes());
+  EXPECT_FALSE(wb.doc.dirty());
+}
