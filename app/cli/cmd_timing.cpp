@@ -25,8 +25,9 @@ namespace gaittrust::cli {
 namespace {
 
 void check_positive(const std::string& option, double value) {
-  check_number_option(option, value, std::numeric_limits<double>::min(),
-                      std::numeric_limits<double>::max());
+  if (!(std::isfinite(value) && value > 0.0)) {
+    throw InputError(option, "", "expected a finite number > 0, got " + io::format_number(value));
+  }
 }
 
 std::string fmt(const char* spec, double v) {
@@ -100,7 +101,16 @@ void add_timing_command(CLI::App& app) {
       check_positive("--blur-px", opt->blur_px);
       limit_deg_s = blur_limit_deg_s(opt->blur_px, opt->exposure_s, opt->focal_px);
     }
-    check_positive(v->count() ? "--max-speed-deg-s" : "--blur-px", limit_deg_s);
+    if (v->count()) {
+      check_positive("--max-speed-deg-s", limit_deg_s);
+    } else if (!(std::isfinite(limit_deg_s) && limit_deg_s > 0.0)) {
+      throw InputError("--blur-px", "",
+                       "expected a limit B / (FX * E) that is a finite number > 0 deg/s, got " +
+                           io::format_number(limit_deg_s) + " from --blur-px " +
+                           io::format_number(opt->blur_px) + ", --focal-px " +
+                           io::format_number(opt->focal_px) + ", --exposure-s " +
+                           io::format_number(opt->exposure_s));
+    }
     check_positive(c->count() ? "--cycles-per-s" : "--average-cycles-per-s",
                    c->count() ? opt->base : opt->average);
     check_positive("--fps", opt->fps);
@@ -168,9 +178,7 @@ void add_timing_command(CLI::App& app) {
     try {
       designer.emplace(curve, trust, limit_deg_s);
     } catch (const InputError& e) {
-      throw InputError(
-          tf->count() ? opt->trust : "timing", "",
-          e.expected() + " (no sampled phase of the " + std::to_string(samples) + " has G > 0)");
+      throw InputError(tf->count() ? opt->trust : "timing", "", e.expected());
     }
     double base = opt->base;
     if (a->count()) {
@@ -187,6 +195,18 @@ void add_timing_command(CLI::App& app) {
       base = *solved;
     }
     const TimingTable table = designer->design(base, source.name, trust.sensor);
+    try {
+      // Extreme limits or rates overflow the cycle, or leave stretches too short to add to it.
+      validate(table, "timing");
+    } catch (const InputError& e) {
+      throw InputError(a->count() ? "--average-cycles-per-s" : "--cycles-per-s", "",
+                       "expected a rate and limit whose warp double precision can hold: at " +
+                           io::format_number(base) + " cycles/s and " +
+                           io::format_number(limit_deg_s) + " deg/s, with the head at up to " +
+                           io::format_number(designer->peak_trusted_speed_deg_s(base, false)) +
+                           " deg/s where trusted uniformly, its " + e.where() +
+                           " fails: " + e.expected());
+    }
 
     // The summary: what the warp costs and what it buys.
     const double uniform_s = 1.0 / base;

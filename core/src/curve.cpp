@@ -87,6 +87,11 @@ void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, Dev
   out.deviation_deg.resize(static_cast<std::size_t>(samples));
   const bool speed = parts == CurveParts::deviation_and_speed;
   out.angular_speed_rad_cycle.resize(speed ? static_cast<std::size_t>(samples) : 0);
+  if (!speed) {
+    out.gait.reset();  // the sweep's hot path: no copy of the gait
+  } else if (!out.gait || !(*out.gait == gait)) {
+    out.gait = std::make_shared<const Gait>(gait);
+  }
   detail::run_curve_kernel(in, workspace.buffers().kernel, out.deviation_deg.data(),
                            speed ? out.angular_speed_rad_cycle.data() : nullptr);
 }

@@ -16,6 +16,9 @@ constexpr double kLeadInSteps = 0.01;
 // The limit is kept with this relative margin, so that another implementation of the curve,
 // rounding differently, still finds the speed within the limit.
 constexpr double kLimitMargin = 1e-6;
+// The fine speed model has at least this many sub-steps per cycle (a multiple of the samples).
+constexpr int kFineSpeedSamples = 4096;
+constexpr double kFlipDeg = 90.0;
 
 // Every phase in [0, 1) where the trust table's G may change.
 std::vector<double> trust_boundaries(const TrustTable& trust) {
@@ -68,33 +71,60 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
   if (s < 1 || curve.angular_speed_rad_cycle.size() != static_cast<std::size_t>(s)) {
     throw InputError("timing", "curve", "expected a curve with its angular speeds");
   }
+  const double limit = max_speed_deg_s * (1.0 - kLimitMargin);
+  auto allowed_for = [limit](double speed_deg_cycle) {
+    return speed_deg_cycle > 0.0 ? limit / speed_deg_cycle : kInf;
+  };
   speed_deg_cycle_.resize(s);
   trusted_sample_.resize(s);
   std::vector<double> allowed(s);  // V / w_i: the fastest phase rate at sample i
-  bool any = false;
   for (int i = 0; i < s; ++i) {
     speed_deg_cycle_[i] = curve.angular_speed_rad_cycle[i] * kDegPerRad;
-    allowed[i] = speed_deg_cycle_[i] > 0.0
-                     ? max_speed_deg_s * (1.0 - kLimitMargin) / speed_deg_cycle_[i]
-                     : kInf;
+    // A frame flip (more than 90 deg within a step) is left to the fine rule's sub-step.
+    allowed[i] = speed_deg_cycle_[i] > kFlipDeg * s ? kInf : allowed_for(speed_deg_cycle_[i]);
     trusted_sample_[i] = trust.evaluate(curve.phase(i)) > 0.0;
-    any = any || trusted_sample_[i];
   }
-  if (!any) {
-    throw InputError("timing", "trust",
-                     "expected a trusted interval (G > 0 at some sampled phase), got none");
+  // The fine speed model: k sub-steps per sample step, from the curve's gait when it has one
+  // (else the sample steps themselves). A trusted sub-step runs no faster than the limit of the
+  // fastest of it and its two neighbours, so a reader sampling the speed anywhere near a trusted
+  // phase, at any resolution, finds the limit met. Without sub-steps (k = 1) the curve's own
+  // steps are the model, each at its own limit, as a curve CSV's reader sees it.
+  int k = 1;
+  std::vector<double> fine_deg_cycle = speed_deg_cycle_;
+  if (curve.gait && s < kFineSpeedSamples) {
+    k = (kFineSpeedSamples + s - 1) / s;
+    const DeviationCurve fine = compute_curve(*curve.gait, s * k);
+    fine_deg_cycle.resize(fine.angular_speed_rad_cycle.size());
+    for (std::size_t j = 0; j < fine_deg_cycle.size(); ++j) {
+      fine_deg_cycle[j] = fine.angular_speed_rad_cycle[j] * kDegPerRad;
+    }
+  }
+  const int nf = s * k;
+  std::vector<double> fine_allowed(nf);
+  for (int j = 0; j < nf; ++j) {
+    // A neighbour that turns more than 90 deg within its sub-step is the virtual chassis's
+    // frame flipping (conventions.md 5), not a speed that changes across the neighbourhood: it
+    // is limited on itself only (it costs its angle / V there at any resolution).
+    auto neighbour = [&](int n) {
+      const double u = fine_deg_cycle[(n + nf) % nf];
+      return u > kFlipDeg * nf ? 0.0 : u;
+    };
+    fine_allowed[j] =
+        allowed_for(k == 1 ? fine_deg_cycle[j]
+                           : std::max({neighbour(j - 1), fine_deg_cycle[j], neighbour(j + 1)}));
   }
   const std::vector<double> bounds = trust_boundaries(trust);
   const double step = 1.0 / s;
   const double tiny = 1e-9 * step;  // boundaries closer than this to a sample are at the sample
   std::size_t next_bound = 0;
+  bool any = false;
   cell_first_piece_.reserve(s + 1);
   for (int i = 0; i < s; ++i) {
     const int j = (i + 1) % s;
     const double x0 = curve.phase(i);
     const double x1 = i + 1 == s ? 1.0 : curve.phase(i + 1);
     const double cell_limit = trusted_sample_[i] ? allowed[i] : kInf;
-    const bool lead_in = trusted_sample_[j] && allowed[j] < cell_limit;
+    const bool lead_in = trusted_sample_[j] && allowed[j] < kInf;
     const double lead_in_start = x1 - kLeadInSteps * step;
     std::vector<double> cuts{x0};
     while (next_bound < bounds.size() && bounds[next_bound] < x1 - tiny) {
@@ -102,6 +132,9 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
         cuts.push_back(bounds[next_bound]);
       }
       ++next_bound;
+    }
+    for (int m = 1; m < k; ++m) {
+      cuts.push_back(static_cast<double>(i * k + m) / nf);
     }
     if (lead_in) {
       cuts.push_back(lead_in_start);
@@ -117,17 +150,34 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
     cuts.swap(distinct);
     cuts.push_back(x1);
     cell_first_piece_.push_back(pieces_.size());
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
       TimingPiece p;
-      p.begin = cuts[k];
-      p.end = cuts[k + 1];
-      p.trusted = trust.evaluate(0.5 * (p.begin + p.end)) > 0.0;
-      p.max_rate_cycles_per_s =
-          lead_in && p.begin >= lead_in_start - tiny ? allowed[j] : cell_limit;
+      p.begin = cuts[c];
+      p.end = cuts[c + 1];
+      const double mid = 0.5 * (p.begin + p.end);
+      p.trusted = trust.evaluate(mid) > 0.0;
+      const int sub = std::clamp(static_cast<int>(std::floor(mid * nf)), i * k, i * k + k - 1);
+      p.speed_deg_cycle = fine_deg_cycle[sub];
+      // The sample rule: the lead-in before a trusted sample, and the step's first piece after
+      // one (where the rate at the sample is read from the right) at the sample's limit. Only
+      // there: the rest of the step follows the fine rule, which knows the speed in it better
+      // than the step's average does (and a whole step at the sample's limit would cost a whole
+      // step's slowdown for an interval narrower than one).
+      const bool in_lead_in = lead_in && p.begin >= lead_in_start - tiny;
+      p.max_rate_cycles_per_s = in_lead_in ? allowed[j] : c == 0 ? cell_limit : kInf;
+      if (p.trusted) {
+        p.max_rate_cycles_per_s = std::min(p.max_rate_cycles_per_s, fine_allowed[sub]);
+      }
+      any = any || p.trusted;
       pieces_.push_back(p);
     }
   }
   cell_first_piece_.push_back(pieces_.size());
+  if (!any &&
+      std::none_of(trusted_sample_.begin(), trusted_sample_.end(), [](bool b) { return b; })) {
+    throw InputError("timing", "trust",
+                     "expected a trusted interval (G > 0 somewhere in the cycle), got none");
+  }
 }
 
 double TimingDesigner::cycle_time_s(double base) const {
@@ -250,8 +300,8 @@ double TimingDesigner::peak_trusted_speed_deg_s(double base, bool warped) const 
   double peak = 0.0;
   const std::size_t s = trusted_sample_.size();
   for (std::size_t i = 0; i < s; ++i) {
-    if (!trusted_sample_[i]) {
-      continue;
+    if (!trusted_sample_[i] || speed_deg_cycle_[i] > kFlipDeg * static_cast<double>(s)) {
+      continue;  // a frame flip is not a speed (the fine rule's sub-step holds it)
     }
     double rate = base;
     if (warped) {
@@ -260,6 +310,12 @@ double TimingDesigner::peak_trusted_speed_deg_s(double base, bool warped) const 
       rate = std::max(rate_at(right, base), rate_at(left, base));
     }
     peak = std::max(peak, speed_deg_cycle_[i] * rate);
+  }
+  // Between the samples too, on the fine speed model.
+  for (const TimingPiece& p : pieces_) {
+    if (p.trusted) {
+      peak = std::max(peak, p.speed_deg_cycle * (warped ? rate_at(p, base) : base));
+    }
   }
   return peak;
 }

@@ -342,16 +342,24 @@ TEST(CurveCommand, RecordingToCurveToTrustAndTiming) {
   ASSERT_EQ(t_gait.code, 0) << t_gait.err;
   const TimingTable a = io::parse_timing(t_rec.out, "a"), b = io::parse_timing(t_gait.out, "b");
   EXPECT_NEAR(a.cycle_time_s, b.cycle_time_s, 5e-3 * b.cycle_time_s);
-  // The model's own CSV through --curve: the same table as from the gait, to rounding.
+  // The model's own CSV through --curve: the same table as from the gait within a tolerance.
+  // The CSV holds the curve's 100 steps only; from the gait the designer also evaluates it at
+  // 4100 sub-steps (the fine rule, timing_design.hpp), so the two differ by how much the speed
+  // varies within a step: measured 0.05 % of the cycle time here; stated: 2 %, and the time at
+  // every phase within 2 % of the cycle.
   const std::string mcsv =
       write("cc_model.csv", test_support::run("curve --gait '" + gait + "' --samples 100").out);
   const auto t_model =
       test_support::run("timing --curve '" + mcsv + "' --curve-cycles-per-s 0.5" + timing_args);
   ASSERT_EQ(t_model.code, 0) << t_model.err;
   const TimingTable m = io::parse_timing(t_model.out, "m");
-  ASSERT_EQ(m.knot_phase.size(), b.knot_phase.size());
-  EXPECT_NEAR(m.cycle_time_s, b.cycle_time_s, 1e-12);
-  EXPECT_EQ(m.knot_phase, b.knot_phase);
+  EXPECT_NEAR(m.cycle_time_s, b.cycle_time_s, 0.02 * b.cycle_time_s);
+  for (int i = 0; i <= 1000; ++i) {
+    const double phase = i / 1000.0;
+    EXPECT_NEAR(m.time_at(phase), b.time_at(phase), 0.02 * b.cycle_time_s) << phase;
+  }
+  std::printf("timing --curve model CSV against --gait: cycle %.6g s against %.6g s\n",
+              m.cycle_time_s, b.cycle_time_s);
   // Errors: exit 2, one line naming the file or option.
   auto res3 = test_support::run("timing --curve '" + mcsv + "'" + timing_args);
   EXPECT_EQ(res3.code, 2);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
@@ -46,21 +47,21 @@ Reference reference_of(const Gait& g, int samples, const TrustTable& trust) {
   return r;
 }
 
-// The worst ratio head speed / limit at a trusted sample, reading the warped rate there three
-// ways: the knot segment on the right, the one on the left, and the average over the sample's
-// step (the step's rotation over the time the step takes).
+// The worst ratio head speed / limit at a trusted sample, reading the warped rate there two
+// ways: the knot segment on the right and the one on the left. (Not the average over the
+// sample's step: where the step leaves the trusted interval it runs at the base rate, and inside
+// the designer knows the speed finer than the step's average; test_timing_fine_limit.cpp checks
+// every phase with G > 0 against a finer model.) A sample step that turns more than 90 deg is
+// the chassis frame flipping, not motion, and is not read.
 double worst_ratio(const TimingTable& t, const Reference& ref, double limit_deg_s) {
   double worst = 0.0;
   const double step = 1.0 / ref.samples;
   for (int i = 0; i < ref.samples; ++i) {
-    if (!ref.trusted[i]) continue;
+    if (!ref.trusted[i] || ref.speed_deg_cycle[i] > 90.0 * ref.samples) continue;
     const double phi = i * step;
     const double right = t.rate_cycles_per_s(phi);
     const double left = t.rate_cycles_per_s(phi - 1e-12);
-    const double t0 = t.time_at(phi);
-    const double t1 = i + 1 == ref.samples ? t.cycle_time_s : t.time_at((i + 1) * step);
-    const double average = step / (t1 - t0);
-    const double rate = std::max({right, left, average});
+    const double rate = std::max(right, left);
     worst = std::max(worst, ref.speed_deg_cycle[i] * rate / limit_deg_s);
   }
   return worst;
@@ -331,6 +332,59 @@ TEST(TimingCli, AMetLimitSaysIdentityAndExitsZero) {
   const TimingTable t = io::parse_timing(r.out, "stdout");
   EXPECT_EQ(t.knot_phase.size(), 2u);
   EXPECT_EQ(t.cycle_time_s, 4.0);
+}
+
+// The identity warp is still a table: written to --out, valid, and said to be the identity.
+TEST(TimingCli, AMetLimitStillWritesAValidFile) {
+  const auto out = (test_support::scratch() / "identity.timing.csv").string();
+  const auto r = test_support::run("timing --gait " + asset("slither") +
+                                   " --window 0.05 --blur-px 100000 --average-cycles-per-s 0.5 "
+                                   "--out '" +
+                                   out + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("the warp is the identity"), std::string::npos) << r.err;
+  const TimingTable t = io::read_timing_file(out);
+  EXPECT_NO_THROW(validate(t, "test"));
+  EXPECT_EQ(t.knot_phase, (std::vector<double>{0.0, 1.0}));
+  EXPECT_NEAR(t.cycle_time_s, 2.0, 1e-12);
+}
+
+// Values the option checks let through but whose warp double precision cannot hold (a cycle
+// that overflows, stretches too short to add to the time): exit 2 naming the option, not a
+// table with inf, nan or repeated knot times (both were written before).
+TEST(TimingCli, ExtremeLimitsAndRatesAreErrorsNotBrokenTables) {
+  struct Case {
+    std::string args, option;
+  };
+  const std::vector<Case> cases = {
+      {"--threshold-deg 20 --max-speed-deg-s 1e-307 --cycles-per-s 1", "--cycles-per-s"},
+      {"--threshold-deg 20 --max-speed-deg-s 10 --cycles-per-s 1e300", "--cycles-per-s"},
+      {"--threshold-deg 20 --blur-px 1e300 --focal-px 1e-300 --exposure-s 1e-300 "
+       "--cycles-per-s 1",
+       "--blur-px"},
+      {"--threshold-deg 20 --blur-px 1e-300 --focal-px 1e300 --exposure-s 1e300 "
+       "--cycles-per-s 1",
+       "--blur-px"},
+      {"--threshold-deg 20 --max-speed-deg-s 0 --cycles-per-s 1", "--max-speed-deg-s"},
+      {"--threshold-deg 20 --max-speed-deg-s 10 --cycles-per-s inf", "--cycles-per-s"},
+      {"--threshold-deg 20 --max-speed-deg-s 10 --average-cycles-per-s nan",
+       "--average-cycles-per-s"},
+      {"--threshold-deg 20 --blur-px 2 --exposure-s inf --cycles-per-s 1", "--exposure-s"},
+      {"--threshold-deg 20 --blur-px 2 --focal-px nan --cycles-per-s 1", "--focal-px"},
+      {"--threshold-deg 20 --max-speed-deg-s 10 --cycles-per-s 1 --fps -30", "--fps"},
+  };
+  for (const Case& c : cases) {
+    const auto out = (test_support::scratch() / "extreme.timing.json").string();
+    std::filesystem::remove(out);
+    const auto r =
+        test_support::run("timing --gait " + asset("sidewind") + " " + c.args + " --out " + out);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("gaittrust: " + c.option + ": expected ", 0), 0u) << c.args << "\n"
+                                                                            << r.err;
+    // What was expected in words a user reads, not the range of a double.
+    EXPECT_EQ(r.err.find("e-308"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
+  }
 }
 
 class TimingBadArguments : public ::testing::TestWithParam<std::string> {};

@@ -1,12 +1,19 @@
-// Timing tables in JSON, CSV and the ROS parameter files: exact round trips (every number, odd names, user keys), and
-// strict readers that name the line or key of what is wrong.
+// Timing tables in JSON, CSV and the ROS parameter files: exact round trips (every number, odd
+// names, user keys), and strict readers that name the line or key of what is wrong.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/timing_file.hpp>
+#include <gaittrust/timing_design.hpp>
+#include <gaittrust/trust.hpp>
 #include <random>
 
 #include "../support/scratch_files.hpp"
+#include "test_support.hpp"
 
 using namespace gaittrust;
 
@@ -76,6 +83,43 @@ TEST(TimingFile, JsonAndCsvRoundTripExactly) {
       const TimingTable back = io::parse_timing(text, "rt");
       EXPECT_EQ(back, t) << text;
       EXPECT_EQ(io::format_timing(back, f), text);
+    }
+  }
+}
+
+// Tables the designer makes (thousands of knots at awkward phases and times, from random gaits,
+// limits and rates) round-trip exactly through every text format, and the C++ header carries
+// every knot as the shortest decimal that reads back as the same double.
+TEST(TimingFile, DesignedTablesRoundTripExactly) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> share(0.05, 0.6), squeeze(0.02, 0.9), base(0.2, 3.0);
+  std::uniform_int_distribution<int> samples(24, 2000);
+  for (int n = 0; n < 12; ++n) {
+    const Gait g = test_support::random_gait(rng);
+    const DeviationCurve c = compute_curve(g, samples(rng));
+    std::vector<double> d = c.deviation_deg;
+    std::sort(d.begin(), d.end());
+    TrustRule rule;
+    rule.threshold_deg = d[static_cast<std::size_t>(share(rng) * (d.size() - 1))];
+    rule.samples = c.samples;
+    const TrustTable trust = make_trust_table(c, rule, g.name);
+    const double rate = base(rng);
+    const double limit =
+        TimingDesigner(c, trust, 1.0).peak_trusted_speed_deg_s(rate, false) * squeeze(rng);
+    const TimingTable t = TimingDesigner(c, trust, limit).design(rate, g.name, "head_camera");
+    ASSERT_GT(t.knot_phase.size(), 2u) << n;
+    for (auto f : {io::TimingFileFormat::json, io::TimingFileFormat::csv,
+                   io::TimingFileFormat::yaml, io::TimingFileFormat::ros2}) {
+      const std::string text = io::format_timing(t, f);
+      EXPECT_EQ(io::parse_timing(text, "rt"), t) << n;
+    }
+    const std::string header = io::format_timing(t, io::TimingFileFormat::cpp);
+    for (std::size_t k = 0; k < t.knot_phase.size(); ++k) {
+      for (double v : {t.knot_phase[k], t.knot_time_s[k]}) {
+        const std::string text = io::format_number(v);
+        EXPECT_EQ(std::strtod(text.c_str(), nullptr), v);
+        EXPECT_NE(header.find(text), std::string::npos) << text;
+      }
     }
   }
 }

@@ -13,6 +13,10 @@ struct DeviationCurve {
   double temporal_freq_rad_s = 0.0;
   std::vector<double> deviation_deg;            // theta_head(phi_i)
   std::vector<double> angular_speed_rad_cycle;  // rotation between samples i and i+1, per cycle
+  // The gait it samples (set by compute_curve with the angular speed; empty for a curve read
+  // from a CSV), so a consumer that needs the speed between samples (the timing designer) can
+  // evaluate the same gait more finely.
+  std::shared_ptr<const Gait> gait;
 
   double phase(int i) const { return static_cast<double>(i) / samples; }
   double angular_speed_deg_s(int i) const;

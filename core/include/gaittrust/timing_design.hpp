@@ -5,17 +5,23 @@
 //
 // The curve gives the head's rotation per cycle over each sample step, w_i (sample i to i + 1),
 // so at a phase rate of r cycles/s the head turns at w_i * r. Sample i is trusted when
-// G(i / S) > 0. The designer's rule, per sample step [i / S, (i + 1) / S]:
-// - it runs at min(C, V / w_i) when sample i is trusted, else at the base rate C;
-// - when sample i + 1 is trusted and must run slower than that, the step's last hundredth (a
-//   lead-in) runs at min(C, V / w_{i+1}), so the rate is already limited just before it.
-// So the limit holds at every trusted sample however the rate there is read: the knot segment on
-// either side, or the average over the sample's step. The least possible cycle (each trusted
-// step at its own limit) is beaten by nobody and exceeded only by the lead-ins, at most a
-// hundredth of a step each (under 1 %). V is kept with a margin of one part in a million so
-// another implementation of the curve, rounding differently, still finds it met. Phases with
-// G > 0 between two untrusted samples (a window table's ends between samples) are not slowed:
-// the curve says nothing about them beyond their samples.
+// G(i / S) > 0. Two rules bound the rate, and the slower one holds:
+// - the sample rule, at the samples: where sample i is trusted, the first piece of its step at
+//   min(C, V / w_i); when sample i + 1 is trusted, the step's last hundredth (a lead-in) at
+//   min(C, V / w_{i+1}); so the limit holds at every trusted sample read from the knot segment
+//   on either side (as a reader of the curve's own samples sees it);
+// - the fine rule, wherever G > 0 (also between two untrusted samples: a window table's ends,
+//   an interval narrower than a step): the cycle cut into at least 4096 sub-steps (k per sample
+//   step), the curve's gait evaluated at them (curve.gait; a curve without one, read from a CSV,
+//   has only its own steps, k = 1), and each trusted part of sub-step j at
+//   min(C, V / max(u_{j-1}, u_j, u_{j+1})), u the sub-steps' rotation per cycle (k = 1: V / u_j).
+//   So the speed sampled at any phase with G > 0, at any resolution, stays within the limit (up to
+//   how much the speed changes within a sub-step's neighbourhood).
+// The least possible cycle (each trusted phase at its own limit) is exceeded only by the
+// neighbour maximum, the lead-ins (at most a hundredth of a step each) and the sample rule's
+// steps partly outside the intervals: well under 2 % from a few dozen samples up (measured in
+// test_timing_fine_limit.cpp). V is kept with a margin of one part in a million so another
+// implementation of the curve, rounding differently, still finds it met.
 #include <gaittrust/curve.hpp>
 #include <gaittrust/timing_table.hpp>
 #include <gaittrust/trust.hpp>
@@ -41,13 +47,14 @@ struct TimingPiece {
   double begin = 0.0;
   double end = 0.0;
   double max_rate_cycles_per_s = std::numeric_limits<double>::infinity();  // inf: not limited
-  bool trusted = false;  // G > 0 on it (the pieces end at the trust table's boundaries)
+  bool trusted = false;          // G > 0 on it (the pieces end at the trust table's boundaries)
+  double speed_deg_cycle = 0.0;  // the head's turn per cycle on it (the fine speed model)
 };
 
 class TimingDesigner {
  public:
-  // max_speed_deg_s: finite, > 0. Throws InputError (source "timing") when it is not, or when no
-  // sample of the curve is trusted.
+  // max_speed_deg_s: finite, > 0. Throws InputError (source "timing") when it is not, or when G
+  // is 0 everywhere (no sample trusted and no interval between the samples).
   TimingDesigner(const DeviationCurve& curve, const TrustTable& trust, double max_speed_deg_s);
 
   double max_speed_deg_s() const { return max_speed_deg_s_; }
@@ -69,8 +76,8 @@ class TimingDesigner {
   TimingTable design(double base_cycles_per_s, const std::string& gait,
                      const std::string& sensor) const;
 
-  // The fastest the head turns at a trusted sample, at the base rate uniformly or warped (on
-  // either side of the sample, deg/s).
+  // The fastest the head turns where G > 0, at the base rate uniformly or warped (deg/s): at each
+  // trusted sample (the rate on either side of it) and on each trusted piece (its fine speed).
   double peak_trusted_speed_deg_s(double base_cycles_per_s, bool warped) const;
 
  private:
