@@ -159,14 +159,16 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
       const int sub = std::clamp(static_cast<int>(std::floor(mid * nf)), i * k, i * k + k - 1);
       p.speed_deg_cycle = fine_deg_cycle[sub];
       // The sample rule: the lead-in before a trusted sample, and the step's first piece after
-      // one (where the rate at the sample is read from the right) at the sample's limit. Only
-      // there: the rest of the step follows the fine rule, which knows the speed in it better
-      // than the step's average does (and a whole step at the sample's limit would cost a whole
-      // step's slowdown for an interval narrower than one).
+      // one (where the rate at the sample is read from the right) at the sample's limit, even
+      // where G = 0 there. The rest of the step is slowed only where G > 0 (a whole step at the
+      // sample's limit would cost a whole step's slowdown for an interval narrower than one).
       const bool in_lead_in = lead_in && p.begin >= lead_in_start - tiny;
       p.max_rate_cycles_per_s = in_lead_in ? allowed[j] : c == 0 ? cell_limit : kInf;
       if (p.trusted) {
-        p.max_rate_cycles_per_s = std::min(p.max_rate_cycles_per_s, fine_allowed[sub]);
+        // Where G > 0 both models hold: the curve's own step speed (what a reader of the curve
+        // sees anywhere in the step, e.g. the workbench's speed plot) and the fine one.
+        p.max_rate_cycles_per_s =
+            std::min({p.max_rate_cycles_per_s, allowed[i], fine_allowed[sub]});
       }
       any = any || p.trusted;
       pieces_.push_back(p);

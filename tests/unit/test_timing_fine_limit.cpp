@@ -144,6 +144,14 @@ Outcome run_case(const Gait& g, int samples, Form form, std::mt19937& rng) {
 
 const int kSampleCounts[] = {24, 37, 100, 333, 1000, 2000};
 
+// The cycle against the least possible on the fine model: within 2 % from 37 samples up. At 24
+// samples the designer also keeps the limit on the curve's own 24 step speeds (a reader of the
+// curve sees them anywhere in a step), which cost more than the fine model needs: measured up to
+// 4.2 % (a random gait with a threshold table); bound 5 %.
+double excess_bound(int samples) {
+  return samples < 37 ? 0.05 : 0.02;
+}
+
 }  // namespace
 
 TEST(TimingFineLimit, PresetsMeetTheLimitEverywhereTrusted) {
@@ -154,7 +162,7 @@ TEST(TimingFineLimit, PresetsMeetTheLimitEverywhereTrusted) {
         const Outcome o = run_case(g, s, form, rng);
         EXPECT_LE(o.worst_ratio, 1.0 + kLimitTolerance)
             << g.name << " form " << int(form) << " S " << s;
-        EXPECT_LE(o.excess, 0.02) << g.name << " form " << int(form) << " S " << s;
+        EXPECT_LE(o.excess, excess_bound(s)) << g.name << " form " << int(form) << " S " << s;
         EXPECT_GE(o.excess, -kLimitTolerance) << g.name << " form " << int(form) << " S " << s;
       }
     }
@@ -170,7 +178,7 @@ TEST(TimingFineLimit, RandomGaitsMeetTheLimitEverywhereTrusted) {
     const Form form = static_cast<Form>(form_of(rng));
     const Outcome o = run_case(g, s, form, rng);
     EXPECT_LE(o.worst_ratio, 1.0 + kLimitTolerance) << n << " form " << int(form) << " S " << s;
-    EXPECT_LE(o.excess, 0.02) << n << " form " << int(form) << " S " << s;
+    EXPECT_LE(o.excess, excess_bound(s)) << n << " form " << int(form) << " S " << s;
     EXPECT_GE(o.excess, -kLimitTolerance) << n << " form " << int(form) << " S " << s;
   }
 }

@@ -17,9 +17,11 @@
 //   min(C, V / max(u_{j-1}, u_j, u_{j+1})), u the sub-steps' rotation per cycle (k = 1: V / u_j).
 //   So the speed sampled at any phase with G > 0, at any resolution, stays within the limit (up to
 //   how much the speed changes within a sub-step's neighbourhood).
-// The least possible cycle (each trusted phase at its own limit) is exceeded only by the
-// neighbour maximum, the lead-ins (at most a hundredth of a step each) and the sample rule's
-// steps partly outside the intervals: well under 2 % from a few dozen samples up (measured in
+// Where G > 0 the curve's own step speed w_i holds too (min(C, V / w_i) on every trusted piece
+// of step i), so a reader of the curve's steps anywhere in a step finds the limit met.
+// The least possible cycle (each trusted phase at its own limit) is exceeded by the neighbour
+// maximum, the lead-ins (a hundredth of a step each), the first piece after a trusted sample
+// and keeping the step speeds: under 2 % from 37 samples up, up to 4.2 % at 24 (measured in
 // test_timing_fine_limit.cpp). V is kept with a margin of one part in a million so another
 // implementation of the curve, rounding differently, still finds it met.
 #include <gaittrust/curve.hpp>
