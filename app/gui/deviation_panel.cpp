@@ -7,6 +7,7 @@
 #include "gui/item_tooltip.hpp"
 #include "gui/panels.hpp"
 #include "gui/parameter_widgets.hpp"
+#include "gui/ui_theme.hpp"
 
 namespace gaittrust::gui {
 
@@ -51,6 +52,10 @@ void deviation_panel(PanelContext& c) {
   in.minima = &wb.minima;
   in.recorded = wb.recorded_curve ? &*wb.recorded_curve : nullptr;
   in.show_speed = view.show_speed;
+  const ThemeColors& colors = theme_colors(wb.ui.theme);
+  in.minimum_color = colors.plot_label;
+  in.threshold_color = colors.plot_limit;
+  in.cursor_color = colors.plot_cursor;
   in.show_threshold = wb.doc.rule().kind == TrustRuleKind::threshold;
   c.drawn.plot_revision = wb.computed_revision();
   c.drawn.plot_max_deviation_deg = wb.curve.max_deviation_deg();

@@ -91,7 +91,7 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   item_tooltip(
       "A TUM or KITTI trajectory, a g2o pose graph (2D or 3D) or a folder written by "
       "`gaittrust simulate`");
-  ImGui::InputTextWithHint("stamps", "graph vertex times (optional)", &files.stamps);
+  ImGui::InputTextWithHint("stamps", "graph vertex or KITTI pose times", &files.stamps);
   item_tooltip(
       "A graph's vertex times: id,timestamp_s rows or a TUM file (without it the vertex "
       "id is the time)");

@@ -44,8 +44,6 @@ constexpr ImU32 kDeviationColor = IM_COL32(90, 170, 255, 255);
 constexpr ImU32 kSpeedColor = IM_COL32(150, 150, 160, 200);
 constexpr ImU32 kTrustColor = IM_COL32(80, 200, 120, 70);
 constexpr ImU32 kOverlayColor = IM_COL32(200, 120, 240, 60);
-constexpr ImU32 kThresholdColor = IM_COL32(240, 90, 90, 255);
-constexpr ImU32 kMinimumColor = IM_COL32(255, 210, 80, 255);
 constexpr ImU32 kRecordedColor = IM_COL32(255, 150, 60, 255);
 constexpr ImU32 kRecordedBandColor = IM_COL32(255, 150, 60, 70);
 constexpr ImU32 kSpikeColor = IM_COL32(255, 80, 200, 255);
@@ -135,10 +133,10 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     plot.legend_entry("overlay table", kOverlayColor, LegendMark::band);
   }
   if (in.show_threshold) {
-    plot.legend_entry("threshold", kThresholdColor);
+    plot.legend_entry("threshold", in.threshold_color);
   }
   if (in.minima && !in.minima->empty()) {
-    plot.legend_entry("local minima", kMinimumColor, LegendMark::dot);
+    plot.legend_entry("local minima", in.minimum_color, LegendMark::dot);
   }
   if (!speed.empty()) {
     plot.line(speed, kSpeedColor, 1.0f, 1);
@@ -160,7 +158,7 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     char label[64];
     for (const auto& m : *in.minima) {
       std::snprintf(label, sizeof label, "%.4f, %.2f deg", m.phase, m.deviation_deg);
-      plot.marker(m.phase, m.deviation_deg, kMinimumColor, label);
+      plot.marker(m.phase, m.deviation_deg, in.minimum_color, label);
     }
   }
   if (in.show_threshold) {
@@ -168,14 +166,14 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     std::snprintf(label, sizeof label, "threshold %.2f deg", state.threshold_deg);
     if (interactive) {
       change.threshold =
-          plot.drag_hline("##threshold", &state.threshold_deg, kThresholdColor, label);
+          plot.drag_hline("##threshold", &state.threshold_deg, in.threshold_color, label);
     } else {
       double t = state.threshold_deg;
-      plot.drag_hline("##threshold", &t, kThresholdColor, label);
+      plot.drag_hline("##threshold", &t, in.threshold_color, label);
     }
   }
   double cursor = state.cursor_phase;
-  const bool moved = plot.drag_vline("##cursor", &cursor, IM_COL32(250, 250, 250, 200));
+  const bool moved = plot.drag_vline("##cursor", &cursor, in.cursor_color);
   if (interactive && moved) {
     state.cursor_phase = std::min(cursor, std::nextafter(1.0, 0.0));
     change.cursor = true;

@@ -151,3 +151,33 @@ TEST(UiScale, TimingPanelWidthsFollowTheFontSize) {
   EXPECT_NEAR(combo2 / combo1, 2.0f, 0.05f);
   EXPECT_NEAR(column2 / column1, 2.0f, 0.1f);
 }
+
+TEST(Theme, DeviationPlotDrawsItsMarksInTheThemesColours) {
+  // Before, the deviation plot drew its minima labels yellow and its cursor white in both themes,
+  // unreadable on the light one: count the vertices of each colour in the drawn frame.
+  auto count = [](ImU32 colour) {
+    int n = 0;
+    const ImDrawData* d = ImGui::GetDrawData();
+    for (int l = 0; d && l < d->CmdListsCount; ++l) {
+      for (const ImDrawVert& v : d->CmdLists[l]->VtxBuffer) {
+        n += v.col == colour;
+      }
+    }
+    return n;
+  };
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.actions.push(gui::action::SetTheme{gui::Theme::light});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, i);
+  ASSERT_FALSE(wb.minima.empty());
+  const gui::ThemeColors& light = gui::theme_colors(gui::Theme::light);
+  const gui::ThemeColors& dark = gui::theme_colors(gui::Theme::dark);
+  EXPECT_GT(count(light.plot_label), 0);
+  EXPECT_EQ(count(dark.plot_label), 0);
+  EXPECT_GT(count(light.plot_cursor), 0);
+  EXPECT_EQ(count(dark.plot_cursor), 0);
+  wb.actions.push(gui::action::SetTheme{gui::Theme::dark});
+  for (int i = 3; i < 6; ++i) imgui.frame(wb, i);
+  EXPECT_GT(count(dark.plot_label), 0);
+  EXPECT_EQ(count(light.plot_label), 0);
+}

@@ -75,6 +75,43 @@ TEST(ReplayInputs, StampsOnATrajectoryAreAnErrorAsOnTheCommandLine) {
   EXPECT_FALSE(in.trust.has_value());
 }
 
+TEST(ReplayInputs, KittiPosesTakeTheirTimesFromAStampsFile) {
+  // Before, KITTI poses could not be replayed at all (no time stamps, and --stamps was refused
+  // for anything but a graph), though the workbench's drop and menu offered them.
+  const auto dir = fresh_dir("replay_inputs_kitti");
+  ReplayPaths p;
+  p.input = write(dir, "kitti.txt",
+                  "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1 0 1 0 0 0 0 1 0\n1 0 0 2 0 1 0 0 0 0 1 0\n");
+  p.phase_source = ReplayPhaseSource::gait;
+  const std::string no_times = input_error_of([&] { load_replay_inputs(p); });
+  EXPECT_EQ(no_times.rfind(p.input + ": expected time stamps (TUM), got KITTI poses", 0), 0u)
+      << no_times;
+  EXPECT_NE(no_times.find("times.txt"), std::string::npos) << no_times;
+  p.stamps = write(dir, "times.txt", "0.0\n0.1\n0.25\n");
+  ReplayInputs in = load_replay_inputs(p);
+  ASSERT_TRUE(in.source.trajectory.has_value());
+  ASSERT_EQ(in.source.trajectory->poses.size(), 3u);
+  EXPECT_TRUE(in.source.trajectory->stamped);
+  EXPECT_EQ(in.source.trajectory->poses[2].timestamp_s, 0.25);
+  EXPECT_EQ(in.source.trajectory->poses[2].position.x(), 2.0);
+  // `row time` rows serve as well; the rows must be as many as the poses, the times increasing.
+  p.stamps = write(dir, "rows.stamps", "0 5\n1 6\n2 7\n");
+  in = load_replay_inputs(p);
+  EXPECT_EQ(in.source.trajectory->poses[1].timestamp_s, 6.0);
+  p.stamps = write(dir, "short.txt", "0.0\n0.1\n");
+  EXPECT_NE(input_error_of([&] { load_replay_inputs(p); }).find("short.txt: line 2"),
+            std::string::npos);
+  p.stamps = write(dir, "long.txt", "0.0\n0.1\n0.2\n0.3\n");
+  EXPECT_NE(input_error_of([&] { load_replay_inputs(p); }).find("long.txt: line 4"),
+            std::string::npos);
+  p.stamps = write(dir, "back.txt", "0.0\n0.2\n0.1\n");
+  EXPECT_NE(input_error_of([&] { load_replay_inputs(p); }).find("back.txt: expected increasing"),
+            std::string::npos);
+  p.stamps = write(dir, "mixed.txt", "0.0\n1 0.2\n0.3\n");
+  EXPECT_NE(input_error_of([&] { load_replay_inputs(p); }).find("mixed.txt: line 2"),
+            std::string::npos);
+}
+
 TEST(ReplayInputs, WarningsOfTheInputAreReturnedForTheCallerToShow) {
   const auto dir = fresh_dir("replay_inputs_warnings");
   ReplayPaths p;

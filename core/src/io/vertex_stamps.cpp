@@ -20,7 +20,9 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
   detail::TextLines lines(text);
   std::string_view line;
   std::size_t line_no = 0, rows = 0, last_line = 1;
-  bool tum = false, first = true;
+  // tum: a TUM trajectory; single: one time per row (KITTI's times.txt). Both are ordered: the
+  // k-th row is the time of the k-th id.
+  bool tum = false, single = false, first = true;
   while (lines.next(line, line_no)) {
     const auto f = detail::split_fields(line);
     if (f.empty() || f[0][0] == '#') {
@@ -32,6 +34,7 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
     if (first) {
       first = false;
       tum = f.size() == 8;
+      single = f.size() == 1;
       if (!detail::parse_number(f[0], t)) {
         // A header names the columns of one of the two forms, in words: anything else is not a
         // header but a broken first row.
@@ -39,15 +42,25 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
           double unused = 0.0;
           return detail::parse_number(w, unused);
         });
-        if (!words || (f.size() != 2 && f.size() != 8)) {
+        if (!words || (f.size() != 1 && f.size() != 2 && f.size() != 8)) {
           throw InputError(source, where,
-                           "expected 'id timestamp_s' rows or a TUM trajectory (an optional "
-                           "header line names 2 or 8 columns in words)");
+                           "expected 'id timestamp_s' rows, one time per row or a TUM trajectory "
+                           "(an optional header line names 1, 2 or 8 columns in words)");
         }
         continue;
       }
     }
-    if (tum) {
+    const bool ordered = tum || single;
+    if (single) {
+      if (f.size() != 1 || !detail::parse_finite(f[0], t)) {
+        throw InputError(source, where, "expected one time stamp per row (a number)");
+      }
+      if (rows >= ids_in_order.size()) {
+        throw InputError(
+            source, where,
+            "expected one row per pose (" + std::to_string(ids_in_order.size()) + "), got more");
+      }
+    } else if (tum) {
       // Every token of a TUM row is a finite number, though only the time stamp is used.
       const bool numbers = f.size() == 8 && std::all_of(f.begin() + 1, f.end(), [](auto w) {
                              double unused = 0.0;
@@ -71,13 +84,13 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
         throw InputError(source, where, "expected each vertex id once, got " + std::to_string(id));
       }
     }
-    const std::string_view stamp = tum ? f[0] : f[1];
+    const std::string_view stamp = ordered ? f[0] : f[1];
     if (!detail::parse_timestamp_s(stamp, t)) {
       throw InputError(
           source, where,
           "expected a time stamp within -1e12 .. 1e12 s, got '" + std::string(stamp) + "'");
     }
-    if (tum) {
+    if (ordered) {
       out[ids_in_order[rows]] = t;
     }
     ++rows;
@@ -85,7 +98,7 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
   if (rows == 0) {
     throw InputError(source, "line 1", "expected vertex time stamps, got none");
   }
-  if (tum && rows != ids_in_order.size()) {
+  if ((tum || single) && rows != ids_in_order.size()) {
     throw InputError(source, "line " + std::to_string(last_line),
                      "expected one row per vertex (" + std::to_string(ids_in_order.size()) +
                          "), got " + std::to_string(rows));

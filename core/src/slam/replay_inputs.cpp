@@ -25,6 +25,35 @@ void require_stamped(const Trajectory& t, const std::string& path) {
   }
 }
 
+// KITTI poses take their times from a stamps file (KITTI's times.txt: one time per row, or `row
+// time` rows, or a TUM file), row k for pose k; the times must increase, as TUM's do.
+void stamp_kitti_poses(Trajectory& t, const std::string& trajectory_path,
+                       const std::string& stamps_path) {
+  if (stamps_path.empty()) {
+    throw InputError(trajectory_path, "",
+                     "expected time stamps (TUM), got KITTI poses: give their times as a stamps "
+                     "file (KITTI's times.txt, one time per row)");
+  }
+  std::vector<long long> rows(t.poses.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    rows[k] = static_cast<long long>(k);
+  }
+  const VertexStamps stamps = io::read_vertex_stamps(stamps_path, rows);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto it = stamps.find(rows[k]);
+    if (it == stamps.end()) {
+      throw InputError(stamps_path, "", "expected a time stamp for pose row " + std::to_string(k));
+    }
+    if (k > 0 && !(it->second > t.poses[k - 1].timestamp_s)) {
+      throw InputError(stamps_path, "",
+                       "expected increasing time stamps, row " + std::to_string(k) +
+                           " is not after row " + std::to_string(k - 1));
+    }
+    t.poses[k].timestamp_s = it->second;
+  }
+  t.stamped = true;
+}
+
 }  // namespace
 
 VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& graph) {
@@ -62,12 +91,14 @@ ReplayInputs load_replay_inputs(const ReplayPaths& paths) {
     initial_guess_from_sequential_edges(*in.source.graph);
     in.source.stamps = load_graph_vertex_stamps(paths.stamps, *in.source.graph);
   } else {
-    if (!paths.stamps.empty()) {
-      throw InputError("--stamps", "", "expected a g2o graph with --stamps, got a trajectory");
-    }
     in.source.trajectory = io::parse_trajectory(text, paths.input);
     in.warnings = in.source.trajectory->warnings;
-    require_stamped(*in.source.trajectory, paths.input);
+    if (!in.source.trajectory->stamped) {
+      stamp_kitti_poses(*in.source.trajectory, paths.input, paths.stamps);
+    } else if (!paths.stamps.empty()) {
+      throw InputError("--stamps", "",
+                       "expected a g2o graph or KITTI poses with --stamps, got a TUM trajectory");
+    }
   }
   if (!paths.trust.empty()) {
     in.trust = io::read_trust_file(paths.trust);

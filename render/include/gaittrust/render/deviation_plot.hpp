@@ -21,6 +21,11 @@ struct DeviationPlotInput {
   const io::CurveCsv* recorded = nullptr;
   bool show_speed = true;
   bool show_threshold = true;  // the rule is a threshold
+  // Colours that must contrast with the theme's background (the defaults suit the dark one):
+  // the minima's labelled marks, the threshold line and its label, the phase cursor.
+  ImU32 minimum_color = IM_COL32(255, 210, 80, 255);
+  ImU32 threshold_color = IM_COL32(240, 90, 90, 255);
+  ImU32 cursor_color = IM_COL32(250, 250, 250, 200);
 };
 
 struct DeviationPlotState {
