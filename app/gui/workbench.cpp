@@ -690,6 +690,12 @@ void Workbench::layout_panels(PanelContext& c, float top) {
     ImGui::SetNextWindowPos(ImVec2(left_w, top), cond);
     ImGui::SetNextWindowSize(ImVec2(display.x - left_w, body_h), cond);
     ImGui::SetNextWindowBgAlpha(1.0f);  // where it has one: the panels under it must not show
+    // In front when it opens, when a new input loads and when the layout is reset (a new UI
+    // scale too): the panels it covers were left behind it, but a reset once put them on top.
+    if (reset_layout_ || !replay_was_open_ || replay.files.input != replay_raised_for_) {
+      ImGui::SetNextWindowFocus();
+      replay_raised_for_ = replay.files.input;
+    }
     if (ImGui::Begin("Replay", &replay.open, fixed | cover_.background_flags("Replay"))) {
       // The panel's own Load and Export report here: errors (the readers' "file: line N: ...")
       // also go to the dismissable message, its own "replay: ..." notes only to the status bar.
@@ -705,6 +711,7 @@ void Workbench::layout_panels(PanelContext& c, float top) {
     }
     ImGui::End();
   }
+  replay_was_open_ = replay.open;
 }
 
 }  // namespace gaittrust::gui

@@ -203,6 +203,8 @@ class Workbench {
   bool saving_before_pending_ = false;
   void go_on_with_pending();
   bool reset_layout_ = false;
+  bool replay_was_open_ = false;   // last frame: the replay panel comes to the front on opening
+  std::string replay_raised_for_;  // the input it was last brought to the front for
   float laid_out_scale_ = -1.0f;
   bool quit_confirmed_ = false;
 };

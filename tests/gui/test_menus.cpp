@@ -2,6 +2,7 @@
 // the workbench's action queue, so these drive the same path the window does.
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -432,4 +433,47 @@ TEST(UnsavedChanges, SaveOfAnUntitledGaitNeverWritesOverTheFileBeingOpened) {
   EXPECT_EQ(wb.doc.path(), victim);
   EXPECT_FALSE(wb.asking_about_unsaved_changes());
   EXPECT_FALSE(wb.doc.dirty());
+}
+
+TEST(Layout, ReplayPanelStaysInFrontOfThePanelsItCoversAfterAResetAndANewScale) {
+  // A review saw the 3D view, Deviation and Trust drawn over the replay panel after View > UI
+  // scale and Reset layout in the real window. This headless run does not reproduce that (it
+  // passes without the raise too): it holds the property, not the regression.
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  auto front_of = [](const char* a, const char* b) {
+    const ImGuiWindow* wa = ImGui::FindWindowByName(a);
+    const ImGuiWindow* wb_ = ImGui::FindWindowByName(b);
+    if (!wa || !wb_) {
+      return false;
+    }
+    const ImVector<ImGuiWindow*>& order = ImGui::GetCurrentContext()->Windows;  // back to front
+    int ia = -1, ib = -1;
+    for (int i = 0; i < order.Size; ++i) {
+      ia = order[i] == wa ? i : ia;
+      ib = order[i] == wb_ ? i : ib;
+    }
+    return ia > ib;
+  };
+  double t = 0.0;
+  wb.actions.push(gui::action::DropFiles{{kData + "freiburg1_xyz-rgbdslam.txt"}});
+  for (int i = 0; i < 4; ++i) imgui.frame(wb, t += 0.1);
+  ASSERT_TRUE(wb.replay.open);
+  EXPECT_TRUE(front_of("Replay", "3D view"));
+  // Focus another panel, as a click would, then change the scale and reset the layout.
+  ImGui::FocusWindow(ImGui::FindWindowByName("Deviation"));
+  wb.actions.push(gui::action::SetUiScale{1.5});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 0.1);
+  wb.actions.push(gui::action::SetUiScale{1.0});
+  wb.actions.push(gui::action::ResetLayout{});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 0.1);
+  for (const char* other : {"3D view", "Deviation", "Trust"}) {
+    EXPECT_TRUE(front_of("Replay", other)) << other;
+  }
+  // A new input brings it to the front as well.
+  ImGui::FocusWindow(ImGui::FindWindowByName("Trust"));
+  imgui.frame(wb, t += 0.1);
+  wb.actions.push(gui::action::DropFiles{{kData + "intel.g2o"}});
+  for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 0.1);
+  EXPECT_TRUE(front_of("Replay", "Trust"));
 }
