@@ -19,6 +19,7 @@ add_library(gaittrust_render STATIC
   src/ground_grid.cpp
   src/axis_gizmo.cpp
   src/colour_legend.cpp
+  src/offscreen_figure.cpp
 )
 add_library(gaittrust::render ALIAS gaittrust_render)
 target_include_directories(gaittrust_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

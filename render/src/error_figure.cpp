@@ -6,6 +6,8 @@
 #include <gaittrust/render/figure.hpp>
 #include <gaittrust/render/plot_widget.hpp>
 
+#include "offscreen_figure.hpp"
+
 namespace gaittrust::render {
 
 namespace {
@@ -152,29 +154,7 @@ void draw_error(const ErrorFigureInput& in, ImVec2 size) {
 }  // namespace
 
 RgbaImage render_error_figure(const ErrorFigureInput& in) {
-  ImGuiContext* previous = ImGui::GetCurrentContext();
-  ImGuiContext* ctx = ImGui::CreateContext();
-  ImGui::SetCurrentContext(ctx);
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(static_cast<float>(in.width), static_cast<float>(in.height));
-  io.DeltaTime = 1.0f / 60.0f;
-  // Trajectories of thousands of poses need more than 2^16 vertices in one draw list: ImGui then
-  // starts new commands at a vertex offset, which the rasteriser honours.
-  io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
-  load_ui_font(io, 17.0f);
-  unsigned char* font = nullptr;
-  int fw = 0, fh = 0;
-  io.Fonts->GetTexDataAsRGBA32(&font, &fw, &fh);
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().AntiAliasedLinesUseTex = false;  // the rasteriser samples only glyphs
-
-  ImGui::NewFrame();
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(io.DisplaySize);
-  ImGui::Begin(
-      "error figure", nullptr,
-      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  OffscreenFigure figure(in.width, in.height, "error figure", true);
   ImGui::TextUnformatted(in.title.c_str());
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
@@ -186,13 +166,7 @@ RgbaImage render_error_figure(const ErrorFigureInput& in) {
   ImGui::EndGroup();
   ImGui::SameLine();
   draw_error(in, ImVec2(half, avail.y));
-  ImGui::End();
-  ImGui::Render();
-  RgbaImage image;
-  rasterize(*ImGui::GetDrawData(), font, fw, fh, ImVec4(0.09f, 0.09f, 0.11f, 1.0f), image);
-  ImGui::DestroyContext(ctx);
-  ImGui::SetCurrentContext(previous);
-  return image;
+  return figure.finish();
 }
 
 }  // namespace gaittrust::render

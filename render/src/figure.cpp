@@ -6,6 +6,8 @@
 #include <gaittrust/render/figure.hpp>
 #include <gaittrust/render/snake_view.hpp>
 
+#include "offscreen_figure.hpp"
+
 namespace gaittrust::render {
 
 std::string load_ui_font(ImGuiIO& io, float size_px) {
@@ -36,26 +38,7 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
   const GaitPose aligned = evaluate_pose(gait, curve.phase(best));
   const GaitPose deviated = evaluate_pose(gait, curve.phase(worst));
 
-  ImGuiContext* previous = ImGui::GetCurrentContext();
-  ImGuiContext* ctx = ImGui::CreateContext();
-  ImGui::SetCurrentContext(ctx);
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
-  io.DeltaTime = 1.0f / 60.0f;
-  load_ui_font(io, 17.0f);
-  unsigned char* font = nullptr;
-  int fw = 0, fh = 0;
-  io.Fonts->GetTexDataAsRGBA32(&font, &fw, &fh);
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().AntiAliasedLinesUseTex = false;  // the rasteriser samples only glyphs
-
-  ImGui::NewFrame();
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(io.DisplaySize);
-  ImGui::Begin(
-      "figure", nullptr,
-      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  OffscreenFigure figure(o.width, o.height, "figure");
   char title[256];
   std::snprintf(title, sizeof title, "%s: phase %.3f, head deviation %.2f deg (max %.2f, min %.2f)",
                 gait.name.c_str(), o.phase, pose.deviation_deg, curve.max_deviation_deg(),
@@ -84,13 +67,7 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
     DeviationPlotState state{o.phase, rule.threshold_deg, o.plot_view};
     draw_deviation_plot("curve", ImGui::GetContentRegionAvail(), in, state, false);
   }
-  ImGui::End();
-  ImGui::Render();
-  RgbaImage image;
-  rasterize(*ImGui::GetDrawData(), font, fw, fh, ImVec4(0.09f, 0.09f, 0.11f, 1.0f), image);
-  ImGui::DestroyContext(ctx);
-  ImGui::SetCurrentContext(previous);
-  return image;
+  return figure.finish();
 }
 
 }  // namespace gaittrust::render

@@ -4,6 +4,8 @@
 #include <gaittrust/render/plot_widget.hpp>
 #include <gaittrust/render/xy_figure.hpp>
 
+#include "offscreen_figure.hpp"
+
 namespace gaittrust::render {
 
 ImU32 xy_series_colour(std::size_t index) {
@@ -142,26 +144,7 @@ void draw_legend(const XyFigureInput& in) {
 }  // namespace
 
 RgbaImage render_xy_figure(const XyFigureInput& in) {
-  ImGuiContext* previous = ImGui::GetCurrentContext();
-  ImGuiContext* ctx = ImGui::CreateContext();
-  ImGui::SetCurrentContext(ctx);
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(static_cast<float>(in.width), static_cast<float>(in.height));
-  io.DeltaTime = 1.0f / 60.0f;
-  load_ui_font(io, 17.0f);
-  unsigned char* font = nullptr;
-  int fw = 0, fh = 0;
-  io.Fonts->GetTexDataAsRGBA32(&font, &fw, &fh);
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().AntiAliasedLinesUseTex = false;  // the rasteriser samples only glyphs
-
-  ImGui::NewFrame();
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(io.DisplaySize);
-  ImGui::Begin(
-      "xy figure", nullptr,
-      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  OffscreenFigure figure(in.width, in.height, "xy figure");
   if (!in.title.empty()) {
     ImGui::TextUnformatted(in.title.c_str());
   }
@@ -181,13 +164,7 @@ RgbaImage render_xy_figure(const XyFigureInput& in) {
     draw_panel(in, in.panels[p], rx, cell);
     ImGui::EndGroup();
   }
-  ImGui::End();
-  ImGui::Render();
-  RgbaImage image;
-  rasterize(*ImGui::GetDrawData(), font, fw, fh, ImVec4(0.09f, 0.09f, 0.11f, 1.0f), image);
-  ImGui::DestroyContext(ctx);
-  ImGui::SetCurrentContext(previous);
-  return image;
+  return figure.finish();
 }
 
 }  // namespace gaittrust::render
