@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -426,10 +427,36 @@ TEST(Cli, ReplayBridgesAGraphByHand) {
 TEST(Cli, CurveFlagSpikesAddsAColumnAndTheDefaultIsUnchanged) {
   const std::string d = GAITTRUST_SOURCE_DIR "/tests/data/";
   const std::string gait = d + "sidewind_lateral_slope_0.2.gait.json";
-  // The default CSV: byte for byte what `curve` wrote before the option existed.
+  // The default CSV: what `curve` wrote before the option existed (a Release build's output):
+  // the same header, rows and phases, the numbers to 1e-9 relative, since another build (the
+  // sanitizers' -O1) rounds their last digits differently (the byte-for-byte comparison failed
+  // there). Within one build, the flagged output's first columns are the plain output's bytes.
   const Result plain = run("curve --gait '" + gait + "' --samples 200");
   ASSERT_EQ(plain.code, 0) << plain.err;
-  EXPECT_EQ(plain.out, slurp(d + "sidewind_lateral_slope_0.2.curve_200.csv"));
+  {
+    std::istringstream got(plain.out), want(slurp(d + "sidewind_lateral_slope_0.2.curve_200.csv"));
+    std::string g, w;
+    std::getline(got, g);
+    std::getline(want, w);
+    EXPECT_EQ(g, w);
+    int rows = 0;
+    for (; std::getline(want, w); ++rows) {
+      ASSERT_TRUE(std::getline(got, g)) << rows;
+      std::vector<std::string> gf, wf;
+      std::istringstream gs(g), ws(w);
+      for (std::string f; std::getline(gs, f, ',');) gf.push_back(f);
+      for (std::string f; std::getline(ws, f, ',');) wf.push_back(f);
+      ASSERT_EQ(gf.size(), 3u) << g;
+      ASSERT_EQ(wf.size(), 3u) << w;
+      EXPECT_EQ(gf[0], wf[0]) << rows;
+      for (int k = 1; k < 3; ++k) {
+        const double a = std::stod(gf[k]), b = std::stod(wf[k]);
+        EXPECT_NEAR(a, b, 1e-9 * std::max(1.0, std::abs(b))) << rows << ": " << g << " / " << w;
+      }
+    }
+    EXPECT_EQ(rows, 200);
+    EXPECT_FALSE(std::getline(got, g)) << g;
+  }
   const Result flagged = run("curve --gait '" + gait + "' --samples 200 --flag-spikes");
   ASSERT_EQ(flagged.code, 0) << flagged.err;
   std::istringstream a(plain.out), b(flagged.out);
