@@ -6,32 +6,15 @@
 #include <gaittrust/render/figure.hpp>
 #include <gaittrust/render/plot_widget.hpp>
 
+#include "data_range.hpp"
 #include "offscreen_figure.hpp"
 
 namespace gaittrust::render {
 
 namespace {
 
-struct Range {
-  double lo = INFINITY, hi = -INFINITY;
-  void add(double v) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  // A little room around the data, and some width for a single value.
-  void pad(double fraction) {
-    if (!(hi > lo)) {
-      lo -= 0.5;
-      hi += 0.5;
-    }
-    const double m = (hi - lo) * fraction;
-    lo -= m;
-    hi += m;
-  }
-};
-
 void draw_plane(const ErrorFigureInput& in, ImVec2 size) {
-  Range rx, ry;
+  DataRange rx, ry;
   for (const auto* pts : {&in.reference, &in.estimate}) {
     for (const auto& p : *pts) {
       rx.add(p[0]);
@@ -98,7 +81,7 @@ void draw_colour_bar(const ErrorFigureInput& in, ImVec2 size) {
 }
 
 void draw_error(const ErrorFigureInput& in, ImVec2 size) {
-  Range rx, ry;
+  DataRange rx, ry;
   for (double x : in.error_x) {
     rx.add(x);
   }

@@ -4,6 +4,7 @@
 #include <gaittrust/render/plot_widget.hpp>
 #include <gaittrust/render/xy_figure.hpp>
 
+#include "data_range.hpp"
 #include "offscreen_figure.hpp"
 
 namespace gaittrust::render {
@@ -20,17 +21,9 @@ ImU32 xy_series_colour(std::size_t index) {
 
 namespace {
 
-struct Range {
-  double lo = INFINITY, hi = -INFINITY;
-  void add(double v) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-};
-
 // The x range of every panel (shared, so panels compare by position), with room for the dodge.
-Range x_range(const XyFigureInput& in) {
-  Range rx;
+DataRange x_range(const XyFigureInput& in) {
+  DataRange rx;
   for (const XyPanel& panel : in.panels) {
     for (const XySeries& s : panel.series) {
       for (const XyPoint& p : s.points) {
@@ -48,8 +41,8 @@ Range x_range(const XyFigureInput& in) {
   return rx;
 }
 
-void draw_panel(const XyFigureInput& in, const XyPanel& panel, Range rx, ImVec2 size) {
-  Range ry;
+void draw_panel(const XyFigureInput& in, const XyPanel& panel, DataRange rx, ImVec2 size) {
+  DataRange ry;
   bool non_negative = true;
   for (const XySeries& s : panel.series) {
     for (const XyPoint& p : s.points) {
@@ -155,7 +148,7 @@ RgbaImage render_xy_figure(const XyFigureInput& in) {
   const ImVec2 spacing = ImGui::GetStyle().ItemSpacing;
   const ImVec2 cell((avail.x - spacing.x * (columns - 1)) / columns,
                     (avail.y - spacing.y * (std::max(rows, 1) - 1)) / std::max(rows, 1));
-  const Range rx = x_range(in);
+  const DataRange rx = x_range(in);
   for (std::size_t p = 0; p < in.panels.size(); ++p) {
     if (p % columns != 0) {
       ImGui::SameLine();
