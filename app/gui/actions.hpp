@@ -115,6 +115,7 @@ struct ExportPlot {
 struct OpenReplay {
   std::string path;
   std::string groundtruth;  // optional: dropped together with the input
+  std::string stamps;       // optional: KITTI's times.txt dropped with or after the poses
 };
 // The replay's phase log (a dropped `timestamp_s,phase` file); reloads a loaded replay.
 struct SetReplayPhaseLog {

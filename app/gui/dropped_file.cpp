@@ -1,5 +1,7 @@
 #include "gui/dropped_file.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/error.hpp>
@@ -20,7 +22,9 @@ namespace {
 
 constexpr const char* kKinds =
     "a gait file, a session, a trust table, a curve CSV, a phase log, a TUM or KITTI trajectory, "
-    "a g2o graph or a simulation folder";
+    "KITTI times (one time per row), a g2o graph or a simulation folder";
+
+constexpr std::size_t kHeadBytes = 64 * 1024;
 
 bool ends_with(std::string_view s, std::string_view tail) {
   return s.size() >= tail.size() && s.substr(s.size() - tail.size()) == tail;
@@ -55,6 +59,37 @@ std::string_view first_data_line(std::string_view text) {
   return {};
 }
 
+// KITTI's times.txt: every data line one number, the numbers strictly increasing (the replay's
+// stamps reader takes the same rows). No trajectory or graph has a single column.
+bool looks_like_times(std::string_view text) {
+  std::size_t rows = 0;
+  double last = 0.0;
+  while (!text.empty()) {
+    const auto nl = text.find('\n');
+    if (nl == std::string_view::npos) {
+      break;  // a last line the head may have cut: not judged
+    }
+    const std::string line(text.substr(0, nl));
+    text.remove_prefix(nl + 1);
+    const auto start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos || line[start] == '#') {
+      continue;
+    }
+    char* end = nullptr;
+    const double t = std::strtod(line.c_str() + start, &end);
+    if (end == line.c_str() + start ||
+        line.find_first_not_of(" \t\r", end - line.c_str()) != std::string::npos) {
+      return false;
+    }
+    if (!std::isfinite(t) || (rows > 0 && !(t > last))) {
+      return false;
+    }
+    last = t;
+    ++rows;
+  }
+  return rows > 0;
+}
+
 DroppedKind json_kind(const std::string& path) {
   const std::string text = io::read_text_file(path, io::kTableMaxBytes);
   const auto doc = nlohmann::json::parse(text, nullptr, false);
@@ -86,7 +121,7 @@ DroppedKind classify_dropped_file(const std::string& path) {
     }
     throw InputError(path, "", "expected a simulation folder (one with a report.json)");
   }
-  std::string head = head_of(path, 64 * 1024);
+  std::string head = head_of(path, kHeadBytes);
   if (head.find('\0') != std::string::npos) {
     throw InputError(path, "", std::string("expected a text file: ") + kKinds);
   }
@@ -106,6 +141,11 @@ DroppedKind classify_dropped_file(const std::string& path) {
   }
   if (first.rfind("timestamp_s", 0) == 0 && first.find("phase") != std::string_view::npos) {
     return DroppedKind::phase_log;
+  }
+  // Read whole (shorter than the head): its last line is complete even without a newline.
+  const bool whole = head.size() < kHeadBytes && !head.empty() && head.back() != '\n';
+  if (looks_like_times(whole ? head + '\n' : head)) {
+    return DroppedKind::replay_stamps;
   }
   if (io::looks_like_g2o(head)) {
     return DroppedKind::replay_input;

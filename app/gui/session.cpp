@@ -24,19 +24,25 @@ std::string config_dir() {
 
 namespace {
 
-std::string relative_to(const std::string& path, const std::string& dir) {
+// A file in the session's folder (or below it) is stored relative to that folder, so the folder
+// can be copied or moved with its data; any other file absolute, so the session file alone can be
+// copied anywhere. A relative "../" path would break in both cases.
+std::string stored_path(const std::string& path, const std::string& dir) {
   if (path.empty() || dir.empty()) {
     return path;
   }
   std::error_code ec;
-  const auto abs = std::filesystem::absolute(path, ec);
+  const auto abs = std::filesystem::absolute(path, ec).lexically_normal();
+  const auto base = std::filesystem::absolute(dir, ec).lexically_normal();
   if (ec) {
     return path;
   }
-  const auto rel = std::filesystem::relative(abs, std::filesystem::absolute(dir, ec), ec);
-  return ec || rel.empty() ? abs.string() : rel.string();
+  const auto rel = abs.lexically_relative(base);
+  const bool inside = !rel.empty() && *rel.begin() != ".." && rel != ".";
+  return inside ? rel.string() : abs.string();
 }
 
+// Relative paths (written as above, or by hand) are relative to the session file's folder.
 std::string resolved_against(const std::string& path, const std::string& dir) {
   if (path.empty() || std::filesystem::path(path).is_absolute()) {
     return path;
@@ -49,7 +55,7 @@ std::string resolved_against(const std::string& path, const std::string& dir) {
 io::Session session_of(const Workbench& wb, const std::string& session_dir) {
   io::Session s;
   s.gait = wb.doc.gait();
-  s.gait_path = wb.doc.path();
+  s.gait_path = stored_path(wb.doc.path(), session_dir);
   s.gait_unsaved = wb.doc.dirty();
   s.rule = wb.doc.rule();
   const ViewState& v = wb.view;
@@ -63,7 +69,7 @@ io::Session session_of(const Workbench& wb, const std::string& session_dir) {
   s.export_path = wb.fields.export_path;
   s.recent_files = wb.doc.recent_files();
   const ReplayFiles& f = wb.replay.files;
-  auto rel = [&](const std::string& p) { return relative_to(p, session_dir); };
+  auto rel = [&](const std::string& p) { return stored_path(p, session_dir); };
   io::SessionReplay& r = s.replay;
   r.open = wb.replay.open;
   r.input = rel(f.input);
@@ -89,10 +95,21 @@ io::Session session_of(const Workbench& wb, const std::string& session_dir) {
 
 void apply_session(const io::Session& s, const std::string& session_path, Workbench& wb) {
   // The file the gait came from, if it still reads; then the session's (possibly unsaved) gait.
-  if (!s.gait_path.empty() && std::filesystem::exists(s.gait_path)) {
-    try {
-      wb.open_now(s.gait_path);
-    } catch (const InputError&) {
+  const std::string dir = std::filesystem::path(session_path).parent_path().string();
+  const std::string gait_path = resolved_against(s.gait_path, dir);
+  std::string missing;  // what did not restore, for the status bar
+  if (!gait_path.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(gait_path, ec)) {
+      missing =
+          "gait file " + gait_path + " not found (the session's copy of the gait is restored)";
+    } else {
+      try {
+        wb.open_now(gait_path);
+      } catch (const InputError& e) {
+        missing = std::string("gait file not restored: ") + e.what() +
+                  " (the session's copy of the gait is restored)";
+      }
     }
   }
   wb.doc.set_recent_files(s.recent_files);
@@ -110,7 +127,6 @@ void apply_session(const io::Session& s, const std::string& session_path, Workbe
   wb.fields.export_path = s.export_path;
 
   const io::SessionReplay& r = s.replay;
-  const std::string dir = std::filesystem::path(session_path).parent_path().string();
   ReplayFiles& f = wb.replay.files;
   f.input = resolved_against(r.input, dir);
   f.stamps = resolved_against(r.stamps, dir);
@@ -139,9 +155,12 @@ void apply_session(const io::Session& s, const std::string& session_path, Workbe
       wb.recompute();
       wb.replay.load(wb.table, wb.doc.gait().temporal_freq_rad_s);
     } catch (const std::exception& e) {
-      wb.status = std::string("replay not restored: ") + e.what();
-      wb.message = wb.status;
+      missing += (missing.empty() ? "" : "; ") + std::string("replay not restored: ") + e.what();
     }
+  }
+  if (!missing.empty()) {
+    wb.status = missing;
+    wb.message = missing;
   }
 }
 

@@ -13,11 +13,13 @@ namespace gaittrust::gui {
 
 std::string config_dir();  // created if missing; "" if there is no home
 
-// The replay panel's files are stored relative to session_dir (the session file's folder) when
-// given, so a session travels with its data.
+// The gait's file and the replay panel's files, when session_dir (the session file's folder) is
+// given: relative to it when they are in it or below it (the folder travels with its data),
+// absolute otherwise (the session file alone travels). Without session_dir: as they are.
 io::Session session_of(const Workbench& wb, const std::string& session_dir = "");
-// Applies a (valid) session; the replay files are resolved against the folder of session_path.
-// Replay files that no longer read leave the panel empty with a message in the status bar.
+// Applies a (valid) session; relative paths are resolved against the folder of session_path. A
+// gait file that is missing or no longer reads keeps the session's copy of the gait; replay files
+// that no longer read leave the panel empty; the status bar and the message name the file.
 void apply_session(const io::Session& session, const std::string& session_path, Workbench& wb);
 
 // Restores the session at `path` if there is one. A corrupt session (bad JSON, wrong types, values

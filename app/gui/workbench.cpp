@@ -372,7 +372,7 @@ void Workbench::take_file_choice() {
       break;
     case FilePurpose::open_replay:
     case FilePurpose::open_replay_folder:
-      actions.push(action::OpenReplay{path, ""});
+      actions.push(action::OpenReplay{path, "", ""});
       break;
     case FilePurpose::export_plot_png:
     case FilePurpose::export_plot_csv:
@@ -451,6 +451,9 @@ void Workbench::apply_one(const action::OpenReplay& a) {
   if (!a.groundtruth.empty()) {
     f.groundtruth = a.groundtruth;
   }
+  if (!a.stamps.empty()) {
+    f.stamps = a.stamps;
+  }
   load_replay();
   if (!f.use_phase_log && !replay.model().is_simulation()) {
     status += "; phase from the gait's rate with t0 = " + std::to_string(f.t0_s) +
@@ -477,7 +480,7 @@ void Workbench::apply_one(const action::DropFiles& a) {
   // Told by content; each becomes the action its menu item would queue, applied next frame in
   // this order: the document, the overlay, then the replay's phase log, ground truth and input.
   std::vector<Action> document, overlay, replay_actions;
-  std::string input, phase_log, groundtruth;
+  std::string input, phase_log, groundtruth, stamps;
   for (const std::string& path : a.paths) {
     try {
       switch (classify_dropped_file(path)) {
@@ -501,6 +504,9 @@ void Workbench::apply_one(const action::DropFiles& a) {
         case DroppedKind::replay_folder:
           input = path;
           break;
+        case DroppedKind::replay_stamps:
+          stamps = path;
+          break;
       }
     } catch (const InputError& e) {
       report_error(e.what());
@@ -509,11 +515,15 @@ void Workbench::apply_one(const action::DropFiles& a) {
   for (auto& x : document) actions.push(std::move(x));
   for (auto& x : overlay) actions.push(std::move(x));
   if (!input.empty()) {
-    actions.push(action::OpenReplay{input, groundtruth});
-  } else if (!groundtruth.empty()) {
-    // Ground truth alone: for the run already open (or the next one's panel).
+    actions.push(action::OpenReplay{input, groundtruth, stamps});
+  } else if (!groundtruth.empty() || (!stamps.empty() && !replay.files.input.empty())) {
+    // Ground truth or times alone: for the run already open (or the next one's panel).
     actions.push(action::OpenReplay{replay.files.input.empty() ? groundtruth : replay.files.input,
-                                    replay.files.input.empty() ? "" : groundtruth});
+                                    replay.files.input.empty() ? "" : groundtruth, stamps});
+  } else if (!stamps.empty()) {
+    replay.files.stamps = stamps;
+    replay.open = true;
+    status = "replay: stamps " + stamps + " (drop the KITTI poses with them)";
   }
   if (!phase_log.empty()) {
     actions.push(action::SetReplayPhaseLog{phase_log});

@@ -143,6 +143,43 @@ TEST(DropFiles, OpenEachKindWhereItsMenuItemWould) {
   EXPECT_EQ(wb.message, "");
 }
 
+TEST(DropFiles, KittiTimesBecomeTheReplayStampsInOneDropOrAfterThePoses) {
+  HeadlessImGui imgui;
+  const auto dir = scratch("gaittrust_drop_kitti_times");
+  // KITTI's times.txt for the 4541 poses: one time per row, increasing (the last row without a
+  // newline, as files cut by hand end).
+  std::string times;
+  for (int k = 0; k < 4541; ++k) times += std::to_string(0.1 * k) + (k < 4540 ? "\n" : "");
+  write(dir / "times.txt", times);
+  const std::string stamps = (dir / "times.txt").string(), poses = kData + "KITTI_00_ORB.txt";
+  EXPECT_EQ(gui::classify_dropped_file(stamps), DroppedKind::replay_stamps);
+  write(dir / "down.txt", "0.0\n0.2\n0.1\n");  // not increasing: not times
+  EXPECT_THROW(gui::classify_dropped_file((dir / "down.txt").string()), InputError);
+
+  gui::Workbench both;  // one drop
+  both.actions.push(gui::action::DropFiles{{stamps, poses}});
+  for (int i = 0; i < 4; ++i) imgui.frame(both, i);
+  EXPECT_EQ(both.message, "");
+  EXPECT_EQ(both.replay.files.input, poses);
+  EXPECT_EQ(both.replay.files.stamps, stamps);
+  ASSERT_TRUE(both.replay.loaded()) << both.status;
+  EXPECT_EQ(both.replay.replay().unfiltered.poses.poses.size(), 4541u);
+  EXPECT_DOUBLE_EQ(both.replay.replay().unfiltered.poses.poses.back().timestamp_s, 454.0);
+
+  gui::Workbench after;  // the poses first (they need times: an error), then the times
+  after.actions.push(gui::action::DropFiles{{poses}});
+  for (int i = 0; i < 4; ++i) imgui.frame(after, i);
+  EXPECT_FALSE(after.replay.loaded());
+  after.actions.push(gui::action::DismissMessage{});
+  after.actions.push(gui::action::DropFiles{{stamps}});
+  for (int i = 0; i < 4; ++i) imgui.frame(after, 10 + i);
+  EXPECT_EQ(after.message, "");
+  EXPECT_EQ(after.replay.files.input, poses);
+  EXPECT_EQ(after.replay.files.stamps, stamps);
+  ASSERT_TRUE(after.replay.loaded()) << after.status;
+  EXPECT_EQ(after.replay.replay().unfiltered.poses.poses.size(), 4541u);
+}
+
 TEST(Menus, ExportsWriteWhatTheCommandLineWrites) {
   HeadlessImGui imgui;
   gui::Workbench wb;

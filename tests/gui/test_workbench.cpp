@@ -318,6 +318,63 @@ TEST(Session, RestoresTheReplayPanelWithPathsRelativeToTheSession) {
   EXPECT_NE(moved.status.find("replay not restored"), std::string::npos) << moved.status;
 }
 
+TEST(Session, AMovedSessionFolderFindsItsGaitAndReplayAndNamesWhatIsMissing) {
+  // A session saved in a folder with its gait and run, the ground truth elsewhere; the folder is
+  // then moved (to another depth, so no "../" path can still match by chance).
+  HeadlessImGui imgui;
+  const std::string data = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/";
+  const auto root = std::filesystem::temp_directory_path() / "gaittrust_session_move";
+  std::filesystem::remove_all(root);
+  const auto from = root / "a", to = root / "b" / "c" / "moved";
+  std::filesystem::create_directories(from);
+  std::filesystem::copy_file(std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/rolling.gait.json",
+                             from / "g.gait.json");
+  std::filesystem::copy_file(data + "freiburg1_xyz-rgbdslam.txt", from / "run.txt");
+  std::filesystem::copy_file(data + "freiburg1_xyz-phase.csv", from / "phase.csv");
+  gui::Workbench wb;
+  wb.open_now((from / "g.gait.json").string());
+  wb.replay.open = true;
+  wb.replay.files.input = (from / "run.txt").string();
+  wb.replay.files.phase_log = (from / "phase.csv").string();
+  wb.replay.files.use_phase_log = true;
+  wb.replay.files.groundtruth = data + "freiburg1_xyz-groundtruth.txt";
+  gui::SessionAutosave((from / "s.session.json").string()).flush(wb);
+  const io::Session saved = io::read_session_file((from / "s.session.json").string());
+  EXPECT_EQ(saved.gait_path, "g.gait.json");
+  EXPECT_EQ(saved.replay.input, "run.txt");
+  EXPECT_EQ(
+      saved.replay.groundtruth,
+      std::filesystem::path(data + "freiburg1_xyz-groundtruth.txt").lexically_normal().string());
+
+  std::filesystem::create_directories(to.parent_path());
+  std::filesystem::rename(from, to);
+  gui::Workbench back;
+  gui::apply_session(io::read_session_file((to / "s.session.json").string()),
+                     (to / "s.session.json").string(), back);
+  EXPECT_EQ(back.message, "");
+  EXPECT_EQ(back.doc.path(), (to / "g.gait.json").string());
+  EXPECT_EQ(back.replay.files.input, (to / "run.txt").string());
+  EXPECT_EQ(back.replay.files.phase_log, (to / "phase.csv").string());
+  ASSERT_TRUE(back.replay.loaded()) << back.status;
+  EXPECT_TRUE(back.replay.model().groundtruth().has_value());
+  EXPECT_EQ(back.replay.replay().unfiltered.poses.poses.size(), 788u);
+
+  // The session file alone, elsewhere: the gait keeps the session's copy, and the message names
+  // the gait file and the run that are not there.
+  const auto alone = root / "alone";
+  std::filesystem::create_directories(alone);
+  std::filesystem::copy_file(to / "s.session.json", alone / "s.session.json");
+  gui::Workbench lost;
+  gui::apply_session(io::read_session_file((alone / "s.session.json").string()),
+                     (alone / "s.session.json").string(), lost);
+  EXPECT_EQ(lost.doc.path(), "");
+  EXPECT_EQ(io::format_gait(lost.doc.gait()), io::format_gait(back.doc.gait()));
+  EXPECT_NE(lost.message.find((alone / "g.gait.json").string() + " not found"), std::string::npos)
+      << lost.message;
+  EXPECT_NE(lost.message.find("replay not restored"), std::string::npos) << lost.message;
+  EXPECT_NE(lost.message.find((alone / "run.txt").string()), std::string::npos) << lost.message;
+}
+
 TEST(ReplayPanel, OpensASimulationFolderWithBothRuns) {
   // A folder as `gaittrust simulate` writes it (made by hand here): the filtered run has a pose at
   // t = 0.3 that the unfiltered run lost; both are compared as they are, not gated again.
