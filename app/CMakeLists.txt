@@ -56,6 +56,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/menu_bar.cpp
   gui/help_windows.cpp
   gui/file_dialog.cpp
+  gui/portal_chooser.cpp
   gui/dropped_file.cpp
   gui/ui_theme.cpp
   gui/probe.cpp
@@ -64,6 +65,10 @@ add_library(gaittrust_gui_lib STATIC
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render
   PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)
+# The XDG desktop portal's file chooser is asked over D-Bus with GIO (app layer only; whether a
+# portal runs is found out at run time).
+pkg_check_modules(GIO REQUIRED IMPORTED_TARGET gio-2.0)
+target_link_libraries(gaittrust_gui_lib PRIVATE PkgConfig::GIO)
 add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp gui/gl_clear_fill.cpp)
 target_link_libraries(gaittrust-gui PRIVATE gaittrust_gui_lib PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS} gaittrust_warnings)
 install(TARGETS gaittrust-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev
   libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core
   xvfb xauth libgl1-mesa-dri xdotool
+  libglib2.0-dev dbus-daemon
 )
 # The simulated Kinect experiment (VTK rendering, OpenCV odometry), installed with their
 # recommended packages: VTK's CMake package refers to several of them (MPI, HDF5, ...).

@@ -63,6 +63,8 @@ const char* chooser_name(Chooser c) {
       return "zenity";
     case Chooser::kdialog:
       return "kdialog";
+    case Chooser::portal:
+      return "desktop portal";
     case Chooser::typed:
       break;
   }
@@ -97,8 +99,14 @@ Chooser detect_chooser() {
     const std::string f(forced);
     if (f == "zenity") return Chooser::zenity;
     if (f == "kdialog") return Chooser::kdialog;
+    if (f == "portal") return Chooser::portal;
     return Chooser::typed;
   }
+  if (!session_bus_address().empty()) return Chooser::portal;
+  return detect_program_chooser();
+}
+
+Chooser detect_program_chooser() {
   if (on_path("zenity")) return Chooser::zenity;
   if (on_path("kdialog")) return Chooser::kdialog;
   return Chooser::typed;
@@ -193,6 +201,27 @@ struct FileDialog::Child {
   }
 };
 
+namespace {
+
+// The portal starts in the folder of `initial` and, when saving, proposes its file name.
+PortalQuestion portal_question(FilePurpose p, const std::string& initial) {
+  PortalQuestion q;
+  q.title = purpose_title(p);
+  q.save = purpose_writes(p);
+  q.folder = purpose_wants_folder(p);
+  std::filesystem::path path(initial);
+  if (q.save) {
+    q.current_name = path.filename().string();
+    path = path.parent_path();
+  } else if (!path.has_filename()) {
+    path = path.parent_path();  // "/data/" -> "/data"
+  }
+  q.current_folder = path.string();
+  return q;
+}
+
+}  // namespace
+
 FileDialog::FileDialog() = default;
 FileDialog::~FileDialog() = default;
 
@@ -205,26 +234,38 @@ std::optional<FilePurpose> FileDialog::purpose() const {
 
 void FileDialog::ask(FilePurpose p, const std::string& initial_path) {
   child_.reset();
+  portal_.reset();
   purpose_ = p;
   typed_path = initial_path;
+  initial_path_ = initial_path;
   typed_ = false;
   fallback_reason_.clear();
   if (!chooser) {
     chooser = detect_chooser();
   }
-  if (*chooser == Chooser::typed) {
+  start(*chooser);
+}
+
+void FileDialog::start(Chooser c) {
+  running_ = c;
+  if (c == Chooser::typed) {
     typed_ = true;
     focus_field_ = true;
     return;
   }
+  if (c == Chooser::portal) {
+    portal_ = std::make_unique<PortalRequest>(portal_question(*purpose_, initial_path_));
+    return;
+  }
   child_ = std::make_unique<Child>();
-  if (!child_->start(chooser_command(*chooser, p, initial_path))) {
-    fall_back(std::string(chooser_name(*chooser)) + " could not be started");
+  if (!child_->start(chooser_command(c, *purpose_, initial_path_))) {
+    fall_back(std::string(chooser_name(c)) + " could not be started");
   }
 }
 
 void FileDialog::fall_back(const std::string& why) {
   child_.reset();
+  portal_.reset();
   typed_ = true;
   focus_field_ = true;
   fallback_reason_ = why;
@@ -233,6 +274,29 @@ void FileDialog::fall_back(const std::string& why) {
 std::optional<FileChoice> FileDialog::frame() {
   if (!purpose_) {
     return std::nullopt;
+  }
+  if (portal_) {
+    const PortalAnswer a = portal_->answer();
+    switch (a.kind) {
+      case PortalAnswer::Kind::waiting:
+        return std::nullopt;
+      case PortalAnswer::Kind::chosen:
+        portal_.reset();
+        return FileChoice{*std::exchange(purpose_, std::nullopt), a.path};
+      case PortalAnswer::Kind::cancelled:
+        portal_.reset();
+        purpose_.reset();
+        return std::nullopt;
+      case PortalAnswer::Kind::unavailable:
+        // No portal in this session: zenity, kdialog or the typed path from now on.
+        chooser = detect_program_chooser();
+        [[fallthrough]];
+      case PortalAnswer::Kind::failed:
+        portal_.reset();
+        fallback_reason_ = a.reason;
+        start(a.kind == PortalAnswer::Kind::failed ? detect_program_chooser() : *chooser);
+        break;
+    }
   }
   if (child_) {
     if (!child_->done) {
@@ -260,7 +324,7 @@ std::optional<FileChoice> FileDialog::frame() {
       return std::nullopt;
     }
     // Not there after all (exec failed: 127), no display, a crash: the typed path takes over.
-    fall_back(std::string(chooser_name(*chooser)) + " failed (exit " + std::to_string(code) + ")");
+    fall_back(std::string(chooser_name(running_)) + " failed (exit " + std::to_string(code) + ")");
   }
   return typed_frame();
 }

@@ -1,13 +1,16 @@
 #pragma once
-// Choosing a file: the desktop's own chooser where there is one (zenity or kdialog, looked up on
-// PATH at run time, never at build time), run as a child process so the frame loop keeps drawing,
-// and the typed path, an ImGui modal that always works (no chooser installed, the chooser failed,
-// or GAITTRUST_FILE_CHOOSER=typed). The XDG desktop portal is not used: Debian 12's zenity and
-// kdialog cover GNOME and KDE without a D-Bus client.
+// Choosing a file: the desktop's own chooser where there is one, found at run time (never at
+// build time), in this order: the XDG desktop portal's FileChooser when the session bus has
+// org.freedesktop.portal.Desktop (gui/portal_chooser.hpp), else zenity or kdialog looked up on
+// PATH, run as a child process; both wait beside the frame loop, which keeps drawing. Last, the
+// typed path, an ImGui modal that always works (no chooser, the chooser failed, or
+// GAITTRUST_FILE_CHOOSER=typed).
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "gui/portal_chooser.hpp"
 
 namespace gaittrust::gui {
 
@@ -26,17 +29,20 @@ enum class FilePurpose {
   export_plot_csv,  // ... as the curve CSV's rows in that range
 };
 
-enum class Chooser { typed, zenity, kdialog };
+enum class Chooser { typed, zenity, kdialog, portal };
 
 const char* purpose_title(FilePurpose p);
 bool purpose_writes(FilePurpose p);
 bool purpose_wants_folder(FilePurpose p);
-// The program's name ("zenity"), "typed path" for the modal.
+// The program's name ("zenity"), "desktop portal", "typed path" for the modal.
 const char* chooser_name(Chooser c);
 
-// GAITTRUST_FILE_CHOOSER (typed, zenity or kdialog) if set, else zenity, then kdialog, whichever
-// is found first on PATH, else the typed path.
+// GAITTRUST_FILE_CHOOSER (portal, zenity, kdialog or typed) if set; else the portal when there is
+// a session bus address (whether the portal is on that bus, the first question finds out; then
+// detect_program_chooser()); else detect_program_chooser().
 Chooser detect_chooser();
+// zenity, then kdialog, whichever is found first on PATH, else the typed path.
+Chooser detect_program_chooser();
 // The desktop chooser's argv for `purpose`, starting at `initial` (a folder, or a file path for
 // the writing purposes).
 std::vector<std::string> chooser_command(Chooser c, FilePurpose p, const std::string& initial);
@@ -49,7 +55,7 @@ struct FileChoice {
 class FileDialog {
  public:
   FileDialog();
-  ~FileDialog();  // ends a chooser still open (SIGTERM) and waits for it
+  ~FileDialog();  // ends a chooser still open (SIGTERM; the portal's Request.Close), waits for it
   FileDialog(const FileDialog&) = delete;
   FileDialog& operator=(const FileDialog&) = delete;
 
@@ -69,12 +75,16 @@ class FileDialog {
 
  private:
   struct Child;
+  void start(Chooser c);
   void fall_back(const std::string& why);
   std::optional<FileChoice> typed_frame();
 
   std::optional<FilePurpose> purpose_;
+  Chooser running_ = Chooser::typed;  // the one asking now (the portal may hand over)
   bool typed_ = false, focus_field_ = false;
   std::unique_ptr<Child> child_;
+  std::unique_ptr<PortalRequest> portal_;
+  std::string initial_path_;
   std::string fallback_reason_;
 };
 

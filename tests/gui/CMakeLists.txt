@@ -36,4 +36,10 @@ add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cp
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A stand-in for the XDG desktop portal's file chooser, on a private bus the tests start.
+pkg_check_modules(GIO_TEST REQUIRED IMPORTED_TARGET gio-2.0)
+add_executable(fake_portal fake_portal.cpp)
+target_link_libraries(fake_portal PRIVATE PkgConfig::GIO_TEST gaittrust_warnings)
+add_dependencies(gaittrust_workbench_tests fake_portal)
+target_compile_definitions(gaittrust_workbench_tests PRIVATE FAKE_PORTAL="$<TARGET_FILE:fake_portal>")
 gtest_discover_tests(gaittrust_workbench_tests)

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <imgui_internal.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +21,7 @@
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <optional>
 #include <thread>
 
 #include "gui/dropped_file.hpp"
@@ -28,6 +33,8 @@
 using namespace gaittrust;
 using gaittrust::test_support::HeadlessImGui;
 using gui::DroppedKind;
+
+extern char** environ;
 
 namespace {
 
@@ -311,6 +318,16 @@ std::string fake_chooser(const std::filesystem::path& dir, const std::string& an
   return bin.string();
 }
 
+// Frames of the dialog alone until it says why the typed path took over.
+void frames_until_fallback(gui::FileDialog& d) {
+  for (int i = 0; i < 800 && d.fallback_reason().empty(); ++i) {
+    ImGui::NewFrame();
+    d.frame();
+    ImGui::Render();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 struct PathGuard {
   std::string old = std::getenv("PATH") ? std::getenv("PATH") : "";
   ~PathGuard() { ::setenv("PATH", old.c_str(), 1); }
@@ -322,6 +339,8 @@ TEST(FileDialog, TheDesktopChooserRunsBesideTheFrameLoop) {
   HeadlessImGui imgui;
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  ::unsetenv("DBUS_SESSION_BUS_ADDRESS");  // no session bus: no portal
+  ::setenv("XDG_RUNTIME_DIR", scratch("gaittrust_no_runtime_bus").c_str(), 1);
   const auto dir = scratch("gaittrust_fake_zenity");
   const std::string out = (dir / "chosen.png").string();
   ::setenv("PATH", (fake_chooser(dir, out, 0) + ":" + guard.old).c_str(), 1);
@@ -350,12 +369,7 @@ TEST(FileDialog, TheDesktopChooserRunsBesideTheFrameLoop) {
   ::setenv("PATH", (fake_chooser(dir, "", 5) + ":" + guard.old).c_str(), 1);
   gui::FileDialog failed;
   failed.ask(gui::FilePurpose::open, "/tmp/");
-  for (int i = 0; i < 400 && failed.fallback_reason().empty(); ++i) {
-    ImGui::NewFrame();
-    failed.frame();
-    ImGui::Render();
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  frames_until_fallback(failed);
   EXPECT_TRUE(failed.asking());
   EXPECT_NE(failed.fallback_reason().find("exit 5"), std::string::npos);
 }
@@ -368,6 +382,236 @@ TEST(FileDialog, ChooserCommandsAskForTheRightKind) {
   EXPECT_EQ(k[3], "--getsavefilename");
   EXPECT_EQ(k[4], "/d/g.gait.json");
   EXPECT_TRUE(gui::chooser_command(Chooser::typed, FilePurpose::open, "").empty());
+}
+
+namespace {
+
+// A private session bus (dbus-daemon with a configuration of its own: no service files, so no
+// real portal is ever started) and, on it, fake_portal answering the FileChooser's questions.
+// The test process's DBUS_SESSION_BUS_ADDRESS points at it while it lives.
+class PrivateBus {
+ public:
+  explicit PrivateBus(const std::filesystem::path& dir) : dir_(dir) {
+    const auto cfg = dir / "bus.conf";
+    write(cfg,
+          "<!DOCTYPE busconfig PUBLIC \"-//freedesktop//DTD D-Bus Bus Configuration 1.0//EN\" "
+          "\"http://www.freedesktop.org/standards/dbus/1.0/busconfig.dtd\">\n<busconfig>"
+          "<type>session</type><listen>unix:dir=" +
+              dir.string() +
+              "</listen><auth>EXTERNAL</auth><policy context=\"default\">"
+              "<allow send_destination=\"*\" eavesdrop=\"true\"/><allow eavesdrop=\"true\"/>"
+              "<allow own=\"*\"/></policy></busconfig>\n");
+    address_ = spawn_reading_line(
+        {"dbus-daemon", "--config-file=" + cfg.string(), "--nofork", "--print-address=1"},
+        bus_pid_);
+    if (const char* old = std::getenv("DBUS_SESSION_BUS_ADDRESS")) old_ = old;
+    ::setenv("DBUS_SESSION_BUS_ADDRESS", address_.c_str(), 1);
+  }
+  ~PrivateBus() {
+    for (pid_t pid : {portal_pid_, bus_pid_}) {
+      if (pid > 0) {
+        ::kill(pid, SIGTERM);
+        ::waitpid(pid, nullptr, 0);
+      }
+    }
+    if (old_) {
+      ::setenv("DBUS_SESSION_BUS_ADDRESS", old_->c_str(), 1);
+    } else {
+      ::unsetenv("DBUS_SESSION_BUS_ADDRESS");
+    }
+  }
+  const std::string& address() const { return address_; }
+  // fake_portal answering every question with `answer` ("uri URI", "cancel" or "error").
+  void start_portal(const std::vector<std::string>& answer) {
+    std::vector<std::string> argv{FAKE_PORTAL, record().string()};
+    argv.insert(argv.end(), answer.begin(), answer.end());
+    EXPECT_EQ(spawn_reading_line(argv, portal_pid_), "ready");
+  }
+  std::filesystem::path record() const { return dir_ / "portal_calls"; }
+
+ private:
+  // Starts argv with its stdout on a pipe and returns its first line.
+  static std::string spawn_reading_line(const std::vector<std::string>& argv, pid_t& pid) {
+    int fds[2];
+    if (::pipe(fds) != 0) return "";
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    const int rc = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    std::string line;
+    char c;
+    while (rc == 0 && ::read(fds[0], &c, 1) == 1 && c != '\n') line += c;
+    ::close(fds[0]);
+    if (rc != 0) pid = -1;
+    return line;
+  }
+
+  std::filesystem::path dir_;
+  std::string address_;
+  std::optional<std::string> old_;
+  pid_t bus_pid_ = -1, portal_pid_ = -1;
+};
+
+// Runs frames until `until` holds (at most 4 s of frames; the bus answers in milliseconds).
+template <class Until>
+void frames_until(HeadlessImGui& imgui, gui::Workbench& wb, Until until) {
+  for (int i = 0; i < 800 && !until(); ++i) {
+    imgui.frame(wb, 100 + i * 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+std::string file_uri(const std::string& path) {
+  std::string uri = "file://";
+  for (char c : path) uri += c == ' ' ? std::string("%20") : c == '%' ? "%25" : std::string(1, c);
+  return uri;
+}
+
+}  // namespace
+
+TEST(FileDialog, FileUrisBecomeLocalPathsPercentDecoded) {
+  EXPECT_EQ(gui::path_of_file_uri("file:///a%20b/c%25d.gait.json"), "/a b/c%d.gait.json");
+  EXPECT_EQ(gui::path_of_file_uri("file://localhost/x/%C3%A9.txt"), "/x/\xC3\xA9.txt");
+  EXPECT_EQ(gui::path_of_file_uri("file:///plain"), "/plain");
+  EXPECT_EQ(gui::path_of_file_uri("https://example.org/x"), "");
+  EXPECT_EQ(gui::path_of_file_uri("file://otherhost/x"), "");
+  EXPECT_EQ(gui::path_of_file_uri("file:///bad%2"), "");
+  EXPECT_EQ(gui::path_of_file_uri("file:///bad%zz"), "");
+  EXPECT_EQ(gui::path_of_file_uri("file:///nul%00"), "");
+}
+
+TEST(FileDialog, ThePortalChoosesFirstStartingInTheRememberedFolder) {
+  HeadlessImGui imgui;
+  PathGuard guard;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  const auto dir = scratch("gaittrust_portal_open");
+  // zenity on PATH too: the portal comes first, zenity is never started.
+  ::setenv("PATH", (fake_chooser(dir, "/nowhere", 0) + ":" + guard.old).c_str(), 1);
+  std::filesystem::create_directories(dir / "with space" / "start");
+  const std::string gait = (dir / "with space" / "my 100% gait.gait.json").string();
+  write(gait, slurp(kGaits + "rolling.gait.json"));
+  PrivateBus bus(dir);
+  ASSERT_FALSE(bus.address().empty());
+  bus.start_portal({"uri", file_uri(gait)});
+  EXPECT_EQ(gui::detect_chooser(), gui::Chooser::portal);
+  gui::Workbench wb;
+  wb.ui.last_folder = (dir / "with space" / "start").string();
+  wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::open});
+  frames_until(imgui, wb, [&] { return wb.doc.path() == gait; });
+  EXPECT_EQ(wb.doc.path(), gait) << wb.status;
+  EXPECT_FALSE(wb.dialog.asking());
+  EXPECT_EQ(wb.dialog.chooser, gui::Chooser::portal);
+  const std::string calls = slurp(bus.record());
+  EXPECT_EQ(calls.rfind("OpenFile title=Open a gait file or a session handle_token=gaittrust", 0),
+            0u)
+      << calls;
+  EXPECT_NE(
+      calls.find(" current_folder=" + (dir / "with space" / "start").string() + " current_name= "),
+      std::string::npos)
+      << calls;
+  EXPECT_NE(calls.find("directory=0"), std::string::npos) << calls;
+  EXPECT_FALSE(std::filesystem::exists(dir / "args"));  // zenity's record
+}
+
+TEST(FileDialog, ThePortalSavesWithTheProposedNameInTheRememberedFolder) {
+  HeadlessImGui imgui;
+  PathGuard guard;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  const auto dir = scratch("gaittrust_portal_save");
+  const std::string out = (dir / "chosen figure.png").string();
+  PrivateBus bus(dir);
+  bus.start_portal({"uri", file_uri(out)});
+  gui::Workbench wb;
+  wb.ui.last_folder = dir.string();
+  wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::export_figure});
+  frames_until(imgui, wb, [&] { return std::filesystem::exists(out); });
+  ASSERT_TRUE(std::filesystem::exists(out)) << wb.status;
+  const std::string calls = slurp(bus.record());
+  EXPECT_NE(calls.find("SaveFile "), std::string::npos) << calls;
+  EXPECT_NE(calls.find(" current_folder=" + dir.string() + " current_name=" + wb.doc.gait().name +
+                       ".png "),
+            std::string::npos)
+      << calls;
+}
+
+TEST(FileDialog, CancelledInThePortalNothingOpensAndNoOtherChooserAsks) {
+  HeadlessImGui imgui;
+  PathGuard guard;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  const auto dir = scratch("gaittrust_portal_cancel");
+  ::setenv("PATH", (fake_chooser(dir, kGaits + "rolling.gait.json", 0) + ":" + guard.old).c_str(),
+           1);
+  PrivateBus bus(dir);
+  bus.start_portal({"cancel"});
+  gui::Workbench wb;
+  wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::open});
+  imgui.frame(wb, 0.0);
+  EXPECT_TRUE(wb.dialog.asking());
+  frames_until(imgui, wb, [&] { return !wb.dialog.asking(); });
+  EXPECT_FALSE(wb.dialog.asking());
+  for (int i = 0; i < 5; ++i) imgui.frame(wb, 50 + i);
+  EXPECT_EQ(wb.doc.path(), "");
+  EXPECT_NE(slurp(bus.record()).find("OpenFile "), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "args"));  // zenity was not asked instead
+  EXPECT_EQ(wb.dialog.chooser, gui::Chooser::portal);
+}
+
+TEST(FileDialog, AQuestionThePortalNeverAnswersIsWithdrawnWithoutWaiting) {
+  // The user has not answered yet: frames keep running, nothing else asks; a new question (or
+  // the workbench closing) withdraws it at once (Request.Close), never waiting for the user.
+  HeadlessImGui imgui;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  const auto dir = scratch("gaittrust_portal_silent");
+  PrivateBus bus(dir);
+  bus.start_portal({"silent"});
+  gui::Workbench wb;
+  wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::open});
+  frames_until(imgui, wb, [&] { return std::filesystem::exists(bus.record()); });
+  for (int i = 0; i < 20; ++i) imgui.frame(wb, 50 + i);
+  EXPECT_TRUE(wb.dialog.asking());
+  EXPECT_EQ(wb.dialog.fallback_reason(), "");
+  wb.dialog.ask(gui::FilePurpose::save_as, (dir / "g.gait.json").string());
+  frames_until(imgui, wb,
+               [&] { return slurp(bus.record()).find("SaveFile") != std::string::npos; });
+  EXPECT_TRUE(wb.dialog.asking());
+  EXPECT_EQ(wb.dialog.purpose(), gui::FilePurpose::save_as);
+}
+
+TEST(FileDialog, WithoutAPortalOnTheBusZenityAsksThenTheTypedPath) {
+  HeadlessImGui imgui;
+  PathGuard guard;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  const auto dir = scratch("gaittrust_portal_none");
+  const std::string gait = kGaits + "rolling.gait.json";
+  ::setenv("PATH", (fake_chooser(dir, gait, 0) + ":" + guard.old).c_str(), 1);
+  {
+    PrivateBus bus(dir);  // a bus, nobody on it
+    gui::Workbench wb;
+    wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::open});
+    frames_until(imgui, wb, [&] { return wb.doc.path() == gait; });
+    EXPECT_EQ(wb.doc.path(), gait) << wb.status;
+    EXPECT_TRUE(std::filesystem::exists(dir / "args"));  // zenity's record
+    EXPECT_EQ(wb.dialog.chooser, gui::Chooser::zenity);  // the portal is not asked again
+    EXPECT_FALSE(std::filesystem::exists(bus.record()));
+  }
+  // A bus address that leads nowhere and no zenity: the typed path asks at once, saying why.
+  ::setenv("PATH", (dir / "empty").c_str(), 1);
+  ::setenv("DBUS_SESSION_BUS_ADDRESS", ("unix:path=" + (dir / "no_bus").string()).c_str(), 1);
+  gui::FileDialog typed;
+  EXPECT_EQ(gui::detect_chooser(), gui::Chooser::portal);
+  typed.ask(gui::FilePurpose::open, "/tmp/");
+  frames_until_fallback(typed);
+  EXPECT_TRUE(typed.asking());
+  EXPECT_NE(typed.fallback_reason().find("no session bus"), std::string::npos)
+      << typed.fallback_reason();
+  EXPECT_EQ(typed.chooser, gui::Chooser::typed);
+  ::unsetenv("DBUS_SESSION_BUS_ADDRESS");
 }
 
 TEST(Sliders, ADragIsOneUndoStepHoweverSlowItsFrames) {
