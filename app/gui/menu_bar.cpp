@@ -180,7 +180,7 @@ void replay_menu(PanelContext& c) {
        "truth");
   const ReplayModel& model = c.wb.replay.model();
   const bool optimizable = c.wb.replay.loaded() && model.optimizable();
-  const char* label = !optimizable         ? "Show optimised graphs"
+  const char* label = !optimizable        ? "Show optimised graphs"
                       : model.optimized() ? "Show optimised graphs"
                                           : "Show optimised graphs (optimising...)";
   if (ImGui::MenuItem(label, nullptr, optimizable && model.show_optimized(), optimizable)) {
@@ -211,7 +211,12 @@ void help_menu(PanelContext& c) {
 }  // namespace
 
 float main_menu_bar(PanelContext& c) {
-  if (!ImGui::BeginMainMenuBar()) {
+  // The bar's own colour covers its window: the window's background under it (the frame's
+  // clear colour again) would only cost its pixels a second time (docs/performance.md).
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(0, 0, 0, 0));
+  const bool open = ImGui::BeginMainMenuBar();
+  ImGui::PopStyleColor();
+  if (!open) {
     return 0.0f;
   }
   const float height = ImGui::GetWindowSize().y;

@@ -46,8 +46,9 @@ void trust_panel(PanelContext& c);
 // Gait timing: the designed warp (or a dwell factor), its cost, plots against time and export
 // (gui/timing_panel.cpp).
 void timing_panel(PanelContext& c);
-// The bottom line: curve cost, frame time, unsaved state, last message (gui/status_bar.cpp).
-void status_bar(PanelContext& c);
+// The bottom line: curve cost, frame time, unsaved state, last message (gui/status_bar.cpp);
+// `background` false where nothing lies below it (PanelCover): the clear colour shows instead.
+void status_bar(PanelContext& c, bool background);
 // Save / discard / cancel when quitting or opening over unsaved changes (gui/unsaved_dialog.cpp).
 void unsaved_changes_dialog(PanelContext& c);
 // Keyboard shortcuts as actions (gui/shortcuts.cpp).

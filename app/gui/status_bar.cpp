@@ -4,15 +4,21 @@
 
 namespace gaittrust::gui {
 
-void status_bar(PanelContext& c) {
+void status_bar(PanelContext& c, bool background) {
   const Workbench& wb = c.wb;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float h = status_bar_height(wb);
   ImGui::SetNextWindowPos(ImVec2(0, display.y - h));
   ImGui::SetNextWindowSize(ImVec2(display.x, h));
+  // Over nothing but the frame's clear colour, which is this window's background, drawing it
+  // again would only cost its pixels (docs/performance.md): then a clear colour (not
+  // NoBackground, which would drop the border too).
+  ImGui::PushStyleColor(ImGuiCol_WindowBg,
+                        background ? ImGui::GetColorU32(ImGuiCol_WindowBg) : IM_COL32(0, 0, 0, 0));
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::PopStyleColor();
   ImGui::Text("curve: %d joints x %d samples in %.3f ms  |  frame %.1f ms  |  %s%s",
               wb.doc.gait().robot.joints, wb.curve.samples, wb.curve_compute_ms, wb.last_frame_ms,
               wb.doc.dirty() ? "unsaved changes  |  " : "", wb.status.c_str());

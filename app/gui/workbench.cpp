@@ -628,7 +628,7 @@ void Workbench::frame(double now_s, double dt_s) {
   const float menu_h = main_menu_bar(c);
   layout_panels(c, menu_h);
   if (ui.panels.status_bar) {
-    status_bar(c);
+    status_bar(c, cover_.background_flags("##status") == 0);
   }
   unsaved_changes_dialog(c);
   help_windows(c);
@@ -650,7 +650,7 @@ void Workbench::layout_panels(PanelContext& c, float top) {
       std::string("Gait") + (doc.dirty() ? " (unsaved changes)" : "") + "###gait";
   // The frame is cleared to the panels' colour: backgrounds only where panels overlap, and no
   // drawing of a panel the replay panel covers (measured: docs/performance.md).
-  cover_.plan({title, "3D view", "Deviation", "Trust", "Replay"});
+  cover_.plan({title, "3D view", "Deviation", "Trust", "Replay", "##status"});
   // A panel's close button is a ShowPanel action, as its View menu item is.
   auto panel = [&](const std::string& name, bool shown, Panel id, ImVec2 pos, ImVec2 size,
                    auto&& draw) {

@@ -312,3 +312,63 @@ TEST(ScriptedRun, DragMovesTheReplayTimeline) {
     }
   }
 }
+
+namespace {
+
+// The pixels the untextured (solid) triangles of the window's draw list cover, overlaps counted
+// each time: what llvmpipe's fragment shader pays for them.
+double solid_area_px(const char* window_name) {
+  const ImGuiWindow* w = ImGui::FindWindowByName(window_name);
+  if (!w || !w->DrawList) {
+    return -1.0;
+  }
+  const ImVec2 white = ImGui::GetIO().Fonts->TexUvWhitePixel;
+  const ImDrawList& list = *w->DrawList;
+  double area = 0.0;
+  for (const ImDrawCmd& cmd : list.CmdBuffer) {
+    for (unsigned e = 0; !cmd.UserCallback && e + 2 < cmd.ElemCount; e += 3) {
+      const ImDrawIdx* idx = list.IdxBuffer.Data + cmd.IdxOffset + e;
+      const ImDrawVert* v = list.VtxBuffer.Data + cmd.VtxOffset;
+      if (v[idx[0]].uv.x != white.x || v[idx[0]].uv.y != white.y) {
+        continue;
+      }
+      const ImVec2 a = v[idx[0]].pos, b = v[idx[1]].pos, c = v[idx[2]].pos;
+      area += 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+    }
+  }
+  return area;
+}
+
+double window_area_px(const char* window_name) {
+  const ImGuiWindow* w = ImGui::FindWindowByName(window_name);
+  return w ? static_cast<double>(w->Size.x) * w->Size.y : -1.0;
+}
+
+}  // namespace
+
+TEST(FrameCost, TheMenuAndStatusBarsPayTheirPixelsOnceAndOnlyWhereNeeded) {
+  Context imgui;
+  gui::Workbench wb;
+  for (int i = 0; i < 3; ++i) {
+    imgui.frame(wb, 0.0);
+  }
+  // The menu bar's colour covers its window: no window background under it as well (it was
+  // drawn twice, 2x the bar's area).
+  const double menu = window_area_px("##MainMenuBar");
+  ASSERT_GT(menu, 0.0);
+  EXPECT_LE(solid_area_px("##MainMenuBar"), 1.05 * menu);
+  // The status bar lies over nothing but the frame's clear colour: no background of its own.
+  const double status = window_area_px("##status");
+  ASSERT_GT(status, 0.0);
+  EXPECT_LT(solid_area_px("##status"), 0.1 * status);
+  // A panel moved under it (the status bar brought in front of it): its background is drawn
+  // again, or the panel would show through the text.
+  ImGuiWindow* status_window = ImGui::FindWindowByName("##status");
+  ImGui::SetWindowPos("Trust", ImVec2(900, status_window->Pos.y - 100.0f));
+  ImGui::BringWindowToDisplayFront(status_window);
+  for (int i = 0; i < 3; ++i) {
+    imgui.frame(wb, 0.0);
+  }
+  ASSERT_TRUE(ImGui::FindWindowByName("Trust")->Active);
+  EXPECT_GE(solid_area_px("##status"), 0.9 * status);
+}
