@@ -3,6 +3,7 @@
 #include <gaittrust/render/axis_gizmo.hpp>
 #include <gaittrust/render/opaque_fill.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
+#include <tuple>
 
 namespace gaittrust::render {
 
@@ -16,6 +17,114 @@ ImU32 faded(ImU32 c, float alpha) {
 float distance2(ImVec2 a, ImVec2 b) {
   const float dx = a.x - b.x, dy = a.y - b.y;
   return dx * dx + dy * dy;
+}
+
+// One thing the layers draw, in draw order.
+struct Primitive {
+  enum Kind { edge, axes, axis_part, marker, highlight, ring } kind;
+  ImVec2 a, b;  // a line's ends; a marker's corners; a ring's centre
+  ImU32 color;
+  float thickness;
+};
+
+// The pixels [x0, x1) x [y0, y1) of the view whose centres lie in the box (as the rasteriser
+// fills a rectangle), counted from the view's first whole pixel and clipped to the view; empty
+// when x0 >= x1 or y0 >= y1.
+struct PixelBox {
+  int x0, y0, x1, y1;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+class Coverage {
+ public:
+  Coverage(ImVec2 view_min, ImVec2 view_max)
+      : ox_(std::floor(view_min.x)),
+        oy_(std::floor(view_min.y)),
+        w_(std::max(1, static_cast<int>(std::ceil(view_max.x) - ox_))),
+        h_(std::max(1, static_cast<int>(std::ceil(view_max.y) - oy_))) {
+    covered_.assign(static_cast<std::size_t>(w_) * h_, 0);
+  }
+  PixelBox pixels_of(ImVec2 lo, ImVec2 hi) const {
+    auto first = [](float v) { return static_cast<int>(std::ceil(v - 0.5f)); };
+    return {std::max(0, first(lo.x - ox_)), std::max(0, first(lo.y - oy_)),
+            std::min(w_, first(hi.x - ox_)), std::min(h_, first(hi.y - oy_))};
+  }
+  // The smallest box holding every pixel of `b` not yet covered (empty if there is none).
+  PixelBox uncovered_part(const PixelBox& b) const {
+    PixelBox u{b.x1, b.y1, b.x0, b.y0};
+    for (int y = b.y0; y < b.y1; ++y) {
+      const unsigned char* row = row_of(y);
+      for (int x = b.x0; x < b.x1; ++x) {
+        if (!row[x]) {
+          u = {std::min(u.x0, x), std::min(u.y0, y), std::max(u.x1, x + 1), std::max(u.y1, y + 1)};
+        }
+      }
+    }
+    return u;
+  }
+  void cover(const PixelBox& b) {
+    for (int y = b.y0; y < b.y1; ++y) {
+      std::fill_n(row_of(y) + b.x0, b.x1 - b.x0, 1);
+    }
+  }
+  // The box's pixels as a rectangle in screen coordinates (its edges on pixel edges).
+  std::pair<ImVec2, ImVec2> rect_of(const PixelBox& b) const {
+    return {ImVec2(ox_ + b.x0, oy_ + b.y0), ImVec2(ox_ + b.x1, oy_ + b.y1)};
+  }
+
+ private:
+  unsigned char* row_of(int y) { return covered_.data() + static_cast<std::size_t>(y) * w_; }
+  const unsigned char* row_of(int y) const {
+    return covered_.data() + static_cast<std::size_t>(y) * w_;
+  }
+  float ox_, oy_;
+  int w_, h_;
+  std::vector<unsigned char> covered_;
+};
+
+// What shows of the primitives: walking back from the last drawn, a marker or line every pixel of
+// which an opaque marker drawn after it covers is left out, and a marker's rows and columns that
+// such markers cover are trimmed off (the picture is the same: markers are opaque, unblended
+// rectangles). A line's pixels are taken as its box widened by its anti-aliased fringe, so only
+// lines under markers go; lines never cover anything themselves. Returns which are drawn.
+std::vector<bool> visible_primitives(std::vector<Primitive>& prims, ImVec2 view_min,
+                                     ImVec2 view_max) {
+  Coverage coverage(view_min, view_max);
+  std::vector<bool> shown(prims.size(), true);
+  for (std::size_t k = prims.size(); k-- > 0;) {
+    Primitive& p = prims[k];
+    if (p.kind == Primitive::ring || p.kind == Primitive::highlight) {
+      continue;  // drawn on top of everything before them, covering nothing for certain
+    }
+    if (p.kind == Primitive::marker) {
+      const PixelBox b = coverage.pixels_of(p.a, p.b);
+      const PixelBox u = b.empty() ? b : coverage.uncovered_part(b);
+      if (u.empty()) {
+        shown[k] = false;
+        continue;
+      }
+      std::tie(p.a, p.b) = coverage.rect_of(u);
+      if ((p.color & IM_COL32_A_MASK) == IM_COL32_A_MASK) {
+        coverage.cover(b);
+      }
+      continue;
+    }
+    const float r = 0.5f * p.thickness + 1.5f;
+    const PixelBox b =
+        coverage.pixels_of(ImVec2(std::min(p.a.x, p.b.x) - r, std::min(p.a.y, p.b.y) - r),
+                           ImVec2(std::max(p.a.x, p.b.x) + r, std::max(p.a.y, p.b.y) + r));
+    if (!b.empty() && coverage.uncovered_part(b).empty()) {
+      shown[k] = false;
+    }
+  }
+  // A pose's three axes go together, as they were placed together.
+  for (std::size_t k = 0; k + 2 < prims.size(); ++k) {
+    if (prims[k].kind == Primitive::axes) {
+      const bool any = shown[k] || shown[k + 1] || shown[k + 2];
+      shown[k] = shown[k + 1] = shown[k + 2] = any;
+    }
+  }
+  return shown;
 }
 
 }  // namespace
@@ -96,6 +205,14 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
       }
     }
   }
+  // Every layer's edges, axes and markers, in the order they are drawn. A faded layer's colours
+  // are made opaque (blended once over the background), so whatever a later primitive covers
+  // completely can be left out (below): with 20k poses looping over the same ground most
+  // markers lie under newer ones, and llvmpipe pays for every covered pixel.
+  auto solid = [&](ImU32 c, float alpha) {
+    return alpha >= 1.0f ? c : blend_over(faded(c, alpha), style.background);
+  };
+  std::vector<Primitive> prims;
   for (const PoseGraphLayer& layer : layers) {
     if (!layer.poses) {
       continue;
@@ -109,8 +226,8 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
 
     // Edges: loop edges all; sequential ones merged when shorter than the level of detail.
     if (layer.edges) {
-      const ImU32 edge = faded(layer.edge_color, layer.alpha);
-      const ImU32 loop = faded(layer.loop_color, layer.alpha * 0.8f);
+      const ImU32 edge = solid(layer.edge_color, layer.alpha);
+      const ImU32 loop = solid(layer.loop_color, layer.alpha * 0.8f);
       std::optional<ImVec2> last;
       for (std::size_t k = 0; k < layer.edges->size(); ++k) {
         const auto [a, b] = (*layer.edges)[k];
@@ -126,8 +243,7 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
           continue;
         }
         const ImVec2 from = (!is_loop && last && b == a + 1) ? *last : screen[a];
-        dl->AddLine(from, screen[b], is_loop ? loop : edge, 1.0f);
-        ++stats.edges_drawn;
+        prims.push_back({Primitive::edge, from, screen[b], is_loop ? loop : edge, 1.0f});
         if (!is_loop) {
           last = screen[b];
         }
@@ -142,7 +258,7 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
       std::optional<ImVec2> last;
       ImU32 colors[3];
       for (int k = 0; k < 3; ++k) {
-        colors[k] = faded(axis_colors[k], layer.alpha);
+        colors[k] = solid(axis_colors[k], layer.alpha);
       }
       for (std::size_t i = 0; i < n; ++i) {
         const ImVec2 o = screen[i];
@@ -151,10 +267,10 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
         }
         const Eigen::Matrix3d r = poses[i].orientation.toRotationMatrix();
         for (int k = 0; k < 3; ++k) {
-          dl->AddLine(o, at(poses[i].position + axis_length_m * r.col(k)), colors[k], 1.0f);
+          prims.push_back({k == 0 ? Primitive::axes : Primitive::axis_part, o,
+                           at(poses[i].position + axis_length_m * r.col(k)), colors[k], 1.0f});
         }
         last = o;
-        ++stats.axes_drawn;
       }
     }
     if (markers) {
@@ -165,20 +281,42 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
         if (!inside(o) || (last && distance2(*last, o) < lod2)) {
           continue;
         }
-        dl->AddRectFilled(ImVec2(o.x - m, o.y - m), ImVec2(o.x + m, o.y + m),
-                          faded((*layer.marker_colors)[i], layer.alpha));
+        prims.push_back({Primitive::marker, ImVec2(o.x - m, o.y - m), ImVec2(o.x + m, o.y + m),
+                         solid((*layer.marker_colors)[i], layer.alpha), 0.0f});
         last = o;
-        ++stats.markers_drawn;
       }
     }
     if (layer.highlight && *layer.highlight < n) {
       const std::size_t i = *layer.highlight;
       const Eigen::Matrix3d r = poses[i].orientation.toRotationMatrix();
       for (int k = 0; k < 3; ++k) {
-        dl->AddLine(screen[i], at(poses[i].position + 4.0 * axis_length_m * r.col(k)),
-                    axis_colors[k], 3.0f);
+        prims.push_back({Primitive::highlight, screen[i],
+                         at(poses[i].position + 4.0 * axis_length_m * r.col(k)), axis_colors[k],
+                         3.0f});
       }
-      dl->AddCircle(screen[i], 7.0f, IM_COL32(255, 255, 255, 255), 16, 2.0f);
+      prims.push_back({Primitive::ring, screen[i], screen[i], IM_COL32(255, 255, 255, 255), 2.0f});
+    }
+  }
+  const std::vector<bool> shown = style.hide_covered ? visible_primitives(prims, min, max)
+                                                     : std::vector<bool>(prims.size(), true);
+  for (std::size_t k = 0; k < prims.size(); ++k) {
+    const Primitive& p = prims[k];
+    if (!shown[k]) {
+      continue;
+    }
+    switch (p.kind) {
+      case Primitive::marker:
+        dl->AddRectFilled(p.a, p.b, p.color);
+        ++stats.markers_drawn;
+        break;
+      case Primitive::ring:
+        dl->AddCircle(p.a, 7.0f, p.color, 16, p.thickness);
+        break;
+      default:
+        dl->AddLine(p.a, p.b, p.color, p.thickness);
+        stats.edges_drawn += p.kind == Primitive::edge;
+        stats.axes_drawn += p.kind == Primitive::axes;
+        break;
     }
   }
   draw_axis_gizmo(dl, view, max);

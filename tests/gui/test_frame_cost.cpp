@@ -12,6 +12,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/render/opaque_fill.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
+#include <gaittrust/render/software_rasterizer.hpp>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -371,4 +372,89 @@ TEST(FrameCost, TheMenuAndStatusBarsPayTheirPixelsOnceAndOnlyWhereNeeded) {
   }
   ASSERT_TRUE(ImGui::FindWindowByName("Trust")->Active);
   EXPECT_GE(solid_area_px("##status"), 0.9 * status);
+}
+
+TEST(PoseGraphView, WhatNewerMarkersCoverIsLeftOutAndThePictureIsTheSame) {
+  Context imgui;
+  // Eight loops over the same ellipse, drifting a little: most markers lie under newer ones.
+  Trajectory t;
+  for (int i = 0; i < 4000; ++i) {
+    StampedPose p;
+    p.timestamp_s = i;
+    const double a = 2.0 * M_PI * i / 500.0;
+    p.position =
+        Eigen::Vector3d(std::cos(a) + 0.0004 * i, 0.6 * std::sin(a), 0.02 * std::sin(3 * a));
+    p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+    t.poses.push_back(p);
+  }
+  std::vector<ImU32> colors;
+  for (std::size_t i = 0; i < t.poses.size(); ++i) {
+    colors.push_back(IM_COL32(40 + i % 200, 255 - i % 180, 90 + (i * 7) % 160, 255));
+  }
+  Trajectory kept;
+  std::vector<ImU32> kept_colors;
+  std::vector<std::pair<std::size_t, std::size_t>> edges, kept_edges;
+  for (std::size_t i = 0; i < t.poses.size(); ++i) {
+    if (i > 0) {
+      edges.emplace_back(i - 1, i);
+    }
+    if (i % 7 < 2) {
+      kept.poses.push_back(t.poses[i]);
+      kept_colors.push_back(IM_COL32(255, 255, 255, 255));
+      if (kept.poses.size() > 1) {
+        kept_edges.emplace_back(kept.poses.size() - 2, kept.poses.size() - 1);
+      }
+    }
+  }
+  const render::SceneBounds bounds = render::bounds_of({&t});
+  ImGuiIO& io = ImGui::GetIO();
+  io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;  // more than 2^16 vertices
+  unsigned char* font = nullptr;
+  int font_w = 0, font_h = 0;
+  io.Fonts->GetTexDataAsRGBA32(&font, &font_w, &font_h);
+  auto draw = [&](bool hide_covered, render::PoseGraphViewStats& stats) {
+    render::PoseGraphLayer faded, bright;
+    faded.poses = &t;
+    faded.edges = &edges;
+    faded.marker_colors = &colors;
+    faded.alpha = 0.3f;
+    bright.poses = &kept;
+    bright.edges = &kept_edges;
+    bright.marker_colors = &kept_colors;
+    bright.highlight = kept.poses.size() - 1;
+    render::OrbitCamera camera;  // the default orbit: a slanted view
+    render::PoseGraphViewStyle style;
+    style.hide_covered = hide_covered;
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(640, 480));
+    ImGui::Begin("view", nullptr, ImGuiWindowFlags_NoDecoration);
+    stats = render::draw_pose_graph_view("##v", ImVec2(600, 440), {faded, bright}, bounds, 0.02,
+                                         camera, style, false);
+    ImGui::End();
+    ImGui::Render();
+    render::RgbaImage image;
+    image.width = 640;
+    image.height = 480;
+    render::rasterize(*ImGui::GetDrawData(), font, font_w, font_h, ImVec4(0, 0, 0, 1), image);
+    return std::make_pair(image, ImGui::GetDrawData()->TotalVtxCount);
+  };
+  render::PoseGraphViewStats all_stats, shown_stats;
+  const auto [all, all_vertices] = draw(false, all_stats);
+  const auto [shown, shown_vertices] = draw(true, shown_stats);
+  ASSERT_EQ(all.pixels.size(), shown.pixels.size());
+  long differing = 0, lit = 0;
+  for (std::size_t i = 0; i < all.pixels.size(); i += 4) {
+    bool same = true;
+    for (int c = 0; c < 3; ++c) {
+      same = same && std::abs(int(all.pixels[i + c]) - int(shown.pixels[i + c])) <= 1;
+    }
+    differing += !same;
+    lit += all.pixels[i] + all.pixels[i + 1] + all.pixels[i + 2] > 200;
+  }
+  EXPECT_GT(lit, 20000);  // the loops fill much of the view
+  EXPECT_EQ(differing, 0);
+  EXPECT_LT(shown_vertices, all_vertices / 2) << all_vertices;
+  EXPECT_LT(shown_stats.markers_drawn, 0.7 * all_stats.markers_drawn);
+  EXPECT_LT(shown_stats.edges_drawn, all_stats.edges_drawn / 2);
 }

@@ -2,9 +2,11 @@
 // A pose graph or trajectory in 3D (orbit camera, or from the top or the front), as the paper's
 // Fig. 7: each pose as small red-green-blue axes, edges as lines, loop edges in their own colour,
 // and optionally a coloured marker per pose (phase, trust or error). Several layers share one view
-// (unfiltered faded under filtered). Dense graphs are drawn with a screen-space level of detail:
-// a pose's axes and a sequential edge are skipped when they would land within a pixel or two of
-// the last one drawn, so the cost follows what is visible rather than the pose count.
+// (unfiltered faded under filtered; a faded layer's colours are blended once over the background,
+// so where its poses overlap the newest shows, not a sum). Dense graphs are drawn with a
+// screen-space level of detail: a pose's axes and a sequential edge are skipped when they would
+// land within a pixel or two of the last one drawn, and whatever newer markers cover completely is
+// not drawn at all, so the cost follows what is visible rather than the pose count.
 #include <imgui.h>
 
 #include <Eigen/Core>
@@ -38,6 +40,9 @@ struct PoseGraphViewStyle {
   GroundGridStyle grid;
   float marker_px = 2.5f;
   float lod_px = 1.5f;  // minimum screen distance between drawn axes / edge ends
+  // Leave out what later markers cover completely (same picture, fewer pixels to fill); off only
+  // to compare against.
+  bool hide_covered = true;
 };
 
 // The box the layers occupy: its centre and its largest side (at least 1 mm).
