@@ -53,15 +53,24 @@ void deviation_panel(PanelContext& c) {
   in.recorded = wb.recorded_curve ? &*wb.recorded_curve : nullptr;
   in.show_speed = view.show_speed;
   const ThemeColors& colors = theme_colors(wb.ui.theme);
-  in.minimum_color = colors.plot_label;
-  in.threshold_color = colors.plot_limit;
-  in.cursor_color = colors.plot_cursor;
+  in.colors = {colors.plot_label, colors.plot_limit, colors.plot_cursor};
   in.show_threshold = wb.doc.rule().kind == TrustRuleKind::threshold;
   c.drawn.plot_revision = wb.computed_revision();
   c.drawn.plot_max_deviation_deg = wb.curve.max_deviation_deg();
-  render::DeviationPlotState state{view.phase, wb.doc.rule().threshold_deg, view.plot};
+  render::DeviationPlotState state{view.phase, wb.doc.rule().threshold_deg, view.plot,
+                                   view.plot_hidden};
   const auto change =
       render::draw_deviation_plot("##deviation", ImGui::GetContentRegionAvail(), in, state, true);
+  for (int i = 0; i < change.legend_count; ++i) {
+    // Where each legend entry is, for the tests and the probe: "plot legend speed", ...
+    const render::PlotRect& r = change.legend_rects[i];
+    c.drawn.items[std::string("plot legend ") + render::series_key(change.legend_series[i])] = {
+        r.min.x, r.min.y, r.max.x, r.max.y};
+  }
+  if (change.toggled != render::PlotSeries::count) {
+    // Hiding a series is the view's: no action, no undo step, nothing unsaved.
+    view.plot_hidden ^= render::series_bit(change.toggled);
+  }
   c.drawn.plot_speed_spikes = change.speed_spikes;
   c.drawn.plot_speed_axis_max_deg_s = change.speed_axis_max_deg_s;
   c.drawn.plot_recorded_bins = change.recorded_bins;

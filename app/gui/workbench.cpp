@@ -17,6 +17,7 @@
 #include "gui/dropped_file.hpp"
 #include "gui/panels.hpp"
 #include "gui/session.hpp"
+#include "gui/ui_theme.hpp"
 
 namespace gaittrust::gui {
 
@@ -57,6 +58,19 @@ bool named_as_groundtruth(const std::string& path) {
   const std::string name = std::filesystem::path(path).filename().string();
   return name.find("groundtruth") != std::string::npos ||
          name.find("ground_truth") != std::string::npos;
+}
+
+// The theme's ImGui style, made in a context of its own: an export may run where no ImGui
+// context is current (the tests' headless workbench) or inside the frame of one.
+ImGuiStyle theme_style(Theme theme) {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGui::SetCurrentContext(ctx);
+  apply_style(theme, 1.0);
+  const ImGuiStyle style = ImGui::GetStyle();
+  ImGui::DestroyContext(ctx);
+  ImGui::SetCurrentContext(previous);
+  return style;
 }
 
 }  // namespace
@@ -420,6 +434,12 @@ void Workbench::apply_one(const action::ExportPlot& a) {
   fo.plot_view = a.view;
   fo.show_speed = view.show_speed;
   fo.overlay = overlay ? &*overlay : nullptr;
+  // What the plot shows: its series as hidden from the legend, in the current theme.
+  fo.plot_hidden = view.plot_hidden;
+  const ImGuiStyle style = theme_style(ui.theme);
+  fo.style = &style;
+  const ThemeColors& colors = theme_colors(ui.theme);
+  fo.plot_colors = {colors.plot_label, colors.plot_limit, colors.plot_cursor};
   const auto png = render::encode_png(render::render_figure(doc.gait(), doc.rule(), fo));
   io::write_file_atomically(
       a.path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));

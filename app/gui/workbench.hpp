@@ -36,6 +36,9 @@ struct ViewState {
   bool ghosts = true;
   render::OrbitCamera camera;
   render::PlotView plot;  // the deviation plot's zoom and pan (not the document's)
+  // The deviation plot's series hidden from its legend (render::series_bit()s; view state, not
+  // the document's, not saved in the session).
+  unsigned plot_hidden = 0;
 };
 
 // Text being typed into the panels' fields: not part of the document until an action uses it.

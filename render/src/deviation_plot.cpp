@@ -72,10 +72,35 @@ double speed_axis_max_deg_s(const std::vector<double>& speed_deg_s,
   return std::max(1.0, top * 1.1);
 }
 
+const char* series_key(PlotSeries s) {
+  switch (s) {
+    case PlotSeries::deviation:
+      return "deviation";
+    case PlotSeries::speed:
+      return "speed";
+    case PlotSeries::recorded:
+      return "recorded";
+    case PlotSeries::spikes:
+      return "spikes";
+    case PlotSeries::trusted:
+      return "trusted";
+    case PlotSeries::overlay:
+      return "overlay";
+    case PlotSeries::threshold:
+      return "threshold";
+    case PlotSeries::minima:
+      return "minima";
+    case PlotSeries::count:
+      break;
+  }
+  return "";
+}
+
 DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
                                         DeviationPlotState& state, bool interactive) {
   DeviationPlotChange change;
   const DeviationCurve& c = *in.curve;
+  auto shown = [&](PlotSeries s) { return (state.hidden & series_bit(s)) == 0; };
   double highest_deg = c.max_deviation_deg();
   if (in.recorded) {
     const auto& r =
@@ -84,12 +109,14 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
       highest_deg = std::max(highest_deg, v);
     }
   }
+  // The axes do not follow what is hidden: a series shown again lands where it was.
   const double top = std::max(5.0, std::ceil(std::min(180.0, highest_deg * 1.1) / 5.0) * 5.0);
   std::vector<double> speed;
   std::vector<char> spikes;
   std::vector<double> spike_phases;
   PlotAxis y2{0.0, 1.0, "angular speed (deg/s)"};
-  if (in.show_speed && !c.angular_speed_rad_cycle.empty()) {
+  const bool has_speed = in.show_speed && !c.angular_speed_rad_cycle.empty();
+  if (has_speed) {
     speed.resize(static_cast<std::size_t>(c.samples));
     for (int i = 0; i < c.samples; ++i) {
       speed[i] = c.angular_speed_deg_s(i);
@@ -102,46 +129,63 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     }
     y2.max = speed_axis_max_deg_s(speed, spikes);
   }
+  // The legend first: Plot::begin() makes room for it under the x axis. A hidden series keeps
+  // its entry, dimmed, on screen; a figure leaves it out.
   Plot plot;
-  if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"},
-                  PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2,
-                  &state.view)) {
-    return change;
-  }
-  change.speed_axis_max_deg_s = speed.empty() ? 0.0 : y2.max;
-  plot.legend_entry("head deviation", kDeviationColor);
-  if (!speed.empty()) {
-    plot.legend_entry("angular speed (right axis)", kSpeedColor);
+  auto entry = [&](PlotSeries s, const char* name, ImU32 color, LegendMark mark) {
+    if (!interactive && !shown(s)) {
+      return;
+    }
+    if (change.legend_count < Plot::kMaxLegend) {
+      change.legend_series[change.legend_count++] = s;
+    }
+    plot.legend_entry(name, color, mark, !shown(s), series_key(s));
+  };
+  entry(PlotSeries::deviation, "head deviation", kDeviationColor, LegendMark::line);
+  if (has_speed) {
+    entry(PlotSeries::speed, "angular speed (right axis)", kSpeedColor, LegendMark::line);
   }
   if (in.recorded) {
-    plot.legend_entry(in.recorded->recorded ? "recorded mean, min..max" : "loaded curve",
-                      kRecordedColor, in.recorded->recorded ? LegendMark::band : LegendMark::line);
+    entry(PlotSeries::recorded, in.recorded->recorded ? "recorded mean, min..max" : "loaded curve",
+          kRecordedColor, in.recorded->recorded ? LegendMark::band : LegendMark::line);
   }
   if (!spike_phases.empty()) {
     // Off the speed axis' top by construction: said in the legend, marked at the top edge.
     char name[48];
     std::snprintf(name, sizeof name, "%zu speed sample%s off-scale (axis flips)",
                   spike_phases.size(), spike_phases.size() == 1 ? "" : "s");
-    plot.legend_entry(name, kSpikeColor, LegendMark::dot);
+    entry(PlotSeries::spikes, name, kSpikeColor, LegendMark::dot);
   }
   if (in.trust) {
-    plot.bands(trusted_ranges(*in.trust), kTrustColor);
-    plot.legend_entry("trusted (G > 0)", kTrustColor, LegendMark::band);
+    entry(PlotSeries::trusted, "trusted (G > 0)", kTrustColor, LegendMark::band);
   }
   if (in.overlay) {
-    plot.bands(trusted_ranges(*in.overlay), kOverlayColor);
-    plot.legend_entry("overlay table", kOverlayColor, LegendMark::band);
+    entry(PlotSeries::overlay, "overlay table", kOverlayColor, LegendMark::band);
   }
   if (in.show_threshold) {
-    plot.legend_entry("threshold", in.threshold_color);
+    entry(PlotSeries::threshold, "threshold", in.colors.threshold, LegendMark::line);
   }
   if (in.minima && !in.minima->empty()) {
-    plot.legend_entry("local minima", in.minimum_color, LegendMark::dot);
+    entry(PlotSeries::minima, "local minima", in.colors.minimum, LegendMark::dot);
   }
-  if (!speed.empty()) {
+  if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"},
+                  PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2,
+                  &state.view)) {
+    change.legend_count = 0;
+    return change;
+  }
+  change.area = plot.area();
+  change.speed_axis_max_deg_s = speed.empty() ? 0.0 : y2.max;
+  if (in.trust && shown(PlotSeries::trusted)) {
+    plot.bands(trusted_ranges(*in.trust), kTrustColor);
+  }
+  if (in.overlay && shown(PlotSeries::overlay)) {
+    plot.bands(trusted_ranges(*in.overlay), kOverlayColor);
+  }
+  if (!speed.empty() && shown(PlotSeries::speed)) {
     plot.line(speed, kSpeedColor, 1.0f, 1);
   }
-  if (in.recorded) {
+  if (in.recorded && shown(PlotSeries::recorded)) {
     if (in.recorded->recorded) {
       plot.fill_between(in.recorded->deviation_min_deg, in.recorded->deviation_max_deg,
                         kRecordedBandColor);
@@ -149,31 +193,42 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     plot.line(in.recorded->curve.deviation_deg, kRecordedColor, 2.0f);
     change.recorded_bins = in.recorded->curve.samples;
   }
-  plot.line(c.deviation_deg, kDeviationColor, 2.0f);
-  if (!spike_phases.empty()) {
+  if (shown(PlotSeries::deviation)) {
+    plot.line(c.deviation_deg, kDeviationColor, 2.0f);
+  }
+  if (!spike_phases.empty() && shown(PlotSeries::spikes)) {
     plot.top_marks(spike_phases, kSpikeColor);
     change.speed_spikes = static_cast<int>(spike_phases.size());
   }
-  if (in.minima) {
-    char label[64];
-    for (const auto& m : *in.minima) {
-      std::snprintf(label, sizeof label, "%.4f, %.2f deg", m.phase, m.deviation_deg);
-      plot.marker(m.phase, m.deviation_deg, in.minimum_color, label);
-    }
-  }
-  if (in.show_threshold) {
+  // The threshold's label before the minima's: theirs are laid out around it.
+  if (in.show_threshold && shown(PlotSeries::threshold)) {
     char label[64];
     std::snprintf(label, sizeof label, "threshold %.2f deg", state.threshold_deg);
     if (interactive) {
       change.threshold =
-          plot.drag_hline("##threshold", &state.threshold_deg, in.threshold_color, label);
+          plot.drag_hline("##threshold", &state.threshold_deg, in.colors.threshold, label);
     } else {
       double t = state.threshold_deg;
-      plot.drag_hline("##threshold", &t, in.threshold_color, label);
+      plot.drag_hline("##threshold", &t, in.colors.threshold, label);
     }
   }
+  if (in.minima && shown(PlotSeries::minima)) {
+    for (const auto& m : *in.minima) {
+      plot.keep_clear(m.phase, m.deviation_deg);
+    }
+    char label[64];
+    for (const auto& m : *in.minima) {
+      std::snprintf(label, sizeof label, "%.4f, %.2f deg", m.phase, m.deviation_deg);
+      plot.marker(m.phase, m.deviation_deg, in.colors.minimum, label);
+    }
+  }
+  change.label_count = plot.label_count();
+  for (int i = 0; i < change.label_count; ++i) {
+    change.label_rects[i] = plot.label_rect(i);
+  }
+  change.labels_dropped = plot.labels_dropped();
   double cursor = state.cursor_phase;
-  const bool moved = plot.drag_vline("##cursor", &cursor, in.cursor_color);
+  const bool moved = plot.drag_vline("##cursor", &cursor, in.colors.cursor);
   if (interactive && moved) {
     state.cursor_phase = std::min(cursor, std::nextafter(1.0, 0.0));
     change.cursor = true;
@@ -183,7 +238,9 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     // The readout at the hovered phase itself, between samples: the curve as drawn.
     const double dev = sample_at_phase(c.deviation_deg, hx);
     plot.crosshair();
-    plot.point(hx, dev, kDeviationColor);
+    if (shown(PlotSeries::deviation)) {
+      plot.point(hx, dev, kDeviationColor);
+    }
     char l1[64], l2[64], l3[64];
     std::snprintf(l1, sizeof l1, "phase %.4f", hx);
     std::snprintf(l2, sizeof l2, "deviation %.3f deg", dev);
@@ -219,6 +276,12 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     change.context_menu = g.context_menu;
   }
   plot.end();
+  for (int i = 0; i < change.legend_count; ++i) {
+    change.legend_rects[i] = plot.legend_rect(i);
+  }
+  if (interactive && plot.legend_clicked() >= 0 && plot.legend_clicked() < change.legend_count) {
+    change.toggled = change.legend_series[plot.legend_clicked()];
+  }
   return change;
 }
 

@@ -38,7 +38,7 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
   const GaitPose aligned = evaluate_pose(gait, curve.phase(best));
   const GaitPose deviated = evaluate_pose(gait, curve.phase(worst));
 
-  OffscreenFigure figure(o.width, o.height, "figure");
+  OffscreenFigure figure(o.width, o.height, "figure", false, o.style);
   char title[256];
   std::snprintf(title, sizeof title, "%s: phase %.3f, head deviation %.2f deg (max %.2f, min %.2f)",
                 gait.name.c_str(), o.phase, pose.deviation_deg, curve.max_deviation_deg(),
@@ -64,7 +64,8 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
     in.overlay = o.overlay;
     in.show_speed = o.show_speed;
     in.show_threshold = rule.kind == TrustRuleKind::threshold;
-    DeviationPlotState state{o.phase, rule.threshold_deg, o.plot_view};
+    in.colors = o.plot_colors;
+    DeviationPlotState state{o.phase, rule.threshold_deg, o.plot_view, o.plot_hidden};
     draw_deviation_plot("curve", ImGui::GetContentRegionAvail(), in, state, false);
   }
   return figure.finish();

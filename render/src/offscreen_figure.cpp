@@ -1,10 +1,13 @@
 #include "offscreen_figure.hpp"
 
+#include <algorithm>
 #include <gaittrust/render/figure.hpp>
+#include <iterator>
 
 namespace gaittrust::render {
 
-OffscreenFigure::OffscreenFigure(int width, int height, const char* window_name, bool large_meshes)
+OffscreenFigure::OffscreenFigure(int width, int height, const char* window_name, bool large_meshes,
+                                 const ImGuiStyle* style)
     : previous_(ImGui::GetCurrentContext()), ctx_(ImGui::CreateContext()) {
   ImGui::SetCurrentContext(ctx_);
   ImGuiIO& io = ImGui::GetIO();
@@ -17,6 +20,12 @@ OffscreenFigure::OffscreenFigure(int width, int height, const char* window_name,
   load_ui_font(io, 17.0f);
   io.Fonts->GetTexDataAsRGBA32(&font_, &font_w_, &font_h_);
   ImGui::StyleColorsDark();
+  if (style) {
+    // The colours only: sizes stay the figure's (its font is its own, not the UI scale's).
+    std::copy(std::begin(style->Colors), std::end(style->Colors), ImGui::GetStyle().Colors);
+    const ImVec4 bg = style->Colors[ImGuiCol_WindowBg];
+    background_ = ImVec4(bg.x, bg.y, bg.z, 1.0f);
+  }
   ImGui::GetStyle().AntiAliasedLinesUseTex = false;  // the rasteriser samples only glyphs
 
   ImGui::NewFrame();
@@ -36,8 +45,7 @@ RgbaImage OffscreenFigure::finish() {
   ImGui::End();
   ImGui::Render();
   RgbaImage image;
-  rasterize(*ImGui::GetDrawData(), font_, font_w_, font_h_, ImVec4(0.09f, 0.09f, 0.11f, 1.0f),
-            image);
+  rasterize(*ImGui::GetDrawData(), font_, font_w_, font_h_, background_, image);
   return image;
 }
 

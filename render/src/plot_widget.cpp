@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <gaittrust/render/opaque_fill.hpp>
@@ -83,8 +84,12 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
   ImGui::PushID(id);
   ImGui::Dummy(size);
   const float font = ImGui::GetFontSize();
+  // The legend's strip under the x axis' label, outside the plot area: it hides no data.
+  const float legend_h =
+      layout_legend(outer_min_.x + font * 0.5f, outer_max_.x - font * 0.5f, 0.2f * size.y);
   min_ = ImVec2(outer_min_.x + font * 4.0f, outer_min_.y + font * 0.8f);
-  max_ = ImVec2(outer_max_.x - (has_y2_ ? font * 4.0f : font), outer_max_.y - font * 2.6f);
+  max_ = ImVec2(outer_max_.x - (has_y2_ ? font * 4.0f : font),
+                outer_max_.y - font * 2.6f - (legend_h > 0.0f ? legend_h + font * 0.2f : 0.0f));
   if (max_.x <= min_.x + 10 || max_.y <= min_.y + 10 || !ImGui::IsItemVisible()) {
     ImGui::PopID();
     draw_ = nullptr;
@@ -127,9 +132,16 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
     const float w = ImGui::CalcTextSize(y2_.label.c_str()).x;
     draw_->AddText(ImVec2(outer_max_.x - w, outer_min_.y), text, y2_.label.c_str());
   }
+  const float strip = std::round(max_.y + font * 2.6f);
+  for (int i = 0; i < legend_count_; ++i) {
+    PlotRect& r = legend_[i].rect;
+    r.min.y += strip;
+    r.max.y += strip;
+  }
+  draw_legend();
   draw_->PushClipRect(min_, max_, true);
   dragging_any_ = false;
-  legend_count_ = 0;
+  label_count_ = clear_count_ = labels_dropped_ = 0;
   return true;
 }
 
@@ -284,14 +296,53 @@ bool Plot::drag_line(const char* id, double* value, bool horizontal, ImU32 color
 bool Plot::drag_hline(const char* id, double* y, ImU32 color, const char* label) {
   const bool moved = drag_line(id, y, true, color);
   if (draw_) {
+    // Above the line at its left end, below it when the line is at the top; the markers'
+    // labels placed after it keep clear of it.
     const ImVec2 q = to_screen(x_.min, *y);
-    draw_->AddText(ImVec2(min_.x + 4, q.y - ImGui::GetFontSize() - 1), color, label);
+    const ImVec2 size = ImGui::CalcTextSize(label);
+    const float ty =
+        std::clamp(q.y - size.y - 1, min_.y + 1, std::max(min_.y + 1, max_.y - size.y - 1));
+    const PlotRect r{ImVec2(min_.x + 4, ty), ImVec2(min_.x + 4 + size.x, ty + size.y)};
+    if (label_count_ < kMaxLabels) {
+      labels_[label_count_++] = r;
+    }
+    draw_->AddText(r.min, color, label);
   }
   return moved;
 }
 
 bool Plot::drag_vline(const char* id, double* x, ImU32 color) {
   return drag_line(id, x, false, color);
+}
+
+bool Plot::place_label(const PlotRect& r) {
+  if (r.min.x < min_.x + 1 || r.max.x > max_.x - 1 || r.min.y < min_.y + 1 ||
+      r.max.y > max_.y - 1 || label_count_ >= kMaxLabels) {
+    return false;
+  }
+  // A few pixels apart, so two labels never read as one.
+  const PlotRect spaced{ImVec2(r.min.x - 3, r.min.y - 1), ImVec2(r.max.x + 3, r.max.y + 1)};
+  for (int i = 0; i < label_count_; ++i) {
+    if (spaced.overlaps(labels_[i])) {
+      return false;
+    }
+  }
+  for (int i = 0; i < clear_count_; ++i) {
+    if (r.overlaps(clear_[i])) {
+      return false;
+    }
+  }
+  labels_[label_count_++] = r;
+  return true;
+}
+
+void Plot::keep_clear(double x, double y) {
+  if (!draw_ || clear_count_ >= kMaxLabels || x < x_.min || x > x_.max) {
+    return;
+  }
+  const ImVec2 p = to_screen(x, y);
+  const float r = std::max(4.5f, ImGui::GetFontSize() * 0.28f);
+  clear_[clear_count_++] = PlotRect{ImVec2(p.x - r, p.y - r), ImVec2(p.x + r, p.y + r)};
 }
 
 void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
@@ -302,12 +353,40 @@ void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
     return;  // zoomed away: its label would otherwise be pushed in at the edge
   }
   const ImVec2 p = to_screen(x, y);
-  draw_->AddCircleFilled(p, 4.5f, color);
-  // Above and to the right, kept inside the plot area (minima sit near its bottom edge).
+  const float radius = std::max(4.5f, ImGui::GetFontSize() * 0.28f);
+  draw_->AddCircleFilled(p, radius, color);
+  // Beside the dot, clear of it (gap > radius), each place also tried pushed inside the plot
+  // area (minima sit near its bottom edge, or at its right end).
   const ImVec2 size = ImGui::CalcTextSize(label.c_str());
-  const float tx = std::min(p.x + 6, max_.x - size.x - 2);
-  const float ty = std::max(min_.y + 1, p.y - size.y - 4);
-  draw_->AddText(ImVec2(tx, ty), color, label.c_str());
+  const float gap = radius + 1.5f;
+  const float right = p.x + gap, left = p.x - gap - size.x;
+  const float above = p.y - gap - size.y, below = p.y + gap, step = size.y + 2.0f;
+  const std::array<ImVec2, 12> places = {ImVec2(right, above),
+                                         ImVec2(left, above),
+                                         ImVec2(right, above - step),
+                                         ImVec2(left, above - step),
+                                         ImVec2(right, below),
+                                         ImVec2(left, below),
+                                         ImVec2(right, above - 2 * step),
+                                         ImVec2(left, above - 2 * step),
+                                         ImVec2(right, above - 3 * step),
+                                         ImVec2(left, above - 3 * step),
+                                         ImVec2(right, below + step),
+                                         ImVec2(left, below + step)};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const ImVec2& at : places) {
+      ImVec2 a = at;
+      if (pass == 1) {
+        a.x = std::clamp(a.x, min_.x + 2, std::max(min_.x + 2, max_.x - size.x - 2));
+        a.y = std::clamp(a.y, min_.y + 2, std::max(min_.y + 2, max_.y - size.y - 2));
+      }
+      if (place_label(PlotRect{a, ImVec2(a.x + size.x, a.y + size.y)})) {
+        draw_->AddText(a, color, label.c_str());
+        return;
+      }
+    }
+  }
+  ++labels_dropped_;  // no free place: the dot alone
 }
 
 bool Plot::hovered_x(double* x) const {
@@ -396,60 +475,126 @@ PlotGestures Plot::gestures(PlotView& view) {
   return g;
 }
 
-void Plot::legend_entry(const char* name, ImU32 color, LegendMark mark) {
-  if (!draw_ || legend_count_ >= kMaxLegend) {
+void Plot::legend_entry(const char* name, ImU32 color, LegendMark mark, bool dimmed,
+                        const char* short_name) {
+  if (legend_count_ >= kMaxLegend) {
     return;
   }
   LegendEntry& e = legend_[legend_count_++];
   std::snprintf(e.name.data(), e.name.size(), "%s", name);
+  std::snprintf(e.short_name.data(), e.short_name.size(), "%s", short_name ? short_name : name);
   e.color = color;
   e.mark = mark;
+  e.dimmed = dimmed;
+}
+
+namespace {
+
+struct LegendMetrics {
+  float font, pad, swatch, row, gap;
+};
+
+LegendMetrics legend_metrics() {
+  const float font = ImGui::GetFontSize();
+  return {font, std::round(font * 0.3f), std::round(font * 1.2f), std::round(font * 1.3f),
+          std::round(font * 0.6f)};
+}
+
+}  // namespace
+
+const char* Plot::LegendEntry::text() const {
+  return shown == LegendText::full ? name.data()
+                                   : (shown == LegendText::short_name ? short_name.data() : "");
+}
+
+float Plot::layout_legend(float left, float right, float max_height) {
+  legend_clicked_ = -1;
+  if (legend_count_ == 0) {
+    return 0.0f;
+  }
+  const LegendMetrics m = legend_metrics();
+  // The names in full, else the short ones, else the swatches alone (the tooltip names them):
+  // the first that fits in max_height.
+  float height = 0.0f;
+  for (const LegendText level : {LegendText::full, LegendText::short_name, LegendText::none}) {
+    // Rows from 0 down; begin() moves them under the x axis' label once the plot area is known.
+    float x = left, y = 0.0f;
+    for (int i = 0; i < legend_count_; ++i) {
+      LegendEntry& e = legend_[i];
+      e.shown = level;
+      const float text_w =
+          level == LegendText::none ? 0.0f : m.pad + ImGui::CalcTextSize(e.text()).x;
+      const float w = 2 * m.pad + m.swatch + text_w;
+      if (x > left && x + w > right) {
+        x = left;
+        y += m.row;
+      }
+      e.rect = PlotRect{ImVec2(x, y), ImVec2(x + w, y + m.row)};
+      x += w + (level == LegendText::none ? m.pad : m.gap);
+    }
+    height = y + m.row;
+    if (height <= max_height) {
+      break;
+    }
+  }
+  return height;
 }
 
 void Plot::draw_legend() {
-  if (legend_count_ == 0) {
-    return;
-  }
-  const float font = ImGui::GetFontSize();
-  const float pad = std::round(font * 0.3f), swatch = std::round(font * 1.2f);
-  float text_w = 0.0f;
-  for (int i = 0; i < legend_count_; ++i) {
-    text_w = std::max(text_w, ImGui::CalcTextSize(legend_[i].name.data()).x);
-  }
-  const float row = std::round(font * 1.15f);
-  const ImVec2 b(max_.x - pad, min_.y + pad + 2 * pad + row * legend_count_);
-  const ImVec2 a(b.x - (3 * pad + swatch + text_w), min_.y + pad);
-  // Translucent, so a curve under the legend still shows through.
-  ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_PopupBg];
-  bg.w = 0.8f;
-  draw_->AddRectFilled(a, b, ImGui::ColorConvertFloat4ToU32(bg));
-  draw_->AddRect(a, b, ImGui::GetColorU32(ImGuiCol_Border));
+  const LegendMetrics m = legend_metrics();
   const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+  const ImU32 faint = ImGui::GetColorU32(ImGuiCol_TextDisabled);
   for (int i = 0; i < legend_count_; ++i) {
     const LegendEntry& e = legend_[i];
-    const float y0 = a.y + pad + row * i, yc = std::round(y0 + row * 0.5f);
-    const float x0 = a.x + pad;
+    const PlotRect& r = e.rect;
+    // Each entry a button: a click hides or shows its series (the caller keeps that state).
+    ImGui::SetCursorScreenPos(r.min);
+    ImGui::PushID(i);
+    if (ImGui::InvisibleButton("##legend", ImVec2(r.max.x - r.min.x, r.max.y - r.min.y))) {
+      legend_clicked_ = i;
+    }
+    const bool hovered = ImGui::IsItemHovered();
+    ImGui::PopID();
+    if (hovered) {
+      ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+      draw_->AddRectFilled(r.min, r.max, ImGui::GetColorU32(ImGuiCol_HeaderHovered));
+      ImGui::SetTooltip("%s: %s", e.name.data(),
+                        e.dimmed ? "hidden, click to show" : "click to hide");
+    }
+    // A hidden series' entry: its swatch at a third of its opacity, its name faint.
+    ImU32 color = e.color;
+    if (e.dimmed) {
+      const ImU32 a = (color >> IM_COL32_A_SHIFT) & 0xFF;
+      color = (color & ~IM_COL32_A_MASK) | ((a / 3) << IM_COL32_A_SHIFT);
+    }
+    const float y0 = r.min.y, yc = std::round(y0 + m.row * 0.5f);
+    const float x0 = r.min.x + m.pad;
     switch (e.mark) {
       case LegendMark::line:
-        draw_->AddLine(ImVec2(x0, yc), ImVec2(x0 + swatch, yc), e.color, 2.0f);
+        draw_->AddLine(ImVec2(x0, yc), ImVec2(x0 + m.swatch, yc), color, 2.0f);
         break;
-      case LegendMark::band:
-        // Bands are faint by design: the swatch gets an opaque outline of the same hue.
-        draw_->AddRectFilled(ImVec2(x0, y0 + 2), ImVec2(x0 + swatch, y0 + row - 2), e.color);
-        draw_->AddRect(ImVec2(x0, y0 + 2), ImVec2(x0 + swatch, y0 + row - 2),
-                       e.color | IM_COL32_A_MASK);
+      case LegendMark::band: {
+        // Bands are faint by design: the swatch gets an outline of the same hue.
+        const ImU32 outline =
+            e.dimmed ? (color | (0x55u << IM_COL32_A_SHIFT)) : (color | IM_COL32_A_MASK);
+        draw_->AddRectFilled(ImVec2(x0, y0 + 3), ImVec2(x0 + m.swatch, y0 + m.row - 3), color);
+        draw_->AddRect(ImVec2(x0, y0 + 3), ImVec2(x0 + m.swatch, y0 + m.row - 3), outline);
         break;
+      }
       case LegendMark::dot:
-        draw_->AddCircleFilled(ImVec2(x0 + swatch * 0.5f, yc), 4.0f, e.color);
+        draw_->AddCircleFilled(ImVec2(x0 + m.swatch * 0.5f, yc), std::max(4.0f, m.font * 0.25f),
+                               color);
         break;
     }
-    draw_->AddText(ImVec2(x0 + swatch + pad, y0 + (row - font) * 0.5f), text, e.name.data());
+    if (e.shown != LegendText::none) {
+      draw_->AddText(ImVec2(x0 + m.swatch + m.pad, y0 + (m.row - m.font) * 0.5f),
+                     e.dimmed ? faint : text, e.text());
+    }
   }
 }
 
 void Plot::end() {
   if (draw_) {
-    draw_legend();
     draw_->PopClipRect();
     draw_->AddRect(min_, max_, ImGui::GetColorU32(ImGuiCol_Border));
     ImGui::SetCursorScreenPos(ImVec2(outer_min_.x, outer_max_.y));

@@ -42,4 +42,5 @@ add_executable(fake_portal fake_portal.cpp)
 target_link_libraries(fake_portal PRIVATE PkgConfig::GIO_TEST gaittrust_warnings)
 add_dependencies(gaittrust_workbench_tests fake_portal)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE FAKE_PORTAL="$<TARGET_FILE:fake_portal>")
+target_link_libraries(gaittrust_workbench_tests PRIVATE PkgConfig::STB_TEST)  # reads exported PNGs
 gtest_discover_tests(gaittrust_workbench_tests)

@@ -2,8 +2,10 @@
 // real ImGui context drives the same code the window runs; exports go through the action queue.
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <stb_image.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/io/curve_csv.hpp>
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "gui/ui_theme.hpp"
 #include "gui/workbench.hpp"
 #include "headless_imgui.hpp"
 
@@ -306,4 +309,270 @@ TEST(PlotView, MarkersZoomedAwayAreNotDrawn) {
   plot.end();
   ImGui::End();
   ImGui::Render();
+}
+
+namespace {
+
+// One frame of the deviation plot alone in a window of `size`, at a font scale (UI scale 1.5 draws
+// the font 1.5 times as large), with what it reported.
+struct LonePlot {
+  HeadlessImGui imgui;
+  render::DeviationPlotChange change;
+  void draw(const render::DeviationPlotInput& in, render::DeviationPlotState state, ImVec2 size,
+            float font_scale = 1.0f, bool interactive = true) {
+    ImGui::GetIO().FontGlobalScale = font_scale;
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(size.x + 20, size.y + 20));
+    ImGui::Begin("plot", nullptr, ImGuiWindowFlags_NoDecoration);
+    change = render::draw_deviation_plot("##p", size, in, state, interactive);
+    ImGui::End();
+    ImGui::Render();
+  }
+};
+
+// The deviation axis' top as draw_deviation_plot chooses it (no recorded curve).
+double deviation_top_deg(const DeviationCurve& c) {
+  return std::max(5.0, std::ceil(std::min(180.0, c.max_deviation_deg() * 1.1) / 5.0) * 5.0);
+}
+
+// Vertices of exactly this colour in everything the last frame drew.
+int vertices_of_colour(ImU32 colour) {
+  int n = 0;
+  const ImDrawData* d = ImGui::GetDrawData();
+  for (int l = 0; l < d->CmdListsCount; ++l) {
+    for (const ImDrawVert& v : d->CmdLists[l]->VtxBuffer) {
+      n += v.col == colour;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST(PlotLegend, LiesOutsideThePlotAreaAndCoversNoSamplesAtScale1And15) {
+  // Before the fix the legend sat inside the plot's top-right corner, over the speed curve and
+  // (at UI scale 1.5, or with a recorded curve and spikes) over a large part of the plot.
+  gui::Workbench wb;
+  wb.recompute();
+  // The panel's size at 1280x800, and a narrow one (the names shorten, then go to the tooltip).
+  for (const auto& [scale, width] : {std::pair{1.0f, 540.0f}, std::pair{1.5f, 540.0f},
+                                     std::pair{1.0f, 300.0f}, std::pair{1.5f, 300.0f}}) {
+    SCOPED_TRACE(testing::Message() << "scale " << scale << ", width " << width);
+    LonePlot p;
+    render::DeviationPlotInput in;
+    in.curve = &wb.curve;
+    in.trust = &wb.table;
+    in.minima = &wb.minima;
+    p.draw(in, {0.0, wb.doc.rule().threshold_deg, PlotView{}}, ImVec2(width, 330), scale);
+    const auto& ch = p.change;
+    ASSERT_GE(ch.legend_count, 5);  // deviation, speed, trusted, threshold, minima
+    const render::PlotRect a = ch.area;
+    EXPECT_GT(a.max.y - a.min.y, 0.5f * 330);  // the plot keeps most of the height
+    // Every sample of the deviation and the speed curve, on screen.
+    const double top = deviation_top_deg(wb.curve);
+    const double w = a.max.x - a.min.x, h = a.max.y - a.min.y;
+    int samples = 0, covered = 0;
+    for (int i = 0; i < wb.curve.samples; ++i) {
+      const float x = static_cast<float>(a.min.x + wb.curve.phase(i) * w);
+      for (const double fy : {wb.curve.deviation_deg[i] / top,
+                              wb.curve.angular_speed_deg_s(i) / ch.speed_axis_max_deg_s}) {
+        const ImVec2 s(x, static_cast<float>(a.max.y - std::min(fy, 1.0) * h));
+        ++samples;
+        for (int e = 0; e < ch.legend_count; ++e) {
+          if (ch.legend_rects[e].contains(s)) {
+            ++covered;
+            break;
+          }
+        }
+      }
+    }
+    EXPECT_LE(covered, samples / 100) << covered << " of " << samples << " samples covered";
+    // ... nor any of the plot area; the entries side by side, inside the widget, as tall as a
+    // line of text at this scale.
+    for (int e = 0; e < ch.legend_count; ++e) {
+      const render::PlotRect& r = ch.legend_rects[e];
+      EXPECT_FALSE(r.overlaps(a)) << "entry " << e;
+      EXPECT_GE(r.min.x, 0.0f);
+      EXPECT_LE(r.max.x, width + 10.0f);
+      EXPECT_NEAR(r.max.y - r.min.y, std::round(ImGui::GetFontSize() * 1.3f), 1.0f);
+      for (int f = e + 1; f < ch.legend_count; ++f) {
+        EXPECT_FALSE(r.overlaps(ch.legend_rects[f])) << e << " and " << f;
+      }
+    }
+  }
+}
+
+TEST(PlotLegend, ClickingAnEntryHidesAndShowsItsSeriesAsViewState) {
+  PlotBench b;
+  const long long revision = b.wb.doc.revision();
+  ASSERT_TRUE(b.wb.drawn.items.count("plot legend speed"));
+  constexpr ImU32 kSpeed = IM_COL32(150, 150, 160, 200);
+  b.frame();
+  ASSERT_GT(vertices_of_colour(kSpeed), 100);  // the speed line (and its legend swatch)
+  auto click_entry = [&](const char* key) {
+    const auto r = b.wb.drawn.items.at(key);
+    b.click(0, ImVec2(0.5f * (r[0] + r[2]), 0.5f * (r[1] + r[3])));
+    b.frame();
+  };
+  click_entry("plot legend speed");
+  EXPECT_EQ(b.wb.view.plot_hidden, render::series_bit(render::PlotSeries::speed));
+  EXPECT_EQ(vertices_of_colour(kSpeed), 0);                  // the line is gone, the swatch dimmed
+  EXPECT_TRUE(b.wb.drawn.items.count("plot legend speed"));  // the entry stays
+  EXPECT_TRUE(b.wb.view.show_speed);  // the checkbox (saved in the session) is not the legend's
+  // The threshold too: its line and label go; the view and the document stay.
+  const ImU32 limit = gui::theme_colors(b.wb.ui.theme).plot_limit;
+  ASSERT_GT(vertices_of_colour(limit), 0);
+  click_entry("plot legend threshold");
+  EXPECT_EQ(vertices_of_colour(limit), 0);
+  EXPECT_TRUE(b.wb.view.plot.full());
+  // Shown again with a second click.
+  click_entry("plot legend speed");
+  EXPECT_GT(vertices_of_colour(kSpeed), 100);
+  EXPECT_EQ(b.wb.view.plot_hidden, render::series_bit(render::PlotSeries::threshold));
+  EXPECT_EQ(b.wb.doc.revision(), revision);
+  EXPECT_FALSE(b.wb.doc.dirty());
+  EXPECT_FALSE(b.wb.doc.can_undo());
+}
+
+TEST(PlotLegend, ExportsWhatIsShownPngWithoutTheHiddenCsvWithAllColumns) {
+  gui::Workbench wb;
+  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_plot_hidden";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto export_as = [&](const std::string& name, gui::action::PlotExportFormat f) {
+    const std::string path = (dir / name).string();
+    wb.actions.push(gui::action::ExportPlot{path, f, PlotView{}});
+    wb.apply_actions(gui::Workbench::OnError::rethrow);
+    return slurp(path);
+  };
+  const std::string png = export_as("all.png", gui::action::PlotExportFormat::png);
+  const std::string csv = export_as("all.csv", gui::action::PlotExportFormat::csv);
+  wb.view.plot_hidden = render::series_bit(render::PlotSeries::speed);
+  EXPECT_NE(export_as("hidden.png", gui::action::PlotExportFormat::png), png);
+  // The CSV keeps its columns whatever the legend hides (docs/user-guide.md, section 3).
+  EXPECT_EQ(export_as("hidden.csv", gui::action::PlotExportFormat::csv), csv);
+  // A figure's legend leaves a hidden series out, and draws nothing of it.
+  LonePlot p;
+  render::DeviationPlotInput in;
+  in.curve = &wb.curve;
+  in.trust = &wb.table;
+  in.minima = &wb.minima;
+  p.draw(in, {0.0, 14.0, PlotView{}, render::series_bit(render::PlotSeries::speed)},
+         ImVec2(600, 300), 1.0f, false);
+  for (int e = 0; e < p.change.legend_count; ++e) {
+    EXPECT_NE(p.change.legend_series[e], render::PlotSeries::speed);
+  }
+  EXPECT_EQ(vertices_of_colour(IM_COL32(150, 150, 160, 200)), 0);
+}
+
+namespace {
+
+// A curve with three minima close together (phases 0.30, 0.32, 0.34) just above a threshold,
+// and one far away: their labels, drawn where they used to be, overlapped each other and the
+// threshold's.
+DeviationCurve close_minima_curve() {
+  DeviationCurve c;
+  c.samples = 1000;
+  c.deviation_deg.resize(1000);
+  for (int i = 0; i < c.samples; ++i) {
+    const double p = c.phase(i);
+    c.deviation_deg[i] = 40.0 - 25.0 * std::exp(-std::pow((p - 0.32) / 0.05, 2.0)) +
+                         1.5 * std::cos(2.0 * M_PI * (p - 0.30) / 0.02) *
+                             std::exp(-std::pow((p - 0.32) / 0.03, 2.0)) -
+                         30.0 * std::exp(-std::pow((p - 0.8) / 0.05, 2.0));
+  }
+  return c;
+}
+
+void expect_disjoint_inside(const render::DeviationPlotChange& ch) {
+  const render::PlotRect& a = ch.area;
+  for (int i = 0; i < ch.label_count; ++i) {
+    const render::PlotRect& r = ch.label_rects[i];
+    EXPECT_GE(r.min.x, a.min.x) << i;
+    EXPECT_LE(r.max.x, a.max.x) << i;
+    EXPECT_GE(r.min.y, a.min.y) << i;
+    EXPECT_LE(r.max.y, a.max.y) << i;
+    for (int j = i + 1; j < ch.label_count; ++j) {
+      EXPECT_FALSE(r.overlaps(ch.label_rects[j]))
+          << "labels " << i << " and " << j << ": (" << r.min.x << ", " << r.min.y << ")-("
+          << r.max.x << ", " << r.max.y << ") and (" << ch.label_rects[j].min.x << ", "
+          << ch.label_rects[j].min.y << ")";
+    }
+  }
+}
+
+}  // namespace
+
+TEST(PlotLabels, CloseMinimaAndTheThresholdLabelNeverOverlap) {
+  const DeviationCurve c = close_minima_curve();
+  const auto minima = local_minima(c);
+  ASSERT_GE(minima.size(), 3u);
+  for (const float scale : {1.0f, 1.5f}) {
+    for (const double threshold : {14.0, 17.0, 39.0}) {
+      SCOPED_TRACE(testing::Message() << "scale " << scale << ", threshold " << threshold);
+      LonePlot p;
+      render::DeviationPlotInput in;
+      in.curve = &c;
+      in.minima = &minima;
+      p.draw(in, {0.0, threshold, PlotView{}}, ImVec2(600, 320), scale);
+      // The threshold's label and at least two minima's; any dropped keep their dots.
+      EXPECT_GE(p.change.label_count, 3);
+      EXPECT_EQ(p.change.label_count + p.change.labels_dropped,
+                static_cast<int>(minima.size()) + 1);
+      expect_disjoint_inside(p.change);
+    }
+  }
+}
+
+TEST(PlotLabels, SidewindZoomedMinimumLabelClearsTheThresholdLabel) {
+  // Sidewind's minimum at 0.35 lies 0.8 deg above its 14.36 deg threshold: zoomed so the minimum
+  // is near the plot's left end, its label was drawn over the threshold's.
+  gui::Workbench wb;
+  wb.recompute();
+  LonePlot p;
+  render::DeviationPlotInput in;
+  in.curve = &wb.curve;
+  in.trust = &wb.table;
+  in.minima = &wb.minima;
+  p.draw(in, {0.0, wb.doc.rule().threshold_deg, PlotView{0.33, 0.6, 0.0, 1.0}}, ImVec2(540, 330));
+  EXPECT_GE(p.change.label_count, 2);
+  expect_disjoint_inside(p.change);
+}
+
+TEST(PlotExport, PngFollowsTheLightTheme) {
+  // Before the fix the exported plot was always drawn in the dark style.
+  gui::Workbench wb;
+  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_plot_theme";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto luminance_at = [&](const std::string& path, double fx, double fy) {
+    int w = 0, h = 0, n = 0;
+    unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 4);
+    EXPECT_NE(px, nullptr) << path;
+    if (!px) {
+      return -1.0;
+    }
+    const unsigned char* q = px + (static_cast<long>(fy * h) * w + static_cast<long>(fx * w)) * 4;
+    const double l = (0.2126 * q[0] + 0.7152 * q[1] + 0.0722 * q[2]) / 255.0;
+    stbi_image_free(px);
+    return l;
+  };
+  for (const gui::Theme theme : {gui::Theme::light, gui::Theme::dark}) {
+    wb.ui.theme = theme;
+    const std::string path =
+        (dir / (theme == gui::Theme::light ? "light.png" : "dark.png")).string();
+    wb.actions.push(gui::action::ExportPlot{path, gui::action::PlotExportFormat::png, PlotView{}});
+    wb.apply_actions(gui::Workbench::OnError::rethrow);
+    // The window's background (top-left corner, beside the axis label) and the plot area's
+    // frame at its top right above the curves (the deviation axis ends 10 % above the curve).
+    for (const auto& [fx, fy] : {std::pair{0.995, 0.01}, std::pair{0.52, 0.1}}) {
+      const double l = luminance_at(path, fx, fy);
+      if (theme == gui::Theme::light) {
+        EXPECT_GT(l, 0.8) << path << " at " << fx << ", " << fy;
+      } else {
+        EXPECT_LT(l, 0.25) << path << " at " << fx << ", " << fy;
+      }
+    }
+  }
 }

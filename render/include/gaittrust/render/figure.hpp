@@ -2,6 +2,7 @@
 // Headless figures for papers and docs: the workbench's 3D snake view and/or deviation plot,
 // drawn with the same code as the GUI and rasterised on the CPU (no display, no OpenGL).
 #include <gaittrust/gait.hpp>
+#include <gaittrust/render/deviation_plot.hpp>
 #include <gaittrust/render/plot_widget.hpp>
 #include <gaittrust/render/software_rasterizer.hpp>
 #include <gaittrust/trust.hpp>
@@ -22,6 +23,12 @@ struct FigureOptions {
   PlotView plot_view;
   bool show_speed = true;
   const TrustTable* overlay = nullptr;
+  unsigned plot_hidden = 0;  // series_bit()s hidden from the plot's legend: not drawn
+  // The look: the ImGui style whose colours the figure uses (the workbench's theme; not owned)
+  // and the plot's marks in colours that read on it. Null: ImGui's dark style on the figures'
+  // dark background, as the CLI draws them.
+  const ImGuiStyle* style = nullptr;
+  DeviationPlotColors plot_colors;
 };
 
 RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOptions& options);

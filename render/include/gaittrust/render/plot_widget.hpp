@@ -1,9 +1,10 @@
 #pragma once
 // A small, reusable 2D plot on ImGui draw lists (ImPlot is not packaged for Debian 12): x in a
 // fixed range, a left and an optional right y axis, line series decimated to min/max per pixel,
-// shaded x bands, draggable horizontal and vertical lines, markers, a legend, a crosshair and a
-// tooltip; optionally zoomed and panned with the mouse (PlotView, gestures()). Immediate mode:
-// call begin(), then the items, then end(), every frame.
+// shaded x bands, draggable horizontal and vertical lines, labelled markers laid out so their
+// labels never overlap, a clickable legend outside the plot area, a crosshair and a tooltip;
+// optionally zoomed and panned with the mouse (PlotView, gestures()). Immediate mode: call begin(),
+// then the items, then end(), every frame.
 #include <imgui.h>
 
 #include <array>
@@ -11,6 +12,17 @@
 #include <vector>
 
 namespace gaittrust::render {
+
+// A screen rectangle (pixels): where a label or a legend entry was drawn.
+struct PlotRect {
+  ImVec2 min, max;
+  bool overlaps(const PlotRect& o) const {
+    return min.x < o.max.x && o.min.x < max.x && min.y < o.max.y && o.min.y < max.y;
+  }
+  bool contains(ImVec2 p) const {
+    return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
+  }
+};
 
 // How a legend entry shows its series: a line, a shaded band, or a dot (markers).
 enum class LegendMark { line, band, dot };
@@ -51,6 +63,23 @@ struct PlotGestures {
 
 class Plot {
  public:
+  // Names a series in the legend; call before begin(). The legend is a strip of entries under
+  // the x axis' label, outside the plot area (it hides no data), wrapped into rows; where the
+  // full names would take more than a fifth of the widget's height (a narrow plot, a large UI
+  // scale) it shows the short names, and where those would too, the swatches alone (hovering an
+  // entry names it). Its sizes follow the font. Each entry is a button: legend_clicked() says
+  // which was clicked this frame. `dimmed`: the series is hidden, the entry drawn faded. Names
+  // are copied (up to 47 bytes); entries beyond kMaxLegend are dropped. Fixed storage: no
+  // allocation a frame.
+  static constexpr int kMaxLegend = 12;
+  void legend_entry(const char* name, ImU32 color, LegendMark mark = LegendMark::line,
+                    bool dimmed = false, const char* short_name = nullptr);
+  // After begin(): the entry (its index in the order given) clicked this frame, or -1.
+  int legend_clicked() const { return legend_clicked_; }
+  // After begin(): where entry i is drawn.
+  PlotRect legend_rect(int i) const { return legend_[i].rect; }
+  int legend_count() const { return legend_count_; }
+
   // Returns false (and draws nothing more) when the plot is clipped away. `view`: the part of the
   // axes shown (all of them without one).
   bool begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const PlotAxis* y2 = nullptr,
@@ -68,7 +97,18 @@ class Plot {
   bool drag_hline(const char* id, double* y, ImU32 color, const char* label);
   // A draggable vertical line; returns true while it moved this frame.
   bool drag_vline(const char* id, double* x, ImU32 color);
+  // A dot with a label beside it. The label goes to the first place, of above right, above left,
+  // a row higher, below right, below left and higher rows, that lies inside the plot area (as is,
+  // then pushed inside) and comes no closer than a few pixels to a label or a kept-clear point
+  // placed before it; with none free it is dropped (the dot stays).
   void marker(double x, double y, ImU32 color, const std::string& label);
+  // A point (a marker's dot to come) that later labels keep clear of.
+  void keep_clear(double x, double y);
+  // The labels drawn so far (markers' and the horizontal line's), and those dropped for room.
+  static constexpr int kMaxLabels = 32;
+  int label_count() const { return label_count_; }
+  PlotRect label_rect(int i) const { return labels_[i]; }
+  int labels_dropped() const { return labels_dropped_; }
   // Call after the items: a tooltip line per entry when the mouse is over the plot area.
   void tooltip(const std::vector<std::string>& lines);
   // A thin vertical and horizontal line through the mouse while it is over the plot area (and no
@@ -81,30 +121,44 @@ class Plot {
   // middle drag, or Ctrl+left drag: pan; double click: the full range again. Left click and drag
   // stay with the items (the draggable lines). The new view shows from the next frame.
   PlotGestures gestures(PlotView& view);
-  // Names a series in the legend, which end() draws in the plot area's top-right corner, one row
-  // per entry in the order given. `name` is copied (up to 47 bytes); entries beyond kMaxLegend are
-  // dropped. Fixed storage: no allocation a frame.
-  static constexpr int kMaxLegend = 12;
-  void legend_entry(const char* name, ImU32 color, LegendMark mark = LegendMark::line);
   // The x under the mouse, if it is over the plot area.
   bool hovered_x(double* x) const;
   void end();
 
+  // The plotting area (inside the axes), valid after begin().
+  PlotRect area() const { return PlotRect{min_, max_}; }
   ImVec2 to_screen(double x, double y, int axis = 0) const;
   double x_from_screen(float sx) const;
   double y_from_screen(float sy, int axis = 0) const;
 
  private:
   bool drag_line(const char* id, double* value, bool horizontal, ImU32 color);
+  // Lays the legend out in rows between left and right, names as long as fit in max_height;
+  // returns the strip's height.
+  float layout_legend(float left, float right, float max_height);
   void draw_legend();
+  // Takes a label's place if it is inside the plot area and free; false if not.
+  bool place_label(const PlotRect& r);
 
+  enum class LegendText { full, short_name, none };
   struct LegendEntry {
     std::array<char, 48> name{};
+    std::array<char, 24> short_name{};
+    LegendText shown = LegendText::full;
+    const char* text() const;
     ImU32 color = 0;
     LegendMark mark = LegendMark::line;
+    bool dimmed = false;
+    PlotRect rect{};
   };
   std::array<LegendEntry, kMaxLegend> legend_{};
   int legend_count_ = 0;
+  int legend_clicked_ = -1;
+  std::array<PlotRect, kMaxLabels> labels_{};
+  int label_count_ = 0;
+  std::array<PlotRect, kMaxLabels> clear_{};  // points labels keep clear of
+  int clear_count_ = 0;
+  int labels_dropped_ = 0;
 
   ImDrawList* draw_ = nullptr;
   ImVec2 outer_min_, outer_max_, min_, max_;    // whole widget and the plotting area
