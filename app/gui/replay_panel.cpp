@@ -3,9 +3,11 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <gaittrust/render/pose_graph_view.hpp>
+#include <initializer_list>
 #include <limits>
 
 #include "gui/item_tooltip.hpp"
@@ -50,6 +52,22 @@ render::ColourLegend marker_legend(const ReplayModel& m, ReplayColoring coloring
   return legend;
 }
 
+// Widths in font heights (the px they had at 16 px), so they follow the UI scale and the font.
+constexpr float kControlsEm = 24.375f;  // 390 px: the controls column left of the views
+constexpr float kLabelRoomEm = 5.625f;  // 90 px: room right of an input for its label
+
+// The room a row of buttons needs right of an input on the same line: each label's width, its
+// frame padding and the spacing before it, at the current font.
+float buttons_room(std::initializer_list<const char*> labels) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float w = 0.0f;
+  for (const char* label : labels) {
+    w += ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * style.FramePadding.x +
+         style.ItemSpacing.x;
+  }
+  return w;
+}
+
 }  // namespace
 
 std::vector<std::string> ReplayPanel::load(const TrustTable& workbench_table, double omega) {
@@ -68,7 +86,10 @@ void ReplayPanel::update(const TrustTable& workbench_table, long long revision, 
 void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, double omega,
                        std::string& status) {
   update(workbench_table, revision, omega);
-  const float controls_w = 390.0f;
+  // At most 60 % of the panel, so that a large scale in a small window still leaves the views
+  // room (the inputs then narrow; their labels keep their room).
+  const float controls_w =
+      std::min(kControlsEm * ImGui::GetFontSize(), 0.6f * ImGui::GetContentRegionAvail().x);
   ImGui::BeginChild("##replay_controls", ImVec2(controls_w, 0), false);
   controls(workbench_table, omega, status);
   ImGui::EndChild();
@@ -86,7 +107,7 @@ void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, do
 }
 
 void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std::string& status) {
-  ImGui::PushItemWidth(-90);
+  ImGui::PushItemWidth(-kLabelRoomEm * ImGui::GetFontSize());
   ImGui::InputTextWithHint("input", "TUM, g2o or a simulation folder", &files.input);
   item_tooltip(
       "A TUM or KITTI trajectory, a g2o pose graph (2D or 3D) or a folder written by "
@@ -240,7 +261,7 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   ImGui::Separator();
   statistics_table();
   ImGui::Separator();
-  ImGui::SetNextItemWidth(-90);
+  ImGui::SetNextItemWidth(-buttons_room({"Export"}));
   ImGui::InputText("##export", &export_path);
   item_tooltip("The file Export writes the filtered run to");
   ImGui::SameLine();
@@ -254,7 +275,7 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   }
   item_tooltip("Write the filtered run: a trajectory as TUM, a graph as g2o (atomically)");
   if (model_.optimizable()) {
-    ImGui::SetNextItemWidth(-150);
+    ImGui::SetNextItemWidth(-buttons_room({"Opt. filtered", "Opt. unfiltered"}));
     ImGui::InputText("##export_optimized", &optimized_export_path);
     item_tooltip("The file the optimised graph buttons write (g2o)");
     for (const bool filtered : {true, false}) {

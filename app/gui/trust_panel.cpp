@@ -88,7 +88,7 @@ void interval_table(PanelContext& c) {
   }
   if (!ImGui::BeginTable("intervals", 4,
                          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
-                         ImVec2(0, 150))) {
+                         ImVec2(0, 9.375f * ImGui::GetFontSize()))) {  // 150 px at 16 px
     return;
   }
   ImGui::TableSetupColumn("begin");

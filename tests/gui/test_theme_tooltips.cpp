@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "gui/item_tooltip.hpp"
 #include "gui/ui_theme.hpp"
@@ -150,6 +151,80 @@ TEST(UiScale, TimingPanelWidthsFollowTheFontSize) {
   ASSERT_GT(column1, 0.0f);
   EXPECT_NEAR(combo2 / combo1, 2.0f, 0.05f);
   EXPECT_NEAR(column2 / column1, 2.0f, 0.1f);
+}
+
+TEST(UiScale, ReplayPanelWidthsFollowTheFontSizeAndNothingIsClipped) {
+  // The replay panel's controls column, its inputs and the export rows' buttons at scale 1 and 2
+  // (fonts scaled as in the test above), on a TUM run and on a g2o graph (its optimised-export
+  // row): every control ends inside the column, and the column and its inputs grow with the font.
+  // Before, the column was 390 px and the rooms right of the inputs 90 and 150 px at any scale.
+  struct Widths {
+    float column = 0, input = 0, export_path = 0;
+  };
+  auto measure = [](float scale) {
+    HeadlessImGui imgui;
+    ImGui::GetIO().DisplaySize = ImVec2(1280 * scale, 800 * scale);
+    gui::apply_style(gui::Theme::dark, scale);
+    ImGui::GetIO().FontGlobalScale = scale;
+    Widths w;
+    // Each run's controls that must be there (by their tooltips' starts); every control that
+    // starts in the column is checked. The optimised-export buttons' tooltips say either
+    // "Waits ..." or "Write the optimised ...", so they are counted apart.
+    const std::pair<std::vector<std::string>, std::vector<std::string>> runs[] = {
+        {{kData + "freiburg1_xyz-rgbdslam.txt", kData + "freiburg1_xyz-phase.csv"},
+         {"A TUM or KITTI trajectory", "A graph's vertex times", "The phase log file",
+          "A ground-truth TUM", "Read the files above", "The file Export writes the filtered",
+          "Write the filtered run", "Draw the runs up to this time"}},
+        {{kData + "tinyGrid3D.g2o"}, {"The file the optimised graph buttons write"}}};
+    double t = 0.0;
+    for (const auto& [files, tips] : runs) {
+      gui::Workbench wb;  // each run on its own workbench, as a first drop
+      wb.layout_scale = scale;
+      wb.actions.push(gui::action::DropFiles{files});
+      for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 1.0);
+      EXPECT_TRUE(wb.replay.loaded()) << wb.message;
+      const ImGuiContext& g = *ImGui::GetCurrentContext();
+      const auto column = std::find_if(g.Windows.begin(), g.Windows.end(), [](ImGuiWindow* win) {
+        return win->Active && std::string(win->Name).find("##replay_controls") != std::string::npos;
+      });
+      if (column == g.Windows.end()) {
+        ADD_FAILURE() << "no replay controls column";
+        return w;
+      }
+      const float left = (*column)->Pos.x, right = (*column)->InnerRect.Max.x;
+      w.column = (*column)->Size.x;
+      int checked = 0, opt_buttons = 0;
+      for (const auto& it : gui::tooltip_items()) {
+        if (it.rect[0] < left || it.rect[0] >= right) {
+          continue;  // another panel's
+        }
+        ++checked;
+        opt_buttons += it.text.rfind("Waits for the background", 0) == 0 ||
+                       it.text.rfind("Write the optimised", 0) == 0;
+        EXPECT_LE(it.rect[2], right + 0.5f)
+            << "scale " << scale << ": '" << it.text << "' clipped by the column's edge";
+      }
+      for (const std::string& tip : tips) {
+        EXPECT_TRUE(item_with(tip)) << "scale " << scale << ": no '" << tip << "'";
+      }
+      EXPECT_GE(checked, static_cast<int>(tips.size()));
+      EXPECT_EQ(opt_buttons, files.size() == 1 ? 2 : 0) << "scale " << scale;
+      if (const auto input = item_with("A TUM or KITTI trajectory")) {
+        w.input = input->rect[2] - input->rect[0];
+      }
+      if (const auto path = item_with("The file Export writes the filtered")) {
+        w.export_path = path->rect[2] - path->rect[0];
+      }
+    }
+    return w;
+  };
+  const Widths one = measure(1.0f), two = measure(2.0f);
+  ASSERT_GT(one.column, 0.0f);
+  ASSERT_GT(one.input, 0.0f);
+  ASSERT_GT(one.export_path, 0.0f);
+  EXPECT_NEAR(two.column / one.column, 2.0f, 0.05f);
+  EXPECT_NEAR(two.input / one.input, 2.0f, 0.1f);
+  EXPECT_NEAR(two.export_path / one.export_path, 2.0f, 0.1f);
 }
 
 TEST(Theme, DeviationPlotDrawsItsMarksInTheThemesColours) {
