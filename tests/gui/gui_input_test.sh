@@ -14,7 +14,12 @@
 #                                                       double click back to the whole cycle
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR tooltip-light light theme: the pointer on the Trust
 #                                                       panel's Export button shows its tooltip
-# Every wait polls (the window, the probe) with a generous limit: CI machines are loaded.
+# Every wait polls (the window, the probe, the control file) with a generous limit, never a fixed
+# sleep: CI machines are loaded (load 10-18 on 2 cores made fixed sleeps miss frames).
+# Keys go to the focused window: `xdotool key --window W` sends XSendEvent events, which GLFW and
+# so ImGui ignore (the typed-path dialog missed them); the window is given the input focus
+# (windowfocus --sync: there is no window manager for windowactivate) and keys are pressed with
+# plain keydown/keyup, which go through XTEST like a real keyboard.
 set -euo pipefail
 build=$1 src=$2 what=$3
 if [ -z "${GAITTRUST_IN_XVFB:-}" ]; then
@@ -68,12 +73,23 @@ centre() {
   awk -v n="$1" '$1 == "item" { name = $2; for (i = 3; i <= NF - 4; ++i) name = name " " $i
     if (name == n) { printf "%d %d\n", ($(NF-3) + $(NF-1)) / 2, ($(NF-2) + $NF) / 2; exit } }' "$probe"
 }
+# Waits until the workbench has drawn a whole frame that read the input sent before this call.
+# The control file is removed between frames, before that frame's probe is written: the first
+# removal may end a frame that read its input before ours, the second ends the next frame (which
+# read ours), and after the third that frame's probe is written.
+frame_sync() {
+  for _ in 1 2 3; do
+    send_control sync  # not a command: the file is only read and removed
+    wait_until "a frame" test ! -e "$control"
+  done
+}
 # A widget that just appeared may move once more (auto-sized windows settle in their second
-# frame): its place is taken when two polls agree.
+# frame), and the probe keeps the last place of widgets no longer drawn: its place is taken when
+# two probes at least a frame apart agree.
 settled() {
   local a b
   a=$(centre "$1")
-  sleep 0.1
+  frame_sync
   b=$(centre "$1")
   [ -n "$a" ] && [ "$a" = "$b" ]
 }
@@ -81,7 +97,9 @@ click() {
   wait_until "item '$1'" has_item "$1"
   wait_until "item '$1' to settle" settled "$1"
   # shellcheck disable=SC2046
-  xdotool mousemove --window "$wid" $(centre "$1") click 1
+  xdotool mousemove --window "$wid" $(centre "$1")
+  frame_sync  # hovered in a frame before the press, as a hand would
+  xdotool click 1
 }
 
 start() {
@@ -91,7 +109,8 @@ start() {
   [ -n "$wid" ] || fail "no window"
   wait_until "the probe file" test -s "$probe"
   wait_until "the menu bar" has_item File
-  # Keyboard focus follows the pointer (no window manager): keep it over the window.
+  xdotool windowfocus --sync "$wid"
+  # Without a window manager the focus may also follow the pointer: keep it over the window.
   xdotool mousemove --window "$wid" 640 400
 }
 # ImGui 1.86 reads a key's state once a frame: a press and release between two frames is never
@@ -111,6 +130,8 @@ quit() {
   pid=""
 }
 send_control() {
+  # One command file at a time: the workbench reads and removes it between frames.
+  wait_until "the last control file to be read" test ! -e "$control"
   printf '%s\n' "$@" > "$control.tmp"
   mv "$control.tmp" "$control"  # whole, never half a command
 }
@@ -118,10 +139,13 @@ drag_slider() {
   local key=$1 dx=$2
   wait_until "slider $key" has_item "$key"
   read -r x y < <(centre "$key")
-  xdotool mousemove --window "$wid" "$x" "$y" mousedown 1
+  xdotool mousemove --window "$wid" "$x" "$y"
+  frame_sync  # hovered before the press
+  xdotool mousedown 1
+  frame_sync
   for step in 1 2 3 4 5 6; do
     xdotool mousemove --window "$wid" $((x + dx * step / 6)) "$y"
-    sleep 0.03  # a drag is movement over frames; each step is drawn before the next
+    frame_sync  # a drag is movement over frames; each step is drawn before the next
   done
   xdotool mouseup 1
 }
@@ -221,24 +245,25 @@ case "$what" in
     wait_until "the plot to settle" settled "deviation plot"
     read -r x y < <(centre "deviation plot")
     xdotool mousemove --window "$wid" $((x - 120)) "$y"
-    sleep 0.2
+    frame_sync  # the plot hovered before the wheel turns
     for _ in 1 2 3 4 5; do
       xdotool click 4  # wheel up
-      sleep 0.05
+      frame_sync
     done
     zoomed() { [ "$(value plot_view | cut -d' ' -f1-2)" != "0 1" ]; }
     wait_until "the zoom" zoomed
     v1=$(value plot_view)
     xdotool mousedown 2
+    frame_sync  # pressed in a frame before the pointer moves
     for step in 1 2 3 4 5 6; do
       xdotool mousemove --window "$wid" $((x - 120 + 15 * step)) "$y"
-      sleep 0.05
+      frame_sync
     done
     xdotool mouseup 2
     wait_until "the pan" isnt plot_view "$v1"
     echo "view (x_lo x_hi y_lo y_hi): zoomed $v1, panned $(value plot_view)"
     xdotool mousemove --window "$wid" $((x - 50)) $((y + 10))
-    sleep 0.5
+    frame_sync  # the crosshair drawn where the pointer is
     send_control "screenshot $out/plot-zoomed.png"
     wait_until "the screenshot" test -s "$out/plot-zoomed.png"
     read -r lo hi _ < <(value plot_view)
@@ -258,8 +283,25 @@ assert 1 < len(got) < len(whole), len(got)
 print(f"exported {len(got) - 1} of {len(whole) - 1} rows, phases {lo:.4f} to {hi:.4f}")
 PY
     is dirty 0 || fail "the zoom marked the gait unsaved"
-    xdotool mousemove --window "$wid" "$x" "$y" click --repeat 2 --delay 120 1
-    wait_until "the whole cycle" is plot_view "0 1 0 1"
+    # A double click is two presses that ImGui 1.86 sees in frames 0.3 s apart at most, with a
+    # frame between them that sees the button up: two frame intervals within 0.3 s. Under load
+    # the presses can fall in one frame or too many frames apart, so the double click is tried
+    # again (a single click does not change the view) until the view is the whole cycle. When
+    # frames take longer than 0.15 s no double click can be seen at all (measured: 0.22-0.45 s
+    # at load 19 on 2 cores): the failure says how long the frames took.
+    xdotool mousemove --window "$wid" "$x" "$y"
+    frame_sync
+    end=$((SECONDS + limit_s))
+    until is plot_view "0 1 0 1"; do
+      if [ "$SECONDS" -ge "$end" ]; then
+        t0=$(date +%s%N)
+        frame_sync
+        fail "timed out waiting for the whole cycle (double click); frames took at most" \
+          "$((($(date +%s%N) - t0) / 3000000)) ms each (ImGui needs two within 300 ms)"
+      fi
+      xdotool click --repeat 2 --delay 120 1
+      frame_sync
+    done
     quit
     ;;
   *) echo "unknown test $what"; exit 2 ;;
