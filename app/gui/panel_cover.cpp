@@ -34,6 +34,7 @@ void PanelCover::plan(const std::vector<std::string>& titles) {
       shown.push_back(w);
     }
   }
+  const std::vector<ImGuiID> skipped_last = std::move(skipped_);
   skipped_.clear();
   auto index_of = [&](const std::string& title) -> long {
     const ImGuiWindow* w = ImGui::FindWindowByName(title.c_str());
@@ -45,6 +46,8 @@ void PanelCover::plan(const std::vector<std::string>& titles) {
     Entry e{t};
     const long i = index_of(t);
     if (i >= 0) {
+      e.skipped_last_frame =
+          std::find(skipped_last.begin(), skipped_last.end(), shown[i]->ID) != skipped_last.end();
       for (std::size_t k = static_cast<std::size_t>(i) + 1; k < shown.size(); ++k) {
         // In front and opaque where it covers (popups and tooltips come and go: not those).
         const bool panel = !(shown[k]->Flags & (ImGuiWindowFlags_Popup | ImGuiWindowFlags_Tooltip));
@@ -89,6 +92,11 @@ bool PanelCover::hidden(const std::string& title) const {
 ImGuiWindowFlags PanelCover::background_flags(const std::string& title) const {
   const Entry* e = find(title);
   return e && !e->needs_background ? ImGuiWindowFlags_NoBackground : 0;
+}
+
+ImGuiWindowFlags PanelCover::return_flags(const std::string& title) const {
+  const Entry* e = find(title);
+  return e && e->skipped_last_frame ? ImGuiWindowFlags_NoFocusOnAppearing : 0;
 }
 
 }  // namespace gaittrust::gui

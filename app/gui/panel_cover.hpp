@@ -22,12 +22,17 @@ class PanelCover {
   bool hidden(const std::string& title) const;
   // ImGuiWindowFlags_NoBackground when no visible window lies below the panel, else 0.
   ImGuiWindowFlags background_flags(const std::string& title) const;
+  // ImGuiWindowFlags_NoFocusOnAppearing for a panel that was skipped last frame, else 0: ImGui
+  // focuses (brings to the front) a window that begins again after a frame without it, and a
+  // panel coming back from under the replay panel must stay where it was in the display order.
+  ImGuiWindowFlags return_flags(const std::string& title) const;
 
  private:
   struct Entry {
     std::string title;
     bool hidden = false;
     bool needs_background = true;
+    bool skipped_last_frame = false;
   };
   const Entry* find(const std::string& title) const;
   std::vector<Entry> entries_;

@@ -1,7 +1,11 @@
 #include "gui/probe.hpp"
 
+#include <imgui.h>
+#include <imgui_internal.h>
+
 #include <cstdio>
 #include <gaittrust/parameter_registry.hpp>
+#include <string_view>
 
 #include "gui/item_tooltip.hpp"
 
@@ -61,6 +65,22 @@ std::string probe_text(const Workbench& wb) {
   add("message", line_of(wb.message));
   add("status", line_of(wb.status));
   add("tooltip", line_of(shown_tooltip()));  // the first line of the tooltip shown, "" for none
+  // The panels drawn this frame, back to front (ImGui draws its windows in this order), by title
+  // without "###id": tests check which panel is in front where panels overlap.
+  std::string windows;
+  if (const ImGuiContext* g = ImGui::GetCurrentContext()) {
+    for (const ImGuiWindow* w : g->Windows) {
+      if (w->Active && !(w->Flags & (ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_Tooltip |
+                                     ImGuiWindowFlags_Popup))) {
+        const std::string_view name = w->Name;
+        if (!windows.empty()) {
+          windows += '|';
+        }
+        windows += name.substr(0, name.find("##"));
+      }
+    }
+  }
+  add("windows", windows);
   for (const auto& [name, r] : wb.drawn.items) {
     std::snprintf(buf, sizeof buf, "item %s %.0f %.0f %.0f %.0f\n", name.c_str(), r[0], r[1], r[2],
                   r[3]);

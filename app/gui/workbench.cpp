@@ -674,13 +674,16 @@ void Workbench::layout_panels(PanelContext& c, float top) {
   // A panel's close button is a ShowPanel action, as its View menu item is.
   auto panel = [&](const std::string& name, bool shown, Panel id, ImVec2 pos, ImVec2 size,
                    auto&& draw) {
-    if (!shown || cover_.hidden(name)) {
+    // A reset moves every panel, the covered ones too: skipped, they would keep the old place and
+    // size and come back from under the replay panel there.
+    if (!shown || (cover_.hidden(name) && !reset_layout_)) {
       return;
     }
     ImGui::SetNextWindowPos(pos, cond);
     ImGui::SetNextWindowSize(size, cond);
     bool open = true;
-    if (ImGui::Begin(name.c_str(), &open, fixed | cover_.background_flags(name))) {
+    if (ImGui::Begin(name.c_str(), &open,
+                     fixed | cover_.background_flags(name) | cover_.return_flags(name))) {
       draw();
     }
     ImGui::End();

@@ -24,6 +24,7 @@ foreach(what slider-undo ctrl-s drop menu-export)
 endforeach()
 add_test(NAME gui_input_tooltip_light COMMAND ${input_test} tooltip-light)
 add_test(NAME gui_input_plot_zoom COMMAND ${input_test} plot-zoom)
+add_test(NAME gui_input_replay_front COMMAND ${input_test} replay-front)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
 

@@ -14,6 +14,10 @@
 #                                                       double click back to the whole cycle
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR tooltip-light light theme: the pointer on the Trust
 #                                                       panel's Export button shows its tooltip
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR replay-front  View > Replay panel, a run dropped,
+#                                                       View > UI scale 150 %, View > Reset layout:
+#                                                       the replay panel is in front (probe's
+#                                                       window order, screenshot)
 # Every wait polls (the window, the probe, the control file) with a generous limit, never a fixed
 # sleep: CI machines are loaded (load 10-18 on 2 cores made fixed sleeps miss frames).
 # Keys go to the focused window: `xdotool key --window W` sends XSendEvent events, which GLFW and
@@ -302,6 +306,54 @@ PY
       xdotool click --repeat 2 --delay 120 1
       frame_sync
     done
+    quit
+    ;;
+  replay-front)
+    # A review saw the replay panel drawn under the 3D view, Deviation and Trust after a new UI
+    # scale and View > Reset layout. The probe's `windows` line lists the panels drawn, back to
+    # front; the panels the replay panel covers are not drawn at all while it is in front.
+    d=$src/tests/data
+    start --ui-scale 1 "$gait"
+    replay_in_front() {
+      # Replay drawn, and none of the panels it covers drawn after it.
+      value windows | tr '|' '\n' | awk '$0 == "Replay" { r = 1; next }
+        r && ($0 == "3D view" || $0 == "Deviation" || $0 == "Trust") { bad = 1 }
+        END { exit !(r && !bad) }'
+    }
+    # The order must hold, not only show once: read on 10 probes, each at least 3 frames later
+    # (the panels under the replay panel come back a frame after the layout moved).
+    stays_in_front() {
+      for _ in $(seq 10); do
+        replay_in_front || fail "$1: the replay panel is not in front: windows $(value windows)"
+        frame_sync
+      done
+      echo "$1: windows back to front: $(value windows)"
+    }
+    shot() {
+      xdotool mousemove --window "$wid" 1000 700  # over the replay view: no tooltip
+      frame_sync
+      send_control "screenshot $out/$1.png"
+      wait_until "the screenshot" test -s "$out/$1.png"
+      "$check" size "$out/$1.png" 1280 800
+    }
+    click View
+    click "Replay panel"
+    wait_until "the replay panel" is replay_open 1
+    send_control drop "+ $d/freiburg1_xyz-rgbdslam.txt" "+ $d/freiburg1_xyz-phase.csv"
+    wait_until "the replay" is replay_loaded 1
+    wait_until "the replay panel in front after the drop" replay_in_front
+    stays_in_front "the run dropped"
+    click View
+    click "UI scale"
+    click "150 %"
+    wait_until "the new scale" is layout_scale 1.5
+    stays_in_front "UI scale 150 %"
+    shot replay-front-scaled
+    click View
+    click "Reset layout"
+    frame_sync  # the reset is applied in the frame after the click
+    stays_in_front "View > Reset layout"
+    shot replay-front-reset
     quit
     ;;
   *) echo "unknown test $what"; exit 2 ;;

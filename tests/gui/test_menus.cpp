@@ -57,6 +57,35 @@ void write(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
 
+// Whether window a is drawn in front of window b (ImGui's display order, back to front).
+bool front_of(const char* a, const char* b) {
+  const ImGuiWindow* wa = ImGui::FindWindowByName(a);
+  const ImGuiWindow* wb_ = ImGui::FindWindowByName(b);
+  if (!wa || !wb_) {
+    return false;
+  }
+  const ImVector<ImGuiWindow*>& order = ImGui::GetCurrentContext()->Windows;  // back to front
+  int ia = -1, ib = -1;
+  for (int i = 0; i < order.Size; ++i) {
+    ia = order[i] == wa ? i : ia;
+    ib = order[i] == wb_ ? i : ib;
+  }
+  return ia > ib;
+}
+
+// The replay panel opened by a dropped TUM run, over four frames.
+bool open_replay_on_a_tum_run(HeadlessImGui& imgui, gui::Workbench& wb, double& t) {
+  wb.actions.push(gui::action::DropFiles{{kData + "freiburg1_xyz-rgbdslam.txt"}});
+  for (int i = 0; i < 4; ++i) imgui.frame(wb, t += 0.1);
+  return wb.replay.open;
+}
+
+// Whether the panel was drawn in the last frame.
+bool drawn(const char* title) {
+  const ImGuiWindow* w = ImGui::FindWindowByName(title);
+  return w && w->Active;
+}
+
 }  // namespace
 
 TEST(DroppedFile, EachKindIsToldByItsContent) {
@@ -719,27 +748,12 @@ TEST(UnsavedChanges, SaveOfAnUntitledGaitNeverWritesOverTheFileBeingOpened) {
 TEST(Layout, ReplayPanelStaysInFrontOfThePanelsItCoversAfterAResetAndANewScale) {
   // A review saw the 3D view, Deviation and Trust drawn over the replay panel after View > UI
   // scale and Reset layout in the real window. This headless run does not reproduce that (it
-  // passes without the raise too): it holds the property, not the regression.
+  // passes without the raise too: SetUiScale alone leaves the window's layout_scale as it was,
+  // see the next test): it holds the property, not the regression.
   HeadlessImGui imgui;
   gui::Workbench wb;
-  auto front_of = [](const char* a, const char* b) {
-    const ImGuiWindow* wa = ImGui::FindWindowByName(a);
-    const ImGuiWindow* wb_ = ImGui::FindWindowByName(b);
-    if (!wa || !wb_) {
-      return false;
-    }
-    const ImVector<ImGuiWindow*>& order = ImGui::GetCurrentContext()->Windows;  // back to front
-    int ia = -1, ib = -1;
-    for (int i = 0; i < order.Size; ++i) {
-      ia = order[i] == wa ? i : ia;
-      ib = order[i] == wb_ ? i : ib;
-    }
-    return ia > ib;
-  };
   double t = 0.0;
-  wb.actions.push(gui::action::DropFiles{{kData + "freiburg1_xyz-rgbdslam.txt"}});
-  for (int i = 0; i < 4; ++i) imgui.frame(wb, t += 0.1);
-  ASSERT_TRUE(wb.replay.open);
+  ASSERT_TRUE(open_replay_on_a_tum_run(imgui, wb, t));
   EXPECT_TRUE(front_of("Replay", "3D view"));
   // Focus another panel, as a click would, then change the scale and reset the layout.
   ImGui::FocusWindow(ImGui::FindWindowByName("Deviation"));
@@ -757,4 +771,35 @@ TEST(Layout, ReplayPanelStaysInFrontOfThePanelsItCoversAfterAResetAndANewScale) 
   wb.actions.push(gui::action::DropFiles{{kData + "intel.g2o"}});
   for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 0.1);
   EXPECT_TRUE(front_of("Replay", "Trust"));
+}
+
+TEST(Layout, PanelsCoveredByTheReplayPanelFollowANewScaleAndStayBehindIt) {
+  // Under xvfb with real input (gui_input_test.sh replay-front), a new UI scale put the 3D view,
+  // Deviation and Trust over the replay panel at their old places: the reset that a new scale
+  // does skipped them (not drawn while covered), and a panel that begins again after frames
+  // without it is brought to the front by ImGui. The window's new scale, as main_gui.cpp sets it.
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  double t = 0.0;
+  ASSERT_TRUE(open_replay_on_a_tum_run(imgui, wb, t));
+  ASSERT_FALSE(drawn("3D view"));  // covered: not drawn
+  ImGui::GetIO().DisplaySize = ImVec2(1920, 1200);
+  wb.layout_scale = 1.5f;
+  for (int i = 0; i < 4; ++i) imgui.frame(wb, t += 0.1);
+  const float left_w = 370.0f * 1.5f;  // the Gait panel's width at this scale (workbench.cpp)
+  for (const char* other : {"3D view", "Deviation", "Trust"}) {
+    EXPECT_TRUE(front_of("Replay", other)) << other;
+    const ImGuiWindow* w = ImGui::FindWindowByName(other);
+    ASSERT_TRUE(w) << other;
+    EXPECT_GE(w->Pos.x, left_w - 0.5f) << other << " left at its old place";
+  }
+  EXPECT_NEAR(ImGui::FindWindowByName("Replay")->Pos.x, left_w, 0.5f);
+  // The replay panel made smaller by hand: the panels it no longer covers are drawn again,
+  // behind it.
+  ImGui::SetWindowSize("Replay", ImVec2(500, 400));
+  for (int i = 0; i < 4; ++i) imgui.frame(wb, t += 0.1);
+  EXPECT_TRUE(drawn("3D view"));
+  for (const char* other : {"3D view", "Deviation", "Trust"}) {
+    EXPECT_TRUE(front_of("Replay", other)) << other;
+  }
 }
