@@ -62,6 +62,15 @@ class Coverage {
     }
     return u;
   }
+  bool all_covered(const PixelBox& b) const {
+    for (int y = b.y0; y < b.y1; ++y) {
+      const unsigned char* row = row_of(y);
+      if (std::find(row + b.x0, row + b.x1, 0) != row + b.x1) {
+        return false;
+      }
+    }
+    return true;
+  }
   void cover(const PixelBox& b) {
     for (int y = b.y0; y < b.y1; ++y) {
       std::fill_n(row_of(y) + b.x0, b.x1 - b.x0, 1);
@@ -113,7 +122,7 @@ std::vector<bool> visible_primitives(std::vector<Primitive>& prims, ImVec2 view_
     const PixelBox b =
         coverage.pixels_of(ImVec2(std::min(p.a.x, p.b.x) - r, std::min(p.a.y, p.b.y) - r),
                            ImVec2(std::max(p.a.x, p.b.x) + r, std::max(p.a.y, p.b.y) + r));
-    if (!b.empty() && coverage.uncovered_part(b).empty()) {
+    if (!b.empty() && coverage.all_covered(b)) {
       shown[k] = false;
     }
   }
