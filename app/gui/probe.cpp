@@ -48,6 +48,7 @@ std::string probe_text(const Workbench& wb) {
   std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g", wb.view.plot.x_lo, wb.view.plot.x_hi,
                 wb.view.plot.y_lo, wb.view.plot.y_hi);
   add("plot_view", buf);
+  num("plot_hidden", wb.view.plot_hidden);  // the legend's hidden series (render::series_bit)
   num("playing", wb.view.playing);
   add("overlay", wb.overlay ? wb.overlay_path : "");
   add("recorded_curve", wb.recorded_curve ? wb.recorded_curve_path : "");

@@ -11,7 +11,8 @@
 #                                                       typed path
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR plot-zoom     wheel zoom, middle-drag pan, hover
 #                                                       (screenshot), right-click Export CSV...,
-#                                                       double click back to the whole cycle
+#                                                       double click back to the whole cycle,
+#                                                       legend click hides and shows the speed
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR tooltip-light light theme: the pointer on the Trust
 #                                                       panel's Export button shows its tooltip
 #   gui_input_test.sh BUILD_DIR SOURCE_DIR replay-front  View > Replay panel, a run dropped,
@@ -306,6 +307,14 @@ PY
       xdotool click --repeat 2 --delay 120 1
       frame_sync
     done
+    # A click on the legend's speed entry hides the speed (bit 1), a second shows it again; the
+    # view's, not the gait's.
+    click "plot legend speed"
+    wait_until "the speed hidden" is plot_hidden 2
+    frame_sync
+    click "plot legend speed"
+    wait_until "the speed shown" is plot_hidden 0
+    is dirty 0 || fail "hiding a series marked the gait unsaved"
     quit
     ;;
   replay-front)

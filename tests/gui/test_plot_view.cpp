@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <stb_image.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -437,7 +438,8 @@ TEST(PlotLegend, ClickingAnEntryHidesAndShowsItsSeriesAsViewState) {
 
 TEST(PlotLegend, ExportsWhatIsShownPngWithoutTheHiddenCsvWithAllColumns) {
   gui::Workbench wb;
-  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_plot_hidden";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gaittrust_plot_hidden_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   auto export_as = [&](const std::string& name, gui::action::PlotExportFormat f) {
@@ -543,7 +545,8 @@ TEST(PlotLabels, SidewindZoomedMinimumLabelClearsTheThresholdLabel) {
 TEST(PlotExport, PngFollowsTheLightTheme) {
   // Before the fix the exported plot was always drawn in the dark style.
   gui::Workbench wb;
-  const auto dir = std::filesystem::temp_directory_path() / "gaittrust_plot_theme";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gaittrust_plot_theme_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   auto luminance_at = [&](const std::string& path, double fx, double fy) {
