@@ -457,6 +457,11 @@ class PrivateBus {
     EXPECT_EQ(spawn_reading_line(argv, portal_pid_), "ready");
   }
   std::filesystem::path record() const { return dir_ / "portal_calls"; }
+  void stop_portal() {
+    ::kill(portal_pid_, SIGTERM);
+    ::waitpid(portal_pid_, nullptr, 0);
+    portal_pid_ = -1;
+  }
 
  private:
   // Starts argv with its stdout on a pipe and returns its first line.
@@ -591,10 +596,12 @@ TEST(FileDialog, CancelledInThePortalNothingOpensAndNoOtherChooserAsks) {
   EXPECT_EQ(wb.dialog.chooser, gui::Chooser::portal);
 }
 
-TEST(FileDialog, AQuestionThePortalNeverAnswersIsWithdrawnWithoutWaiting) {
+TEST(FileDialog, AQuestionThePortalNeverAnswersIsWithdrawnOrHandedOnWithoutWaiting) {
   // The user has not answered yet: frames keep running, nothing else asks; a new question (or
-  // the workbench closing) withdraws it at once (Request.Close), never waiting for the user.
+  // the workbench closing) withdraws it at once (Request.Close), never waiting for the user; a
+  // portal that leaves the bus hands the question on.
   HeadlessImGui imgui;
+  PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
   const auto dir = scratch("gaittrust_portal_silent");
   PrivateBus bus(dir);
@@ -610,6 +617,12 @@ TEST(FileDialog, AQuestionThePortalNeverAnswersIsWithdrawnWithoutWaiting) {
                [&] { return slurp(bus.record()).find("SaveFile") != std::string::npos; });
   EXPECT_TRUE(wb.dialog.asking());
   EXPECT_EQ(wb.dialog.purpose(), gui::FilePurpose::save_as);
+  // The portal leaves the bus before answering: the next chooser (the typed path here) asks.
+  ::setenv("PATH", (dir / "empty").c_str(), 1);
+  bus.stop_portal();
+  frames_until(imgui, wb, [&] { return !wb.dialog.fallback_reason().empty(); });
+  EXPECT_TRUE(wb.dialog.asking());
+  EXPECT_EQ(wb.dialog.fallback_reason(), "the portal left the bus");
 }
 
 TEST(FileDialog, WithoutAPortalOnTheBusZenityAsksThenTheTypedPath) {
