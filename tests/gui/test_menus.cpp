@@ -47,7 +47,9 @@ const std::string kData = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/";
 const std::string kGaits = std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/";
 
 std::filesystem::path scratch(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
+  // Per process: other builds may run the same tests at the same time.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (std::string(name) + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
