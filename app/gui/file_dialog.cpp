@@ -2,12 +2,14 @@
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -138,11 +140,15 @@ std::vector<std::string> chooser_command(Chooser c, FilePurpose p, const std::st
 }
 
 // A desktop chooser running as a child process: a thread reads its standard output (the chosen
-// path) and waits for its exit, so the frame loop never blocks on it.
+// path) and waits for its exit, so the frame loop never blocks on it. The child leads a process
+// group of its own: a withdrawn question ends the whole group (a wrapper script's own children
+// too, which would otherwise hold the pipe open and keep the reader, and the workbench waiting
+// for it, blocked).
 struct FileDialog::Child {
   pid_t pid = -1;
   std::thread reader;
   std::atomic<bool> done{false};
+  std::atomic<bool> cancelled{false};
   std::mutex mutex;
   std::string output;
   int status = -1;
@@ -157,13 +163,18 @@ struct FileDialog::Child {
     posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
     posix_spawn_file_actions_addclose(&actions, fds[0]);
     posix_spawn_file_actions_addclose(&actions, fds[1]);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attr, 0);
     std::vector<char*> args;
     for (const auto& a : argv) {
       args.push_back(const_cast<char*>(a.c_str()));
     }
     args.push_back(nullptr);
-    const int rc = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+    const int rc = ::posix_spawnp(&pid, args[0], &actions, &attr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
     ::close(fds[1]);
     if (rc != 0) {
       ::close(fds[0]);
@@ -173,15 +184,44 @@ struct FileDialog::Child {
     reader = std::thread([this, fd = fds[0]] {
       std::string text;
       char buf[4096];
-      ssize_t n;
-      while ((n = ::read(fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR)) {
+      int st = 0;
+      bool exited = false;  // reaped here: the chooser ended while its children kept the pipe
+      // Reads what is there now (waiting up to `wait_ms` for it); false at the end of the pipe.
+      auto read_some = [&](int wait_ms) {
+        pollfd p{fd, POLLIN, 0};
+        const int ready = ::poll(&p, 1, wait_ms);
+        if (ready < 0) {
+          return errno == EINTR;
+        }
+        if (ready == 0) {
+          return true;
+        }
+        const ssize_t n = ::read(fd, buf, sizeof buf);
         if (n > 0) {
           text.append(buf, static_cast<std::size_t>(n));
+          return true;
+        }
+        return n < 0 && errno == EINTR;
+      };
+      while (!cancelled) {
+        if (!read_some(100)) {  // wakes every 100 ms to see a withdrawal or the chooser's end
+          break;
+        }
+        if (::waitpid(pid, &st, WNOHANG) == pid) {
+          exited = true;
+          pollfd p{fd, POLLIN, 0};
+          while (::poll(&p, 1, 0) > 0 && read_some(0) && (p.revents & POLLIN)) {
+          }
+          ::kill(-pid, SIGTERM);  // what it left behind
+          break;
         }
       }
       ::close(fd);
-      int st = 0;
-      while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+      if (cancelled && !exited) {
+        end_group(st);
+      } else if (!exited) {
+        while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+        }
       }
       std::lock_guard<std::mutex> lock(mutex);
       output = std::move(text);
@@ -191,11 +231,24 @@ struct FileDialog::Child {
     return true;
   }
 
+  // SIGTERM to the group, SIGKILL half a second later if the chooser has not gone; then reaped.
+  void end_group(int& st) const {
+    ::kill(-pid, SIGTERM);
+    for (int i = 0; i < 50; ++i) {
+      if (::waitpid(pid, &st, WNOHANG) == pid) {
+        ::kill(-pid, SIGKILL);  // whatever of the group is left
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::kill(-pid, SIGKILL);
+    while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+    }
+  }
+
   ~Child() {
     if (reader.joinable()) {
-      if (!done) {
-        ::kill(pid, SIGTERM);
-      }
+      cancelled = true;
       reader.join();
     }
   }

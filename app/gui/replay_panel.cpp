@@ -71,7 +71,18 @@ float buttons_room(std::initializer_list<const char*> labels) {
 }  // namespace
 
 std::vector<std::string> ReplayPanel::load(const TrustTable& workbench_table, double omega) {
-  auto warnings = model_.load(files, coloring, workbench_table, omega);
+  std::vector<std::string> warnings;
+  try {
+    warnings = model_.load(files, coloring, workbench_table, omega);
+  } catch (...) {
+    // The model keeps the last good load (view, table, export): the fields go back to the files
+    // it was loaded from, so they never name files that are not what is shown (nor does the
+    // session, which saves them).
+    if (model_.loaded()) {
+      files = model_.files();
+    }
+    throw;
+  }
   files = model_.files();
   if (export_path.empty()) {
     export_path = model_.default_export_name();

@@ -203,6 +203,20 @@ TEST(DropFiles, KittiTimesBecomeTheReplayStampsInOneDropOrAfterThePoses) {
   ASSERT_TRUE(both.replay.loaded()) << both.status;
   EXPECT_EQ(both.replay.replay().unfiltered.poses.poses.size(), 4541u);
   EXPECT_DOUBLE_EQ(both.replay.replay().unfiltered.poses.poses.back().timestamp_s, 454.0);
+  // Then the same poses with too few times: the error names the file and line, and the panel's
+  // fields (and the session) still name the files of what is shown, the last good load.
+  std::string short_times;
+  for (int k = 0; k < 100; ++k) short_times += std::to_string(0.1 * k) + "\n";
+  write(dir / "short_times.txt", short_times);
+  both.actions.push(gui::action::DropFiles{{poses, (dir / "short_times.txt").string()}});
+  for (int i = 0; i < 4; ++i) imgui.frame(both, 5 + i);
+  EXPECT_NE(both.message.find("short_times.txt"), std::string::npos) << both.message;
+  ASSERT_TRUE(both.replay.loaded());
+  EXPECT_EQ(both.replay.files.stamps, stamps);
+  EXPECT_EQ(both.replay.files.input, poses);
+  EXPECT_EQ(both.replay.replay().unfiltered.poses.poses.size(), 4541u);
+  both.actions.push(gui::action::DismissMessage{});
+  imgui.frame(both, 9);
 
   gui::Workbench after;  // the poses first (they need times: an error), then the times
   after.actions.push(gui::action::DropFiles{{poses}});
@@ -365,6 +379,60 @@ struct PathGuard {
 };
 
 }  // namespace
+
+// A chooser wrapper that leaves a child holding its standard output: the workbench neither waits
+// for that child when the question is withdrawn (or the workbench quits), nor misses the answer
+// when the wrapper has given it and ended.
+TEST(FileDialog, AChoosersChildrenHoldingItsOutputNeverKeepTheWorkbenchWaiting) {
+  HeadlessImGui imgui;
+  PathGuard guard;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  ::unsetenv("DBUS_SESSION_BUS_ADDRESS");
+  ::setenv("XDG_RUNTIME_DIR", scratch("gaittrust_no_runtime_bus2").c_str(), 1);
+  const auto dir = scratch("gaittrust_fake_zenity_children");
+  const auto bin = dir / "bin";
+  std::filesystem::create_directories(bin);
+  ::setenv("PATH", (bin.string() + ":" + guard.old).c_str(), 1);
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+
+  // Withdrawn while the wrapper waits on a child that holds the pipe (it ignores nothing: the
+  // old code signalled only the wrapper and then waited for the pipe to close, for 300 s).
+  write(bin / "zenity", "#!/bin/sh\nsleep 300\necho /nowhere\n");
+  ::chmod((bin / "zenity").c_str(), 0755);
+  auto d = std::make_unique<gui::FileDialog>();
+  d->ask(gui::FilePurpose::open, "/tmp/");
+  for (int i = 0; i < 20; ++i) {
+    ImGui::NewFrame();
+    d->frame();
+    ImGui::Render();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(d->asking());
+  const auto t0 = Clock::now();
+  d->ask(gui::FilePurpose::open, "/tmp/");  // a new question withdraws the open one
+  EXPECT_LT(seconds_since(t0), 5.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto t1 = Clock::now();
+  d.reset();  // ... and so does the end of the workbench
+  EXPECT_LT(seconds_since(t1), 5.0);
+
+  // The wrapper answers and ends, its child still holding the pipe: the answer arrives.
+  const std::string out = (dir / "chosen.png").string();
+  write(bin / "zenity", "#!/bin/sh\nsleep 300 &\necho '" + out + "'\nexit 0\n");
+  ::chmod((bin / "zenity").c_str(), 0755);
+  gui::Workbench wb;
+  const auto t2 = Clock::now();
+  wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::export_figure});
+  for (int i = 0; i < 500 && !std::filesystem::exists(out); ++i) {
+    imgui.frame(wb, i * 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(std::filesystem::exists(out)) << wb.status;
+  EXPECT_LT(seconds_since(t2), 5.0);
+}
 
 TEST(FileDialog, TheDesktopChooserRunsBesideTheFrameLoop) {
   HeadlessImGui imgui;

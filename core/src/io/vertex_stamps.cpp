@@ -71,9 +71,9 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
                          "expected a TUM row: timestamp tx ty tz qx qy qz qw (8 finite numbers)");
       }
       if (rows >= ids_in_order.size()) {
-        throw InputError(
-            source, where,
-            "expected one row per vertex (" + std::to_string(ids_in_order.size()) + "), got more");
+        throw InputError(source, where,
+                         "expected one row per vertex or pose (" +
+                             std::to_string(ids_in_order.size()) + "), got more");
       }
     } else {
       long long id = 0;
@@ -100,7 +100,7 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
   }
   if ((tum || single) && rows != ids_in_order.size()) {
     throw InputError(source, "line " + std::to_string(last_line),
-                     "expected one row per vertex (" + std::to_string(ids_in_order.size()) +
+                     "expected one row per vertex or pose (" + std::to_string(ids_in_order.size()) +
                          "), got " + std::to_string(rows));
   }
   return out;
