@@ -20,6 +20,13 @@ option(GAITTRUST_BUILD_ROS "ROS 1 rosbag input and the gaittrust_gate node, wher
 
 include(GNUInstallDirs)
 
+# ccache when present (CI installs it; a build without it is the same build, only colder).
+find_program(GAITTRUST_CCACHE ccache)
+if(GAITTRUST_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${GAITTRUST_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GAITTRUST_CCACHE})
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(yaml-cpp REQUIRED)
