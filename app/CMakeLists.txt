@@ -61,6 +61,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/ui_theme.cpp
   gui/probe.cpp
   gui/item_tooltip.cpp
+  gui/key_event_queue.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render

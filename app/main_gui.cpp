@@ -24,6 +24,7 @@
 
 #include "cli/common.hpp"
 #include "gui/gl_clear_fill.hpp"
+#include "gui/key_event_queue.hpp"
 #include "gui/probe.hpp"
 #include "gui/screenshot.hpp"
 #include "gui/scripted_run.hpp"
@@ -43,6 +44,9 @@ struct Options {
 };
 
 gaittrust::gui::Workbench* g_workbench = nullptr;
+// Input events since start, counted by GLFW callbacks that ImGui's backend chains (they are set
+// before it installs its own): a frame is drawn after each, and none while nothing happens.
+unsigned long g_events = 0;
 
 void on_close(GLFWwindow* window) {
   // Never lose work silently: the close button is a Quit action, which asks first when the gait
@@ -51,6 +55,10 @@ void on_close(GLFWwindow* window) {
   if (g_workbench) {
     g_workbench->request_quit();
   }
+  // An input event like any other: the frames that follow show the question at once, not after
+  // the next key or pointer move (the loop may be asleep in glfwWaitEvents).
+  ++g_events;
+  glfwPostEmptyEvent();
 }
 
 // The process's CPU time (every thread) and minor page faults so far.
@@ -88,10 +96,6 @@ void count_draw_data(const ImDrawData& d, gaittrust::gui::FrameSample& s) {
   s.covered_px = static_cast<long>(area);
 }
 
-// Input events since start, counted by GLFW callbacks that ImGui's backend chains (they are set
-// before it installs its own): a frame is drawn after each, and none while nothing happens.
-unsigned long g_events = 0;
-
 void count_events(GLFWwindow* window) {
   glfwSetMouseButtonCallback(window, [](GLFWwindow*, int, int, int) { ++g_events; });
   glfwSetScrollCallback(window, [](GLFWwindow*, double, double) { ++g_events; });
@@ -103,6 +107,33 @@ void count_events(GLFWwindow* window) {
   glfwSetCursorPosCallback(window, [](GLFWwindow*, double, double) { ++g_events; });
   glfwSetFramebufferSizeCallback(window, [](GLFWwindow*, int, int) { ++g_events; });
   glfwSetWindowRefreshCallback(window, [](GLFWwindow*) { ++g_events; });
+}
+
+// Quick key taps (gui/key_event_queue.hpp): set after ImGui's backend has installed its
+// callbacks, these take its place, and its key and character callbacks are fed from the queue,
+// one frame's events before each frame.
+gaittrust::gui::KeyEventQueue g_keys;
+
+void queue_key_events(GLFWwindow* window) {
+  using gaittrust::gui::KeyEvent;
+  glfwSetKeyCallback(window, [](GLFWwindow*, int key, int scancode, int action, int mods) {
+    g_keys.push({KeyEvent::Kind::key, key, scancode, action, mods, 0});
+    ++g_events;
+  });
+  glfwSetCharCallback(window, [](GLFWwindow*, unsigned int c) {
+    g_keys.push({KeyEvent::Kind::character, 0, 0, 0, 0, c});
+    ++g_events;
+  });
+}
+
+void feed_key_events(GLFWwindow* window) {
+  for (const gaittrust::gui::KeyEvent& e : g_keys.take_frame()) {
+    if (e.kind == gaittrust::gui::KeyEvent::Kind::key) {
+      ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, e.action, e.mods);
+    } else {
+      ImGui_ImplGlfw_CharCallback(window, e.character);
+    }
+  }
 }
 
 // llvmpipe (software OpenGL) mallocs its 64 KiB scene blocks every frame and frees them; glibc
@@ -122,6 +153,7 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
     g_workbench->actions.push(
         gaittrust::gui::action::DropFiles{std::vector<std::string>(paths, paths + count)});
   }
+  ++g_events;  // as on_close: the frames after it show what the drop did
 }
 
 // Another monitor or a new desktop scale: the UI is rebuilt at the new scale (unless overridden).
@@ -175,12 +207,6 @@ void run_control_file(const std::string& control, GLFWwindow* window, int fb_w, 
   flush_drop();
 }
 
-bool is_session_file(const std::string& path) {
-  const std::string tail = ".session.json";
-  return path.size() > tail.size() &&
-         path.compare(path.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 int run(const Options& opt) {
   using namespace gaittrust;
   keep_heap_mapped();
@@ -197,11 +223,8 @@ int run(const Options& opt) {
   const std::string session_path =
       use_session && !config.empty() ? config + "/last.session.json" : "";
   if (!opt.file.empty()) {
-    if (is_session_file(opt.file)) {
-      gui::apply_session(io::read_session_file(opt.file), opt.file, wb);
-    } else {
-      wb.open_now(opt.file);
-    }
+    // Over the last session (its unsaved changes offered back first), as File > Open would.
+    gui::open_at_start(session_path, opt.file, wb);
   } else {
     gui::restore_session(session_path, wb);
   }
@@ -266,6 +289,7 @@ int run(const Options& opt) {
     wb.status = "DejaVu Sans not found (fonts-dejavu-core); using the built-in font";
   }
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  queue_key_events(window);
   ImGui_ImplOpenGL3_Init("#version 130");
   gui::install_gl_clear_fill();
   std::string probe_written;
@@ -297,7 +321,7 @@ int run(const Options& opt) {
     // A --control file is polled every frame (tests drive the window through it), so it never
     // sleeps.
     const bool busy = scripted || !opt.control.empty() || settle > 0 || animating || mouse_held ||
-                      !wb.actions.empty();
+                      !wb.actions.empty() || !g_keys.empty();
     if (busy) {
       glfwPollEvents();
     } else {
@@ -332,6 +356,7 @@ int run(const Options& opt) {
       ImGui_ImplOpenGL3_CreateFontsTexture();
     }
     ImGui_ImplOpenGL3_NewFrame();
+    feed_key_events(window);
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     // After a sleep the first dt is the sleep: playback starts from where it was.

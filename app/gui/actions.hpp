@@ -77,9 +77,11 @@ struct LoadRecordedCurve {
 struct ClearRecordedCurve {};
 // Quits; asks first when the gait has unsaved changes.
 struct Quit {};
-// The answer to the unsaved-changes question (asked by Open or Quit).
+// The answer to the unsaved-changes question (asked by Open or Quit, and at start when the last
+// session holds unsaved changes and a file is to be opened: keep_recovery_file writes them to a
+// session file of their own, which Open recent lists, then opens the file).
 struct AnswerUnsaved {
-  enum class Choice { save, discard, cancel } choice = Choice::cancel;
+  enum class Choice { save, discard, cancel, keep_recovery_file } choice = Choice::cancel;
 };
 
 // ---- menus, keys, dialogs and drops ----

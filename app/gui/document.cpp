@@ -1,6 +1,7 @@
 #include "gui/document.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/parameter_registry.hpp>
@@ -151,12 +152,45 @@ bool Document::redo() {
   return true;
 }
 
+namespace {
+
+// Recent files are compared (and listed) by absolute path: "a.gait.json" opened from its folder
+// and "/data/a.gait.json" are one file.
+std::string absolute_path(const std::string& path) {
+  std::error_code ec;
+  const auto abs = std::filesystem::absolute(path, ec);
+  return ec ? path : abs.lexically_normal().string();
+}
+
+}  // namespace
+
 void Document::remember_recent(const std::string& path) {
-  recent_.erase(std::remove(recent_.begin(), recent_.end(), path), recent_.end());
-  recent_.insert(recent_.begin(), path);
-  if (recent_.size() > 10) {
-    recent_.resize(10);
+  const std::string abs = absolute_path(path);
+  recent_.erase(std::remove(recent_.begin(), recent_.end(), abs), recent_.end());
+  recent_.insert(recent_.begin(), abs);
+  if (recent_.size() > kMaxRecent) {
+    recent_.resize(kMaxRecent);
   }
+}
+
+void Document::set_recent_files(const std::vector<std::string>& files) {
+  recent_.clear();
+  for (const std::string& f : files) {
+    const std::string abs = absolute_path(f);
+    if (std::find(recent_.begin(), recent_.end(), abs) == recent_.end() &&
+        recent_.size() < kMaxRecent) {
+      recent_.push_back(abs);
+    }
+  }
+}
+
+void Document::discard_changes() {
+  if (!dirty()) {
+    return;
+  }
+  push_undo("", 0.0);
+  current_.gait = saved_gait_;
+  ++revision_;
 }
 
 void Document::open(const std::string& path) {

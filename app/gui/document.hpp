@@ -58,10 +58,14 @@ class Document {
   // A new document holding `gait` with no file yet (history cleared, nothing unsaved); the recent
   // files stay. Throws InputError (and changes nothing) for an invalid gait.
   void start_new(const Gait& gait);
-  void set_recent_files(std::vector<std::string> files) { recent_ = std::move(files); }
+  // Back to the gait last opened or saved (one undo step): "Discard changes".
+  void discard_changes();
+  // Listed once each, by absolute path (a relative and an absolute name of one file are one).
+  void set_recent_files(const std::vector<std::string>& files);
 
   static constexpr double kMergeSeconds = 0.5;
   static constexpr std::size_t kMaxUndo = 100;
+  static constexpr std::size_t kMaxRecent = 10;
 
  private:
   void push_undo(const std::string& key, double now_s);

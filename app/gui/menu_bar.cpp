@@ -32,6 +32,11 @@ bool item(PanelContext& c, const char* label, const char* keys, Action a, bool e
 bool begin_menu(PanelContext& c, const char* label) {
   const bool open = ImGui::BeginMenu(label);
   note_item(c, label);
+  // Escape closes an open menu (with its parents), as on every desktop; ImGui 1.86 does so only
+  // with keyboard navigation, which would also take the arrows and Space from the shortcuts.
+  if (open && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    ImGui::CloseCurrentPopup();
+  }
   return open;
 }
 

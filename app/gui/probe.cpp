@@ -62,6 +62,16 @@ std::string probe_text(const Workbench& wb) {
   num("layout_scale", wb.layout_scale);
   num("dialog", wb.dialog.asking());
   num("asking_unsaved", wb.asking_about_unsaved_changes());
+  add("pending", wb.pending() == Workbench::Pending::recovered_edit ? "recovered_edit"
+                 : wb.pending() == Workbench::Pending::quit         ? "quit"
+                 : wb.pending() == Workbench::Pending::open         ? "open"
+                 : wb.pending() == Workbench::Pending::new_document ? "new_document"
+                                                                    : "none");
+  add("recent", [&] {
+    std::string r;
+    for (const auto& f : wb.doc.recent_files()) r += (r.empty() ? "" : "|") + f;
+    return r;
+  }());
   num("show_shortcuts", wb.show_shortcuts);
   add("message", line_of(wb.message));
   add("status", line_of(wb.status));
@@ -82,6 +92,20 @@ std::string probe_text(const Workbench& wb) {
     }
   }
   add("windows", windows);
+  // Popups, menus and modals on screen (drawn and not hidden: a modal that sizes itself is
+  // hidden in its first frame), by title.
+  std::string popups;
+  if (const ImGuiContext* g = ImGui::GetCurrentContext()) {
+    for (const ImGuiWindow* w : g->Windows) {
+      if (w->Active && !w->Hidden && (w->Flags & ImGuiWindowFlags_Popup) &&
+          !(w->Flags & ImGuiWindowFlags_Tooltip)) {
+        std::string_view name = w->Name;  // "Title###id", or "##Menu_00" for a menu
+        name = name.rfind("##", 0) == 0 ? name.substr(2) : name.substr(0, name.find("##"));
+        popups += (popups.empty() ? "" : "|") + std::string(name);
+      }
+    }
+  }
+  add("popups", popups);
   for (const auto& [name, r] : wb.drawn.items) {
     std::snprintf(buf, sizeof buf, "item %s %.0f %.0f %.0f %.0f\n", name.c_str(), r[0], r[1], r[2],
                   r[3]);

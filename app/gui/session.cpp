@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/gait_file.hpp>
 #include <limits>
 
 namespace gaittrust::gui {
@@ -187,6 +188,26 @@ bool restore_session(const std::string& path, Workbench& wb) {
   return true;
 }
 
+void open_at_start(const std::string& session_path, const std::string& file, Workbench& wb) {
+  const bool session = file.size() > 13 && file.compare(file.size() - 13, 13, ".session.json") == 0;
+  std::optional<io::Session> given;
+  if (session) {
+    given = io::read_session_file(file);
+  } else {
+    (void)io::read_gait_file(file);  // a bad FILE ends the start here (exit 2)
+  }
+  if (restore_session(session_path, wb) && wb.doc.dirty()) {
+    wb.ask_about_recovered_edit(
+        file, (std::filesystem::path(session_path).parent_path() / "recovered").string());
+    return;
+  }
+  if (given) {
+    apply_session(*given, file, wb);
+  } else {
+    wb.open_now(file);
+  }
+}
+
 SessionAutosave::SessionAutosave(std::string path) : path_(std::move(path)) {
   if (!path_.empty()) {
     dir_ = std::filesystem::path(path_).parent_path().string();
@@ -204,7 +225,7 @@ void SessionAutosave::write(Workbench& wb, io::Session session) {
 }
 
 void SessionAutosave::after_frame(Workbench& wb, double now_s) {
-  if (path_.empty()) {
+  if (path_.empty() || wb.session_on_hold()) {
     return;
   }
   pending_ = true;
@@ -228,7 +249,7 @@ double SessionAutosave::due_in_s(double now_s) const {
 }
 
 void SessionAutosave::flush(Workbench& wb) {
-  if (path_.empty()) {
+  if (path_.empty() || wb.session_on_hold()) {
     return;
   }
   io::Session now = session_of(wb, dir_);

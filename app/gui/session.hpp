@@ -27,11 +27,20 @@ void apply_session(const io::Session& session, const std::string& session_path, 
 // bar says why, and the workbench starts clean. Returns whether a session was restored.
 bool restore_session(const std::string& path, Workbench& wb);
 
+// The command line's FILE (a gait or a session): the last session at `session_path` is restored
+// first, so its recent files, look, panels, folders and replay panel survive, then FILE opens as
+// File > Open would open it. When the restored session holds unsaved changes, they are offered
+// back first (Workbench::Pending::recovered_edit; a recovery file goes to SESSION_DIR/recovered)
+// and the session file is not written until that is answered. A FILE that does not read throws
+// InputError before anything is restored.
+void open_at_start(const std::string& session_path, const std::string& file, Workbench& wb);
+
 // Saves the session when it changed (the document, the view, the timing inputs, the replay
 // panel's files), so that a crash or a killed process loses at most the last second; and on exit.
 // Driven by the frames that run: the workbench draws frames only after input or while something
 // plays, and each one may have changed the session; it is compared at most once every
-// kMinIntervalS (so at most one write a second), and an idle window calls nothing at all.
+// kMinIntervalS (so at most one write a second), and an idle window calls nothing at all. Nothing
+// is written while Workbench::session_on_hold().
 class SessionAutosave {
  public:
   explicit SessionAutosave(std::string path);     // "" saves nothing

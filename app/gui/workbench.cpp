@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
@@ -254,6 +255,11 @@ void Workbench::apply_one(const action::ClearRecordedCurve&) {
 }
 
 void Workbench::apply_one(const action::Quit&) {
+  if (session_on_hold()) {
+    // Unanswered: the session file still holds the unsaved changes; the next start asks again.
+    quit_confirmed_ = true;
+    return;
+  }
   if (doc.dirty()) {
     pending_ = Pending::quit;
   } else {
@@ -267,8 +273,19 @@ void Workbench::apply_one(const action::AnswerUnsaved& a) {
     return;
   }
   if (a.choice == Choice::cancel) {
+    if (pending_ == Pending::recovered_edit) {
+      status = "restored the last session's unsaved changes; " + pending_path_ +
+               " not opened (File > Open)";
+    }
     pending_ = Pending::none;
     return;
+  }
+  if (a.choice == Choice::keep_recovery_file) {
+    keep_recovery_file();  // throws (the question stays) when it cannot be written
+  }
+  if (a.choice == Choice::discard && pending_ == Pending::quit) {
+    // Discard must discard: the session saved on exit would otherwise bring the edit back.
+    doc.discard_changes();
   }
   if (a.choice == Choice::save) {
     if (doc.path().empty()) {
@@ -284,6 +301,30 @@ void Workbench::apply_one(const action::AnswerUnsaved& a) {
   go_on_with_pending();
 }
 
+void Workbench::ask_about_recovered_edit(const std::string& then_open,
+                                         const std::string& recovery_dir) {
+  pending_ = Pending::recovered_edit;
+  pending_path_ = then_open;
+  recovery_dir_ = recovery_dir;
+}
+
+// The unsaved changes as a session of their own (absolute paths: it lives in another folder than
+// the session it came from), named after the gait and the time, listed in Open recent.
+void Workbench::keep_recovery_file() {
+  if (recovery_dir_.empty()) {
+    throw OutputError("recovery file: no folder for it (no home directory)");
+  }
+  std::filesystem::create_directories(recovery_dir_);
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  const std::string name = doc.gait().name.empty() ? "gait" : doc.gait().name;
+  const std::string path =
+      (std::filesystem::path(recovery_dir_) / (name + "-" + stamp + ".session.json")).string();
+  io::write_session_file(path, session_of(*this));
+  recovery_file_ = path;
+}
+
 void Workbench::go_on_with_pending() {
   const Pending what = std::exchange(pending_, Pending::none);
   if (what == Pending::quit) {
@@ -293,6 +334,14 @@ void Workbench::go_on_with_pending() {
     status = "new gait from the preset " + pending_path_;
   } else {
     open_document(pending_path_);
+    if (what == Pending::recovered_edit && !recovery_file_.empty()) {
+      // Listed after the file just opened, so it is one click away.
+      std::vector<std::string> recent = doc.recent_files();
+      recent.insert(recent.begin() + 1, recovery_file_);
+      doc.set_recent_files(recent);
+      status = "opened " + pending_path_ + "; the last session's unsaved changes are in " +
+               recovery_file_ + " (File > Open recent)";
+    }
   }
 }
 

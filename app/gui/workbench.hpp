@@ -137,15 +137,29 @@ class Workbench {
     return view.playing || dialog.asking() ||
            (replay.open && replay.model().optimization_progress().running);
   }
-  // What the unsaved-changes question is about; none when it is not asked.
-  enum class Pending { none, quit, open, new_document };
+  // What the unsaved-changes question is about; none when it is not asked. recovered_edit: the
+  // last session, restored at start, holds unsaved changes and pending_path() is the file the
+  // command line asked to open (restore them, keep them in a recovery file, or discard them).
+  enum class Pending { none, quit, open, new_document, recovered_edit };
   Pending pending() const { return pending_; }
+  const std::string& pending_path() const { return pending_path_; }
+  // Before the first frame: asks about the restored session's unsaved changes before opening
+  // `then_open`; a recovery file goes into recovery_dir.
+  void ask_about_recovered_edit(const std::string& then_open, const std::string& recovery_dir);
+  // While the restored session's unsaved changes are offered back, the session file keeps them:
+  // nothing may overwrite it (SessionAutosave) until the question is answered. Quitting then
+  // leaves it as it was, and the next start asks again.
+  bool session_on_hold() const { return pending_ == Pending::recovered_edit; }
+  // The recovery file last written ("" for none).
+  const std::string& recovery_file() const { return recovery_file_; }
   // Not while the Save answer of an untitled gait waits for its file chooser.
   bool asking_about_unsaved_changes() const {
     return pending_ != Pending::none && !saving_before_pending_;
   }
   // Opens at once (the command line's FILE, before the first frame); throws InputError.
   void open_now(const std::string& path);
+  // Opens a gait file or a session at once (after the unsaved-changes question); throws.
+  void open_document(const std::string& path);
 
  private:
   void apply(const Action& a);
@@ -185,9 +199,8 @@ class Workbench {
   void apply_one(const action::ShowHelp& a);
   void apply_one(const action::DismissMessage& a);
   void apply_one(const action::ExportPlot& a);
-  // Opens a gait file or a session at once (after the unsaved-changes question).
-  void open_document(const std::string& path);
   void load_replay();
+  void keep_recovery_file();
   void report_error(const std::string& what);
   std::string initial_path_for(FilePurpose p) const;
   void take_file_choice();
@@ -201,6 +214,7 @@ class Workbench {
   double posed_phase_ = -1.0;
   Pending pending_ = Pending::none;
   std::string pending_path_;  // the file to open, or the preset of a new document
+  std::string recovery_dir_, recovery_file_;
   // "Save" answered for a gait with no file: the save-as chooser is asked, and the pending
   // action goes on only once that save succeeded (cancelled or failed: the question again).
   bool saving_before_pending_ = false;

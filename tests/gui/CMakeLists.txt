@@ -3,6 +3,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB_TEST REQUIRED IMPORTED_TARGET stb)
 add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE PkgConfig::STB_TEST)
+# A window manager's close request, for gui_input_test.sh close-request.
+find_package(X11 REQUIRED)
+add_executable(x_close_request x_close_request.cpp)
+target_link_libraries(x_close_request PRIVATE X11::X11)
 set(gui_test bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 foreach(preset slither sidewind rolling lateral_undulation linear_progression rolling_helix)
   add_test(NAME gui_screenshot_${preset} COMMAND ${gui_test} screenshot ${preset})
@@ -25,6 +29,10 @@ endforeach()
 add_test(NAME gui_input_tooltip_light COMMAND ${input_test} tooltip-light)
 add_test(NAME gui_input_plot_zoom COMMAND ${input_test} plot-zoom)
 add_test(NAME gui_input_replay_front COMMAND ${input_test} replay-front)
+foreach(what discard-quit close-request escape key-taps recover-restore recover-keep
+    recover-discard recover-no-file)
+  add_test(NAME gui_input_${what} COMMAND ${input_test} ${what})
+endforeach()
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
 
@@ -33,7 +41,8 @@ add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cp
   test_theme_tooltips.cpp
   test_plot_view.cpp
   test_view_overlays.cpp
-  test_recorded_overlay.cpp)
+  test_recorded_overlay.cpp
+  test_session_recovery.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -107,8 +107,14 @@ click() {
   xdotool click 1
 }
 
+# The session: none, unless a test sets session_opt="" (then $HOME's, the test's own); the
+# control file: polled every frame, so the window never sleeps (close-request clears it).
+session_opt=--no-session
+control_opt=(--control "$control")
 start() {
-  "$gui" --no-session --probe "$probe" --control "$control" "$@" &
+  rm -f "$probe"  # a probe left by an earlier start is not this one's
+  # shellcheck disable=SC2086
+  "$gui" $session_opt --probe "$probe" "${control_opt[@]}" "$@" &
   pid=$!
   wid=$(timeout "$limit_s" xdotool search --sync --name '^gaittrust workbench$' | head -1)
   [ -n "$wid" ] || fail "no window"
@@ -160,6 +166,75 @@ json_amplitude() {
 
 gait=$out/sidewind.gait.json
 cp "$src/assets/gaits/sidewind.gait.json" "$gait"
+session_file=$HOME/.config/gaittrust/last.session.json
+# A key of the session file (python expression on `s`, the parsed JSON), printed.
+session_get() { python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' \
+  "$session_file" "$1" 2>/dev/null; }
+near() { python3 -c 'import sys; sys.exit(abs(float(sys.argv[1]) - float(sys.argv[2])) > 1e-8)' "$1" "$2"; }
+session_is() { [ "$(session_get "$1")" = "$2" ]; }
+session_amplitude_is() { near "$(session_get 's["gait"]["lateral"]["amplitude_rad"]')" "$1"; }
+has_popup() { value popups | tr '|' '\n' | grep -qx "$1"; }
+no_popup() { [ -z "$(value popups)" ]; }
+# A drag of the lateral amplitude's slider, from a0 (set here).
+edit_amplitude() {
+  wait_until "the first plot" isnt plot_revision -1
+  a0=$(gait_value lateral.amplitude_rad)
+  drag_slider lateral.amplitude_rad 60
+  moved() { [ "$(gait_value lateral.amplitude_rad)" != "$a0" ]; }
+  wait_until "the slider to move" moved
+}
+no_window() { ! xdotool search --name '^gaittrust workbench$' >/dev/null; }
+# kill -9, and the window gone (a new start must not find the dead one's).
+crash() {
+  kill -9 "$pid"
+  wait "$pid" 2>/dev/null || true
+  pid=""
+  wait_until "the killed window to go" no_window
+}
+# An edit of sidewind (light theme, so the rest of the session can be told), saved by the
+# autosave, then the workbench killed: a crash with unsaved changes.
+edit_and_crash() {
+  session_opt=""
+  start --theme light "$gait"
+  edit_amplitude
+  frame_sync
+  edited=$(gait_value lateral.amplitude_rad)
+  wait_until "the session to hold the edit" session_amplitude_is "$edited"
+  [ "$(session_get 's["gait_unsaved"]')" = True ] || fail "the session does not say unsaved"
+  crash
+  cp "$session_file" "$out/crashed.session.json"
+  echo "edited lateral.amplitude_rad $a0 -> $edited rad, then kill -9"
+}
+# Ctrl+Q with unsaved changes, answered Discard changes.
+quit_discarding() {
+  hold ctrl+q is asking_unsaved 1
+  click "unsaved Discard"
+  wait_until "the workbench to end" stopped
+  pid=""
+}
+# The crash, then a start with another file (slither) on the command line.
+crash_then_start_with_slither() {
+  edit_and_crash
+  slither=$out/slither.gait.json
+  cp "$src/assets/gaits/slither.gait.json" "$slither"
+  start "$slither"
+  expect_recovery_question
+}
+# The question about the crashed session's changes, asked before FILE opens; the session file
+# untouched while it waits (3 s of frames: the autosave writes within 1 s of a change).
+expect_recovery_question() {
+  wait_until "the question about the last session's changes" is pending recovered_edit
+  wait_until "the question on screen" has_popup "Unsaved changes"
+  is path "$gait" || fail "shown: $(value path), not the crashed session's gait"
+  is dirty 1 || fail "the crashed session's changes are not shown as unsaved"
+  near "$(gait_value lateral.amplitude_rad)" "$edited" || fail "not the edit"
+  is theme light || fail "the session's theme was not restored"
+  local end=$((SECONDS + 3))
+  while [ "$SECONDS" -lt "$end" ]; do frame_sync; done
+  cmp -s "$session_file" "$out/crashed.session.json" ||
+    fail "the session file was written before the question was answered"
+  echo "asked about the crashed session's changes; the session file unchanged for 3 s"
+}
 case "$what" in
   slider-undo|ctrl-s)
     start "$gait"
@@ -364,6 +439,142 @@ PY
     stays_in_front "View > Reset layout"
     shot replay-front-reset
     quit
+    ;;
+  discard-quit)
+    # Ctrl+Q, then Discard changes: the session saved on exit has the file's gait, not the edit,
+    # and the next start shows no unsaved changes.
+    session_opt=""
+    start "$gait"
+    edit_amplitude
+    hold ctrl+q is asking_unsaved 1
+    click "unsaved Discard"
+    wait_until "the workbench to end" stopped
+    wait "$pid" || fail "exit $?"
+    pid=""
+    [ "$(session_get 's["gait_unsaved"]')" = False ] || fail "the session still says unsaved"
+    session_amplitude_is "$a0" || fail "the session holds the discarded edit"
+    start
+    wait_until "the first plot" isnt plot_revision -1
+    is dirty 0 || fail "the next start restored the discarded edit"
+    near "$(gait_value lateral.amplitude_rad)" "$a0" || fail "amplitude $(gait_value lateral.amplitude_rad)"
+    echo "discarded: the session and the next start have amplitude $a0 rad, nothing unsaved"
+    quit
+    ;;
+  close-request)
+    # A window manager's close request (WM_DELETE_WINDOW) with unsaved changes: the question is
+    # on screen at once, with no input after it. No control file here: it keeps frames coming
+    # (it is polled every frame), and the window must be allowed to sleep.
+    edit_and_crash
+    control_opt=()
+    start
+    wait_until "the unsaved edit" is dirty 1
+    sleep 1  # the window settles and sleeps (no input from here on)
+    "$build/tests/gui/x_close_request" "$wid"
+    limit_s=20 wait_until "the question on screen after the close request" has_popup "Unsaved changes"
+    is pending quit || fail "pending $(value pending)"
+    running || fail "quit without asking"
+    echo "close request: the question is on screen with no further input"
+    ;;
+  escape)
+    # Escape answers the unsaved-changes question as Cancel, and closes an open menu.
+    start "$gait"
+    edit_amplitude
+    hold ctrl+q has_popup "Unsaved changes"
+    hold Escape is asking_unsaved 0
+    wait_until "the question to close" no_popup
+    running || fail "Escape quit"
+    is dirty 1 || fail "Escape discarded the changes"
+    click File
+    wait_until "the File menu" has_popup "Menu_00"
+    hold Escape no_popup
+    echo "Escape closed the question (still running, still unsaved) and the File menu"
+    xdotool mousemove --window "$wid" 640 400
+    frame_sync
+    quit_discarding
+    ;;
+  key-taps)
+    # Ten quick taps of Right (press and release sent together, as `xdotool key` does): each
+    # steps the phase by 0.01, none is lost.
+    start "$gait"
+    wait_until "the first plot" isnt plot_revision -1
+    is phase 0 || fail "phase $(value phase)"
+    for _ in $(seq 10); do
+      xdotool key --delay 0 Right
+      frame_sync
+    done
+    near "$(value phase)" 0.1 || fail "10 taps of Right moved the phase to $(value phase), not 0.1"
+    # Typed text too: a tap of ctrl+z after an edit undoes it.
+    edit_amplitude
+    xdotool key --delay 0 ctrl+z
+    frame_sync
+    frame_sync
+    near "$(gait_value lateral.amplitude_rad)" "$a0" || fail "the tap of Ctrl+Z was lost"
+    echo "10 taps of Right: phase $(value phase); a tap of Ctrl+Z undid the drag"
+    quit
+    ;;
+  recover-restore)
+    crash_then_start_with_slither
+    # Killed again while it asks: the next start asks again.
+    crash
+    start "$slither"
+    expect_recovery_question
+    send_control "screenshot $out/recovery-question.png"
+    wait_until "the screenshot" test -s "$out/recovery-question.png"
+    click "unsaved Restore"
+    wait_until "the answer" is pending none
+    is path "$gait" || fail "path $(value path)"
+    is dirty 1 || fail "the restored changes are not unsaved"
+    near "$(gait_value lateral.amplitude_rad)" "$edited" || fail "not the edit"
+    wait_until "the session written again" session_amplitude_is "$edited"
+    echo "restored: $(value status)"
+    quit_discarding
+    ;;
+  recover-keep)
+    crash_then_start_with_slither
+    click "unsaved Keep"
+    wait_until "the new file" is path "$slither"
+    is dirty 0 || fail "slither shown as unsaved"
+    recovery=$(value recent | cut -d'|' -f2)
+    case "$recovery" in "$HOME"/.config/gaittrust/recovered/*.session.json) ;;
+      *) fail "the recovery file is not second in the recent files: $(value recent)" ;; esac
+    test -s "$recovery" || fail "no recovery file $recovery"
+    is theme light || fail "the theme was lost"
+    wait_until "the session to name slither" session_is 's["gait_path"]' "$slither"
+    [ "$(session_get 's["ui"]["theme"]')" = light ] || fail "the saved session lost the theme"
+    echo "kept in $recovery; $(value status)"
+    # Reopened (as File > Open recent or a drop opens it): the changes are back, unsaved.
+    send_control drop "+ $recovery"
+    wait_until "the recovery file" is path "$gait"
+    is dirty 1 || fail "the recovered changes are not unsaved"
+    near "$(gait_value lateral.amplitude_rad)" "$edited" || fail "not the edit"
+    echo "reopened: amplitude $(gait_value lateral.amplitude_rad) rad, unsaved"
+    quit_discarding
+    ;;
+  recover-discard)
+    crash_then_start_with_slither
+    click "unsaved Discard"
+    wait_until "the new file" is path "$slither"
+    is dirty 0 || fail "slither shown as unsaved"
+    is theme light || fail "the theme was lost"
+    value recent | tr '|' '\n' | grep -qx "$gait" || fail "sidewind left the recent files"
+    quit
+    [ "$(session_get 's["gait_unsaved"]')" = False ] || fail "the session still says unsaved"
+    [ "$(session_get 's["ui"]["theme"]')" = light ] || fail "the saved session lost the theme"
+    start
+    wait_until "the restored session" is path "$slither"
+    is dirty 0 || fail "unsaved after the discard"
+    echo "discarded; the next start opens slither, theme $(value theme)"
+    quit
+    ;;
+  recover-no-file)
+    # Without a file argument the crashed session comes back as it was, unsaved.
+    edit_and_crash
+    start
+    wait_until "the restored session" is path "$gait"
+    is dirty 1 || fail "the restored changes are not unsaved"
+    near "$(gait_value lateral.amplitude_rad)" "$edited" || fail "not the edit"
+    is pending none || fail "asked $(value pending)"
+    quit_discarding
     ;;
   *) echo "unknown test $what"; exit 2 ;;
 esac

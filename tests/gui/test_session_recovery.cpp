@@ -1,0 +1,209 @@
+// Nothing lost at start, at quit, or in a quick key tap (issue 20 §1, §3): the last session's
+// unsaved changes offered back before a file from the command line opens, Discard that discards,
+// recent files listed once, and the key queue that splits a tap over two frames. The same paths
+// with real X input: gui_input_test.sh recover-*, discard-quit, key-taps.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/session_file.hpp>
+
+#include "../support/scratch_files.hpp"
+#include "gui/key_event_queue.hpp"
+#include "gui/session.hpp"
+#include "gui/workbench.hpp"
+#include "headless_imgui.hpp"
+
+using namespace gaittrust;
+using gaittrust::test_support::HeadlessImGui;
+using ::test_support::fresh_dir;
+using ::test_support::slurp;
+
+namespace {
+
+const std::string kGaits = std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/";
+
+// A session as the workbench leaves it when killed with an edit of sidewind (light theme).
+struct Crashed {
+  std::filesystem::path dir;
+  std::string session, sidewind, slither;
+  double edited = 0.0;
+};
+Crashed crash_with_an_edit(const char* name) {
+  Crashed c;
+  c.dir = fresh_dir(name);
+  c.session = (c.dir / "last.session.json").string();
+  c.sidewind = (c.dir / "sidewind.gait.json").string();
+  c.slither = (c.dir / "slither.gait.json").string();
+  std::filesystem::copy_file(kGaits + "sidewind.gait.json", c.sidewind);
+  std::filesystem::copy_file(kGaits + "slither.gait.json", c.slither);
+  gui::Workbench wb;
+  wb.open_now(c.sidewind);
+  wb.doc.set_value("lateral.amplitude_rad", 1.25, 0.0);
+  c.edited = wb.doc.gait().lateral.amplitude_rad;
+  wb.ui.theme = gui::Theme::light;
+  gui::SessionAutosave(c.session).flush(wb);
+  return c;
+}
+
+}  // namespace
+
+TEST(SessionRecovery, AFileArgumentWaitsForTheQuestionAndNothingIsWrittenBefore) {
+  const Crashed c = crash_with_an_edit("gaittrust_recovery_wait_test");
+  const std::string before = slurp(c.session);
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  gui::open_at_start(c.session, c.slither, wb);
+  EXPECT_EQ(wb.pending(), gui::Workbench::Pending::recovered_edit);
+  EXPECT_EQ(wb.pending_path(), c.slither);
+  EXPECT_EQ(wb.doc.path(), c.sidewind);  // the edit is what shows while it asks
+  EXPECT_TRUE(wb.doc.dirty());
+  gui::SessionAutosave autosave(c.session);
+  for (double t = 0.0; t < 3.0; t += 0.1) {
+    imgui.frame(wb, t);
+    autosave.after_frame(wb, t);
+  }
+  EXPECT_TRUE(wb.asking_about_unsaved_changes());
+  // Quitting unanswered leaves the session as it was: the next start asks again.
+  wb.request_quit();
+  imgui.frame(wb, 3.0);
+  EXPECT_TRUE(wb.quit_confirmed());
+  autosave.flush(wb);
+  EXPECT_EQ(slurp(c.session), before);
+  std::filesystem::remove_all(c.dir);
+}
+
+TEST(SessionRecovery, EachAnswerKeepsOrAsksAboutTheEdit) {
+  using Choice = gui::action::AnswerUnsaved::Choice;
+  for (const Choice choice : {Choice::cancel, Choice::keep_recovery_file, Choice::discard}) {
+    SCOPED_TRACE(static_cast<int>(choice));
+    const Crashed c = crash_with_an_edit("gaittrust_recovery_answer_test");
+    HeadlessImGui imgui;
+    gui::Workbench wb;
+    gui::open_at_start(c.session, c.slither, wb);
+    wb.actions.push(gui::action::AnswerUnsaved{choice});
+    imgui.frame(wb, 0.0);
+    EXPECT_EQ(wb.pending(), gui::Workbench::Pending::none);
+    EXPECT_EQ(wb.ui.theme, gui::Theme::light);  // the rest of the session survives
+    if (choice == Choice::cancel) {
+      EXPECT_EQ(wb.doc.path(), c.sidewind);
+      EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, c.edited);
+      EXPECT_TRUE(wb.doc.dirty());
+    } else {
+      EXPECT_EQ(wb.doc.path(), c.slither);
+      EXPECT_FALSE(wb.doc.dirty());
+      EXPECT_EQ(wb.doc.recent_files().front(), c.slither);
+    }
+    if (choice == Choice::keep_recovery_file) {
+      // Second in the recent files, and opening it brings the edit back, unsaved.
+      ASSERT_GE(wb.doc.recent_files().size(), 2u);
+      const std::string recovery = wb.doc.recent_files()[1];
+      EXPECT_EQ(recovery, wb.recovery_file());
+      EXPECT_EQ(std::filesystem::path(recovery).parent_path(), c.dir / "recovered");
+      wb.request_open(recovery);
+      imgui.frame(wb, 0.1);
+      EXPECT_EQ(wb.doc.path(), c.sidewind);
+      EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, c.edited);
+      EXPECT_TRUE(wb.doc.dirty());
+    }
+    // Answered: the autosave writes again.
+    gui::SessionAutosave(c.session).flush(wb);
+    EXPECT_EQ(io::read_session_file(c.session).gait_path,
+              choice == Choice::discard ? "slither.gait.json" : "sidewind.gait.json");
+    std::filesystem::remove_all(c.dir);
+  }
+}
+
+TEST(SessionRecovery, NoEditMeansNoQuestionAndTheSessionSurvivesTheFile) {
+  const auto dir = fresh_dir("gaittrust_recovery_clean_test");
+  const std::string session = (dir / "last.session.json").string();
+  gui::Workbench before;
+  before.open_now(kGaits + "sidewind.gait.json");
+  before.ui.theme = gui::Theme::light;
+  before.ui.last_folder = "/tmp";
+  gui::SessionAutosave(session).flush(before);
+  gui::Workbench wb;
+  gui::open_at_start(session, kGaits + "slither.gait.json", wb);
+  EXPECT_EQ(wb.pending(), gui::Workbench::Pending::none);
+  EXPECT_EQ(wb.doc.path(), kGaits + "slither.gait.json");
+  EXPECT_EQ(wb.ui.theme, gui::Theme::light);
+  EXPECT_EQ(wb.ui.last_folder, "/tmp");
+  EXPECT_EQ(wb.doc.recent_files(), (std::vector<std::string>{kGaits + "slither.gait.json",
+                                                             kGaits + "sidewind.gait.json"}));
+  // A FILE that does not read ends the start before the session is touched.
+  EXPECT_THROW(gui::open_at_start(session, (dir / "missing.gait.json").string(), wb), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SessionRecovery, DiscardOnQuitDiscards) {
+  const auto dir = fresh_dir("gaittrust_discard_quit_test");
+  const std::string session = (dir / "last.session.json").string();
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.open_now(kGaits + "sidewind.gait.json");
+  const Gait saved = wb.doc.gait();
+  wb.doc.set_value("lateral.amplitude_rad", 1.25, 0.0);
+  wb.request_quit();
+  imgui.frame(wb, 0.0);
+  wb.actions.push(gui::action::AnswerUnsaved{gui::action::AnswerUnsaved::Choice::discard});
+  imgui.frame(wb, 0.1);
+  EXPECT_TRUE(wb.quit_confirmed());
+  gui::SessionAutosave(session).flush(wb);
+  const io::Session s = io::read_session_file(session);
+  EXPECT_FALSE(s.gait_unsaved);
+  EXPECT_EQ(s.gait, saved);
+  gui::Workbench next;
+  EXPECT_TRUE(gui::restore_session(session, next));
+  EXPECT_FALSE(next.doc.dirty());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Document, RecentFilesAreListedOnceByAbsolutePath) {
+  const auto dir = fresh_dir("gaittrust_recent_test");
+  std::filesystem::copy_file(kGaits + "sidewind.gait.json", dir / "g.gait.json");
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  gui::Document doc;
+  doc.open("g.gait.json");
+  doc.open((dir / "g.gait.json").string());
+  doc.open("./g.gait.json");
+  std::filesystem::current_path(cwd);
+  EXPECT_EQ(doc.recent_files(), std::vector<std::string>{(dir / "g.gait.json").string()});
+  // A session's list (written by hand, or by an older workbench) is cleaned the same way.
+  doc.set_recent_files({"/a/b.gait.json", "/a/./b.gait.json", "/a/c/../b.gait.json"});
+  EXPECT_EQ(doc.recent_files(), std::vector<std::string>{"/a/b.gait.json"});
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KeyEventQueue, ATapIsSplitOverTwoFramesAndOrderIsKept) {
+  using gui::KeyEvent;
+  gui::KeyEventQueue q;
+  auto key = [](int k, int action) { return KeyEvent{KeyEvent::Kind::key, k, 0, action, 0, 0}; };
+  constexpr int kCtrl = 341, kZ = 'Z', kRight = 262;
+  // `xdotool key ctrl+z` then a tap of Right, all in one poll.
+  for (const KeyEvent& e :
+       {key(kCtrl, 1), key(kZ, 1), key(kZ, 0), key(kCtrl, 0), key(kRight, 1), key(kRight, 0)}) {
+    q.push(e);
+  }
+  q.push(KeyEvent{KeyEvent::Kind::character, 0, 0, 0, 0, 'a'});
+  auto keys_of = [](const std::vector<KeyEvent>& f) {
+    std::vector<std::pair<int, int>> out;
+    for (const KeyEvent& e : f) out.emplace_back(e.key, e.action);
+    return out;
+  };
+  using V = std::vector<std::pair<int, int>>;
+  EXPECT_EQ(keys_of(q.take_frame()), (V{{kCtrl, 1}, {kZ, 1}}));  // Ctrl+Z seen down together
+  EXPECT_EQ(keys_of(q.take_frame()), (V{{kZ, 0}, {kCtrl, 0}, {kRight, 1}}));
+  const auto last = q.take_frame();
+  ASSERT_EQ(last.size(), 2u);
+  EXPECT_EQ(last[0].key, kRight);
+  EXPECT_EQ(last[1].character, 'a');
+  EXPECT_TRUE(q.empty());
+  // Repeats change no state: they go with the press they follow.
+  q.push(key(kRight, 1));
+  q.push(key(kRight, 2));
+  q.push(key(kRight, 2));
+  EXPECT_EQ(q.take_frame().size(), 3u);
+}
