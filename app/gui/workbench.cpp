@@ -363,6 +363,11 @@ void Workbench::apply_one(const action::NewFromPreset& a) {
 std::string Workbench::initial_path_for(FilePurpose p) const {
   std::error_code ec;
   std::filesystem::path dir = ui.last_folder;
+  // What is written (Save as, every export) starts beside the gait's file, where its figures and
+  // tables belong; what is read starts where the last file was chosen.
+  if (purpose_writes(p) && !doc.path().empty()) {
+    dir = std::filesystem::absolute(doc.path(), ec).parent_path();
+  }
   if (dir.empty() || !std::filesystem::is_directory(dir, ec)) {
     dir = std::filesystem::current_path(ec);
   }

@@ -207,3 +207,38 @@ TEST(KeyEventQueue, ATapIsSplitOverTwoFramesAndOrderIsKept) {
   q.push(key(kRight, 2));
   EXPECT_EQ(q.take_frame().size(), 3u);
 }
+
+TEST(FileDialog, SaveAsAndEveryExportStartInTheGaitsFolder) {
+  // Before the fix they started in the last folder a file was chosen in (or the working folder),
+  // wherever the gait's file was.
+  const auto dir = fresh_dir("gaittrust_dialog_folder_test");
+  std::filesystem::create_directories(dir / "gaits");
+  std::filesystem::create_directories(dir / "elsewhere");
+  const std::string gait = (dir / "gaits" / "g.gait.json").string();
+  std::filesystem::copy_file(kGaits + "sidewind.gait.json", gait);
+  // The path the typed-path dialog proposes for `purpose`, in a workbench of its own (the open
+  // dialog's field keeps what it holds while it is open).
+  auto proposed_for = [&](gui::FilePurpose purpose) {
+    HeadlessImGui imgui;
+    gui::Workbench wb;
+    wb.dialog.chooser = gui::Chooser::typed;
+    wb.open_now(gait);
+    wb.ui.last_folder = (dir / "elsewhere").string();
+    wb.actions.push(gui::action::ChooseFile{purpose});
+    imgui.frame(wb, 0.0);
+    EXPECT_TRUE(wb.dialog.asking());
+    return wb.dialog.typed_path;
+  };
+  using P = gui::FilePurpose;
+  const std::vector<std::pair<P, std::string>> proposed{{P::save_as, "g.gait.json"},
+                                                        {P::export_trust, "trust.json"},
+                                                        {P::export_figure, "sidewind.png"},
+                                                        {P::export_curve_csv, "sidewind.curve.csv"},
+                                                        {P::export_plot_png, "sidewind.plot.png"},
+                                                        {P::export_plot_csv, "sidewind.plot.csv"}};
+  for (const auto& [purpose, name] : proposed) {
+    EXPECT_EQ(proposed_for(purpose), (dir / "gaits" / name).string());
+  }
+  // Reading still starts where the last file was chosen.
+  EXPECT_EQ(proposed_for(P::load_overlay), (dir / "elsewhere").string() + "/");
+}
