@@ -295,7 +295,9 @@ bool Plot::drag_line(const char* id, double* value, bool horizontal, ImU32 color
 
 bool Plot::drag_hline(const char* id, double* y, ImU32 color, const char* label) {
   const bool moved = drag_line(id, y, true, color);
-  if (draw_) {
+  // Scrolled off the plot (a zoomed or panned y range), the line is not drawn and neither is its
+  // label, which would otherwise be pushed in at the edge as if the line were there.
+  if (draw_ && *y >= y_.min && *y <= y_.max) {
     // Above the line at its left end, below it when the line is at the top; the markers'
     // labels placed after it keep clear of it.
     const ImVec2 q = to_screen(x_.min, *y);
@@ -349,8 +351,8 @@ void Plot::marker(double x, double y, ImU32 color, const std::string& label) {
   if (!draw_) {
     return;
   }
-  if (x < x_.min || x > x_.max) {
-    return;  // zoomed away: its label would otherwise be pushed in at the edge
+  if (x < x_.min || x > x_.max || y < y_.min || y > y_.max) {
+    return;  // zoomed or panned away: its label would otherwise be pushed in at the edge
   }
   const ImVec2 p = to_screen(x, y);
   const float radius = std::max(4.5f, ImGui::GetFontSize() * 0.28f);

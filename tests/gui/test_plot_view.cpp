@@ -542,6 +542,31 @@ TEST(PlotLabels, SidewindZoomedMinimumLabelClearsTheThresholdLabel) {
   expect_disjoint_inside(p.change);
 }
 
+TEST(PlotLabels, LinesAndMarkersScrolledOffTheYRangeDrawNoLabelAtTheEdge) {
+  // Before the fix, the threshold's label (and a minimum's) stayed at the top or bottom edge of a
+  // plot panned above or below them.
+  gui::Workbench wb;
+  wb.recompute();
+  LonePlot p;
+  render::DeviationPlotInput in;
+  in.curve = &wb.curve;
+  in.minima = &wb.minima;
+  const double threshold = wb.doc.rule().threshold_deg;
+  p.draw(in, {0.0, threshold, PlotView{}}, ImVec2(540, 330));
+  ASSERT_GE(p.change.label_count, 2);  // in view: the threshold's and the minima's
+  const double top = deviation_top_deg(wb.curve);
+  double lowest = top;
+  for (const auto& m : wb.minima) lowest = std::min(lowest, m.deviation_deg);
+  ASSERT_LT(threshold, 0.8 * top);
+  ASSERT_LT(lowest, 0.8 * top);
+  // Panned above both, then below both (the deviation axis' fraction of its full range).
+  p.draw(in, {0.0, threshold, PlotView{0.0, 1.0, 0.8, 1.0}}, ImVec2(540, 330));
+  EXPECT_EQ(p.change.label_count, 0);
+  const double below = std::min(threshold, lowest) / top * 0.9;
+  p.draw(in, {0.0, threshold, PlotView{0.0, 1.0, 0.0, below}}, ImVec2(540, 330));
+  EXPECT_EQ(p.change.label_count, 0);
+}
+
 TEST(PlotExport, PngFollowsTheLightTheme) {
   // Before the fix the exported plot was always drawn in the dark style.
   gui::Workbench wb;
