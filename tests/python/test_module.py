@@ -143,6 +143,18 @@ class TrustTest(unittest.TestCase):
             gaittrust.parse_trust('{"format": "gaittrust.trust/1"}', "mine.json")
         self.assertIn("mine.json", str(e.exception))
 
+    def test_yaml_alias_bomb_and_second_documents_are_input_errors(self):
+        table = gaittrust.trust_table(gaittrust.preset("sidewind"),
+                                      gaittrust.TrustRule(threshold_deg=15.0)).format("yaml")
+        levels = "".join(
+            "x-l%d: &l%d [%s]\n" % (k, k, ", ".join(['"lol"'] * 9 if k == 0 else ["*l%d" % (k - 1)] * 9))
+            for k in range(9))
+        for extra in [levels, "---\ngarbage: [\n", "---\na: 1\n"]:
+            with self.assertRaises(gaittrust.InputError) as e:
+                gaittrust.parse_trust(table + extra, "bomb.yaml")
+            self.assertIn("bomb.yaml", str(e.exception))
+            self.assertIn("line ", str(e.exception))
+
 
 class MetricsTest(unittest.TestCase):
     gt = os.path.join(DATA, "freiburg1_xyz-groundtruth.txt")

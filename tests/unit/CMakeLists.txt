@@ -30,6 +30,7 @@ add_executable(gaittrust_unit_tests
   test_evo_cli.cpp
   test_ply_binary.cpp
   test_curve_spikes.cpp
+  test_yaml_documents.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 # The tokenizer test reads core's private io/tokens.hpp.

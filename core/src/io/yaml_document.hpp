@@ -3,6 +3,7 @@
 // emitted so that ROS 1's rosparam loads it (no nulls are written by the callers; reals carry a
 // decimal point), and read back from either that shape or a ROS 2 parameter file (a lone node key
 // over ros__parameters), with the line of every key path for messages.
+#include <cstddef>
 #include <gaittrust/error.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -33,8 +34,15 @@ struct YamlDocument {
   InputError located(const InputError& e) const;
 };
 
-// Bounded nesting, valid YAML, a mapping (`what` names its keys in the message), UTF-8 keys and
-// strings, each key once; a ROS 2 file's user values parsed back. Errors name source and line.
+// What aliases may repeat: at most this many aliases in a document, together copying at most
+// this many nodes and bytes of keys and scalars (a few hundred bytes of anchors referencing
+// anchors would otherwise expand into gigabytes).
+inline constexpr std::size_t kMaxYamlAliases = 10000;
+inline constexpr std::size_t kMaxYamlAliasExpansion = 1000000;
+
+// One YAML document (text after it is an error), bounded nesting and aliases, valid YAML, a mapping
+// (`what` names its keys in the message), UTF-8 keys and strings, each key once; a ROS 2 file's
+// user values parsed back. Errors name source and line.
 YamlDocument parse_yaml_document(std::string_view text, const std::string& source,
                                  const std::string& what);
 
