@@ -10,6 +10,7 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/presets.hpp>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "../support/scratch_files.hpp"
@@ -160,4 +161,37 @@ TEST(AtomicWrite, ReplacesExistingContentWhole) {
   io::write_file_atomically(path, "new");
   EXPECT_EQ(io::read_text_file(path), "new");
   std::filesystem::remove(path);
+}
+
+// Names (gait, sensor) and user values that read as something else unquoted: JSON literals and
+// numbers, arrays and objects, quotes, '=' and '#', spaces, backslashes, non-ASCII text. Each
+// comes back as the same string from every format.
+TEST(RoundTrip, TrustTableNamesThatLookLikeOtherValues) {
+  const std::vector<std::string> names = {
+      "true",  "false",  "null",      "1e5",       "1",  "-0",   "0.5",         "-1.5e-300",
+      "1e999", "NaN",    "Infinity",  "[1]",       "[]", "{}",   "{\"a\":1}",   "\"quoted\"",
+      "\"",    "a\"b",   "a=b",       "=",         "#",  "# x",  "back\\slash", "two words",
+      " lead", "trail ", "tab\there", "caf\u00e9", "[",  "{",    "]",           ",",
+      "a,b",   "~",      ".nan",      "yes",       "no", "0x10", "'single'",    "-"};
+  for (const auto& name : names) {
+    TrustTable t;
+    t.gait = name;
+    t.sensor = name;
+    t.intervals = {{0.1, 0.2, 1.0}};
+    t.user_keys["x-name"] = nlohmann::json(name).dump();
+    for (auto f : {io::TrustFileFormat::json, io::TrustFileFormat::csv, io::TrustFileFormat::yaml,
+                   io::TrustFileFormat::ros2}) {
+      const std::string text = io::format_trust(t, f);
+      TrustTable back;
+      try {
+        back = io::parse_trust(text, "mem");
+      } catch (const InputError& e) {
+        ADD_FAILURE() << "'" << name << "' format " << static_cast<int>(f) << ": " << e.what()
+                      << "\n"
+                      << text;
+        continue;
+      }
+      EXPECT_EQ(back, t) << "'" << name << "' format " << static_cast<int>(f) << "\n" << text;
+    }
+  }
 }

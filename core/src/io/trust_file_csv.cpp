@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "json_reader.hpp"
+#include "key_value_line.hpp"
 #include "tokens.hpp"
 #include "trust_document.hpp"
 #include "trust_rule_codec.hpp"
@@ -17,17 +17,6 @@ namespace gaittrust::io::detail {
 using J = nlohmann::ordered_json;
 
 namespace {
-
-// A header value: bare when it has no space, quote, '=' or '#', else a JSON string.
-std::string csv_value(const nlohmann::json& v) {
-  if (v.is_string()) {
-    const auto s = v.get<std::string>();
-    if (!s.empty() && s.find_first_of(" \t\"=#\\") == std::string::npos) {
-      return s;
-    }
-  }
-  return v.dump();
-}
 
 double csv_number(const std::string& cell, const std::string& source, const std::string& where) {
   double v = 0.0;
@@ -44,16 +33,16 @@ std::string format_trust_csv(const TrustTable& t) {
   std::string out = "# " + std::string(kTrustFormat);
   for (const char* key : {"gait", "sensor", "kind", "default"}) {
     if (doc.contains(key)) {
-      out += std::string(" ") + key + "=" + csv_value(doc[key]);
+      out += key_value_item(key, doc[key]);
     }
   }
   if (doc.contains("rule")) {
     for (const auto& [k, v] : doc["rule"].items()) {
-      out += " " + k + "=" + csv_value(v);
+      out += key_value_item(k, v);
     }
   }
   for (const auto& [k, v] : t.user_keys) {
-    out += " " + k + "=" + csv_value(J::parse(v));
+    out += key_value_item(k, J::parse(v));
   }
   out += "\n";
   if (t.kind == TrustKind::step) {
@@ -93,51 +82,13 @@ TrustTable parse_trust_csv(std::string_view text, const std::string& source) {
   doc["format"] = kTrustFormat;
   nlohmann::json rule = nlohmann::json::object();
   const std::set<std::string>& rule_keys = trust_rule_keys();
-  const std::string& head = lines[0];
-  std::size_t i = prefix.size();
-  while (i < head.size()) {
-    while (i < head.size() && head[i] == ' ') {
-      ++i;
-    }
-    if (i >= head.size()) {
-      break;
-    }
-    const auto eq = head.find('=', i);
-    if (eq == std::string::npos) {
-      throw InputError(source, "line 1", "expected key=value, got '" + head.substr(i) + "'");
-    }
-    const std::string key = head.substr(i, eq - i);
-    std::size_t j = eq + 1;
-    std::string raw;
-    if (j < head.size() && head[j] == '"') {
-      std::size_t k = j + 1;
-      while (k < head.size() && head[k] != '"') {
-        k += head[k] == '\\' ? 2 : 1;
-      }
-      if (k >= head.size()) {
-        throw InputError(source, "line 1", "expected a closing quote for " + key);
-      }
-      raw = head.substr(j, k - j + 1);
-      j = k + 1;
-    } else {
-      const auto sp = head.find(' ', j);
-      raw = head.substr(j, sp == std::string::npos ? std::string::npos : sp - j);
-      j = sp == std::string::npos ? head.size() : sp;
-    }
-    if (!valid_utf8(key) || !valid_utf8(raw)) {
-      throw InputError(source, "line 1", "expected UTF-8 text in the comment line");
-    }
-    nlohmann::json value;
-    try {
-      value = nlohmann::json::parse(raw);
-    } catch (const nlohmann::json::exception&) {
-      value = raw;  // a bare word is a string
-    }
+  // Read as the timing and curve CSVs' comment lines are: a name that reads as JSON ("true",
+  // "1e5", "[1]") was written quoted, so it comes back as the string it was.
+  for (auto& [key, value] : parse_key_value_line(lines[0], prefix, source, "line 1")) {
     if (doc.contains(key) || rule.contains(key)) {
       throw InputError(source, "line 1", "expected each key once, got " + key + " twice");
     }
-    (rule_keys.count(key) ? rule[key] : doc[key]) = value;
-    i = j;
+    (rule_keys.count(key) ? rule[key] : doc[key]) = std::move(value);
   }
   if (!rule.empty()) {
     doc["rule"] = rule;
