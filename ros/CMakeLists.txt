@@ -30,7 +30,8 @@ set(GAITTRUST_ROSCPP_FOUND ${GAITTRUST_ROSCPP_FOUND} PARENT_SCOPE)
 # The bag readers (bag/include/gaittrust/bag/bag_reader.hpp), always built: without rosbag_storage
 # they throw "built without rosbag support".
 if(GAITTRUST_ROSBAG_FOUND)
-  add_library(gaittrust_bag STATIC bag/src/bag_reader_rosbag.cpp bag/src/bag_messages.cpp)
+  add_library(gaittrust_bag STATIC bag/src/bag_reader_rosbag.cpp bag/src/bag_messages.cpp
+    bag/src/bag_record_lengths.cpp)
   target_include_directories(gaittrust_bag SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS}
     ${roscpp_serialization_INCLUDE_DIRS})
   target_link_libraries(gaittrust_bag PRIVATE ${rosbag_storage_LIBRARIES}

@@ -61,12 +61,12 @@ def rows(path):
                 yield line.split()
 
 
-def write_bag(path):
+def write_bag(path, compression="none"):
     PhaseStamped = genpy.dynamic.generate_dynamic(
         "gaittrust_test/PhaseStamped",
         "Header header\nfloat64 phase\n" + "=" * 80 + "\nMSG: std_msgs/Header\n"
         "uint32 seq\ntime stamp\nstring frame_id\n")["gaittrust_test/PhaseStamped"]
-    with rosbag.Bag(path, "w") as bag:
+    with rosbag.Bag(path, "w", compression=compression) as bag:
         for r in rows(EST):
             t = stamp(r[0])
             x, y, z, qx, qy, qz, qw = map(float, r[1:])
@@ -143,6 +143,60 @@ def error(args, bag, topic, what):
     check(bag in r.stderr and topic in r.stderr,
           f"{what}: the message names the bag and the topic {topic}: {r.stderr.strip()}")
     return r.stderr
+
+
+def bag_records(data):
+    """(offset, header length, data length offset, {field name: value offset}) of each record."""
+    off = data.index(b"\n") + 1
+    while off + 4 <= len(data):
+        hlen = int.from_bytes(data[off:off + 4], "little")
+        fields, at = {}, off + 4
+        while at + 4 <= off + 4 + hlen:
+            flen = int.from_bytes(data[at:at + 4], "little")
+            field = data[at + 4:at + 4 + flen]
+            name = field.split(b"=", 1)[0]
+            fields[name] = at + 4 + len(name) + 1
+            at += 4 + flen
+        dlen_at = off + 4 + hlen
+        yield off, dlen_at, fields
+        off = dlen_at + 4 + int.from_bytes(data[dlen_at:dlen_at + 4], "little")
+
+
+def limited_memory():
+    import resource
+    resource.setrlimit(resource.RLIMIT_AS, (3 << 30, 3 << 30))
+
+
+def huge_lengths(tmp):
+    """Every length field of every record (header, data, a chunk's size) set to 0xfffffff0, in a
+    plain and a compressed bag, read under a 3 GiB address-space limit: rosbag would reserve
+    4 GiB and end on Buffer::ensureCapacity's assertion. Exit 2 naming the bag, the topic and
+    the record's byte offset."""
+    huge = (0xFFFFFFF0).to_bytes(4, "little")
+    for compression in ("none", "bz2", "lz4"):
+        src = os.path.join(tmp, f"lengths_{compression}.bag")
+        write_bag(src, compression)
+        with open(src, "rb") as f:
+            data = f.read()
+        cases = []
+        for off, dlen_at, fields in bag_records(data):
+            cases += [(f"header length at {off}", off), (f"data length at {off}", dlen_at)]
+            if fields.get(b"op") is not None and data[fields[b"op"]] == 5 and b"size" in fields:
+                cases.append((f"chunk size at {off}", fields[b"size"]))
+        for name, at in cases:
+            b = bytearray(data)
+            b[at:at + 4] = huge
+            path = os.path.join(tmp, "huge.bag")
+            with open(path, "wb") as f:
+                f.write(b)
+            r = subprocess.run([CLI, "ate", "--bag", path, "--pose-topic", "/est/pose",
+                                "--groundtruth", GT], capture_output=True, text=True, timeout=120,
+                               preexec_fn=limited_memory)
+            what = f"{compression} bag, {name} 0xfffffff0"
+            check(r.returncode == 2, f"{what}: exit 2 expected, got {r.returncode}: "
+                  f"{r.stderr.strip()[:300]}")
+            check(path in r.stderr and "/est/pose" in r.stderr and "byte" in r.stderr,
+                  f"{what}: names the bag, the topic and the byte: {r.stderr.strip()[:300]}")
 
 
 def main():
@@ -240,6 +294,7 @@ def main():
                   f"{r.stderr.strip()[:300]}")
             check(path in r.stderr and "/est/pose" in r.stderr,
                   f"{name}: names the bag and the topic: {r.stderr.strip()[:300]}")
+        huge_lengths(tmp)
         r = run(["ate", "--bag", os.path.join(tmp, "missing.bag"), "--pose-topic", "/p",
                  "--groundtruth", GT])
         check(r.returncode == 2 and "missing.bag" in r.stderr, f"missing bag: {r.stderr}")

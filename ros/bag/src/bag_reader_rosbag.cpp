@@ -14,6 +14,7 @@
 #include <set>
 
 #include "bag_messages.hpp"
+#include "bag_record_lengths.hpp"
 
 namespace gaittrust::bag {
 
@@ -108,6 +109,10 @@ struct TopicMessages {
 // topic when the bag does not read, lacks the topic or mixes types on it.
 TopicMessages read_topic(const std::string& bag_path, const std::string& topic) {
   const std::string where = "topic " + topic;
+  // Before rosbag reserves what the lengths say (it asserts when that fails).
+  if (const auto problem = detail::bag_length_problem(bag_path)) {
+    throw InputError(bag_path, where, "expected a readable ROS 1 bag (" + *problem + ")");
+  }
   try {
     rosbag::Bag bag;
     bag.open(bag_path, rosbag::bagmode::Read);
