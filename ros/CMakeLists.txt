@@ -48,7 +48,7 @@ if(GAITTRUST_ROSCPP_FOUND)
   # std::allocator<void>::rebind, which C++20 removed).
   add_library(gaittrust_frame_gate STATIC gate/frame_gate.cpp)
   target_link_libraries(gaittrust_frame_gate PRIVATE gaittrust::core gaittrust_warnings)
-  add_executable(gaittrust_gate gate/gaittrust_gate.cpp)
+  add_executable(gaittrust_gate gate/gaittrust_gate.cpp gate/gate_parameters.cpp)
   set_target_properties(gaittrust_gate PROPERTIES CXX_STANDARD 17)
   target_include_directories(gaittrust_gate SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS}
     ${sensor_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS} ${std_msgs_INCLUDE_DIRS})

@@ -6,7 +6,7 @@
 // ~gait_file and ~t0_s (the phase from the gait's rate and the time of phase 0, at the image's
 // header stamp), else the phase from the `phase` topic (std_msgs/Float64, in cycles, the latest
 // value held for ~phase_timeout_s seconds of ROS time; 0 holds it for ever); ~queue_size (10) for
-// every topic.
+// every topic. Each is checked at start (gate_parameters.hpp): a bad one exits 2 naming it.
 // Topics: image_in, camera_info_in -> image_out, camera_info_out (the latest camera_info with the
 // passed image's stamp), trust (std_msgs/Float64, G of every image_in frame, in order),
 // covariance_scale (geometry_msgs/Vector3Stamped with the passed image's header: x = 1/G, y = G,
@@ -24,24 +24,22 @@
 #include <stdexcept>
 
 #include "frame_gate.hpp"
+#include "gate_parameters.hpp"
 
 namespace {
 
 class Gate {
  public:
-  Gate(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& trust_file)
-      : gate_(trust_file, gait_file(pnh), t0_s(pnh)) {
+  Gate(ros::NodeHandle& nh, const gaittrust::ros_gate::GateParameters& p)
+      : gate_(p.trust_file, p.gait_file, p.t0_s), phase_timeout_s_(p.phase_timeout_s) {
+    const auto q = static_cast<uint32_t>(p.queue_size);
     if (gate_.phase_from_gait()) {
       ROS_INFO("gaittrust_gate: phase from the gait (%g rad/s), phase 0 at %.9f s",
-               gate_.gait_rate_rad_s(), t0_s(pnh));
+               gate_.gait_rate_rad_s(), p.t0_s);
     } else {
-      pnh.param("phase_timeout_s", phase_timeout_s_, 1.0);
-      phase_sub_ = nh.subscribe("phase", 10, &Gate::on_phase, this);
+      phase_sub_ = nh.subscribe("phase", q, &Gate::on_phase, this);
       ROS_INFO("gaittrust_gate: phase from the topic %s", phase_sub_.getTopic().c_str());
     }
-    int queue = 10;
-    pnh.param("queue_size", queue, 10);
-    const auto q = static_cast<uint32_t>(std::max(1, queue));
     image_out_ = nh.advertise<sensor_msgs::Image>("image_out", q);
     info_out_ = nh.advertise<sensor_msgs::CameraInfo>("camera_info_out", q);
     trust_out_ = nh.advertise<std_msgs::Float64>("trust", q);
@@ -102,21 +100,10 @@ class Gate {
     scale_out_.publish(scale);
   }
 
-  static std::string gait_file(ros::NodeHandle& pnh) {
-    std::string path;
-    pnh.param("gait_file", path, std::string());
-    return path;
-  }
-  static double t0_s(ros::NodeHandle& pnh) {
-    double t0 = 0.0;
-    pnh.param("t0_s", t0, 0.0);
-    return t0;
-  }
-
   gaittrust::ros_gate::FrameGate gate_;
   std::optional<double> phase_;  // topic mode
   ros::Time phase_time_;
-  double phase_timeout_s_ = 1.0;
+  double phase_timeout_s_;
   sensor_msgs::CameraInfo::ConstPtr info_;
   ros::Subscriber phase_sub_, image_sub_, info_sub_;
   ros::Publisher image_out_, info_out_, trust_out_, scale_out_;
@@ -127,14 +114,17 @@ class Gate {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "gaittrust_gate");
   ros::NodeHandle nh, pnh("~");
-  std::string trust_file;
-  if (!pnh.getParam("trust_file", trust_file) || trust_file.empty()) {
-    ROS_FATAL("gaittrust_gate: expected the private parameter ~trust_file (a trust table)");
-    std::fprintf(stderr, "gaittrust_gate: ~trust_file: expected a trust table file\n");
+  // Every private parameter checked before anything is read or subscribed.
+  gaittrust::ros_gate::GateParameters params;
+  try {
+    params = gaittrust::ros_gate::read_gate_parameters(pnh);
+  } catch (const gaittrust::ros_gate::GateParameterError& e) {
+    ROS_FATAL("gaittrust_gate: %s", e.what());
+    std::fprintf(stderr, "gaittrust_gate: %s\n", e.what());
     return 2;
   }
   try {
-    Gate gate(nh, pnh, trust_file);
+    Gate gate(nh, params);
     ros::spin();
   } catch (const std::runtime_error& e) {  // gaittrust::InputError from our readers
     // The same message as the CLI's, then exit 2 as it does.

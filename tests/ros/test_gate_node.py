@@ -278,6 +278,46 @@ def main():
             start_node(tmp, "by_gait", {"trust_file": sampled_csv, "gait_file": GAIT,
                                         "t0_s": t0_s, "queue_size": 100})
             bad = start_node(tmp, "bad", {"trust_file": os.path.join(tmp, "missing.trust.json")})
+            # Every private parameter checked at start: exit 2 naming it (each in its own
+            # namespace, all at once).
+            bad_params = [
+                ("t0_s", {"gait_file": GAIT}),  # missing with a gait
+                ("t0_s", {"gait_file": GAIT, "t0_s": "abc"}),
+                ("t0_s", {"gait_file": GAIT, "t0_s": "nan"}),
+                ("t0_s", {"gait_file": GAIT, "t0_s": "inf"}),
+                ("t0_s", {"gait_file": GAIT, "t0_s": "-inf"}),
+                ("t0_s", {"gait_file": GAIT, "t0_s": "1e300"}),
+                ("t0_s", {"gait_file": GAIT, "t0_s": "-2e12"}),
+                ("t0_s", {"gait_file": GAIT, "t0_s": "true"}),
+                ("t0_s", {"t0_s": "5"}),  # without a gait: the topic gives the phase
+                ("phase_timeout_s", {"phase_timeout_s": "-1"}),
+                ("phase_timeout_s", {"phase_timeout_s": "nan"}),
+                ("phase_timeout_s", {"phase_timeout_s": "inf"}),
+                ("phase_timeout_s", {"phase_timeout_s": "abc"}),
+                ("phase_timeout_s", {"gait_file": GAIT, "t0_s": "0", "phase_timeout_s": "2"}),
+                ("queue_size", {"queue_size": "-5"}),
+                ("queue_size", {"queue_size": "0"}),
+                ("queue_size", {"queue_size": "2.5"}),
+                ("queue_size", {"queue_size": "abc"}),
+                ("queue_size", {"queue_size": "1000000000"}),
+                ("gait_file", {"gait_file": "7", "t0_s": "0"}),
+                ("trust_file", {"trust_file": "3"}),
+                ("queue_sise", {"queue_sise": "3"}),  # misspelt: unknown
+            ]
+            bad_nodes = []
+            for i, (name, params) in enumerate(bad_params):
+                params = {"trust_file": step_yaml, **params}
+                bad_nodes.append((name, params, f"badparam{i}",
+                                  start_node(tmp, f"badparam{i}", params)))
+            for name, params, ns, p in bad_nodes:
+                try:
+                    code = p.wait(timeout=DEADLINE_S)
+                except subprocess.TimeoutExpired:
+                    code = None
+                with open(os.path.join(tmp, f"{ns}.log")) as f:
+                    log = f.read()
+                check(code == 2 and f"~{name}:" in log,
+                      f"parameters {params}: exit 2 naming ~{name}, got {code}: {log[-300:]}")
             rospy.init_node("gate_test", anonymous=True, disable_signals=True)
             a, b = Io("by_topic", True), Io("by_gait", False)
             if wait_for(lambda: a.connected() and b.connected(), "the nodes' connections"):
