@@ -31,6 +31,76 @@ std::string short_message(const std::string& what) {
   return "expected valid JSON (" + msg + ")";
 }
 
+// nlohmann's DOM builder with each object's keys checked for duplicates as they arrive.
+class DuplicateKeyCheckingSax {
+ public:
+  using json = nlohmann::json;
+  explicit DuplicateKeyCheckingSax(const std::string& source) : source_(source) {}
+
+  json result;
+
+  bool null() { return dom_.null(); }
+  bool boolean(bool v) { return dom_.boolean(v); }
+  bool number_integer(json::number_integer_t v) { return dom_.number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return dom_.number_unsigned(v); }
+  bool number_float(json::number_float_t v, const json::string_t& s) {
+    return dom_.number_float(v, s);
+  }
+  bool string(json::string_t& v) { return dom_.string(v); }
+  bool binary(json::binary_t& v) { return dom_.binary(v); }
+  bool start_object(std::size_t n) {
+    frames_.push_back(Frame{true, {}, {}});
+    return dom_.start_object(n);
+  }
+  bool key(json::string_t& k) {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second) {
+      throw InputError(source_, "key " + path(), "expected each key once, got a duplicate");
+    }
+    return dom_.key(k);
+  }
+  bool end_object() {
+    frames_.pop_back();
+    return dom_.end_object();
+  }
+  bool start_array(std::size_t n) {
+    frames_.push_back(Frame{false, {}, {}});
+    return dom_.start_array(n);
+  }
+  bool end_array() {
+    frames_.pop_back();
+    return dom_.end_array();
+  }
+  // A template, as nlohmann's: the DOM builder throws the exception as its own type (a parse
+  // error with its byte, or out_of_range).
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    return dom_.parse_error(position, token, e);
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+  };
+  // The key path of the current key, for the duplicate's message.
+  std::string path() const {
+    std::string p;
+    for (const auto& f : frames_) {
+      if (f.object && !f.key.empty()) {
+        p += (p.empty() ? "" : ".") + f.key;
+      }
+    }
+    return p;
+  }
+
+  const std::string& source_;
+  nlohmann::detail::json_sax_dom_parser<json> dom_{result};
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 bool valid_utf8(std::string_view text) {
@@ -99,55 +169,14 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     throw InputError(source, "line 1", "expected a JSON document, got an empty file");
   }
-  // Duplicate keys would silently keep the last value: reject them.
-  struct Frame {
-    bool object;
-    std::set<std::string> keys;
-    std::string key;
-  };
-  std::vector<Frame> stack;
-  auto path = [&] {
-    std::string p;
-    for (const auto& f : stack) {
-      if (f.object && !f.key.empty()) {
-        p += (p.empty() ? "" : ".") + f.key;
-      }
-    }
-    return p;
-  };
-  nlohmann::json::parser_callback_t cb = [&](int, nlohmann::json::parse_event_t event,
-                                             nlohmann::json& parsed) {
-    using E = nlohmann::json::parse_event_t;
-    switch (event) {
-      case E::object_start:
-        stack.push_back(Frame{true, {}, {}});
-        break;
-      case E::array_start:
-        stack.push_back(Frame{false, {}, {}});
-        break;
-      case E::object_end:
-      case E::array_end:
-        if (!stack.empty()) {
-          stack.pop_back();
-        }
-        break;
-      case E::key: {
-        const std::string key = parsed.get<std::string>();
-        auto& f = stack.back();
-        if (!f.keys.insert(key).second) {
-          f.key = key;
-          throw InputError(source, "key " + path(), "expected each key once, got a duplicate");
-        }
-        f.key = key;
-        break;
-      }
-      case E::value:
-        break;
-    }
-    return true;
-  };
+  // Duplicate keys would silently keep the last value: reject them. A SAX handler over
+  // nlohmann's own DOM builder, not parse()'s callback: the callback parser scans the enclosing
+  // array at the end of every object (looking for discarded values), which made an array of n
+  // objects take n^2 / 2 steps.
+  DuplicateKeyCheckingSax sax(source);
   try {
-    return nlohmann::json::parse(text.begin(), text.end(), cb);
+    nlohmann::json::sax_parse(text.begin(), text.end(), &sax);
+    return std::move(sax.result);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(source, line_of(text, e.byte), short_message(e.what()));
   } catch (const nlohmann::json::out_of_range& e) {
