@@ -543,3 +543,51 @@ TEST(GraphOptimizerCli, BadInputExitsTwoAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out)) << args;
   }
 }
+
+// Vertices, measurements or information so large that an edge's chi2 overflows: the chi2 would
+// be reported as null and the solver as converged. Each is an error naming the edge's line, in
+// 2D and 3D, and the CLI writes neither file.
+TEST(GraphOptimizerCli, NonFiniteChiSquareIsAnErrorAndNothingIsWritten) {
+  const std::vector<std::string> graphs = {
+      // vertices at +-1e300
+      "VERTEX_SE2 0 1e300 0 0\nVERTEX_SE2 1 -1e300 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n",
+      "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 0 1e300 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n",
+      // a measurement at 1.7e308
+      "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1.7e308 0 0 1 0 0 1 0 1\n",
+      // a moderate error weighted by a huge information
+      "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1e160 0 0 1e300 0 0 1 0 1\n",
+      // 3D: vertex and measurement
+      "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nVERTEX_SE3:QUAT 1 1e300 0 0 0 0 0 1\n"
+      "EDGE_SE3:QUAT 0 1 -1e300 0 0 0 0 0 1 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n",
+      "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nVERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n"
+      "EDGE_SE3:QUAT 0 1 0 1.7e308 0 0 0 0 1 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n",
+  };
+  const auto in = scratch() / "huge.g2o", out = scratch() / "huge.out.g2o",
+             report = scratch() / "huge.report.json";
+  for (const auto& text : graphs) {
+    PoseGraph g = io::parse_g2o(text, "huge.g2o");
+    const io::G2oLineNumbers lines = io::g2o_line_numbers(text);
+    GraphOptimizerOptions o;
+    o.source = "huge.g2o";
+    o.lines = &lines;
+    try {
+      optimize_graph(g, o);
+      ADD_FAILURE() << "no error for\n" << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), "line 3") << e.what();
+      EXPECT_NE(e.expected().find("chi2 is finite"), std::string::npos) << e.what();
+    }
+    {
+      std::ofstream f(in);
+      f << text;
+    }
+    fs::remove(out);
+    fs::remove(report);
+    const auto r = run("graph optimize '" + in.string() + "' --out '" + out.string() +
+                       "' --report '" + report.string() + "'");
+    EXPECT_EQ(r.code, 2) << text << r.err;
+    EXPECT_NE(r.err.find("huge.g2o: line 3:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << text;
+    EXPECT_FALSE(fs::exists(report)) << text;
+  }
+}

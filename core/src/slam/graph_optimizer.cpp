@@ -300,17 +300,54 @@ std::vector<double> g2o_edge_error(const GraphEdge& edge, const std::vector<doub
   return {t.x(), t.y(), wrap_angle(to[2] - from[2] - edge.measurement[2])};
 }
 
-double graph_chi2(const PoseGraph& g) {
+namespace {
+
+// Each edge's term of g2o's chi2, e^T Omega e.
+std::vector<double> edge_chi2_terms(const PoseGraph& g) {
   std::unordered_map<long long, const GraphVertex*> by_id;
   for (const auto& v : g.vertices) {
     by_id.emplace(v.id, &v);
   }
-  double chi2 = 0.0;
+  std::vector<double> terms;
+  terms.reserve(g.edges.size());
   for (const auto& e : g.edges) {
     const auto err =
         g2o_edge_error(e, by_id.at(e.from)->estimate, by_id.at(e.to)->estimate, g.dimension);
     const Eigen::Map<const Eigen::VectorXd> ev(err.data(), static_cast<Eigen::Index>(err.size()));
-    chi2 += ev.dot(information_of(e, g.dimension) * ev);
+    terms.push_back(ev.dot(information_of(e, g.dimension) * ev));
+  }
+  return terms;
+}
+
+// A chi2 that is not a finite number cannot be reported or minimised (JSON would say null and
+// the solver "converged"): an error naming the first edge whose term is not finite.
+double finite_chi2(const PoseGraph& g, const GraphOptimizerOptions& o, const std::string& when) {
+  const std::vector<double> terms = edge_chi2_terms(g);
+  double chi2 = 0.0;
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    if (!std::isfinite(terms[k])) {
+      throw InputError(o.source, edge_where(o, g.edges[k], k),
+                       "expected an edge whose chi2 is finite " + when +
+                           " (its vertices or measurement are too large: the error weighted "
+                           "by the information overflows double)");
+    }
+    chi2 += terms[k];
+  }
+  if (!std::isfinite(chi2)) {
+    throw InputError(o.source, "",
+                     "expected a finite chi2 " + when +
+                         ", got a sum over the edges that overflows "
+                         "double");
+  }
+  return chi2;
+}
+
+}  // namespace
+
+double graph_chi2(const PoseGraph& g) {
+  double chi2 = 0.0;
+  for (double term : edge_chi2_terms(g)) {
+    chi2 += term;
   }
   return chi2;
 }
@@ -376,7 +413,7 @@ GraphOptimizationResult optimize_graph(PoseGraph& g, const GraphOptimizerOptions
   for (std::size_t i : gauge) {
     res.gauge.push_back(g.vertices[i].id);
   }
-  res.chi2_initial = graph_chi2(g);
+  res.chi2_initial = finite_chi2(g, o, "at the start");
 
   const int n = block_size(g.dimension);
   std::vector<double> x(g.vertices.size() * static_cast<std::size_t>(n));
@@ -483,7 +520,7 @@ GraphOptimizationResult optimize_graph(PoseGraph& g, const GraphOptimizerOptions
       g.vertices[i].estimate = std::move(estimates[i]);
     }
   }
-  res.chi2_final = graph_chi2(g);
+  res.chi2_final = finite_chi2(g, o, "after the optimisation");
   res.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
