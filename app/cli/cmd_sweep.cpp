@@ -27,11 +27,12 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--threshold-deg", opt->threshold_deg, "Trusted where the deviation is at most T")
       ->required();
   cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
-  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", opt->threads,
+                  "Worker threads, 1 to 4 x the hardware threads (default 0: all cores)");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
   cmd->callback([opt] {
     check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
-    check_int_option("--threads", opt->threads, 0, 1024);
+    check_sweep_threads(opt->threads, "--threads");
     check_number_option("--threshold-deg", opt->threshold_deg, 0.0, 180.0);
     std::vector<SweepAxis> axes;
     for (const auto& v : opt->vary) {

@@ -20,7 +20,8 @@ namespace gaittrust::python {
 namespace {
 
 py::dict sweep(const Gait& base, const py::dict& grid, double threshold_deg, int samples,
-               int threads) {
+               long long threads) {
+  check_sweep_threads(threads, "sweep: threads");
   if (grid.empty()) {
     throw InputError("sweep", "grid", "expected at least one key with an array of values");
   }
@@ -56,7 +57,7 @@ py::dict sweep(const Gait& base, const py::dict& grid, double threshold_deg, int
   SweepOptions options;
   options.threshold_deg = threshold_deg;
   options.samples = samples;
-  options.threads = threads;
+  options.threads = static_cast<int>(threads);
   std::vector<SweepRow> rows;
   {
     py::gil_scoped_release unlocked;

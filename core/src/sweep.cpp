@@ -2,12 +2,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/parameter_registry.hpp>
 #include <gaittrust/sweep.hpp>
 #include <gaittrust/trust.hpp>
+#include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "io/tokens.hpp"
@@ -80,7 +83,8 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
   }
   long long total = 1;
   for (const auto& a : axes) {
-    if (a.count < 1 || (!a.values.empty() && a.values.size() != static_cast<std::size_t>(a.count))) {
+    if (a.count < 1 ||
+        (!a.values.empty() && a.values.size() != static_cast<std::size_t>(a.count))) {
       throw InputError("--vary " + a.key, "", "expected at least one value");
     }
     total *= a.count;
@@ -121,63 +125,107 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
   }
   std::vector<SweepRow> rows(static_cast<std::size_t>(total));
   std::atomic<long long> next{0}, done{0};
+  check_sweep_threads(options.threads, "sweep: threads");
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // A worker's exception (bad_alloc) ends every worker and is rethrown by the caller's thread:
+  // escaping a std::thread it would terminate the process.
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto fail = [&](std::exception_ptr e) {
+    const std::lock_guard<std::mutex> lock(failure_mutex);
+    if (!failure) {
+      failure = std::move(e);
+    }
+    next.store(total);
+  };
   auto worker = [&] {
-    CurveWorkspace ws;
-    DeviationCurve curve;
-    Gait g = base;
-    constexpr long long kChunk = 16;
-    while (true) {
-      const long long begin = next.fetch_add(kChunk);
-      if (begin >= total) {
-        break;
-      }
-      const long long end = std::min(total, begin + kChunk);
-      for (long long r = begin; r < end; ++r) {
-        SweepRow& row = rows[static_cast<std::size_t>(r)];
-        make_gait(r, g, row.values);
-        compute_curve(g, options.samples, ws, curve, CurveParts::deviation_only);
-        row.max_deviation_deg = curve.max_deviation_deg();
-        row.min_deviation_deg = curve.min_deviation_deg();
-        int trusted = 0;
-        for (double d : curve.deviation_deg) {
-          trusted += d <= options.threshold_deg ? 1 : 0;
+    try {
+      CurveWorkspace ws;
+      DeviationCurve curve;
+      Gait g = base;
+      constexpr long long kChunk = 16;
+      while (true) {
+        const long long begin = next.fetch_add(kChunk);
+        if (begin >= total) {
+          break;
         }
-        row.trusted_fraction = static_cast<double>(trusted) / options.samples;
+        const long long end = std::min(total, begin + kChunk);
+        for (long long r = begin; r < end; ++r) {
+          SweepRow& row = rows[static_cast<std::size_t>(r)];
+          make_gait(r, g, row.values);
+          compute_curve(g, options.samples, ws, curve, CurveParts::deviation_only);
+          row.max_deviation_deg = curve.max_deviation_deg();
+          row.min_deviation_deg = curve.min_deviation_deg();
+          int trusted = 0;
+          for (double d : curve.deviation_deg) {
+            trusted += d <= options.threshold_deg ? 1 : 0;
+          }
+          row.trusted_fraction = static_cast<double>(trusted) / options.samples;
+        }
+        done.fetch_add(end - begin);
       }
-      done.fetch_add(end - begin);
+    } catch (...) {
+      fail(std::current_exception());
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) {
-    pool.emplace_back(worker);
-  }
-  if (options.progress) {
-    // The calling thread reports while the pool works, then joins in.
-    std::thread reporter;
-    std::atomic<bool> finished{false};
-    reporter = std::thread([&] {
-      while (!finished.load()) {
-        options.progress(done.load(), total);
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      }
-    });
-    worker();
+  std::thread reporter;
+  std::atomic<bool> finished{false};
+  auto join_all = [&] {
     for (auto& t : pool) {
       t.join();
     }
     finished = true;
-    reporter.join();
-    options.progress(total, total);
-  } else {
-    worker();
-    for (auto& t : pool) {
-      t.join();
+    if (reporter.joinable()) {
+      reporter.join();
     }
+  };
+  try {
+    for (int t = 1; t < threads; ++t) {
+      pool.emplace_back(worker);
+    }
+    if (options.progress) {
+      // A thread of its own reports while the pool and the calling thread work.
+      reporter = std::thread([&] {
+        while (!finished.load()) {
+          options.progress(done.load(), total);
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+      });
+    }
+  } catch (const std::system_error& e) {
+    next.store(total);  // the started workers stop after their chunk
+    join_all();
+    throw InputError("sweep", "",
+                     "could not start worker thread " + std::to_string(pool.size() + 1) + " of " +
+                         std::to_string(threads) + " (" + e.code().message() +
+                         "); ask for fewer threads");
+  }
+  worker();
+  join_all();
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
+  if (options.progress) {
+    options.progress(total, total);
   }
   return rows;
+}
+
+int max_sweep_threads() {
+  return 4 * std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+void check_sweep_threads(long long threads, const std::string& source) {
+  const int most = max_sweep_threads();
+  if (threads < 0 || threads > most) {
+    throw InputError(source, "",
+                     "expected 0 (all cores) or 1.." + std::to_string(most) + " (4 x the " +
+                         std::to_string(most / 4) + " hardware threads), got " +
+                         std::to_string(threads));
+  }
 }
 
 }  // namespace gaittrust

@@ -219,6 +219,18 @@ class SweepTest(unittest.TestCase):
         with self.assertRaises(gaittrust.InputError):
             gaittrust.sweep(g, {"robot.joints": np.array([1.0])})
 
+    def test_threads_out_of_range_raise_saying_the_range(self):
+        g = gaittrust.preset("sidewind")
+        grid = {"lateral.amplitude_rad": np.array([0.2, 0.4])}
+        most = 4 * (os.cpu_count() or 1)
+        for threads in [-1, -10**6, most + 1, 600, 10**6, 2**31 - 1, 10**12]:
+            with self.assertRaises(gaittrust.InputError, msg=str(threads)) as e:
+                gaittrust.sweep(g, grid, threshold_deg=10.0, samples=50, threads=threads)
+            self.assertIn("1..%d" % most, str(e.exception))
+        for threads in [0, 1, most]:
+            r = gaittrust.sweep(g, grid, threshold_deg=10.0, samples=50, threads=threads)
+            self.assertEqual(r["trusted_fraction"].shape, (2,))
+
 
 class DocsTest(unittest.TestCase):
     def test_the_examples_in_docs_python_md_run(self):

@@ -1,9 +1,15 @@
 // The sweep's own checks: each key once, every value checked before any work starts.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/presets.hpp>
 #include <gaittrust/sweep.hpp>
+#include <string>
 
 using namespace gaittrust;
 
@@ -50,4 +56,65 @@ TEST(Sweep, MoreCombinationsThanMemoryHoldsHonestlyIsAnErrorBeforeAnyWork) {
         << e.what();
   }
   EXPECT_THROW(parse_sweep_axis("lateral.amplitude_rad=0.1:0.6:10000001", "c"), InputError);
+}
+
+TEST(Sweep, ThreadsOutsideTheRangeAreAnErrorSayingTheRange) {
+  const Gait g = *find_preset(kDefaultPreset);
+  const auto a = parse_sweep_axis("lateral.amplitude_rad=0.2:0.4:2", "--vary");
+  const int most = max_sweep_threads();
+  EXPECT_GE(most, 4);
+  for (long long threads :
+       {-1LL, -1000000LL, static_cast<long long>(most) + 1, 600LL, 1000000LL, 2147483647LL}) {
+    SweepOptions options;
+    options.threshold_deg = 10.0;
+    options.samples = 50;
+    options.threads = static_cast<int>(threads);
+    try {
+      run_sweep(g, {a}, options);
+      ADD_FAILURE() << threads << " threads were accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.expected().find("1.." + std::to_string(most)), std::string::npos) << e.what();
+      EXPECT_NE(e.expected().find("hardware threads"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(check_sweep_threads(threads, "--threads"), InputError) << threads;
+  }
+  for (int threads : {0, 1, most}) {
+    SweepOptions options;
+    options.threshold_deg = 10.0;
+    options.samples = 50;
+    options.threads = threads;
+    EXPECT_EQ(run_sweep(g, {a}, options).size(), 2u) << threads;
+  }
+}
+
+// Under an address-space limit that leaves no room for a thread's stack, starting the workers
+// fails: an InputError after the started ones have stopped, not std::terminate.
+[[noreturn]] void sweep_with_no_room_for_threads() {
+  const Gait g = *find_preset(kDefaultPreset);
+  const auto a = parse_sweep_axis("lateral.amplitude_rad=0.2:0.4:64", "--vary");
+  SweepOptions options;
+  options.threshold_deg = 10.0;
+  options.samples = 50;
+  options.threads = max_sweep_threads();
+  long pages = 0;
+  std::ifstream("/proc/self/statm") >> pages;
+  const auto now = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+  rlimit limit{};
+  limit.rlim_cur = limit.rlim_max = now + (4u << 20);
+  ::setrlimit(RLIMIT_AS, &limit);
+  try {
+    run_sweep(g, {a}, options);
+    std::_Exit(3);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    std::_Exit(0);
+  } catch (...) {
+    std::_Exit(5);
+  }
+}
+
+TEST(SweepDeathTest, AWorkerThatCannotStartIsAnInputError) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(sweep_with_no_room_for_threads(), ::testing::ExitedWithCode(0),
+              "could not start worker thread");
 }

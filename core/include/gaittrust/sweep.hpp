@@ -33,13 +33,20 @@ struct SweepRow {
 struct SweepOptions {
   double threshold_deg = 0.0;
   int samples = 1000;
-  int threads = 0;  // 0: all cores
+  int threads = 0;  // 0: all cores; else 1..max_sweep_threads()
   // Called now and then from one thread with (done, total); may be empty.
   std::function<void(long long, long long)> progress;
 };
 
+// The most worker threads a sweep takes: 4 x the hardware threads (at least 4).
+int max_sweep_threads();
+// 0 (all cores) or 1..max_sweep_threads(), else InputError(source, "", ...) saying the range.
+void check_sweep_threads(long long threads, const std::string& source);
+
 // Row-major over the axes, first axis slowest. Every combination is validated before any work
 // starts (InputError names the combination's key and value); a key given twice is an error.
+// A worker thread that cannot be started (the system's limit on threads or memory) is an
+// InputError too, after the started ones have stopped.
 std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& axes,
                                 const SweepOptions& options);
 
