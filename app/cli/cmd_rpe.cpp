@@ -3,6 +3,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/metrics_json.hpp>
 #include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/slam/pair_count.hpp>
 #include <memory>
 
 #include "cli/bag_options.hpp"
@@ -39,10 +40,7 @@ void add_rpe_command(CLI::App& app) {
     const auto [est, gt] = load_estimate_and_groundtruth(opt->bag, opt->estimate, opt->groundtruth);
     const std::size_t pairs = associate(est, gt, opt->max_dt).size();
     check_enough_pairs(pairs, align);
-    if (pairs <= static_cast<std::size_t>(opt->delta)) {
-      throw InputError("--delta", "",
-                       "expected fewer than the " + std::to_string(pairs) + " associated pairs");
-    }
+    check_rpe_delta(pairs, opt->delta, "--delta");
     const RpeResult r =
         relative_pose_error(est, gt, static_cast<int>(opt->delta), align, opt->max_dt);
     write_output("-", io::format_rpe_json(r) + "\n");

@@ -10,6 +10,7 @@
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/slam/pair_count.hpp>
 #include <gaittrust/slam/replay_inputs.hpp>
 
 namespace gaittrust::cli {
@@ -83,12 +84,7 @@ void require_option(const std::string& name, const std::string& value) {
 }
 
 void check_enough_pairs(std::size_t pairs, Alignment alignment) {
-  const std::size_t need = alignment == Alignment::none ? 1 : 3;
-  if (pairs < need) {
-    throw InputError("--estimate", "",
-                     "expected at least " + std::to_string(need) + " associated pose pairs, got " +
-                         std::to_string(pairs) + " (check the time stamps and --max-dt)");
-  }
+  gaittrust::check_enough_pairs(pairs, alignment, "--estimate", "--max-dt");
 }
 
 Gait load_gait(const std::string& path) {

@@ -8,6 +8,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/slam/pair_count.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,6 +95,8 @@ py::dict ate(const py::object& estimate, const py::object& groundtruth, const st
   check_max_dt(max_dt_s);
   const Trajectory est = trajectory_of(estimate, "estimate");
   const Trajectory gt = trajectory_of(groundtruth, "groundtruth");
+  // As `gaittrust ate`: too few associated pairs is an error, not an RMSE of 0.
+  check_enough_pairs(associate(est, gt, max_dt_s).size(), alignment_of(align), "ate", "max_dt_s");
   AteDetail d;
   try {
     py::gil_scoped_release unlocked;
@@ -120,6 +123,10 @@ py::dict rpe(const py::object& estimate, const py::object& groundtruth, int delt
   }
   const Trajectory est = trajectory_of(estimate, "estimate");
   const Trajectory gt = trajectory_of(groundtruth, "groundtruth");
+  // As `gaittrust rpe`: too few associated pairs (or not more than delta) is an error.
+  const std::size_t pairs = associate(est, gt, max_dt_s).size();
+  check_enough_pairs(pairs, alignment_of(align), "rpe", "max_dt_s");
+  check_rpe_delta(pairs, delta, "delta");
   RpeResult r;
   try {
     py::gil_scoped_release unlocked;

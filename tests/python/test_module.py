@@ -191,6 +191,25 @@ class MetricsTest(unittest.TestCase):
             gaittrust.ate("/no/such/file.txt", gt)
         self.assertIn("/no/such/file.txt", str(e.exception))
 
+    def test_too_few_associated_pairs_raise_as_the_cli_exits_2(self):
+        gt = gaittrust.read_trajectory(self.gt)
+        later = gt.copy()
+        later[:, 0] += 1e6  # no stamp within max_dt_s of another
+        two = gt[:2].copy()
+        for align in ["none", "se3", "sim3"]:
+            with self.assertRaises(gaittrust.InputError) as e:
+                gaittrust.ate(later, gt, align=align)
+            self.assertIn("associated pose pairs, got 0", str(e.exception))
+            with self.assertRaises(gaittrust.InputError):
+                gaittrust.rpe(later, gt, align=align)
+        with self.assertRaises(gaittrust.InputError):
+            gaittrust.ate(two, gt, align="se3")  # 2 pairs, 3 needed to align
+        # Enough to align but not more than delta: the CLI's --delta error.
+        with self.assertRaises(gaittrust.InputError) as e:
+            gaittrust.rpe(gt[:5], gt, delta=5)
+        self.assertIn("delta", str(e.exception))
+        self.assertEqual(gaittrust.rpe(gt[:5], gt, delta=4)["pairs"], 1)
+
 
 class SweepTest(unittest.TestCase):
     def test_grid_shape_and_values_equal_single_curves(self):

@@ -1,7 +1,9 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <gaittrust/error.hpp>
 #include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/slam/pair_count.hpp>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -214,6 +216,24 @@ RpeResult relative_pose_error(const Trajectory& est, const Trajectory& gt, int d
     return {};
   }
   return rpe_from(est, gt, pairs, delta, align(est, gt, pairs, alignment));
+}
+
+void check_enough_pairs(std::size_t pairs, Alignment alignment, const std::string& source,
+                        const std::string& window_name) {
+  const std::size_t need = alignment == Alignment::none ? 1 : 3;
+  if (pairs < need) {
+    throw InputError(source, "",
+                     "expected at least " + std::to_string(need) + " associated pose pairs, got " +
+                         std::to_string(pairs) + " (check the time stamps and " + window_name +
+                         ")");
+  }
+}
+
+void check_rpe_delta(std::size_t pairs, long long delta, const std::string& delta_name) {
+  if (delta < 1 || pairs <= static_cast<std::size_t>(delta)) {
+    throw InputError(delta_name, "",
+                     "expected fewer than the " + std::to_string(pairs) + " associated pairs");
+  }
 }
 
 }  // namespace gaittrust
