@@ -278,6 +278,13 @@ def main():
             start_node(tmp, "by_gait", {"trust_file": sampled_csv, "gait_file": GAIT,
                                         "t0_s": t0_s, "queue_size": 100})
             bad = start_node(tmp, "bad", {"trust_file": os.path.join(tmp, "missing.trust.json")})
+            # A YAML alias bomb (anchors referencing anchors) as the trust table: exit 2 at once.
+            bomb_yaml = os.path.join(tmp, "bomb.trust.yaml")
+            with open(step_yaml) as f, open(bomb_yaml, "w") as out:
+                out.write(f.read() + "".join(
+                    "x-l%d: &l%d [%s]\n" % (k, k, ", ".join(
+                        ['"lol"'] * 9 if k == 0 else ["*l%d" % (k - 1)] * 9)) for k in range(9)))
+            bomb = start_node(tmp, "bomb", {"trust_file": bomb_yaml})
             # Every private parameter checked at start: exit 2 naming it (each in its own
             # namespace, all at once).
             bad_params = [
@@ -333,6 +340,14 @@ def main():
                 log = f.read()
             check(rc == 2 and "missing.trust.json" in log,
                   f"a trust file that does not read: exit 2 naming it, got {rc}: {log[-300:]}")
+            try:
+                rc = bomb.wait(timeout=DEADLINE_S)
+            except subprocess.TimeoutExpired:
+                rc = None
+            with open(os.path.join(tmp, "bomb.log")) as f:
+                log = f.read()
+            check(rc == 2 and "bomb.trust.yaml" in log and "aliases" in log,
+                  f"a YAML alias bomb: exit 2 naming the file and the aliases, got {rc}: {log[-300:]}")
         finally:
             rospy.signal_shutdown("test done")
             for p in reversed(procs):
