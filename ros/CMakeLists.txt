@@ -27,15 +27,33 @@ message(STATUS "gaittrust: rosbag input ${GAITTRUST_ROSBAG_FOUND}, ROS node ${GA
 set(GAITTRUST_ROSBAG_FOUND ${GAITTRUST_ROSBAG_FOUND} PARENT_SCOPE)
 set(GAITTRUST_ROSCPP_FOUND ${GAITTRUST_ROSCPP_FOUND} PARENT_SCOPE)
 
-# The bag readers (bag/include/gaittrust/bag/bag_reader.hpp), always built: without rosbag_storage
-# they throw "built without rosbag support".
+# The bag readers (bag/include/gaittrust/bag/bag_reader.hpp), always built. With rosbag_storage,
+# the readers live in a plug-in (a MODULE, the only thing that links rosbag and its Boost) that
+# the CLI loads with dlopen on its first bag read, so commands that read no bag load no ROS
+# library (docs/performance.md). Without it they throw "built without rosbag support".
 if(GAITTRUST_ROSBAG_FOUND)
-  add_library(gaittrust_bag STATIC bag/src/bag_reader_rosbag.cpp bag/src/bag_messages.cpp
-    bag/src/bag_record_lengths.cpp)
-  target_include_directories(gaittrust_bag SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS}
+  add_library(gaittrust_bag_rosbag MODULE bag/src/bag_reader_rosbag.cpp bag/src/bag_messages.cpp
+    bag/src/bag_record_lengths.cpp bag/src/bag_plugin_entry.cpp)
+  target_include_directories(gaittrust_bag_rosbag PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bag/include)
+  target_include_directories(gaittrust_bag_rosbag SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS}
     ${roscpp_serialization_INCLUDE_DIRS})
-  target_link_libraries(gaittrust_bag PRIVATE ${rosbag_storage_LIBRARIES}
-    ${roscpp_serialization_LIBRARIES})
+  target_link_libraries(gaittrust_bag_rosbag PRIVATE gaittrust::core ${rosbag_storage_LIBRARIES}
+    ${roscpp_serialization_LIBRARIES} gaittrust_warnings)
+  # Only the entry table is exported; core's copy inside stays the plug-in's own.
+  set_target_properties(gaittrust_bag_rosbag PROPERTIES CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/gaittrust)
+  install(TARGETS gaittrust_bag_rosbag LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gaittrust)
+
+  file(RELATIVE_PATH plugin_dir_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
+    ${CMAKE_INSTALL_FULL_LIBDIR}/gaittrust)
+  add_library(gaittrust_bag STATIC bag/src/bag_reader_plugin.cpp)
+  target_compile_definitions(gaittrust_bag PRIVATE
+    GAITTRUST_BAG_PLUGIN_FROM_BINDIR="${plugin_dir_from_bindir}/$<TARGET_FILE_NAME:gaittrust_bag_rosbag>"
+    GAITTRUST_BAG_PLUGIN_BUILD_PATH="$<TARGET_FILE:gaittrust_bag_rosbag>")
+  target_link_libraries(gaittrust_bag PRIVATE ${CMAKE_DL_LIBS})
+  # Programs that read bags need the plug-in built beside them.
+  add_dependencies(gaittrust_bag gaittrust_bag_rosbag)
 else()
   add_library(gaittrust_bag STATIC bag/src/bag_reader_none.cpp)
 endif()

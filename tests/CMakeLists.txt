@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/gaittrust_tests.cmake)
+add_subdirectory(startup)
 add_subdirectory(unit)
 add_subdirectory(generated_tables)
 add_subdirectory(gui)

@@ -23,7 +23,7 @@ target_include_directories(gaittrust_generated_table_tests PRIVATE ${gen})
 target_link_libraries(gaittrust_generated_table_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_generated_table_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gaittrust_generated_table_tests gaittrust_generated_tables)
-gtest_discover_tests(gaittrust_generated_table_tests)
+gaittrust_discover_tests(gaittrust_generated_table_tests LABEL unit)
 
 # `gaittrust timing --format cpp` likewise: compiled as C++11 and compared knot by knot and
 # lookup by lookup with the JSON table the same command writes.
@@ -45,4 +45,4 @@ add_dependencies(gaittrust_timings_cxx11 gaittrust_generated_timings gaittrust_g
 add_executable(gaittrust_generated_timing_tests test_generated_timings.cpp $<TARGET_OBJECTS:gaittrust_timings_cxx11>)
 target_link_libraries(gaittrust_generated_timing_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_generated_timing_tests PRIVATE GAITTRUST_GENERATED_DIR="${gen}")
-gtest_discover_tests(gaittrust_generated_timing_tests)
+gaittrust_discover_tests(gaittrust_generated_timing_tests LABEL unit)

@@ -34,7 +34,7 @@ foreach(what discard-quit close-request escape key-taps recover-restore recover-
   add_test(NAME gui_input_${what} COMMAND ${input_test} ${what})
 endforeach()
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
-set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb)
+set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb LABELS gui)
 
 add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp
   test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp
@@ -53,4 +53,5 @@ target_link_libraries(fake_portal PRIVATE PkgConfig::GIO_TEST gaittrust_warnings
 add_dependencies(gaittrust_workbench_tests fake_portal)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE FAKE_PORTAL="$<TARGET_FILE:fake_portal>")
 target_link_libraries(gaittrust_workbench_tests PRIVATE PkgConfig::STB_TEST)  # reads exported PNGs
-gtest_discover_tests(gaittrust_workbench_tests)
+# The replay panel optimises in a background thread; the file chooser has a reader thread.
+gaittrust_discover_tests(gaittrust_workbench_tests LABEL gui THREADS "^(ReplayModel|FileDialog)[.]")

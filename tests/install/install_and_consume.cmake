@@ -18,6 +18,20 @@ if(EXISTS ${prefix}/include/gaittrust/vision)
   message(FATAL_ERROR "installed without its library: include/gaittrust/vision")
 endif()
 run(${prefix}/bin/gaittrust presets)
+# The installed CLI loads the installed rosbag plug-in (BINDIR/../LIBDIR/gaittrust), not the
+# build tree's (a bag command on a missing bag loads it, then exits 2).
+file(GLOB installed_plugin ${prefix}/${LIBDIR}/gaittrust/libgaittrust_bag_rosbag.so)
+if(installed_plugin)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files
+      ${prefix}/bin/gaittrust ate --bag ${WORK_DIR}/missing.bag --pose-topic /p
+      --groundtruth-topic /g
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${err}" "file=${installed_plugin}" at)
+  if(NOT rc EQUAL 2 OR at EQUAL -1)
+    message(FATAL_ERROR "installed gaittrust did not read bags through ${installed_plugin} "
+      "(exit ${rc}):\n${err}")
+  endif()
+endif()
 run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/consumer -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run(${WORK_DIR}/consumer/consumer ${prefix}/share/gaittrust/gaits/sidewind.gait.json)

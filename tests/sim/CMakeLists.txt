@@ -6,7 +6,7 @@ target_link_libraries(gaittrust_sim_unit_tests PRIVATE gaittrust_sim nlohmann_js
   GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_sim_unit_tests PRIVATE
   GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(gaittrust_sim_unit_tests)
+gaittrust_discover_tests(gaittrust_sim_unit_tests LABEL sim)
 
 # The simulated Kinect experiment, run for real: VTK needs an X display, so under xvfb-run.
 add_executable(gaittrust_sim_tests test_simulation.cpp)
@@ -20,4 +20,4 @@ add_dependencies(gaittrust_sim_tests gaittrust gaittrust-simulate)
 add_test(NAME simulate_kinect_experiment
   COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:gaittrust_sim_tests>)
 set_tests_properties(simulate_kinect_experiment PROPERTIES
-  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900)
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 900 LABELS "sim;slow")

@@ -45,4 +45,9 @@ add_dependencies(gaittrust_unit_tests gaittrust)
 if(GAITTRUST_BUILD_SIMULATOR)
   add_dependencies(gaittrust_unit_tests gaittrust-simulate)
 endif()
-gtest_discover_tests(gaittrust_unit_tests DISCOVERY_TIMEOUT 60)
+gaittrust_discover_tests(gaittrust_unit_tests LABEL unit DISCOVERY_TIMEOUT 60)
+
+# Code that runs threads, small enough for CI's ThreadSanitizer build (docs/testing.md).
+add_executable(gaittrust_thread_tests test_sweep_threads.cpp)
+target_link_libraries(gaittrust_thread_tests PRIVATE gaittrust::core GTest::gtest_main gaittrust_warnings)
+gaittrust_discover_tests(gaittrust_thread_tests LABEL unit THREADS ".")
