@@ -17,38 +17,42 @@
 #include "sim/frame_schedule.hpp"
 #include "sim/simulation.hpp"
 
-int main(int argc, char** argv) {
-  using namespace gaittrust;
-  CLI::App app{"gaittrust simulate: the simulated Kinect experiment (docs/experiment.md)"};
-  app.name("gaittrust simulate");
-  struct {
-    std::string gait, trust, direction, scene, out, size = "640x480";
-    std::string motion = "constant", timing;
-    double stride_m = kDefaultStride_m;
-    double threshold_deg = 0, speed = 0.05, duration = 20.0, fps = 30.0, exposure = 1.0 / 60.0;
-    double dwell = 1.0, cycles_per_s = 0.0;
-    long long seed = 1, subframes = 5;
-    bool save_frames = false;
-  } opt;
+namespace {
+
+using namespace gaittrust;
+
+struct SimulateOptions {
+  std::string gait, trust, direction, scene, out, size = "640x480";
+  std::string motion = "constant", timing;
+  double stride_m = kDefaultStride_m;
+  double threshold_deg = 0, speed = 0.05, duration = 20.0, fps = 30.0, exposure = 1.0 / 60.0;
+  double dwell = 1.0, cycles_per_s = 0.0;
+  long long seed = 1, subframes = 5;
+  bool save_frames = false;
+  CLI::Option *trust_option = nullptr, *threshold_option = nullptr, *speed_option = nullptr;
+  CLI::Option *stride_option = nullptr, *timing_option = nullptr, *cycles_option = nullptr;
+};
+
+void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
   app.add_option("--gait", opt.gait, "Gait file")->required();
-  auto* trust = app.add_option("--trust", opt.trust, "Trust table (JSON, CSV or YAML)");
-  auto* threshold =
+  opt.trust_option = app.add_option("--trust", opt.trust, "Trust table (JSON, CSV or YAML)");
+  opt.threshold_option =
       app.add_option("--threshold-deg", opt.threshold_deg, "Or: trust where deviation < T deg");
-  trust->excludes(threshold);
+  opt.trust_option->excludes(opt.threshold_option);
   app.add_option(
       "--direction", opt.direction,
       "forward or sideways (default: sideways for a gait named sidewind*, else forward)");
-  auto* speed = app.add_option("--speed-m-s", opt.speed, "Chassis speed (default 0.05 m/s)");
+  opt.speed_option = app.add_option("--speed-m-s", opt.speed, "Chassis speed (default 0.05 m/s)");
   app.add_option("--motion", opt.motion,
                  "constant (default): the chassis moves at --speed-m-s whatever the phase does; "
                  "stride: it moves --stride-m per cycle of phase progress");
-  auto* stride = app.add_option("--stride-m", opt.stride_m,
-                                "With --motion stride: metres per cycle (default 0.05, so a "
-                                "preset at its own 1 cycle/s moves 5 cm/s)");
-  speed->excludes(stride);
-  auto* timing = app.add_option("--timing", opt.timing,
-                                "Timing table (gaittrust timing, JSON or CSV): the phase follows "
-                                "its knots in time, cycle after cycle");
+  opt.stride_option = app.add_option("--stride-m", opt.stride_m,
+                                     "With --motion stride: metres per cycle (default 0.05, so a "
+                                     "preset at its own 1 cycle/s moves 5 cm/s)");
+  opt.speed_option->excludes(opt.stride_option);
+  opt.timing_option = app.add_option("--timing", opt.timing,
+                                     "Timing table (gaittrust timing, JSON or CSV): the phase "
+                                     "follows its knots in time, cycle after cycle");
   app.add_option("--duration", opt.duration, "Seconds of motion (default 20)");
   app.add_option("--fps", opt.fps, "Camera frames per second (default 30)");
   app.add_option("--scene", opt.scene, "Scene file (default: the built-in lab, assets/scenes)");
@@ -60,111 +64,133 @@ int main(int argc, char** argv) {
   app.add_option("--subframes", opt.subframes, "Renders averaged per frame (default 5, odd)");
   auto* dwell =
       app.add_option("--dwell", opt.dwell, "Dwell factor: the phase slows this much where G > 0");
-  auto* cycles = app.add_option("--cycles-per-s", opt.cycles_per_s,
-                                "Gait cycles per second (default: the gait file's temporal "
-                                "frequency); the trust table depends only on the phase");
-  timing->excludes(dwell)->excludes(cycles);
+  opt.cycles_option = app.add_option("--cycles-per-s", opt.cycles_per_s,
+                                     "Gait cycles per second (default: the gait file's temporal "
+                                     "frequency); the trust table depends only on the phase");
+  opt.timing_option->excludes(dwell)->excludes(opt.cycles_option);
+}
+
+// Every number where it is read, then the output folder, before any file is read or any frame
+// rendered.
+void check_simulate_options(const SimulateOptions& opt) {
+  if (!opt.trust_option->count() && !opt.threshold_option->count()) {
+    throw InputError("simulate", "", "expected --trust F or --threshold-deg T");
+  }
+  const auto check_range = [](const char* option, double v, SettingRange r) {
+    cli::check_number_option(option, v, r.lo, r.hi);
+  };
+  if (opt.cycles_option->count()) {
+    cli::check_number_option("--cycles-per-s", opt.cycles_per_s, 0.001, 20.0);
+  }
+  if (opt.threshold_option->count()) {
+    cli::check_number_option("--threshold-deg", opt.threshold_deg, 0.0, 180.0);
+  }
+  check_range("--speed-m-s", opt.speed, kSimulationSpeed_m_s);
+  if (opt.motion != "constant" && opt.motion != "stride") {
+    throw InputError("--motion", "", "expected constant or stride, got '" + opt.motion + "'");
+  }
+  if (opt.motion == "stride" && opt.speed_option->count()) {
+    throw InputError("--speed-m-s", "",
+                     "expected no --speed-m-s with --motion stride (the speed follows the "
+                     "phase: give --stride-m)");
+  }
+  if (opt.motion != "stride" && opt.stride_option->count()) {
+    throw InputError("--stride-m", "", "expected --motion stride with --stride-m");
+  }
+  check_range("--stride-m", opt.stride_m, kSimulationStride_m);
+  check_range("--duration", opt.duration, kSimulationDuration_s);
+  check_range("--fps", opt.fps, kSimulationFps);
+  check_range("--exposure-s", opt.exposure, kSimulationExposure_s);
+  check_range("--dwell", opt.dwell, kSimulationDwellFactor);
+  cli::check_int_option("--seed", opt.seed, 0, 4294967295LL);
+  cli::check_int_option("--subframes", opt.subframes, 1, 33);
+  if (opt.subframes % 2 == 0) {
+    throw InputError("--subframes", "", "expected an odd number (the middle one gives the depth)");
+  }
+  if (sim::FrameSchedule(opt.duration, opt.fps, opt.exposure, 1).frames() < 1) {
+    throw InputError("--duration", "",
+                     "expected at least one frame, got none from " +
+                         io::format_number(opt.duration) + " s at " + io::format_number(opt.fps) +
+                         " fps");
+  }
+  if (opt.size != "640x480" && opt.size != "320x240") {
+    throw InputError("--size", "", "expected 640x480 or 320x240, got '" + opt.size + "'");
+  }
+  if (!opt.direction.empty() && opt.direction != "forward" && opt.direction != "sideways") {
+    throw InputError("--direction", "",
+                     "expected forward or sideways, got '" + opt.direction + "'");
+  }
+  check_simulation_output(opt.out);
+}
+
+// The run's settings with its inputs read: gait, trust table, timing table and scene.
+sim::SimulationOptions simulation_options(const SimulateOptions& opt) {
+  sim::SimulationOptions o;
+  o.gait = cli::load_gait(opt.gait);
+  if (opt.cycles_option->count()) {
+    o.gait.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * opt.cycles_per_s;
+  }
+  if (opt.trust_option->count()) {
+    o.trust = io::read_trust_file(opt.trust);
+  } else {
+    TrustRule rule;
+    rule.kind = TrustRuleKind::threshold;
+    rule.threshold_deg = opt.threshold_deg;
+    o.trust = make_trust_table(compute_curve(o.gait, rule.samples), rule, o.gait.name);
+  }
+  const std::string dir = opt.direction.empty()
+                              ? (o.gait.name.rfind("sidewind", 0) == 0 ? "sideways" : "forward")
+                              : opt.direction;
+  o.direction = dir == "forward" ? MotionDirection::forward : MotionDirection::sideways;
+  o.width = opt.size == "640x480" ? 640 : 320;
+  o.height = opt.size == "640x480" ? 480 : 240;
+  o.speed_m_s = opt.speed;
+  o.duration_s = opt.duration;
+  o.fps = opt.fps;
+  o.exposure_s = opt.exposure;
+  o.blur_subframes = static_cast<int>(opt.subframes);
+  o.dwell_factor = opt.dwell;
+  o.motion = opt.motion == "stride" ? MotionKind::stride : MotionKind::constant;
+  o.stride_m = opt.stride_m;
+  if (opt.timing_option->count()) {
+    o.timing = io::read_timing_file(opt.timing);
+    if (!o.timing->gait.empty() && o.timing->gait != o.gait.name) {
+      std::fprintf(
+          stderr,
+          "gaittrust simulate: warning: %s is a timing table of gait '%s', the gait is '%s'\n",
+          opt.timing.c_str(), o.timing->gait.c_str(), o.gait.name.c_str());
+    }
+  }
+  o.seed = static_cast<unsigned>(opt.seed);
+  o.scene = opt.scene.empty() ? default_scene() : io::read_scene_file(opt.scene);
+  o.save_frames = opt.save_frames;
+  o.out_dir = opt.out;
+  return o;
+}
+
+void run_simulate(const SimulateOptions& opt) {
+  check_simulate_options(opt);
+  const sim::SimulationOptions o = simulation_options(opt);
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    throw InputError("simulate", "",
+                     "expected an X display: the Kinect is rendered with VTK, which needs one "
+                     "(run under xvfb-run -a)");
+  }
+  cli::ProgressBar bar("simulate");
+  sim::run_simulation(o, [&](long long done, long long total) { bar.update(done, total); });
+  std::fprintf(stderr, "gaittrust simulate: wrote %s/report.json\n", opt.out.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gaittrust simulate: the simulated Kinect experiment (docs/experiment.md)"};
+  app.name("gaittrust simulate");
+  SimulateOptions opt;
+  add_simulate_options(app, opt);
   return cli::run_with_exit_codes(app, "gaittrust simulate", [&] {
     app.parse(argc, argv);
-    // Every number where it is read, then the output folder, before any file is read or any
-    // frame rendered.
-    if (!trust->count() && !threshold->count()) {
-      throw InputError("simulate", "", "expected --trust F or --threshold-deg T");
-    }
-    const auto check_range = [](const char* option, double v, SettingRange r) {
-      cli::check_number_option(option, v, r.lo, r.hi);
-    };
-    if (cycles->count()) {
-      cli::check_number_option("--cycles-per-s", opt.cycles_per_s, 0.001, 20.0);
-    }
-    if (threshold->count()) {
-      cli::check_number_option("--threshold-deg", opt.threshold_deg, 0.0, 180.0);
-    }
-    check_range("--speed-m-s", opt.speed, kSimulationSpeed_m_s);
-    if (opt.motion != "constant" && opt.motion != "stride") {
-      throw InputError("--motion", "", "expected constant or stride, got '" + opt.motion + "'");
-    }
-    if (opt.motion == "stride" && speed->count()) {
-      throw InputError("--speed-m-s", "",
-                       "expected no --speed-m-s with --motion stride (the speed follows the "
-                       "phase: give --stride-m)");
-    }
-    if (opt.motion != "stride" && stride->count()) {
-      throw InputError("--stride-m", "", "expected --motion stride with --stride-m");
-    }
-    check_range("--stride-m", opt.stride_m, kSimulationStride_m);
-    check_range("--duration", opt.duration, kSimulationDuration_s);
-    check_range("--fps", opt.fps, kSimulationFps);
-    check_range("--exposure-s", opt.exposure, kSimulationExposure_s);
-    check_range("--dwell", opt.dwell, kSimulationDwellFactor);
-    cli::check_int_option("--seed", opt.seed, 0, 4294967295LL);
-    cli::check_int_option("--subframes", opt.subframes, 1, 33);
-    if (opt.subframes % 2 == 0) {
-      throw InputError("--subframes", "",
-                       "expected an odd number (the middle one gives the depth)");
-    }
-    if (sim::FrameSchedule(opt.duration, opt.fps, opt.exposure, 1).frames() < 1) {
-      throw InputError("--duration", "",
-                       "expected at least one frame, got none from " +
-                           io::format_number(opt.duration) + " s at " + io::format_number(opt.fps) +
-                           " fps");
-    }
-    if (opt.size != "640x480" && opt.size != "320x240") {
-      throw InputError("--size", "", "expected 640x480 or 320x240, got '" + opt.size + "'");
-    }
-    if (!opt.direction.empty() && opt.direction != "forward" && opt.direction != "sideways") {
-      throw InputError("--direction", "",
-                       "expected forward or sideways, got '" + opt.direction + "'");
-    }
-    check_simulation_output(opt.out);
-    sim::SimulationOptions o;
-    o.gait = cli::load_gait(opt.gait);
-    if (cycles->count()) {
-      o.gait.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * opt.cycles_per_s;
-    }
-    if (trust->count()) {
-      o.trust = io::read_trust_file(opt.trust);
-    } else {
-      TrustRule rule;
-      rule.kind = TrustRuleKind::threshold;
-      rule.threshold_deg = opt.threshold_deg;
-      o.trust = make_trust_table(compute_curve(o.gait, rule.samples), rule, o.gait.name);
-    }
-    const std::string dir = opt.direction.empty()
-                                ? (o.gait.name.rfind("sidewind", 0) == 0 ? "sideways" : "forward")
-                                : opt.direction;
-    o.direction = dir == "forward" ? MotionDirection::forward : MotionDirection::sideways;
-    o.width = opt.size == "640x480" ? 640 : 320;
-    o.height = opt.size == "640x480" ? 480 : 240;
-    o.speed_m_s = opt.speed;
-    o.duration_s = opt.duration;
-    o.fps = opt.fps;
-    o.exposure_s = opt.exposure;
-    o.blur_subframes = static_cast<int>(opt.subframes);
-    o.dwell_factor = opt.dwell;
-    o.motion = opt.motion == "stride" ? MotionKind::stride : MotionKind::constant;
-    o.stride_m = opt.stride_m;
-    if (timing->count()) {
-      o.timing = io::read_timing_file(opt.timing);
-      if (!o.timing->gait.empty() && o.timing->gait != o.gait.name) {
-        std::fprintf(
-            stderr,
-            "gaittrust simulate: warning: %s is a timing table of gait '%s', the gait is '%s'\n",
-            opt.timing.c_str(), o.timing->gait.c_str(), o.gait.name.c_str());
-      }
-    }
-    o.seed = static_cast<unsigned>(opt.seed);
-    o.scene = opt.scene.empty() ? default_scene() : io::read_scene_file(opt.scene);
-    o.save_frames = opt.save_frames;
-    o.out_dir = opt.out;
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display) {
-      throw InputError("simulate", "",
-                       "expected an X display: the Kinect is rendered with VTK, which needs one "
-                       "(run under xvfb-run -a)");
-    }
-    cli::ProgressBar bar("simulate");
-    sim::run_simulation(o, [&](long long done, long long total) { bar.update(done, total); });
-    std::fprintf(stderr, "gaittrust simulate: wrote %s/report.json\n", opt.out.c_str());
+    run_simulate(opt);
   });
 }

@@ -108,131 +108,153 @@ double parse_cell(const std::string& cell, const std::string& path, int line,
   return v;
 }
 
+struct PlotOptions {
+  std::string csv, out, x, y, series, title, x_label, y_label, size = "1200x800";
+  std::vector<std::string> panels, where, labels;
+  double dodge = 0.0;
+  int columns = 2;
+};
+
+void add_plot_options(CLI::App& cmd, PlotOptions& o) {
+  cmd.add_option("--csv", o.csv, "CSV file with a header line")->required();
+  cmd.add_option("--x", o.x, "Column of the x values")->required();
+  cmd.add_option("--y", o.y, "Column of the y values (rows with it empty are left out)")
+      ->required();
+  cmd.add_option("--series", o.series, "Column whose values make the series (one colour each)");
+  cmd.add_option("--panel", o.panels, "Column(s) whose values make the panels")->delimiter(',');
+  cmd.add_option("--where", o.where, "Only rows with COL=VALUE (repeatable)");
+  cmd.add_option("--label", o.labels, "Legend text of a series: VALUE=TEXT (repeatable)");
+  cmd.add_option("--dodge", o.dodge,
+                 "Shift series apart by this share of the x range (0..0.2, default 0)");
+  cmd.add_option("--columns", o.columns, "Panels per row (1..8, default 2)");
+  cmd.add_option("--title", o.title, "Title line");
+  cmd.add_option("--x-label", o.x_label, "x axis label (default: the column)");
+  cmd.add_option("--y-label", o.y_label, "y axis label (default: the column)");
+  cmd.add_option("--size", o.size, "WIDTHxHEIGHT (default 1200x800)");
+  cmd.add_option("--out", o.out, "PNG file to write")->required();
+}
+
+// The kept rows by point: panels and series in the order they first appear in the file.
+struct PlotGroups {
+  std::vector<std::string> panel_keys, series_keys;
+  std::map<std::string, std::string> panel_titles;
+  // (panel, series, x) -> the y values
+  std::map<std::tuple<std::size_t, std::size_t, double>, std::vector<double>> groups;
+};
+
+std::size_t index_of(std::vector<std::string>& keys, const std::string& k) {
+  const auto it = std::find(keys.begin(), keys.end(), k);
+  if (it != keys.end()) {
+    return static_cast<std::size_t>(it - keys.begin());
+  }
+  keys.push_back(k);
+  return keys.size() - 1;
+}
+
+PlotGroups group_rows(const PlotOptions& o, const Table& t,
+                      const std::vector<std::pair<std::string, std::string>>& where) {
+  const std::size_t xc = t.column("--x", o.x, o.csv);
+  const std::size_t yc = t.column("--y", o.y, o.csv);
+  const bool by_series = !o.series.empty();
+  const std::size_t sc = by_series ? t.column("--series", o.series, o.csv) : 0;
+  std::vector<std::size_t> pc;
+  for (const auto& p : o.panels) {
+    pc.push_back(t.column("--panel", p, o.csv));
+  }
+  std::vector<std::pair<std::size_t, std::string>> wc;
+  for (const auto& [k, v] : where) {
+    wc.emplace_back(t.column("--where", k, o.csv), v);
+  }
+  PlotGroups g;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
+    bool keep = !row[yc].empty();
+    for (const auto& [c, v] : wc) {
+      keep = keep && row[c] == v;
+    }
+    if (!keep) {
+      continue;
+    }
+    std::string pkey, ptitle;
+    for (std::size_t i = 0; i < pc.size(); ++i) {
+      pkey += (i ? "\x1f" : "") + row[pc[i]];
+      ptitle += (i ? ", " : "") + o.panels[i] + " " + row[pc[i]];
+    }
+    const std::size_t p = index_of(g.panel_keys, pkey);
+    g.panel_titles[pkey] = ptitle;
+    const std::size_t s = index_of(g.series_keys, by_series ? row[sc] : o.y);
+    const double x = parse_cell(row[xc], o.csv, t.line[r], o.x);
+    g.groups[{p, s, x}].push_back(parse_cell(row[yc], o.csv, t.line[r], o.y));
+  }
+  if (g.groups.empty()) {
+    throw InputError(o.csv, "",
+                     "expected at least one row with a '" + o.y + "' value" +
+                         (wc.empty() ? "" : " and the --where values"));
+  }
+  return g;
+}
+
+// One panel per panel key, one series per series key, one point (mean, sd) per group.
+void add_panels(const PlotGroups& g, const std::map<std::string, std::string>& labels,
+                render::XyFigureInput& fig) {
+  for (const auto& key : g.panel_keys) {
+    render::XyPanel panel;
+    panel.title = g.panel_titles.at(key);
+    for (const auto& s : g.series_keys) {
+      const auto l = labels.find(s);
+      panel.series.push_back({l == labels.end() ? s : l->second, {}});
+    }
+    fig.panels.push_back(std::move(panel));
+  }
+  for (const auto& [key, ys] : g.groups) {
+    const auto& [p, s, x] = key;
+    double mean = 0;
+    for (double y : ys) {
+      mean += y;
+    }
+    mean /= static_cast<double>(ys.size());
+    double sd = 0;
+    if (ys.size() > 1) {
+      for (double y : ys) {
+        sd += (y - mean) * (y - mean);
+      }
+      sd = std::sqrt(sd / static_cast<double>(ys.size() - 1));
+    }
+    fig.panels[p].series[s].points.push_back({x, mean, sd});
+  }
+}
+
+void run_plot(const PlotOptions& o) {
+  render::XyFigureInput fig;
+  parse_size(o.size, &fig.width, &fig.height);
+  check_number_option("--dodge", o.dodge, 0.0, 0.2);
+  check_int_option("--columns", o.columns, 1, 8);
+  std::vector<std::pair<std::string, std::string>> where;
+  for (const auto& w : o.where) {
+    where.push_back(split_assignment("--where", w));
+  }
+  std::map<std::string, std::string> labels;
+  for (const auto& l : o.labels) {
+    labels.insert(split_assignment("--label", l));
+  }
+  add_panels(group_rows(o, read_table(o.csv), where), labels, fig);
+  fig.title = o.title;
+  fig.x_label = o.x_label.empty() ? o.x : o.x_label;
+  fig.y_label = o.y_label.empty() ? o.y : o.y_label;
+  fig.columns = o.columns;
+  fig.dodge = o.dodge;
+  const auto png = render::encode_png(render::render_xy_figure(fig));
+  io::write_file_atomically(
+      o.out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
 }  // namespace
 
 void add_plot_command(CLI::App& app) {
-  struct Options {
-    std::string csv, out, x, y, series, title, x_label, y_label, size = "1200x800";
-    std::vector<std::string> panels, where, labels;
-    double dodge = 0.0;
-    int columns = 2;
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<PlotOptions>();
   auto* cmd = app.add_subcommand("plot", "Draw an x/y figure of a CSV table as a PNG");
-  cmd->add_option("--csv", opt->csv, "CSV file with a header line")->required();
-  cmd->add_option("--x", opt->x, "Column of the x values")->required();
-  cmd->add_option("--y", opt->y, "Column of the y values (rows with it empty are left out)")
-      ->required();
-  cmd->add_option("--series", opt->series, "Column whose values make the series (one colour each)");
-  cmd->add_option("--panel", opt->panels, "Column(s) whose values make the panels")->delimiter(',');
-  cmd->add_option("--where", opt->where, "Only rows with COL=VALUE (repeatable)");
-  cmd->add_option("--label", opt->labels, "Legend text of a series: VALUE=TEXT (repeatable)");
-  cmd->add_option("--dodge", opt->dodge,
-                  "Shift series apart by this share of the x range (0..0.2, default 0)");
-  cmd->add_option("--columns", opt->columns, "Panels per row (1..8, default 2)");
-  cmd->add_option("--title", opt->title, "Title line");
-  cmd->add_option("--x-label", opt->x_label, "x axis label (default: the column)");
-  cmd->add_option("--y-label", opt->y_label, "y axis label (default: the column)");
-  cmd->add_option("--size", opt->size, "WIDTHxHEIGHT (default 1200x800)");
-  cmd->add_option("--out", opt->out, "PNG file to write")->required();
-  cmd->callback([opt] {
-    render::XyFigureInput fig;
-    parse_size(opt->size, &fig.width, &fig.height);
-    check_number_option("--dodge", opt->dodge, 0.0, 0.2);
-    check_int_option("--columns", opt->columns, 1, 8);
-    std::vector<std::pair<std::string, std::string>> where;
-    for (const auto& w : opt->where) {
-      where.push_back(split_assignment("--where", w));
-    }
-    std::map<std::string, std::string> labels;
-    for (const auto& l : opt->labels) {
-      labels.insert(split_assignment("--label", l));
-    }
-    const Table t = read_table(opt->csv);
-    const std::size_t xc = t.column("--x", opt->x, opt->csv);
-    const std::size_t yc = t.column("--y", opt->y, opt->csv);
-    const bool by_series = !opt->series.empty();
-    const std::size_t sc = by_series ? t.column("--series", opt->series, opt->csv) : 0;
-    std::vector<std::size_t> pc;
-    for (const auto& p : opt->panels) {
-      pc.push_back(t.column("--panel", p, opt->csv));
-    }
-    std::vector<std::pair<std::size_t, std::string>> wc;
-    for (const auto& [k, v] : where) {
-      wc.emplace_back(t.column("--where", k, opt->csv), v);
-    }
-    // Panels and series in the order they first appear in the file.
-    std::vector<std::string> panel_keys, series_keys;
-    std::map<std::string, std::string> panel_titles;
-    // (panel, series, x) -> the y values
-    std::map<std::tuple<std::size_t, std::size_t, double>, std::vector<double>> groups;
-    auto index_of = [](std::vector<std::string>& keys, const std::string& k) {
-      const auto it = std::find(keys.begin(), keys.end(), k);
-      if (it != keys.end()) {
-        return static_cast<std::size_t>(it - keys.begin());
-      }
-      keys.push_back(k);
-      return keys.size() - 1;
-    };
-    for (std::size_t r = 0; r < t.rows.size(); ++r) {
-      const auto& row = t.rows[r];
-      bool keep = !row[yc].empty();
-      for (const auto& [c, v] : wc) {
-        keep = keep && row[c] == v;
-      }
-      if (!keep) {
-        continue;
-      }
-      std::string pkey, ptitle;
-      for (std::size_t i = 0; i < pc.size(); ++i) {
-        pkey += (i ? "\x1f" : "") + row[pc[i]];
-        ptitle += (i ? ", " : "") + opt->panels[i] + " " + row[pc[i]];
-      }
-      const std::size_t p = index_of(panel_keys, pkey);
-      panel_titles[pkey] = ptitle;
-      const std::size_t s = index_of(series_keys, by_series ? row[sc] : opt->y);
-      const double x = parse_cell(row[xc], opt->csv, t.line[r], opt->x);
-      groups[{p, s, x}].push_back(parse_cell(row[yc], opt->csv, t.line[r], opt->y));
-    }
-    if (groups.empty()) {
-      throw InputError(opt->csv, "",
-                       "expected at least one row with a '" + opt->y + "' value" +
-                           (wc.empty() ? "" : " and the --where values"));
-    }
-    for (const auto& key : panel_keys) {
-      render::XyPanel panel;
-      panel.title = panel_titles[key];
-      for (const auto& s : series_keys) {
-        const auto l = labels.find(s);
-        panel.series.push_back({l == labels.end() ? s : l->second, {}});
-      }
-      fig.panels.push_back(std::move(panel));
-    }
-    for (const auto& [key, ys] : groups) {
-      const auto& [p, s, x] = key;
-      double mean = 0;
-      for (double y : ys) {
-        mean += y;
-      }
-      mean /= static_cast<double>(ys.size());
-      double sd = 0;
-      if (ys.size() > 1) {
-        for (double y : ys) {
-          sd += (y - mean) * (y - mean);
-        }
-        sd = std::sqrt(sd / static_cast<double>(ys.size() - 1));
-      }
-      fig.panels[p].series[s].points.push_back({x, mean, sd});
-    }
-    fig.title = opt->title;
-    fig.x_label = opt->x_label.empty() ? opt->x : opt->x_label;
-    fig.y_label = opt->y_label.empty() ? opt->y : opt->y_label;
-    fig.columns = opt->columns;
-    fig.dodge = opt->dodge;
-    const auto png = render::encode_png(render::render_xy_figure(fig));
-    io::write_file_atomically(
-        opt->out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-  });
+  add_plot_options(*cmd, *opt);
+  cmd->callback([opt] { run_plot(*opt); });
 }
 
 }  // namespace gaittrust::cli

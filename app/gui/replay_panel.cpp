@@ -118,6 +118,27 @@ void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, do
 }
 
 void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std::string& status) {
+  input_fields();
+  load_button(workbench_table, omega, status);
+  if (!model_.loaded()) {
+    return;
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled(model_.is_simulation()    ? "(simulation: its two odometry runs)"
+                      : !model_.gated_by_file() ? "(gated live by the Trust panel's rule)"
+                                                : "(gated by the table file)");
+  ImGui::Separator();
+  view_options();
+  camera_buttons();
+  timeline_slider();
+  ImGui::Separator();
+  statistics_table();
+  ImGui::Separator();
+  export_buttons(status);
+}
+
+// The files of the replay and where its phase and trust come from.
+void ReplayPanel::input_fields() {
   ImGui::PushItemWidth(-kLabelRoomEm * ImGui::GetFontSize());
   ImGui::InputTextWithHint("input", "TUM, g2o or a simulation folder", &files.input);
   item_tooltip(
@@ -159,6 +180,10 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     item_tooltip("The trust table file that gates the run");
   }
   ImGui::PopItemWidth();
+}
+
+void ReplayPanel::load_button(const TrustTable& workbench_table, double omega,
+                              std::string& status) {
   if (ImGui::Button("Load")) {
     try {
       const auto warnings = load(workbench_table, omega);
@@ -171,14 +196,10 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     }
   }
   item_tooltip("Read the files above; poses where G = 0 are dropped, a graph's gaps bridged");
-  if (!model_.loaded()) {
-    return;
-  }
-  ImGui::SameLine();
-  ImGui::TextDisabled(model_.is_simulation()    ? "(simulation: its two odometry runs)"
-                      : !model_.gated_by_file() ? "(gated live by the Trust panel's rule)"
-                                                : "(gated by the table file)");
-  ImGui::Separator();
+}
+
+// How the runs are drawn: layout, colouring, optimised or not, what else is shown.
+void ReplayPanel::view_options() {
   int layout_i = static_cast<int>(layout);
   ImGui::RadioButton("overlaid", &layout_i, 0);
   item_tooltip("The filtered run drawn over the unfiltered one (faded)");
@@ -230,6 +251,9 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     ImGui::Checkbox("maps", &show_maps_);
     item_tooltip("The simulation's map points (overlaid: the filtered map only)");
   }
+}
+
+void ReplayPanel::camera_buttons() {
   if (ImGui::Button("3D")) {
     camera = render::OrbitCamera{};
   }
@@ -250,8 +274,10 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     camera.pan_x = camera.pan_y = 0.0;
   }
   item_tooltip("Zoom and pan back so every pose is in view, the direction kept");
+}
 
-  // Timeline: everything up to the chosen time is drawn; the last pose is marked.
+// Timeline: everything up to the chosen time is drawn; the last pose is marked.
+void ReplayPanel::timeline_slider() {
   const Replay& r = model_.replay();
   const auto [t_first, t_last] = model_.time_span_s();
   const double t_now = t_first + timeline * (t_last - t_first);
@@ -269,9 +295,10 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
     ImGui::Text("pose %zu: phase %.3f, G %.2f, error %s", i, r.phase[i], r.trust[i],
                 std::isfinite(e) ? (std::to_string(e).substr(0, 6) + " m").c_str() : "-");
   }
-  ImGui::Separator();
-  statistics_table();
-  ImGui::Separator();
+}
+
+// Export of the filtered run, and of the optimised graphs once they are there.
+void ReplayPanel::export_buttons(std::string& status) {
   ImGui::SetNextItemWidth(-buttons_room({"Export"}));
   ImGui::InputText("##export", &export_path);
   item_tooltip("The file Export writes the filtered run to");

@@ -56,6 +56,14 @@ class ReplayPanel {
 
  private:
   void controls(const TrustTable& workbench_table, double temporal_freq_rad_s, std::string& status);
+  // The parts of the controls, top to bottom.
+  void input_fields();
+  void load_button(const TrustTable& workbench_table, double temporal_freq_rad_s,
+                   std::string& status);
+  void view_options();
+  void camera_buttons();
+  void timeline_slider();
+  void export_buttons(std::string& status);
   void statistics_table() const;
   void views(ImVec2 size);
 

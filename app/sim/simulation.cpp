@@ -181,16 +181,7 @@ void measure_map(const PointMap& map, const Scene& scene, long long& points,
   }
 }
 
-}  // namespace
-
-std::string run_simulation(const SimulationOptions& o,
-                           const std::function<void(long long, long long)>& progress) {
-  // Every file goes into a staged folder that replaces out_dir only once all are written.
-  SimulationFolderWrite write(o.out_dir);
-  const SimulationFolder& folder = write.staged();
-  if (o.save_frames) {
-    fs::create_directories(folder.frames());
-  }
+MotionModel motion_model_of(const SimulationOptions& o) {
   MotionSettings ms;
   ms.direction = o.direction;
   ms.kind = o.motion;
@@ -202,7 +193,161 @@ std::string run_simulation(const SimulationOptions& o,
   }
   ms.dwell_factor = o.dwell_factor;
   ms.timing = o.timing;
-  const MotionModel motion(o.gait, ms);
+  return MotionModel(o.gait, ms);
+}
+
+// Frame f as the Kinect gives it: motion blur (the sub-frames' colours averaged; the depth is
+// the middle sub-frame's), then colour and depth noise.
+render::RgbdImage camera_frame(render::KinectRenderer& renderer, const MotionModel& motion,
+                               const FrameSchedule& schedule, long long f,
+                               const render::CameraIntrinsics& k, std::mt19937& rng) {
+  const int s = schedule.subframes();
+  std::vector<double> sum(static_cast<std::size_t>(k.width) * k.height * 3, 0.0);
+  render::RgbdImage img;
+  for (int j = 0; j < s; ++j) {
+    render::RgbdImage sub =
+        renderer.render(motion.world_from_camera(schedule.subframe_time_s(f, j)));
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+      sum[i] += sub.rgb[i];
+    }
+    if (j == schedule.depth_subframe()) {
+      img = std::move(sub);
+    }
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    img.rgb[i] = static_cast<unsigned char>(std::lround(sum[i] / s));
+  }
+  add_color_noise(img.rgb, 2.0, rng);
+  add_depth_noise(img.depth_m, rng);
+  return img;
+}
+
+// --save-frames: the frame's colour image and its depth in millimetres.
+void save_frame_images(const SimulationFolder& folder, long long f, render::RgbdImage& img,
+                       const render::CameraIntrinsics& k) {
+  char name[64];
+  cv::Mat rgb(k.height, k.width, CV_8UC3, img.rgb.data()), bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  std::snprintf(name, sizeof name, "rgb_%06lld.png", f);
+  write_png(folder.frames() / name, bgr);
+  cv::Mat depth_mm(k.height, k.width, CV_16UC1);
+  for (int i = 0; i < k.width * k.height; ++i) {
+    depth_mm.at<unsigned short>(i) = static_cast<unsigned short>(
+        std::clamp(std::lround(img.depth_m[static_cast<std::size_t>(i)] * 1000.0), 0L, 65535L));
+  }
+  std::snprintf(name, sizeof name, "depth_%06lld.png", f);
+  write_png(folder.frames() / name, depth_mm);
+}
+
+// The report's settings part.
+SimulationReport report_of_settings(const SimulationOptions& o, const render::CameraIntrinsics& k,
+                                    int subframes) {
+  SimulationReport report;
+  report.gait = o.gait.name;
+  report.direction = o.direction;
+  report.speed_m_s = o.speed_m_s;
+  report.duration_s = o.duration_s;
+  report.fps = o.fps;
+  report.seed = o.seed;
+  report.width = k.width;
+  report.height = k.height;
+  report.exposure_s = o.exposure_s;
+  report.blur_subframes = subframes;
+  report.dwell_factor = o.dwell_factor;
+  report.motion = o.motion;
+  report.stride_m = o.stride_m;
+  if (o.timing) {
+    report.timing_cycle_time_s = o.timing->cycle_time_s;
+  }
+  return report;
+}
+
+// What one run is measured against.
+struct RunContext {
+  const SimulationOptions& options;
+  const SimulationFolder& folder;
+  const FrameSchedule& schedule;
+  const render::CameraIntrinsics& k;
+  const Trajectory& truth_read;
+};
+
+// The back end: the graph as written, optimised (its FIX vertex, the first tracked frame, holds
+// the gauge) with a Cauchy kernel of width^2 = 12.6, chi2's 95 % point for 6 degrees of freedom
+// (experiment.md: a few matches are wrong by decimetres, far beyond their covariance); one
+// thread, so that the same seed gives the same numbers. Its graph, trajectory and map written.
+SimulationOptimizedRun optimize_run(const RunContext& c, SimulationRun which, const Run& run,
+                                    const std::string& g2o) {
+  const std::string graph_name = c.folder.graph(which).filename().string();
+  PoseGraph graph = io::parse_g2o(g2o, graph_name);
+  GraphOptimizerOptions oo;
+  oo.threads = 1;
+  oo.source = graph_name;
+  oo.robust = RobustKernel::cauchy;
+  oo.robust_width = kRobustWidth;
+  const GraphOptimizationResult res = optimize_graph(graph, oo);
+  io::write_file_atomically(c.folder.optimized_graph(which).string(), io::format_g2o(graph));
+  Trajectory optimized;
+  PointMap optimized_map(c.options.map_voxel_m);
+  std::map<long long, Eigen::Isometry3d> pose_by_id;
+  for (const GraphVertex& v : graph.vertices) {
+    pose_by_id.emplace(v.id, pose_of(v.estimate, 3));
+  }
+  for (const auto& [id, pose] : pose_by_id) {  // ids are frames: time order
+    optimized.poses.push_back(stamped_pose(c.schedule.frame_time_s(id), pose));
+    fuse(optimized_map, run.samples.at(id), pose, c.k);
+  }
+  const std::string optimized_tum = io::format_tum(optimized);
+  io::write_file_atomically(c.folder.optimized_trajectory(which).string(), optimized_tum);
+  io::write_file_atomically(c.folder.optimized_map(which).string(), optimized_map.format_ply());
+  SimulationOptimizedRun opt;
+  opt.chi2_initial = res.chi2_initial;
+  opt.chi2_final = res.chi2_final;
+  opt.iterations = res.iterations;
+  opt.converged = res.converged;
+  opt.robust = oo.robust;
+  opt.robust_width = oo.robust_width;
+  opt.outlier_edges = edges_beyond(graph, oo.robust_width);
+  measure_trajectory(optimized_tum, simulation_run_name(which), c.truth_read, opt.ate, opt.rpe);
+  measure_map(optimized_map, c.options.scene, opt.map_points, opt.map_rms_m);
+  return opt;
+}
+
+// A run's files written and measured, then its graph optimised.
+void record_run(const RunContext& c, SimulationRun which, const Run& run, SimulationRunReport& r) {
+  const char* name = simulation_run_name(which);
+  const std::string tum = run.trajectory.poses.empty() ? "" : io::format_tum(run.trajectory);
+  if (!tum.empty()) {
+    io::write_file_atomically(c.folder.trajectory(which).string(), tum);
+  }
+  const std::string g2o = run.graph.vertices.empty() ? "" : io::format_g2o(run.graph);
+  if (!g2o.empty()) {
+    io::write_file_atomically(c.folder.graph(which).string(), g2o);
+  }
+  io::write_file_atomically(c.folder.map(which).string(), run.map.format_ply());
+  r.frames_used = run.frames_used;
+  r.tracking_failures = run.failures;
+  r.failure_reasons = run.failure_reasons;
+  r.vertices = static_cast<long long>(run.graph.vertices.size());
+  r.edges = static_cast<long long>(run.graph.edges.size());
+  r.edges_by_kind = run.edge_kinds;
+  measure_trajectory(tum, name, c.truth_read, r.ate, r.rpe);
+  measure_map(run.map, c.options.scene, r.map_points, r.map_rms_m);
+  if (!g2o.empty()) {
+    r.optimized = optimize_run(c, which, run, g2o);
+  }
+}
+
+}  // namespace
+
+std::string run_simulation(const SimulationOptions& o,
+                           const std::function<void(long long, long long)>& progress) {
+  // Every file goes into a staged folder that replaces out_dir only once all are written.
+  SimulationFolderWrite write(o.out_dir);
+  const SimulationFolder& folder = write.staged();
+  if (o.save_frames) {
+    fs::create_directories(folder.frames());
+  }
+  const MotionModel motion = motion_model_of(o);
   const auto k = render::CameraIntrinsics::from_fov(o.width, o.height, o.vertical_fov_deg);
   render::KinectRenderer renderer(o.scene, k);
   const vision::PinholeCamera camera{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
@@ -217,36 +362,14 @@ std::string run_simulation(const SimulationOptions& o,
   Trajectory truth;
   std::string phase_csv = "timestamp_s,phase\n";
   long long trusted_frames = 0;
-  const int s = schedule.subframes();
   for (long long f = 0; f < frames; ++f) {
     const double t = schedule.frame_time_s(f);
     const double phase = motion.phase_at(t);
     const double g = o.trust.evaluate(phase);
-    // Motion blur: the sub-frames' colours averaged; the depth is the middle sub-frame's.
-    std::vector<double> sum(static_cast<std::size_t>(k.width) * k.height * 3, 0.0);
-    render::RgbdImage img;
-    for (int j = 0; j < s; ++j) {
-      render::RgbdImage sub =
-          renderer.render(motion.world_from_camera(schedule.subframe_time_s(f, j)));
-      for (std::size_t i = 0; i < sum.size(); ++i) {
-        sum[i] += sub.rgb[i];
-      }
-      if (j == schedule.depth_subframe()) {
-        img = std::move(sub);
-      }
-    }
-    for (std::size_t i = 0; i < sum.size(); ++i) {
-      img.rgb[i] = static_cast<unsigned char>(std::lround(sum[i] / s));
-    }
-    add_color_noise(img.rgb, 2.0, rng);
-    add_depth_noise(img.depth_m, rng);
+    render::RgbdImage img = camera_frame(renderer, motion, schedule, f, k, rng);
     const auto gray = gray_of(img.rgb);
     const Eigen::Isometry3d pose = motion.world_from_camera(t);
-    StampedPose p;
-    p.timestamp_s = t;
-    p.position = pose.translation();
-    p.orientation = Eigen::Quaterniond(pose.linear()).normalized();
-    truth.poses.push_back(p);
+    truth.poses.push_back(stamped_pose(t, pose));
     phase_csv += io::format_number(t) + "," + io::format_number(phase) + "\n";
 
     unfiltered.feed(f, t, img, gray, pose, k);
@@ -255,18 +378,7 @@ std::string run_simulation(const SimulationOptions& o,
       filtered.feed(f, t, img, gray, pose, k);
     }
     if (o.save_frames) {
-      char name[64];
-      cv::Mat rgb(k.height, k.width, CV_8UC3, img.rgb.data()), bgr;
-      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-      std::snprintf(name, sizeof name, "rgb_%06lld.png", f);
-      write_png(folder.frames() / name, bgr);
-      cv::Mat depth_mm(k.height, k.width, CV_16UC1);
-      for (int i = 0; i < k.width * k.height; ++i) {
-        depth_mm.at<unsigned short>(i) = static_cast<unsigned short>(
-            std::clamp(std::lround(img.depth_m[static_cast<std::size_t>(i)] * 1000.0), 0L, 65535L));
-      }
-      std::snprintf(name, sizeof name, "depth_%06lld.png", f);
-      write_png(folder.frames() / name, depth_mm);
+      save_frame_images(folder, f, img, k);
     }
     if (progress) {
       progress(f + 1, frames);
@@ -279,85 +391,13 @@ std::string run_simulation(const SimulationOptions& o,
   io::write_file_atomically(folder.groundtruth().string(), truth_text);
   io::write_file_atomically(folder.phase_log().string(), phase_csv);
   const Trajectory truth_read = io::parse_trajectory(truth_text, "groundtruth.tum");
-  SimulationReport report;
-  report.gait = o.gait.name;
-  report.direction = o.direction;
-  report.speed_m_s = o.speed_m_s;
-  report.duration_s = o.duration_s;
-  report.fps = o.fps;
-  report.seed = o.seed;
-  report.width = k.width;
-  report.height = k.height;
-  report.exposure_s = o.exposure_s;
-  report.blur_subframes = s;
-  report.dwell_factor = o.dwell_factor;
-  report.motion = o.motion;
-  report.stride_m = o.stride_m;
-  if (o.timing) {
-    report.timing_cycle_time_s = o.timing->cycle_time_s;
-  }
+  SimulationReport report = report_of_settings(o, k, schedule.subframes());
   report.frames = frames;
   report.trusted_frames = trusted_frames;
+  const RunContext context{o, folder, schedule, k, truth_read};
   for (SimulationRun which : kSimulationRuns) {
-    const Run* run = which == SimulationRun::unfiltered ? &unfiltered : &filtered;
-    const char* name = simulation_run_name(which);
-    const std::string tum = run->trajectory.poses.empty() ? "" : io::format_tum(run->trajectory);
-    if (!tum.empty()) {
-      io::write_file_atomically(folder.trajectory(which).string(), tum);
-    }
-    const std::string g2o = run->graph.vertices.empty() ? "" : io::format_g2o(run->graph);
-    if (!g2o.empty()) {
-      io::write_file_atomically(folder.graph(which).string(), g2o);
-    }
-    io::write_file_atomically(folder.map(which).string(), run->map.format_ply());
-    SimulationRunReport& r = report.run(which);
-    r.frames_used = run->frames_used;
-    r.tracking_failures = run->failures;
-    r.failure_reasons = run->failure_reasons;
-    r.vertices = static_cast<long long>(run->graph.vertices.size());
-    r.edges = static_cast<long long>(run->graph.edges.size());
-    r.edges_by_kind = run->edge_kinds;
-    measure_trajectory(tum, name, truth_read, r.ate, r.rpe);
-    measure_map(run->map, o.scene, r.map_points, r.map_rms_m);
-    if (g2o.empty()) {
-      continue;
-    }
-    // The back end: the graph as written, optimised (its FIX vertex, the first tracked frame,
-    // holds the gauge) with a Cauchy kernel of width^2 = 12.6, chi2's 95 % point for 6 degrees
-    // of freedom (experiment.md: a few matches are wrong by decimetres, far beyond their
-    // covariance); one thread, so that the same seed gives the same numbers.
-    const std::string graph_name = folder.graph(which).filename().string();
-    PoseGraph graph = io::parse_g2o(g2o, graph_name);
-    GraphOptimizerOptions oo;
-    oo.threads = 1;
-    oo.source = graph_name;
-    oo.robust = RobustKernel::cauchy;
-    oo.robust_width = kRobustWidth;
-    const GraphOptimizationResult res = optimize_graph(graph, oo);
-    io::write_file_atomically(folder.optimized_graph(which).string(), io::format_g2o(graph));
-    Trajectory optimized;
-    PointMap optimized_map(o.map_voxel_m);
-    std::map<long long, Eigen::Isometry3d> pose_by_id;
-    for (const GraphVertex& v : graph.vertices) {
-      pose_by_id.emplace(v.id, pose_of(v.estimate, 3));
-    }
-    for (const auto& [id, pose] : pose_by_id) {  // ids are frames: time order
-      optimized.poses.push_back(stamped_pose(schedule.frame_time_s(id), pose));
-      fuse(optimized_map, run->samples.at(id), pose, k);
-    }
-    const std::string optimized_tum = io::format_tum(optimized);
-    io::write_file_atomically(folder.optimized_trajectory(which).string(), optimized_tum);
-    io::write_file_atomically(folder.optimized_map(which).string(), optimized_map.format_ply());
-    SimulationOptimizedRun& opt = r.optimized.emplace();
-    opt.chi2_initial = res.chi2_initial;
-    opt.chi2_final = res.chi2_final;
-    opt.iterations = res.iterations;
-    opt.converged = res.converged;
-    opt.robust = oo.robust;
-    opt.robust_width = oo.robust_width;
-    opt.outlier_edges = edges_beyond(graph, oo.robust_width);
-    measure_trajectory(optimized_tum, name, truth_read, opt.ate, opt.rpe);
-    measure_map(optimized_map, o.scene, opt.map_points, opt.map_rms_m);
+    record_run(context, which, which == SimulationRun::unfiltered ? unfiltered : filtered,
+               report.run(which));
   }
   const std::string text = io::format_simulation_report(report);
   io::write_file_atomically(folder.report().string(), text);

@@ -4,6 +4,7 @@
 #include <gaittrust/io/number_format.hpp>
 #include <gaittrust/timing_design.hpp>
 #include <numbers>
+#include <optional>
 
 namespace gaittrust {
 
@@ -49,6 +50,84 @@ void check_base(double base) {
   }
 }
 
+// The fastest phase rate (cycles/s) that keeps a head turning speed_deg_cycle per cycle within
+// limit_deg_s.
+double allowed_rate(double limit_deg_s, double speed_deg_cycle) {
+  return speed_deg_cycle > 0.0 ? limit_deg_s / speed_deg_cycle : kInf;
+}
+
+// The fine speed model: k sub-steps per sample step, from the curve's gait when it has one (else
+// the sample steps themselves). A trusted sub-step runs no faster than the limit of the fastest
+// of it and its two neighbours, so a reader sampling the speed anywhere near a trusted phase, at
+// any resolution, finds the limit met. Without sub-steps (k = 1) the curve's own steps are the
+// model, each at its own limit, as a curve CSV's reader sees it.
+struct FineSpeedModel {
+  int k = 1;
+  std::vector<double> speed_deg_cycle;  // per sub-step
+  std::vector<double> allowed;          // the fastest phase rate per sub-step
+};
+
+FineSpeedModel fine_speed_model(const DeviationCurve& curve,
+                                const std::vector<double>& speed_deg_cycle, double limit_deg_s) {
+  const int s = curve.samples;
+  FineSpeedModel m;
+  m.speed_deg_cycle = speed_deg_cycle;
+  if (curve.gait && s < kFineSpeedSamples) {
+    m.k = (kFineSpeedSamples + s - 1) / s;
+    const DeviationCurve fine = compute_curve(*curve.gait, s * m.k);
+    m.speed_deg_cycle.resize(fine.angular_speed_rad_cycle.size());
+    for (std::size_t j = 0; j < m.speed_deg_cycle.size(); ++j) {
+      m.speed_deg_cycle[j] = fine.angular_speed_rad_cycle[j] * kDegPerRad;
+    }
+  }
+  const int nf = s * m.k;
+  m.allowed.resize(nf);
+  for (int j = 0; j < nf; ++j) {
+    // A neighbour that turns more than 90 deg within its sub-step is the virtual chassis's
+    // frame flipping (conventions.md 5), not a speed that changes across the neighbourhood: it
+    // is limited on itself only (it costs its angle / V there at any resolution).
+    auto neighbour = [&](int n) {
+      const double u = m.speed_deg_cycle[(n + nf) % nf];
+      return u > kFlipDeg * nf ? 0.0 : u;
+    };
+    m.allowed[j] = allowed_rate(
+        limit_deg_s, m.k == 1
+                         ? m.speed_deg_cycle[j]
+                         : std::max({neighbour(j - 1), m.speed_deg_cycle[j], neighbour(j + 1)}));
+  }
+  return m;
+}
+
+// The cuts of sample step [x0, x1) into pieces: the trust table's boundaries inside it (from
+// next_bound on, which moves past them), the fine model's sub-steps, the lead-in's start; sorted,
+// without near-duplicates (two intervals may share an end), then the step's end.
+std::vector<double> step_cuts(int i, int k, int nf, double x0, double x1, double tiny,
+                              const std::vector<double>& bounds, std::size_t& next_bound,
+                              std::optional<double> lead_in_start) {
+  std::vector<double> cuts{x0};
+  while (next_bound < bounds.size() && bounds[next_bound] < x1 - tiny) {
+    if (bounds[next_bound] > x0 + tiny) {
+      cuts.push_back(bounds[next_bound]);
+    }
+    ++next_bound;
+  }
+  for (int m = 1; m < k; ++m) {
+    cuts.push_back(static_cast<double>(i * k + m) / nf);
+  }
+  if (lead_in_start) {
+    cuts.push_back(*lead_in_start);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<double> distinct{x0};
+  for (double c : cuts) {
+    if (c > distinct.back() + tiny) {
+      distinct.push_back(c);
+    }
+  }
+  distinct.push_back(x1);
+  return distinct;
+}
+
 }  // namespace
 
 double blur_limit_deg_s(double blur_px, double exposure_s, double focal_px) {
@@ -72,47 +151,19 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
     throw InputError("timing", "curve", "expected a curve with its angular speeds");
   }
   const double limit = max_speed_deg_s * (1.0 - kLimitMargin);
-  auto allowed_for = [limit](double speed_deg_cycle) {
-    return speed_deg_cycle > 0.0 ? limit / speed_deg_cycle : kInf;
-  };
   speed_deg_cycle_.resize(s);
   trusted_sample_.resize(s);
   std::vector<double> allowed(s);  // V / w_i: the fastest phase rate at sample i
   for (int i = 0; i < s; ++i) {
     speed_deg_cycle_[i] = curve.angular_speed_rad_cycle[i] * kDegPerRad;
     // A frame flip (more than 90 deg within a step) is left to the fine rule's sub-step.
-    allowed[i] = speed_deg_cycle_[i] > kFlipDeg * s ? kInf : allowed_for(speed_deg_cycle_[i]);
+    allowed[i] =
+        speed_deg_cycle_[i] > kFlipDeg * s ? kInf : allowed_rate(limit, speed_deg_cycle_[i]);
     trusted_sample_[i] = trust.evaluate(curve.phase(i)) > 0.0;
   }
-  // The fine speed model: k sub-steps per sample step, from the curve's gait when it has one
-  // (else the sample steps themselves). A trusted sub-step runs no faster than the limit of the
-  // fastest of it and its two neighbours, so a reader sampling the speed anywhere near a trusted
-  // phase, at any resolution, finds the limit met. Without sub-steps (k = 1) the curve's own
-  // steps are the model, each at its own limit, as a curve CSV's reader sees it.
-  int k = 1;
-  std::vector<double> fine_deg_cycle = speed_deg_cycle_;
-  if (curve.gait && s < kFineSpeedSamples) {
-    k = (kFineSpeedSamples + s - 1) / s;
-    const DeviationCurve fine = compute_curve(*curve.gait, s * k);
-    fine_deg_cycle.resize(fine.angular_speed_rad_cycle.size());
-    for (std::size_t j = 0; j < fine_deg_cycle.size(); ++j) {
-      fine_deg_cycle[j] = fine.angular_speed_rad_cycle[j] * kDegPerRad;
-    }
-  }
+  const FineSpeedModel fine = fine_speed_model(curve, speed_deg_cycle_, limit);
+  const int k = fine.k;
   const int nf = s * k;
-  std::vector<double> fine_allowed(nf);
-  for (int j = 0; j < nf; ++j) {
-    // A neighbour that turns more than 90 deg within its sub-step is the virtual chassis's
-    // frame flipping (conventions.md 5), not a speed that changes across the neighbourhood: it
-    // is limited on itself only (it costs its angle / V there at any resolution).
-    auto neighbour = [&](int n) {
-      const double u = fine_deg_cycle[(n + nf) % nf];
-      return u > kFlipDeg * nf ? 0.0 : u;
-    };
-    fine_allowed[j] =
-        allowed_for(k == 1 ? fine_deg_cycle[j]
-                           : std::max({neighbour(j - 1), fine_deg_cycle[j], neighbour(j + 1)}));
-  }
   const std::vector<double> bounds = trust_boundaries(trust);
   const double step = 1.0 / s;
   const double tiny = 1e-9 * step;  // boundaries closer than this to a sample are at the sample
@@ -126,29 +177,9 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
     const double cell_limit = trusted_sample_[i] ? allowed[i] : kInf;
     const bool lead_in = trusted_sample_[j] && allowed[j] < kInf;
     const double lead_in_start = x1 - kLeadInSteps * step;
-    std::vector<double> cuts{x0};
-    while (next_bound < bounds.size() && bounds[next_bound] < x1 - tiny) {
-      if (bounds[next_bound] > x0 + tiny) {
-        cuts.push_back(bounds[next_bound]);
-      }
-      ++next_bound;
-    }
-    for (int m = 1; m < k; ++m) {
-      cuts.push_back(static_cast<double>(i * k + m) / nf);
-    }
-    if (lead_in) {
-      cuts.push_back(lead_in_start);
-    }
-    // Sorted, without near-duplicates (two intervals may share an end), then the step's end.
-    std::sort(cuts.begin(), cuts.end());
-    std::vector<double> distinct{x0};
-    for (double c : cuts) {
-      if (c > distinct.back() + tiny) {
-        distinct.push_back(c);
-      }
-    }
-    cuts.swap(distinct);
-    cuts.push_back(x1);
+    const std::vector<double> cuts =
+        step_cuts(i, k, nf, x0, x1, tiny, bounds, next_bound,
+                  lead_in ? std::optional<double>(lead_in_start) : std::nullopt);
     cell_first_piece_.push_back(pieces_.size());
     for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
       TimingPiece p;
@@ -157,7 +188,7 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
       const double mid = 0.5 * (p.begin + p.end);
       p.trusted = trust.evaluate(mid) > 0.0;
       const int sub = std::clamp(static_cast<int>(std::floor(mid * nf)), i * k, i * k + k - 1);
-      p.speed_deg_cycle = fine_deg_cycle[sub];
+      p.speed_deg_cycle = fine.speed_deg_cycle[sub];
       // The sample rule: the lead-in before a trusted sample, and the step's first piece after
       // one (where the rate at the sample is read from the right) at the sample's limit, even
       // where G = 0 there. The rest of the step is slowed only where G > 0 (a whole step at the
@@ -168,7 +199,7 @@ TimingDesigner::TimingDesigner(const DeviationCurve& curve, const TrustTable& tr
         // Where G > 0 both models hold: the curve's own step speed (what a reader of the curve
         // sees anywhere in the step, e.g. the workbench's speed plot) and the fine one.
         p.max_rate_cycles_per_s =
-            std::min({p.max_rate_cycles_per_s, allowed[i], fine_allowed[sub]});
+            std::min({p.max_rate_cycles_per_s, allowed[i], fine.allowed[sub]});
       }
       any = any || p.trusted;
       pieces_.push_back(p);

@@ -96,12 +96,16 @@ const char* series_key(PlotSeries s) {
   return "";
 }
 
-DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
-                                        DeviationPlotState& state, bool interactive) {
-  DeviationPlotChange change;
-  const DeviationCurve& c = *in.curve;
-  auto shown = [&](PlotSeries s) { return (state.hidden & series_bit(s)) == 0; };
-  double highest_deg = c.max_deviation_deg();
+namespace {
+
+bool series_shown(const DeviationPlotState& state, PlotSeries s) {
+  return (state.hidden & series_bit(s)) == 0;
+}
+
+// The deviation axis' top (deg). The axes do not follow what is hidden: a series shown again
+// lands where it was.
+double deviation_axis_top_deg(const DeviationPlotInput& in) {
+  double highest_deg = in.curve->max_deviation_deg();
   if (in.recorded) {
     const auto& r =
         in.recorded->recorded ? in.recorded->deviation_max_deg : in.recorded->curve.deviation_deg;
@@ -109,51 +113,65 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
       highest_deg = std::max(highest_deg, v);
     }
   }
-  // The axes do not follow what is hidden: a series shown again lands where it was.
-  const double top = std::max(5.0, std::ceil(std::min(180.0, highest_deg * 1.1) / 5.0) * 5.0);
-  std::vector<double> speed;
+  return std::max(5.0, std::ceil(std::min(180.0, highest_deg * 1.1) / 5.0) * 5.0);
+}
+
+// The angular speed series (empty when not shown), its spikes and the right axis.
+struct SpeedSeries {
+  bool has_speed = false;  // asked for, and the curve has speeds
+  std::vector<double> speed_deg_s;
   std::vector<char> spikes;
   std::vector<double> spike_phases;
-  PlotAxis y2{0.0, 1.0, "angular speed (deg/s)"};
-  const bool has_speed = in.show_speed && !c.angular_speed_rad_cycle.empty();
-  if (has_speed) {
-    speed.resize(static_cast<std::size_t>(c.samples));
-    for (int i = 0; i < c.samples; ++i) {
-      speed[i] = c.angular_speed_deg_s(i);
-    }
-    spikes = flag_speed_spikes(c);
-    for (int i = 0; i < c.samples; ++i) {
-      if (spikes[i]) {
-        spike_phases.push_back(c.phase(i));
-      }
-    }
-    y2.max = speed_axis_max_deg_s(speed, spikes);
+  PlotAxis axis{0.0, 1.0, "angular speed (deg/s)"};
+};
+
+SpeedSeries speed_series(const DeviationPlotInput& in) {
+  const DeviationCurve& c = *in.curve;
+  SpeedSeries out;
+  if (!in.show_speed || c.angular_speed_rad_cycle.empty()) {
+    return out;
   }
-  // The legend first: Plot::begin() makes room for it under the x axis. A hidden series keeps
-  // its entry, dimmed, on screen; a figure leaves it out.
-  Plot plot;
+  out.has_speed = true;
+  out.speed_deg_s.resize(static_cast<std::size_t>(c.samples));
+  for (int i = 0; i < c.samples; ++i) {
+    out.speed_deg_s[i] = c.angular_speed_deg_s(i);
+  }
+  out.spikes = flag_speed_spikes(c);
+  for (int i = 0; i < c.samples; ++i) {
+    if (out.spikes[i]) {
+      out.spike_phases.push_back(c.phase(i));
+    }
+  }
+  out.axis.max = speed_axis_max_deg_s(out.speed_deg_s, out.spikes);
+  return out;
+}
+
+// The legend first: Plot::begin() makes room for it under the x axis. A hidden series keeps its
+// entry, dimmed, on screen; a figure leaves it out.
+void add_legend(Plot& plot, const DeviationPlotInput& in, const SpeedSeries& sp,
+                const DeviationPlotState& state, bool interactive, DeviationPlotChange& change) {
   auto entry = [&](PlotSeries s, const char* name, ImU32 color, LegendMark mark) {
-    if (!interactive && !shown(s)) {
+    if (!interactive && !series_shown(state, s)) {
       return;
     }
     if (change.legend_count < Plot::kMaxLegend) {
       change.legend_series[change.legend_count++] = s;
     }
-    plot.legend_entry(name, color, mark, !shown(s), series_key(s));
+    plot.legend_entry(name, color, mark, !series_shown(state, s), series_key(s));
   };
   entry(PlotSeries::deviation, "head deviation", kDeviationColor, LegendMark::line);
-  if (has_speed) {
+  if (sp.has_speed) {
     entry(PlotSeries::speed, "angular speed (right axis)", kSpeedColor, LegendMark::line);
   }
   if (in.recorded) {
     entry(PlotSeries::recorded, in.recorded->recorded ? "recorded mean, min..max" : "loaded curve",
           kRecordedColor, in.recorded->recorded ? LegendMark::band : LegendMark::line);
   }
-  if (!spike_phases.empty()) {
+  if (!sp.spike_phases.empty()) {
     // Off the speed axis' top by construction: said in the legend, marked at the top edge.
     char name[48];
     std::snprintf(name, sizeof name, "%zu speed sample%s off-scale (axis flips)",
-                  spike_phases.size(), spike_phases.size() == 1 ? "" : "s");
+                  sp.spike_phases.size(), sp.spike_phases.size() == 1 ? "" : "s");
     entry(PlotSeries::spikes, name, kSpikeColor, LegendMark::dot);
   }
   if (in.trust) {
@@ -168,22 +186,20 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
   if (in.minima && !in.minima->empty()) {
     entry(PlotSeries::minima, "local minima", in.colors.minimum, LegendMark::dot);
   }
-  if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"},
-                  PlotAxis{0.0, top, "head deviation (deg)"}, speed.empty() ? nullptr : &y2,
-                  &state.view)) {
-    change.legend_count = 0;
-    return change;
-  }
-  change.area = plot.area();
-  change.speed_axis_max_deg_s = speed.empty() ? 0.0 : y2.max;
+}
+
+// Bands, lines and spike marks, back to front.
+void draw_series(Plot& plot, const DeviationPlotInput& in, const SpeedSeries& sp,
+                 const DeviationPlotState& state, DeviationPlotChange& change) {
+  auto shown = [&](PlotSeries s) { return series_shown(state, s); };
   if (in.trust && shown(PlotSeries::trusted)) {
     plot.bands(trusted_ranges(*in.trust), kTrustColor);
   }
   if (in.overlay && shown(PlotSeries::overlay)) {
     plot.bands(trusted_ranges(*in.overlay), kOverlayColor);
   }
-  if (!speed.empty() && shown(PlotSeries::speed)) {
-    plot.line(speed, kSpeedColor, 1.0f, 1);
+  if (!sp.speed_deg_s.empty() && shown(PlotSeries::speed)) {
+    plot.line(sp.speed_deg_s, kSpeedColor, 1.0f, 1);
   }
   if (in.recorded && shown(PlotSeries::recorded)) {
     if (in.recorded->recorded) {
@@ -194,14 +210,18 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
     change.recorded_bins = in.recorded->curve.samples;
   }
   if (shown(PlotSeries::deviation)) {
-    plot.line(c.deviation_deg, kDeviationColor, 2.0f);
+    plot.line(in.curve->deviation_deg, kDeviationColor, 2.0f);
   }
-  if (!spike_phases.empty() && shown(PlotSeries::spikes)) {
-    plot.top_marks(spike_phases, kSpikeColor);
-    change.speed_spikes = static_cast<int>(spike_phases.size());
+  if (!sp.spike_phases.empty() && shown(PlotSeries::spikes)) {
+    plot.top_marks(sp.spike_phases, kSpikeColor);
+    change.speed_spikes = static_cast<int>(sp.spike_phases.size());
   }
-  // The threshold's label before the minima's: theirs are laid out around it.
-  if (in.show_threshold && shown(PlotSeries::threshold)) {
+}
+
+// The threshold's label before the minima's: theirs are laid out around it.
+void draw_threshold_and_minima(Plot& plot, const DeviationPlotInput& in, DeviationPlotState& state,
+                               bool interactive, DeviationPlotChange& change) {
+  if (in.show_threshold && series_shown(state, PlotSeries::threshold)) {
     char label[64];
     std::snprintf(label, sizeof label, "threshold %.2f deg", state.threshold_deg);
     if (interactive) {
@@ -212,7 +232,7 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
       plot.drag_hline("##threshold", &t, in.colors.threshold, label);
     }
   }
-  if (in.minima && shown(PlotSeries::minima)) {
+  if (in.minima && series_shown(state, PlotSeries::minima)) {
     for (const auto& m : *in.minima) {
       plot.keep_clear(m.phase, m.deviation_deg);
     }
@@ -222,6 +242,66 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
       plot.marker(m.phase, m.deviation_deg, in.colors.minimum, label);
     }
   }
+}
+
+// The readout at the hovered phase itself, between samples: the curve as drawn.
+void hover_readout(Plot& plot, const DeviationPlotInput& in, const SpeedSeries& sp,
+                   const DeviationPlotState& state, double hx) {
+  const DeviationCurve& c = *in.curve;
+  const double dev = sample_at_phase(c.deviation_deg, hx);
+  plot.crosshair();
+  if (series_shown(state, PlotSeries::deviation)) {
+    plot.point(hx, dev, kDeviationColor);
+  }
+  char l1[64], l2[64], l3[64];
+  std::snprintf(l1, sizeof l1, "phase %.4f", hx);
+  std::snprintf(l2, sizeof l2, "deviation %.3f deg", dev);
+  std::vector<std::string> lines = {l1, l2};
+  if (!c.angular_speed_rad_cycle.empty()) {
+    const int i0 = std::min(static_cast<int>(hx * c.samples), c.samples - 1);
+    const double f = hx * c.samples - i0;
+    const double w0 = c.angular_speed_deg_s(i0), w1 = c.angular_speed_deg_s((i0 + 1) % c.samples);
+    std::snprintf(l3, sizeof l3, "angular speed %.1f deg/s%s", w0 + (w1 - w0) * f,
+                  !sp.spikes.empty() && sp.spikes[i0] ? " (artefact: chassis axis flip)" : "");
+    lines.emplace_back(l3);
+  }
+  if (in.recorded) {
+    const io::CurveCsv& r = *in.recorded;
+    const int k = std::clamp(static_cast<int>(hx * r.curve.samples), 0, r.curve.samples - 1);
+    if (r.recorded) {
+      std::snprintf(l3, sizeof l3, "recorded %.3f deg (%.3f .. %.3f)", r.curve.deviation_deg[k],
+                    r.deviation_min_deg[k], r.deviation_max_deg[k]);
+    } else {
+      std::snprintf(l3, sizeof l3, "loaded curve %.3f deg", r.curve.deviation_deg[k]);
+    }
+    lines.emplace_back(l3);
+  }
+  if (in.trust) {
+    std::snprintf(l3, sizeof l3, "G = %.3g", in.trust->evaluate(hx));
+    lines.emplace_back(l3);
+  }
+  plot.tooltip(lines);
+}
+
+}  // namespace
+
+DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const DeviationPlotInput& in,
+                                        DeviationPlotState& state, bool interactive) {
+  DeviationPlotChange change;
+  const double top = deviation_axis_top_deg(in);
+  const SpeedSeries sp = speed_series(in);
+  Plot plot;
+  add_legend(plot, in, sp, state, interactive, change);
+  if (!plot.begin(id, size, PlotAxis{0.0, 1.0, "gait phase"},
+                  PlotAxis{0.0, top, "head deviation (deg)"},
+                  sp.speed_deg_s.empty() ? nullptr : &sp.axis, &state.view)) {
+    change.legend_count = 0;
+    return change;
+  }
+  change.area = plot.area();
+  change.speed_axis_max_deg_s = sp.speed_deg_s.empty() ? 0.0 : sp.axis.max;
+  draw_series(plot, in, sp, state, change);
+  draw_threshold_and_minima(plot, in, state, interactive, change);
   change.label_count = plot.label_count();
   for (int i = 0; i < change.label_count; ++i) {
     change.label_rects[i] = plot.label_rect(i);
@@ -235,40 +315,7 @@ DeviationPlotChange draw_deviation_plot(const char* id, ImVec2 size, const Devia
   }
   double hx = 0.0;
   if (interactive && plot.hovered_x(&hx)) {
-    // The readout at the hovered phase itself, between samples: the curve as drawn.
-    const double dev = sample_at_phase(c.deviation_deg, hx);
-    plot.crosshair();
-    if (shown(PlotSeries::deviation)) {
-      plot.point(hx, dev, kDeviationColor);
-    }
-    char l1[64], l2[64], l3[64];
-    std::snprintf(l1, sizeof l1, "phase %.4f", hx);
-    std::snprintf(l2, sizeof l2, "deviation %.3f deg", dev);
-    std::vector<std::string> lines = {l1, l2};
-    if (!c.angular_speed_rad_cycle.empty()) {
-      const int i0 = std::min(static_cast<int>(hx * c.samples), c.samples - 1);
-      const double f = hx * c.samples - i0;
-      const double w0 = c.angular_speed_deg_s(i0), w1 = c.angular_speed_deg_s((i0 + 1) % c.samples);
-      std::snprintf(l3, sizeof l3, "angular speed %.1f deg/s%s", w0 + (w1 - w0) * f,
-                    !spikes.empty() && spikes[i0] ? " (artefact: chassis axis flip)" : "");
-      lines.emplace_back(l3);
-    }
-    if (in.recorded) {
-      const io::CurveCsv& r = *in.recorded;
-      const int k = std::clamp(static_cast<int>(hx * r.curve.samples), 0, r.curve.samples - 1);
-      if (r.recorded) {
-        std::snprintf(l3, sizeof l3, "recorded %.3f deg (%.3f .. %.3f)", r.curve.deviation_deg[k],
-                      r.deviation_min_deg[k], r.deviation_max_deg[k]);
-      } else {
-        std::snprintf(l3, sizeof l3, "loaded curve %.3f deg", r.curve.deviation_deg[k]);
-      }
-      lines.emplace_back(l3);
-    }
-    if (in.trust) {
-      std::snprintf(l3, sizeof l3, "G = %.3g", in.trust->evaluate(hx));
-      lines.emplace_back(l3);
-    }
-    plot.tooltip(lines);
+    hover_readout(plot, in, sp, state, hx);
   }
   if (interactive) {
     const PlotGestures g = plot.gestures(state.view);

@@ -160,154 +160,178 @@ SceneBounds bounds_of(const std::vector<const Trajectory*>& trajectories) {
   return b;
 }
 
-PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
-                                        const std::vector<PoseGraphLayer>& layers,
-                                        const SceneBounds& bounds, double axis_length_m,
-                                        OrbitCamera& camera, const PoseGraphViewStyle& style,
-                                        bool interactive, const ColourLegend* legend) {
-  PoseGraphViewStats stats;
-  const ImVec2 min = ImGui::GetCursorScreenPos();
-  const ImVec2 max(min.x + size.x, min.y + size.y);
-  ImGui::InvisibleButton(id, size,
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-  if (interactive) {
-    handle_orbit_input(camera);
-  }
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->PushClipRect(min, max, true);
-  fill_opaque(dl, min, max, style.background);
-  const OrbitProjection view = make_projection(camera, min, size, bounds.extent_m * 1.1);
-  auto at = [&](const Eigen::Vector3d& p) { return view.project(p - bounds.centre); };
-  auto inside = [&](ImVec2 p) {
+namespace {
+
+const ImU32 kAxisColors[3] = {IM_COL32(235, 60, 60, 255), IM_COL32(60, 200, 70, 255),
+                              IM_COL32(70, 120, 245, 255)};
+
+// Where the scene lands on screen: the view's rectangle and the projection into it.
+struct ViewPlacement {
+  ImVec2 min, max;
+  OrbitProjection view;
+  Eigen::Vector3d centre;
+  ImVec2 at(const Eigen::Vector3d& p) const { return view.project(p - centre); }
+  bool inside(ImVec2 p) const {
     return p.x >= min.x - 2 && p.x <= max.x + 2 && p.y >= min.y - 2 && p.y <= max.y + 2;
-  };
-
-  // The ground grid under everything: the world's z = 0 plane, lines through its origin
-  // (docs/conventions.md), its spacing written bottom-left.
-  draw_ground_grid(dl, view, GroundPlane{-bounds.centre}, min, max, style.grid);
-
-  const ImU32 axis_colors[3] = {IM_COL32(235, 60, 60, 255), IM_COL32(60, 200, 70, 255),
-                                IM_COL32(70, 120, 245, 255)};
-  const float lod2 = style.lod_px * style.lod_px;
-  // Maps first, under every graph: a point only where its pixel is still empty.
-  {
-    const int w = std::max(1, static_cast<int>(size.x)), h = std::max(1, static_cast<int>(size.y));
-    std::vector<unsigned char> taken(static_cast<std::size_t>(w) * h, 0);
-    for (const PoseGraphLayer& layer : layers) {
-      if (!layer.map_points || !layer.map_colors) {
-        continue;
-      }
-      for (std::size_t i = 0; i < layer.map_points->size(); ++i) {
-        const ImVec2 q = at((*layer.map_points)[i]);
-        const int x = static_cast<int>(q.x - min.x), y = static_cast<int>(q.y - min.y);
-        if (x < 0 || y < 0 || x >= w || y >= h) {
-          continue;
-        }
-        unsigned char& t = taken[static_cast<std::size_t>(y) * w + x];
-        if (t) {
-          continue;
-        }
-        t = 1;
-        dl->AddRectFilled(ImVec2(min.x + x, min.y + y), ImVec2(min.x + x + 1, min.y + y + 1),
-                          faded((*layer.map_colors)[i], layer.alpha));
-        ++stats.map_points_drawn;
-      }
-    }
   }
-  // Every layer's edges, axes and markers, in the order they are drawn. A faded layer's colours
-  // are made opaque (blended once over the background), so whatever a later primitive covers
-  // completely can be left out (below): with 20k poses looping over the same ground most
-  // markers lie under newer ones, and llvmpipe pays for every covered pixel.
-  auto solid = [&](ImU32 c, float alpha) {
-    return alpha >= 1.0f ? c : blend_over(faded(c, alpha), style.background);
-  };
-  std::vector<Primitive> prims;
+};
+
+// Maps first, under every graph: a point only where its pixel is still empty.
+void draw_maps(ImDrawList* dl, const std::vector<PoseGraphLayer>& layers, const ViewPlacement& v,
+               ImVec2 size, PoseGraphViewStats& stats) {
+  const int w = std::max(1, static_cast<int>(size.x)), h = std::max(1, static_cast<int>(size.y));
+  std::vector<unsigned char> taken(static_cast<std::size_t>(w) * h, 0);
   for (const PoseGraphLayer& layer : layers) {
-    if (!layer.poses) {
+    if (!layer.map_points || !layer.map_colors) {
       continue;
     }
-    const auto& poses = layer.poses->poses;
-    const std::size_t n = std::min(layer.visible, poses.size());
-    std::vector<ImVec2> screen(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      screen[i] = at(poses[i].position);
-    }
-
-    // Edges: loop edges all; sequential ones merged when shorter than the level of detail.
-    if (layer.edges) {
-      const ImU32 edge = solid(layer.edge_color, layer.alpha);
-      const ImU32 loop = solid(layer.loop_color, layer.alpha * 0.8f);
-      std::optional<ImVec2> last;
-      for (std::size_t k = 0; k < layer.edges->size(); ++k) {
-        const auto [a, b] = (*layer.edges)[k];
-        if (a >= n || b >= n) {
-          continue;
-        }
-        const bool is_loop = layer.loop && (*layer.loop)[k];
-        if (!is_loop && last && b == a + 1 && distance2(*last, screen[b]) < lod2) {
-          continue;
-        }
-        if (!inside(screen[a]) && !inside(screen[b])) {
-          last.reset();
-          continue;
-        }
-        const ImVec2 from = (!is_loop && last && b == a + 1) ? *last : screen[a];
-        prims.push_back({Primitive::edge, from, screen[b], is_loop ? loop : edge, 1.0f});
-        if (!is_loop) {
-          last = screen[b];
-        }
+    for (std::size_t i = 0; i < layer.map_points->size(); ++i) {
+      const ImVec2 q = v.at((*layer.map_points)[i]);
+      const int x = static_cast<int>(q.x - v.min.x), y = static_cast<int>(q.y - v.min.y);
+      if (x < 0 || y < 0 || x >= w || y >= h) {
+        continue;
       }
-    }
-    // Poses: axes (red x, green y, blue z) where they would not overlap the last drawn ones.
-    const bool markers = layer.marker_colors && layer.marker_colors->size() >= n;
-    const float axis_px = static_cast<float>(axis_length_m * view.scale);
-    // Axes no longer than a marker's half width lie under the pose's own marker: not drawn.
-    if (layer.axes && !(markers && axis_px <= style.marker_px)) {
-      const float spacing2 = std::max(lod2, 0.25f * axis_px * axis_px);
-      std::optional<ImVec2> last;
-      ImU32 colors[3];
-      for (int k = 0; k < 3; ++k) {
-        colors[k] = solid(axis_colors[k], layer.alpha);
+      unsigned char& t = taken[static_cast<std::size_t>(y) * w + x];
+      if (t) {
+        continue;
       }
-      for (std::size_t i = 0; i < n; ++i) {
-        const ImVec2 o = screen[i];
-        if (!inside(o) || (last && distance2(*last, o) < spacing2)) {
-          continue;
-        }
-        const Eigen::Matrix3d r = poses[i].orientation.toRotationMatrix();
-        for (int k = 0; k < 3; ++k) {
-          prims.push_back({k == 0 ? Primitive::axes : Primitive::axis_part, o,
-                           at(poses[i].position + axis_length_m * r.col(k)), colors[k], 1.0f});
-        }
-        last = o;
-      }
-    }
-    if (markers) {
-      const float m = style.marker_px;
-      std::optional<ImVec2> last;
-      for (std::size_t i = 0; i < n; ++i) {
-        const ImVec2 o = screen[i];
-        if (!inside(o) || (last && distance2(*last, o) < lod2)) {
-          continue;
-        }
-        prims.push_back({Primitive::marker, ImVec2(o.x - m, o.y - m), ImVec2(o.x + m, o.y + m),
-                         solid((*layer.marker_colors)[i], layer.alpha), 0.0f});
-        last = o;
-      }
-    }
-    if (layer.highlight && *layer.highlight < n) {
-      const std::size_t i = *layer.highlight;
-      const Eigen::Matrix3d r = poses[i].orientation.toRotationMatrix();
-      for (int k = 0; k < 3; ++k) {
-        prims.push_back({Primitive::highlight, screen[i],
-                         at(poses[i].position + 4.0 * axis_length_m * r.col(k)), axis_colors[k],
-                         3.0f});
-      }
-      prims.push_back({Primitive::ring, screen[i], screen[i], IM_COL32(255, 255, 255, 255), 2.0f});
+      t = 1;
+      dl->AddRectFilled(ImVec2(v.min.x + x, v.min.y + y), ImVec2(v.min.x + x + 1, v.min.y + y + 1),
+                        faded((*layer.map_colors)[i], layer.alpha));
+      ++stats.map_points_drawn;
     }
   }
-  const std::vector<bool> shown = style.hide_covered ? visible_primitives(prims, min, max)
-                                                     : std::vector<bool>(prims.size(), true);
+}
+
+// One layer's primitives. A faded layer's colours are made opaque (blended once over the
+// background), so whatever a later primitive covers completely can be left out.
+class LayerPrimitives {
+ public:
+  LayerPrimitives(const PoseGraphLayer& layer, const ViewPlacement& v, double axis_length_m,
+                  const PoseGraphViewStyle& style, std::vector<Primitive>& prims)
+      : layer_(layer),
+        poses_(layer.poses->poses),
+        v_(v),
+        axis_length_m_(axis_length_m),
+        style_(style),
+        lod2_(style.lod_px * style.lod_px),
+        prims_(prims) {
+    const std::size_t n = std::min(layer.visible, poses_.size());
+    screen_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      screen_[i] = v.at(poses_[i].position);
+    }
+  }
+
+  void add() {
+    if (layer_.edges) {
+      add_edges();
+    }
+    const bool markers = layer_.marker_colors && layer_.marker_colors->size() >= screen_.size();
+    const float axis_px = static_cast<float>(axis_length_m_ * v_.view.scale);
+    // Axes no longer than a marker's half width lie under the pose's own marker: not drawn.
+    if (layer_.axes && !(markers && axis_px <= style_.marker_px)) {
+      add_axes(axis_px);
+    }
+    if (markers) {
+      add_markers();
+    }
+    if (layer_.highlight && *layer_.highlight < screen_.size()) {
+      add_highlight(*layer_.highlight);
+    }
+  }
+
+ private:
+  ImU32 solid(ImU32 c, float alpha) const {
+    return alpha >= 1.0f ? c : blend_over(faded(c, alpha), style_.background);
+  }
+
+  // Edges: loop edges all; sequential ones merged when shorter than the level of detail.
+  void add_edges() {
+    const std::size_t n = screen_.size();
+    const ImU32 edge = solid(layer_.edge_color, layer_.alpha);
+    const ImU32 loop = solid(layer_.loop_color, layer_.alpha * 0.8f);
+    std::optional<ImVec2> last;
+    for (std::size_t k = 0; k < layer_.edges->size(); ++k) {
+      const auto [a, b] = (*layer_.edges)[k];
+      if (a >= n || b >= n) {
+        continue;
+      }
+      const bool is_loop = layer_.loop && (*layer_.loop)[k];
+      if (!is_loop && last && b == a + 1 && distance2(*last, screen_[b]) < lod2_) {
+        continue;
+      }
+      if (!v_.inside(screen_[a]) && !v_.inside(screen_[b])) {
+        last.reset();
+        continue;
+      }
+      const ImVec2 from = (!is_loop && last && b == a + 1) ? *last : screen_[a];
+      prims_.push_back({Primitive::edge, from, screen_[b], is_loop ? loop : edge, 1.0f});
+      if (!is_loop) {
+        last = screen_[b];
+      }
+    }
+  }
+
+  // Poses: axes (red x, green y, blue z) where they would not overlap the last drawn ones.
+  void add_axes(float axis_px) {
+    const float spacing2 = std::max(lod2_, 0.25f * axis_px * axis_px);
+    std::optional<ImVec2> last;
+    ImU32 colors[3];
+    for (int k = 0; k < 3; ++k) {
+      colors[k] = solid(kAxisColors[k], layer_.alpha);
+    }
+    for (std::size_t i = 0; i < screen_.size(); ++i) {
+      const ImVec2 o = screen_[i];
+      if (!v_.inside(o) || (last && distance2(*last, o) < spacing2)) {
+        continue;
+      }
+      const Eigen::Matrix3d r = poses_[i].orientation.toRotationMatrix();
+      for (int k = 0; k < 3; ++k) {
+        prims_.push_back({k == 0 ? Primitive::axes : Primitive::axis_part, o,
+                          v_.at(poses_[i].position + axis_length_m_ * r.col(k)), colors[k], 1.0f});
+      }
+      last = o;
+    }
+  }
+
+  void add_markers() {
+    const float m = style_.marker_px;
+    std::optional<ImVec2> last;
+    for (std::size_t i = 0; i < screen_.size(); ++i) {
+      const ImVec2 o = screen_[i];
+      if (!v_.inside(o) || (last && distance2(*last, o) < lod2_)) {
+        continue;
+      }
+      prims_.push_back({Primitive::marker, ImVec2(o.x - m, o.y - m), ImVec2(o.x + m, o.y + m),
+                        solid((*layer_.marker_colors)[i], layer_.alpha), 0.0f});
+      last = o;
+    }
+  }
+
+  // The marked pose: large axes in a ring.
+  void add_highlight(std::size_t i) {
+    const Eigen::Matrix3d r = poses_[i].orientation.toRotationMatrix();
+    for (int k = 0; k < 3; ++k) {
+      prims_.push_back({Primitive::highlight, screen_[i],
+                        v_.at(poses_[i].position + 4.0 * axis_length_m_ * r.col(k)), kAxisColors[k],
+                        3.0f});
+    }
+    prims_.push_back({Primitive::ring, screen_[i], screen_[i], IM_COL32(255, 255, 255, 255), 2.0f});
+  }
+
+  const PoseGraphLayer& layer_;
+  const std::vector<StampedPose>& poses_;
+  const ViewPlacement& v_;
+  double axis_length_m_;
+  const PoseGraphViewStyle& style_;
+  float lod2_;
+  std::vector<Primitive>& prims_;
+  std::vector<ImVec2> screen_;
+};
+
+void draw_primitives(ImDrawList* dl, const std::vector<Primitive>& prims,
+                     const std::vector<bool>& shown, PoseGraphViewStats& stats) {
   for (std::size_t k = 0; k < prims.size(); ++k) {
     const Primitive& p = prims[k];
     if (!shown[k]) {
@@ -328,7 +352,46 @@ PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
         break;
     }
   }
-  draw_axis_gizmo(dl, view, max);
+}
+
+}  // namespace
+
+PoseGraphViewStats draw_pose_graph_view(const char* id, ImVec2 size,
+                                        const std::vector<PoseGraphLayer>& layers,
+                                        const SceneBounds& bounds, double axis_length_m,
+                                        OrbitCamera& camera, const PoseGraphViewStyle& style,
+                                        bool interactive, const ColourLegend* legend) {
+  PoseGraphViewStats stats;
+  const ImVec2 min = ImGui::GetCursorScreenPos();
+  const ImVec2 max(min.x + size.x, min.y + size.y);
+  ImGui::InvisibleButton(id, size,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  if (interactive) {
+    handle_orbit_input(camera);
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(min, max, true);
+  fill_opaque(dl, min, max, style.background);
+  const ViewPlacement v{min, max, make_projection(camera, min, size, bounds.extent_m * 1.1),
+                        bounds.centre};
+
+  // The ground grid under everything: the world's z = 0 plane, lines through its origin
+  // (docs/conventions.md), its spacing written bottom-left.
+  draw_ground_grid(dl, v.view, GroundPlane{-bounds.centre}, min, max, style.grid);
+  draw_maps(dl, layers, v, size, stats);
+  // Every layer's edges, axes and markers, in the order they are drawn: with 20k poses looping
+  // over the same ground most markers lie under newer ones, and llvmpipe pays for every covered
+  // pixel, so what is covered completely is left out.
+  std::vector<Primitive> prims;
+  for (const PoseGraphLayer& layer : layers) {
+    if (layer.poses) {
+      LayerPrimitives(layer, v, axis_length_m, style, prims).add();
+    }
+  }
+  const std::vector<bool> shown = style.hide_covered ? visible_primitives(prims, min, max)
+                                                     : std::vector<bool>(prims.size(), true);
+  draw_primitives(dl, prims, shown, stats);
+  draw_axis_gizmo(dl, v.view, max);
   if (legend) {
     draw_colour_legend(dl, *legend, min, max);
   }

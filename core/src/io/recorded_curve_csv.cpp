@@ -67,6 +67,108 @@ std::string format_recorded_curve_csv(const RecordedCurve& curve, const std::str
   return out;
 }
 
+namespace {
+
+// The recorded curve's comment line: the rate its speeds are at, and what it measured.
+void read_curve_comment(const std::string& head, const std::string& source,
+                        const std::string& where, CurveCsv& out) {
+  for (auto& [key, value] :
+       detail::parse_key_value_line(head, "# " + std::string(kCurveFormat), source, where)) {
+    if (key == "cycles_per_s" || key == "recorded_cycles" || key == "poses") {
+      if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0 ||
+          (key == "cycles_per_s" && value.get<double>() <= 0.0)) {
+        throw InputError(source, where + ", key " + key,
+                         std::string("expected a finite number ") +
+                             (key == "cycles_per_s" ? "> 0" : ">= 0") + ", got " + value.dump());
+      }
+      if (key == "cycles_per_s") {
+        out.cycles_per_s = value.get<double>();
+      }
+    } else if (key == "source" || key == "sensor_axis" || key == "reference") {
+      if (!value.is_string()) {
+        throw InputError(source, where + ", key " + key, "expected a string, got " + value.dump());
+      }
+    } else if (key.rfind("x-", 0) != 0) {
+      throw InputError(source, where + ", key " + key,
+                       "expected one of source, cycles_per_s, sensor_axis, reference, "
+                       "recorded_cycles, poses (or an x- key)");
+    }
+  }
+}
+
+// One data row: its phase into phases, its values into out (speeds per cycle at `rate`).
+void read_curve_row(std::string_view line, const std::string& source, const std::string& where,
+                    double rate, std::vector<double>& phases, CurveCsv& out) {
+  const std::size_t columns = out.recorded ? 6 : 3;
+  const auto f = split_commas(line);
+  if (f.size() != columns) {
+    throw InputError(source, where,
+                     "expected " + std::to_string(columns) + " comma-separated values, got " +
+                         std::to_string(f.size()));
+  }
+  double v[6] = {};
+  for (std::size_t k = 0; k < columns; ++k) {
+    if (f[k].empty()) {
+      throw InputError(source, where,
+                       "expected a number in every column, got an empty bin (no recorded cycle "
+                       "reaches its phase, or its step to the next bin); record longer or use "
+                       "fewer --bins");
+    }
+    if (!detail::parse_finite(f[k], v[k])) {
+      throw InputError(source, where,
+                       "expected a finite number in column " + std::to_string(k + 1) + ", got '" +
+                           std::string(f[k]) + "'");
+    }
+  }
+  if (!(v[1] >= 0.0 && v[1] <= 180.0)) {
+    throw InputError(source, where,
+                     "expected a deviation in [0, 180] deg, got " + format_number(v[1]));
+  }
+  if (v[2] < 0.0) {
+    throw InputError(source, where, "expected an angular speed >= 0, got " + format_number(v[2]));
+  }
+  if (out.recorded) {
+    long long n = 0;
+    if (!(v[3] <= v[1] && v[1] <= v[4])) {
+      throw InputError(source, where,
+                       "expected deviation_min_deg <= deviation_deg <= deviation_max_deg");
+    }
+    if (!detail::parse_integer(f[5], n) || n < 1) {
+      throw InputError(source, where,
+                       "expected cycles a whole number >= 1, got '" + std::string(f[5]) + "'");
+    }
+    out.deviation_min_deg.push_back(v[3]);
+    out.deviation_max_deg.push_back(v[4]);
+    out.cycles.push_back(n);
+  }
+  phases.push_back(v[0]);
+  out.curve.deviation_deg.push_back(v[1]);
+  // Stored per cycle at the file's rate, so angular_speed_deg_s(i) gives the file's number.
+  out.curve.angular_speed_rad_cycle.push_back(v[2] / rate * std::numbers::pi / 180.0);
+}
+
+// Enough rows, at the phases i / s of s evenly spaced samples.
+void check_curve_phases(const std::vector<double>& phases, const std::vector<std::size_t>& row_line,
+                        std::size_t last_line, const std::string& source) {
+  const std::size_t s = phases.size();
+  if (s < static_cast<std::size_t>(kMinSamples)) {
+    throw InputError(
+        source, "line " + std::to_string(last_line),
+        "expected at least " + std::to_string(kMinSamples) + " rows, got " + std::to_string(s));
+  }
+  for (std::size_t i = 0; i < s; ++i) {
+    const double expected = static_cast<double>(i) / static_cast<double>(s);
+    if (!(std::fabs(phases[i] - expected) <= 1e-9)) {
+      throw InputError(source, "line " + std::to_string(row_line[i]),
+                       "expected phase " + format_number(expected) + " (row " + std::to_string(i) +
+                           " of " + std::to_string(s) + " evenly spaced samples), got " +
+                           format_number(phases[i]));
+    }
+  }
+}
+
+}  // namespace
+
 CurveCsv parse_curve_csv(std::string_view text, const std::string& source) {
   detail::TextLines lines(text);
   std::string_view line;
@@ -78,30 +180,7 @@ CurveCsv parse_curve_csv(std::string_view text, const std::string& source) {
   }
   std::string head(detail::trim(line));
   if (!head.empty() && head[0] == '#') {
-    // The recorded curve's comment line: the rate its speeds are at, and what it measured.
-    for (auto& [key, value] :
-         detail::parse_key_value_line(head, "# " + std::string(kCurveFormat), source, where())) {
-      if (key == "cycles_per_s" || key == "recorded_cycles" || key == "poses") {
-        if (!value.is_number() || !std::isfinite(value.get<double>()) ||
-            value.get<double>() < 0.0 || (key == "cycles_per_s" && value.get<double>() <= 0.0)) {
-          throw InputError(source, where() + ", key " + key,
-                           std::string("expected a finite number ") +
-                               (key == "cycles_per_s" ? "> 0" : ">= 0") + ", got " + value.dump());
-        }
-        if (key == "cycles_per_s") {
-          out.cycles_per_s = value.get<double>();
-        }
-      } else if (key == "source" || key == "sensor_axis" || key == "reference") {
-        if (!value.is_string()) {
-          throw InputError(source, where() + ", key " + key,
-                           "expected a string, got " + value.dump());
-        }
-      } else if (key.rfind("x-", 0) != 0) {
-        throw InputError(source, where() + ", key " + key,
-                         "expected one of source, cycles_per_s, sensor_axis, reference, "
-                         "recorded_cycles, poses (or an x- key)");
-      }
-    }
+    read_curve_comment(head, source, where(), out);
     if (!lines.next(line, line_no)) {
       throw InputError(source, "line 2", "expected the header line after the comment line");
     }
@@ -116,10 +195,8 @@ CurveCsv parse_curve_csv(std::string_view text, const std::string& source) {
                          "--gait) or '" +
                          std::string(kRecordedHeader) + "' (gaittrust curve --recording)");
   }
-  const std::size_t columns = out.recorded ? 6 : 3;
   const double rate = out.cycles_per_s.value_or(1.0);
-  DeviationCurve& c = out.curve;
-  c.temporal_freq_rad_s = 2.0 * std::numbers::pi * rate;
+  out.curve.temporal_freq_rad_s = 2.0 * std::numbers::pi * rate;
   std::vector<double> phases;
   std::vector<std::size_t> row_line;
   while (lines.next(line, line_no)) {
@@ -130,70 +207,11 @@ CurveCsv parse_curve_csv(std::string_view text, const std::string& source) {
       throw InputError(source, where(),
                        "expected at most " + std::to_string(kMaxSamples) + " rows");
     }
-    const auto f = split_commas(line);
-    if (f.size() != columns) {
-      throw InputError(source, where(),
-                       "expected " + std::to_string(columns) + " comma-separated values, got " +
-                           std::to_string(f.size()));
-    }
-    double v[6] = {};
-    for (std::size_t k = 0; k < columns; ++k) {
-      if (f[k].empty()) {
-        throw InputError(source, where(),
-                         "expected a number in every column, got an empty bin (no recorded cycle "
-                         "reaches its phase, or its step to the next bin); record longer or use "
-                         "fewer --bins");
-      }
-      if (!detail::parse_finite(f[k], v[k])) {
-        throw InputError(source, where(),
-                         "expected a finite number in column " + std::to_string(k + 1) + ", got '" +
-                             std::string(f[k]) + "'");
-      }
-    }
-    if (!(v[1] >= 0.0 && v[1] <= 180.0)) {
-      throw InputError(source, where(),
-                       "expected a deviation in [0, 180] deg, got " + format_number(v[1]));
-    }
-    if (v[2] < 0.0) {
-      throw InputError(source, where(),
-                       "expected an angular speed >= 0, got " + format_number(v[2]));
-    }
-    if (out.recorded) {
-      long long n = 0;
-      if (!(v[3] <= v[1] && v[1] <= v[4])) {
-        throw InputError(source, where(),
-                         "expected deviation_min_deg <= deviation_deg <= deviation_max_deg");
-      }
-      if (!detail::parse_integer(f[5], n) || n < 1) {
-        throw InputError(source, where(),
-                         "expected cycles a whole number >= 1, got '" + std::string(f[5]) + "'");
-      }
-      out.deviation_min_deg.push_back(v[3]);
-      out.deviation_max_deg.push_back(v[4]);
-      out.cycles.push_back(n);
-    }
-    phases.push_back(v[0]);
+    read_curve_row(line, source, where(), rate, phases, out);
     row_line.push_back(line_no);
-    c.deviation_deg.push_back(v[1]);
-    // Stored per cycle at the file's rate, so angular_speed_deg_s(i) gives the file's number.
-    c.angular_speed_rad_cycle.push_back(v[2] / rate * std::numbers::pi / 180.0);
   }
-  const std::size_t s = phases.size();
-  if (s < static_cast<std::size_t>(kMinSamples)) {
-    throw InputError(
-        source, "line " + std::to_string(line_no),
-        "expected at least " + std::to_string(kMinSamples) + " rows, got " + std::to_string(s));
-  }
-  for (std::size_t i = 0; i < s; ++i) {
-    const double expected = static_cast<double>(i) / static_cast<double>(s);
-    if (!(std::fabs(phases[i] - expected) <= 1e-9)) {
-      throw InputError(source, "line " + std::to_string(row_line[i]),
-                       "expected phase " + format_number(expected) + " (row " + std::to_string(i) +
-                           " of " + std::to_string(s) + " evenly spaced samples), got " +
-                           format_number(phases[i]));
-    }
-  }
-  c.samples = static_cast<int>(s);
+  check_curve_phases(phases, row_line, line_no, source);
+  out.curve.samples = static_cast<int>(phases.size());
   return out;
 }
 

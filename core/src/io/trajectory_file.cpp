@@ -55,6 +55,87 @@ bool euroc_stamp_s(std::string_view token, double& out) {
   return true;
 }
 
+// A EuRoC row's values, its stamp in seconds first; its width checked against the first row's
+// (width 0: this is the first, and sets it). The stamp is an integer of nanoseconds: read apart
+// (it is not a double's number).
+void euroc_values(std::string_view line, const std::string& source, const std::string& where,
+                  std::vector<std::string_view>& fields, std::vector<double>& v, int& width) {
+  detail::split_fields(line, fields);
+  if (fields.empty() || line.find(',') == std::string_view::npos) {
+    throw InputError(source, where,
+                     "expected comma-separated EuRoC values (timestamp [ns], p_RS_R_x [m], "
+                     "..., q_RS_w, q_RS_x, q_RS_y, q_RS_z)");
+  }
+  double stamp = 0.0;
+  if (!euroc_stamp_s(fields[0], stamp)) {
+    throw InputError(
+        source, where,
+        "expected a EuRoC time stamp in integer nanoseconds, got '" + std::string(fields[0]) + "'");
+  }
+  v.clear();
+  v.push_back(stamp);
+  for (std::size_t i = 1; i < fields.size(); ++i) {
+    double x = 0.0;
+    if (!detail::parse_finite(fields[i], x)) {
+      throw InputError(source, where,
+                       "expected a finite number, got '" + std::string(fields[i]) + "'");
+    }
+    v.push_back(x);
+  }
+  if (width == 0) {
+    if (v.size() != 8 && v.size() != 17) {
+      throw InputError(source, where,
+                       "expected 8 EuRoC values (timestamp [ns], p_RS_R_x, p_RS_R_y, "
+                       "p_RS_R_z, q_RS_w, q_RS_x, q_RS_y, q_RS_z) or 17 (with velocity and "
+                       "biases), got " +
+                           std::to_string(v.size()));
+    }
+    width = static_cast<int>(v.size());
+  } else if (static_cast<int>(v.size()) != width) {
+    throw InputError(source, where,
+                     "expected " + std::to_string(width) +
+                         " values like the first EuRoC row, got " + std::to_string(v.size()));
+  }
+}
+
+// A TUM or EuRoC row's pose (TUM: qx qy qz qw; EuRoC: qw qx qy qz).
+StampedPose stamped_row_pose(const std::vector<double>& v, bool euroc, const std::string& source,
+                             const std::string& where) {
+  if (std::fabs(v[0]) > detail::kMaxAbsTimestamp_s) {
+    throw InputError(source, where,
+                     "expected a time stamp within -1e12 .. 1e12 s, got " + format_number(v[0]));
+  }
+  StampedPose p;
+  p.timestamp_s = v[0];
+  p.position = Eigen::Vector3d(v[1], v[2], v[3]);
+  const Eigen::Quaterniond q = euroc ? Eigen::Quaterniond(v[4], v[5], v[6], v[7])
+                                     : Eigen::Quaterniond(v[7], v[4], v[5], v[6]);
+  // A norm that overflows would normalise to the zero quaternion.
+  if (!(q.norm() >= 1e-12 && std::isfinite(q.norm()))) {
+    throw InputError(source, where, "expected a non-zero quaternion of finite length");
+  }
+  p.orientation = q.normalized();
+  return p;
+}
+
+// A KITTI row's pose (a 3x4 matrix), its time the row's index.
+StampedPose kitti_row_pose(const std::vector<double>& v, std::size_t index,
+                           const std::string& source, const std::string& where) {
+  Eigen::Matrix3d r;
+  r << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
+  // Re-orthonormalise (files carry 9 digits): the nearest rotation by SVD-free quaternion.
+  const Eigen::Quaterniond q(r);
+  // Negated so that a determinant that is not a number (inf - inf) is refused too.
+  if (!(std::fabs(r.determinant() - 1.0) <= 1e-3)) {
+    throw InputError(source, where, "expected a rotation matrix (determinant 1)");
+  }
+  StampedPose p;
+  p.timestamp_s = static_cast<double>(index);
+  p.position = Eigen::Vector3d(v[3], v[7], v[11]);
+  p.orientation = q.normalized();
+  return p;
+}
+
 }  // namespace
 
 Trajectory parse_trajectory(std::string_view text, const std::string& source) {
@@ -90,43 +171,7 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
       euroc = is_euroc_row(line, fields);
     }
     if (euroc) {
-      // The stamp is an integer of nanoseconds: read apart (it is not a double's number).
-      detail::split_fields(line, fields);
-      if (fields.empty() || line.find(',') == std::string_view::npos) {
-        throw InputError(source, where,
-                         "expected comma-separated EuRoC values (timestamp [ns], p_RS_R_x [m], "
-                         "..., q_RS_w, q_RS_x, q_RS_y, q_RS_z)");
-      }
-      double stamp = 0.0;
-      if (!euroc_stamp_s(fields[0], stamp)) {
-        throw InputError(source, where,
-                         "expected a EuRoC time stamp in integer nanoseconds, got '" +
-                             std::string(fields[0]) + "'");
-      }
-      v.clear();
-      v.push_back(stamp);
-      for (std::size_t i = 1; i < fields.size(); ++i) {
-        double x = 0.0;
-        if (!detail::parse_finite(fields[i], x)) {
-          throw InputError(source, where,
-                           "expected a finite number, got '" + std::string(fields[i]) + "'");
-        }
-        v.push_back(x);
-      }
-      if (width == 0) {
-        if (v.size() != 8 && v.size() != 17) {
-          throw InputError(source, where,
-                           "expected 8 EuRoC values (timestamp [ns], p_RS_R_x, p_RS_R_y, "
-                           "p_RS_R_z, q_RS_w, q_RS_x, q_RS_y, q_RS_z) or 17 (with velocity and "
-                           "biases), got " +
-                               std::to_string(v.size()));
-        }
-        width = static_cast<int>(v.size());
-      } else if (static_cast<int>(v.size()) != width) {
-        throw InputError(source, where,
-                         "expected " + std::to_string(width) +
-                             " values like the first EuRoC row, got " + std::to_string(v.size()));
-      }
+      euroc_values(line, source, where, fields, v, width);
     } else {
       numbers_of(line, source, line_no, fields, v);
     }
@@ -144,49 +189,24 @@ Trajectory parse_trajectory(std::string_view text, const std::string& source) {
                        "expected " + std::to_string(width) +
                            " numbers like the first pose line, got " + std::to_string(v.size()));
     }
-    StampedPose p;
-    if (euroc || width == 8) {
-      if (std::fabs(v[0]) > detail::kMaxAbsTimestamp_s) {
-        throw InputError(
-            source, where,
-            "expected a time stamp within -1e12 .. 1e12 s, got " + format_number(v[0]));
+    if (!euroc && width != 8) {
+      traj.poses.push_back(kitti_row_pose(v, traj.poses.size(), source, where));
+      continue;
+    }
+    const StampedPose p = stamped_row_pose(v, euroc, source, where);
+    if (!traj.poses.empty()) {
+      const double last = traj.poses.back().timestamp_s;
+      if (p.timestamp_s < last) {
+        throw InputError(source, where,
+                         "expected increasing time stamps, got " + format_number(p.timestamp_s) +
+                             " after " + format_number(last));
       }
-      p.timestamp_s = v[0];
-      p.position = Eigen::Vector3d(v[1], v[2], v[3]);
-      // TUM: qx qy qz qw; EuRoC: qw qx qy qz.
-      const Eigen::Quaterniond q = euroc ? Eigen::Quaterniond(v[4], v[5], v[6], v[7])
-                                         : Eigen::Quaterniond(v[7], v[4], v[5], v[6]);
-      // A norm that overflows would normalise to the zero quaternion.
-      if (!(q.norm() >= 1e-12 && std::isfinite(q.norm()))) {
-        throw InputError(source, where, "expected a non-zero quaternion of finite length");
+      if (p.timestamp_s == last) {
+        traj.warnings.push_back(source + ": " + where + ": repeated time stamp " +
+                                format_number(last) + ", keeping this row");
+        traj.poses.back() = p;
+        continue;
       }
-      p.orientation = q.normalized();
-      if (!traj.poses.empty()) {
-        const double last = traj.poses.back().timestamp_s;
-        if (p.timestamp_s < last) {
-          throw InputError(source, where,
-                           "expected increasing time stamps, got " + format_number(p.timestamp_s) +
-                               " after " + format_number(last));
-        }
-        if (p.timestamp_s == last) {
-          traj.warnings.push_back(source + ": " + where + ": repeated time stamp " +
-                                  format_number(last) + ", keeping this row");
-          traj.poses.back() = p;
-          continue;
-        }
-      }
-    } else {
-      Eigen::Matrix3d r;
-      r << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
-      // Re-orthonormalise (files carry 9 digits): the nearest rotation by SVD-free quaternion.
-      const Eigen::Quaterniond q(r);
-      // Negated so that a determinant that is not a number (inf - inf) is refused too.
-      if (!(std::fabs(r.determinant() - 1.0) <= 1e-3)) {
-        throw InputError(source, where, "expected a rotation matrix (determinant 1)");
-      }
-      p.timestamp_s = static_cast<double>(traj.poses.size());
-      p.position = Eigen::Vector3d(v[3], v[7], v[11]);
-      p.orientation = q.normalized();
     }
     traj.poses.push_back(p);
   }

@@ -37,16 +37,14 @@ std::optional<TrustWeighting> trust_weighting_of(const std::string& name) {
   return std::nullopt;
 }
 
-GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
-                      const std::function<std::optional<double>(double)>& phase_at,
-                      const TrustTable& trust, TrustWeighting weighting) {
-  const bool drop = weighting != TrustWeighting::scale;
-  const bool scale = weighting != TrustWeighting::drop;
-  if (in.vertices.empty() && !in.edges.empty()) {
-    throw std::invalid_argument("gate_graph: the graph needs vertices (an initial guess) first");
-  }
-  GatedGraph out;
-  std::map<long long, double> g_of;  // every vertex: G, 0 when dropped
+namespace {
+
+// Every vertex's G (0 when dropped, or outside the phase log); out.trust gets the kept ones.
+std::map<long long, double> vertex_trust(
+    const PoseGraph& in, const io::VertexStamps& stamps,
+    const std::function<std::optional<double>(double)>& phase_at, const TrustTable& trust,
+    bool drop, GatedGraph& out) {
+  std::map<long long, double> g_of;
   for (const auto& v : in.vertices) {
     const double t = stamps.empty() ? static_cast<double>(v.id) : stamps.at(v.id);
     const auto phase = phase_at(t);
@@ -64,17 +62,22 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
       out.trust[v.id] = std::max(g, 0.0);
     }
   }
-  auto kept = [&](long long id) { return out.trust.count(id) != 0; };
+  return g_of;
+}
 
-  // Bridges: for consecutive kept ids a < b with a dropped vertex between them, the chain of the
-  // first sequential edge out of each id from a to b - 1.
+// Bridges: for consecutive kept ids a < b with a dropped vertex between them, the chain of the
+// first sequential edge out of each id from a to b - 1; by the index of the chain's first edge.
+std::map<std::size_t, GraphEdge> bridges(const PoseGraph& in,
+                                         const std::map<long long, double>& g_of, bool scale,
+                                         GatedGraph& out) {
+  auto kept = [&](long long id) { return out.trust.count(id) != 0; };
   std::map<long long, std::size_t> sequential;  // from -> index of its first edge from -> from + 1
   for (std::size_t i = 0; i < in.edges.size(); ++i) {
     if (in.edges[i].to == in.edges[i].from + 1) {
       sequential.emplace(in.edges[i].from, i);
     }
   }
-  std::map<std::size_t, GraphEdge> bridge_at;  // index of the chain's first edge -> the bridge
+  std::map<std::size_t, GraphEdge> bridge_at;
   std::vector<long long> ids;
   for (const auto& [id, g] : g_of) {
     ids.push_back(id);
@@ -109,7 +112,15 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
     }
     last = k;
   }
+  return bridge_at;
+}
 
+// The gated graph in the input's line order: kept vertices, each bridge before the edge its
+// chain starts with, kept edges (scaled), the FIX lines (moved to the first kept vertex when
+// every fixed one is dropped), the other lines.
+void write_gated_graph(const PoseGraph& in, const std::map<std::size_t, GraphEdge>& bridge_at,
+                       bool scale, GatedGraph& out) {
+  auto kept = [&](long long id) { return out.trust.count(id) != 0; };
   PoseGraph& g = out.graph;
   g.dimension = in.dimension;
   g.ignored_tags = in.ignored_tags;
@@ -164,6 +175,21 @@ GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
         break;
     }
   }
+}
+
+}  // namespace
+
+GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
+                      const std::function<std::optional<double>(double)>& phase_at,
+                      const TrustTable& trust, TrustWeighting weighting) {
+  const bool drop = weighting != TrustWeighting::scale;
+  const bool scale = weighting != TrustWeighting::drop;
+  if (in.vertices.empty() && !in.edges.empty()) {
+    throw std::invalid_argument("gate_graph: the graph needs vertices (an initial guess) first");
+  }
+  GatedGraph out;
+  const std::map<long long, double> g_of = vertex_trust(in, stamps, phase_at, trust, drop, out);
+  write_gated_graph(in, bridges(in, g_of, scale, out), scale, out);
   return out;
 }
 

@@ -369,6 +369,127 @@ std::vector<double> optimizer_edge_residual(const GraphEdge& edge, const std::ve
   return r;
 }
 
+namespace {
+
+// The parameter blocks of every vertex (n = block_size numbers each), in vertex order.
+struct GraphParameters {
+  GraphParameters(const PoseGraph& g, const std::unordered_map<long long, std::size_t>& index)
+      : n(block_size(g.dimension)),
+        index(index),
+        x(g.vertices.size() * static_cast<std::size_t>(n)) {
+    for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+      load_parameters(g.vertices[i].estimate, g.dimension, of_vertex(i));
+    }
+  }
+  double* of_vertex(std::size_t i) { return &x[i * static_cast<std::size_t>(n)]; }
+  double* of_id(long long id) { return of_vertex(index.at(id)); }
+
+  int n;
+  const std::unordered_map<long long, std::size_t>& index;
+  std::vector<double> x;
+};
+
+// One residual block per edge (none for an edge from a vertex to itself: a constant term of
+// chi2), the SE(3) manifold on 3D blocks, the gauge held constant.
+void add_graph_terms(ceres::Problem& problem, const PoseGraph& g, GraphParameters& x,
+                     const std::vector<Eigen::MatrixXd>& sqrt_information,
+                     ceres::LossFunction* loss, ceres::Manifold* se3,
+                     const std::vector<std::size_t>& gauge) {
+  for (std::size_t k = 0; k < g.edges.size(); ++k) {
+    const GraphEdge& e = g.edges[k];
+    if (e.from == e.to) {
+      continue;
+    }
+    problem.AddResidualBlock(cost_function_of(e, g.dimension, sqrt_information[k]), loss,
+                             x.of_id(e.from), x.of_id(e.to));
+  }
+  if (g.dimension == 3) {
+    for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+      double* p = x.of_vertex(i);
+      if (problem.HasParameterBlock(p)) {
+        problem.SetManifold(p, se3);
+      }
+    }
+  }
+  for (std::size_t i : gauge) {
+    double* p = x.of_vertex(i);
+    if (problem.HasParameterBlock(p)) {
+      problem.SetParameterBlockConstant(p);
+    }
+  }
+}
+
+ceres::Solver::Options solver_options(const GraphOptimizerOptions& o) {
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  so.sparse_linear_algebra_library_type =
+      ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) ? ceres::SUITE_SPARSE
+                                                                            : ceres::EIGEN_SPARSE;
+  const unsigned cores = std::thread::hardware_concurrency();
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.num_threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, cores));
+  so.max_num_iterations = o.max_iterations;
+  // Ceres' default (1e4) damps the first steps of a good start, like the files' own vertices,
+  // into twice as many iterations (sphere2500: 20 instead of 10); much larger ones (1e8) let a
+  // poor start run into a worse local minimum (SE-Sync's sphere_bignoise_vertex3).
+  so.initial_trust_region_radius = 1e6;
+  // Tight tolerances: results are compared with other optimisers' minima. From a good start
+  // they cost a step or two more than Ceres' defaults.
+  so.function_tolerance = 1e-12;
+  so.gradient_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-12;
+  return so;
+}
+
+void solve(ceres::Problem& problem, const GraphOptimizerOptions& o, GraphOptimizationResult& res) {
+  ceres::Solver::Options so = solver_options(o);
+  bool stopped = false;
+  ProgressCallback callback(o.on_iteration, &stopped);
+  if (o.on_iteration) {
+    so.callbacks.push_back(&callback);
+  }
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  // Ceres records the starting point as iteration 0 (and counts it as a successful step).
+  res.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+  res.converged = summary.termination_type == ceres::CONVERGENCE;
+  res.stopped = stopped;
+  res.linear_solver_s = summary.linear_solver_time_in_seconds;
+  res.residual_s = summary.residual_evaluation_time_in_seconds;
+  res.jacobian_s = summary.jacobian_evaluation_time_in_seconds;
+  res.solver_total_s = summary.total_time_in_seconds;
+  res.solver_report = summary.FullReport();
+}
+
+// The optimised estimates into the graph (all checked finite first); held vertices keep the
+// file's numbers exactly.
+void store_estimates(PoseGraph& g, GraphParameters& x, const std::vector<std::size_t>& gauge) {
+  std::vector<std::vector<double>> estimates(g.vertices.size());
+  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+    estimates[i] = estimate_of(x.of_vertex(i), g.dimension);
+    for (double v : estimates[i]) {
+      if (!std::isfinite(v)) {
+        throw std::runtime_error("the optimiser produced a non-finite estimate for vertex " +
+                                 std::to_string(g.vertices[i].id));
+      }
+    }
+  }
+  std::vector<char> held(g.vertices.size(), 0);
+  for (std::size_t i : gauge) {
+    held[i] = 1;
+  }
+  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+    if (!held[i]) {
+      g.vertices[i].estimate = std::move(estimates[i]);
+    }
+  }
+}
+
+}  // namespace
+
 GraphOptimizationResult optimize_graph(PoseGraph& g, const GraphOptimizerOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   GraphOptimizationResult res;
@@ -415,13 +536,7 @@ GraphOptimizationResult optimize_graph(PoseGraph& g, const GraphOptimizerOptions
   }
   res.chi2_initial = finite_chi2(g, o, "at the start");
 
-  const int n = block_size(g.dimension);
-  std::vector<double> x(g.vertices.size() * static_cast<std::size_t>(n));
-  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
-    load_parameters(g.vertices[i].estimate, g.dimension, &x[i * static_cast<std::size_t>(n)]);
-  }
-  auto block = [&](long long id) { return &x[index.at(id) * static_cast<std::size_t>(n)]; };
-
+  GraphParameters x(g, index);
   std::unique_ptr<ceres::LossFunction> loss;
   if (o.robust == RobustKernel::huber) {
     loss = std::make_unique<ceres::HuberLoss>(o.robust_width);
@@ -433,93 +548,15 @@ GraphOptimizationResult optimize_graph(PoseGraph& g, const GraphOptimizerOptions
   po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
-  for (std::size_t k = 0; k < g.edges.size(); ++k) {
-    const GraphEdge& e = g.edges[k];
-    if (e.from == e.to) {
-      continue;  // a constant term of chi2: nothing to optimise
-    }
-    problem.AddResidualBlock(cost_function_of(e, g.dimension, sqrt_information[k]), loss.get(),
-                             block(e.from), block(e.to));
-  }
-  if (g.dimension == 3) {
-    for (std::size_t i = 0; i < g.vertices.size(); ++i) {
-      double* p = &x[i * static_cast<std::size_t>(n)];
-      if (problem.HasParameterBlock(p)) {
-        problem.SetManifold(p, &se3);
-      }
-    }
-  }
-  for (std::size_t i : gauge) {
-    double* p = &x[i * static_cast<std::size_t>(n)];
-    if (problem.HasParameterBlock(p)) {
-      problem.SetParameterBlockConstant(p);
-    }
-  }
-
+  add_graph_terms(problem, g, x, sqrt_information, loss.get(), &se3, gauge);
   const bool anything_free = problem.NumResidualBlocks() > 0 &&
                              problem.NumParameterBlocks() > static_cast<int>(gauge.size());
   if (anything_free && o.max_iterations > 0) {
-    ceres::Solver::Options so;
-    so.minimizer_type = ceres::TRUST_REGION;
-    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    so.sparse_linear_algebra_library_type =
-        ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) ? ceres::SUITE_SPARSE
-                                                                              : ceres::EIGEN_SPARSE;
-    const unsigned cores = std::thread::hardware_concurrency();
-    so.logging_type = ceres::SILENT;
-    so.minimizer_progress_to_stdout = false;
-    so.num_threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, cores));
-    so.max_num_iterations = o.max_iterations;
-    // Ceres' default (1e4) damps the first steps of a good start, like the files' own vertices,
-    // into twice as many iterations (sphere2500: 20 instead of 10); much larger ones (1e8) let a
-    // poor start run into a worse local minimum (SE-Sync's sphere_bignoise_vertex3).
-    so.initial_trust_region_radius = 1e6;
-    // Tight tolerances: results are compared with other optimisers' minima. From a good start
-    // they cost a step or two more than Ceres' defaults.
-    so.function_tolerance = 1e-12;
-    so.gradient_tolerance = 1e-12;
-    so.parameter_tolerance = 1e-12;
-    bool stopped = false;
-    ProgressCallback callback(o.on_iteration, &stopped);
-    if (o.on_iteration) {
-      so.callbacks.push_back(&callback);
-    }
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    // Ceres records the starting point as iteration 0 (and counts it as a successful step).
-    res.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    res.converged = summary.termination_type == ceres::CONVERGENCE;
-    res.stopped = stopped;
-    res.linear_solver_s = summary.linear_solver_time_in_seconds;
-    res.residual_s = summary.residual_evaluation_time_in_seconds;
-    res.jacobian_s = summary.jacobian_evaluation_time_in_seconds;
-    res.solver_total_s = summary.total_time_in_seconds;
-    res.solver_report = summary.FullReport();
+    solve(problem, o, res);
   } else {
     res.converged = !anything_free;  // nothing to move: already at the minimum
   }
-
-  std::vector<std::vector<double>> estimates(g.vertices.size());
-  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
-    estimates[i] = estimate_of(&x[i * static_cast<std::size_t>(n)], g.dimension);
-    for (double v : estimates[i]) {
-      if (!std::isfinite(v)) {
-        throw std::runtime_error("the optimiser produced a non-finite estimate for vertex " +
-                                 std::to_string(g.vertices[i].id));
-      }
-    }
-  }
-  // Held vertices keep the file's numbers exactly.
-  std::vector<char> held(g.vertices.size(), 0);
-  for (std::size_t i : gauge) {
-    held[i] = 1;
-  }
-  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
-    if (!held[i]) {
-      g.vertices[i].estimate = std::move(estimates[i]);
-    }
-  }
+  store_estimates(g, x, gauge);
   res.chi2_final = finite_chi2(g, o, "after the optimisation");
   res.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
