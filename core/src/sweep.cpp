@@ -71,8 +71,11 @@ SweepAxis parse_sweep_axis(const std::string& text, const std::string& source) {
   return axis;
 }
 
-std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& axes,
-                                const SweepOptions& options) {
+namespace {
+
+// Each key once, every axis with values, and the rows they make together (at most
+// kMaxSweepCombinations).
+long long checked_combinations(const std::vector<SweepAxis>& axes) {
   for (std::size_t i = 0; i < axes.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (axes[j].key == axes[i].key) {
@@ -95,6 +98,38 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
                            "each)");
     }
   }
+  return total;
+}
+
+// Every axis value checked before starting: each axis alone, over the base gait.
+void check_axis_values(const Gait& base, const std::vector<SweepAxis>& axes) {
+  for (const auto& a : axes) {
+    for (int i = 0; i < a.count; ++i) {
+      Gait g = base;
+      const ParameterDef& def = gait_parameter(a.key, "--vary");
+      check_parameter_type(def, a.value(i), "--vary " + a.key);
+      def.set(g, a.value(i));
+      validate(g, "--vary " + a.key + "=" + io::format_number(a.value(i)));
+    }
+  }
+}
+
+// A row's results from its gait's curve.
+void measure_row(const DeviationCurve& curve, const SweepOptions& options, SweepRow& row) {
+  row.max_deviation_deg = curve.max_deviation_deg();
+  row.min_deviation_deg = curve.min_deviation_deg();
+  int trusted = 0;
+  for (double d : curve.deviation_deg) {
+    trusted += d <= options.threshold_deg ? 1 : 0;
+  }
+  row.trusted_fraction = static_cast<double>(trusted) / options.samples;
+}
+
+}  // namespace
+
+std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& axes,
+                                const SweepOptions& options) {
+  const long long total = checked_combinations(axes);
   // Key lookups once, not per row.
   std::vector<const ParameterDef*> access;
   for (const auto& a : axes) {
@@ -113,16 +148,7 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
       access[k]->set(g, values[k]);
     }
   };
-  // Check every axis value before starting: each axis alone, over the base gait.
-  for (const auto& a : axes) {
-    for (int i = 0; i < a.count; ++i) {
-      Gait g = base;
-      const ParameterDef& def = gait_parameter(a.key, "--vary");
-      check_parameter_type(def, a.value(i), "--vary " + a.key);
-      def.set(g, a.value(i));
-      validate(g, "--vary " + a.key + "=" + io::format_number(a.value(i)));
-    }
-  }
+  check_axis_values(base, axes);
   std::vector<SweepRow> rows(static_cast<std::size_t>(total));
   std::atomic<long long> next{0}, done{0};
   check_sweep_threads(options.threads, "sweep: threads");
@@ -156,13 +182,7 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
           SweepRow& row = rows[static_cast<std::size_t>(r)];
           make_gait(r, g, row.values);
           compute_curve(g, options.samples, ws, curve, CurveParts::deviation_only);
-          row.max_deviation_deg = curve.max_deviation_deg();
-          row.min_deviation_deg = curve.min_deviation_deg();
-          int trusted = 0;
-          for (double d : curve.deviation_deg) {
-            trusted += d <= options.threshold_deg ? 1 : 0;
-          }
-          row.trusted_fraction = static_cast<double>(trusted) / options.samples;
+          measure_row(curve, options, row);
         }
         done.fetch_add(end - begin);
       }
