@@ -62,15 +62,20 @@ add_library(gaittrust_gui_lib STATIC
   gui/probe.cpp
   gui/item_tooltip.cpp
   gui/key_event_queue.cpp
+  gui/platform/glfw_key_codes.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The shortcuts' key codes are GLFW's constants (its header only: the library links no window).
+target_include_directories(gaittrust_gui_lib PRIVATE ${GLFW_INCLUDE_DIRS})
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render
   PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)
 # The XDG desktop portal's file chooser is asked over D-Bus with GIO (app layer only; whether a
 # portal runs is found out at run time).
 pkg_check_modules(GIO REQUIRED IMPORTED_TARGET gio-2.0)
 target_link_libraries(gaittrust_gui_lib PRIVATE PkgConfig::GIO)
-add_executable(gaittrust-gui main_gui.cpp gui/screenshot.cpp gui/gl_clear_fill.cpp)
+# The window (gui/platform/: GLFW, OpenGL and ImGui's backends) and the frame loop.
+add_executable(gaittrust-gui main_gui.cpp gui/platform/glfw_window.cpp gui/platform/screenshot.cpp
+  gui/platform/gl_clear_fill.cpp)
 target_link_libraries(gaittrust-gui PRIVATE gaittrust_gui_lib PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS} gaittrust_warnings)
 install(TARGETS gaittrust-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -1,14 +1,11 @@
 #include <imgui.h>
 
 #include "gui/panels.hpp"
+#include "gui/platform/key_codes.hpp"
 
 namespace gaittrust::gui {
 
 namespace {
-
-// The GLFW backend indexes io.KeysDown by GLFW key code: letters are their upper-case ASCII
-// codes, F1 is GLFW_KEY_F1. ImGui 1.86 names only a few keys (ImGuiKey_Z, arrows, Space, ...).
-constexpr int kKeyF1 = 290;
 
 bool pressed(int key) {
   return key >= 0 && ImGui::IsKeyPressed(key, false);
@@ -18,6 +15,9 @@ bool pressed_repeating(int key) {
 }
 int named(ImGuiKey key) {
   return ImGui::GetKeyIndex(key);
+}
+int named(platform::Key key) {
+  return platform::key_index(key);
 }
 
 }  // namespace
@@ -54,22 +54,22 @@ void keyboard_shortcuts(PanelContext& c) {
       push(action::Redo{});
     } else if (z) {
       push(action::Undo{});
-    } else if (pressed('O')) {
+    } else if (pressed(named(platform::Key::o))) {
       push(action::ChooseFile{FilePurpose::open});
-    } else if (pressed('S')) {
+    } else if (pressed(named(platform::Key::s))) {
       if (io.KeyShift || wb.doc.path().empty()) {
         push(action::ChooseFile{FilePurpose::save_as});
       } else {
         push(action::Save{wb.doc.path()});
       }
-    } else if (pressed('E')) {
+    } else if (pressed(named(platform::Key::e))) {
       push(action::ExportTrust{c.fields.export_path, c.fields.export_format});
-    } else if (pressed('Q')) {
+    } else if (pressed(named(platform::Key::q))) {
       push(action::Quit{});
     }
     return;
   }
-  if (pressed(kKeyF1)) {
+  if (pressed(named(platform::Key::f1))) {
     push(action::ShowHelp{action::HelpWindow::shortcuts, !wb.show_shortcuts});
   }
   // Space and the arrows would also move a slider being dragged: not while one is.

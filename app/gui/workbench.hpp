@@ -1,7 +1,7 @@
 #pragma once
 // The workbench: the document, what is derived from it (curve, trust table, poses), the view
 // state, the action queue, and the frame that lays out the panels (one file each, panels.hpp).
-// No GLFW and no OpenGL here: main_gui.cpp owns the window; a frame is plain ImGui, so tests can
+// No GLFW and no OpenGL here: gui/platform/ owns the window; a frame is plain ImGui, so tests can
 // drive it in a context without a window.
 #include <array>
 #include <gaittrust/curve.hpp>

@@ -1,4 +1,4 @@
-#include "gui/screenshot.hpp"
+#include "gui/platform/screenshot.hpp"
 
 #include <GL/gl.h>
 
@@ -6,7 +6,7 @@
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/render/software_rasterizer.hpp>
 
-namespace gaittrust::gui {
+namespace gaittrust::gui::platform {
 
 void write_framebuffer_png(const std::string& path, int width, int height) {
   render::RgbaImage image;
@@ -29,4 +29,4 @@ void write_framebuffer_png(const std::string& path, int width, int height) {
       path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
-}  // namespace gaittrust::gui
+}  // namespace gaittrust::gui::platform

@@ -1,4 +1,4 @@
-#include "gui/gl_clear_fill.hpp"
+#include "gui/platform/gl_clear_fill.hpp"
 
 #include <GL/gl.h>
 
@@ -7,7 +7,7 @@
 #include <deque>
 #include <gaittrust/render/opaque_fill.hpp>
 
-namespace gaittrust::gui {
+namespace gaittrust::gui::platform {
 
 namespace {
 
@@ -62,4 +62,4 @@ void gl_clear_fill_after_render() {
   g_fills.clear();
 }
 
-}  // namespace gaittrust::gui
+}  // namespace gaittrust::gui::platform

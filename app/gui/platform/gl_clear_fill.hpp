@@ -4,7 +4,7 @@
 // rectangle for a fraction of the cost of the two blended, textured triangles ImGui would draw).
 #include <imgui.h>
 
-namespace gaittrust::gui {
+namespace gaittrust::gui::platform {
 
 // Registers the hook for the current ImGui context.
 void install_gl_clear_fill();
@@ -13,4 +13,4 @@ void gl_clear_fill_before_render(const ImDrawData& data, int framebuffer_height)
 // After it: the frame's rectangles are no longer needed.
 void gl_clear_fill_after_render();
 
-}  // namespace gaittrust::gui
+}  // namespace gaittrust::gui::platform
