@@ -37,24 +37,24 @@ find_package(OpenGL REQUIRED)
 add_library(gaittrust_gui_lib STATIC
   gui/document.cpp
   gui/workbench.cpp
-  gui/file_panel.cpp
-  gui/gait_editor_panel.cpp
-  gui/snake_view_panel.cpp
-  gui/deviation_panel.cpp
-  gui/trust_panel.cpp
-  gui/timing_panel.cpp
+  gui/panels/file_panel.cpp
+  gui/panels/gait_editor_panel.cpp
+  gui/panels/snake_view_panel.cpp
+  gui/panels/deviation_panel.cpp
+  gui/panels/trust_panel.cpp
+  gui/panels/timing_panel.cpp
   gui/timing_model.cpp
-  gui/status_bar.cpp
-  gui/unsaved_dialog.cpp
+  gui/panels/status_bar.cpp
+  gui/panels/unsaved_dialog.cpp
   gui/shortcuts.cpp
   gui/parameter_widgets.cpp
-  gui/replay_panel.cpp
+  gui/panels/replay_panel.cpp
   gui/replay_model.cpp
   gui/session.cpp
   gui/scripted_run.cpp
   gui/panel_cover.cpp
-  gui/menu_bar.cpp
-  gui/help_windows.cpp
+  gui/panels/menu_bar.cpp
+  gui/panels/help_windows.cpp
   gui/file_dialog.cpp
   gui/portal_chooser.cpp
   gui/dropped_file.cpp

@@ -3,7 +3,7 @@
 // display format and tooltip come from the table, its edits go into the action queue.
 #include <gaittrust/parameter_registry.hpp>
 
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 
 namespace gaittrust::gui {
 

@@ -1,6 +1,6 @@
 #include <imgui.h>
 
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 #include "gui/platform/key_codes.hpp"
 
 namespace gaittrust::gui {

@@ -16,7 +16,7 @@
 #include <gaittrust/timing.hpp>
 
 #include "gui/dropped_file.hpp"
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 #include "gui/session.hpp"
 #include "gui/ui_theme.hpp"
 

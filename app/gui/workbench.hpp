@@ -20,7 +20,7 @@
 #include "gui/document.hpp"
 #include "gui/file_dialog.hpp"
 #include "gui/panel_cover.hpp"
-#include "gui/replay_panel.hpp"
+#include "gui/panels/replay_panel.hpp"
 #include "gui/timing_model.hpp"
 #include "gui/ui_settings.hpp"
 

@@ -33,23 +33,25 @@ inline void note_item(PanelContext& c, const std::string& name) {
   c.drawn.items[name] = {a.x, a.y, b.x, b.y};
 }
 
-// Open, save, recent files; the replay panel switch (gui/file_panel.cpp).
+// Open, save, recent files; the replay panel switch (gui/panels/file_panel.cpp).
 void file_panel(PanelContext& c);
-// Preset, reset, undo/redo and one slider per gait parameter (gui/gait_editor_panel.cpp).
+// Preset, reset, undo/redo and one slider per gait parameter (gui/panels/gait_editor_panel.cpp).
 void gait_editor_panel(PanelContext& c);
-// The snake in 3D with the most aligned and most deviated ghosts (gui/snake_view_panel.cpp).
+// The snake in 3D with the most aligned and most deviated ghosts (gui/panels/snake_view_panel.cpp).
 void snake_view_panel(PanelContext& c);
-// Playback controls and the deviation plot with its draggable threshold (gui/deviation_panel.cpp).
+// Playback controls and the deviation plot with its draggable threshold
+// (gui/panels/deviation_panel.cpp).
 void deviation_panel(PanelContext& c);
-// The trust rule, its intervals, export and overlay (gui/trust_panel.cpp).
+// The trust rule, its intervals, export and overlay (gui/panels/trust_panel.cpp).
 void trust_panel(PanelContext& c);
 // Gait timing: the designed warp (or a dwell factor), its cost, plots against time and export
-// (gui/timing_panel.cpp).
+// (gui/panels/timing_panel.cpp).
 void timing_panel(PanelContext& c);
-// The bottom line: curve cost, frame time, unsaved state, last message (gui/status_bar.cpp);
+// The bottom line: curve cost, frame time, unsaved state, last message (gui/panels/status_bar.cpp);
 // `background` false where nothing lies below it (PanelCover): the clear colour shows instead.
 void status_bar(PanelContext& c, bool background);
-// Save / discard / cancel when quitting or opening over unsaved changes (gui/unsaved_dialog.cpp).
+// Save / discard / cancel when quitting or opening over unsaved changes
+// (gui/panels/unsaved_dialog.cpp).
 void unsaved_changes_dialog(PanelContext& c);
 // Keyboard shortcuts as actions (gui/shortcuts.cpp).
 void keyboard_shortcuts(PanelContext& c);
@@ -59,11 +61,11 @@ struct ShortcutInfo {
   const char* what;
 };
 const std::vector<ShortcutInfo>& shortcut_list();
-// File, Edit, View, Replay, Help; returns the bar's height (gui/menu_bar.cpp).
+// File, Edit, View, Replay, Help; returns the bar's height (gui/panels/menu_bar.cpp).
 float main_menu_bar(PanelContext& c);
-// Help > Keyboard shortcuts and Help > About (gui/help_windows.cpp).
+// Help > Keyboard shortcuts and Help > About (gui/panels/help_windows.cpp).
 void help_windows(PanelContext& c);
-// The last error, naming its file and line, until dismissed (gui/status_bar.cpp).
+// The last error, naming its file and line, until dismissed (gui/panels/status_bar.cpp).
 void message_window(PanelContext& c);
 
 }  // namespace gaittrust::gui

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "gui/item_tooltip.hpp"
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 #include "gui/parameter_widgets.hpp"
 #include "gui/ui_theme.hpp"
 

@@ -3,7 +3,7 @@
 #include <gaittrust/render/snake_view.hpp>
 
 #include "gui/item_tooltip.hpp"
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 
 namespace gaittrust::gui {
 

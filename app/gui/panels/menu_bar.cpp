@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "gui/item_tooltip.hpp"
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 
 namespace gaittrust::gui {
 

@@ -2,7 +2,7 @@
 #include <imgui_stdlib.h>
 
 #include "gui/item_tooltip.hpp"
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 
 namespace gaittrust::gui {
 

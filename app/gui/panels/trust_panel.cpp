@@ -6,7 +6,7 @@
 #include <string>
 
 #include "gui/item_tooltip.hpp"
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 #include "gui/parameter_widgets.hpp"
 
 namespace gaittrust::gui {

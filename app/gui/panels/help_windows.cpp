@@ -2,7 +2,7 @@
 
 #include <gaittrust/version.hpp>
 
-#include "gui/panels.hpp"
+#include "gui/panels/panels.hpp"
 
 namespace gaittrust::gui {
 

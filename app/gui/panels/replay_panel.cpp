@@ -1,4 +1,4 @@
-#include "gui/replay_panel.hpp"
+#include "gui/panels/replay_panel.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
