@@ -8,6 +8,7 @@
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/io/output_path.hpp>
 #include <gaittrust/io/scene_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
@@ -22,7 +23,8 @@ namespace {
 using namespace gaittrust;
 
 struct SimulateOptions {
-  std::string gait, trust, direction, scene, out, size = "640x480";
+  cli::GaitArgument gait;
+  std::string trust, direction, scene, out, size = "640x480";
   std::string motion = "constant", timing;
   double stride_m = kDefaultStride_m;
   double threshold_deg = 0, speed = 0.05, duration = 20.0, fps = 30.0, exposure = 1.0 / 60.0;
@@ -34,7 +36,7 @@ struct SimulateOptions {
 };
 
 void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
-  app.add_option("--gait", opt.gait, "Gait file")->required();
+  cli::add_gait_argument(&app, opt.gait);
   opt.trust_option = app.add_option("--trust", opt.trust, "Trust table (JSON, CSV or YAML)");
   opt.threshold_option =
       app.add_option("--threshold-deg", opt.threshold_deg, "Or: trust where deviation < T deg");
@@ -75,6 +77,9 @@ void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
 void check_simulate_options(const SimulateOptions& opt) {
   if (!opt.trust_option->count() && !opt.threshold_option->count()) {
     throw InputError("simulate", "", "expected --trust F or --threshold-deg T");
+  }
+  if (!opt.gait.given()) {
+    throw InputError("--gait", "", "expected --gait F or --preset NAME");
   }
   const auto check_range = [](const char* option, double v, SettingRange r) {
     cli::check_number_option(option, v, r.lo, r.hi);
@@ -126,7 +131,7 @@ void check_simulate_options(const SimulateOptions& opt) {
 // The run's settings with its inputs read: gait, trust table, timing table and scene.
 sim::SimulationOptions simulation_options(const SimulateOptions& opt) {
   sim::SimulationOptions o;
-  o.gait = cli::load_gait(opt.gait);
+  o.gait = opt.gait.load();
   if (opt.cycles_option->count()) {
     o.gait.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * opt.cycles_per_s;
   }
@@ -179,7 +184,8 @@ void run_simulate(const SimulateOptions& opt) {
   }
   cli::ProgressBar bar("simulate");
   sim::run_simulation(o, [&](long long done, long long total) { bar.update(done, total); });
-  std::fprintf(stderr, "gaittrust simulate: wrote %s/report.json\n", opt.out.c_str());
+  std::fprintf(stderr, "gaittrust simulate: wrote %s/report.json\n",
+               io::normalize_output_path(opt.out).c_str());
 }
 
 }  // namespace

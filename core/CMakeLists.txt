@@ -26,6 +26,7 @@ add_library(gaittrust_core
   src/curve_kernel.cpp
   src/curve_spikes.cpp
   src/trust.cpp
+  src/untrusted_table.cpp
   src/intervals.cpp
   src/parameter_registry.cpp
   src/sweep.cpp
@@ -63,6 +64,7 @@ add_library(gaittrust_core
   src/io/vertex_stamps.cpp
   src/io/point_cloud_file.cpp
   src/io/atomic_file.cpp
+  src/io/output_path.cpp
   src/io/text_file.cpp
   src/io/number_format.cpp
   src/io/tokens.cpp

@@ -35,7 +35,8 @@ Eigen::Vector3d parse_axis(const std::string& option, const std::string& text, b
 
 void add_curve_command(CLI::App& app) {
   struct Options {
-    std::string gait, out, recording, phase_log, sensor_axis = "+z", reference = "travel";
+    GaitArgument gait;
+    std::string out, recording, phase_log, sensor_axis = "+z", reference = "travel";
     long long samples = kDefaultSamples, bins = kDefaultRecordedBins;
     double pose_rate_hz = 0.0;
     bool flag_spikes = false;
@@ -45,7 +46,7 @@ void add_curve_command(CLI::App& app) {
       "curve",
       "Deviation curve CSV of a gait (phase,deviation_deg,angular_speed_deg_s) or of a "
       "recorded trajectory");
-  auto* g = cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)");
+  add_gait_argument(cmd, opt->gait);
   auto* samples = cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
   auto* r = cmd->add_option("--recording", opt->recording,
                             "Or: a recorded sensor trajectory (TUM or KITTI, world_from_sensor)");
@@ -65,11 +66,13 @@ void add_curve_command(CLI::App& app) {
       "With --gait: a fourth column speed_spike, 1 where the speed is an artefact of the chassis' "
       "axes (a flip of the long axis), else 0");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
-  g->excludes(r);
-  cmd->callback([opt, g, samples, r, p, axis, ref, bins, rate, spikes] {
+  opt->gait.file_option->excludes(r);
+  opt->gait.preset_option->excludes(r);
+  cmd->callback([opt, samples, r, p, axis, ref, bins, rate, spikes] {
     if (!r->count()) {
-      if (!g->count()) {
-        throw InputError("curve", "", "expected --gait F or --recording F --phase-log P");
+      if (!opt->gait.given()) {
+        throw InputError("curve", "",
+                         "expected --gait F, --preset NAME or --recording F --phase-log P");
       }
       for (const CLI::Option* o : {p, axis, ref, bins, rate}) {
         if (o->count()) {
@@ -77,7 +80,7 @@ void add_curve_command(CLI::App& app) {
         }
       }
       check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
-      const Gait gait = load_gait(opt->gait);
+      const Gait gait = opt->gait.load();
       const DeviationCurve curve = compute_curve(gait, static_cast<int>(opt->samples));
       write_output(opt->out, opt->flag_spikes
                                  ? io::format_curve_csv(curve, flag_speed_spikes(curve))

@@ -65,6 +65,7 @@ struct Optimize {
   int iterations = GraphOptimizerOptions{}.max_iterations;
   double robust_width = 1.0;
   std::vector<long long> fix;
+  bool clip_information = false;
 };
 
 void add_optimize_command(CLI::App& graph) {
@@ -89,6 +90,9 @@ void add_optimize_command(CLI::App& graph) {
   cmd->add_option("--report", o->report,
                   "JSON report file ('-': standard output; default: standard output when --out "
                   "is a file)");
+  cmd->add_flag("--clip-information", o->clip_information,
+                "Set negative eigenvalues of indefinite information blocks to zero (says how "
+                "many on stderr; the written graph has the clipped information)");
   cmd->callback([o] {
     check_int_option("--iterations", o->iterations, 0, 1000000);
     GraphOptimizerOptions opt;
@@ -114,6 +118,9 @@ void add_optimize_command(CLI::App& graph) {
     const std::string text = io::read_text_file(o->in);
     PoseGraph g = io::parse_g2o(text, o->in);
     const io::G2oLineNumbers lines = io::g2o_line_numbers(text);
+    if (o->clip_information) {
+      clip_information_option(g, o->in);
+    }
     if (!g.fixed.empty() && !o->fix.empty()) {
       std::fprintf(stderr,
                    "gaittrust: warning: %s has FIX lines, which hold the gauge; --fix is "

@@ -131,7 +131,7 @@ void add_plot_options(CLI::App& cmd, PlotOptions& o) {
   cmd.add_option("--x-label", o.x_label, "x axis label (default: the column)");
   cmd.add_option("--y-label", o.y_label, "y axis label (default: the column)");
   cmd.add_option("--size", o.size, "WIDTHxHEIGHT (default 1200x800)");
-  cmd.add_option("--out", o.out, "PNG file to write")->required();
+  cmd.add_option("--out", o.out, "PNG file to write (-: standard output)")->required();
 }
 
 // The kept rows by point: panels and series in the order they first appear in the file.
@@ -225,6 +225,7 @@ void add_panels(const PlotGroups& g, const std::map<std::string, std::string>& l
 }
 
 void run_plot(const PlotOptions& o) {
+  check_png_output("--out", o.out);
   render::XyFigureInput fig;
   parse_size(o.size, &fig.width, &fig.height);
   check_number_option("--dodge", o.dodge, 0.0, 0.2);
@@ -243,9 +244,7 @@ void run_plot(const PlotOptions& o) {
   fig.y_label = o.y_label.empty() ? o.y : o.y_label;
   fig.columns = o.columns;
   fig.dodge = o.dodge;
-  const auto png = render::encode_png(render::render_xy_figure(fig));
-  io::write_file_atomically(
-      o.out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png_output(o.out, render::encode_png(render::render_xy_figure(fig)));
 }
 
 }  // namespace

@@ -11,14 +11,15 @@ namespace gaittrust::cli {
 
 void add_render_command(CLI::App& app) {
   struct Options {
-    std::string gait, out, view = "both", size = "1200x800";
+    GaitArgument gait;
+    std::string out, view = "both", size = "1200x800";
     double phase = 0.0, threshold_deg = 0.0, window = 0.01;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "render", "Write the 3D view and deviation plot as a PNG, without a display");
-  cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)")->required();
-  cmd->add_option("--out", opt->out, "PNG file to write")->required();
+  add_gait_argument(cmd, opt->gait);
+  cmd->add_option("--out", opt->out, "PNG file to write (-: standard output)")->required();
   cmd->add_option("--phase", opt->phase, "Gait phase of the 3D view, in [0, 1) (default 0)");
   cmd->add_option("--view", opt->view, "snake, curve or both (default)");
   cmd->add_option("--size", opt->size, "WIDTHxHEIGHT (default 1200x800)");
@@ -28,6 +29,7 @@ void add_render_command(CLI::App& app) {
                             "Shade a window of this width around each minimum (default 0.01)");
   t->excludes(w);
   cmd->callback([opt, t] {
+    check_png_output("--out", opt->out);
     render::FigureOptions fo;
     parse_size(opt->size, &fo.width, &fo.height);
     check_number_option("--phase", opt->phase, 0.0, 1.0);
@@ -51,10 +53,8 @@ void add_render_command(CLI::App& app) {
       rule.window = opt->window;
       validate(rule, "--window");
     }
-    const Gait gait = load_gait(opt->gait);
-    const auto png = render::encode_png(render::render_figure(gait, rule, fo));
-    io::write_file_atomically(
-        opt->out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    const Gait gait = opt->gait.load();
+    write_png_output(opt->out, render::encode_png(render::render_figure(gait, rule, fo)));
   });
 }
 

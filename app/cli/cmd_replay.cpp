@@ -31,14 +31,15 @@ bool same_file(const std::string& a, const std::string& b) {
 }
 
 struct ReplayOptions {
-  std::string trajectory, phase_log, gait, trust, stamps, groundtruth, filtered_out, report;
+  GaitArgument gait;
+  std::string trajectory, phase_log, trust, stamps, groundtruth, filtered_out, report;
   std::string weighting = "drop+scale", optimized_out;
-  bool no_optimize = false;
+  bool no_optimize = false, clip_information = false;
   double t0 = 0.0;
   BagOptions bag;
   CLI::Option *trajectory_option = nullptr, *phase_log_option = nullptr;
-  CLI::Option *gait_option = nullptr, *t0_option = nullptr, *weighting_option = nullptr;
-  CLI::Option* optimized_out_option = nullptr;
+  CLI::Option *t0_option = nullptr, *weighting_option = nullptr;
+  CLI::Option *optimized_out_option = nullptr, *clip_option = nullptr;
 };
 
 void add_replay_options(CLI::App* cmd, ReplayOptions& o) {
@@ -46,11 +47,10 @@ void add_replay_options(CLI::App* cmd, ReplayOptions& o) {
       cmd->add_option("--trajectory", o.trajectory, "TUM trajectory or g2o pose graph");
   add_bag_options(cmd, o.bag, true, false);
   o.phase_log_option = cmd->add_option("--phase-log", o.phase_log, "Phase log: timestamp_s,phase");
-  o.gait_option =
-      cmd->add_option("--gait", o.gait, "Gait file: phase(t) = frac((t - t0) omega / 2 pi)");
-  o.t0_option = cmd->add_option("--t0", o.t0, "Time of phase 0, with --gait");
-  o.phase_log_option->excludes(o.gait_option);
-  o.t0_option->needs(o.gait_option);
+  add_gait_argument(cmd, o.gait, "Gait file: phase(t) = frac((t - t0) omega / 2 pi)");
+  o.t0_option =
+      cmd->add_option("--t0", o.t0, "Time of phase 0, with --gait or --preset (required)");
+  o.phase_log_option->excludes(o.gait.file_option)->excludes(o.gait.preset_option);
   cmd->add_option("--trust", o.trust, "Trust table (JSON, CSV or YAML)")->required();
   cmd->add_option("--stamps", o.stamps,
                   "Graph vertex times: 'id timestamp_s' rows or a TUM file (default: the id)");
@@ -67,6 +67,9 @@ void add_replay_options(CLI::App* cmd, ReplayOptions& o) {
   o.optimized_out_option = cmd->add_option("--optimized-out", o.optimized_out,
                                            "g2o only: write the optimised gated graph (g2o)");
   o.optimized_out_option->excludes("--no-optimize");
+  o.clip_option = cmd->add_flag("--clip-information", o.clip_information,
+                                "g2o only: set negative eigenvalues of indefinite information "
+                                "blocks to zero (says how many on stderr)");
 }
 
 // One input and one phase source, and the weighting named.
@@ -80,10 +83,19 @@ TrustWeighting checked_replay_choices(const ReplayOptions& o) {
     throw InputError("replay", "", "expected --trajectory F or --bag F --pose-topic T");
   }
   const bool phase_topic = !o.bag.phase_topic.empty();
-  if (int(o.phase_log_option->count() > 0) + int(o.gait_option->count() > 0) + int(phase_topic) !=
-      1) {
+  const bool gait = o.gait.given();
+  if (int(o.phase_log_option->count() > 0) + int(gait) + int(phase_topic) != 1) {
     throw InputError("replay", "",
-                     "expected one of --phase-log F, --gait F --t0 S or --phase-topic T");
+                     "expected one of --phase-log F, --gait F --t0 S, --preset NAME --t0 S or "
+                     "--phase-topic T");
+  }
+  // A silent t0 = 0 gives a run on Unix time (or any clock not started at the gait's phase 0)
+  // meaningless phases: the time of phase 0 is always said.
+  if (gait != (o.t0_option->count() > 0)) {
+    throw InputError("--t0", "",
+                     gait ? "expected --t0 S with --gait or --preset: the time of phase 0 on the "
+                            "trajectory's clock (--t0 0 when the run starts at phase 0)"
+                          : "expected --gait F or --preset NAME with --t0");
   }
   if (o.t0_option->count()) {
     check_number_option("--t0", o.t0, -kMaxAbsReplayT0_s, kMaxAbsReplayT0_s);
@@ -137,8 +149,7 @@ ReplayInputs load_replay_command_inputs(const ReplayOptions& o) {
   ReplayPaths paths;
   paths.input = o.trajectory;
   paths.stamps = o.stamps;
-  paths.phase_source =
-      o.gait_option->count() ? ReplayPhaseSource::gait : ReplayPhaseSource::phase_log;
+  paths.phase_source = o.gait.given() ? ReplayPhaseSource::gait : ReplayPhaseSource::phase_log;
   if (o.bag.given()) {
     paths.input_trajectory = load_bag_trajectory(o.bag);
   }
@@ -146,7 +157,7 @@ ReplayInputs load_replay_command_inputs(const ReplayOptions& o) {
     paths.phase_log_values = load_bag_phase_log(o.bag);
   }
   paths.phase_log = o.phase_log;
-  paths.gait = o.gait;
+  paths.gait = o.gait.file;  // a preset's rate is given to phase_at by the caller
   paths.t0_s = o.t0;
   paths.trust = o.trust;
   paths.groundtruth = o.groundtruth;
@@ -155,6 +166,19 @@ ReplayInputs load_replay_command_inputs(const ReplayOptions& o) {
     std::cerr << "gaittrust: " << w << "\n";
   }
   const bool graph = in.source.graph.has_value();
+  if (graph && o.stamps.empty()) {
+    std::cerr << "gaittrust: warning: " << paths.input
+              << ": a g2o graph without --stamps: each vertex id is taken as its time in seconds "
+                 "(give --stamps F, 'id timestamp_s' rows or a TUM file)\n";
+  }
+  if (!graph && o.clip_option->count()) {
+    throw InputError(
+        "--clip-information", "",
+        "expected a g2o graph with --clip-information, got the trajectory " + paths.input);
+  }
+  if (graph && o.clip_information) {
+    clip_information_option(*in.source.graph, paths.input);
+  }
   if (!graph && o.weighting_option->count()) {
     throw InputError("--weighting", "",
                      "expected a g2o graph with --weighting, got the trajectory " + paths.input);
@@ -214,8 +238,11 @@ void run_replay_command(const ReplayOptions& o) {
   const bool graph = in.source.graph.has_value();
   const std::optional<Trajectory>& gt = in.groundtruth;
   const Trajectory* gt_ptr = gt ? &*gt : nullptr;
-  // The gait source always has a gait file here (--t0 needs --gait), so its rate is used.
-  Replay r = run_replay(in.source, in.phase_at(0.0), *in.trust, gt_ptr, 0.02, nullptr, weighting);
+  // The gait source's rate: the gait file's (read with the inputs), else the preset's.
+  const double preset_rate_rad_s =
+      o.gait.preset_option->count() ? o.gait.load().temporal_freq_rad_s : 0.0;
+  Replay r = run_replay(in.source, in.phase_at(preset_rate_rad_s), *in.trust, gt_ptr, 0.02, nullptr,
+                        weighting);
   check_something_kept(o, r, graph);
   if (graph && !o.no_optimize) {
     // Line numbers for errors in the file's own graph (the gated graph's edges are named).

@@ -15,27 +15,19 @@ namespace gaittrust::cli {
 
 void add_summary_command(CLI::App& app) {
   struct Options {
-    std::string gait, preset{kDefaultPreset};
+    GaitArgument gait;
     double window = 0.01;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd =
       app.add_subcommand("summary", "Deviation summary, text plot and trust table of a gait");
-  auto* g = cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)");
-  auto* p = cmd->add_option("--preset", opt->preset, "Preset name (default sidewind)");
-  g->excludes(p);
+  add_gait_argument(cmd, opt->gait);
+  opt->gait.preset_option->description("Or: a shipped gait by name (default " +
+                                       std::string(kDefaultPreset) + ")");
   cmd->add_option("--window", opt->window,
                   "Trusted window width around each minimum (default 0.01)");
-  cmd->callback([opt, g] {
-    Gait gait;
-    if (g->count()) {
-      gait = load_gait(opt->gait);
-    } else if (auto found = find_preset(opt->preset)) {
-      gait = *found;
-    } else {
-      throw InputError("--preset", "",
-                       "expected a preset name (see gaittrust presets), got '" + opt->preset + "'");
-    }
+  cmd->callback([opt] {
+    const Gait gait = opt->gait.given() ? opt->gait.load() : *find_preset(kDefaultPreset);
     TrustRule rule;
     rule.kind = TrustRuleKind::window;
     rule.window = opt->window;

@@ -12,14 +12,15 @@ namespace gaittrust::cli {
 
 void add_sweep_command(CLI::App& app) {
   struct Options {
-    std::string gait, out;
+    GaitArgument gait;
+    std::string out;
     std::vector<std::string> vary;
     double threshold_deg = 0.0;
     long long samples = 1000, threads = 0;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("sweep", "Deviation and trusted fraction over a parameter grid");
-  cmd->add_option("--gait", opt->gait, "Base gait file (*.gait.json)")->required();
+  add_gait_argument(cmd, opt->gait, "Base gait file (*.gait.json)");
   cmd->add_option("--vary", opt->vary,
                   "KEY=START:STOP:COUNT, a gait-file key path, each key once; repeatable. KEY: " +
                       parameter_key_list(gait_parameters()))
@@ -38,7 +39,7 @@ void add_sweep_command(CLI::App& app) {
     for (const auto& v : opt->vary) {
       axes.push_back(parse_sweep_axis(v, "--vary " + v));
     }
-    const Gait base = load_gait(opt->gait);
+    const Gait base = opt->gait.load();
     ProgressBar bar("sweep");
     SweepOptions options;
     options.threshold_deg = opt->threshold_deg;

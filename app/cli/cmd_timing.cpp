@@ -36,22 +36,28 @@ std::string fmt(const char* spec, double v) {
   return buf;
 }
 
+// A sanity limit on the base rate, the rate of the untrusted phases: a snake robot's servos do not
+// run a gait cycle faster than this (the workbench's rate sliders stop here too). A timing above
+// it is written, with a warning (docs/cli.md).
+constexpr double kSaneMaxBaseCyclesPerS = 5.0;
+
 // The command's options, and the CLI11 options whose presence matters.
 struct TimingOptions {
-  std::string gait, curve, trust, out, format, ros2_node = std::string(io::kDefaultTimingRos2Node);
+  GaitArgument gait;
+  std::string curve, trust, out, format, ros2_node = std::string(io::kDefaultTimingRos2Node);
   double curve_rate = 0.0;
   double threshold_deg = 0.0, window = 0.0, max_speed = 0.0, blur_px = 0.0;
   double exposure_s = kDefaultExposureS, focal_px = kDefaultFocalPx;
   double base = 0.0, average = 0.0, fps = kDefaultCameraFps;
   long long samples = kDefaultSamples;
-  CLI::Option *gait_option = nullptr, *curve_option = nullptr, *curve_rate_option = nullptr;
+  CLI::Option *curve_option = nullptr, *curve_rate_option = nullptr;
   CLI::Option *samples_option = nullptr, *trust_option = nullptr, *threshold_option = nullptr;
   CLI::Option *window_option = nullptr, *max_speed_option = nullptr, *blur_option = nullptr;
   CLI::Option *base_option = nullptr, *average_option = nullptr;
 };
 
 void add_timing_options(CLI::App& cmd, TimingOptions& o) {
-  o.gait_option = cmd.add_option("--gait", o.gait, "Gait file (*.gait.json)");
+  add_gait_argument(&cmd, o.gait);
   o.curve_option = cmd.add_option("--curve", o.curve,
                                   "Or: a curve CSV (gaittrust curve, of a gait or a recording)");
   o.curve_rate_option =
@@ -138,8 +144,8 @@ CurveSource load_timing_curve(TimingOptions& o) {
     }
     check_positive("--curve-cycles-per-s", o.curve_rate);
   }
-  CurveSource source = load_curve_source(o.gait_option, o.gait, o.curve_option, o.curve,
-                                         o.samples_option, o.samples);
+  CurveSource source =
+      load_curve_source(o.gait, o.curve_option, o.curve, o.samples_option, o.samples);
   if (source.from_csv) {
     // The designer needs the head's turn per cycle: the CSV's deg/s over the rate they are at.
     if (source.cycles_per_s && o.curve_rate_option->count()) {
@@ -293,6 +299,15 @@ void run_timing(TimingOptions& o) {
   // After the output, so a failed write leaves one error line and no summary.
   write_output(o.out, io::format_timing(table, format, o.ros2_node));
   std::cerr << summary;
+  if (base > kSaneMaxBaseCyclesPerS) {
+    std::cerr << "gaittrust: warning: the untrusted phases run at " << fmt("%.6g", base)
+              << " cycles/s, above the sanity limit of " << fmt("%.6g", kSaneMaxBaseCyclesPerS)
+              << " cycles/s (no snake robot's servos run a gait that fast)"
+              << (o.average_option->count()
+                      ? "; a lower --average-cycles-per-s or a looser limit lowers it"
+                      : "")
+              << "\n";
+  }
 }
 
 }  // namespace

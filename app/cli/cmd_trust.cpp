@@ -1,10 +1,12 @@
 // `trust (--gait F | --curve F.csv) (--threshold-deg T | --window W | --smooth FULL ZERO)
 // [--max-speed-deg-s V]
 //  [--samples S] [--format json|csv|yaml|ros2|cpp] [--ros2-node NAME] [--out F]`.
+#include <cstdio>
 #include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/trust.hpp>
+#include <gaittrust/untrusted_table.hpp>
 #include <memory>
 
 #include "cli/common.hpp"
@@ -14,14 +16,15 @@ namespace gaittrust::cli {
 
 void add_trust_command(CLI::App& app) {
   struct Options {
-    std::string gait, curve, out, format, ros2_node = std::string(io::kDefaultRos2Node);
+    GaitArgument gait;
+    std::string curve, out, format, ros2_node = std::string(io::kDefaultRos2Node);
     double threshold_deg = 0.0, window = 0.0, max_speed = 0.0;
     std::vector<double> smooth;
     long long samples = kDefaultSamples;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("trust", "Trust table of a gait under a rule");
-  auto* g = cmd->add_option("--gait", opt->gait, "Gait file (*.gait.json)");
+  add_gait_argument(cmd, opt->gait);
   auto* cf = cmd->add_option("--curve", opt->curve,
                              "Or: a curve CSV (gaittrust curve, of a gait or a recording)");
   auto* t = cmd->add_option("--threshold-deg", opt->threshold_deg,
@@ -43,7 +46,7 @@ void add_trust_command(CLI::App& app) {
   cmd->add_option("--ros2-node", opt->ros2_node,
                   "Node name of --format ros2 (default " + std::string(io::kDefaultRos2Node) + ")");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
-  cmd->callback([opt, g, cf, n, t, w, s, v] {
+  cmd->callback([opt, cf, n, t, w, s, v] {
     TrustRule rule;
     if (t->count()) {
       rule.kind = TrustRuleKind::threshold;
@@ -84,10 +87,15 @@ void add_trust_command(CLI::App& app) {
     if (format == io::TrustFileFormat::ros2) {
       check_ros2_node_option(opt->ros2_node);
     }
-    const CurveSource source = load_curve_source(g, opt->gait, cf, opt->curve, n, opt->samples);
+    const CurveSource source = load_curve_source(opt->gait, cf, opt->curve, n, opt->samples);
     rule.samples = source.curve.samples;  // a curve CSV's rows
     const TrustTable table = make_trust_table(source.curve, rule, source.name);
     write_output(opt->out, io::format_trust(table, format, opt->ros2_node));
+    // A table that trusts nothing is valid, but seldom what was meant: say so, and what would.
+    const std::string why = explain_untrusted_table(source.curve, rule, table);
+    if (!why.empty()) {
+      std::fprintf(stderr, "gaittrust: warning: the trust table %s\n", why.c_str());
+    }
   });
 }
 

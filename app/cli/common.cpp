@@ -1,19 +1,127 @@
 #include "cli/common.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/number_format.hpp>
+#include <gaittrust/io/output_path.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/presets.hpp>
+#include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/pair_count.hpp>
 #include <gaittrust/slam/replay_inputs.hpp>
+#include <sstream>
+#include <vector>
 
 namespace gaittrust::cli {
+
+namespace {
+
+// The subcommand a failed parse was in: the deepest one CLI11 had selected ("graph optimize").
+const CLI::App* innermost_subcommand(const CLI::App& app, std::string* path) {
+  const CLI::App* level = &app;
+  for (auto subs = level->get_subcommands(); !subs.empty(); subs = level->get_subcommands()) {
+    level = subs.back();
+    *path += " " + level->get_name();
+  }
+  return level;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The option of `command` nearest to a mistyped `--word` (or `--word=value`): a unique option it
+// begins, else the least edit distance within a third of its length (at least 2); "" for none.
+std::string nearest_option(const CLI::App& command, std::string word) {
+  word = word.substr(0, word.find('='));
+  if (word.rfind("--", 0) != 0 || word.size() < 3) {
+    return "";
+  }
+  const std::string typed = word.substr(2);
+  std::vector<std::string> names;
+  for (const CLI::Option* o : command.get_options()) {
+    for (const std::string& n : o->get_lnames()) {
+      names.push_back(n);
+    }
+  }
+  std::vector<std::string> extended;
+  for (const auto& n : names) {
+    if (n.rfind(typed, 0) == 0) {
+      extended.push_back(n);
+    }
+  }
+  if (extended.size() == 1) {
+    return "--" + extended.front();
+  }
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, typed.size() / 3) + 1;
+  for (const auto& n : names) {
+    const std::size_t d = edit_distance(typed, n);
+    if (d < best_distance) {
+      best_distance = d;
+      best = "--" + n;
+    }
+  }
+  return best;
+}
+
+// CLI11's message, with the nearest real option for each unexpected `--word` and the help of the
+// subcommand the mistake is in.
+std::string usage_message(const CLI::App& app, const char* program, const CLI::ParseError& e) {
+  std::string path = program;
+  const CLI::App* command = innermost_subcommand(app, &path);
+  std::string message = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    const auto colon = message.find(": ");
+    std::vector<std::string> suggestions;
+    if (colon != std::string::npos) {
+      std::istringstream words(message.substr(colon + 2));
+      for (std::string w; words >> w;) {
+        const std::string near = nearest_option(*command, w);
+        if (!near.empty()) {
+          suggestions.push_back(near);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < suggestions.size(); ++i) {
+      message += (i == 0 ? "; did you mean " : " or ") + suggestions[i];
+    }
+    if (!suggestions.empty()) {
+      message += "?";
+    }
+  }
+  return message + " (see " + path + " --help)";
+}
+
+// "gaittrust simulate: simulate: expected ..." says the command twice: an error whose source is
+// the command's own name is shown once.
+std::string without_program_name(const char* program, const std::string& message) {
+  const std::string name = std::string(program).substr(std::string(program).rfind(' ') + 1);
+  return message.rfind(name + ": ", 0) == 0 ? message.substr(name.size() + 2) : message;
+}
+
+}  // namespace
 
 int run_with_exit_codes(CLI::App& app, const char* program, const std::function<void()>& body) {
   try {
@@ -21,10 +129,10 @@ int run_with_exit_codes(CLI::App& app, const char* program, const std::function<
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s (see %s --help)\n", program, e.what(), program);
+    std::fprintf(stderr, "%s: %s\n", program, usage_message(app, program, e).c_str());
     return 2;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    std::fprintf(stderr, "%s: %s\n", program, without_program_name(program, e.what()).c_str());
     return 2;
   } catch (const OutputError& e) {
     std::fprintf(stderr, "%s: %s\n", program, e.what());
@@ -36,7 +144,7 @@ int run_with_exit_codes(CLI::App& app, const char* program, const std::function<
   return 0;
 }
 
-void write_output(const std::string& path, const std::string& content) {
+void write_output(const std::string& path, std::string_view content) {
   if (path.empty() || path == "-") {
     if (std::fwrite(content.data(), 1, content.size(), stdout) != content.size() ||
         std::fflush(stdout) != 0) {
@@ -45,6 +153,33 @@ void write_output(const std::string& path, const std::string& content) {
     return;
   }
   io::write_file_atomically(path, content);
+}
+
+void check_png_output(const std::string& option, const std::string& path) {
+  const std::string name = io::normalize_output_path(path);
+  struct stat st {};
+  // "-", and a device or FIFO (/dev/null, >(cat)), which is written in place and has no name of
+  // its own to mislead.
+  if (path == "-") {
+    return;
+  }
+  if (::stat(name.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    io::check_output_path(path);
+    return;
+  }
+  std::string extension = name.size() >= 4 ? name.substr(name.size() - 4) : "";
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".png") {
+    throw InputError(
+        option, "",
+        "expected a .png file or - for standard output (figures are PNG), got '" + path + "'");
+  }
+  io::check_output_path(path);
+}
+
+void write_png_output(const std::string& path, const std::vector<unsigned char>& png) {
+  write_output(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 Alignment parse_alignment(const std::string& name) {
@@ -83,12 +218,49 @@ void require_option(const std::string& name, const std::string& value) {
   }
 }
 
+void clip_information_option(PoseGraph& graph, const std::string& source) {
+  const ClippedInformation c = clip_negative_information(graph);
+  std::fprintf(stderr,
+               "gaittrust: %s: --clip-information set %lld negative eigenvalue%s of %lld %s "
+               "information to zero\n",
+               source.c_str(), c.eigenvalues, c.eigenvalues == 1 ? "" : "s", c.edges,
+               c.edges == 1 ? "edge's" : "edges'");
+}
+
 void check_enough_pairs(std::size_t pairs, Alignment alignment) {
   gaittrust::check_enough_pairs(pairs, alignment, "--estimate", "--max-dt");
 }
 
 Gait load_gait(const std::string& path) {
   return io::read_gait_file(path);
+}
+
+bool GaitArgument::given() const {
+  return file_option->count() > 0 || preset_option->count() > 0;
+}
+
+Gait GaitArgument::load() const {
+  if (file_option->count() > 0) {
+    return load_gait(file);
+  }
+  if (preset_option->count() == 0) {
+    throw InputError("--gait", "", "expected --gait F or --preset NAME");
+  }
+  if (auto found = find_preset(preset)) {
+    return *found;
+  }
+  std::string names;
+  for (const Gait& g : presets()) {
+    names += (names.empty() ? "" : ", ") + g.name;
+  }
+  throw InputError("--preset", "", "expected a preset name (" + names + "), got '" + preset + "'");
+}
+
+void add_gait_argument(CLI::App* cmd, GaitArgument& gait, const std::string& file_help) {
+  gait.file_option = cmd->add_option("--gait", gait.file, file_help);
+  gait.preset_option =
+      cmd->add_option("--preset", gait.preset, "Or: a shipped gait by name (gaittrust presets)");
+  gait.file_option->excludes(gait.preset_option);
 }
 
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph) {

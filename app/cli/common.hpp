@@ -8,13 +8,36 @@
 #include <gaittrust/slam/pose_graph.hpp>
 #include <map>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace gaittrust::cli {
 
 // "-" or empty: standard output; else written atomically (only when the command succeeded).
-void write_output(const std::string& path, const std::string& content);
+void write_output(const std::string& path, std::string_view content);
+
+// One rule for every figure (render, plot, ape --plot, the workbench's --screenshot): figures are
+// PNG, so the path is "-" (standard output) or ends in .png (any case); then checked as every
+// output is (io::check_output_path), before any work. InputError naming the option otherwise.
+void check_png_output(const std::string& option, const std::string& path);
+// Writes PNG bytes by write_output's rule.
+void write_png_output(const std::string& path, const std::vector<unsigned char>& png);
 
 Gait load_gait(const std::string& path);
+
+// `--gait FILE` or `--preset NAME` (a shipped gait, `gaittrust presets`): every command that takes
+// a gait file takes a preset name in its place, never both.
+struct GaitArgument {
+  std::string file, preset;
+  CLI::Option* file_option = nullptr;
+  CLI::Option* preset_option = nullptr;
+  bool given() const;
+  // The gait; InputError naming --preset for an unknown name, or naming --gait when neither was
+  // given ("expected --gait F or --preset NAME").
+  Gait load() const;
+};
+void add_gait_argument(CLI::App* cmd, GaitArgument& gait,
+                       const std::string& file_help = "Gait file (*.gait.json)");
 
 // Throws InputError naming the option when value is outside [lo, hi].
 void check_int_option(const std::string& option, long long value, long long lo, long long hi);
@@ -50,6 +73,9 @@ std::pair<Trajectory, Trajectory> load_trajectory_pair(const std::string& estima
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph);
 // CLI11's "--name is required" for an option that is required only in some forms of a command.
 void require_option(const std::string& name, const std::string& value);
+// --clip-information (graph optimize, replay): sets the negative eigenvalues of indefinite
+// information blocks to zero and says on stderr how many, of how many edges.
+void clip_information_option(PoseGraph& graph, const std::string& source);
 // Alignment needs at least 3 associated pairs, any metric at least 1.
 void check_enough_pairs(std::size_t pairs, Alignment alignment);
 

@@ -8,13 +8,13 @@
 
 namespace gaittrust::cli {
 
-CurveSource load_curve_source(const CLI::Option* gait_option, const std::string& gait_path,
-                              const CLI::Option* curve_option, const std::string& curve_path,
-                              const CLI::Option* samples_option, long long samples) {
+CurveSource load_curve_source(const GaitArgument& gait_argument, const CLI::Option* curve_option,
+                              const std::string& curve_path, const CLI::Option* samples_option,
+                              long long samples) {
   CurveSource out;
   if (curve_option->count()) {
-    if (gait_option->count()) {
-      throw InputError("--curve", "", "expected --gait or --curve, not both");
+    if (gait_argument.given()) {
+      throw InputError("--curve", "", "expected --gait (or --preset) or --curve, not both");
     }
     if (samples_option->count()) {
       throw InputError("--samples", "", "expected no --samples with --curve (its rows are)");
@@ -25,11 +25,11 @@ CurveSource load_curve_source(const CLI::Option* gait_option, const std::string&
     out.from_csv = true;
     return out;
   }
-  if (!gait_option->count()) {
-    throw InputError("--gait", "", "expected --gait F or --curve F.csv");
+  if (!gait_argument.given()) {
+    throw InputError("--gait", "", "expected --gait F, --preset NAME or --curve F.csv");
   }
   check_int_option("--samples", samples, kMinSamples, kMaxSamples);
-  const Gait gait = load_gait(gait_path);
+  const Gait gait = gait_argument.load();
   out.curve = compute_curve(gait, static_cast<int>(samples));
   out.name = gait.name;
   out.cycles_per_s = std::fabs(gait.temporal_freq_rad_s) / (2.0 * 3.14159265358979323846);

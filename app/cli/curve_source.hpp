@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "cli/common.hpp"
+
 namespace gaittrust::cli {
 
 struct CurveSource {
@@ -15,9 +17,10 @@ struct CurveSource {
   bool from_csv = false;
 };
 
-// Exactly one of --gait and --curve (InputError otherwise); --samples only with --gait.
-CurveSource load_curve_source(const CLI::Option* gait_option, const std::string& gait_path,
-                              const CLI::Option* curve_option, const std::string& curve_path,
-                              const CLI::Option* samples_option, long long samples);
+// Exactly one of --gait (or --preset) and --curve (InputError otherwise); --samples only with a
+// gait.
+CurveSource load_curve_source(const GaitArgument& gait, const CLI::Option* curve_option,
+                              const std::string& curve_path, const CLI::Option* samples_option,
+                              long long samples);
 
 }  // namespace gaittrust::cli

@@ -126,15 +126,18 @@ void run_evo(const EvoCommandOptions& o, EvoMetric metric) {
   if (!o.plot_mode.empty()) {
     plane_axes(o.plot_mode);
   }
-  if (!plot.empty() && (plot.size() < 4 || plot.substr(plot.size() - 4) != ".png")) {
-    throw InputError(o.plot.empty() ? "--save_plot" : "--plot", "",
-                     "expected a .png file (figures are PNG), got '" + plot + "'");
+  if (!plot.empty()) {
+    check_png_output(o.plot.empty() ? "--save_plot" : "--plot", plot);
   }
-  // Every output is checked before any work, and all are written together at the end.
-  for (const auto* path : {&o.save_results, &plot}) {
-    if (!path->empty()) {
-      io::check_output_path(*path);
-    }
+  // Every output is checked before any work, and all are written together at the end; "-" is
+  // standard output, which holds one of them (the statistics unless --silent).
+  if (!o.save_results.empty() && o.save_results != "-") {
+    io::check_output_path(o.save_results);
+  }
+  if (int(o.save_results == "-") + int(plot == "-") + int(!o.silent) > 1) {
+    throw InputError(o.save_results == "-" ? "--save_results" : "--plot", "",
+                     "expected one output on standard output, got '-' with " +
+                         std::string(o.silent ? "another '-'" : "the statistics (add --silent)"));
   }
   const Trajectory ref = load(o.ref), est = load(o.est);
   check_form(o.form, ref, o.ref);
@@ -147,13 +150,21 @@ void run_evo(const EvoCommandOptions& o, EvoMetric metric) {
                  r.max_pairs);
   }
   io::OutputBatch outputs;
-  if (!o.save_results.empty()) {
-    outputs.add(o.save_results, io::format_evo_result_zip(r, m));
-  }
-  if (!plot.empty()) {
-    outputs.add(plot, figure_png(r, o.plot_mode));
+  std::string to_stdout;
+  for (const auto& [path, content] :
+       {std::pair<const std::string*, std::string>{
+            &o.save_results, o.save_results.empty() ? "" : io::format_evo_result_zip(r, m)},
+        {&plot, plot.empty() ? "" : figure_png(r, o.plot_mode)}}) {
+    if (*path == "-") {
+      to_stdout = content;
+    } else if (!path->empty()) {
+      outputs.add(*path, content);
+    }
   }
   outputs.commit();
+  if (!to_stdout.empty()) {
+    write_output("-", to_stdout);
+  }
   if (!o.silent) {
     write_output("-", io::format_evo_statistics(r) + "\n");
   }

@@ -10,6 +10,8 @@
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/parameter_registry.hpp>
 
+#include "cli/common.hpp"
+
 namespace gaittrust::gui {
 
 namespace {
@@ -73,6 +75,9 @@ ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), w
     if (!out->empty()) {
       io::check_output_path(*out);
     }
+  }
+  if (!opt.screenshot.empty()) {
+    cli::check_png_output("--screenshot", opt.screenshot);  // figures' one rule (cli.md)
   }
   // --set goes through the same action as a slider; the first bad one ends the run (exit 2).
   for (const auto& s : opt.set) {

@@ -8,6 +8,7 @@
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/parameter_registry.hpp>
 #include <gaittrust/trust.hpp>
+#include <gaittrust/untrusted_table.hpp>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -59,8 +60,19 @@ TrustRule make_rule(std::optional<double> threshold_deg, std::optional<double> w
 TrustTable build_table(const Gait& gait, const TrustRule& rule) {
   validate(gait, "trust_table");
   validate(rule, "trust_table");
-  py::gil_scoped_release unlocked;
-  return make_trust_table(compute_curve(gait, rule.samples), rule, gait.name);
+  std::string why;
+  TrustTable table;
+  {
+    py::gil_scoped_release unlocked;
+    const DeviationCurve curve = compute_curve(gait, rule.samples);
+    table = make_trust_table(curve, rule, gait.name);
+    why = explain_untrusted_table(curve, rule, table);
+  }
+  // As the command line says on stderr: a table that trusts nothing is seldom what was meant.
+  if (!why.empty() && PyErr_WarnEx(PyExc_UserWarning, ("the trust table " + why).c_str(), 1) != 0) {
+    throw py::error_already_set();  // warnings turned into errors
+  }
+  return table;
 }
 
 std::vector<std::tuple<double, double, double>> interval_tuples(const TrustTable& t) {

@@ -253,21 +253,44 @@ class SweepTest(unittest.TestCase):
 
 class DocsTest(unittest.TestCase):
     def test_the_examples_in_docs_python_md_run(self):
+        """From an empty folder, with none of the test's environment but PYTHONPATH (the blocks
+        must not need tests/data or a variable), in a process of their own; a UserWarning is an error
+        (the example's rule trusts some)."""
         doc = os.path.join(os.path.dirname(DATA), "..", "docs", "python.md")
         text = open(doc).read()
         blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
         self.assertGreaterEqual(len(blocks), 4)
-        scope = {}
+        check = ("\nassert sweep['trusted_fraction'].shape == (5, 3)"
+                 "\nassert ate['pairs'] == 400, ate['pairs']"
+                 "\nassert table.trusted_fraction() > 0\n")
+        env = {"PYTHONPATH": os.environ["PYTHONPATH"], "PATH": os.environ.get("PATH", "")}
         with tempfile.TemporaryDirectory() as d:
-            cwd = os.getcwd()
-            os.chdir(d)
-            try:
-                for block in blocks:
-                    exec(compile(block, doc, "exec"), scope)
-            finally:
-                os.chdir(cwd)
-        self.assertEqual(scope["sweep"]["trusted_fraction"].shape, (5, 3))
-        self.assertEqual(scope["ate"]["pairs"], 786)
+            r = subprocess.run([sys.executable, "-W", "error::UserWarning", "-c", "\n".join(blocks) + check],
+                               cwd=d, env=env, capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(os.path.isfile(os.path.join(d, "sidewind.trust.yaml")))
+
+    def test_a_table_that_trusts_nothing_warns_with_a_threshold_that_trusts_some(self):
+        import re
+        import warnings
+        gait = gaittrust.preset("sidewind")
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            table = gaittrust.trust_table(gait, gaittrust.TrustRule(threshold_deg=10.0))
+        self.assertEqual(table.trusted_fraction(), 0.0)
+        self.assertEqual(len(caught), 1)
+        message = str(caught[0].message)
+        self.assertIn("least deviation is 14.01 deg", message)
+        suggested = float(re.search(r"a threshold of ([0-9.]+) deg", message).group(1))
+        with warnings.catch_warnings(record=True) as quiet:
+            warnings.simplefilter("always")
+            table = gaittrust.trust_table(gait, gaittrust.TrustRule(threshold_deg=suggested))
+        self.assertGreater(table.trusted_fraction(), 0.0)
+        self.assertEqual(quiet, [])
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            with self.assertRaises(UserWarning):
+                gaittrust.trust_table(gait, gaittrust.TrustRule(threshold_deg=10.0))
 
 
 if __name__ == "__main__":

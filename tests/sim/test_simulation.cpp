@@ -393,3 +393,19 @@ TEST(Simulate, MotionOptionsAreCheckedBeforeAnyWork) {
   }
   EXPECT_FALSE(fs::exists(scratch() / "never"));
 }
+
+// README's `simulate ... --out sim/`: the folder sim, new and then replaced, slash or not (it was
+// "its folder sim does not exist", and with sim there "exchange: Invalid argument" after the run).
+TEST(Simulate, AnOutputFolderWithATrailingSlashIsThatFolder) {
+  const fs::path parent = scratch() / "slash";
+  fs::remove_all(parent);
+  fs::create_directories(parent);
+  std::string log;
+  for (const std::string given : {"sim/", "sim//"}) {
+    ASSERT_EQ(run(quick("--threshold-deg 90", parent / given), &log), 0) << given << log;
+    EXPECT_TRUE(fs::is_regular_file(parent / "sim" / "report.json")) << given;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(parent), {}), 1) << "nothing beside sim";
+  EXPECT_NE(log.find("wrote " + (parent / "sim" / "report.json").string()), std::string::npos)
+      << log;
+}

@@ -31,6 +31,7 @@ add_executable(gaittrust_unit_tests
   test_ply_binary.cpp
   test_curve_spikes.cpp
   test_yaml_documents.cpp
+  test_first_use.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 # The tokenizer test reads core's private io/tokens.hpp.

@@ -137,6 +137,11 @@ fs::path null_device(const fs::path& dir) {
 
 class OutputSafety : public testing::TestWithParam<Command> {};
 
+// Figures are PNG by one rule (cli.md): their files end in .png; a device needs no name.
+std::string ext(const Command& c) {
+  return c.name == "render" || c.name == "plot" ? ".png" : "";
+}
+
 std::string test_name(const testing::TestParamInfo<Command>& info) {
   return slug(info.param.name);
 }
@@ -147,21 +152,22 @@ TEST_P(OutputSafety, WritesThroughExistingFilesLinksReadOnlyFilesAndDevices) {
   const Command& c = GetParam();
   const auto dir = test_support::fresh_dir("output_safety_ok_" + slug(c.name));
   // What the command writes to a new file is what it must write through each kind of target.
-  const auto fresh = dir / "fresh";
+  const std::string e = ext(c);
+  const auto fresh = dir / ("fresh" + e);
   const auto ref = run_to(c, fresh);
   ASSERT_EQ(ref.code, 0) << c.args << ": " << ref.err;
   const std::string expected = slurp(fresh);
   ASSERT_FALSE(expected.empty());
 
-  const auto existing = dir / "existing", target = dir / "target", link = dir / "link",
-             read_only = dir / "read_only";
+  const auto existing = dir / ("existing" + e), target = dir / ("target" + e),
+             link = dir / ("link" + e), read_only = dir / ("read_only" + e);
   std::ofstream(existing) << "old\n";
   std::ofstream(target) << "old\n";
   std::ofstream(read_only) << "old\n";
   fs::permissions(existing, fs::perms(0640));
   fs::permissions(target, fs::perms(0600));
   fs::permissions(read_only, fs::perms(0444));
-  fs::create_symlink("target", link);
+  fs::create_symlink(target.filename(), link);
 
   for (const auto& [out, kept_mode] :
        std::vector<std::pair<fs::path, unsigned>>{{existing, 0640}, {read_only, 0444}}) {
@@ -181,7 +187,8 @@ TEST_P(OutputSafety, WritesThroughExistingFilesLinksReadOnlyFilesAndDevices) {
   EXPECT_EQ(to_device.code, 0) << to_device.err;
   EXPECT_TRUE(is_char_device(device)) << device;
 
-  const std::set<std::string> expected_names = {"fresh", "existing", "target", "link", "read_only"};
+  const std::set<std::string> expected_names = {"fresh" + e, "existing" + e, "target" + e,
+                                                "link" + e, "read_only" + e};
   std::set<std::string> left = names_in(dir);
   left.erase("null");
   EXPECT_EQ(left, expected_names) << "a temporary was left";
@@ -190,15 +197,16 @@ TEST_P(OutputSafety, WritesThroughExistingFilesLinksReadOnlyFilesAndDevices) {
 TEST_P(OutputSafety, AFailedWriteLeavesEveryOldFileAsItWas) {
   const Command& c = GetParam();
   const auto dir = test_support::fresh_dir("output_safety_fail_" + slug(c.name));
-  const auto existing = dir / "existing", target = dir / "target", link = dir / "link",
-             read_only = dir / "read_only";
+  const std::string e = ext(c);
+  const auto existing = dir / ("existing" + e), target = dir / ("target" + e),
+             link = dir / ("link" + e), read_only = dir / ("read_only" + e);
   std::ofstream(existing) << "old existing\n";
   std::ofstream(target) << "old target\n";
   std::ofstream(read_only) << "old read-only\n";
   fs::permissions(existing, fs::perms(0640));
   fs::permissions(target, fs::perms(0600));
   fs::permissions(read_only, fs::perms(0444));
-  fs::create_symlink("target", link);
+  fs::create_symlink(target.filename(), link);
   const auto device = null_device(dir);
   const std::set<std::string> before = names_in(dir);
 

@@ -3,8 +3,9 @@
 #include <GL/gl.h>
 
 #include <algorithm>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/render/software_rasterizer.hpp>
+
+#include "cli/common.hpp"
 
 namespace gaittrust::gui::platform {
 
@@ -24,9 +25,7 @@ void write_framebuffer_png(const std::string& path, int width, int height) {
   for (std::size_t i = 3; i < image.pixels.size(); i += 4) {
     image.pixels[i] = 255;
   }
-  const auto png = render::encode_png(image);
-  io::write_file_atomically(
-      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  cli::write_png_output(path, render::encode_png(image));  // "-": standard output
 }
 
 }  // namespace gaittrust::gui::platform

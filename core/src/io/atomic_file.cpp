@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/output_path.hpp>
 #include <optional>
 
 namespace gaittrust::io {
@@ -88,7 +89,7 @@ struct Staged {
 
 Staged stage(const std::string& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
-  Staged s{path, landing_path(path), "", {}};
+  Staged s{path, landing_path(normalize_output_path(path)), "", {}};
   struct stat st {};
   const bool exists = ::stat(s.target.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) {
@@ -165,7 +166,7 @@ void write_file_atomically(const std::string& path, std::string_view content) {
 }
 
 void check_output_path(const std::string& path) {
-  const std::string target = landing_path(path);
+  const std::string target = landing_path(normalize_output_path(path));
   struct stat st {};
   if (::stat(target.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
@@ -213,7 +214,9 @@ void OutputBatch::commit() {
   files_.clear();
 }
 
-void replace_directory(const std::string& staged, const std::string& target) {
+void replace_directory(const std::string& staged_given, const std::string& target_given) {
+  const std::string staged = normalize_output_path(staged_given);
+  const std::string target = normalize_output_path(target_given);
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(target, ec))) {
     if (::rename(staged.c_str(), target.c_str()) != 0) {

@@ -53,7 +53,9 @@ std::string format_recorded_curve_csv(const RecordedCurve& curve, const std::str
       out += format_number(b.deviation_deg);
     }
     out += ',';
-    if (b.speed_cycles > 0) {
+    // An empty bin (no recorded cycle) has no number but its phase and cycles, even when a
+    // pose step crossed it (formats.md: `0.5,,,,,0`).
+    if (b.cycles > 0 && b.speed_cycles > 0) {
       out += format_number(b.angular_speed_deg_s);
     }
     out += ',';

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/output_path.hpp>
 #include <gaittrust/sim/simulation_folder.hpp>
 #include <string>
 
@@ -46,9 +47,10 @@ fs::path check_simulation_output(const fs::path& given) {
     throw OutputError("cannot write " + shown + ": " + why);
   };
   std::error_code ec;
-  fs::path target = given;
-  if (fs::is_symlink(fs::symlink_status(given, ec))) {
-    target = fs::weakly_canonical(given, ec);
+  // "sim/" is the folder sim (its parent the current folder), as everywhere an output is named.
+  fs::path target = io::normalize_output_path(given.string());
+  if (fs::is_symlink(fs::symlink_status(target, ec))) {
+    target = fs::weakly_canonical(target, ec);
     if (ec) {
       refuse("cannot follow the link: " + ec.message());
     }

@@ -109,6 +109,29 @@ std::vector<double> upper_triangle_of(const Eigen::MatrixXd& m) {
   return out;
 }
 
+ClippedInformation clip_negative_information(PoseGraph& graph) {
+  ClippedInformation clipped;
+  for (GraphEdge& e : graph.edges) {
+    const Eigen::MatrixXd omega = information_of(e, graph.dimension);
+    if (!omega.allFinite()) {
+      continue;  // the optimiser names it
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(omega);
+    const Eigen::VectorXd& ev = es.eigenvalues();
+    const double scale = ev.cwiseAbs().maxCoeff();
+    if (!(ev.minCoeff() < -kIndefiniteInformationTolerance * scale)) {
+      continue;
+    }
+    ++clipped.edges;
+    clipped.eigenvalues += (ev.array() < 0.0).count();
+    Eigen::MatrixXd fixed =
+        es.eigenvectors() * ev.cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
+    fixed = 0.5 * (fixed + fixed.transpose()).eval();
+    e.information = upper_triangle_of(fixed);
+  }
+  return clipped;
+}
+
 GraphEdge compose_edges(const GraphEdge& a, const GraphEdge& b, int dimension) {
   if (a.to != b.from) {
     throw std::invalid_argument("compose_edges: a.to must be b.from");

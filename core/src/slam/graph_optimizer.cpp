@@ -99,10 +99,12 @@ Eigen::MatrixXd sqrt_information_of(const GraphEdge& e, int dimension,
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(omega);
   const Eigen::VectorXd& ev = es.eigenvalues();
   const double scale = std::max(ev.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
-  if (ev.minCoeff() < -1e-9 * scale) {
+  if (ev.minCoeff() < -kIndefiniteInformationTolerance * scale) {
     throw InputError(o.source, edge_where(o, e, index),
                      "expected a positive semi-definite information matrix, got an eigenvalue " +
-                         io::format_number(ev.minCoeff()));
+                         io::format_number(ev.minCoeff()) +
+                         " (to go on, --clip-information of graph optimize or replay sets "
+                         "negative eigenvalues to zero)");
   }
   return ev.cwiseMax(0.0).cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
 }

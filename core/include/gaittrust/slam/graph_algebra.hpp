@@ -24,6 +24,21 @@ std::vector<double> g2o_pose_of(const Eigen::Isometry3d& pose, int dimension);
 Eigen::MatrixXd information_of(const GraphEdge& edge, int dimension);
 std::vector<double> upper_triangle_of(const Eigen::MatrixXd& information);
 
+// An information matrix is refused as indefinite (graph_optimizer.cpp) when an eigenvalue lies
+// below -kIndefiniteInformationTolerance times its eigenvalue largest in magnitude; less is
+// rounding.
+inline constexpr double kIndefiniteInformationTolerance = 1e-9;
+
+// Some published graphs (SE-Sync's cubicle.g2o) have indefinite information blocks, which g2o
+// reads and no least-squares solver can use. `--clip-information` sets every negative eigenvalue
+// of such an edge's information to zero (Omega = V max(L, 0) V^T, the nearest positive
+// semi-definite matrix); edges within the tolerance are left exactly as they were.
+struct ClippedInformation {
+  long long edges = 0;        // edges changed
+  long long eigenvalues = 0;  // negative eigenvalues set to zero, over those edges
+};
+ClippedInformation clip_negative_information(PoseGraph& graph);
+
 // The edge a.from -> b.to that is a followed by b (a.to must be b.from). The composed information
 // is the inverse of the composed covariance; a singular information matrix is inverted on its
 // range (pseudo-inverse), so an unconstrained direction stays unconstrained.
