@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 
@@ -111,7 +112,29 @@ class Gate {
 
 }  // namespace
 
+// What `--help` prints: the node's parameters and topics (docs/ros.md), before ROS starts
+// (ros::init would wait for a master).
+constexpr const char* kUsage =
+    "usage: gaittrust_gate _trust_file:=T [_gait_file:=G _t0_s:=S] [_phase_timeout_s:=1]\n"
+    "                      [_queue_size:=10] [image_in:=TOPIC ...]\n"
+    "A ROS 1 node: passes camera frames where the trust table's G > 0, with the covariance\n"
+    "scale 1/G (docs/ros.md).\n"
+    "Private parameters:\n"
+    "  ~trust_file       trust table (JSON, CSV or YAML; required)\n"
+    "  ~gait_file, ~t0_s phase from the gait's rate and the time of phase 0 at each image's\n"
+    "                    stamp; without ~gait_file the phase comes from the topic `phase`\n"
+    "  ~phase_timeout_s  seconds a phase message is held (default 1, 0: for ever)\n"
+    "  ~queue_size       queue of every topic (default 10)\n"
+    "Topics: image_in, camera_info_in, phase -> image_out, camera_info_out, trust,\n"
+    "covariance_scale (x = 1/G, y = G, z = phase). Exit 2 on a bad parameter or file.\n";
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   ros::init(argc, argv, "gaittrust_gate");
   ros::NodeHandle nh, pnh("~");
   // Every private parameter checked before anything is read or subscribed.

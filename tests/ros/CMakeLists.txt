@@ -20,5 +20,11 @@ if(TARGET gaittrust_gate)
             $<TARGET_FILE:gaittrust_gate> $<TARGET_FILE:gaittrust>
             ${PROJECT_SOURCE_DIR}/assets/gaits/lateral_undulation.gait.json)
   set_tests_properties(ros_gate_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # `--help` answers without a rosmaster (before ros::init, which would wait for one): exit 0 and
+  # the usage naming the parameters on stdout.
+  add_test(NAME ros_gate_help
+    COMMAND sh -c "out=$(timeout 10 \"$0\" --help) && printf '%s' \"$out\" | grep -q '~trust_file' && printf '%s' \"$out\" | grep -q '^usage: gaittrust_gate'"
+            $<TARGET_FILE:gaittrust_gate>)
+  set_tests_properties(ros_gate_help PROPERTIES TIMEOUT 30)
 endif()
 gaittrust_label_directory_tests(ros)
