@@ -63,6 +63,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/item_tooltip.cpp
   gui/key_event_queue.cpp
   gui/platform/glfw_key_codes.cpp
+  gui/row_layout.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shortcuts' key codes are GLFW's constants (its header only: the library links no window).

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -34,11 +35,28 @@ const std::string& slider_tooltip(const ParameterDef& def) {
 
 }  // namespace
 
+float slider_label_room() {
+  static const ImFont* font = nullptr;
+  static float size = -1.0f, room = 0.0f;
+  if (ImGui::GetFont() != font || ImGui::GetFontSize() != size) {
+    font = ImGui::GetFont();
+    size = ImGui::GetFontSize();
+    float widest = ImGui::CalcTextSize("first joint").x;
+    for (const auto* defs : {&gait_parameters(), &rule_parameters()}) {
+      for (const ParameterDef& def : *defs) {
+        widest = std::max(widest, ImGui::CalcTextSize(std::string(def.label).c_str()).x);
+      }
+    }
+    room = widest + ImGui::GetStyle().ItemInnerSpacing.x;
+  }
+  return room;
+}
+
 void parameter_slider(PanelContext& c, const ParameterDef& def) {
   const Document& doc = c.wb.doc;
   const std::string key(def.key), label(def.label), format(def.slider_format);
   double v = doc.value(key);
-  ImGui::SetNextItemWidth(-9.375f * ImGui::GetFontSize());  // 150 px at 16 px, scaled
+  ImGui::SetNextItemWidth(-slider_label_room());
   bool changed = false;
   if (def.is_integer) {
     int i = static_cast<int>(v);

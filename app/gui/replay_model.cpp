@@ -255,29 +255,62 @@ void ReplayModel::reshow(bool unfiltered_too) {
     recolor(!phases_reused_ || coloring_ != ReplayColoring::phase);
     return;
   }
-  Trajectory map_extent;  // a simulation's view fits its maps too
-  for (const RunMap* m : {&map_unfiltered_, &map_filtered_}) {
-    for (const auto& p : m->points) {
-      StampedPose q;
-      q.position = p;
-      map_extent.poses.push_back(q);
+  // What the view frames: the runs, with or without the ground truth and each map (shown or
+  // hidden in the panel; a 15 cm run in a 5 m map must not be framed as a dot).
+  boxes_ = {};
+  for (const auto& p : shown_unfiltered_.poses) {
+    boxes_.runs.add(p.position);
+  }
+  if (gt) {
+    for (const auto& p : gt->poses) {
+      boxes_.groundtruth.add(p.position);
     }
   }
-  bounds_ = render::bounds_of({&shown_unfiltered_, gt, &map_extent});
-  // Axes about the size of a typical step, but visible at the fitted zoom.
+  for (const auto& p : map_unfiltered_.points) {
+    boxes_.map_unfiltered.add(p);
+  }
+  for (const auto& p : map_filtered_.points) {
+    boxes_.map_filtered.add(p);
+  }
+  // Axes about the size of a typical step, but visible at the fitted zoom (of the runs: the
+  // maps may be hidden).
   std::vector<double> steps;
   const auto& p = shown_unfiltered_.poses;
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
     steps.push_back((p[i + 1].position - p[i].position).norm());
   }
-  double step = bounds_.extent_m / 100.0;
+  const double extent_m = bounds({.groundtruth = true}).extent_m;
+  double step = extent_m / 100.0;
   if (!steps.empty()) {
     std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2),
                      steps.end());
     step = steps[steps.size() / 2];
   }
-  axis_length_m_ = std::clamp(1.5 * step, bounds_.extent_m / 200.0, bounds_.extent_m / 25.0);
+  axis_length_m_ = std::clamp(1.5 * step, extent_m / 200.0, extent_m / 25.0);
   recolor();
+}
+
+void ReplayModel::Box::add(const Eigen::Vector3d& p) {
+  lo = lo.cwiseMin(p);
+  hi = hi.cwiseMax(p);
+}
+
+render::SceneBounds ReplayModel::bounds(ReplayFramed what) const {
+  Box box = boxes_.runs;
+  for (const auto& [on, part] : {std::pair{what.groundtruth, &boxes_.groundtruth},
+                                 std::pair{what.map_unfiltered, &boxes_.map_unfiltered},
+                                 std::pair{what.map_filtered, &boxes_.map_filtered}}) {
+    if (on && part->lo.x() <= part->hi.x()) {
+      box.add(part->lo);
+      box.add(part->hi);
+    }
+  }
+  render::SceneBounds b;  // as render::bounds_of: the centre, the largest side (1 mm at least)
+  if (box.lo.x() <= box.hi.x()) {
+    b.centre = 0.5 * (box.lo + box.hi);
+    b.extent_m = std::max(1e-3, (box.hi - box.lo).maxCoeff());
+  }
+  return b;
 }
 
 bool ReplayModel::optimizable() const {

@@ -35,6 +35,12 @@ struct ReplayFiles {
 
 enum class ReplayColoring { phase, trust, error };
 
+// What the view frames besides the runs: the layers the panel shows.
+struct ReplayFramed {
+  bool groundtruth = false, map_unfiltered = false, map_filtered = false;
+  static ReplayFramed everything() { return {true, true, true}; }
+};
+
 // What the statistics table lists: one row a measure, unfiltered and filtered side by side, and
 // notes below it. Every error is shown with the number of pairs it was computed from.
 struct ReplayStatistics {
@@ -123,7 +129,9 @@ class ReplayModel {
   };
   const RunMap& map_unfiltered() const { return map_unfiltered_; }
   const RunMap& map_filtered() const { return map_filtered_; }
-  const render::SceneBounds& bounds() const { return bounds_; }
+  // The box the view frames at zoom 1: the unfiltered run as drawn (the filtered one is a part
+  // of it, and a re-gate must not move the view), and what else is shown.
+  render::SceneBounds bounds(ReplayFramed what = ReplayFramed::everything()) const;
   double axis_length_m() const { return axis_length_m_; }
   // The unfiltered poses' time span (0, 0 when empty).
   std::pair<double, double> time_span_s() const;
@@ -152,7 +160,13 @@ class ReplayModel {
   Trajectory shown_unfiltered_, shown_filtered_;
   std::vector<std::pair<std::size_t, std::size_t>> gt_edges_;
   std::vector<ImU32> colors_unfiltered_, colors_filtered_;
-  render::SceneBounds bounds_;
+  struct Box {  // axis-aligned, empty while lo > hi
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    void add(const Eigen::Vector3d& p);
+  };
+  struct {
+    Box runs, groundtruth, map_unfiltered, map_filtered;  // runs: the unfiltered one
+  } boxes_;
   double axis_length_m_ = 0.05;
   long long gated_revision_ = -1;
   double gated_rate_ = 0.0;

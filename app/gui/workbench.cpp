@@ -24,8 +24,15 @@ namespace gaittrust::gui {
 
 namespace {
 
+// The Gait and Trust panels' widths at scale 1 (px; their contents are laid out for them).
 constexpr float kLeftWidth = 370.0f;
 constexpr float kRightWidth = 360.0f;
+// The least width, in font heights, that the 3D view and the plot get between them; narrower
+// (a large UI scale in a small window), they and the Trust panel become tabs of one panel.
+constexpr float kCentreMinEm = 20.0f;
+// The replay panel beside the Gait panel needs its controls column and a view: narrower, it
+// takes the whole width.
+constexpr float kReplayMinEm = 44.0f;
 
 // Document::set_value names "--set" as the source of a rejected value; an edit made by another
 // option (--drag) must name that option instead.
@@ -711,20 +718,79 @@ void Workbench::frame(double now_s, double dt_s) {
   reset_layout_ = false;
 }
 
+// The Trust panel's two tabs (in the tabbed arrangement, two of the tabs).
+void Workbench::trust_tabs(PanelContext& c) {
+  const bool trust_selected = ImGui::BeginTabItem("Trust");
+  note_item(c, "tab Trust");
+  if (trust_selected) {
+    trust_panel(c);
+    ImGui::EndTabItem();
+  }
+  const bool bring = std::exchange(view.show_timing_tab, false);
+  const bool timing_selected =
+      ImGui::BeginTabItem("Gait timing", nullptr, bring ? ImGuiTabItemFlags_SetSelected : 0);
+  note_item(c, "tab Gait timing");
+  if (timing_selected) {
+    timing_panel(c);
+    ImGui::EndTabItem();
+  }
+}
+
+// The 3D view, the plot and the Trust panel as tabs of one panel (where three columns do not fit).
+void Workbench::tabbed_panel(PanelContext& c, ImVec2 pos, ImVec2 size, ImGuiCond cond) {
+  // One panel, no title bar of its own: its tabs are the panels' titles, whole (scrolled, not
+  // cut, where they do not fit); the View menu shows and hides them.
+  ImGui::SetNextWindowPos(pos, cond);
+  ImGui::SetNextWindowSize(size, cond);
+  if (ImGui::Begin("##tabs", nullptr,
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                       cover_.background_flags("##tabs") | cover_.return_flags("##tabs")) &&
+      ImGui::BeginTabBar("##panels", ImGuiTabBarFlags_FittingPolicyScroll)) {
+    auto tab = [&](const char* name, bool shown, auto&& draw) {
+      if (!shown) {
+        return;
+      }
+      const bool selected = ImGui::BeginTabItem(name);
+      note_item(c, std::string("tab ") + name);
+      if (selected) {
+        draw();
+        ImGui::EndTabItem();
+      }
+    };
+    tab("Deviation", ui.panels.deviation, [&] { deviation_panel(c); });
+    tab("3D view", ui.panels.view3d, [&] { snake_view_panel(c); });
+    if (ui.panels.trust) {
+      trust_tabs(c);
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
 void Workbench::layout_panels(PanelContext& c, float top) {
   const float s = layout_scale;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float font = ImGui::GetFontSize();
+  const float right_w = kRightWidth * s;
+  // Three columns where they fit: Gait | 3D view over Deviation | Trust. Else the Gait panel (at
+  // most half the window: its sliders narrow) and, beside it, one panel whose tabs are the
+  // others, each with the whole room.
+  const bool tabbed = (kLeftWidth + kRightWidth) * s + kCentreMinEm * font > display.x;
+  const float left_w = tabbed ? std::min(kLeftWidth * s, 0.5f * display.x) : kLeftWidth * s;
+  if (laid_out_tabbed_ && *laid_out_tabbed_ != tabbed) {
+    reset_layout_ = true;  // the other arrangement's panels move to their places
+  }
+  laid_out_tabbed_ = tabbed;
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoCollapse;
   const ImGuiCond cond = reset_layout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-  const float left_w = kLeftWidth * s, right_w = kRightWidth * s;
   const float body_h = display.y - top - (ui.panels.status_bar ? status_bar_height(*this) : 0.0f);
-  const float centre_w = std::max(200.0f * s, display.x - left_w - right_w);
+  const float centre_w = std::max(0.0f, display.x - left_w - right_w);
 
   const std::string title =
       std::string("Gait") + (doc.dirty() ? " (unsaved changes)" : "") + "###gait";
   // The frame is cleared to the panels' colour: backgrounds only where panels overlap, and no
   // drawing of a panel the replay panel covers (measured: docs/performance.md).
-  cover_.plan({title, "3D view", "Deviation", "Trust", "Replay", "##status"});
+  cover_.plan({title, "3D view", "Deviation", "Trust", "##tabs", "Replay", "##status"});
   // A panel's close button is a ShowPanel action, as its View menu item is.
   auto panel = [&](const std::string& name, bool shown, Panel id, ImVec2 pos, ImVec2 size,
                    auto&& draw) {
@@ -751,31 +817,34 @@ void Workbench::layout_panels(PanelContext& c, float top) {
     ImGui::Separator();
     gait_editor_panel(c);
   });
-  panel("3D view", ui.panels.view3d, Panel::view3d, ImVec2(left_w, top),
-        ImVec2(centre_w, body_h * 0.52f), [&] { snake_view_panel(c); });
-  panel("Deviation", ui.panels.deviation, Panel::deviation, ImVec2(left_w, top + body_h * 0.52f),
-        ImVec2(centre_w, body_h * 0.48f), [&] { deviation_panel(c); });
-  panel("Trust", ui.panels.trust, Panel::trust, ImVec2(left_w + centre_w, top),
-        ImVec2(right_w, body_h), [&] {
-          if (ImGui::BeginTabBar("##right")) {
-            if (ImGui::BeginTabItem("Trust")) {
-              trust_panel(c);
-              ImGui::EndTabItem();
+  if (!tabbed) {
+    panel("3D view", ui.panels.view3d, Panel::view3d, ImVec2(left_w, top),
+          ImVec2(centre_w, body_h * 0.52f), [&] { snake_view_panel(c); });
+    panel("Deviation", ui.panels.deviation, Panel::deviation, ImVec2(left_w, top + body_h * 0.52f),
+          ImVec2(centre_w, body_h * 0.48f), [&] { deviation_panel(c); });
+    panel("Trust", ui.panels.trust, Panel::trust, ImVec2(left_w + centre_w, top),
+          ImVec2(right_w, body_h), [&] {
+            if (ImGui::BeginTabBar("##right")) {
+              trust_tabs(c);
+              ImGui::EndTabBar();
             }
-            const bool bring = std::exchange(view.show_timing_tab, false);
-            if (ImGui::BeginTabItem("Gait timing", nullptr,
-                                    bring ? ImGuiTabItemFlags_SetSelected : 0)) {
-              timing_panel(c);
-              ImGui::EndTabItem();
-            }
-            ImGui::EndTabBar();
-          }
-        });
+          });
+  } else if ((ui.panels.view3d || ui.panels.deviation || ui.panels.trust) &&
+             (!cover_.hidden("##tabs") || reset_layout_)) {
+    tabbed_panel(c, ImVec2(left_w, top), ImVec2(display.x - left_w, body_h), cond);
+  }
 
-  // The replay panel covers the 3D view and the plot; the gait and its trust rule stay in reach.
+  // The replay panel covers the 3D view, the plot and the Trust panel; the gait stays in reach
+  // where the replay panel has room beside it.
+  // A reset while it is closed applies when it opens again (else it came back at its old place
+  // and size: the old scale's).
+  replay_place_stale_ = replay_place_stale_ || (reset_layout_ && !replay.open);
   if (replay.open) {
-    ImGui::SetNextWindowPos(ImVec2(left_w, top), cond);
-    ImGui::SetNextWindowSize(ImVec2(display.x - left_w, body_h), cond);
+    const float replay_x = display.x - left_w >= kReplayMinEm * font ? left_w : 0.0f;
+    const ImGuiCond replay_cond = replay_place_stale_ ? ImGuiCond_Always : cond;
+    replay_place_stale_ = false;
+    ImGui::SetNextWindowPos(ImVec2(replay_x, top), replay_cond);
+    ImGui::SetNextWindowSize(ImVec2(display.x - replay_x, body_h), replay_cond);
     ImGui::SetNextWindowBgAlpha(1.0f);  // where it has one: the panels under it must not show
     // In front when it opens, when a new input loads and when the layout is reset (a new UI
     // scale too): the panels it covers were left behind it, but a reset once put them on top.
@@ -788,6 +857,9 @@ void Workbench::layout_panels(PanelContext& c, float top) {
       // also go to the dismissable message, its own "replay: ..." notes only to the status bar.
       std::string said;
       replay.draw(table, doc.revision(), doc.gait().temporal_freq_rad_s, said);
+      for (const auto& [name, rect] : replay.items()) {
+        drawn.items[name] = rect;
+      }
       if (!said.empty()) {
         if (said.rfind("replay: ", 0) == 0) {
           status = said;

@@ -205,6 +205,8 @@ class Workbench {
   std::string initial_path_for(FilePurpose p) const;
   void take_file_choice();
   void layout_panels(PanelContext& c, float top);
+  void trust_tabs(PanelContext& c);
+  void tabbed_panel(PanelContext& c, ImVec2 pos, ImVec2 size, ImGuiCond cond);
   void advance_playback(double dt_s);
   void update_poses();
 
@@ -223,6 +225,8 @@ class Workbench {
   bool replay_was_open_ = false;   // last frame: the replay panel comes to the front on opening
   std::string replay_raised_for_;  // the input it was last brought to the front for
   float laid_out_scale_ = -1.0f;
+  std::optional<bool> laid_out_tabbed_;  // the last frame's arrangement (layout_panels)
+  bool replay_place_stale_ = false;      // reset while closed: placed again when it opens
   bool quit_confirmed_ = false;
 };
 

@@ -19,6 +19,16 @@ OrbitProjection make_projection(const OrbitCamera& cam, ImVec2 min, ImVec2 size,
   return v;
 }
 
+void zoom_about(OrbitCamera& camera, ImVec2 view_centre, ImVec2 pointer, double notches) {
+  const double zoom = std::clamp(camera.zoom * std::pow(1.15, notches), 0.05, 50.0);
+  const double f = zoom / camera.zoom;
+  // A point q shows at centre + pan + scale * q; with the scale times f, the pan that keeps the
+  // pointer's point in place is (pointer - centre) (1 - f) + f pan.
+  camera.pan_x = (pointer.x - view_centre.x) * (1.0 - f) + f * camera.pan_x;
+  camera.pan_y = (pointer.y - view_centre.y) * (1.0 - f) + f * camera.pan_y;
+  camera.zoom = zoom;
+}
+
 void handle_orbit_input(OrbitCamera& camera) {
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemActive()) {
@@ -31,7 +41,9 @@ void handle_orbit_input(OrbitCamera& camera) {
     }
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) {
-    camera.zoom = std::clamp(camera.zoom * std::pow(1.15, io.MouseWheel), 0.05, 50.0);
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    zoom_about(camera, ImVec2(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)), io.MousePos,
+               io.MouseWheel);
   }
 }
 

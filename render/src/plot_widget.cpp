@@ -87,7 +87,12 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
   // The legend's strip under the x axis' label, outside the plot area: it hides no data.
   const float legend_h =
       layout_legend(outer_min_.x + font * 0.5f, outer_max_.x - font * 0.5f, 0.2f * size.y);
-  min_ = ImVec2(outer_min_.x + font * 4.0f, outer_min_.y + font * 0.8f);
+  // The y axes' titles share the top row; where they would run into each other (a narrow plot,
+  // a large UI scale) the right one goes on a second row.
+  const float y_title_w = ImGui::CalcTextSize(y_.label.c_str()).x;
+  const float y2_title_w = has_y2_ ? ImGui::CalcTextSize(y2_.label.c_str()).x : 0.0f;
+  const bool titles_stacked = has_y2_ && y_title_w + font + y2_title_w > size.x;
+  min_ = ImVec2(outer_min_.x + font * 4.0f, outer_min_.y + font * (titles_stacked ? 1.8f : 0.8f));
   max_ = ImVec2(outer_max_.x - (has_y2_ ? font * 4.0f : font),
                 outer_max_.y - font * 2.6f - (legend_h > 0.0f ? legend_h + font * 0.2f : 0.0f));
   if (max_.x <= min_.x + 10 || max_.y <= min_.y + 10 || !ImGui::IsItemVisible()) {
@@ -96,42 +101,12 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
     return false;
   }
   const ImU32 frame = ImGui::GetColorU32(ImGuiCol_FrameBg);
-  const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border);
-  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
   // The frame colour over the window's background, to which the frame is cleared where a panel
   // has none: one opaque colour, the same pixels (a plot in a popup would need PopupBg here).
   const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
   fill_opaque(draw_, min_, max_,
               blend_over(frame, ImGui::ColorConvertFloat4ToU32(ImVec4(bg.x, bg.y, bg.z, 1.0f))));
-  char buf[32];
-  for (double t : nice_ticks(x_.min, x_.max, 10)) {
-    const ImVec2 p = to_screen(t, y_.min);
-    draw_->AddLine(ImVec2(p.x, min_.y), ImVec2(p.x, max_.y), grid);
-    std::snprintf(buf, sizeof buf, "%g", t);
-    const float w = ImGui::CalcTextSize(buf).x;
-    draw_->AddText(ImVec2(p.x - w / 2, max_.y + 2), text, buf);
-  }
-  for (double t : nice_ticks(y_.min, y_.max, 6)) {
-    const ImVec2 p = to_screen(x_.min, t);
-    draw_->AddLine(ImVec2(min_.x, p.y), ImVec2(max_.x, p.y), grid);
-    std::snprintf(buf, sizeof buf, "%g", t);
-    const float w = ImGui::CalcTextSize(buf).x;
-    draw_->AddText(ImVec2(min_.x - w - 4, p.y - font / 2), text, buf);
-  }
-  if (has_y2_) {
-    for (double t : nice_ticks(y2_.min, y2_.max, 6)) {
-      const ImVec2 p = to_screen(x_.min, t, 1);
-      std::snprintf(buf, sizeof buf, "%g", t);
-      draw_->AddText(ImVec2(max_.x + 4, p.y - font / 2), text, buf);
-    }
-  }
-  const float xw = ImGui::CalcTextSize(x_.label.c_str()).x;
-  draw_->AddText(ImVec2((min_.x + max_.x - xw) / 2, max_.y + font * 1.3f), text, x_.label.c_str());
-  draw_->AddText(ImVec2(outer_min_.x, outer_min_.y), text, y_.label.c_str());
-  if (has_y2_) {
-    const float w = ImGui::CalcTextSize(y2_.label.c_str()).x;
-    draw_->AddText(ImVec2(outer_max_.x - w, outer_min_.y), text, y2_.label.c_str());
-  }
+  draw_axes(y2_title_w, titles_stacked);
   const float strip = std::round(max_.y + font * 2.6f);
   for (int i = 0; i < legend_count_; ++i) {
     PlotRect& r = legend_[i].rect;
@@ -143,6 +118,88 @@ bool Plot::begin(const char* id, ImVec2 size, PlotAxis x, PlotAxis y, const Plot
   dragging_any_ = false;
   label_count_ = clear_count_ = labels_dropped_ = 0;
   return true;
+}
+
+// The axes' titles, grid lines and tick labels (begin()): the titles first, and as many ticks as
+// their labels have room for.
+void Plot::draw_axes(float y2_title_w, bool titles_stacked) {
+  const float font = ImGui::GetFontSize();
+  const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border);
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+  // The titles first: a tick label that would overlap one is left out.
+  axis_text_count_ = 0;
+  auto put_text = [&](ImVec2 at, const char* s, bool required) {
+    const ImVec2 sz = ImGui::CalcTextSize(s);
+    const PlotRect r{at, ImVec2(at.x + sz.x, at.y + sz.y)};
+    for (int i = 0; i < axis_text_count_; ++i) {
+      if (!required && r.overlaps(axis_text_[i])) {
+        return;
+      }
+    }
+    if (axis_text_count_ < kMaxAxisText) {
+      axis_text_[axis_text_count_++] = r;
+    }
+    draw_->AddText(at, text, s);
+  };
+  const float xw = ImGui::CalcTextSize(x_.label.c_str()).x;
+  put_text(ImVec2((min_.x + max_.x - xw) / 2, max_.y + font * 1.3f), x_.label.c_str(), true);
+  put_text(ImVec2(outer_min_.x, outer_min_.y), y_.label.c_str(), true);
+  if (has_y2_) {
+    put_text(ImVec2(outer_max_.x - y2_title_w, outer_min_.y + (titles_stacked ? font : 0.0f)),
+             y2_.label.c_str(), true);
+  }
+  // As many ticks as their labels have room for (at most 10 on x, 6 on y): labels a third of a
+  // font height apart at least, so they never merge in a small plot.
+  char buf[32];
+  const float gap = font / 3.0f;
+  auto label_of = [&](double t) {
+    std::snprintf(buf, sizeof buf, "%g", t);
+    return buf;
+  };
+  auto x_ticks = [&] {
+    for (int count = 10;; --count) {
+      std::vector<double> ticks = nice_ticks(x_.min, x_.max, count);
+      bool apart = true;
+      for (std::size_t i = 1; i < ticks.size() && apart; ++i) {
+        const float w0 = ImGui::CalcTextSize(label_of(ticks[i - 1])).x;
+        const float w1 = ImGui::CalcTextSize(label_of(ticks[i])).x;
+        apart = to_screen(ticks[i], y_.min).x - to_screen(ticks[i - 1], y_.min).x >=
+                0.5f * (w0 + w1) + gap;
+      }
+      if (apart || count <= 2) {
+        return ticks;
+      }
+    }
+  };
+  auto y_ticks = [&](const PlotAxis& a, int axis) {
+    for (int count = 6;; --count) {
+      std::vector<double> ticks = nice_ticks(a.min, a.max, count);
+      const bool apart =
+          ticks.size() < 2 ||
+          to_screen(x_.min, ticks[0], axis).y - to_screen(x_.min, ticks[1], axis).y >= font + gap;
+      if (apart || count <= 2) {
+        return ticks;
+      }
+    }
+  };
+  for (double t : x_ticks()) {
+    const ImVec2 p = to_screen(t, y_.min);
+    draw_->AddLine(ImVec2(p.x, min_.y), ImVec2(p.x, max_.y), grid);
+    const float w = ImGui::CalcTextSize(label_of(t)).x;
+    put_text(ImVec2(p.x - w / 2, max_.y + 2), buf, false);
+  }
+  for (double t : y_ticks(y_, 0)) {
+    const ImVec2 p = to_screen(x_.min, t);
+    draw_->AddLine(ImVec2(min_.x, p.y), ImVec2(max_.x, p.y), grid);
+    const float w = ImGui::CalcTextSize(label_of(t)).x;
+    put_text(ImVec2(min_.x - w - 4, p.y - font / 2), buf, false);
+  }
+  if (has_y2_) {
+    for (double t : y_ticks(y2_, 1)) {
+      const ImVec2 p = to_screen(x_.min, t, 1);
+      put_text(ImVec2(max_.x + 4, p.y - font / 2), label_of(t), false);
+    }
+  }
 }
 
 ImVec2 Plot::to_screen(double x, double y, int axis) const {

@@ -33,6 +33,8 @@ foreach(what discard-quit close-request escape key-taps recover-restore recover-
     recover-discard recover-no-file)
   add_test(NAME gui_input_${what} COMMAND ${input_test} ${what})
 endforeach()
+add_test(NAME gui_input_replay_wheel COMMAND ${input_test} replay-wheel)
+add_test(NAME gui_input_layout COMMAND ${input_test} layout)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb LABELS gui)
 
@@ -41,6 +43,7 @@ add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cp
   test_theme_tooltips.cpp
   test_plot_view.cpp
   test_view_overlays.cpp
+  test_replay_view.cpp
   test_recorded_overlay.cpp
   test_session_recovery.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings

@@ -19,6 +19,16 @@
 #                                                       View > UI scale 150 %, View > Reset layout:
 #                                                       the replay panel is in front (probe's
 #                                                       window order, screenshot)
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR replay-wheel  a run dropped on the replay panel: the
+#                                                       wheel over its view zooms about the
+#                                                       pointer (the pose under it stays), Fit
+#                                                       goes back to zoom 1, no pan
+#   gui_input_test.sh BUILD_DIR SOURCE_DIR layout        at UI scales 100, 150 and 200 % in the
+#                                                       1280x800 window, after View > Reset
+#                                                       layout: every panel (each tab, the replay
+#                                                       panel) inside the window, nothing past a
+#                                                       panel's edge, no title or cell cut (the
+#                                                       probe's `clipped` lines), the plot large
 # Every wait polls (the window, the probe, the control file) with a generous limit, never a fixed
 # sleep: CI machines are loaded (load 10-18 on 2 cores made fixed sleeps miss frames).
 # Keys go to the focused window: `xdotool key --window W` sends XSendEvent events, which GLFW and
@@ -575,6 +585,120 @@ PY
     near "$(gait_value lateral.amplitude_rad)" "$edited" || fail "not the edit"
     is pending none || fail "asked $(value pending)"
     quit_discarding
+    ;;
+  layout)
+    # The probe lists what does not fit where it is drawn ("clipped WINDOW: what"), from ImGui's
+    # records of the frame: windows outside the display or their parent, widgets past a window's
+    # right edge, titles longer than their bar, table cells wider than their column. A layout is
+    # read once it has settled (windows auto-size over a frame or two): no `clipped` line on
+    # two probes in a row, each three frames after the last.
+    d=$src/tests/data
+    fits() {
+      frame_sync
+      grep -q '^clipped' "$probe" && return 1
+      frame_sync
+      ! grep -q '^clipped' "$probe"
+    }
+    check() {
+      local end=$((SECONDS + 20))
+      until fits; do
+        if [ "$SECONDS" -ge "$end" ]; then
+          grep '^clipped' "$probe"
+          send_control "screenshot $out/clipped-$1.png"
+          wait_until "the screenshot" test -s "$out/clipped-$1.png"
+          fail "$1: clipped (window at $out/clipped-$1.png)"
+        fi
+      done
+      xdotool mousemove --window "$wid" 1279 799  # no tooltip in the picture
+      frame_sync
+      send_control "screenshot $out/$1.png"
+      wait_until "the screenshot" test -s "$out/$1.png"
+      echo "$1: fits; panels: $(grep '^panel ' "$probe" | cut -d' ' -f2- | tr '\n' ';')"
+    }
+    item_size() {  # width and height of a named item
+      awk -v n="$1" '$1 == "item" { name = $2; for (i = 3; i <= NF - 4; ++i) name = name " " $i
+        if (name == n) { print $(NF-1) - $(NF-3), $NF - $(NF-2); exit } }' "$probe"
+    }
+    start --ui-scale 1 "$gait"
+    for scale in 100 150 200; do
+      click View
+      click "UI scale"
+      click "$scale %"
+      wait_until "the scale" is layout_scale "$(python3 -c "print(f'{$scale / 100:g}')")"
+      click View
+      click "Reset layout"
+      frame_sync
+      if has_item "tab Deviation"; then click "tab Deviation"; fi
+      check "workbench-$scale"
+      read -r pw ph < <(item_size "deviation plot")
+      echo "scale $scale %: deviation plot area ${pw}x${ph} px (at least 240x160: about 100 px before)"
+      [ "$pw" -ge 240 ] && [ "$ph" -ge 160 ] || fail "scale $scale %: the plot is ${pw}x${ph} px"
+      if has_item "tab 3D view"; then
+        click "tab 3D view"
+        check "view3d-$scale"
+      fi
+      click "tab Gait timing"
+      check "timing-$scale"
+      click "tab Trust"
+      # The replay panel with a run (its controls, statistics and view header).
+      click View
+      click "Replay panel"
+      wait_until "the replay panel" is replay_open 1
+      if [ "$(value replay_loaded)" != 1 ]; then
+        send_control drop "+ $d/freiburg1_xyz-rgbdslam.txt" "+ $d/freiburg1_xyz-phase.csv" \
+          "+ $d/freiburg1_xyz-groundtruth.txt"
+        wait_until "the replay" is replay_loaded 1
+      fi
+      check "replay-$scale"
+      click View
+      click "Replay panel"
+      wait_until "the replay panel to close" is replay_open 0
+    done
+    quit
+    ;;
+  replay-wheel)
+    # The replay view zoomed about its centre: what was under the pointer slid away. The camera
+    # (zoom, pan in px) is read from the probe; zoom about the pointer means
+    # pan = (pointer - centre) (1 - f) + f pan_before for the zoom's factor f.
+    d=$src/tests/data
+    start --ui-scale 1 "$gait"
+    click View
+    click "Replay panel"
+    wait_until "the replay panel" is replay_open 1
+    send_control drop "+ $d/freiburg1_xyz-rgbdslam.txt" "+ $d/freiburg1_xyz-phase.csv"
+    wait_until "the replay" is replay_loaded 1
+    wait_until "the replay view" has_item "replay view"
+    wait_until "the replay view to settle" settled "replay view"
+    read -r cx cy < <(centre "replay view")
+    px=$((cx - 140)) py=$((cy + 70))
+    xdotool mousemove --window "$wid" "$px" "$py"
+    frame_sync  # hovered before the wheel turns
+    read -r z0 x0 y0 < <(value replay_camera)
+    for _ in 1 2 3; do
+      xdotool click 4  # wheel up
+      frame_sync
+    done
+    zoomed_in() { [ "$(value replay_camera | cut -d' ' -f1)" != "$z0" ]; }
+    wait_until "the zoom" zoomed_in
+    frame_sync
+    read -r z1 x1 y1 < <(value replay_camera)
+    echo "replay camera (zoom pan_x pan_y): before $z0 $x0 $y0, after $z1 $x1 $y1;" \
+      "pointer $px $py, view centre $cx $cy"
+    python3 - "$z0" "$x0" "$y0" "$z1" "$x1" "$y1" "$px" "$py" "$cx" "$cy" <<'PY' ||
+import sys
+z0, x0, y0, z1, x1, y1, px, py, cx, cy = map(float, sys.argv[1:])
+f = z1 / z0
+assert f > 1.4, f"zoomed by {f}"
+# The view's centre is the item's centre rounded to a pixel by the probe: within 1 px times f.
+want_x = (px - cx) * (1 - f) + f * x0
+want_y = (py - cy) * (1 - f) + f * y0
+assert abs(x1 - want_x) <= 1.5 * f and abs(y1 - want_y) <= 1.5 * f, (x1, want_x, y1, want_y)
+print(f"zoom x{f:.3f} about the pointer: pan {x1:.1f} {y1:.1f}, expected {want_x:.1f} {want_y:.1f}")
+PY
+      fail "the wheel did not zoom about the pointer"
+    click "replay Fit"
+    wait_until "Fit" is replay_camera "1 0 0"
+    quit
     ;;
   *) echo "unknown test $what"; exit 2 ;;
 esac

@@ -176,7 +176,7 @@ case "$what" in
       --replay-color error --screenshot "$out/replay_side.png" --frames 5
     "$check" size "$out/replay_side.png" 1280 800
     # The live rule changed the gating: the statistics table and the views differ.
-    "$check" differ "$out/replay.png" "$out/replay_side.png" 600 375 718 555 0.02
+    "$check" differ "$out/replay.png" "$out/replay_side.png" 690 375 820 555 0.02  # filtered column
     "$check" differ "$out/replay.png" "$out/replay_side.png" 730 55 1270 760 0.01
     # A bad phase log is exit 2 with the file and line, no window left behind.
     printf 'timestamp_s,phase\n1,0.5\n0,0.6\n' > "$out/bad_phase.csv"

@@ -7,6 +7,7 @@
 #include "gui/item_tooltip.hpp"
 #include "gui/panels/panels.hpp"
 #include "gui/parameter_widgets.hpp"
+#include "gui/row_layout.hpp"
 #include "gui/ui_theme.hpp"
 
 namespace gaittrust::gui {
@@ -18,28 +19,24 @@ void deviation_panel(PanelContext& c) {
     view.playing = !view.playing;
   }
   item_tooltip("Animate the phase cursor and the 3D view through the cycle (Space)");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(8.75f * ImGui::GetFontSize());  // 140 px at 16 px
+  const float speed_w = 8.75f * ImGui::GetFontSize();  // 140 px at 16 px
+  same_line_if_fits(speed_w);
+  ImGui::SetNextItemWidth(speed_w);
   const double slow = 0.05, fast = 2.0;
   ImGui::SliderScalar("##speed", ImGuiDataType_Double, &view.play_speed, &slow, &fast,
                       "speed %.2fx");
   item_tooltip("Playback speed, a fraction of the gait's own rate (Ctrl+click to type)");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("follow the gait timing"));
   ImGui::Checkbox("follow the gait timing", &view.dwell_playback);
   item_tooltip(
       "Play on the Gait timing tab's timing: one cycle lasts its cycle time over the "
       "speed");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("angular speed"));
   ImGui::Checkbox("angular speed", &view.show_speed);
   item_tooltip("The head's angular speed (grey, right axis, deg/s)");
   if (wb.recorded_curve) {
-    // On the same row when it fits.
     const char* clear = "clear recorded curve";
-    ImGui::SameLine();
-    if (ImGui::GetContentRegionAvail().x <
-        ImGui::CalcTextSize(clear).x + 2.0f * ImGui::GetStyle().FramePadding.x) {
-      ImGui::NewLine();
-    }
+    same_line_if_fits(button_width(clear));
     if (ImGui::SmallButton(clear)) {
       c.actions.push(action::ClearRecordedCurve{});
     }

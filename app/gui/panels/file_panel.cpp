@@ -47,8 +47,11 @@ void file_panel(PanelContext& c) {
     ImGui::EndCombo();
   }
   item_tooltip("The last ten files opened or saved");
-  ImGui::TextDisabled("%s%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str(),
-                      doc.dirty() ? "  *" : "");
+  // Wrapped: a long path would run off the panel's edge.
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s%s", doc.path().empty() ? "(not saved yet)" : doc.path().c_str(),
+                     doc.dirty() ? "  *" : "");
+  ImGui::PopStyleColor();
   bool replay_open = c.replay_open;
   if (ImGui::Checkbox("SLAM replay panel", &replay_open)) {
     c.actions.push(action::ShowPanel{Panel::replay, replay_open});

@@ -7,6 +7,7 @@
 #include "gui/item_tooltip.hpp"
 #include "gui/panels/panels.hpp"
 #include "gui/parameter_widgets.hpp"
+#include "gui/row_layout.hpp"
 
 namespace gaittrust::gui {
 
@@ -28,7 +29,7 @@ std::string title_of(std::string section) {
 void first_joint_combo(PanelContext& c) {
   const Gait& g = c.wb.doc.gait();
   int first = g.robot.first_joint == WaveKind::lateral ? 0 : 1;
-  ImGui::SetNextItemWidth(-9.375f * ImGui::GetFontSize());  // as the sliders below
+  ImGui::SetNextItemWidth(-slider_label_room());  // as the sliders below
   if (ImGui::Combo("first joint", &first, "lateral\0dorsal\0")) {
     Gait next = g;
     next.robot.first_joint = first == 0 ? WaveKind::lateral : WaveKind::dorsal;
@@ -40,6 +41,10 @@ void first_joint_combo(PanelContext& c) {
 void preset_and_history(PanelContext& c) {
   const Document& doc = c.wb.doc;
   const Gait& g = doc.gait();
+  // Room on its row for its label and the Reset button.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  ImGui::SetNextItemWidth(-(text_width("preset") + style.ItemInnerSpacing.x + style.ItemSpacing.x +
+                            button_width("Reset")));
   if (ImGui::BeginCombo("preset", g.name.c_str())) {
     for (const Gait& p : presets()) {
       if (ImGui::Selectable(p.name.c_str(), p.name == g.name)) {
@@ -76,7 +81,7 @@ void preset_and_history(PanelContext& c) {
   }
   ImGui::EndDisabled();
   item_tooltip("Redo the edit undone last (Ctrl+Shift+Z or Ctrl+Y)");
-  ImGui::SameLine();
+  same_line_if_fits(text_width("Ctrl+Z, Ctrl+Shift+Z"));
   ImGui::TextDisabled("Ctrl+Z, Ctrl+Shift+Z");
 }
 

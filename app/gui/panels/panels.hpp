@@ -4,6 +4,7 @@
 // directly, and queues everything that changes the document or touches a file as an Action.
 #include <imgui.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -11,10 +12,12 @@
 
 namespace gaittrust::gui {
 
-// The status bar's height at scale 1; the panels above it share the rest of the window.
-inline constexpr float kStatusBarHeight = 28.0f;
-inline float status_bar_height(const Workbench& wb) {
-  return kStatusBarHeight * wb.layout_scale;
+// The status bar's height: a line of text in the window's padding, and no less than ImGui's
+// least window height (which it would take anyway, running off the display); the panels above it
+// share the rest of the window. From the current style and font (built at the layout scale).
+inline float status_bar_height(const Workbench&) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  return std::max(ImGui::GetFontSize() + 2.0f * style.WindowPadding.y, style.WindowMinSize.y);
 }
 
 struct PanelContext {

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "gui/item_tooltip.hpp"
+#include "gui/row_layout.hpp"
 
 namespace gaittrust::gui {
 
@@ -55,6 +56,7 @@ render::ColourLegend marker_legend(const ReplayModel& m, ReplayColoring coloring
 // Widths in font heights (the px they had at 16 px), so they follow the UI scale and the font.
 constexpr float kControlsEm = 24.375f;  // 390 px: the controls column left of the views
 constexpr float kLabelRoomEm = 5.625f;  // 90 px: room right of an input for its label
+constexpr float kViewsMinEm = 14.0f;    // the least the views get beside the controls
 
 // The room a row of buttons needs right of an input on the same line: each label's width, its
 // frame padding and the spacing before it, at the current font.
@@ -66,6 +68,17 @@ float buttons_room(std::initializer_list<const char*> labels) {
          style.ItemSpacing.x;
   }
   return w;
+}
+
+// A view's header wrapped at `width` (a large UI scale), and the height it takes.
+float header_h(const std::string& text, float width) {
+  return ImGui::CalcTextSize(text.c_str(), nullptr, false, width).y +
+         ImGui::GetStyle().ItemSpacing.y;
+}
+void header(const std::string& text, float width) {
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
 }
 
 }  // namespace
@@ -90,6 +103,11 @@ std::vector<std::string> ReplayPanel::load(const TrustTable& workbench_table, do
   return warnings;
 }
 
+void ReplayPanel::note_item(const char* name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  items_[name] = {a.x, a.y, b.x, b.y};
+}
+
 void ReplayPanel::update(const TrustTable& workbench_table, long long revision, double omega) {
   model_.update(workbench_table, revision, omega, coloring);
 }
@@ -97,10 +115,13 @@ void ReplayPanel::update(const TrustTable& workbench_table, long long revision, 
 void ReplayPanel::draw(const TrustTable& workbench_table, long long revision, double omega,
                        std::string& status) {
   update(workbench_table, revision, omega);
-  // At most 60 % of the panel, so that a large scale in a small window still leaves the views
-  // room (the inputs then narrow; their labels keep their room).
-  const float controls_w =
-      std::min(kControlsEm * ImGui::GetFontSize(), 0.6f * ImGui::GetContentRegionAvail().x);
+  // The views keep some room at a large scale in a small window (the inputs then narrow, their
+  // labels keep their room, rows of buttons wrap).
+  const float avail = ImGui::GetContentRegionAvail().x, font = ImGui::GetFontSize();
+  // Wide enough for the statistics table's widest cells, whose text a narrower column would cut.
+  const float controls_w = std::max(
+      0.5f * avail,
+      std::min(std::max(kControlsEm * font, statistics_width()), avail - kViewsMinEm * font));
   ImGui::BeginChild("##replay_controls", ImVec2(controls_w, 0), false);
   controls(workbench_table, omega, status);
   ImGui::EndChild();
@@ -123,10 +144,11 @@ void ReplayPanel::controls(const TrustTable& workbench_table, double omega, std:
   if (!model_.loaded()) {
     return;
   }
-  ImGui::SameLine();
-  ImGui::TextDisabled(model_.is_simulation()    ? "(simulation: its two odometry runs)"
-                      : !model_.gated_by_file() ? "(gated live by the Trust panel's rule)"
-                                                : "(gated by the table file)");
+  const char* source = model_.is_simulation()    ? "(simulation: its two odometry runs)"
+                       : !model_.gated_by_file() ? "(gated live by the Trust panel's rule)"
+                                                 : "(gated by the table file)";
+  same_line_if_fits(text_width(source));
+  ImGui::TextDisabled("%s", source);
   ImGui::Separator();
   view_options();
   camera_buttons();
@@ -152,7 +174,7 @@ void ReplayPanel::input_fields() {
     files.use_phase_log = true;
   }
   item_tooltip("The gait phase of each pose from a timestamp_s,phase log");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("gait + t0"));
   if (ImGui::RadioButton("gait + t0", !files.use_phase_log)) {
     files.use_phase_log = false;
   }
@@ -170,7 +192,7 @@ void ReplayPanel::input_fields() {
     files.use_workbench_trust = true;
   }
   item_tooltip("Gate by the Trust panel's table, again on every edit of the gait or the rule");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("trust file"));
   if (ImGui::RadioButton("trust file", !files.use_workbench_trust)) {
     files.use_workbench_trust = false;
   }
@@ -203,19 +225,19 @@ void ReplayPanel::view_options() {
   int layout_i = static_cast<int>(layout);
   ImGui::RadioButton("overlaid", &layout_i, 0);
   item_tooltip("The filtered run drawn over the unfiltered one (faded)");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("side by side"));
   ImGui::RadioButton("side by side", &layout_i, 1);
   item_tooltip("Unfiltered left, filtered right, one camera for both");
   layout = static_cast<ReplayLayout>(layout_i);
   int color_i = static_cast<int>(coloring);
   ImGui::Text("colour by");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("phase"));
   ImGui::RadioButton("phase", &color_i, 0);
   item_tooltip("Each pose's marker by its gait phase (a cyclic map)");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("trust"));
   ImGui::RadioButton("trust", &color_i, 1);
   item_tooltip("Each pose's marker by its trust G: grey 0 to green 1");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("error"));
   ImGui::RadioButton("error", &color_i, 2);
   item_tooltip(
       "Each pose's marker by its ATE error (viridis, 0 to the largest of either run; "
@@ -230,25 +252,30 @@ void ReplayPanel::view_options() {
     item_tooltip(
         "Draw the vertices after the background optimisation (Ceres, g2o's chi2), "
         "off: as read and gated");
-    ImGui::SameLine();
     const ReplayOptimizationProgress p = model_.optimization_progress();
+    char state[128] = "";
     if (model_.optimized()) {
-      ImGui::TextDisabled("(both sides optimised)");
+      std::snprintf(state, sizeof state, "(both sides optimised)");
     } else if (p.running) {
-      ImGui::TextDisabled("(optimising %s: step %d, chi2 %.4g)", p.side.c_str(), p.iteration,
-                          p.objective);
+      std::snprintf(state, sizeof state, "(optimising %s: step %d, chi2 %.4g)", p.side.c_str(),
+                    p.iteration, p.objective);
     } else if (!p.error.empty()) {
-      ImGui::TextDisabled("(not optimised: see the notes)");
+      std::snprintf(state, sizeof state, "(not optimised: see the notes)");
+    }
+    if (state[0] != '\0') {
+      same_line_if_fits(text_width(state));
+      ImGui::TextDisabled("%s", state);
     }
   }
   ImGui::Checkbox("pose axes", &axes);
   item_tooltip("Each pose as small axes: x red, y green, z blue");
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("ground truth"));
   ImGui::Checkbox("ground truth", &show_groundtruth);
   item_tooltip("The ground truth in white, where the runs are aligned onto it");
   if (model_.is_simulation()) {
-    ImGui::SameLine();
+    same_line_if_fits(checkbox_width("maps"));
     ImGui::Checkbox("maps", &show_maps_);
+    note_item("replay maps");
     item_tooltip("The simulation's map points (overlaid: the filtered map only)");
   }
 }
@@ -258,22 +285,25 @@ void ReplayPanel::camera_buttons() {
     camera = render::OrbitCamera{};
   }
   item_tooltip("The default oblique view (left drag orbits, right drag pans, the wheel zooms)");
-  ImGui::SameLine();
+  same_line_if_fits(button_width("Top"));
   if (ImGui::Button("Top")) {
     camera.top();
   }
   item_tooltip("Look along -z");
-  ImGui::SameLine();
+  same_line_if_fits(button_width("Front"));
   if (ImGui::Button("Front")) {
     camera.front();
   }
   item_tooltip("Look along -x");
-  ImGui::SameLine();
+  same_line_if_fits(button_width("Fit"));
   if (ImGui::Button("Fit")) {
     camera.zoom = 1.0;
     camera.pan_x = camera.pan_y = 0.0;
   }
-  item_tooltip("Zoom and pan back so every pose is in view, the direction kept");
+  note_item("replay Fit");
+  item_tooltip(
+      "Zoom and pan back so what is shown (the runs, and the ground truth and maps when on) "
+      "fills the view, the direction kept");
 }
 
 // Timeline: everything up to the chosen time is drawn; the last pose is marked.
@@ -335,6 +365,24 @@ void ReplayPanel::export_buttons(std::string& status) {
                                        : "Write the optimised unfiltered graph (g2o, atomically)");
     }
   }
+}
+
+float ReplayPanel::statistics_width() const {
+  if (!model_.loaded()) {
+    return 0.0f;
+  }
+  const ReplayStatistics st = model_.statistics();
+  float name = ImGui::CalcTextSize("").x, unfiltered = ImGui::CalcTextSize("unfiltered").x,
+        filtered = ImGui::CalcTextSize("filtered").x;
+  for (const auto& row : st.rows) {
+    name = std::max(name, ImGui::CalcTextSize(row.name.c_str()).x);
+    unfiltered = std::max(unfiltered, ImGui::CalcTextSize(row.unfiltered.c_str()).x);
+    filtered = std::max(filtered, ImGui::CalcTextSize(row.filtered.c_str()).x);
+  }
+  // Each cell's padding, the borders, and the controls column's scrollbar.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  return name + unfiltered + filtered + 3.0f * (2.0f * style.CellPadding.x + 1.0f) +
+         style.ScrollbarSize + 1.0f;
 }
 
 void ReplayPanel::statistics_table() const {
@@ -407,14 +455,21 @@ void ReplayPanel::views(ImVec2 size) {
   }
   const render::PoseGraphViewStyle style;
   const render::ColourLegend legend = marker_legend(model_, coloring);
-  const float label_h = ImGui::GetTextLineHeightWithSpacing();
+  // Framed at zoom 1 (Fit): what is shown, the hidden ground truth and maps left out.
+  last_framed = model_.bounds({.groundtruth = gt.poses != nullptr,
+                               .map_unfiltered = unfiltered.map_points != nullptr,
+                               .map_filtered = filtered.map_points != nullptr});
+  // The headers wrap where the views are narrow (a large UI scale): the views get what is left.
+  const std::string optimised = model_.showing_optimized() ? ", optimised" : "";
   if (layout == ReplayLayout::overlay) {
     unfiltered.alpha = 0.3f;
-    ImGui::Text("unfiltered (faded) and filtered (bright)%s%s",
-                model_.showing_optimized() ? ", optimised" : "",
-                model_.is_simulation() ? ", world frame, ground truth white, filtered map"
-                : truth                ? ", aligned onto the ground truth (white)"
-                                       : "");
+    const std::string text =
+        "unfiltered (faded) and filtered (bright)" + optimised +
+        (model_.is_simulation() ? ", world frame, ground truth white, filtered map"
+         : truth                ? ", aligned onto the ground truth (white)"
+                                : "");
+    const float label_h = header_h(text, size.x);
+    header(text, size.x);
     std::vector<render::PoseGraphLayer> layers;
     if (gt.poses) {
       layers.push_back(gt);
@@ -422,37 +477,46 @@ void ReplayPanel::views(ImVec2 size) {
     layers.push_back(unfiltered);
     layers.push_back(filtered);
     last_draw = render::draw_pose_graph_view("##replay_view", ImVec2(size.x, size.y - label_h),
-                                             layers, model_.bounds(), model_.axis_length_m(),
-                                             camera, style, true, &legend);
+                                             layers, last_framed, model_.axis_length_m(), camera,
+                                             style, true, &legend);
+    note_item("replay view");
   } else {
     const float w = 0.5f * (size.x - ImGui::GetStyle().ItemSpacing.x);
     if (unfiltered.visible > 0) {
       unfiltered.highlight = unfiltered.visible - 1;
     }
+    const std::string left_text =
+        "unfiltered: " + std::to_string(shown_unfiltered.poses.size()) + " poses" + optimised;
+    const std::string right_text =
+        "filtered: " + std::to_string(shown_filtered.poses.size()) + " poses" + optimised;
+    // One height for both headers, so the two views line up.
+    const float label_h = std::max(header_h(left_text, w), header_h(right_text, w));
+    const float top_y = ImGui::GetCursorPosY();
     ImGui::BeginGroup();
-    ImGui::Text("unfiltered: %zu poses%s", shown_unfiltered.poses.size(),
-                model_.showing_optimized() ? ", optimised" : "");
+    header(left_text, w);
+    ImGui::SetCursorPosY(top_y + label_h);
     std::vector<render::PoseGraphLayer> left;
     if (gt.poses) {
       left.push_back(gt);
     }
     left.push_back(unfiltered);
     const auto a = render::draw_pose_graph_view("##replay_left", ImVec2(w, size.y - label_h), left,
-                                                model_.bounds(), model_.axis_length_m(), camera,
-                                                style, true, &legend);
+                                                last_framed, model_.axis_length_m(), camera, style,
+                                                true, &legend);
+    note_item("replay view");
     ImGui::EndGroup();
     ImGui::SameLine();
     ImGui::BeginGroup();
-    ImGui::Text("filtered: %zu poses%s", shown_filtered.poses.size(),
-                model_.showing_optimized() ? ", optimised" : "");
+    header(right_text, w);
+    ImGui::SetCursorPosY(top_y + label_h);
     std::vector<render::PoseGraphLayer> right;
     if (gt.poses) {
       right.push_back(gt);
     }
     right.push_back(filtered);
     const auto b = render::draw_pose_graph_view("##replay_right", ImVec2(w, size.y - label_h),
-                                                right, model_.bounds(), model_.axis_length_m(),
-                                                camera, style, true, &legend);
+                                                right, last_framed, model_.axis_length_m(), camera,
+                                                style, true, &legend);
     ImGui::EndGroup();
     last_draw = {a.axes_drawn + b.axes_drawn, a.edges_drawn + b.edges_drawn,
                  a.markers_drawn + b.markers_drawn, a.map_points_drawn + b.map_points_drawn};

@@ -5,10 +5,12 @@
 // coloured by phase, trust or error; a timeline; the statistics; the export of the filtered
 // result. Plain ImGui, no window code. Its state-changing controls (load, export, re-gate) are
 // the calls load(), export_filtered() and update() on this class, which forward to the model.
+#include <array>
 #include <gaittrust/render/orbit_camera.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
 #include <gaittrust/slam/replay.hpp>
 #include <gaittrust/trust.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,10 @@ class ReplayPanel {
   std::string export_path;
   std::string optimized_export_path = "optimized.g2o";
   render::PoseGraphViewStats last_draw;
+  render::SceneBounds last_framed;  // what the view last framed (at zoom 1)
+  // Where named widgets were last drawn ("replay view", "replay Fit", "replay maps"): x0 y0 x1
+  // y1 in pixels, for the workbench's DrawnFrame::items (tests click them).
+  const std::map<std::string, std::array<float, 4>>& items() const { return items_; }
 
   // Reads `files` (throws InputError naming the file; the loaded replay stays) and gates them;
   // returns the readers' warnings.
@@ -65,10 +71,14 @@ class ReplayPanel {
   void timeline_slider();
   void export_buttons(std::string& status);
   void statistics_table() const;
+  float statistics_width() const;  // the table's width with no cell cut (0 before a load)
   void views(ImVec2 size);
+
+  void note_item(const char* name);
 
   ReplayModel model_;
   bool show_maps_ = true;
+  std::map<std::string, std::array<float, 4>> items_;
 };
 
 }  // namespace gaittrust::gui

@@ -1,9 +1,11 @@
 #include <imgui.h>
 
+#include <cstdio>
 #include <gaittrust/render/snake_view.hpp>
 
 #include "gui/item_tooltip.hpp"
 #include "gui/panels/panels.hpp"
+#include "gui/row_layout.hpp"
 
 namespace gaittrust::gui {
 
@@ -13,23 +15,27 @@ void snake_view_panel(PanelContext& c) {
     c.view.camera.top();
   }
   item_tooltip("Look down from above (left drag orbits, right drag pans, the wheel zooms)");
-  ImGui::SameLine();
+  same_line_if_fits(button_width("Side"));
   if (ImGui::Button("Side")) {
     c.view.camera.side();
   }
   item_tooltip("Look from the side, the view level");
-  ImGui::SameLine();
+  same_line_if_fits(button_width("Front"));
   if (ImGui::Button("Front")) {
     c.view.camera.front();
   }
   item_tooltip("Look from the front, the view level");
-  ImGui::SameLine();
-  ImGui::Checkbox("ghosts (most aligned, most deviated)", &c.view.ghosts);
+  const char* ghosts_label = "ghosts (most aligned, most deviated)";
+  same_line_if_fits(checkbox_width(ghosts_label));
+  ImGui::Checkbox(ghosts_label, &c.view.ghosts);
   item_tooltip(
       "Also draw, faded, the poses of the cycle with the least and the largest head "
       "deviation");
-  ImGui::SameLine();
-  ImGui::TextDisabled("phase %.3f  deviation %.2f deg", c.view.phase, wb.pose.deviation_deg);
+  char where[64];
+  std::snprintf(where, sizeof where, "phase %.3f  deviation %.2f deg", c.view.phase,
+                wb.pose.deviation_deg);
+  same_line_if_fits(text_width(where));
+  ImGui::TextDisabled("%s", where);
   std::vector<const GaitPose*> ghosts;
   if (c.view.ghosts) {
     ghosts = {&wb.aligned_pose, &wb.deviated_pose};

@@ -1,4 +1,8 @@
 #include <imgui.h>
+#include <imgui_internal.h>  // RenderTextEllipsis
+
+#include <cstdio>
+#include <string>
 
 #include "gui/panels/panels.hpp"
 
@@ -19,11 +23,21 @@ void status_bar(PanelContext& c, bool background) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
   ImGui::PopStyleColor();
-  ImGui::Text("curve: %d joints x %d samples in %.3f ms  |  frame %.1f ms  |  %s%s",
-              wb.doc.gait().robot.joints, wb.curve.samples, wb.curve_compute_ms, wb.last_frame_ms,
-              wb.doc.dirty() ? "unsaved changes  |  " : "", wb.status.c_str());
+  char head[160];
+  std::snprintf(head, sizeof head,
+                "curve: %d joints x %d samples in %.3f ms  |  frame %.1f ms  |  %s",
+                wb.doc.gait().robot.joints, wb.curve.samples, wb.curve_compute_ms, wb.last_frame_ms,
+                wb.doc.dirty() ? "unsaved changes  |  " : "");
+  const std::string line = head + wb.status;
+  // A long message ends in "..." at the window's edge (the tooltip shows it whole): the line
+  // never runs past the bar.
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, line_h = ImGui::GetTextLineHeight();
+  ImGui::RenderTextEllipsis(ImGui::GetWindowDrawList(), at, ImVec2(at.x + w, at.y + line_h),
+                            at.x + w, at.x + w, line.data(), line.data() + line.size(), nullptr);
+  ImGui::Dummy(ImVec2(w, line_h));
   if (ImGui::IsWindowHovered() && !wb.status.empty()) {
-    ImGui::SetTooltip("%s", wb.status.c_str());  // a long message cut off at the window's edge
+    ImGui::SetTooltip("%s", wb.status.c_str());
   }
   ImGui::End();
 }

@@ -15,6 +15,7 @@
 #include "gui/item_tooltip.hpp"
 #include "gui/panels/panels.hpp"
 #include "gui/parameter_widgets.hpp"
+#include "gui/row_layout.hpp"
 #include "gui/ui_theme.hpp"
 
 namespace gaittrust::gui {
@@ -44,7 +45,9 @@ void choice(PanelContext& c, const char* key, const char* label, const char* fir
   ImGui::PushID(key);
   ImGui::RadioButton(first, &v, 0);
   item_tooltip(first_tip);
-  ImGui::SameLine();
+  if (!same_line_if_fits(checkbox_width(second))) {
+    ImGui::SetCursorPosX(kLabelColumnEm * ImGui::GetFontSize());  // under the first
+  }
   ImGui::RadioButton(second, &v, 1);
   item_tooltip(second_tip);
   ImGui::PopID();
@@ -89,19 +92,22 @@ void summary_lines(PanelContext& c) {
   const TimingTable& t = *m.table();
   const TimingSummary& s = m.summary();
   const bool average = c.wb.doc.timing().rate == TimingRateKind::average;
-  ImGui::Text("cycle %.3f s, uniform %.3f s (x%.3f)", t.cycle_time_s, s.uniform_cycle_time_s,
-              t.cycle_time_s / s.uniform_cycle_time_s);
+  // Wrapped where the panel is narrow (a large UI scale).
+  ImGui::TextWrapped("cycle %.3f s, uniform %.3f s (x%.3f)", t.cycle_time_s, s.uniform_cycle_time_s,
+                     t.cycle_time_s / s.uniform_cycle_time_s);
   if (average) {
-    ImGui::Text("base rate %.4g cycles/s (found)", s.base_cycles_per_s);
+    ImGui::TextWrapped("base rate %.4g cycles/s (found)", s.base_cycles_per_s);
   }
-  ImGui::Text("time trusted %.1f %%, uniform %.1f %%", 100.0 * t.trusted_time_share,
-              100.0 * c.wb.table.trusted_fraction());
-  ImGui::Text("trusted frames/cycle %.2f, uniform %.2f", s.trusted_frames_per_cycle,
-              s.uniform_trusted_frames_per_cycle);
-  ImGui::Text("worst blur trusted %.2f px, uniform %.2f px", s.worst_blur_px,
-              s.uniform_worst_blur_px);
+  ImGui::TextWrapped("time trusted %.1f %%, uniform %.1f %%", 100.0 * t.trusted_time_share,
+                     100.0 * c.wb.table.trusted_fraction());
+  ImGui::TextWrapped("trusted frames/cycle %.2f, uniform %.2f", s.trusted_frames_per_cycle,
+                     s.uniform_trusted_frames_per_cycle);
+  ImGui::TextWrapped("worst blur trusted %.2f px, uniform %.2f px", s.worst_blur_px,
+                     s.uniform_worst_blur_px);
   if (!m.message().empty()) {
-    ImGui::TextDisabled("%s", m.message().c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", m.message().c_str());
+    ImGui::PopStyleColor();
   }
 }
 

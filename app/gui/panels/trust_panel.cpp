@@ -8,6 +8,7 @@
 #include "gui/item_tooltip.hpp"
 #include "gui/panels/panels.hpp"
 #include "gui/parameter_widgets.hpp"
+#include "gui/row_layout.hpp"
 
 namespace gaittrust::gui {
 
@@ -38,10 +39,10 @@ void rule_controls(PanelContext& c) {
   bool kind_changed = false;
   for (const TrustRuleKind k :
        {TrustRuleKind::threshold, TrustRuleKind::window, TrustRuleKind::smooth}) {
-    if (k != TrustRuleKind::threshold) {
-      ImGui::SameLine();
-    }
     const std::string name(rule_kind_name(k));
+    if (k != TrustRuleKind::threshold) {
+      same_line_if_fits(checkbox_width(name.c_str()));
+    }
     kind_changed |= ImGui::RadioButton(name.c_str(), &kind, static_cast<int>(k));
     item_tooltip(k == TrustRuleKind::threshold ? "Trusted where the deviation is at most the "
                                                  "threshold (drag the red line on the plot)"
@@ -87,7 +88,8 @@ void interval_table(PanelContext& c) {
     return;
   }
   if (!ImGui::BeginTable("intervals", 4,
-                         ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
+                         ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                             ImGuiTableFlags_SizingStretchProp,        // "worst (deg)" wider
                          ImVec2(0, 9.375f * ImGui::GetFontSize()))) {  // 150 px at 16 px
     return;
   }

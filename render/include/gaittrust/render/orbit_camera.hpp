@@ -32,7 +32,13 @@ struct OrbitProjection {
 OrbitProjection make_projection(const OrbitCamera& camera, ImVec2 min, ImVec2 size,
                                 double extent_m);
 
-// With the last item hovered/active: left drag orbits, right drag pans, the wheel zooms.
+// Zooms by 1.15 a wheel notch (`notches` > 0 zooms in; zoom kept in [0.05, 50]) about `pointer`:
+// the point under it stays where it is, as the deviation plot zooms. `view_centre` is the centre
+// of the region the projection fits the scene into (make_projection's min + size / 2).
+void zoom_about(OrbitCamera& camera, ImVec2 view_centre, ImVec2 pointer, double notches);
+
+// With the last item hovered/active: left drag orbits, right drag pans, the wheel zooms about the
+// pointer (the item is the view's region).
 void handle_orbit_input(OrbitCamera& camera);
 
 }  // namespace gaittrust::render

@@ -109,6 +109,11 @@ class Plot {
   int label_count() const { return label_count_; }
   PlotRect label_rect(int i) const { return labels_[i]; }
   int labels_dropped() const { return labels_dropped_; }
+  // The axes' titles and tick labels drawn (after begin()): tick labels are thinned to the room
+  // they have and left out where they would overlap a title, so none of these overlap.
+  static constexpr int kMaxAxisText = 40;
+  int axis_text_count() const { return axis_text_count_; }
+  PlotRect axis_text_rect(int i) const { return axis_text_[i]; }
   // Call after the items: a tooltip line per entry when the mouse is over the plot area.
   void tooltip(const std::vector<std::string>& lines);
   // A thin vertical and horizontal line through the mouse while it is over the plot area (and no
@@ -133,6 +138,7 @@ class Plot {
 
  private:
   bool drag_line(const char* id, double* value, bool horizontal, ImU32 color);
+  void draw_axes(float y2_title_w, bool titles_stacked);
   // Lays the legend out in rows between left and right, names as long as fit in max_height;
   // returns the strip's height.
   float layout_legend(float left, float right, float max_height);
@@ -159,6 +165,8 @@ class Plot {
   std::array<PlotRect, kMaxLabels> clear_{};  // points labels keep clear of
   int clear_count_ = 0;
   int labels_dropped_ = 0;
+  std::array<PlotRect, kMaxAxisText> axis_text_{};
+  int axis_text_count_ = 0;
 
   ImDrawList* draw_ = nullptr;
   ImVec2 outer_min_, outer_max_, min_, max_;    // whole widget and the plotting area
