@@ -7,8 +7,11 @@
 #include <numbers>
 
 // One clone per instruction set, chosen at load time: -march=native would not travel. AVX-512
-// (x86-64-v4) measured about 1.5 times faster than AVX2 on the development machine.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(GAITTRUST_NO_CLONES)
+// (x86-64-v4) measured about 1.5 times faster than AVX2 on the development machine. Not under
+// ThreadSanitizer: it instruments the clones' ifunc resolver, which the loader runs before the
+// sanitizer's runtime is up (every program crashed at load).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(GAITTRUST_NO_CLONES) && !defined(__SANITIZE_THREAD__)
 #define GAITTRUST_CLONES \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
