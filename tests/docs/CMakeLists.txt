@@ -15,3 +15,5 @@ add_test(NAME readme_tour
   COMMAND ${GAITTRUST_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_tour.py
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_tour PROPERTIES TIMEOUT 900)
+set_tests_properties(docs_cpp_blocks PROPERTIES LABELS docs)
+set_tests_properties(readme_tour PROPERTIES LABELS "docs;slow")

@@ -114,6 +114,11 @@ TEST(Sweep, ThreadsOutsideTheRangeAreAnErrorSayingTheRange) {
 }
 
 TEST(SweepDeathTest, AWorkerThatCannotStartIsAnInputError) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers reserve terabytes of shadow memory and allocate beside every thread: an
+  // address-space limit makes their own allocations fail first (they abort), not the thread.
+  GTEST_SKIP() << "RLIMIT_AS and AddressSanitizer/ThreadSanitizer do not mix";
+#endif
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(sweep_with_no_room_for_threads(), ::testing::ExitedWithCode(0),
               "could not start worker thread");
