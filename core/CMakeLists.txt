@@ -65,6 +65,7 @@ add_library(gaittrust_core
   src/io/point_cloud_file.cpp
   src/io/atomic_file.cpp
   src/io/output_path.cpp
+  src/io/live_temporaries.cpp
   src/io/text_file.cpp
   src/io/number_format.cpp
   src/io/tokens.cpp

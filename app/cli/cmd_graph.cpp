@@ -111,10 +111,7 @@ void add_optimize_command(CLI::App& graph) {
     }
     check_output_path("--out", o->out);
     check_output_path("--report", report);
-    if (!out_is_stdout && report != "-" && !report.empty() &&
-        std::filesystem::weakly_canonical(o->out) == std::filesystem::weakly_canonical(report)) {
-      throw InputError("--report", "", "expected a file other than --out");
-    }
+    io::check_output_paths({{"--out", o->out}, {"--report", report}});
     const std::string text = io::read_text_file(o->in);
     PoseGraph g = io::parse_g2o(text, o->in);
     const io::G2oLineNumbers lines = io::g2o_line_numbers(text);

@@ -22,14 +22,6 @@ namespace gaittrust::cli {
 
 namespace {
 
-// Two names for one file (a link, "./f" and "f"): the batch would write it twice, one output lost.
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec_a, ec_b;
-  const auto pa = std::filesystem::weakly_canonical(a, ec_a);
-  const auto pb = std::filesystem::weakly_canonical(b, ec_b);
-  return !ec_a && !ec_b && pa == pb;
-}
-
 struct ReplayOptions {
   GaitArgument gait;
   std::string trajectory, phase_log, trust, stamps, groundtruth, filtered_out, report;
@@ -115,29 +107,9 @@ ReplayOutputs checked_replay_outputs(const ReplayOptions& o) {
   to.filtered_to_file = !o.filtered_out.empty() && o.filtered_out != "-";
   to.report_to_file = !o.report.empty() && o.report != "-";
   to.optimized_to_file = !o.optimized_out.empty() && o.optimized_out != "-";
-  if (to.filtered_to_file) {
-    io::check_output_path(o.filtered_out);
-  }
-  if (to.report_to_file) {
-    io::check_output_path(o.report);
-    if (to.filtered_to_file && same_file(o.filtered_out, o.report)) {
-      throw InputError("--report", "",
-                       "expected a file other than --filtered-out's, got " + o.report);
-    }
-  }
-  if (to.optimized_to_file) {
-    io::check_output_path(o.optimized_out);
-    for (const auto& [name, other, to_file] :
-         {std::tuple<const char*, const std::string*, bool>{"--filtered-out", &o.filtered_out,
-                                                            to.filtered_to_file},
-          {"--report", &o.report, to.report_to_file}}) {
-      if (to_file && same_file(o.optimized_out, *other)) {
-        throw InputError(
-            "--optimized-out", "",
-            std::string("expected a file other than ") + name + "'s, got " + o.optimized_out);
-      }
-    }
-  }
+  io::check_output_paths({{"--filtered-out", o.filtered_out},
+                          {"--report", o.report},
+                          {"--optimized-out", o.optimized_out}});
   if (o.filtered_out == "-" && o.optimized_out == "-") {
     throw InputError("--optimized-out", "",
                      "expected a file when --filtered-out goes to standard output");

@@ -122,23 +122,27 @@ void run_evo(const EvoCommandOptions& o, EvoMetric metric) {
   if (o.plot.size() > 1) {
     throw InputError("--plot", "", "expected at most one PNG file");
   }
-  const std::string plot = !o.plot.empty() ? o.plot.front() : o.save_plot;
+  // --plot F.png and --save_plot F.png both write the figure (evo's --plot shows a window).
+  const std::string plot = !o.plot.empty() ? o.plot.front() : "";
   if (!o.plot_mode.empty()) {
     plane_axes(o.plot_mode);
   }
-  if (!plot.empty()) {
-    check_png_output(o.plot.empty() ? "--save_plot" : "--plot", plot);
+  for (const auto& [option, path] : {std::pair<const char*, const std::string*>{"--plot", &plot},
+                                     {"--save_plot", &o.save_plot}}) {
+    if (!path->empty()) {
+      check_png_output(option, *path);  // figures' one rule (cli.md)
+    }
   }
-  // Every output is checked before any work, and all are written together at the end; "-" is
-  // standard output, which holds one of them (the statistics unless --silent).
-  if (!o.save_results.empty() && o.save_results != "-") {
-    io::check_output_path(o.save_results);
-  }
-  if (int(o.save_results == "-") + int(plot == "-") + int(!o.silent) > 1) {
+  // "-" is standard output, which holds one of the outputs (the statistics unless --silent).
+  if (int(o.save_results == "-") + int(plot == "-") + int(o.save_plot == "-") + int(!o.silent) >
+      1) {
     throw InputError(o.save_results == "-" ? "--save_results" : "--plot", "",
                      "expected one output on standard output, got '-' with " +
                          std::string(o.silent ? "another '-'" : "the statistics (add --silent)"));
   }
+  // Every output is checked before any work, and all are written together at the end.
+  io::check_output_paths(
+      {{"--save_results", o.save_results}, {"--plot", plot}, {"--save_plot", o.save_plot}});
   const Trajectory ref = load(o.ref), est = load(o.est);
   check_form(o.form, ref, o.ref);
   check_form(o.form, est, o.est);
@@ -151,10 +155,12 @@ void run_evo(const EvoCommandOptions& o, EvoMetric metric) {
   }
   io::OutputBatch outputs;
   std::string to_stdout;
+  const std::string png = plot.empty() && o.save_plot.empty() ? "" : figure_png(r, o.plot_mode);
   for (const auto& [path, content] :
        {std::pair<const std::string*, std::string>{
             &o.save_results, o.save_results.empty() ? "" : io::format_evo_result_zip(r, m)},
-        {&plot, plot.empty() ? "" : figure_png(r, o.plot_mode)}}) {
+        {&plot, png},
+        {&o.save_plot, png}}) {
     if (*path == "-") {
       to_stdout = content;
     } else if (!path->empty()) {

@@ -69,13 +69,8 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
 
 ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), wb_(wb) {
   // Every output path is checked before any frame runs, so a bad one (a missing folder, a
-  // folder) ends the run before another output has replaced its file.
-  for (const std::string* out :
-       {&opt.screenshot, &opt.export_trust, &opt.frame_stats, &opt.export_timing}) {
-    if (!out->empty()) {
-      io::check_output_path(*out);
-    }
-  }
+  // folder, two outputs in one file) ends the run before another output has replaced its file.
+  io::check_output_paths(opt.outputs());
   if (!opt.screenshot.empty()) {
     cli::check_png_output("--screenshot", opt.screenshot);  // figures' one rule (cli.md)
   }

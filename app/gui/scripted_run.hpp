@@ -4,6 +4,7 @@
 // and after --frames frames a --screenshot, an --export-trust or --frame-stats. No window code:
 // main_gui.cpp runs the frames and hands over the framebuffer.
 #include <functional>
+#include <gaittrust/io/atomic_file.hpp>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,14 @@ struct ScriptOptions {
   std::string replay_layout = "overlay", replay_color = "phase", replay_view = "top";
   double replay_t0 = 0.0, replay_timeline = 1.0;
   bool replay_t0_set = false, replay_no_axes = false, replay_unoptimized = false;
+
+  // The files the run writes, by option, for io::check_output_paths.
+  std::vector<io::NamedOutput> outputs() const {
+    return {{"--screenshot", screenshot},
+            {"--export-trust", export_trust},
+            {"--frame-stats", frame_stats},
+            {"--export-timing", export_timing}};
+  }
 
   // Whether the run ends by itself after --frames frames (no session is read or written then).
   bool scripted() const {

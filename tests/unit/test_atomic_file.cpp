@@ -8,6 +8,7 @@
 #include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/live_temporaries.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -144,6 +145,123 @@ TEST(ReplaceDirectory, OldContentsGoNewContentsComeInOneStep) {
   fs::create_directories(d / "second.staged");
   io::replace_directory((d / "second.staged").string(), (d / "second").string());
   EXPECT_TRUE(fs::is_directory(d / "second"));
+}
+
+}  // namespace
+
+namespace {
+
+// ---- hostile output names (issue 20 §4.14) ----
+
+TEST(AtomicWriteTarget, NamesUpToNameMaxGetATemporaryThatFits) {
+  const fs::path d = fresh_dir("long_names");
+  for (const std::size_t length : {200u, 240u, 250u, 251u, 254u, 255u}) {
+    const std::string name = std::string(length - 4, 'n') + ".csv";
+    put(d / name, "old");
+    io::write_file_atomically((d / name).string(), "new");
+    EXPECT_EQ(slurp(d / name), "new") << length;
+    const fs::path fresh = d / (std::string(length - 4, 'f') + ".txt");
+    io::write_file_atomically(fresh.string(), "made");
+    EXPECT_EQ(slurp(fresh), "made") << length;
+    io::OutputBatch batch;  // several temporaries of one long name at once
+    batch.add((d / name).string(), "a");
+    batch.add(fresh.string(), "b");
+    batch.commit();
+    EXPECT_EQ(slurp(d / name), "a");
+  }
+  // A name in UTF-8 is cut at a character boundary, never inside one.
+  std::string utf8;
+  while (utf8.size() + 2 <= 254) {
+    utf8 += "\xC3\xA9";  // é
+  }
+  io::write_file_atomically((d / utf8).string(), "x");
+  EXPECT_EQ(slurp(d / utf8), "x");
+  for (const auto& e : fs::directory_iterator(d)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
+  const std::string tmp = io::temporary_path_beside("/x/" + utf8, ".tmp.12345.6");
+  const std::string tmp_name = tmp.substr(3);
+  EXPECT_LE(tmp_name.size(), 255u);
+  EXPECT_EQ(tmp_name.substr(tmp_name.size() - 12), ".tmp.12345.6");
+  EXPECT_NE(static_cast<unsigned char>(tmp_name[tmp_name.size() - 13]), 0xC3u);  // whole chars
+}
+
+TEST(AtomicWriteTarget, ASymlinkLoopIsRefusedAndStaysALink) {
+  const fs::path d = fresh_dir("loop");
+  fs::create_symlink("b.txt", d / "a.txt");
+  fs::create_symlink("a.txt", d / "b.txt");
+  fs::create_symlink("self.txt", d / "self.txt");
+  fs::create_directory_symlink("dirloop", d / "dirloop");
+  for (const fs::path& p : {d / "a.txt", d / "self.txt", d / "dirloop" / "out.txt"}) {
+    try {
+      io::write_file_atomically(p.string(), "x");
+      ADD_FAILURE() << p << " was written";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find("loop"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(io::check_output_path(p.string()), OutputError) << p;
+  }
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "a.txt")));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "b.txt")));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "self.txt")));
+  EXPECT_EQ(entries(d), 4u);  // no temporary left
+}
+
+TEST(AtomicWriteTarget, EveryModeBitOfAnExistingFileIsKept) {
+  const fs::path d = fresh_dir("mode_bits");
+  for (const mode_t mode : {04755, 02755, 06750, 01644, 04711, 0444}) {
+    put(d / "tool", "old");
+    ASSERT_EQ(::chmod((d / "tool").c_str(), mode), 0);
+    struct stat st {};
+    ASSERT_EQ(::stat((d / "tool").c_str(), &st), 0);
+    if ((st.st_mode & 07777) != mode) {
+      continue;  // a file system that does not keep the bit at all (nosuid mounts keep it)
+    }
+    io::write_file_atomically((d / "tool").string(), "new");
+    ASSERT_EQ(::stat((d / "tool").c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, mode) << std::oct << mode;
+    EXPECT_EQ(slurp(d / "tool"), "new");
+    ::chmod((d / "tool").c_str(), 0644);
+  }
+}
+
+// ---- two outputs, one file (issue 20 §4.6) ----
+
+TEST(OutputBatch, TwoNamesOfOneFileAreRefusedBeforeAnythingIsWritten) {
+  const fs::path d = fresh_dir("same_file");
+  put(d / "o.g2o", "old");
+  fs::create_symlink("o.g2o", d / "link.g2o");
+  fs::create_hard_link(d / "o.g2o", d / "hard.g2o");
+  fs::create_directory(d / "sub");
+  fs::create_directory_symlink(d, d / "sub" / "up");
+  const std::string o = (d / "o.g2o").string();
+  for (const std::string& other :
+       {(d / "." / "o.g2o").string(), (d / "link.g2o").string(), (d / "hard.g2o").string(),
+        (d / "sub" / ".." / "o.g2o").string(), (d / "sub" / "up" / "o.g2o").string()}) {
+    io::OutputBatch batch;
+    batch.add(o, "graph");
+    batch.add(other, "report");
+    EXPECT_THROW(batch.commit(), OutputError) << other;
+    EXPECT_EQ(slurp(d / "o.g2o"), "old") << other;
+    EXPECT_TRUE(io::same_output_file(o, other)) << other;
+    try {
+      io::check_output_paths({{"--out", o}, {"--report", other}});
+      ADD_FAILURE() << other << " accepted";
+    } catch (const gaittrust::InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind("--report", 0), 0u) << msg;
+      EXPECT_NE(msg.find("--out"), std::string::npos) << msg;
+    }
+  }
+  // Files that do not exist yet: the same by their folder and name.
+  const std::string fresh = (d / "new.json").string();
+  EXPECT_TRUE(io::same_output_file(fresh, (d / "sub" / ".." / "new.json").string()));
+  fs::create_symlink("new.json", d / "new_link.json");  // dangling: it would create new.json
+  EXPECT_TRUE(io::same_output_file(fresh, (d / "new_link.json").string()));
+  EXPECT_FALSE(io::same_output_file(fresh, (d / "other.json").string()));
+  EXPECT_FALSE(io::same_output_file("/dev/null", "/dev/null"));  // written in place, twice
+  EXPECT_NO_THROW(io::check_output_paths({{"--out", fresh}, {"--report", "-"}, {"--x", ""}}));
+  EXPECT_EQ(entries(d), 5u);
 }
 
 }  // namespace

@@ -2,8 +2,12 @@
 // --report R`) as a user runs them with bad numbers and bad outputs: every number checked where it
 // is read, every output path checked before any work, all outputs written together, and no file
 // written that gaittrust's own readers refuse.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/io/gait_file.hpp>
@@ -161,4 +165,134 @@ TEST(GraphOptimizeOutputs, AFailedReportWriteLeavesTheGraphOutputAsItWas) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(out).rfind("VERTEX_SE2 0 ", 0), 0u);
   EXPECT_NE(slurp(report).find("chi2_final"), std::string::npos);
+}
+
+// ---- two outputs, one file: one rule for every command (issue 20 §4.6) ----
+
+namespace {
+
+const std::string kGroundTruth = GAITTRUST_SOURCE_DIR "/tests/data/freiburg1_xyz-groundtruth.txt";
+const std::string kEstimate = GAITTRUST_SOURCE_DIR "/tests/data/freiburg1_xyz-rgbdslam.txt";
+
+}  // namespace
+
+TEST(SameFileOutputs, EveryCommandRefusesTwoOutputsInOneFile) {
+  const auto dir = fresh_dir("same_file_outputs");
+  const auto in = dir / "two.g2o";
+  std::ofstream(in) << "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1.5 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n";
+  std::ofstream(dir / "o.g2o") << "old\n";
+  fs::create_symlink("o.g2o", dir / "link.json");
+  const std::string o = quoted(dir / "o.g2o");
+  const std::string replay = replay_args(dir, {{0.2, 0.5, 1.0}}) + " --t0 0";
+  struct Case {
+    std::string args, option;
+  };
+  const std::vector<Case> cases{
+      {"graph optimize " + quoted(in) + " --out " + o + " --report " + quoted(dir / "." / "o.g2o"),
+       "--report"},
+      {"graph optimize " + quoted(in) + " --out " + o + " --report " + quoted(dir / "link.json"),
+       "--report"},
+      {"ape tum " + kGroundTruth + " " + kEstimate + " --plot " + quoted(dir / "same.png") +
+           " --save_results " + quoted(dir / "." / "same.png"),
+       "--plot"},
+      {"rpe tum " + kGroundTruth + " " + kEstimate + " --plot " + quoted(dir / "p.png") +
+           " --save_plot " + quoted(dir / "p.png"),
+       "--save_plot"},
+      {replay + " --filtered-out " + o + " --report " + quoted(dir / "link.json"), "--report"},
+      {replay + " --report " + o + " --filtered-out " + quoted(dir / "x.tum") +
+           " --optimized-out " + quoted(dir / "x.tum"),
+       "--optimized-out"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("gaittrust: " + c.option + ": expected a file other than", 0), 0u)
+        << r.err;
+    EXPECT_EQ(slurp(dir / "o.g2o"), "old\n") << c.args;
+    EXPECT_FALSE(fs::exists(dir / "same.png"));
+    EXPECT_FALSE(fs::exists(dir / "p.png"));
+  }
+}
+
+TEST(SameFileOutputs, PlotAndSavePlotBothGetTheFigure) {
+  const auto dir = fresh_dir("plot_and_save_plot");
+  const auto r = run("ape tum " + kGroundTruth + " " + kEstimate + " -a --silent --plot " +
+                     quoted(dir / "p1.png") + " --save_plot " + quoted(dir / "p2.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(fs::file_size(dir / "p1.png"), 1000u);
+  EXPECT_TRUE(slurp(dir / "p1.png") == slurp(dir / "p2.png")) << "the two figures differ";
+}
+
+// ---- a signal during a long write (issue 20 §4.5) ----
+
+namespace {
+
+// Starts `gaittrust args` with GAITTRUST_STALL_OUTPUT_S set (each temporary waits after it is
+// written, as on a slow disk), waits for a temporary to appear in `dir`, sends `sig`, and returns
+// the wait status.
+int signal_during_write(const std::vector<std::string>& args, const fs::path& dir, int sig) {
+  std::vector<std::string> argv_s{GAITTRUST_CLI};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::string stall = "GAITTRUST_STALL_OUTPUT_S=60";
+  std::vector<char*> envp{stall.data()};
+  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
+  envp.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    for (const int s : {SIGTERM, SIGINT, SIGHUP}) {
+      std::signal(s, SIG_DFL);  // as a terminal's foreground job has them, whoever runs the test
+    }
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, 0);
+    ::dup2(null, 1);
+    ::execve(GAITTRUST_CLI, argv.data(), envp.data());
+    ::_exit(127);
+  }
+  bool seen = false;
+  for (int i = 0; i < 3000 && !seen; ++i) {  // up to 60 s for the command's work
+    for (const auto& e : fs::directory_iterator(dir)) {
+      seen = seen || e.path().filename().string().find(".tmp.") != std::string::npos;
+    }
+    if (!seen) ::usleep(20000);
+  }
+  EXPECT_TRUE(seen) << "no temporary appeared";
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+}  // namespace
+
+TEST(SignalDuringWrite, TemporariesAreRemovedAndTheOldOutputsStay) {
+  const auto dir = fresh_dir("signal_write");
+  const auto gait = dir / "s.gait.json";
+  io::write_gait_file(gait.string(), *find_preset("sidewind"));
+  const auto in = dir / "two.g2o";
+  std::ofstream(in) << "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1.5 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n";
+  const auto out = dir / "out.csv", report = dir / "r.json";
+  const std::vector<std::vector<std::string>> commands{
+      {"curve", "--gait", gait.string(), "--samples", "100000", "--out", out.string()},
+      {"sweep", "--gait", gait.string(), "--vary", "lateral.amplitude_rad=0.1:1:20",
+       "--threshold-deg", "20", "--samples", "50", "--out", out.string()},
+      {"graph", "optimize", in.string(), "--out", out.string(), "--report", report.string()},
+  };
+  for (const auto& args : commands) {
+    for (const int sig : {SIGTERM, SIGINT, SIGHUP}) {
+      std::ofstream(out) << "old output\n";
+      std::ofstream(report) << "old report\n";
+      const int status = signal_during_write(args, dir, sig);
+      EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig)
+          << args[0] << " signal " << sig << ": status " << status;
+      for (const auto& e : fs::directory_iterator(dir)) {
+        EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos)
+            << args[0] << " signal " << sig << " left " << e.path();
+      }
+      EXPECT_EQ(slurp(out), "old output\n") << args[0];
+      EXPECT_EQ(slurp(report), "old report\n") << args[0];
+    }
+  }
 }

@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/live_temporaries.hpp>
 #include <gaittrust/io/output_path.hpp>
+#include <memory>
 #include <optional>
 
 namespace gaittrust::io {
@@ -24,16 +26,25 @@ namespace fs = std::filesystem;
                     std::strerror(err));
 }
 
-// The file a write to `path` lands in: symlinks followed (a dangling link's target is created).
+// The file a write to `path` lands in: symlinks followed (a dangling link's target is created). A
+// link that never ends (a loop, or more than 40 links) is refused: renaming over it would replace
+// the link by a file.
 std::string landing_path(const std::string& path) {
   std::error_code ec;
   fs::path p = path;
-  for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
     const fs::path to = fs::read_symlink(p, ec);
-    if (ec) {
-      break;
+    if (ec || hops == 40) {
+      throw OutputError(
+          "cannot write " + path + ": " +
+          (ec ? "cannot read the link " + p.string() + ": " + ec.message()
+              : std::string("its symlinks form a loop (or a chain of more than 40)")));
     }
     p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  struct stat st {};
+  if (::stat(p.c_str(), &st) != 0 && errno == ELOOP) {
+    throw OutputError("cannot write " + path + ": its folder's symlinks form a loop");
   }
   return p.string();
 }
@@ -48,6 +59,18 @@ bool injected_failure() {
   }();
   static std::atomic<long> staged{0};
   return limit >= 0 && staged.fetch_add(1) >= limit;
+}
+
+// For the signal tests: with GAITTRUST_STALL_OUTPUT_S=N, every temporary waits N seconds after it
+// is written (a slow disk's long write), so a test can signal the process while it is live.
+void injected_stall() {
+  static const unsigned seconds = [] {
+    const char* v = std::getenv("GAITTRUST_STALL_OUTPUT_S");
+    return v != nullptr ? static_cast<unsigned>(std::atoi(v)) : 0u;
+  }();
+  for (unsigned left = seconds; left > 0;) {
+    left = ::sleep(left);
+  }
 }
 
 bool write_all(int fd, std::string_view content) {
@@ -85,11 +108,12 @@ struct Staged {
   std::string target;  // where it lands
   std::string tmp;     // "" for a special file
   std::string_view special_content;
+  std::unique_ptr<LiveTemporary> live;  // removed on SIGTERM, SIGINT, SIGHUP until it lands
 };
 
 Staged stage(const std::string& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
-  Staged s{path, landing_path(normalize_output_path(path)), "", {}};
+  Staged s{path, landing_path(normalize_output_path(path)), "", {}, nullptr};
   struct stat st {};
   const bool exists = ::stat(s.target.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) {
@@ -99,8 +123,9 @@ Staged stage(const std::string& path, std::string_view content) {
     s.special_content = content;
     return s;
   }
-  s.tmp =
-      s.target + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+  s.tmp = temporary_path_beside(
+      s.target, ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1)));
+  s.live = std::make_unique<LiveTemporary>(s.tmp, LiveTemporary::Kind::file);
   const int fd = ::open(s.tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) {
     fail(path, "", errno);
@@ -111,21 +136,23 @@ Staged stage(const std::string& path, std::string_view content) {
     ::unlink(s.tmp.c_str());
     fail(path, step, err);
   };
-  if (exists) {
-    // Keep what the user set on the file they had: mode bits, and the owner where we may.
-    if (::fchmod(fd, st.st_mode & 07777) != 0) {
-      undo("fchmod");
-    }
-    if (::geteuid() == 0 && ::fchown(fd, st.st_uid, st.st_gid) != 0) {
-      undo("fchown");
-    }
-  }
   if (!write_all(fd, content)) {
     undo("write");
   }
   if (injected_failure()) {
     errno = ENOSPC;
     undo("write (injected failure)");
+  }
+  injected_stall();
+  if (exists) {
+    // Keep what the user set on the file they had: the owner where we may, and every mode bit.
+    // After the write, which clears set-user-ID and set-group-ID (as fchown does).
+    if (::geteuid() == 0 && ::fchown(fd, st.st_uid, st.st_gid) != 0) {
+      undo("fchown");
+    }
+    if (::fchmod(fd, st.st_mode & 07777) != 0) {
+      undo("fchmod");
+    }
   }
   if (::fsync(fd) != 0) {
     undo("fsync");
@@ -138,31 +165,78 @@ Staged stage(const std::string& path, std::string_view content) {
   return s;
 }
 
-void discard(const std::vector<Staged>& staged) {
-  for (const auto& s : staged) {
-    if (!s.tmp.empty()) {
-      ::unlink(s.tmp.c_str());
+void discard(std::vector<Staged>& staged, std::size_t from = 0) {
+  for (std::size_t i = from; i < staged.size(); ++i) {
+    if (!staged[i].tmp.empty()) {
+      ::unlink(staged[i].tmp.c_str());
     }
   }
 }
 
-void land(const std::vector<Staged>& staged) {
+void land(std::vector<Staged>& staged) {
   for (std::size_t i = 0; i < staged.size(); ++i) {
-    const Staged& s = staged[i];
+    Staged& s = staged[i];
     if (s.tmp.empty()) {
       write_in_place(s.shown, s.target, s.special_content);
     } else if (::rename(s.tmp.c_str(), s.target.c_str()) != 0) {
       const int err = errno;
-      discard({staged.begin() + static_cast<long>(i), staged.end()});
+      discard(staged, i);
       fail(s.shown, "rename", err);
     }
   }
 }
 
+// What identifies the file a write to `path` replaces: the folder (links and "." resolved) and the
+// name in it.
+fs::path landing_identity(const std::string& path) {
+  const fs::path target = fs::absolute(landing_path(path));
+  std::error_code ec;
+  const fs::path dir = fs::weakly_canonical(target.parent_path(), ec);
+  return (ec ? target.parent_path() : dir) / target.filename();
+}
+
+// A device or FIFO takes every write in place (nothing is lost when two outputs name it).
+bool is_special(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
 }  // namespace
 
 void write_file_atomically(const std::string& path, std::string_view content) {
-  land({stage(path, content)});
+  std::vector<Staged> staged;
+  staged.push_back(stage(path, content));
+  land(staged);
+}
+
+bool same_output_file(const std::string& a, const std::string& b) {
+  if (is_special(a) || is_special(b)) {
+    return false;
+  }
+  struct stat sa {
+  }, sb{};
+  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0) {
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;  // hard links too
+  }
+  return landing_identity(a) == landing_identity(b);
+}
+
+void check_output_paths(const std::vector<NamedOutput>& outputs) {
+  auto is_file = [](const NamedOutput& o) { return !o.path.empty() && o.path != "-"; };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    if (!is_file(outputs[i])) {
+      continue;
+    }
+    check_output_path(outputs[i].path);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (is_file(outputs[j]) && same_output_file(outputs[j].path, outputs[i].path)) {
+        throw InputError(outputs[i].option, "",
+                         "expected a file other than " + outputs[j].option + "'s (" +
+                             outputs[j].path + "), got " + outputs[i].path +
+                             ", the same file: one output would be lost");
+      }
+    }
+  }
 }
 
 void check_output_path(const std::string& path) {
@@ -200,6 +274,15 @@ void OutputBatch::add(std::string path, std::string content) {
 }
 
 void OutputBatch::commit() {
+  // Two outputs in one file: the second rename would silently replace the first.
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (same_output_file(files_[j].first, files_[i].first)) {
+        throw OutputError("cannot write " + files_[i].first + ": it is the same file as " +
+                          files_[j].first + ", which this command also writes");
+      }
+    }
+  }
   std::vector<Staged> staged;
   staged.reserve(files_.size());
   try {

@@ -91,17 +91,19 @@ fs::path check_simulation_output(const fs::path& given) {
 SimulationFolderWrite::SimulationFolderWrite(const fs::path& target)
     : target_(check_simulation_output(target)) {
   // A new folder of our own beside the target: mkdir fails on a name that exists.
-  const std::string base = target_.string() + ".tmp." + std::to_string(::getpid());
   for (int n = 0;; ++n) {
-    std::string name = base;
+    std::string suffix = ".tmp." + std::to_string(::getpid());
     if (n > 0) {
-      name += '.';
-      name += std::to_string(n);
+      suffix += '.';
+      suffix += std::to_string(n);
     }
+    const std::string name = io::temporary_path_beside(target_.string(), suffix);
+    live_ = std::make_unique<io::LiveTemporary>(name, io::LiveTemporary::Kind::folder);
     if (::mkdir(name.c_str(), 0777) == 0) {
       staged_.dir = name;
       return;
     }
+    live_.reset();  // not ours: a signal must not remove it
     if (errno != EEXIST || n > 1000) {
       throw OutputError("cannot write " + target.string() + ": cannot create " + name + ": " +
                         std::strerror(errno));
@@ -125,6 +127,7 @@ void SimulationFolderWrite::commit() {
   }
   io::replace_directory(staged_.dir.string(), target_.string());
   committed_ = true;
+  live_.reset();
 }
 
 }  // namespace gaittrust

@@ -4,10 +4,12 @@
 // file name or a report key is spelled once (the report's reader and writer are
 // io/simulation_report_file.hpp).
 #include <filesystem>
+#include <gaittrust/io/live_temporaries.hpp>
 #include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -72,6 +74,7 @@ class SimulationFolderWrite {
  private:
   std::filesystem::path target_;
   SimulationFolder staged_;
+  std::unique_ptr<io::LiveTemporary> live_;  // the staged folder goes if a signal ends the run
   bool committed_ = false;
 };
 
