@@ -12,10 +12,11 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/render/figure.hpp>
+#include <gaittrust/slam/replay_inputs.hpp>
+#include <sstream>
 #include <vector>
 
 #include "cli/common.hpp"
@@ -35,7 +36,8 @@ struct Options {
   std::string size = "1280x800";
   bool no_session = false;
   std::string theme, probe, control;
-  double ui_scale = -1.0;
+  double ui_scale = 0.0;
+  bool ui_scale_set = false;
   gaittrust::gui::ScriptOptions script;
 };
 
@@ -94,12 +96,14 @@ void run_control_file(const std::string& control, gui::platform::Window& window)
   if (control.empty() || !std::filesystem::exists(control, ec)) {
     return;
   }
-  std::ifstream in(control);
   std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    lines.push_back(line);
+  {
+    std::istringstream in(
+        gaittrust::io::read_text_file(control, gaittrust::io::kSmallDocumentMaxBytes));
+    for (std::string line; std::getline(in, line);) {
+      lines.push_back(line);
+    }
   }
-  in.close();
   std::filesystem::remove(control, ec);
   std::vector<std::string> drop;
   bool dropping = false;
@@ -144,7 +148,7 @@ void push_look_options(const Options& opt, gui::Workbench& wb) {
     wb.actions.push(
         gui::action::SetTheme{opt.theme == "light" ? gui::Theme::light : gui::Theme::dark});
   }
-  if (opt.ui_scale >= 0.0) {
+  if (opt.ui_scale_set) {
     wb.actions.push(gui::action::SetUiScale{opt.ui_scale});
   }
 }
@@ -348,6 +352,15 @@ int run(const Options& opt) {
   cli::parse_size(opt.size, &width, &height);
   cli::check_int_option("--frames", opt.script.frames, 1, 1000000);
   cli::check_number_option("--replay-timeline", opt.script.replay_timeline, 0.0, 1.0);
+  // Every number on the command line is checked before it is used or saved: NaN is in no range.
+  if (opt.script.replay_t0_set) {
+    cli::check_number_option("--replay-t0", opt.script.replay_t0, -kMaxAbsReplayT0_s,
+                             kMaxAbsReplayT0_s);
+  }
+  if (opt.ui_scale_set && opt.ui_scale != 0.0) {
+    cli::check_number_option("--ui-scale", opt.ui_scale, gui::UiSettings::kMinScale,
+                             gui::UiSettings::kMaxScale);
+  }
   const bool scripted = opt.script.scripted();
   const bool use_session = !opt.no_session && !scripted;
 
@@ -360,7 +373,9 @@ int run(const Options& opt) {
   push_look_options(opt, wb);
   wb.apply_actions(gui::Workbench::OnError::rethrow);
   if (!opt.probe.empty()) {
-    io::check_output_path(opt.probe);
+    std::vector<io::NamedOutput> outputs = opt.script.outputs();
+    outputs.push_back({"--probe", opt.probe});
+    io::check_output_paths(outputs);
   }
   // The session is saved whenever it changes (at most once a second) and on exit, so a crash or
   // a killed process loses at most the last second of view, timing and replay state.
@@ -387,7 +402,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-session", opt.no_session, "Neither restore nor save the last session");
   app.add_option("--theme", opt.theme, "dark or light (View > Theme; saved in the session)");
   app.add_option("--ui-scale", opt.ui_scale,
-                 "UI scale factor in [0.5, 4], 0 for the monitor's (View > UI scale)");
+                 "UI scale factor in [0.5, 4], 0 for the monitor's (View > UI scale)")
+      ->each([&opt](const std::string&) { opt.ui_scale_set = true; });
   app.add_option("--probe", opt.probe,
                  "For tests: keep the workbench's state and widget places in this file");
   app.add_option("--control", opt.control,

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
@@ -32,14 +31,7 @@ bool ends_with(std::string_view s, std::string_view tail) {
 
 // The file's first bytes, enough to tell the formats apart without reading a large trajectory.
 std::string head_of(const std::string& path, std::size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path, "", "expected a readable file (" + std::string(kKinds) + ")");
-  }
-  std::string text(max_bytes, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(max_bytes));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  return text;
+  return io::read_file_head(path, max_bytes);
 }
 
 // The first line that is not blank or a '#' comment.

@@ -21,6 +21,7 @@ add_test(NAME render_without_display COMMAND ${gui_test} render)
 add_test(NAME plot_without_display COMMAND ${gui_test} plot)
 add_test(NAME gui_view_overlays COMMAND ${gui_test} view-overlays)
 add_test(NAME gui_outputs_checked_first COMMAND ${gui_test} outputs-checked-first)
+add_test(NAME gui_hostile_arguments COMMAND ${gui_test} hostile-arguments)
 add_test(NAME gui_recorded_overlay COMMAND ${gui_test} recorded-overlay)
 set(input_test bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_input_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 foreach(what slider-undo ctrl-s drop menu-export)
@@ -37,6 +38,7 @@ add_test(NAME gui_input_replay_wheel COMMAND ${input_test} replay-wheel)
 add_test(NAME gui_input_layout COMMAND ${input_test} layout)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb LABELS gui)
+set_tests_properties(gui_hostile_arguments PROPERTIES TIMEOUT 300)  # some 30 runs, 2 s FIFO waits
 
 add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp
   test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp

@@ -12,6 +12,9 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR plot                `gaittrust plot`: size, series colours, errors
 #   gui_test.sh BUILD_DIR SOURCE_DIR outputs-checked-first  a bad output path fails before any file is written
 #   gui_test.sh BUILD_DIR SOURCE_DIR recorded-overlay    a recorded curve's band and the speed artefacts' marks
+#   gui_test.sh BUILD_DIR SOURCE_DIR hostile-arguments   NaN and out-of-range numbers, a FIFO nobody writes
+#                                                        to, two outputs in one file: exit 2, no hang, the
+#                                                        session untouched
 set -euo pipefail
 build=$1 src=$2 what=$3
 gui=$build/app/gaittrust-gui cli=$build/app/gaittrust check=$build/tests/gui/png_check
@@ -75,6 +78,53 @@ case "$what" in
     cat "$out/recorded-bad.err"
     [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
     grep -q "short.curve.csv: line" "$out/recorded-bad.err"
+    ;;
+  hostile-arguments)
+    g=$src/assets/gaits/slither.gait.json
+    home=$out/hostile-home
+    rm -rf "$home" && mkdir -p "$home/.config/gaittrust"
+    session=$home/.config/gaittrust/last.session.json
+    "$cli" preset slither > "$out/hostile.gait.json"
+    # A session to keep: what the workbench saved before (a scale of 1.5).
+    printf '{"format": "gaittrust.session/1", "gait": %s, "rule": {"kind": "window"}, "ui": {"ui_scale": 1.5}}\n' \
+      "$(cat "$out/hostile.gait.json")" > "$session"
+    cp "$session" "$out/hostile.session.orig"
+    mkfifo "$out/hostile.fifo" 2>/dev/null || true
+    fails() {  # ARGS...: exit 2 within 30 s naming $want, the session as it was
+      set +e
+      HOME=$home timeout 30 xvfb-run -a -s "-screen 0 1280x800x24" "$gui" "$@" 2> "$out/hostile.err"
+      rc=$?
+      set -e
+      [ "$rc" -eq 2 ] || { echo "$*: exit $rc, expected 2: $(cat "$out/hostile.err")"; exit 1; }
+      grep -q -- "$want" "$out/hostile.err" || { echo "$*: no '$want' in: $(cat "$out/hostile.err")"; exit 1; }
+      cmp -s "$session" "$out/hostile.session.orig" || { echo "$*: the session was rewritten"; exit 1; }
+    }
+    for v in nan inf -inf -1 0.49 4.01 1e400; do
+      want=--ui-scale fails "$g" --ui-scale "$v"
+    done
+    for v in nan inf 1e13; do
+      want=--replay-t0 fails "$g" --replay "$src/tests/data/freiburg1_xyz-rgbdslam.txt" --replay-t0 "$v"
+    done
+    for v in nan -0.5 1.5; do want=--replay-timeline fails "$g" --replay-timeline "$v"; done
+    for v in 0 -3 1e3x; do want=--frames fails "$g" --frames "$v" --screenshot "$out/h.png"; done
+    want=--set fails "$g" --set lateral.amplitude_rad=nan --screenshot "$out/h.png"
+    want=--drag fails "$g" --drag lateral.amplitude_rad=0:inf --screenshot "$out/h.png"
+    want=--size fails "$g" --size nanxnan
+    # A FIFO nobody writes to, as the file argument and as every replay input: an error, no hang.
+    want="no program wrote to" fails "$out/hostile.fifo"
+    want="no program wrote to" fails "$g" --replay "$out/hostile.fifo" --replay-t0 0
+    want="no program wrote to" fails "$g" --replay "$src/tests/data/freiburg1_xyz-rgbdslam.txt" \
+      --replay-phase-log "$out/hostile.fifo"
+    want="no program wrote to" fails "$g" --recorded-curve "$out/hostile.fifo"
+    # Two outputs in one file, by another name: refused before any frame.
+    echo keep > "$out/h2.png"
+    want="--frame-stats: expected a file other than --screenshot" \
+      fails "$g" --screenshot "$out/h2.png" --frame-stats "$out/./h2.png"
+    ln -sf h2.png "$out/h2.link"
+    want="--probe: expected a file other than --screenshot" \
+      fails "$g" --screenshot "$out/h2.png" --probe "$out/h2.link"
+    [ "$(cat "$out/h2.png")" = keep ] || { echo "the screenshot was replaced"; exit 1; }
+    echo "every hostile argument: exit 2, no hang, the session untouched"
     ;;
   outputs-checked-first)
     # --export-trust into a missing folder must fail (exit 2) before --screenshot replaces its file.

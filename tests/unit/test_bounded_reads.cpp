@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,8 @@
 #include <gaittrust/presets.hpp>
 #include <string>
 #include <thread>
+
+#include "../support/run_program.hpp"
 
 namespace {
 
@@ -124,6 +127,67 @@ TEST(BoundedReads, FifoBeyondTheLimitIsRejected) {
   writer.join();
   std::signal(SIGPIPE, previous);
   EXPECT_NE(msg.find("at most"), std::string::npos) << msg;
+}
+
+// ---- a FIFO nobody writes to (issue 20 §4.15) ----
+
+TEST(BoundedReads, FifoWithNoWriterIsAnErrorNotAWaitForever) {
+  const std::string path = scratch_path("lonely_pipe");
+  ::unlink(path.c_str());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string msg = error_of([&] { gaittrust::io::read_text_file(path); });
+  const double waited_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_NE(msg.find("FIFO that no program wrote to"), std::string::npos) << msg;
+  EXPECT_LT(waited_s, 10.0);
+  const std::string head = error_of([&] { gaittrust::io::read_file_head(path, 100); });
+  EXPECT_NE(head.find("FIFO that no program wrote to"), std::string::npos) << head;
+}
+
+TEST(BoundedReads, AWriterThatComesLateIsStillRead) {
+  const std::string path = scratch_path("late_pipe");
+  ::unlink(path.c_str());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  const std::string text = preset_text();
+  std::thread writer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    write(path, text);
+  });
+  EXPECT_EQ(gaittrust::io::read_text_file(path), text);
+  writer.join();
+}
+
+TEST(BoundedReads, EveryCommandsInputsRefuseAFifoWithNoWriter) {
+  const std::string fifo = scratch_path("input_pipe");
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string gait = scratch_path("in.gait.json");
+  write(gait, preset_text());
+  const std::string data = GAITTRUST_SOURCE_DIR "/tests/data/";
+  const std::string f = "'" + fifo + "'", g = "'" + gait + "'";
+  const std::string traj = data + "freiburg1_xyz-rgbdslam.txt";
+  const std::string phase = data + "freiburg1_xyz-phase.csv";
+  for (const std::string& args : {
+           "trust --gait " + f + " --threshold-deg 20",
+           "timing --gait " + g + " --trust " + f + " --blur-px 5 --cycles-per-s 1",
+           "trust --curve " + f + " --threshold-deg 20",
+           "graph info " + f,
+           "graph optimize " + f,
+           "replay --trajectory " + f + " --phase-log " + phase + " --trust " + f,
+           "replay --trajectory " + traj + " --phase-log " + f + " --trust " + f,
+           "ate --estimate " + f + " --groundtruth " + traj,
+           "ape tum " + traj + " " + f,
+           "curve --recording " + f + " --phase-log " + phase,
+           "sweep --gait " + f + " --vary robot.joints=8:9:2 --threshold-deg 20",
+           "plot --csv " + f + " --x a --y b --out /dev/null",
+       }) {
+    // `timeout` ends a hang (exit 124); the reader must end first, with exit 2.
+    const auto r = test_support::run_program("timeout", "30 '" GAITTRUST_CLI "' " + args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("no program wrote to"), std::string::npos) << args << "\n" << r.err;
+  }
 }
 
 TEST(BoundedReads, ByteOrderMarkIsAccepted) {

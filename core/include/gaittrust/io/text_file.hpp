@@ -16,6 +16,10 @@ inline constexpr std::size_t kSmallDocumentMaxBytes = std::size_t{16}
 inline constexpr std::size_t kTableMaxBytes = std::size_t{256} << 20;  // trust/timing tables
 inline constexpr std::size_t kDataMaxBytes = std::size_t{4} << 30;     // trajectories, graphs, logs
 
+// Every reader opens its input here, without blocking: a FIFO must get a writer within 2 s (a FIFO
+// nobody writes to is an error, not a wait forever; one with a writer, `<(cmd)`, reads as a file
+// does), a terminal or a folder is refused.
+//
 // Reads a whole file (a regular file, a FIFO or a device); throws InputError naming the file if
 // it cannot be opened or read, is larger than max_bytes, or holds a NUL byte.
 std::string read_text_file(const std::string& path, std::size_t max_bytes = kDataMaxBytes);
@@ -25,6 +29,9 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes = kDat
 // may lower max_bytes once the content tells its own size (so /dev/zero stops at once).
 std::string read_binary_file(const std::string& path, std::size_t max_bytes,
                              const std::function<std::size_t(std::string_view)>& limit = {});
+
+// At most the first max_bytes of a file (to tell formats apart), opened as above.
+std::string read_file_head(const std::string& path, std::size_t max_bytes);
 
 // The checks read_text_file makes, for text that arrives another way; returns the text without a
 // leading byte-order mark.
