@@ -165,8 +165,41 @@ if shutil.which("xvfb-run"):
     else:
         print("frame-stats not checked: gaittrust-gui did not run here:", p.stderr.strip()[:200])
         validated.add("frame-stats")
+    # Sessions as the workbench writes them (its autosave, in a config folder of the test's own):
+    # a plain start, and one with every section filled (theme, scale, replay panel).
+    import signal
+    import time
+    for n, extra in enumerate(([], ["--theme", "light", "--ui-scale", "1.5", "--replay", est,
+                                    "--replay-phase-log", phase, "--replay-groundtruth", gt])):
+        config = os.path.join(tmp, f"config{n}")
+        session = os.path.join(config, "gaittrust", "last.session.json")
+        env = dict(os.environ, XDG_CONFIG_HOME=config)
+        p = subprocess.Popen(["xvfb-run", "-a", gui, gait, *extra], env=env,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                             start_new_session=True)
+        deadline = time.time() + 60
+        while not os.path.exists(session) and time.time() < deadline and p.poll() is None:
+            time.sleep(0.2)
+        time.sleep(1.5)  # the autosave's second write, with the replay panel loaded
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGTERM)
+        p.wait(timeout=30)
+        if os.path.exists(session):
+            doc = load(session)
+            validate("session", doc, f"the session gaittrust-gui {' '.join(extra)} wrote")
+            if extra:
+                check(doc.get("ui", {}).get("ui_scale") == 1.5 and doc["replay"]["open"],
+                      f"the session has the scale and replay given: {doc.get('ui')}")
+            broken = copy.deepcopy(doc)
+            broken["ui"]["theme"] = "blue"
+            must_reject("session", broken, "theme blue")
+            broken = copy.deepcopy(doc)
+            broken["ui"]["extra"] = 1
+            must_reject("session", broken, "an unknown ui key")
+        else:
+            check(False, f"gaittrust-gui {' '.join(extra)} wrote no session: {p.stderr.read()[:300]}")
 else:
-    print("frame-stats not checked: no xvfb-run")
+    print("frame-stats and sessions not checked: no xvfb-run")
     validated.add("frame-stats")
 
 check(validated == set(schemas), f"every schema used: unused {set(schemas) - validated}")
