@@ -60,7 +60,9 @@ class PhaseTrack {
   double fraction(std::size_t k, double x) const { return (x - u[k]) / (u[k + 1] - u[k]); }
   Eigen::Vector3d position(double x, std::size_t& hint) const {
     const std::size_t k = segment(x, hint);
-    return p[k] + fraction(k, x) * (p[k + 1] - p[k]);
+    // Weighted, not p[k] + f (p[k+1] - p[k]): that difference overflows for far-apart positions.
+    const double f = fraction(k, x);
+    return (1.0 - f) * p[k] + f * p[k + 1];
   }
   Eigen::Quaterniond orientation(double x, std::size_t& hint) const {
     const std::size_t k = segment(x, hint);
@@ -196,6 +198,14 @@ RecordedCurve compute_recorded_curve(const Trajectory& sensor, const PhaseLog& l
           continue;
         }
         const Eigen::Vector3d d = tr.position(u + 0.5, h_ahead) - tr.position(u - 0.5, h_back);
+        if (!std::isfinite(d.norm())) {
+          std::size_t h = 0;
+          throw InputError(source, "",
+                           "expected positions a finite distance apart, got a travel over the "
+                           "cycle around t = " +
+                               io::format_number(tr.time(u, h)) +
+                               " s too large for double precision; give a fixed --reference axis");
+        }
         if (!(d.norm() > kMinTravel_m)) {
           std::size_t h = 0;
           throw InputError(source, "",

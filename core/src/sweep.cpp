@@ -76,11 +76,22 @@ namespace {
 // Each key once, every axis with values, and the rows they make together (at most
 // kMaxSweepCombinations).
 long long checked_combinations(const std::vector<SweepAxis>& axes) {
+  // One field once: two units of one field (spatial_freq_rad and _cycles) would overwrite each
+  // other, the row's first value silently lost.
+  auto field_of = [](const std::string& key) {
+    const ParameterDef& d = gait_parameter(key, "--vary");
+    return d.same_field_as.empty() ? d.key : d.same_field_as;
+  };
   for (std::size_t i = 0; i < axes.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (axes[j].key == axes[i].key) {
         throw InputError("--vary " + axes[i].key, "",
                          "expected each key once, got it twice (one --vary per key)");
+      }
+      if (field_of(axes[j].key) == field_of(axes[i].key)) {
+        throw InputError("--vary " + axes[i].key, "",
+                         "expected each value once, got " + axes[j].key + " and " + axes[i].key +
+                             ", one value in two units (vary one of them)");
       }
     }
   }

@@ -27,4 +27,14 @@ if(TARGET gaittrust_gate)
             $<TARGET_FILE:gaittrust_gate>)
   set_tests_properties(ros_gate_help PROPERTIES TIMEOUT 30)
 endif()
+
+# The message decoding of the bag reader, without a bag (a build with rosbag support).
+if(GAITTRUST_ROSBAG_FOUND)
+  add_executable(gaittrust_bag_message_tests test_bag_messages.cpp
+    ${PROJECT_SOURCE_DIR}/ros/bag/src/bag_messages.cpp)
+  target_include_directories(gaittrust_bag_message_tests PRIVATE ${PROJECT_SOURCE_DIR}/ros/bag/src)
+  target_link_libraries(gaittrust_bag_message_tests PRIVATE gaittrust::core GTest::gtest_main
+    gaittrust_warnings)
+  gtest_discover_tests(gaittrust_bag_message_tests DISCOVERY_TIMEOUT 60)
+endif()
 gaittrust_label_directory_tests(ros)

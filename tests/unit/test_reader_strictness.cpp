@@ -97,6 +97,16 @@ TEST(VertexStampsReader, EveryTokenOfATumRowIsAFiniteNumber) {
   EXPECT_EQ(s.at(1), 1.5);
 }
 
+TEST(VertexStampsReader, AnIdTheGraphLacksIsAnErrorNamingItsLine) {
+  const std::vector<long long> ids{0, 1, 5};
+  EXPECT_INPUT_ERROR_AT(io::parse_vertex_stamps("0 1\n1 2\n5 3\n7 4\n", "s.txt", ids),
+                        "s.txt: line 4");
+  EXPECT_INPUT_ERROR_AT(
+      io::parse_vertex_stamps("id,timestamp_s\n0,1\n-3,2\n1,3\n5,4\n", "s.txt", ids),
+      "s.txt: line 3");
+  EXPECT_EQ(io::parse_vertex_stamps("5 3\n0 1\n1 2\n", "s.txt", ids).at(5), 3.0);
+}
+
 TEST(VertexStampsReader, AGarbageFirstLineIsNotTakenForAHeader) {
   const std::vector<long long> ids{0, 1};
   EXPECT_INPUT_ERROR_AT(io::parse_vertex_stamps("x 1 2\n0 1\n1 2\n", "s.txt", ids),

@@ -191,6 +191,22 @@ TEST(RecordedCurve, BadRecordingsAreErrorsThatSayWhy) {
     still.poses.push_back(stamped_pose(k / 10.0, Eigen::Isometry3d::Identity()));
   const std::string log = "timestamp_s,phase\n0,0\n1,0.25\n2,0.5\n3,0.75\n4,0\n4.9,0.225\n";
   EXPECT_NE(message(still, log, {}).find("give a fixed --reference axis"), std::string::npos);
+  EXPECT_NE(message(still, log, {}).find("it moved 0 m;"), std::string::npos);
+  // Far-apart or huge positions: never a NaN or an infinity in the message (issue 20 §4, minor).
+  for (const double far : {1e308, 1e300, 1.7e308}) {
+    for (const bool alternate : {false, true}) {
+      Trajectory huge;
+      for (int k = 0; k < 50; ++k) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.translation() = Eigen::Vector3d((alternate && k % 2 ? -far : far), far, 0.0);
+        huge.poses.push_back(stamped_pose(k / 10.0, pose));
+      }
+      const std::string msg = message(huge, log, {});
+      EXPECT_NE(msg.find("give a fixed --reference axis"), std::string::npos) << msg;
+      EXPECT_EQ(msg.find("nan"), std::string::npos) << msg;
+      EXPECT_EQ(msg.find("inf"), std::string::npos) << msg;
+    }
+  }
   RecordedCurveOptions fixed;
   fixed.reference_axis = Eigen::Vector3d::UnitX();
   EXPECT_EQ(message(still, log, fixed), "(no error)");
@@ -258,6 +274,11 @@ TEST(CurveCsv, BadFilesNameTheLine) {
   const std::string rows = "0,1,2,0.5,1.5,3\n0.25,3,4,3,3,3\n0.5,5,6,4,6,2\n0.75,1,1,1,1,1\n";
   EXPECT_NO_THROW(io::parse_curve_csv(model, "m.csv"));
   EXPECT_NO_THROW(io::parse_curve_csv(rec_head + rows, "r.csv"));
+  EXPECT_NO_THROW(io::parse_curve_csv(
+      "# gaittrust.curve/1 source=recording cycles_per_s=0.5 sensor_axis=-y reference=travel "
+      "recorded_cycles=2.5 poses=30\n" +
+          rec_head.substr(rec_head.find('\n') + 1) + rows,
+      "r.csv"));
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"", "line 1: expected a curve CSV"},
       {"phase,deviation\n0,1\n", "line 1: expected the header"},
@@ -279,6 +300,19 @@ TEST(CurveCsv, BadFilesNameTheLine) {
       {"# gaittrust.curve/1 cycles_per_s=0\n" + model,
        "line 1, key cycles_per_s: expected a finite number > 0"},
       {"# gaittrust.curve/1 colour=red\n" + model, "line 1, key colour: expected one of"},
+      // Each key in the words `curve --recording` writes (issue 20 §4, minor).
+      {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 sensor_axis=+q\n" + model,
+       "line 1, key sensor_axis: expected an axis +x, -x, +y, -y, +z or -z, got \"+q\""},
+      {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 sensor_axis=z\n" + model,
+       "line 1, key sensor_axis: expected an axis"},
+      {"# gaittrust.curve/1 source=gait cycles_per_s=0.5\n" + model,
+       "line 1, key source: expected recording"},
+      {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 reference=up\n" + model,
+       "line 1, key reference: expected travel or an axis"},
+      {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 reference=+w\n" + model,
+       "line 1, key reference: expected travel or an axis"},
+      {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 poses=2.5\n" + model,
+       "line 1, key poses: expected a whole number"},
       {"# gaittrust.trust/1 x=1\n" + model, "line 1: expected the comment line"},
   };
   for (const auto& [text, expected] : bad) {

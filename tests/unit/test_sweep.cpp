@@ -30,6 +30,35 @@ TEST(Sweep, AKeyGivenTwiceIsAnError) {
   }
 }
 
+TEST(Sweep, OneValueInTwoUnitsIsAnError) {
+  // spatial_freq_cycles is spatial_freq_rad in other units: varying both, one overwrites the other.
+  const Gait g = *find_preset(kDefaultPreset);
+  SweepOptions options;
+  options.threshold_deg = 10.0;
+  options.samples = 50;
+  for (const char* wave : {"lateral", "dorsal"}) {
+    const auto rad = parse_sweep_axis(std::string(wave) + ".spatial_freq_rad=0.2:0.4:2", "--vary");
+    const auto cycles =
+        parse_sweep_axis(std::string(wave) + ".spatial_freq_cycles=0.01:0.05:2", "--vary");
+    for (const auto& axes : {std::vector{rad, cycles}, std::vector{cycles, rad}}) {
+      try {
+        run_sweep(g, axes, options);
+        FAIL() << "both units of " << wave << "'s spatial frequency were accepted";
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.source(), "--vary " + axes[1].key);
+        EXPECT_NE(e.expected().find(axes[0].key), std::string::npos) << e.what();
+      }
+    }
+  }
+  // One of each wave is two values.
+  EXPECT_EQ(run_sweep(g,
+                      {parse_sweep_axis("lateral.spatial_freq_rad=0.2:0.4:2", "--vary"),
+                       parse_sweep_axis("dorsal.spatial_freq_cycles=0.01:0.05:2", "--vary")},
+                      options)
+                .size(),
+            4u);
+}
+
 TEST(Sweep, AxisKeysAreTheRegistrysGaitKeys) {
   EXPECT_NO_THROW(parse_sweep_axis("dorsal.spatial_freq_cycles=0:0.1:3", "--vary"));
   EXPECT_THROW(parse_sweep_axis("rule.threshold_deg=0:10:3", "--vary"), InputError);

@@ -86,9 +86,27 @@ void read_curve_comment(const std::string& head, const std::string& source,
       if (key == "cycles_per_s") {
         out.cycles_per_s = value.get<double>();
       }
+      if (key == "poses" && value.get<double>() != std::floor(value.get<double>())) {
+        throw InputError(source, where + ", key poses",
+                         "expected a whole number of poses, got " + value.dump());
+      }
     } else if (key == "source" || key == "sensor_axis" || key == "reference") {
-      if (!value.is_string()) {
-        throw InputError(source, where + ", key " + key, "expected a string, got " + value.dump());
+      // Each says what `curve --recording` measured, in the words it writes.
+      const bool is_axis =
+          value.is_string() && value.get<std::string>().size() == 2 &&
+          std::string_view("+-").find(value.get<std::string>()[0]) != std::string_view::npos &&
+          std::string_view("xyz").find(value.get<std::string>()[1]) != std::string_view::npos;
+      const bool ok = key == "source"        ? value == "recording"
+                      : key == "sensor_axis" ? is_axis
+                                             : is_axis || value == "travel";
+      if (!ok) {
+        throw InputError(
+            source, where + ", key " + key,
+            std::string("expected ") +
+                (key == "source"        ? "recording (a gait's curve has no comment line)"
+                 : key == "sensor_axis" ? "an axis +x, -x, +y, -y, +z or -z"
+                                        : "travel or an axis +x, -x, +y, -y, +z or -z") +
+                ", got " + value.dump());
       }
     } else if (key.rfind("x-", 0) != 0) {
       throw InputError(source, where + ", key " + key,

@@ -23,6 +23,7 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
   // tum: a TUM trajectory; single: one time per row (KITTI's times.txt). Both are ordered: the
   // k-th row is the time of the k-th id.
   bool tum = false, single = false, first = true;
+  std::vector<long long> known;  // the ids, sorted, for the 'id timestamp_s' form
   while (lines.next(line, line_no)) {
     const auto f = detail::split_fields(line);
     if (f.empty() || f[0][0] == '#') {
@@ -79,6 +80,15 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
       long long id = 0;
       if (f.size() != 2 || !detail::parse_integer(f[0], id) || !detail::parse_finite(f[1], t)) {
         throw InputError(source, where, "expected 'id timestamp_s' (a whole number, a number)");
+      }
+      if (known.empty()) {
+        known = ids_in_order;
+        std::sort(known.begin(), known.end());
+      }
+      if (!std::binary_search(known.begin(), known.end(), id)) {
+        throw InputError(source, where,
+                         "expected the id of a vertex of the graph, got " + std::to_string(id) +
+                             ", which it has no vertex of");
       }
       if (!out.emplace(id, t).second) {
         throw InputError(source, where, "expected each vertex id once, got " + std::to_string(id));

@@ -56,6 +56,16 @@ class Cursor {
     return p;
   }
 
+  // The message is read whole: bytes after its last field are not a message of this type.
+  void finish() const {
+    if (off_ != size_) {
+      std::ostringstream m;
+      m << "expected the message to end after " << off_ << " bytes, it has " << size_ - off_
+        << " more (" << size_ << " in all)";
+      throw MessageTooShort(m.str());
+    }
+  }
+
  private:
   void need(std::size_t n) const {
     if (n > size_ - off_) {
@@ -107,6 +117,17 @@ bool pose_type_of(std::string_view datatype, std::string_view md5sum, PoseType& 
   return true;
 }
 
+std::string one_type_expected(std::string_view type_a, std::string_view md5_a,
+                              std::string_view type_b, std::string_view md5_b) {
+  std::string out = "expected one message type on the topic, got " + std::string(type_a);
+  if (type_a == type_b) {
+    out += " with two definitions (md5 " + std::string(md5_a) + " and " + std::string(md5_b) + ")";
+  } else {
+    out += " and " + std::string(type_b);
+  }
+  return out;
+}
+
 std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, std::size_t size) {
   Cursor c(data, size);
   std::vector<FramedPose> out;
@@ -120,6 +141,7 @@ std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, st
       f.pose = c.pose(stamp_s);  // Transform: Vector3 then Quaternion, the layout of a Pose
       out.push_back(std::move(f));
     }
+    c.finish();
     return out;
   }
   FramedPose f;
@@ -132,6 +154,10 @@ std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, st
   if (type != PoseType::pose_stamped) {
     c.skip(36 * sizeof(double));  // the pose's covariance, read to check the message is whole
   }
+  if (type == PoseType::odometry) {
+    c.skip((6 + 36) * sizeof(double));  // the twist and its covariance
+  }
+  c.finish();
   out.push_back(std::move(f));
   return out;
 }
@@ -142,7 +168,9 @@ bool is_float64(std::string_view datatype, std::string_view md5sum) {
 
 double decode_float64(const std::uint8_t* data, std::size_t size) {
   Cursor c(data, size);
-  return c.f64();
+  const double v = c.f64();
+  c.finish();
+  return v;
 }
 
 bool is_stamped_float64(std::string_view definition) {
@@ -178,7 +206,9 @@ std::pair<double, double> decode_stamped_float64(const std::uint8_t* data, std::
   Cursor c(data, size);
   std::string frame;
   const double stamp_s = c.header(frame);
-  return {stamp_s, c.f64()};
+  const double v = c.f64();
+  c.finish();
+  return {stamp_s, v};
 }
 
 }  // namespace gaittrust::bag::detail

@@ -1,7 +1,8 @@
 #pragma once
 // ROS 1 messages decoded from their serialised bytes (internal): little-endian, strings and arrays
 // as a uint32 length and their elements, a Header as seq, stamp (sec, nsec), frame_id. Only the
-// types the bag readers take; each decoder throws MessageTooShort when the bytes end early.
+// types the bag readers take; each decoder throws MessageTooShort when the bytes end early
+// (or go on past the message's last field).
 #include <cstddef>
 #include <cstdint>
 #include <gaittrust/slam/trajectory.hpp>
@@ -29,6 +30,11 @@ struct FramedPose {
   std::string parent_frame, child_frame;  // leading '/' removed; child empty for PoseStamped
   StampedPose pose;                       // at the header stamp; quaternion as stored
 };
+
+// What a topic with two connections of different types, or of one type with two definitions,
+// expected: names both types, or the type and both md5 sums.
+std::string one_type_expected(std::string_view type_a, std::string_view md5_a,
+                              std::string_view type_b, std::string_view md5_b);
 
 // One pose (tf: every transform of the message).
 std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, std::size_t size);

@@ -143,7 +143,7 @@ TopicMessages read_topic(const std::string& bag_path, const std::string& topic) 
       if (c->datatype != out.datatype || c->md5sum != out.md5sum) {
         throw InputError(
             bag_path, where,
-            "expected one message type on the topic, got " + out.datatype + " and " + c->datatype);
+            detail::one_type_expected(out.datatype, out.md5sum, c->datatype, c->md5sum));
       }
     }
     for (const rosbag::MessageInstance& m : view) {

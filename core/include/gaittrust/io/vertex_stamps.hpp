@@ -11,7 +11,8 @@ namespace gaittrust::io {
 
 using VertexStamps = gaittrust::VertexStamps;
 
-// ids_in_order: the graph's vertex ids, ascending (needed for the TUM form).
+// ids_in_order: the graph's vertex ids, ascending (needed for the TUM form; an `id` row must name
+// one of them).
 VertexStamps parse_vertex_stamps(std::string_view text, const std::string& source,
                                  const std::vector<long long>& ids_in_order);
 VertexStamps read_vertex_stamps(const std::string& path,
