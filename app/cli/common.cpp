@@ -264,7 +264,8 @@ void add_gait_argument(CLI::App* cmd, GaitArgument& gait, const std::string& fil
 }
 
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph) {
-  return load_graph_vertex_stamps(path, graph);
+  // A whole run's stamps convert a gated graph too: ids of dropped vertices are no error here.
+  return load_graph_vertex_stamps(path, graph, true);
 }
 
 void check_ros2_node_option(const std::string& name) {

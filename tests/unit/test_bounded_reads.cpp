@@ -188,6 +188,11 @@ TEST(BoundedReads, EveryCommandsInputsRefuseAFifoWithNoWriter) {
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find("no program wrote to"), std::string::npos) << args << "\n" << r.err;
   }
+  // A bag is read by seeking: a FIFO is refused before rosbag opens it (or without rosbag).
+  const auto r = test_support::run_program("timeout", "30 '" GAITTRUST_CLI "' replay --bag " + f +
+                                                          " --pose-topic /p --phase-log " + phase +
+                                                          " --trust " + g);
+  EXPECT_EQ(r.code, 2) << r.err;
 }
 
 TEST(BoundedReads, ByteOrderMarkIsAccepted) {

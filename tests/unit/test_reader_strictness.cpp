@@ -105,6 +105,8 @@ TEST(VertexStampsReader, AnIdTheGraphLacksIsAnErrorNamingItsLine) {
       io::parse_vertex_stamps("id,timestamp_s\n0,1\n-3,2\n1,3\n5,4\n", "s.txt", ids),
       "s.txt: line 3");
   EXPECT_EQ(io::parse_vertex_stamps("5 3\n0 1\n1 2\n", "s.txt", ids).at(5), 3.0);
+  // A whole run's stamps for a gated graph (graph convert) are no error there.
+  EXPECT_EQ(io::parse_vertex_stamps("0 1\n1 2\n5 3\n7 4\n", "s.txt", ids, true).size(), 4u);
 }
 
 TEST(VertexStampsReader, AGarbageFirstLineIsNotTakenForAHeader) {

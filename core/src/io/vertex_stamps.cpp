@@ -14,7 +14,7 @@
 namespace gaittrust::io {
 
 VertexStamps parse_vertex_stamps(std::string_view text, const std::string& source,
-                                 const std::vector<long long>& ids_in_order) {
+                                 const std::vector<long long>& ids_in_order, bool other_ids) {
   text = checked_text(text, source);
   VertexStamps out;
   detail::TextLines lines(text);
@@ -85,7 +85,7 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
         known = ids_in_order;
         std::sort(known.begin(), known.end());
       }
-      if (!std::binary_search(known.begin(), known.end(), id)) {
+      if (!other_ids && !std::binary_search(known.begin(), known.end(), id)) {
         throw InputError(source, where,
                          "expected the id of a vertex of the graph, got " + std::to_string(id) +
                              ", which it has no vertex of");
@@ -116,8 +116,9 @@ VertexStamps parse_vertex_stamps(std::string_view text, const std::string& sourc
   return out;
 }
 
-VertexStamps read_vertex_stamps(const std::string& path, const std::vector<long long>& ids) {
-  return parse_vertex_stamps(read_text_file(path), path, ids);
+VertexStamps read_vertex_stamps(const std::string& path, const std::vector<long long>& ids,
+                                bool other_ids) {
+  return parse_vertex_stamps(read_text_file(path), path, ids, other_ids);
 }
 
 }  // namespace gaittrust::io

@@ -56,7 +56,8 @@ void stamp_kitti_poses(Trajectory& t, const std::string& trajectory_path,
 
 }  // namespace
 
-VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& graph) {
+VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& graph,
+                                      bool other_ids) {
   if (path.empty()) {
     return {};
   }
@@ -65,7 +66,7 @@ VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& 
     ids.push_back(v.id);
   }
   std::sort(ids.begin(), ids.end());
-  auto stamps = io::read_vertex_stamps(path, ids);
+  auto stamps = io::read_vertex_stamps(path, ids, other_ids);
   for (long long id : ids) {
     if (!stamps.count(id)) {
       throw InputError(path, "", "expected a time stamp for vertex " + std::to_string(id));

@@ -60,6 +60,14 @@ std::string at_byte(std::uint64_t offset) {
 
 std::optional<std::string> bag_length_problem(const std::string& path) {
   std::error_code ec;
+  // rosbag seeks in the file, and opening a FIFO nobody writes to would wait forever.
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && !std::filesystem::is_regular_file(status)) {
+    return std::string("a regular file: a bag is read by seeking, got ") +
+           (std::filesystem::is_fifo(status)        ? "a FIFO"
+            : std::filesystem::is_directory(status) ? "a folder"
+                                                    : "a device");
+  }
   const std::uint64_t file_size = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
   if (ec || !in) {

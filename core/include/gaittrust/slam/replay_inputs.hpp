@@ -75,6 +75,7 @@ SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder);
 
 // Vertex times for a graph from a stamps file (empty path: none, the id is the time); every vertex
 // must have one (InputError naming the file and the vertex).
-VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& graph);
+VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& graph,
+                                      bool other_ids = false);
 
 }  // namespace gaittrust
