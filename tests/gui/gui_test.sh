@@ -112,10 +112,11 @@ case "$what" in
     want=--size fails "$g" --size nanxnan
     # A FIFO nobody writes to, as the file argument and as every replay input: an error, no hang.
     want="no program wrote to" fails "$out/hostile.fifo"
-    want="no program wrote to" fails "$g" --replay "$out/hostile.fifo" --replay-t0 0
-    want="no program wrote to" fails "$g" --replay "$src/tests/data/freiburg1_xyz-rgbdslam.txt" \
-      --replay-phase-log "$out/hostile.fifo"
-    want="no program wrote to" fails "$g" --recorded-curve "$out/hostile.fifo"
+    # (--no-session: a start with a gait file records it in the session before the replay loads)
+    want="no program wrote to" fails "$g" --no-session --replay "$out/hostile.fifo" --replay-t0 0
+    want="no program wrote to" fails "$g" --no-session \
+      --replay "$src/tests/data/freiburg1_xyz-rgbdslam.txt" --replay-phase-log "$out/hostile.fifo"
+    want="no program wrote to" fails "$g" --no-session --recorded-curve "$out/hostile.fifo"
     # Two outputs in one file, by another name: refused before any frame.
     echo keep > "$out/h2.png"
     want="--frame-stats: expected a file other than --screenshot" \
