@@ -48,6 +48,20 @@ std::string request_path(GDBusConnection* c, const std::string& token) {
   return "/org/freedesktop/portal/desktop/request/" + sender + "/" + token;
 }
 
+// Whether the portal's name has an owner now (no activation).
+bool portal_has_owner(GDBusConnection* c) {
+  GVariant* r = g_dbus_connection_call_sync(
+      c, "org.freedesktop.DBus", "/org/freedesktop/DBus", "org.freedesktop.DBus", "NameHasOwner",
+      g_variant_new("(s)", kPortal), G_VARIANT_TYPE("(b)"), G_DBUS_CALL_FLAGS_NONE, kCallTimeoutMs,
+      nullptr, nullptr);
+  gboolean owned = FALSE;
+  if (r) {
+    g_variant_get(r, "(b)", &owned);
+    g_variant_unref(r);
+  }
+  return owned;
+}
+
 bool portal_on_bus(GDBusConnection* c, GCancellable* cancel, std::string& why) {
   GError* err = nullptr;
   GVariant* r = g_dbus_connection_call_sync(c, "org.freedesktop.DBus", "/org/freedesktop/DBus",
@@ -257,7 +271,12 @@ struct PortalRequest::State {
         G_VARIANT_TYPE("(o)"), G_DBUS_CALL_FLAGS_NONE, kCallTimeoutMs, cancel, &err);
     PortalAnswer a;
     if (!r) {
-      a = {PortalAnswer::Kind::failed, "", "the portal's file chooser failed: " + message_of(err)};
+      // A portal that leaves the bus while the call is on its way fails the call (NoReply): the
+      // same event as leaving after it, so the same reason.
+      const std::string why = message_of(err);
+      a = {PortalAnswer::Kind::failed, "",
+           portal_has_owner(c) ? "the portal's file chooser failed: " + why
+                               : "the portal left the bus"};
     } else {
       const gchar* got = nullptr;
       g_variant_get(r, "(&o)", &got);

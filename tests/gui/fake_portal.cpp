@@ -1,12 +1,13 @@
 // A stand-in for the XDG desktop portal on a private session bus (GIO's GDBus): it owns
 // org.freedesktop.portal.Desktop, answers FileChooser.OpenFile and SaveFile with a Request object
 // and then that Request's Response signal, and records what it was asked.
-//   fake_portal RECORD (uri URI | cancel | error | silent)
+//   fake_portal RECORD (uri URI | cancel | error | silent | vanish)
 // RECORD gets one line a call: "METHOD title=T handle_token=H current_folder=F current_name=N
 // directory=0|1"; "ready" is printed on stdout once the name is owned.
 #include <gio/gio.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -76,6 +77,9 @@ void on_call(GDBusConnection* connection, const gchar* sender, const gchar*, con
       << " current_name=" << option_string(options, "current_name")
       << " directory=" << (directory ? 1 : 0) << "\n";
   g_variant_unref(options);
+  if (mode == "vanish") {  // a portal that crashes with the call unanswered
+    std::_Exit(0);
+  }
   std::string s = sender + 1;  // the portal's rule: ":1.42" -> "1_42"
   for (char& c : s) {
     if (c == '.') c = '_';
@@ -93,7 +97,7 @@ void on_call(GDBusConnection* connection, const gchar* sender, const gchar*, con
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: fake_portal RECORD (uri URI | cancel | error | silent)\n");
+    std::fprintf(stderr, "usage: fake_portal RECORD (uri URI | cancel | error | silent | vanish)\n");
     return 2;
   }
   record_path = argv[1];

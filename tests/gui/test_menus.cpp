@@ -695,6 +695,25 @@ TEST(FileDialog, AQuestionThePortalNeverAnswersIsWithdrawnOrHandedOnWithoutWaiti
   EXPECT_EQ(wb.dialog.fallback_reason(), "the portal left the bus");
 }
 
+TEST(FileDialog, APortalThatLeavesWithTheCallUnansweredHandsTheQuestionOn) {
+  // Leaving while the call is on its way (the call fails with NoReply) is the same event as
+  // leaving after it: the same reason, and the next chooser asks. Before, the reason was "the
+  // portal's file chooser failed: ... NoReply", and the test above failed whenever the portal
+  // stopped before its reply was sent.
+  HeadlessImGui imgui;
+  PathGuard guard;
+  ::unsetenv("GAITTRUST_FILE_CHOOSER");
+  const auto dir = scratch("gaittrust_portal_vanish");
+  PrivateBus bus(dir);
+  bus.start_portal({"vanish"});
+  ::setenv("PATH", (dir / "empty").c_str(), 1);
+  gui::Workbench wb;
+  wb.actions.push(gui::action::ChooseFile{gui::FilePurpose::open});
+  frames_until(imgui, wb, [&] { return !wb.dialog.fallback_reason().empty(); });
+  EXPECT_TRUE(wb.dialog.asking());
+  EXPECT_EQ(wb.dialog.fallback_reason(), "the portal left the bus");
+}
+
 TEST(FileDialog, WithoutAPortalOnTheBusZenityAsksThenTheTypedPath) {
   HeadlessImGui imgui;
   PathGuard guard;
