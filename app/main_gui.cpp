@@ -13,9 +13,9 @@
 #include <cmath>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/render/figure.hpp>
-#include <gaittrust/slam/replay_inputs.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <sstream>
 #include <vector>
 

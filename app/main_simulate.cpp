@@ -5,14 +5,14 @@
 //     [--motion constant|stride] [--stride-m M] [--timing F]
 #include <cstdio>
 #include <cstdlib>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
-#include <gaittrust/io/output_path.hpp>
 #include <gaittrust/io/scene_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/model/curve.hpp>
 #include <gaittrust/sim/simulation_folder.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/text/output_path.hpp>
 
 #include "cli/common.hpp"
 #include "sim/frame_schedule.hpp"

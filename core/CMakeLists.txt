@@ -1,12 +1,12 @@
 # gaittrust_core: no window, no OpenGL, no file dialog (architecture.md).
-set(GAITTRUST_LOOKUP_HEADER ${CMAKE_CURRENT_SOURCE_DIR}/include/gaittrust/trust_lookup.hpp)
+set(GAITTRUST_LOOKUP_HEADER ${CMAKE_CURRENT_SOURCE_DIR}/include/gaittrust/trust/trust_lookup.hpp)
 # The cpp trust-table writer embeds trust_lookup.hpp verbatim, so the emitted header stands alone.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GAITTRUST_LOOKUP_HEADER})
 file(READ ${GAITTRUST_LOOKUP_HEADER} GAITTRUST_LOOKUP_SOURCE)
 configure_file(src/io/trust_lookup_source.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp @ONLY)
 # The cpp timing-table writer embeds timing_lookup.hpp the same way.
-set(GAITTRUST_TIMING_LOOKUP_HEADER ${CMAKE_CURRENT_SOURCE_DIR}/include/gaittrust/timing_lookup.hpp)
+set(GAITTRUST_TIMING_LOOKUP_HEADER ${CMAKE_CURRENT_SOURCE_DIR}/include/gaittrust/timing/timing_lookup.hpp)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GAITTRUST_TIMING_LOOKUP_HEADER})
 file(READ ${GAITTRUST_TIMING_LOOKUP_HEADER} GAITTRUST_TIMING_LOOKUP_SOURCE)
 configure_file(src/io/timing_lookup_source.cpp.in
@@ -17,28 +17,28 @@ configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/
 
 add_library(gaittrust_core
   src/error.cpp
-  src/gait.cpp
-  src/presets.cpp
-  src/kinematics.cpp
-  src/virtual_chassis.cpp
-  src/pose.cpp
-  src/curve.cpp
-  src/curve_kernel.cpp
-  src/curve_spikes.cpp
-  src/trust.cpp
-  src/untrusted_table.cpp
-  src/intervals.cpp
-  src/parameter_registry.cpp
-  src/sweep.cpp
-  src/timing.cpp
-  src/timing_table.cpp src/timing_design.cpp src/io/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp src/io/timing_file_yaml.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
-  src/timing_settings.cpp
+  src/model/gait.cpp
+  src/model/presets.cpp
+  src/model/kinematics.cpp
+  src/model/virtual_chassis.cpp
+  src/model/pose.cpp
+  src/model/curve.cpp
+  src/model/curve_kernel.cpp
+  src/model/curve_spikes.cpp
+  src/trust/trust.cpp
+  src/trust/untrusted_table.cpp
+  src/trust/intervals.cpp
+  src/model/parameter_registry.cpp
+  src/trust/sweep.cpp
+  src/timing/timing.cpp
+  src/timing/timing_table.cpp src/timing/timing_design.cpp src/text/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp src/io/timing_file_yaml.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
+  src/timing/timing_settings.cpp
   src/slam/trajectory.cpp
   src/slam/metrics.cpp
   src/slam/evo_metrics.cpp
-  src/io/python_float.cpp
-  src/io/npy_array.cpp
-  src/io/zip_archive.cpp
+  src/text/python_float.cpp
+  src/text/npy_array.cpp
+  src/text/zip_archive.cpp
   src/io/evo_result_file.cpp
   src/io/trajectory_file.cpp
   src/slam/pose_graph.cpp
@@ -52,7 +52,7 @@ add_library(gaittrust_core
   src/slam/graph_optimizer.cpp
   src/io/g2o_line_numbers.cpp
   src/io/optimization_json.cpp
-  src/slam/replay_inputs.cpp
+  src/io/replay_inputs.cpp
   src/sim/motion_model.cpp
   src/sim/scene.cpp
   src/sim/simulation_folder.cpp
@@ -63,14 +63,14 @@ add_library(gaittrust_core
   src/io/phase_log_file.cpp
   src/io/vertex_stamps.cpp
   src/io/point_cloud_file.cpp
-  src/io/atomic_file.cpp
-  src/io/output_path.cpp
-  src/io/live_temporaries.cpp
-  src/io/text_file.cpp
-  src/io/number_format.cpp
-  src/io/tokens.cpp
-  src/io/json_reader.cpp
-  src/io/nesting_limit.cpp
+  src/text/atomic_file.cpp
+  src/text/output_path.cpp
+  src/text/live_temporaries.cpp
+  src/text/text_file.cpp
+  src/text/number_format.cpp
+  src/text/tokens.cpp
+  src/text/json_reader.cpp
+  src/text/nesting_limit.cpp
   src/io/gait_file.cpp
   src/io/session_file.cpp
   src/io/trust_rule_codec.cpp
@@ -78,11 +78,11 @@ add_library(gaittrust_core
   src/io/trust_file.cpp
   src/io/trust_file_csv.cpp
   src/io/trust_file_yaml.cpp
-  src/io/yaml_document.cpp
+  src/text/yaml_document.cpp
   src/io/trust_file_cpp.cpp
-  src/io/cpp_identifier.cpp
+  src/text/cpp_identifier.cpp
   src/io/curve_csv.cpp
-  src/recorded_curve.cpp
+  src/slam/recorded_curve.cpp
   src/io/recorded_curve_csv.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )
@@ -103,7 +103,7 @@ target_compile_features(gaittrust_core PUBLIC cxx_std_20)
 
 # The curve kernel alone gets fast-math: GCC calls libmvec's vector sin/cos only under
 # __FAST_MATH__ (docs/performance.md). Readers that validate input never see it.
-set_source_files_properties(src/curve_kernel.cpp PROPERTIES
+set_source_files_properties(src/model/curve_kernel.cpp PROPERTIES
   COMPILE_OPTIONS "-O3;-ffast-math;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 
 install(TARGETS gaittrust_core EXPORT gaittrustTargets

@@ -1,8 +1,8 @@
 #pragma once
 // A deviation curve as a text plot for terminals and docs: deviation against phase, with the
 // trusted phases marked under the axis.
-#include <gaittrust/curve.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 
 namespace gaittrust::cli {

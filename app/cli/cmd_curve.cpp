@@ -2,14 +2,14 @@
 // column under --flag-spikes, conventions.md 17); `curve --recording TRAJ
 // --phase-log P [--sensor-axis +z] [--reference travel|+x|-z|...] [--bins S] [--pose-rate-hz R]
 // [--out F]`: the curve of recorded motion (conventions.md 15).
-#include <gaittrust/curve.hpp>
-#include <gaittrust/curve_spikes.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/curve_csv.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/recorded_curve.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/curve_spikes.hpp>
+#include <gaittrust/slam/recorded_curve.hpp>
 #include <iostream>
 #include <memory>
 

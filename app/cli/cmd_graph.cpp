@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/g2o_line_numbers.hpp>
 #include <gaittrust/io/optimization_json.hpp>
@@ -15,6 +14,7 @@
 #include <gaittrust/io/vertex_stamps.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>

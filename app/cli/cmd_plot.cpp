@@ -7,9 +7,9 @@
 #include <charconv>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/render/xy_figure.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/text_file.hpp>
 #include <map>
 #include <memory>
 #include <sstream>

@@ -1,7 +1,7 @@
 // `presets` and `preset NAME`.
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <memory>
 
 #include "cli/common.hpp"

@@ -1,8 +1,8 @@
 // `render --gait F --out F.png [--phase P] [--view snake|curve|both] [--size WxH]
 //  [--threshold-deg T | --window W]`: the workbench's figure, without a display.
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/render/figure.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <memory>
 
 #include "cli/common.hpp"

@@ -4,13 +4,13 @@
 // sides of a graph, and reports what it did (counts before and after, ATE and RPE of both).
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/g2o_line_numbers.hpp>
+#include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/io/replay_report.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/slam/replay.hpp>
-#include <gaittrust/slam/replay_inputs.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <iostream>
 #include <memory>
 #include <tuple>

@@ -1,11 +1,11 @@
 // `summary [--gait F | --preset NAME] [--window W]`: the gait's deviation summary, a text plot and
 // its trust table in the terminal, for a look at a gait without opening the workbench.
 #include <cstdio>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <memory>
 
 #include "cli/ascii_plot.hpp"

@@ -1,9 +1,9 @@
 // `sweep --gait F --vary KEY=START:STOP:COUNT [--vary ...] --threshold-deg T [--samples S]
 //  [--threads N] [--out F]`.
-#include <gaittrust/io/number_format.hpp>
-#include <gaittrust/parameter_registry.hpp>
-#include <gaittrust/sweep.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/trust/sweep.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <memory>
 
 #include "cli/common.hpp"

@@ -6,13 +6,13 @@
 //  and its summary on stderr.
 #include <cmath>
 #include <cstdio>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/timing_design.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/timing/timing_design.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <iostream>
 #include <limits>
 #include <memory>

@@ -2,11 +2,11 @@
 // [--max-speed-deg-s V]
 //  [--samples S] [--format json|csv|yaml|ros2|cpp] [--ros2-node NAME] [--out F]`.
 #include <cstdio>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/trust.hpp>
-#include <gaittrust/untrusted_table.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/trust/trust.hpp>
+#include <gaittrust/trust/untrusted_table.hpp>
 #include <memory>
 
 #include "cli/common.hpp"

@@ -7,16 +7,16 @@
 #include <cctype>
 #include <cstdio>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/io/number_format.hpp>
-#include <gaittrust/io/output_path.hpp>
+#include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/pair_count.hpp>
-#include <gaittrust/slam/replay_inputs.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/text/output_path.hpp>
 #include <sstream>
 #include <vector>
 

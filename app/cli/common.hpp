@@ -3,7 +3,7 @@
 // progress bar. Errors are thrown as gaittrust::InputError and turned into exit code 2 in main.
 #include <CLI/CLI.hpp>
 #include <functional>
-#include <gaittrust/gait.hpp>
+#include <gaittrust/model/gait.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <gaittrust/slam/pose_graph.hpp>
 #include <map>

@@ -2,7 +2,7 @@
 // Where `trust` and `timing` get their curve: a gait file (`--gait`, computed at `--samples`) or
 // a curve CSV (`--curve`, the model's or a recorded one, read strictly; its rows are the samples).
 #include <CLI/CLI.hpp>
-#include <gaittrust/curve.hpp>
+#include <gaittrust/model/curve.hpp>
 #include <optional>
 #include <string>
 

@@ -2,11 +2,11 @@
 
 #include <cstdio>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/evo_result_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/render/error_figure.hpp>
 #include <gaittrust/slam/evo_metrics.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <memory>
 
 #include "cli/common.hpp"

@@ -4,11 +4,11 @@
 // document themselves: they push an Action here, and Workbench::apply_actions() applies the queue
 // at one point of each frame (its start, before any panel reads the document), so every panel of
 // a frame draws the same state. The model is MuJoCo simulate's pending actions.
-#include <gaittrust/gait.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/model/gait.hpp>
 #include <gaittrust/render/plot_widget.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 #include <utility>
 #include <variant>

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/parameter_registry.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/model/presets.hpp>
 
 namespace gaittrust::gui {
 

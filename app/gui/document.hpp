@@ -3,9 +3,9 @@
 // edit, the unsaved-changes state and the file it belongs to. No window code: tests drive it
 // headless, and the sliders, the command line's --set and the undo keys all go through it.
 #include <deque>
-#include <gaittrust/gait.hpp>
-#include <gaittrust/timing_settings.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/gait.hpp>
+#include <gaittrust/timing/timing_settings.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 #include <vector>
 
@@ -29,7 +29,7 @@ class Document {
   long long revision() const { return revision_; }
 
   // Sets a value by key path: a key of gait_parameters(), rule_parameters() or timing_parameters()
-  // (gaittrust/parameter_registry.hpp), checked against the registry's valid range.
+  // (gaittrust/model/parameter_registry.hpp), checked against the registry's valid range.
   // Edits of the same key less than kMergeSeconds apart are one undo step (a slider drag).
   // Throws InputError (and changes nothing) when the result would be invalid.
   void set_value(const std::string& key, double value, double now_s);

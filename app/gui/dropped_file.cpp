@@ -8,10 +8,10 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/session_file.hpp>
-#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/sim/simulation_folder.hpp>
+#include <gaittrust/text/text_file.hpp>
 #include <nlohmann/json.hpp>
 #include <string_view>
 

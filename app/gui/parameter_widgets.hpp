@@ -1,7 +1,7 @@
 #pragma once
-// A slider for one parameter of the registry (gaittrust/parameter_registry.hpp): its label, span,
-// display format and tooltip come from the table, its edits go into the action queue.
-#include <gaittrust/parameter_registry.hpp>
+// A slider for one parameter of the registry (gaittrust/model/parameter_registry.hpp): its label,
+// span, display format and tooltip come from the table, its edits go into the action queue.
+#include <gaittrust/model/parameter_registry.hpp>
 
 #include "gui/panels/panels.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
 #include <string_view>
 
 #include "gui/item_tooltip.hpp"

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/render/colormap.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <mutex>
 
 namespace gaittrust::gui {

@@ -8,10 +8,10 @@
 // run); the view shows them before or after optimisation. No ImGui calls: the view
 // (replay_panel.hpp) draws it, and the tests drive it headless.
 #include <functional>
+#include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
 #include <gaittrust/slam/replay.hpp>
-#include <gaittrust/slam/replay_inputs.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <memory>
 #include <optional>
 #include <string>

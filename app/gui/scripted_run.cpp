@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 
 #include "cli/common.hpp"
 

@@ -4,7 +4,7 @@
 // and after --frames frames a --screenshot, an --export-trust or --frame-stats. No window code:
 // main_gui.cpp runs the frames and hands over the framebuffer.
 #include <functional>
-#include <gaittrust/io/atomic_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <string>
 #include <vector>
 

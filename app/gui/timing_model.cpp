@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
-#include <gaittrust/timing.hpp>
-#include <gaittrust/timing_design.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/timing/timing.hpp>
+#include <gaittrust/timing/timing_design.hpp>
 #include <numbers>
 
 namespace gaittrust::gui {

@@ -4,10 +4,10 @@
 // table), its summary against the uniform gait, and the series the plots draw against time. It is
 // recomputed only when the document's revision moved (gait, rule or settings), so a slider drag
 // pays for one design per frame and a still frame for none.
-#include <gaittrust/curve.hpp>
-#include <gaittrust/timing_settings.hpp>
-#include <gaittrust/timing_table.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/timing/timing_settings.hpp>
+#include <gaittrust/timing/timing_table.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <optional>
 #include <string>
 #include <utility>

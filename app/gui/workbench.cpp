@@ -8,12 +8,12 @@
 #include <ctime>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/curve_csv.hpp>
 #include <gaittrust/io/session_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <gaittrust/render/figure.hpp>
-#include <gaittrust/timing.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/timing/timing.hpp>
 
 #include "gui/dropped_file.hpp"
 #include "gui/panels/panels.hpp"

@@ -4,14 +4,14 @@
 // No GLFW and no OpenGL here: gui/platform/ owns the window; a frame is plain ImGui, so tests can
 // drive it in a context without a window.
 #include <array>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/pose.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/pose.hpp>
 #include <gaittrust/render/orbit_camera.hpp>
-#include <gaittrust/timing.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/timing/timing.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <map>
 #include <optional>
 #include <string>

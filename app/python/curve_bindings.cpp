@@ -3,8 +3,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/model/curve.hpp>
 #include <string>
 #include <vector>
 

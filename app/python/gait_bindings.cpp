@@ -2,10 +2,10 @@
 #include <pybind11/stl.h>
 
 #include <gaittrust/error.hpp>
-#include <gaittrust/gait.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/parameter_registry.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/gait.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <string>
 #include <vector>
 

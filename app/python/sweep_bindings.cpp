@@ -4,9 +4,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
-#include <gaittrust/sweep.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/trust/sweep.hpp>
 #include <string>
 #include <vector>
 

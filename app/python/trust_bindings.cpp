@@ -3,12 +3,12 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/parameter_registry.hpp>
-#include <gaittrust/trust.hpp>
-#include <gaittrust/untrusted_table.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/trust/trust.hpp>
+#include <gaittrust/trust/untrusted_table.hpp>
 #include <optional>
 #include <string>
 #include <tuple>

@@ -1,15 +1,15 @@
 #include "sim/simulation.hpp"
 
 #include <filesystem>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/render/kinect_renderer.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>
 #include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <gaittrust/vision/visual_odometry.hpp>
 #include <map>
 #include <opencv2/core.hpp>

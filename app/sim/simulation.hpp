@@ -7,10 +7,10 @@
 // map (fused once from the odometry's poses, once from the optimised ones); the report measures
 // both against the ground truth.
 #include <functional>
-#include <gaittrust/gait.hpp>
+#include <gaittrust/model/gait.hpp>
 #include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/sim/scene.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 
 namespace gaittrust::sim {

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <gaittrust/curve_spikes.hpp>
+#include <gaittrust/model/curve_spikes.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
 
 namespace gaittrust::render {

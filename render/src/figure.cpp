@@ -1,7 +1,7 @@
 #include <cstdio>
 #include <filesystem>
-#include <gaittrust/curve.hpp>
-#include <gaittrust/pose.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/pose.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
 #include <gaittrust/render/figure.hpp>
 #include <gaittrust/render/snake_view.hpp>

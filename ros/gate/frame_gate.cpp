@@ -4,7 +4,7 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/slam/gating.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <optional>
 
 namespace gaittrust::ros_gate {

@@ -2,10 +2,10 @@
 // its growth with joints and samples, and the per-pose path used by the 3D view.
 #include <benchmark/benchmark.h>
 
-#include <gaittrust/curve.hpp>
-#include <gaittrust/pose.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/pose.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/trust/trust.hpp>
 
 using namespace gaittrust;
 

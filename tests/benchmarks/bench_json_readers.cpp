@@ -6,9 +6,9 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/timing_table.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/timing/timing_table.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 
 namespace {

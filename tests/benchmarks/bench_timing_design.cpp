@@ -4,9 +4,9 @@
 // same edit recomputes. The panel computes it only when the document changed.
 #include <benchmark/benchmark.h>
 
-#include <gaittrust/curve.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/trust/trust.hpp>
 
 #include "gui/timing_model.hpp"
 

@@ -1,7 +1,7 @@
 // Looking up G in a step table with many intervals (gating n poses by m intervals).
 #include <benchmark/benchmark.h>
 
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 
 namespace {
 

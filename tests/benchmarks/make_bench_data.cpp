@@ -5,9 +5,9 @@
 //   traj_20k.tum, phase_20k.csv, gt_20k.tum   the replay panel with 20k poses
 #include <cstdio>
 #include <filesystem>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 
 #include "synthetic_data.hpp"
 

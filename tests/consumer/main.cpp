@@ -2,10 +2,10 @@
 // value: exit 0 only if the installed library works.
 #include <cmath>
 #include <cstdio>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/trust.hpp>
-#include <gaittrust/trust_lookup.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/trust/trust.hpp>
+#include <gaittrust/trust/trust_lookup.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

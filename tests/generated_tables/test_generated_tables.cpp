@@ -1,9 +1,9 @@
 // The emitted C++ tables give exactly the library's G(phase) for the same gait and rule.
 #include <gtest/gtest.h>
 
-#include <gaittrust/curve.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/trust/trust.hpp>
 
 #include "sidewind_step.hpp"
 

@@ -14,13 +14,13 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/curve_csv.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <optional>
 #include <thread>
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/io/recorded_curve_csv.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/recorded_curve.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/slam/recorded_curve.hpp>
 
 #include "gui/dropped_file.hpp"
 #include "gui/workbench.hpp"

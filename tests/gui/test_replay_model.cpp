@@ -5,11 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <memory>
 
 #include "../support/input_error_message.hpp"

@@ -6,9 +6,9 @@
 
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/session_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 
 #include "../support/scratch_files.hpp"
 #include "gui/key_event_queue.hpp"

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/session_file.hpp>
-#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
-#include <gaittrust/timing_design.hpp>
+#include <gaittrust/text/text_file.hpp>
+#include <gaittrust/timing/timing_design.hpp>
 
 #include "gui/scripted_run.hpp"
 #include "gui/session.hpp"

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/timing.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/timing/timing.hpp>
 
 #include "gui/document.hpp"
 #include "gui/scripted_run.hpp"

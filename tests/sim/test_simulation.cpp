@@ -14,7 +14,7 @@
 #include <gaittrust/io/simulation_report_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>

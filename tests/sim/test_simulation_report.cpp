@@ -4,7 +4,7 @@
 
 #include <functional>
 #include <gaittrust/io/simulation_report_file.hpp>
-#include <gaittrust/io/text_file.hpp>
+#include <gaittrust/text/text_file.hpp>
 #include <nlohmann/json.hpp>
 
 #include "../support/input_error_message.hpp"

@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <gaittrust/gait.hpp>
+#include <gaittrust/model/gait.hpp>
 #include <numbers>
 #include <vector>
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/live_temporaries.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/live_temporaries.hpp>
 #include <sstream>
 #include <string>
 #include <thread>

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/io/text_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/text/text_file.hpp>
 #include <string>
 #include <thread>
 

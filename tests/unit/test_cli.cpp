@@ -6,11 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <gaittrust/version.hpp>
 #include <iterator>
 #include <nlohmann/json.hpp>

@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/slam/replay_inputs.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <numbers>
 
 #include "../support/input_error_message.hpp"

@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gaittrust/curve.hpp>
-#include <gaittrust/kinematics.hpp>
-#include <gaittrust/pose.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/trust.hpp>
-#include <gaittrust/virtual_chassis.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/kinematics.hpp>
+#include <gaittrust/model/pose.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/model/virtual_chassis.hpp>
+#include <gaittrust/trust/trust.hpp>
 
 #include "reference_model.hpp"
 #include "test_support.hpp"

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <gaittrust/curve.hpp>
-#include <gaittrust/curve_spikes.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/curve_spikes.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <numeric>
 #include <random>
 

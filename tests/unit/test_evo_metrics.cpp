@@ -10,11 +10,11 @@
 #include <functional>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/evo_result_file.hpp>
-#include <gaittrust/io/npy_array.hpp>
-#include <gaittrust/io/python_float.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/io/zip_archive.hpp>
 #include <gaittrust/slam/evo_metrics.hpp>
+#include <gaittrust/text/npy_array.hpp>
+#include <gaittrust/text/python_float.hpp>
+#include <gaittrust/text/zip_archive.hpp>
 #include <numbers>
 #include <random>
 

@@ -2,17 +2,17 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/point_cloud_file.hpp>
 #include <gaittrust/io/scene_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
-#include <gaittrust/pose.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/pose.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <gaittrust/sim/motion_model.hpp>
-#include <gaittrust/timing.hpp>
-#include <gaittrust/timing_design.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/timing/timing.hpp>
+#include <gaittrust/timing/timing_design.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <numbers>
 
 #include "reference_model.hpp"

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/parameter_registry.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <limits>
 #include <set>
 

@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <fstream>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
 #include <gaittrust/slam/vertex_trajectory.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <sstream>
 
 using namespace gaittrust;

@@ -4,19 +4,19 @@
 
 #include <cmath>
 #include <fstream>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/curve_csv.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/recorded_curve.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <gaittrust/sim/motion_model.hpp>
-#include <gaittrust/timing_design.hpp>
+#include <gaittrust/slam/recorded_curve.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/timing/timing_design.hpp>
 #include <numbers>
 
 #include "../support/run_program.hpp"

@@ -4,9 +4,9 @@
 
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/metrics_json.hpp>
+#include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/io/replay_report.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
-#include <gaittrust/slam/replay_inputs.hpp>
 #include <nlohmann/json.hpp>
 
 #include "../support/input_error_message.hpp"

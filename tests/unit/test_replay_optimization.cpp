@@ -10,7 +10,7 @@
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/replay_report.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>
 #include <gaittrust/slam/replay.hpp>

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <string>
 #include <vector>
 

@@ -6,10 +6,10 @@
 #include <csignal>
 #include <filesystem>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <nlohmann/json.hpp>
 #include <random>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Shared helpers for the unit tests: random valid gaits and paths to the built programs.
-#include <gaittrust/gait.hpp>
+#include <gaittrust/model/gait.hpp>
 #include <random>
 #include <string>
 

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <gaittrust/error.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/sweep.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/trust/sweep.hpp>
 #include <string>
 
 using namespace gaittrust;

@@ -2,8 +2,8 @@
 // this small executable and the workbench tests only, docs/testing.md).
 #include <gtest/gtest.h>
 
-#include <gaittrust/presets.hpp>
-#include <gaittrust/sweep.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/trust/sweep.hpp>
 
 using namespace gaittrust;
 

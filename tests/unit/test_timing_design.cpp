@@ -7,13 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/timing_design.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/timing/timing_design.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <limits>
 #include <numbers>
 #include <random>

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/timing_file.hpp>
-#include <gaittrust/timing_design.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/timing/timing_design.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <random>
 
 #include "../support/scratch_files.hpp"

@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <gaittrust/curve.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/timing_design.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/timing/timing_design.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <numbers>
 #include <random>
 

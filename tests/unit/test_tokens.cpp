@@ -1,11 +1,11 @@
-// The readers' shared field splitting and number parsing (core/src/io/tokens.hpp).
+// The readers' shared field splitting and number parsing (core/src/text/tokens.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "io/tokens.hpp"
+#include "text/tokens.hpp"
 
 using namespace gaittrust::io::detail;
 

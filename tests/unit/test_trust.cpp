@@ -4,11 +4,11 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <gaittrust/error.hpp>
-#include <gaittrust/filter.hpp>
-#include <gaittrust/presets.hpp>
-#include <gaittrust/timing.hpp>
-#include <gaittrust/trust.hpp>
-#include <gaittrust/trust_lookup.hpp>
+#include <gaittrust/model/presets.hpp>
+#include <gaittrust/timing/timing.hpp>
+#include <gaittrust/trust/filter.hpp>
+#include <gaittrust/trust/trust.hpp>
+#include <gaittrust/trust/trust_lookup.hpp>
 #include <random>
 
 using namespace gaittrust;

@@ -4,11 +4,11 @@
 
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
 #include <string>
 
-#include "io/json_reader.hpp"
 #include "io/trust_rule_codec.hpp"
+#include "text/json_reader.hpp"
 
 using namespace gaittrust;
 namespace detail = gaittrust::io::detail;

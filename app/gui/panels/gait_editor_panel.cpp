@@ -1,7 +1,7 @@
 #include <imgui.h>
 
-#include <gaittrust/parameter_registry.hpp>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <string>
 
 #include "gui/item_tooltip.hpp"

@@ -4,7 +4,7 @@
 #include <imgui.h>
 
 #include <cstdio>
-#include <gaittrust/presets.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <string>
 #include <utility>
 

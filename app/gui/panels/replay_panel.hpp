@@ -9,7 +9,7 @@
 #include <gaittrust/render/orbit_camera.hpp>
 #include <gaittrust/render/pose_graph_view.hpp>
 #include <gaittrust/slam/replay.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <map>
 #include <string>
 #include <vector>

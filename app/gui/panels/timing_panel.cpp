@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
 #include <gaittrust/render/plot_widget.hpp>
 #include <string>
 

@@ -2,7 +2,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
 #include <string>
 
 #include "gui/item_tooltip.hpp"

@@ -1,5 +1,5 @@
 #include <gaittrust/io/curve_csv.hpp>
-#include <gaittrust/io/number_format.hpp>
+#include <gaittrust/text/number_format.hpp>
 
 namespace gaittrust::io {
 

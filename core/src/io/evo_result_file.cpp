@@ -1,9 +1,9 @@
 #include <cmath>
 #include <cstdio>
 #include <gaittrust/io/evo_result_file.hpp>
-#include <gaittrust/io/npy_array.hpp>
-#include <gaittrust/io/python_float.hpp>
-#include <gaittrust/io/zip_archive.hpp>
+#include <gaittrust/text/npy_array.hpp>
+#include <gaittrust/text/python_float.hpp>
+#include <gaittrust/text/zip_archive.hpp>
 
 namespace gaittrust::io {
 

@@ -1,6 +1,6 @@
 #include <gaittrust/io/g2o_line_numbers.hpp>
 
-#include "io/text_lines.hpp"
+#include "text/text_lines.hpp"
 
 namespace gaittrust::io {
 

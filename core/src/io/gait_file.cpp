@@ -1,9 +1,9 @@
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
 
 namespace gaittrust::io {
 

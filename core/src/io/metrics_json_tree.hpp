@@ -4,7 +4,7 @@
 #include <gaittrust/slam/metrics.hpp>
 #include <nlohmann/json.hpp>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
 
 namespace gaittrust::io::detail {
 

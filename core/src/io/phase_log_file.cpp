@@ -1,11 +1,11 @@
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
-#include <gaittrust/io/text_file.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/text_file.hpp>
+#include <gaittrust/trust/trust.hpp>
 
-#include "io/text_lines.hpp"
-#include "io/tokens.hpp"
+#include "text/text_lines.hpp"
+#include "text/tokens.hpp"
 
 namespace gaittrust::io {
 

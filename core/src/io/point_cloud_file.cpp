@@ -3,12 +3,12 @@
 #include <cstdint>
 #include <cstring>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/point_cloud_file.hpp>
-#include <gaittrust/io/text_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/text_file.hpp>
 
-#include "io/text_lines.hpp"
-#include "io/tokens.hpp"
+#include "text/text_lines.hpp"
+#include "text/tokens.hpp"
 
 namespace gaittrust::io {
 

@@ -1,13 +1,13 @@
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
-#include <gaittrust/io/text_file.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/text/text_file.hpp>
 #include <numbers>
 
-#include "key_value_line.hpp"
-#include "text_lines.hpp"
-#include "tokens.hpp"
+#include "text/key_value_line.hpp"
+#include "text/text_lines.hpp"
+#include "text/tokens.hpp"
 
 namespace gaittrust::io {
 

@@ -1,11 +1,11 @@
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/session_file.hpp>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
 #include "trust_rule_codec.hpp"
 
 namespace gaittrust::io {

@@ -1,11 +1,11 @@
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/simulation_report_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <limits>
 
-#include "json_reader.hpp"
 #include "metrics_json_tree.hpp"
+#include "text/json_reader.hpp"
 
 namespace gaittrust::io {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The timing table's formats around one document model (internal): every reader builds the JSON
 // document of formats.md and hands it to timing_from_json, so every format checks alike.
-#include <gaittrust/timing_table.hpp>
+#include <gaittrust/timing/timing_table.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>

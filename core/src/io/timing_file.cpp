@@ -2,16 +2,16 @@
 // in timing_file_yaml.cpp). Every reader builds the same JSON document and checks it in one place,
 // so the formats reject alike.
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/number_format.hpp>
-#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/text/text_file.hpp>
 
-#include "json_reader.hpp"
-#include "key_value_line.hpp"
-#include "text_lines.hpp"
+#include "text/json_reader.hpp"
+#include "text/key_value_line.hpp"
+#include "text/text_lines.hpp"
+#include "text/tokens.hpp"
 #include "timing_document.hpp"
-#include "tokens.hpp"
 
 namespace gaittrust::io {
 

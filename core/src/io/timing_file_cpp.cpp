@@ -1,12 +1,12 @@
 // The C++ timing table: a self-contained header with the lookup code (timing_lookup.hpp, embedded
 // at configure time) and the knots as constants.
 #include <cctype>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/timing_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <string_view>
 #include <vector>
 
-#include "cpp_identifier.hpp"
+#include "text/cpp_identifier.hpp"
 
 namespace gaittrust::io::detail {
 

@@ -3,9 +3,9 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/timing_file.hpp>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
+#include "text/yaml_document.hpp"
 #include "timing_document.hpp"
-#include "yaml_document.hpp"
 
 namespace gaittrust::io::detail {
 

@@ -1,13 +1,13 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/number_format.hpp>
-#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <gaittrust/text/text_file.hpp>
 
-#include "io/text_lines.hpp"
-#include "io/tokens.hpp"
+#include "text/text_lines.hpp"
+#include "text/tokens.hpp"
 
 namespace gaittrust::io {
 

@@ -3,7 +3,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
 #include "trust_rule_codec.hpp"
 
 namespace gaittrust::io::detail {

@@ -2,7 +2,7 @@
 // The trust table's document model (internal): the JSON object that every format shares. JSON is
 // it verbatim, YAML maps onto it and CSV flattens it into a comment line and rows; each format's
 // reader builds this document and hands it to table_from_json, so every format checks alike.
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>

@@ -1,10 +1,10 @@
 // The trust file's public entry points: the format by name or extension, and each format's writer
 // and reader (trust_document.hpp holds the model they share; one file per format).
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
 #include "trust_document.hpp"
 
 namespace gaittrust::io {

@@ -1,9 +1,9 @@
 // The C++ trust table: a self-contained header with the lookup code and the table as constants.
 #include <cctype>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 
-#include "cpp_identifier.hpp"
+#include "text/cpp_identifier.hpp"
 #include "trust_document.hpp"
 #include "trust_rule_codec.hpp"
 

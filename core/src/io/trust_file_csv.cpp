@@ -2,13 +2,13 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <set>
 #include <sstream>
 
-#include "key_value_line.hpp"
-#include "tokens.hpp"
+#include "text/key_value_line.hpp"
+#include "text/tokens.hpp"
 #include "trust_document.hpp"
 #include "trust_rule_codec.hpp"
 

@@ -2,9 +2,9 @@
 // the same model reshaped into a ROS 2 parameter file (flat, homogeneous arrays, no lists of maps).
 #include <gaittrust/error.hpp>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
+#include "text/yaml_document.hpp"
 #include "trust_document.hpp"
-#include "yaml_document.hpp"
 
 namespace gaittrust::io::detail {
 

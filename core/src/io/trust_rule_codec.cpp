@@ -1,7 +1,7 @@
 #include "trust_rule_codec.hpp"
 
-#include <gaittrust/io/number_format.hpp>
-#include <gaittrust/parameter_registry.hpp>
+#include <gaittrust/model/parameter_registry.hpp>
+#include <gaittrust/text/number_format.hpp>
 
 namespace gaittrust::io::detail {
 

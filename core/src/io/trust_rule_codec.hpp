@@ -4,13 +4,13 @@
 // and inside the parameter registry's valid range, integers checked before they are narrowed,
 // the kind by name, unknown keys rejected (user "x-" keys are kept in `user_keys` when given).
 // Errors are InputError(source, "key rule.samples", "expected ...").
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
-#include "json_reader.hpp"
+#include "text/json_reader.hpp"
 
 namespace gaittrust::io::detail {
 

@@ -1,15 +1,15 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/text_file.hpp>
 #include <gaittrust/io/vertex_stamps.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/text_file.hpp>
 #include <stdexcept>
 #include <vector>
 
-#include "io/text_lines.hpp"
-#include "io/tokens.hpp"
+#include "text/text_lines.hpp"
+#include "text/tokens.hpp"
 
 namespace gaittrust::io {
 

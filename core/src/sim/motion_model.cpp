@@ -1,6 +1,6 @@
 #include <algorithm>
 #include <cmath>
-#include <gaittrust/pose.hpp>
+#include <gaittrust/model/pose.hpp>
 #include <gaittrust/sim/motion_model.hpp>
 #include <numbers>
 #include <stdexcept>

@@ -1,11 +1,11 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/sim/scene.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <limits>
 
-#include "io/json_reader.hpp"
+#include "text/json_reader.hpp"
 
 namespace gaittrust {
 

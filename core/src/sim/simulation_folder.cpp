@@ -4,9 +4,9 @@
 #include <cerrno>
 #include <cstring>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
-#include <gaittrust/io/output_path.hpp>
 #include <gaittrust/sim/simulation_folder.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/output_path.hpp>
 #include <string>
 
 namespace gaittrust {

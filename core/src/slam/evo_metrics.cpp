@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/python_float.hpp>
 #include <gaittrust/slam/evo_metrics.hpp>
+#include <gaittrust/text/python_float.hpp>
 #include <numbers>
 #include <numeric>
 

@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/atomic_file.hpp>
 #include <gaittrust/slam/gating.hpp>
+#include <gaittrust/text/atomic_file.hpp>
 #include <numbers>
 
 namespace gaittrust {

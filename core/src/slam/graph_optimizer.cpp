@@ -6,9 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <limits>
 #include <memory>
 #include <numbers>

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/slam/phase_log.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 
 namespace gaittrust {
 

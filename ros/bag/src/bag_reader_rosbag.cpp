@@ -9,7 +9,7 @@
 #include <cstring>
 #include <gaittrust/bag/bag_reader.hpp>
 #include <gaittrust/error.hpp>
-#include <gaittrust/io/number_format.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <map>
 #include <set>
 

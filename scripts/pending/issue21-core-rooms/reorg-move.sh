@@ -10,14 +10,14 @@ import os, re, subprocess, sys
 # old path (relative to core/) -> new path
 MAP_TEXT = """
 # model: the robot, its gait and the curve
-include/gaittrust/gait.hpp               include/gaittrust/model/gait.hpp
-include/gaittrust/presets.hpp            include/gaittrust/model/presets.hpp
-include/gaittrust/parameter_registry.hpp include/gaittrust/model/parameter_registry.hpp
-include/gaittrust/kinematics.hpp         include/gaittrust/model/kinematics.hpp
-include/gaittrust/virtual_chassis.hpp    include/gaittrust/model/virtual_chassis.hpp
-include/gaittrust/curve.hpp              include/gaittrust/model/curve.hpp
-include/gaittrust/curve_spikes.hpp       include/gaittrust/model/curve_spikes.hpp
-include/gaittrust/pose.hpp               include/gaittrust/model/pose.hpp
+include/gaittrust/model/gait.hpp               include/gaittrust/model/gait.hpp
+include/gaittrust/model/presets.hpp            include/gaittrust/model/presets.hpp
+include/gaittrust/model/parameter_registry.hpp include/gaittrust/model/parameter_registry.hpp
+include/gaittrust/model/kinematics.hpp         include/gaittrust/model/kinematics.hpp
+include/gaittrust/model/virtual_chassis.hpp    include/gaittrust/model/virtual_chassis.hpp
+include/gaittrust/model/curve.hpp              include/gaittrust/model/curve.hpp
+include/gaittrust/model/curve_spikes.hpp       include/gaittrust/model/curve_spikes.hpp
+include/gaittrust/model/pose.hpp               include/gaittrust/model/pose.hpp
 src/gait.cpp                             src/model/gait.cpp
 src/presets.cpp                          src/model/presets.cpp
 src/parameter_registry.cpp               src/model/parameter_registry.cpp
@@ -29,36 +29,36 @@ src/curve_kernel.hpp                     src/model/curve_kernel.hpp
 src/curve_spikes.cpp                     src/model/curve_spikes.cpp
 src/pose.cpp                             src/model/pose.cpp
 # trust: the trust rule, its table, the filters' use of G, sweeps of both
-include/gaittrust/trust.hpp              include/gaittrust/trust/trust.hpp
-include/gaittrust/trust_lookup.hpp       include/gaittrust/trust/trust_lookup.hpp
-include/gaittrust/filter.hpp             include/gaittrust/trust/filter.hpp
-include/gaittrust/sweep.hpp              include/gaittrust/trust/sweep.hpp
+include/gaittrust/trust/trust.hpp              include/gaittrust/trust/trust.hpp
+include/gaittrust/trust/trust_lookup.hpp       include/gaittrust/trust/trust_lookup.hpp
+include/gaittrust/trust/filter.hpp             include/gaittrust/trust/filter.hpp
+include/gaittrust/trust/sweep.hpp              include/gaittrust/trust/sweep.hpp
 src/trust.cpp                            src/trust/trust.cpp
 src/intervals.cpp                        src/trust/intervals.cpp
 src/sweep.cpp                            src/trust/sweep.cpp
 # timing
-include/gaittrust/timing.hpp             include/gaittrust/timing/timing.hpp
-include/gaittrust/timing_design.hpp      include/gaittrust/timing/timing_design.hpp
-include/gaittrust/timing_lookup.hpp      include/gaittrust/timing/timing_lookup.hpp
-include/gaittrust/timing_settings.hpp    include/gaittrust/timing/timing_settings.hpp
-include/gaittrust/timing_table.hpp       include/gaittrust/timing/timing_table.hpp
+include/gaittrust/timing/timing.hpp             include/gaittrust/timing/timing.hpp
+include/gaittrust/timing/timing_design.hpp      include/gaittrust/timing/timing_design.hpp
+include/gaittrust/timing/timing_lookup.hpp      include/gaittrust/timing/timing_lookup.hpp
+include/gaittrust/timing/timing_settings.hpp    include/gaittrust/timing/timing_settings.hpp
+include/gaittrust/timing/timing_table.hpp       include/gaittrust/timing/timing_table.hpp
 src/timing.cpp                           src/timing/timing.cpp
 src/timing_design.cpp                    src/timing/timing_design.cpp
 src/timing_settings.cpp                  src/timing/timing_settings.cpp
 src/timing_table.cpp                     src/timing/timing_table.cpp
 # slam: the recorded curve is computed from slam's Trajectory and PhaseLog
-include/gaittrust/recorded_curve.hpp     include/gaittrust/slam/recorded_curve.hpp
+include/gaittrust/slam/recorded_curve.hpp     include/gaittrust/slam/recorded_curve.hpp
 src/recorded_curve.cpp                   src/slam/recorded_curve.cpp
 # io: the replay inputs read files of every kind
-include/gaittrust/slam/replay_inputs.hpp include/gaittrust/io/replay_inputs.hpp
+include/gaittrust/io/replay_inputs.hpp include/gaittrust/io/replay_inputs.hpp
 src/slam/replay_inputs.cpp               src/io/replay_inputs.cpp
 # text: utilities below every room
-include/gaittrust/io/atomic_file.hpp     include/gaittrust/text/atomic_file.hpp
-include/gaittrust/io/number_format.hpp   include/gaittrust/text/number_format.hpp
-include/gaittrust/io/text_file.hpp       include/gaittrust/text/text_file.hpp
-include/gaittrust/io/zip_archive.hpp     include/gaittrust/text/zip_archive.hpp
-include/gaittrust/io/npy_array.hpp       include/gaittrust/text/npy_array.hpp
-include/gaittrust/io/python_float.hpp    include/gaittrust/text/python_float.hpp
+include/gaittrust/text/atomic_file.hpp     include/gaittrust/text/atomic_file.hpp
+include/gaittrust/text/number_format.hpp   include/gaittrust/text/number_format.hpp
+include/gaittrust/text/text_file.hpp       include/gaittrust/text/text_file.hpp
+include/gaittrust/text/zip_archive.hpp     include/gaittrust/text/zip_archive.hpp
+include/gaittrust/text/npy_array.hpp       include/gaittrust/text/npy_array.hpp
+include/gaittrust/text/python_float.hpp    include/gaittrust/text/python_float.hpp
 src/io/atomic_file.cpp                   src/text/atomic_file.cpp
 src/io/number_format.cpp                 src/text/number_format.cpp
 src/io/text_file.cpp                     src/text/text_file.cpp

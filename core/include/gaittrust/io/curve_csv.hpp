@@ -2,7 +2,7 @@
 // The curve CSV of `gaittrust curve`: header phase,deviation_deg,angular_speed_deg_s; with
 // `curve --flag-spikes`, a fourth column speed_spike (1 where flag_speed_spikes() flags the
 // sample's speed as an artefact of the chassis, else 0; formats.md).
-#include <gaittrust/curve.hpp>
+#include <gaittrust/model/curve.hpp>
 #include <string>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Gait files (*.gait.json, formats.md): format "gaittrust.gait/1".
-#include <gaittrust/gait.hpp>
+#include <gaittrust/model/gait.hpp>
 #include <string>
 #include <string_view>
 

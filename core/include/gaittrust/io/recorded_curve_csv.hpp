@@ -2,8 +2,8 @@
 // Curve CSV files (formats.md): the recorded curve's CSV that `gaittrust curve --recording`
 // writes, and the one reader of both curve CSVs (the model's `phase,deviation_deg,
 // angular_speed_deg_s` and the recorded one), for `trust --curve` and `timing --curve`.
-#include <gaittrust/curve.hpp>
-#include <gaittrust/recorded_curve.hpp>
+#include <gaittrust/model/curve.hpp>
+#include <gaittrust/slam/recorded_curve.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

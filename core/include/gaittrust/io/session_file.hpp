@@ -5,9 +5,9 @@
 // the workbench maps it to its own state; this file only reads and writes it, as strictly as
 // every other format (unknown keys, wrong types and out-of-range values are InputError naming the
 // file and the key path).
-#include <gaittrust/gait.hpp>
-#include <gaittrust/timing_settings.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/gait.hpp>
+#include <gaittrust/timing/timing_settings.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 #include <string_view>
 #include <vector>

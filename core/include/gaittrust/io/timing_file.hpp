@@ -2,7 +2,7 @@
 // Timing tables (formats.md, gaittrust.timing/1): JSON, CSV, YAML (a ROS 1 parameter file), a ROS 2
 // parameter file, and a C++ header for robot controllers. Every number is written in its shortest
 // round-trip form, so a table read back is equal to the one written.
-#include <gaittrust/timing_table.hpp>
+#include <gaittrust/timing/timing_table.hpp>
 #include <string>
 #include <string_view>
 

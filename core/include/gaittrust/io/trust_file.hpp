@@ -1,7 +1,7 @@
 #pragma once
 // Trust tables (formats.md): JSON, CSV, YAML (a ROS 1 parameter file), a ROS 2 parameter file,
 // and a C++ header for robot controllers.
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 #include <string_view>
 

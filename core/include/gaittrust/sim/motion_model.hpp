@@ -11,10 +11,10 @@
 // Camera frame: the optical frame of TUM and OpenCV: z the optical axis, x right, y down (the
 // head's camera frame, whose y is up, turned half a turn about z).
 #include <Eigen/Geometry>
-#include <gaittrust/gait.hpp>
-#include <gaittrust/timing.hpp>
-#include <gaittrust/timing_table.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/model/gait.hpp>
+#include <gaittrust/timing/timing.hpp>
+#include <gaittrust/timing/timing_table.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <optional>
 #include <vector>
 

@@ -4,10 +4,10 @@
 // file name or a report key is spelled once (the report's reader and writer are
 // io/simulation_report_file.hpp).
 #include <filesystem>
-#include <gaittrust/io/live_temporaries.hpp>
 #include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/slam/graph_optimizer.hpp>
 #include <gaittrust/slam/metrics.hpp>
+#include <gaittrust/text/live_temporaries.hpp>
 #include <map>
 #include <memory>
 #include <optional>

@@ -5,7 +5,7 @@
 #include <functional>
 #include <gaittrust/slam/phase_log.hpp>
 #include <gaittrust/slam/trajectory.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

@@ -11,7 +11,7 @@
 #include <functional>
 #include <gaittrust/io/vertex_stamps.hpp>
 #include <gaittrust/slam/pose_graph.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <map>
 #include <optional>
 #include <string>

@@ -9,7 +9,7 @@
 #include <gaittrust/slam/metrics.hpp>
 #include <gaittrust/slam/pose_graph.hpp>
 #include <gaittrust/slam/trajectory.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <optional>
 #include <vector>
 

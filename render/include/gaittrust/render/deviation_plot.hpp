@@ -5,10 +5,10 @@
 // curve (its mean and its min..max band). Speed samples that are artefacts of the chassis
 // (conventions.md 17) are marked at the top edge, and the speed axis is scaled to the others.
 #include <array>
-#include <gaittrust/curve.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
+#include <gaittrust/model/curve.hpp>
 #include <gaittrust/render/plot_widget.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 
 namespace gaittrust::render {
 

@@ -1,11 +1,11 @@
 #pragma once
 // Headless figures for papers and docs: the workbench's 3D snake view and/or deviation plot,
 // drawn with the same code as the GUI and rasterised on the CPU (no display, no OpenGL).
-#include <gaittrust/gait.hpp>
+#include <gaittrust/model/gait.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
 #include <gaittrust/render/plot_widget.hpp>
 #include <gaittrust/render/software_rasterizer.hpp>
-#include <gaittrust/trust.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <string>
 
 namespace gaittrust::render {

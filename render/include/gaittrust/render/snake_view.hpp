@@ -7,7 +7,7 @@
 // axis gizmo. Orthographic camera with orbit, pan and zoom.
 #include <imgui.h>
 
-#include <gaittrust/pose.hpp>
+#include <gaittrust/model/pose.hpp>
 #include <gaittrust/render/orbit_camera.hpp>
 #include <vector>
 
