@@ -29,6 +29,8 @@ add_library(gaittrust_core
   src/trust/untrusted_table.cpp
   src/trust/intervals.cpp
   src/model/parameter_registry.cpp
+  src/trust/rule_parameters.cpp
+  src/timing/timing_parameters.cpp
   src/trust/sweep.cpp
   src/timing/timing.cpp
   src/timing/timing_table.cpp src/timing/timing_design.cpp src/text/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp src/io/timing_file_yaml.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
@@ -75,6 +77,7 @@ add_library(gaittrust_core
   src/io/session_file.cpp
   src/io/trust_rule_codec.cpp
   src/io/trust_document.cpp
+  src/io/table_file.cpp
   src/io/trust_file.cpp
   src/io/trust_file_csv.cpp
   src/io/trust_file_yaml.cpp

@@ -133,7 +133,13 @@ ReplayInputs load_replay_command_inputs(const ReplayOptions& o) {
   paths.t0_s = o.t0;
   paths.trust = o.trust;
   paths.groundtruth = o.groundtruth;
-  ReplayInputs in = load_replay_inputs(paths);
+  OpenedReplay opened = open_replay(paths);
+  if (opened.simulation) {
+    throw InputError(paths.input, "",
+                     "expected a trajectory or g2o graph file, got a simulation folder (the "
+                     "workbench's replay panel opens one: gaittrust-gui --replay DIR)");
+  }
+  ReplayInputs in = std::move(opened.inputs);
   for (const auto& w : in.warnings) {
     std::cerr << "gaittrust: " << w << "\n";
   }

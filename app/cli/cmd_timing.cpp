@@ -127,8 +127,8 @@ double checked_speed_limit_deg_s(const TimingOptions& o) {
 io::TimingFileFormat checked_output_format(const TimingOptions& o) {
   const io::TimingFileFormat format =
       o.format.empty() ? (o.out.empty() || o.out == "-" ? io::TimingFileFormat::json
-                                                        : io::timing_file_format_for_path(o.out))
-                       : io::parse_timing_file_format(o.format, "--format");
+                                                        : io::table_file_format_for_path(o.out))
+                       : io::parse_table_file_format(o.format, "--format");
   if (format == io::TimingFileFormat::ros2) {
     check_ros2_node_option(o.ros2_node);
   }

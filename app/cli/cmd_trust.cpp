@@ -82,8 +82,8 @@ void add_trust_command(CLI::App& app) {
     const io::TrustFileFormat format =
         opt->format.empty()
             ? (opt->out.empty() || opt->out == "-" ? io::TrustFileFormat::json
-                                                   : io::trust_file_format_for_path(opt->out))
-            : io::parse_trust_file_format(opt->format, "--format");
+                                                   : io::table_file_format_for_path(opt->out))
+            : io::parse_table_file_format(opt->format, "--format");
     if (format == io::TrustFileFormat::ros2) {
       check_ros2_node_option(opt->ros2_node);
     }

@@ -7,10 +7,10 @@
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
+#include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
-#include <gaittrust/sim/simulation_folder.hpp>
 #include <gaittrust/text/text_file.hpp>
 #include <nlohmann/json.hpp>
 #include <string_view>
@@ -106,12 +106,8 @@ DroppedKind json_kind(const std::string& path) {
 }  // namespace
 
 DroppedKind classify_dropped_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    if (std::filesystem::is_regular_file(SimulationFolder{path}.report(), ec)) {
-      return DroppedKind::replay_folder;
-    }
-    throw InputError(path, "", "expected a simulation folder (one with a report.json)");
+  if (is_simulation_folder(path)) {
+    return DroppedKind::replay_folder;  // the replay loader's own test (io/replay_inputs.hpp)
   }
   std::string head = head_of(path, kHeadBytes);
   if (head.find('\0') != std::string::npos) {

@@ -51,7 +51,7 @@ struct ReplayModel::OptimizationJob {
   std::optional<PoseGraph> unfiltered;  // empty: the previous gating's result is reused
   std::optional<OptimizedReplaySide> reused_unfiltered;
   PoseGraph filtered;
-  io::VertexStamps stamps;
+  VertexStamps stamps;
   std::optional<Trajectory> groundtruth;
   std::string source;
 
@@ -133,35 +133,29 @@ std::vector<std::string> ReplayModel::load(const ReplayFiles& files, ReplayColor
   }
   // Everything is read before anything is replaced: a bad file leaves the loaded replay as it was.
   ReplayFiles loaded = files;
-  ReplayInputs in;
+  ReplayPaths paths;
+  paths.input = files.input;
+  paths.stamps = files.stamps;
+  paths.phase_source = files.use_phase_log ? ReplayPhaseSource::phase_log : ReplayPhaseSource::gait;
+  paths.phase_log = files.phase_log;
+  paths.t0_s = files.t0_s;  // with the workbench gait's rate
+  paths.trust = files.use_workbench_trust ? "" : files.trust_file;
+  paths.groundtruth = files.groundtruth;
+  // A file, or a folder written by `gaittrust simulate` (its two odometry runs, phase log and
+  // ground truth): the loader tells them apart, as for the command line.
+  OpenedReplay opened = open_replay(paths);
+  ReplayInputs in = std::move(opened.inputs);
   std::optional<std::pair<Trajectory, Trajectory>> simulation;
   RunMap maps[2];
-  if (std::filesystem::is_directory(files.input)) {
-    // A folder written by `gaittrust simulate`: its two odometry runs, phase log and ground truth.
+  if (opened.simulation) {
+    SimulationReplayInputs& sim = *opened.simulation;
     const SimulationFolder folder{files.input};
-    SimulationReplayInputs sim = load_simulation_inputs(folder);
-    if (!files.use_workbench_trust) {
-      in.trust = io::read_trust_file(files.trust_file);
-    }
     simulation.emplace(std::move(sim.unfiltered), std::move(sim.filtered));
-    in.phase_log = std::move(sim.phase_log);
-    in.groundtruth = std::move(sim.groundtruth);
     maps[0] = run_map(std::move(sim.unfiltered_map), sim.report.unfiltered.map_rms_m);
     maps[1] = run_map(std::move(sim.filtered_map), sim.report.filtered.map_rms_m);
     loaded.phase_log = folder.phase_log().string();
     loaded.groundtruth = folder.groundtruth().string();
     loaded.use_phase_log = true;
-  } else {
-    ReplayPaths paths;
-    paths.input = files.input;
-    paths.stamps = files.stamps;
-    paths.phase_source =
-        files.use_phase_log ? ReplayPhaseSource::phase_log : ReplayPhaseSource::gait;
-    paths.phase_log = files.phase_log;
-    paths.t0_s = files.t0_s;  // with the workbench gait's rate
-    paths.trust = files.use_workbench_trust ? "" : files.trust_file;
-    paths.groundtruth = files.groundtruth;
-    in = load_replay_inputs(paths);
   }
   files_ = std::move(loaded);
   inputs_ = std::move(in);

@@ -196,12 +196,12 @@ bool ScriptedRun::after_frame(const FrameSample& sample,
   }
   if (!opt_.export_trust.empty()) {
     wb_.actions.push(
-        action::ExportTrust{opt_.export_trust, io::trust_file_format_for_path(opt_.export_trust)});
+        action::ExportTrust{opt_.export_trust, io::table_file_format_for_path(opt_.export_trust)});
     wb_.apply_actions(Workbench::OnError::rethrow);
   }
   if (!opt_.export_timing.empty()) {
     wb_.actions.push(action::ExportTiming{opt_.export_timing,
-                                          io::timing_file_format_for_path(opt_.export_timing)});
+                                          io::table_file_format_for_path(opt_.export_timing)});
     wb_.apply_actions(Workbench::OnError::rethrow);
   }
   return true;

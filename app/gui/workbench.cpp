@@ -429,7 +429,7 @@ void Workbench::take_file_choice() {
       break;
     case FilePurpose::export_trust:
       fields.export_path = path;
-      fields.export_format = io::trust_file_format_for_path(path);
+      fields.export_format = io::table_file_format_for_path(path);
       actions.push(action::ExportTrust{path, fields.export_format});
       break;
     case FilePurpose::export_figure:

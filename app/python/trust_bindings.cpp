@@ -142,7 +142,7 @@ void bind_trust(py::module_& m) {
       .def(
           "format",
           [](const TrustTable& t, const std::string& format, const std::string& ros2_node) {
-            return io::format_trust(t, io::parse_trust_file_format(format, "format"), ros2_node);
+            return io::format_trust(t, io::parse_table_file_format(format, "format"), ros2_node);
           },
           py::arg("format") = "json", py::arg("ros2_node") = std::string(io::kDefaultRos2Node),
           "The file text: 'json', 'csv', 'yaml' (ROS 1), 'ros2', 'cpp'")
@@ -150,8 +150,8 @@ void bind_trust(py::module_& m) {
           "write",
           [](const TrustTable& t, const std::string& path, std::optional<std::string> format,
              const std::string& ros2_node) {
-            const auto f = format ? io::parse_trust_file_format(*format, "format")
-                                  : io::trust_file_format_for_path(path);
+            const auto f = format ? io::parse_table_file_format(*format, "format")
+                                  : io::table_file_format_for_path(path);
             io::write_trust_file(path, t, f, ros2_node);
           },
           py::arg("path"), py::arg("format") = py::none(),

@@ -110,7 +110,7 @@ TEST(Cli, TrustMatchesLibraryInEveryFormat) {
   for (const char* f : {"json", "csv", "yaml", "cpp"}) {
     const Result r = run("trust --gait '" + path + "' --threshold-deg 14.36 --format " + f);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(r.out, io::format_trust(table, io::parse_trust_file_format(f, "f"))) << f;
+    EXPECT_EQ(r.out, io::format_trust(table, io::parse_table_file_format(f, "f"))) << f;
   }
   // Format from the --out extension.
   const auto out = (scratch() / "t.trust.yaml").string();

@@ -472,8 +472,7 @@ TEST(DocsAgreeWithTheCode, FormatListsAndSchemaNames) {
     const std::string row = table_row(cli, cmd);
     ASSERT_FALSE(row.empty()) << cmd;
     for (const std::string f : {"json", "csv", "yaml", "ros2", "cpp"}) {
-      EXPECT_NO_THROW(io::parse_timing_file_format(f, "test"));
-      EXPECT_NO_THROW(io::parse_trust_file_format(f, "test"));
+      EXPECT_NO_THROW(io::parse_table_file_format(f, "test"));  // one list for both tables
       EXPECT_NE(row.find(f), std::string::npos) << cmd << " row lacks " << f << ":\n" << row;
     }
   }

@@ -6,6 +6,8 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/model/parameter_registry.hpp>
 #include <gaittrust/model/presets.hpp>
+#include <gaittrust/timing/timing_settings.hpp>
+#include <gaittrust/trust/trust.hpp>
 #include <limits>
 #include <set>
 

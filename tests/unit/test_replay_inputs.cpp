@@ -319,6 +319,38 @@ TEST(SimulationFolder, RunsAndGroundTruthNeedTimeStampsAndABrokenReportIsNamed) 
   EXPECT_EQ(folder_error(d).rfind((d / "report.json").string() + ": ", 0), 0u) << folder_error(d);
 }
 
+// The one entry point of the command line and the workbench: a simulation folder opens as one (its
+// runs, and its phase log and ground truth as the inputs), a folder without a report is an error
+// naming it, a file is read as a trajectory.
+TEST(ReplayInputs, OpenReplayTellsASimulationFolderFromAFile) {
+  const auto dir = good_simulation_folder("sim_open");
+  ReplayPaths paths;
+  paths.input = dir.string();
+  EXPECT_TRUE(is_simulation_folder(paths.input));
+  const OpenedReplay folder = open_replay(paths);
+  ASSERT_TRUE(folder.simulation);
+  EXPECT_EQ(folder.simulation->unfiltered.poses.size(), 3u);
+  EXPECT_EQ(folder.simulation->unfiltered_map.positions.size(), 2u);
+  ASSERT_TRUE(folder.inputs.phase_log);
+  ASSERT_TRUE(folder.inputs.groundtruth);
+  EXPECT_EQ(folder.inputs.groundtruth->poses.size(), 4u);
+  EXPECT_FALSE(folder.inputs.trust);
+  EXPECT_FALSE(folder.inputs.source.trajectory || folder.inputs.source.graph);
+
+  const auto empty = fresh_dir("sim_open_empty");
+  paths.input = empty.string();
+  EXPECT_EQ(input_error_of([&] { open_replay(paths); }),
+            empty.string() + ": expected a simulation folder (one with a report.json)");
+
+  paths.input = (dir / "unfiltered.tum").string();
+  paths.phase_log = (dir / "phase.csv").string();
+  EXPECT_FALSE(is_simulation_folder(paths.input));
+  const OpenedReplay file = open_replay(paths);
+  EXPECT_FALSE(file.simulation);
+  ASSERT_TRUE(file.inputs.source.trajectory);
+  EXPECT_EQ(file.inputs.source.trajectory->poses.size(), 3u);
+}
+
 TEST(SimulationReport, NumbersTheSimulationCannotHaveWrittenAreRefused) {
   auto j = nlohmann::ordered_json::parse(io::format_simulation_report(sample_report()));
   auto broken = [&](const std::function<void(nlohmann::ordered_json&)>& edit) {

@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <string>
 #include <vector>
 
+#include "../support/input_error_message.hpp"
+
 using namespace gaittrust;
+using test_support::input_error_of;
 
 namespace {
 
@@ -148,6 +152,15 @@ TEST(RosParameterFiles, Ros2ColumnsThatDisagreeAreErrorsNamingKeyAndLine) {
             std::string::npos);
   EXPECT_THROW(io::format_trust(tables()[0], io::TrustFileFormat::ros2, "9lives"), InputError);
   EXPECT_THROW(io::format_trust(tables()[0], io::TrustFileFormat::ros2, "a//b"), InputError);
+  // Timing tables go through the same dispatcher: the same node names are refused, with the same
+  // message (before, a timing table's writer took any name).
+  const TimingTable timing;
+  const std::string trust_error = input_error_of(
+      [] { io::format_trust(tables()[0], io::TableFileFormat::ros2, "9lives"); });
+  EXPECT_EQ(input_error_of([&] { io::format_timing(timing, io::TableFileFormat::ros2, "9lives"); }),
+            trust_error);
+  EXPECT_NE(trust_error.find("expected a ROS 2 node name"), std::string::npos) << trust_error;
+  EXPECT_NO_THROW(io::format_timing(timing, io::TableFileFormat::ros2, "/robot/timing"));
   EXPECT_FALSE(io::valid_ros2_node_name(""));
   EXPECT_FALSE(io::valid_ros2_node_name("a-b"));
   EXPECT_TRUE(io::valid_ros2_node_name("/**"));

@@ -129,14 +129,14 @@ TEST(TimingFile, WritesAndReadsFiles) {
   const TimingTable t = random_table(rng);
   for (const char* name : {"a.timing.json", "a.timing.csv", "a.timing.yaml"}) {
     const auto path = (test_support::scratch() / name).string();
-    io::write_timing_file(path, t, io::timing_file_format_for_path(path));
+    io::write_timing_file(path, t, io::table_file_format_for_path(path));
     EXPECT_EQ(io::read_timing_file(path), t);
   }
-  EXPECT_EQ(io::timing_file_format_for_path("x.hpp"), io::TimingFileFormat::cpp);
-  EXPECT_EQ(io::parse_timing_file_format("csv", "--format"), io::TimingFileFormat::csv);
-  EXPECT_EQ(io::timing_file_format_for_path("x.yml"), io::TimingFileFormat::yaml);
-  EXPECT_EQ(io::parse_timing_file_format("ros2", "--format"), io::TimingFileFormat::ros2);
-  EXPECT_THROW(io::parse_timing_file_format("xml", "--format"), InputError);
+  EXPECT_EQ(io::table_file_format_for_path("x.hpp"), io::TimingFileFormat::cpp);
+  EXPECT_EQ(io::parse_table_file_format("csv", "--format"), io::TimingFileFormat::csv);
+  EXPECT_EQ(io::table_file_format_for_path("x.yml"), io::TimingFileFormat::yaml);
+  EXPECT_EQ(io::parse_table_file_format("ros2", "--format"), io::TimingFileFormat::ros2);
+  EXPECT_THROW(io::parse_table_file_format("xml", "--format"), InputError);
 }
 
 TEST(TimingFile, TheGoodDocumentReads) {

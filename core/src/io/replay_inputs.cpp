@@ -133,7 +133,7 @@ ReplayInputs load_replay_inputs(const ReplayPaths& paths) {
 SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder) {
   namespace fs = std::filesystem;
   if (!fs::exists(folder.report())) {
-    throw InputError(folder.dir.string(), "", "expected a simulation folder (with report.json)");
+    throw InputError(folder.dir.string(), "", "expected a simulation folder (one with a report.json)");
   }
   SimulationReplayInputs in;
   in.report = io::read_simulation_report(folder.report().string());
@@ -152,6 +152,34 @@ SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder) {
   in.groundtruth = io::read_trajectory_file(folder.groundtruth().string());
   require_stamped(in.groundtruth, folder.groundtruth().string());
   return in;
+}
+
+bool is_simulation_folder(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::is_directory(path, ec)) {
+    return false;
+  }
+  // As load_simulation_inputs judges it: a report that is there but broken is its error to name.
+  if (!std::filesystem::exists(SimulationFolder{path}.report(), ec)) {
+    throw InputError(path, "", "expected a simulation folder (one with a report.json)");
+  }
+  return true;
+}
+
+OpenedReplay open_replay(const ReplayPaths& paths) {
+  OpenedReplay opened;
+  if (paths.input_trajectory || !is_simulation_folder(paths.input)) {
+    opened.inputs = load_replay_inputs(paths);
+    return opened;
+  }
+  SimulationReplayInputs sim = load_simulation_inputs(SimulationFolder{paths.input});
+  if (!paths.trust.empty()) {
+    opened.inputs.trust = io::read_trust_file(paths.trust);
+  }
+  opened.inputs.phase_log = std::move(sim.phase_log);
+  opened.inputs.groundtruth = std::move(sim.groundtruth);
+  opened.simulation = std::move(sim);
+  return opened;
 }
 
 std::function<std::optional<double>(double)> ReplayInputs::phase_at(

@@ -11,6 +11,7 @@
 #include "text/key_value_line.hpp"
 #include "text/text_lines.hpp"
 #include "text/tokens.hpp"
+#include "io/table_writers.hpp"
 #include "timing_document.hpp"
 
 namespace gaittrust::io {
@@ -159,59 +160,16 @@ TimingTable parse_csv(std::string_view text, const std::string& source) {
   }
 }
 
+const detail::TableWriters<TimingTable> kTimingWriters{
+    format_json, format_csv, detail::format_timing_yaml, detail::format_timing_cpp,
+    detail::format_timing_ros2,
+};
+
 }  // namespace
-
-TimingFileFormat parse_timing_file_format(std::string_view name, const std::string& source) {
-  if (name == "json") {
-    return TimingFileFormat::json;
-  }
-  if (name == "csv") {
-    return TimingFileFormat::csv;
-  }
-  if (name == "cpp") {
-    return TimingFileFormat::cpp;
-  }
-  if (name == "yaml") {
-    return TimingFileFormat::yaml;
-  }
-  if (name == "ros2") {
-    return TimingFileFormat::ros2;
-  }
-  throw InputError(source, "",
-                   "expected json, csv, yaml, ros2 or cpp, got '" + std::string(name) + "'");
-}
-
-TimingFileFormat timing_file_format_for_path(std::string_view path) {
-  auto ends = [&](std::string_view ext) {
-    return path.size() >= ext.size() && path.substr(path.size() - ext.size()) == ext;
-  };
-  if (ends(".csv")) {
-    return TimingFileFormat::csv;
-  }
-  if (ends(".hpp") || ends(".h")) {
-    return TimingFileFormat::cpp;
-  }
-  if (ends(".yaml") || ends(".yml")) {
-    return TimingFileFormat::yaml;
-  }
-  return TimingFileFormat::json;
-}
 
 std::string format_timing(const TimingTable& table, TimingFileFormat format,
                           std::string_view ros2_node) {
-  switch (format) {
-    case TimingFileFormat::json:
-      return format_json(table);
-    case TimingFileFormat::csv:
-      return format_csv(table);
-    case TimingFileFormat::cpp:
-      return detail::format_timing_cpp(table);
-    case TimingFileFormat::yaml:
-      return detail::format_timing_yaml(table);
-    case TimingFileFormat::ros2:
-      return detail::format_timing_ros2(table, std::string(ros2_node));
-  }
-  return {};
+  return detail::format_table(table, format, ros2_node, kTimingWriters);
 }
 
 void write_timing_file(const std::string& path, const TimingTable& table, TimingFileFormat format,

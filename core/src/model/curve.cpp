@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/model/curve.hpp>
-#include <gaittrust/trust/trust.hpp>
 
 #include "curve_kernel.hpp"
 

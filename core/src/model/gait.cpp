@@ -8,6 +8,14 @@
 
 namespace gaittrust {
 
+double wrap_phase(double phase) {
+  double f = phase - std::floor(phase);
+  if (f >= 1.0) {
+    f = 0.0;  // -1e-17 - floor(-1e-17) rounds to 1
+  }
+  return f;
+}
+
 Eigen::Matrix3d CameraMount::rotation() const {
   const double deg = std::numbers::pi / 180.0;
   return (Eigen::AngleAxisd(yaw_deg * deg, Eigen::Vector3d::UnitZ()) *

@@ -1,3 +1,5 @@
+// The registry's own part: the gait rows, the lookups over all three tables and the checks. The
+// rule rows are trust/rule_parameters.cpp's, the timing rows timing/timing_parameters.cpp's.
 #include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/model/curve.hpp>
@@ -6,10 +8,15 @@
 #include <numbers>
 #include <type_traits>
 
+#include "model/parameter_rows.hpp"
+
 namespace gaittrust {
 
 namespace {
 
+using detail::cycles_def;
+using detail::exclusive_min;
+constexpr auto gait_def = &detail::make_def<Gait>;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // Accessors as function templates over member pointers: each instantiation is a plain function,
@@ -53,78 +60,6 @@ void set_camera_yaw(Gait& g, double v) {
   g.robot.camera_mount.yaw_deg = v;
 }
 
-template <auto Member>
-double rule_field(const TrustRule& r) {
-  return static_cast<double>(r.*Member);
-}
-template <auto Member>
-void set_rule_field(TrustRule& r, double v) {
-  using T = std::remove_reference_t<decltype(r.*Member)>;
-  r.*Member = static_cast<T>(v);
-}
-double rule_kind(const TrustRule& r) {
-  return static_cast<double>(static_cast<int>(r.kind));
-}
-void set_rule_kind(TrustRule& r, double v) {
-  r.kind = static_cast<TrustRuleKind>(static_cast<int>(v));
-}
-double rule_max_speed(const TrustRule& r) {
-  return r.max_speed_deg_s.value_or(-1.0);
-}
-void set_rule_max_speed(TrustRule& r, double v) {
-  r.max_speed_deg_s = v < 0.0 ? std::nullopt : std::optional<double>(v);
-}
-
-template <auto Member>
-double timing_field(const TimingSettings& t) {
-  return static_cast<double>(t.*Member);
-}
-template <auto Member>
-void set_timing_field(TimingSettings& t, double v) {
-  using T = std::remove_reference_t<decltype(t.*Member)>;
-  if constexpr (std::is_enum_v<T>) {
-    t.*Member = static_cast<T>(static_cast<int>(v));
-  } else {
-    t.*Member = static_cast<T>(v);
-  }
-}
-
-// One row; T (Gait, TrustRule or TimingSettings) says which pair of accessors it fills.
-template <class T>
-ParameterDef make_def(std::string_view key, std::string_view label, std::string_view unit,
-                      std::string_view description, bool integer, double valid_min,
-                      double valid_max, double slider_min, double slider_max,
-                      std::string_view format, double (*get)(const T&), void (*set)(T&, double)) {
-  ParameterDef d;
-  d.key = key;
-  d.label = label;
-  d.unit = unit;
-  d.description = description;
-  d.is_integer = integer;
-  d.valid_min = valid_min;
-  d.valid_max = valid_max;
-  d.slider_min = slider_min;
-  d.slider_max = slider_max;
-  d.slider_format = format;
-  if constexpr (std::is_same_v<T, Gait>) {
-    d.owner = ParameterOwner::gait;
-    d.gait_get = get;
-    d.gait_set = set;
-  } else if constexpr (std::is_same_v<T, TrustRule>) {
-    d.owner = ParameterOwner::rule;
-    d.rule_get = get;
-    d.rule_set = set;
-  } else {
-    d.owner = ParameterOwner::timing;
-    d.timing_get = get;
-    d.timing_set = set;
-  }
-  return d;
-}
-constexpr auto gait_def = &make_def<Gait>;
-constexpr auto rule_def = &make_def<TrustRule>;
-constexpr auto timing_def = &make_def<TimingSettings>;
-
 constexpr double kA = kMaxAbsAngleRad;
 
 // One wave's rows; NAME is the wave's key ("lateral"), W its member of Gait.
@@ -153,21 +88,6 @@ constexpr double kA = kMaxAbsAngleRad;
                TITLE " wave: whole cycles per gait cycle (k)", true, 1, kMaxTemporalMultiplier, 1, \
                8, "%.0f", nested_field<W, &Wave::temporal_multiplier>,                             \
                set_nested_field<W, &Wave::temporal_multiplier>)
-
-ParameterDef cycles_def(ParameterDef d, std::string_view same_as) {
-  d.same_field_as = same_as;
-  return d;
-}
-
-ParameterDef exclusive_min(ParameterDef d) {
-  d.valid_min_exclusive = true;
-  return d;
-}
-
-ParameterDef for_kind(ParameterDef d, TrustRuleKind kind) {
-  d.rule_kind = kind;
-  return d;
-}
 
 std::vector<ParameterDef> build_gait_parameters() {
   return {
@@ -198,93 +118,6 @@ std::vector<ParameterDef> build_gait_parameters() {
   };
 }
 #undef GT_WAVE_ROWS
-
-std::vector<ParameterDef> build_rule_parameters() {
-  ParameterDef max_speed =
-      rule_def("rule.max_speed_deg_s", "max speed (deg/s)", "deg/s",
-               "Untrusted where the deviation changes faster (negative: no limit)", false, 0.0, 1e9,
-               0.0, 2000.0, "%.0f", rule_max_speed, set_rule_max_speed);
-  max_speed.negative_means_none = true;
-  return {
-      rule_def("rule.kind", "rule", "", "Rule kind: 0 threshold, 1 window, 2 smooth", true, 0, 2, 0,
-               2, "%.0f", rule_kind, set_rule_kind),
-      for_kind(rule_def("rule.threshold_deg", "threshold (deg)", "deg",
-                        "Threshold rule: trusted where the deviation is at most this", false, 0.0,
-                        180.0, 0.0, 180.0, "%.2f", rule_field<&TrustRule::threshold_deg>,
-                        set_rule_field<&TrustRule::threshold_deg>),
-               TrustRuleKind::threshold),
-      for_kind(exclusive_min(
-                   rule_def("rule.window", "window (phase)", "",
-                            "Window rule: trusted phase width around each deviation minimum", false,
-                            0.0, 1.0, 0.001, 0.25, "%.4f", rule_field<&TrustRule::window>,
-                            set_rule_field<&TrustRule::window>)),
-               TrustRuleKind::window),
-      for_kind(rule_def("rule.full_deg", "G = 1 below (deg)", "deg",
-                        "Smooth rule: full trust at or below this deviation", false, 0.0, 180.0,
-                        0.0, 180.0, "%.2f", rule_field<&TrustRule::full_deg>,
-                        set_rule_field<&TrustRule::full_deg>),
-               TrustRuleKind::smooth),
-      // Above full_deg as well when the rule is smooth: validate(TrustRule) checks that pair.
-      for_kind(rule_def("rule.zero_deg", "G = 0 above (deg)", "deg",
-                        "Smooth rule: no trust at or above this deviation", false, 0.0, 180.0, 0.0,
-                        180.0, "%.2f", rule_field<&TrustRule::zero_deg>,
-                        set_rule_field<&TrustRule::zero_deg>),
-               TrustRuleKind::smooth),
-      max_speed,
-      rule_def("rule.samples", "samples", "", "Samples per gait cycle of the deviation curve", true,
-               kMinSamples, kMaxSamples, 100, 10000, "%.0f", rule_field<&TrustRule::samples>,
-               set_rule_field<&TrustRule::samples>),
-  };
-}
-
-// The ranges `gaittrust timing` accepts (every value > 0), bounded so a slider or a typed value
-// cannot make the designer's arithmetic overflow.
-std::vector<ParameterDef> build_timing_parameters() {
-  using S = TimingSettings;
-  return {
-      timing_def("timing.mode", "timing", "", "Timing: 0 constant dwell factor, 1 designed warp",
-                 true, 0, 1, 0, 1, "%.0f", timing_field<&S::mode>, set_timing_field<&S::mode>),
-      timing_def("timing.dwell_factor", "dwell factor", "",
-                 "Dwell timing: the phase advances this many times slower where trusted", false,
-                 1.0, 1000.0, 1.0, 10.0, "%.2fx", timing_field<&S::dwell_factor>,
-                 set_timing_field<&S::dwell_factor>),
-      exclusive_min(timing_def("timing.camera_rate_hz", "camera rate (fps)", "Hz",
-                               "Camera frame rate: trusted frames per cycle", false, 0.0, 1e4, 1.0,
-                               120.0, "%.0f", timing_field<&S::camera_rate_hz>,
-                               set_timing_field<&S::camera_rate_hz>)),
-      timing_def("timing.limit", "limit", "",
-                 "Designed timing: the limit as 0 a blur in px, 1 a head speed in deg/s", true, 0,
-                 1, 0, 1, "%.0f", timing_field<&S::limit>, set_timing_field<&S::limit>),
-      exclusive_min(timing_def("timing.blur_px", "blur limit (px)", "px",
-                               "Designed timing: at most this blur where trusted, B / (FX * E)",
-                               false, 0.0, 1e4, 0.1, 20.0, "%.2f", timing_field<&S::blur_px>,
-                               set_timing_field<&S::blur_px>)),
-      exclusive_min(timing_def("timing.max_speed_deg_s", "speed limit (deg/s)", "deg/s",
-                               "Designed timing: the head turns at most this fast where trusted",
-                               false, 0.0, 1e7, 1.0, 2000.0, "%.1f",
-                               timing_field<&S::max_speed_deg_s>,
-                               set_timing_field<&S::max_speed_deg_s>)),
-      exclusive_min(timing_def("timing.exposure_s", "exposure (s)", "s",
-                               "Camera exposure time E (the simulated Kinect: 1/60 s)", false, 0.0,
-                               10.0, 0.001, 0.05, "%.4f", timing_field<&S::exposure_s>,
-                               set_timing_field<&S::exposure_s>)),
-      exclusive_min(timing_def("timing.focal_px", "focal length (px)", "px",
-                               "Camera focal length FX (the simulated Kinect: 609 px)", false, 0.0,
-                               1e5, 100.0, 2000.0, "%.0f", timing_field<&S::focal_px>,
-                               set_timing_field<&S::focal_px>)),
-      timing_def("timing.rate", "rate", "",
-                 "Rate: 0 the base rate outside the slowed phases, 1 the average over a cycle",
-                 true, 0, 1, 0, 1, "%.0f", timing_field<&S::rate>, set_timing_field<&S::rate>),
-      exclusive_min(timing_def("timing.cycles_per_s", "base rate (cycles/s)", "cycles/s",
-                               "Phase rate outside the slowed phases", false, 0.0, 1e3, 0.05, 5.0,
-                               "%.3f", timing_field<&S::cycles_per_s>,
-                               set_timing_field<&S::cycles_per_s>)),
-      exclusive_min(timing_def("timing.average_cycles_per_s", "average rate (cycles/s)", "cycles/s",
-                               "Average rate: one warped cycle lasts 1/A s", false, 0.0, 1e3, 0.05,
-                               5.0, "%.3f", timing_field<&S::average_cycles_per_s>,
-                               set_timing_field<&S::average_cycles_per_s>)),
-  };
-}
 
 std::string range_text(const ParameterDef& d) {
   if (d.is_integer) {
@@ -328,16 +161,6 @@ std::string ParameterDef::expected() const {
 
 const std::vector<ParameterDef>& gait_parameters() {
   static const std::vector<ParameterDef> table = build_gait_parameters();
-  return table;
-}
-
-const std::vector<ParameterDef>& rule_parameters() {
-  static const std::vector<ParameterDef> table = build_rule_parameters();
-  return table;
-}
-
-const std::vector<ParameterDef>& timing_parameters() {
-  static const std::vector<ParameterDef> table = build_timing_parameters();
   return table;
 }
 
@@ -392,27 +215,6 @@ void check_parameter_value(const ParameterDef& def, double value, const std::str
                      def.expected() + (def.negative_means_none ? ", or negative for none" : "") +
                          ", got " + io::format_number(value));
   }
-}
-
-std::string_view rule_kind_name(TrustRuleKind kind) {
-  switch (kind) {
-    case TrustRuleKind::threshold:
-      return "threshold";
-    case TrustRuleKind::window:
-      return "window";
-    case TrustRuleKind::smooth:
-      return "smooth";
-  }
-  return "threshold";
-}
-
-std::optional<TrustRuleKind> rule_kind_from_name(std::string_view name) {
-  for (auto kind : {TrustRuleKind::threshold, TrustRuleKind::window, TrustRuleKind::smooth}) {
-    if (rule_kind_name(kind) == name) {
-      return kind;
-    }
-  }
-  return std::nullopt;
 }
 
 }  // namespace gaittrust

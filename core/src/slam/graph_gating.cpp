@@ -41,7 +41,7 @@ namespace {
 
 // Every vertex's G (0 when dropped, or outside the phase log); out.trust gets the kept ones.
 std::map<long long, double> vertex_trust(
-    const PoseGraph& in, const io::VertexStamps& stamps,
+    const PoseGraph& in, const VertexStamps& stamps,
     const std::function<std::optional<double>(double)>& phase_at, const TrustTable& trust,
     bool drop, GatedGraph& out) {
   std::map<long long, double> g_of;
@@ -179,7 +179,7 @@ void write_gated_graph(const PoseGraph& in, const std::map<std::size_t, GraphEdg
 
 }  // namespace
 
-GatedGraph gate_graph(const PoseGraph& in, const io::VertexStamps& stamps,
+GatedGraph gate_graph(const PoseGraph& in, const VertexStamps& stamps,
                       const std::function<std::optional<double>(double)>& phase_at,
                       const TrustTable& trust, TrustWeighting weighting) {
   const bool drop = weighting != TrustWeighting::scale;

@@ -12,7 +12,7 @@ namespace gaittrust {
 namespace {
 
 // A graph's vertices in time order, with edges as index pairs.
-ReplaySide side_of(const PoseGraph& g, const io::VertexStamps& stamps) {
+ReplaySide side_of(const PoseGraph& g, const VertexStamps& stamps) {
   ReplaySide s;
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t i = 0; i < g.vertices.size(); ++i) {
@@ -217,7 +217,7 @@ Replay run_replay(const ReplaySource& src,
   return r;
 }
 
-OptimizedReplaySide optimize_replay_side(PoseGraph graph, const io::VertexStamps& stamps,
+OptimizedReplaySide optimize_replay_side(PoseGraph graph, const VertexStamps& stamps,
                                          const Trajectory* gt, GraphOptimizerOptions options,
                                          double max_dt_s) {
   OptimizedReplaySide out;

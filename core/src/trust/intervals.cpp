@@ -6,14 +6,6 @@
 
 namespace gaittrust {
 
-double wrap_phase(double phase) {
-  double f = phase - std::floor(phase);
-  if (f >= 1.0) {
-    f = 0.0;  // -1e-17 - floor(-1e-17) rounds to 1
-  }
-  return f;
-}
-
 bool TrustInterval::contains(double phase) const {
   const double p = wrap_phase(phase);
   return begin <= end ? (p >= begin && p < end) : (p >= begin || p < end);

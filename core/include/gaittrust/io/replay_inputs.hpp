@@ -73,6 +73,22 @@ struct SimulationReplayInputs {
 // the ground truth without time stamps, KITTI, is one: the review pairs poses with phases by time).
 SimulationReplayInputs load_simulation_inputs(const SimulationFolder& folder);
 
+// Whether `path` is a simulation folder: a directory with a report.json (the workbench's drop asks
+// too). A directory without one is an InputError naming it; anything else (a file, a missing path)
+// is not a folder: false.
+bool is_simulation_folder(const std::string& path);
+
+// A replay opened from its input path, the one entry point of the command line and the workbench:
+// a simulation folder (is_simulation_folder) opens with load_simulation_inputs, its phase log and
+// ground truth moved into `inputs` and the trust table read from paths.trust when given (the other
+// paths are the folder's own); any other input, or paths.input_trajectory, with
+// load_replay_inputs.
+struct OpenedReplay {
+  ReplayInputs inputs;
+  std::optional<SimulationReplayInputs> simulation;  // a simulation folder: its runs, maps, report
+};
+OpenedReplay open_replay(const ReplayPaths& paths);
+
 // Vertex times for a graph from a stamps file (empty path: none, the id is the time); every vertex
 // must have one (InputError naming the file and the vertex).
 VertexStamps load_graph_vertex_stamps(const std::string& path, const PoseGraph& graph,

@@ -2,6 +2,7 @@
 // Timing tables (formats.md, gaittrust.timing/1): JSON, CSV, YAML (a ROS 1 parameter file), a ROS 2
 // parameter file, and a C++ header for robot controllers. Every number is written in its shortest
 // round-trip form, so a table read back is equal to the one written.
+#include <gaittrust/io/table_file.hpp>
 #include <gaittrust/timing/timing_table.hpp>
 #include <string>
 #include <string_view>
@@ -10,18 +11,14 @@ namespace gaittrust::io {
 
 inline constexpr std::string_view kTimingFormat = "gaittrust.timing/1";
 
-enum class TimingFileFormat { json, csv, cpp, yaml, ros2 };
+// The formats of every table file (table_file.hpp: by name, by extension).
+using TimingFileFormat = TableFileFormat;
 
-// The ROS 2 parameter file's node name unless one is given (checked by valid_ros2_node_name in
-// io/trust_file.hpp).
+// The ROS 2 parameter file's node name unless one is given.
 inline constexpr std::string_view kDefaultTimingRos2Node = "gaittrust_timing";
 
-// "json", "csv", "cpp", "yaml", "ros2"; throws InputError naming `source` otherwise.
-TimingFileFormat parse_timing_file_format(std::string_view name, const std::string& source);
-// By extension: .csv, .hpp/.h, .yaml/.yml, else json (ros2 only by name).
-TimingFileFormat timing_file_format_for_path(std::string_view path);
-
-// `ros2_node` names the ROS 2 file's node; the other formats ignore it.
+// `ros2_node` names the ROS 2 file's node (a valid ROS 2 node name, valid_ros2_node_name in
+// table_file.hpp); the other formats ignore it.
 std::string format_timing(const TimingTable& table, TimingFileFormat format,
                           std::string_view ros2_node = kDefaultTimingRos2Node);
 void write_timing_file(const std::string& path, const TimingTable& table, TimingFileFormat format,

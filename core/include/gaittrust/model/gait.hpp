@@ -64,6 +64,9 @@ struct Gait {
 // `source` names where the gait came from, for the message.
 void validate(const Gait& gait, const std::string& source);
 
+// Wrap any real phase into [0, 1).
+double wrap_phase(double phase);
+
 // Limits shared by the reader, the sweep and the GUI sliders.
 inline constexpr int kMinJoints = 2;
 inline constexpr int kMaxJoints = 256;

@@ -3,15 +3,20 @@
 // tables: key path, accessor, unit, integer or not, the range validation accepts, a slider range
 // for the workbench and a one-line description. The sweep's --vary keys, the workbench's --set
 // and sliders, gait validation and the rule codec all read it, so a key is spelled only here.
+// The table is declared here, below the rooms whose types it reads and writes: each room fills in
+// its own rows (trust/rule_parameters.cpp, timing/timing_parameters.cpp), so a ParameterDef names
+// TrustRule and TimingSettings only by declaration.
 #include <gaittrust/model/gait.hpp>
-#include <gaittrust/timing/timing_settings.hpp>
-#include <gaittrust/trust/trust.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace gaittrust {
+
+struct TrustRule;       // trust/trust.hpp
+enum class TrustRuleKind;
+struct TimingSettings;  // timing/timing_settings.hpp
 
 enum class ParameterOwner { gait, rule, timing };
 
@@ -83,7 +88,7 @@ void check_parameter_type(const ParameterDef& def, double value, const std::stri
 // The type check, then the valid range (a negative "none" passes where negative_means_none).
 void check_parameter_value(const ParameterDef& def, double value, const std::string& source);
 
-// "threshold", "window", "smooth" (the names files and messages use).
+// "threshold", "window", "smooth" (the names files and messages use; trust/rule_parameters.cpp).
 std::string_view rule_kind_name(TrustRuleKind kind);
 std::optional<TrustRuleKind> rule_kind_from_name(std::string_view name);
 

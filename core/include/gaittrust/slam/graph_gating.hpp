@@ -9,8 +9,8 @@
 // and bridges without scaling; `scale` drops nothing and scales every edge by min G, so an edge at
 // a G = 0 vertex keeps zero information (kept, but it constrains nothing); `drop_and_scale` both.
 #include <functional>
-#include <gaittrust/io/vertex_stamps.hpp>
 #include <gaittrust/slam/pose_graph.hpp>
+#include <gaittrust/slam/vertex_trajectory.hpp>
 #include <gaittrust/trust/trust.hpp>
 #include <map>
 #include <optional>
@@ -39,7 +39,7 @@ struct GatedGraph {
 
 // The graph must have vertices (see initial_guess_from_sequential_edges); `stamps` gives every
 // vertex's time (empty: the id is the time). A vertex without a stamp is std::out_of_range.
-GatedGraph gate_graph(const PoseGraph& graph, const io::VertexStamps& stamps,
+GatedGraph gate_graph(const PoseGraph& graph, const VertexStamps& stamps,
                       const std::function<std::optional<double>(double)>& phase_at,
                       const TrustTable& trust,
                       TrustWeighting weighting = TrustWeighting::drop_and_scale);

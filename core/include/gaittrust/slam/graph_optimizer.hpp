@@ -4,7 +4,7 @@
 // optimisation"): the sum over edges of e^T Omega e, e the g2o error of Z^-1 (X_i^-1 X_j).
 // Ceres Solver does the work; no header of it is needed to use this one.
 #include <functional>
-#include <gaittrust/io/g2o_line_numbers.hpp>
+#include <gaittrust/slam/graph_source_lines.hpp>
 #include <gaittrust/slam/pose_graph.hpp>
 #include <string>
 #include <vector>
@@ -38,7 +38,7 @@ struct GraphOptimizerOptions {
   // For error messages: the graph's file and, when it was read from one, where its edges and FIX
   // ids are (io::g2o_line_numbers); without lines the edge is named by its index and ids.
   std::string source;
-  const io::G2oLineNumbers* lines = nullptr;
+  const GraphSourceLines* lines = nullptr;
   // Called after every step; returning false stops the solver there (the result so far is kept,
   // `stopped` is set). For a GUI that optimises in the background.
   std::function<bool(const GraphOptimizerProgress&)> on_iteration;

@@ -37,7 +37,7 @@ struct OptimizedReplaySide {
 struct ReplaySource {
   std::optional<Trajectory> trajectory;  // a TUM trajectory, or
   std::optional<PoseGraph> graph;        // a g2o graph (an edges-only graph gets its initial guess)
-  io::VertexStamps stamps;               // the graph's vertex times (empty: the id is the time)
+  VertexStamps stamps;               // the graph's vertex times (empty: the id is the time)
 };
 
 struct Replay {
@@ -70,7 +70,7 @@ Replay run_replay(const ReplaySource& source,
 // Optimises a side's graph (optimize_graph with options.fix_each_part set, so that a graph in
 // several parts is optimised part by part) and measures its vertices as run_replay measures a
 // side. Throws what optimize_graph throws.
-OptimizedReplaySide optimize_replay_side(PoseGraph graph, const io::VertexStamps& stamps,
+OptimizedReplaySide optimize_replay_side(PoseGraph graph, const VertexStamps& stamps,
                                          const Trajectory* groundtruth,
                                          GraphOptimizerOptions options, double max_dt_s = 0.02);
 
