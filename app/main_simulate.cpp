@@ -36,7 +36,7 @@ struct SimulateOptions {
 };
 
 void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
-  cli::add_gait_argument(&app, opt.gait);
+  cli::add_gait_argument(&app, opt.gait, "Gait file (*.gait.json)", cli::RobotOptions::none);
   opt.trust_option = app.add_option("--trust", opt.trust, "Trust table (JSON, CSV or YAML)");
   opt.threshold_option =
       app.add_option("--threshold-deg", opt.threshold_deg, "Or: trust where deviation < T deg");

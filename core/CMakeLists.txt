@@ -23,6 +23,8 @@ add_library(gaittrust_core
   src/model/virtual_chassis.cpp
   src/model/pose.cpp
   src/model/curve.cpp
+  src/model/robot_chain.cpp
+  src/model/chain_curve.cpp
   src/model/curve_kernel.cpp
   src/model/curve_spikes.cpp
   src/trust/trust.cpp
@@ -87,6 +89,7 @@ add_library(gaittrust_core
   src/io/curve_csv.cpp
   src/slam/recorded_curve.cpp
   src/io/recorded_curve_csv.cpp
+  src/io/urdf_robot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )
 add_library(gaittrust::core ALIAS gaittrust_core)
@@ -99,9 +102,12 @@ target_include_directories(gaittrust_core
 # Ceres (Levenberg-Marquardt, sparse Cholesky) is private: no public header names it. A static
 # core still hands it to consumers' links, so the package config finds it too.
 find_package(Ceres 2.1 REQUIRED)
+# urdfdom (URDF robots, io/urdf_robot.cpp only) is private the same way.
+find_package(urdfdom REQUIRED)
 target_link_libraries(gaittrust_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json yaml-cpp Ceres::ceres $<BUILD_INTERFACE:gaittrust_warnings>)
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp Ceres::ceres urdfdom::urdfdom_model
+          $<BUILD_INTERFACE:gaittrust_warnings>)
 target_compile_features(gaittrust_core PUBLIC cxx_std_20)
 
 # The curve kernel alone gets fast-math: GCC calls libmvec's vector sin/cos only under

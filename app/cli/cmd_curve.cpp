@@ -7,6 +7,7 @@
 #include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/curve_spikes.hpp>
 #include <gaittrust/slam/recorded_curve.hpp>
@@ -81,7 +82,8 @@ void add_curve_command(CLI::App& app) {
       }
       check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
       const Gait gait = opt->gait.load();
-      const DeviationCurve curve = compute_curve(gait, static_cast<int>(opt->samples));
+      const DeviationCurve curve =
+          compute_curve(gait, opt->gait.robot(gait), static_cast<int>(opt->samples));
       write_output(opt->out, opt->flag_spikes
                                  ? io::format_curve_csv(curve, flag_speed_spikes(curve))
                                  : io::format_curve_csv(curve));

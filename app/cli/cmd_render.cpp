@@ -54,6 +54,7 @@ void add_render_command(CLI::App& app) {
       validate(rule, "--window");
     }
     const Gait gait = opt->gait.load();
+    fo.robot = opt->gait.robot(gait);
     write_png_output(opt->out, render::encode_png(render::render_figure(gait, rule, fo)));
   });
 }

@@ -39,7 +39,8 @@ void add_replay_options(CLI::App* cmd, ReplayOptions& o) {
       cmd->add_option("--trajectory", o.trajectory, "TUM trajectory or g2o pose graph");
   add_bag_options(cmd, o.bag, true, false);
   o.phase_log_option = cmd->add_option("--phase-log", o.phase_log, "Phase log: timestamp_s,phase");
-  add_gait_argument(cmd, o.gait, "Gait file: phase(t) = frac((t - t0) omega / 2 pi)");
+  add_gait_argument(cmd, o.gait, "Gait file: phase(t) = frac((t - t0) omega / 2 pi)",
+                    RobotOptions::phase_only);
   o.t0_option =
       cmd->add_option("--t0", o.t0, "Time of phase 0, with --gait or --preset (required)");
   o.phase_log_option->excludes(o.gait.file_option)->excludes(o.gait.preset_option);

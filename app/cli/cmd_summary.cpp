@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/presets.hpp>
 #include <gaittrust/trust/trust.hpp>
@@ -32,13 +33,17 @@ void add_summary_command(CLI::App& app) {
     rule.kind = TrustRuleKind::window;
     rule.window = opt->window;
     validate(rule, "--window");
-    const DeviationCurve curve = compute_curve(gait, rule.samples);
+    const std::shared_ptr<const RobotChain> robot = opt->gait.robot(gait);
+    const DeviationCurve curve = compute_curve(gait, robot, rule.samples);
     const TrustTable table = make_trust_table(curve, rule, gait.name);
     std::string out;
     char line[256];
     std::snprintf(line, sizeof line, "gait %s: %d joints, %s\n", gait.name.c_str(),
                   gait.robot.joints, gait.description.c_str());
     out += line;
+    if (robot) {
+      out += "robot: " + robot->name + "\n";
+    }
     std::snprintf(line, sizeof line,
                   "head deviation over one cycle (S = %d): max %.2f deg, min %.2f deg\n",
                   curve.samples, curve.max_deviation_deg(), curve.min_deviation_deg());

@@ -45,6 +45,7 @@ void add_sweep_command(CLI::App& app) {
     options.threshold_deg = opt->threshold_deg;
     options.samples = static_cast<int>(opt->samples);
     options.threads = static_cast<int>(opt->threads);
+    options.robot = opt->gait.robot(base);
     if (bar.enabled()) {
       options.progress = [&bar](long long done, long long total) { bar.update(done, total); };
     }

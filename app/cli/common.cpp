@@ -11,6 +11,7 @@
 #include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/io/urdf_robot.hpp>
 #include <gaittrust/model/presets.hpp>
 #include <gaittrust/slam/graph_algebra.hpp>
 #include <gaittrust/slam/pair_count.hpp>
@@ -241,7 +242,13 @@ bool GaitArgument::given() const {
 
 Gait GaitArgument::load() const {
   if (file_option->count() > 0) {
-    return load_gait(file);
+    Gait g = load_gait(file);
+    if (refuse_urdf && !g.robot.source.empty()) {
+      throw InputError(file, "key robot.urdf",
+                       "expected no URDF robot here: this command evaluates the built-in chain "
+                       "only");
+    }
+    return g;
   }
   if (preset_option->count() == 0) {
     throw InputError("--gait", "", "expected --gait F or --preset NAME");
@@ -256,11 +263,49 @@ Gait GaitArgument::load() const {
   throw InputError("--preset", "", "expected a preset name (" + names + "), got '" + preset + "'");
 }
 
-void add_gait_argument(CLI::App* cmd, GaitArgument& gait, const std::string& file_help) {
+std::shared_ptr<const RobotChain> GaitArgument::robot(const Gait& gait) const {
+  const RobotSource& r = robot_source;
+  CameraAxis axis;
+  if (!r.camera_axis.empty() && !parse_camera_axis(r.camera_axis, &axis)) {
+    throw InputError("--camera-axis", "",
+                     "expected +x, -x, +y, -y, +z or -z, got '" + r.camera_axis + "'");
+  }
+  if (r.urdf.empty() && gait.robot.source.empty()) {
+    for (const CLI::Option* o : robot_options) {
+      if (o->count() > 0) {
+        throw InputError(
+            o->get_name(), "",
+            "expected --robot FILE.urdf (or a gait file's robot.urdf) with " + o->get_name());
+      }
+    }
+  }
+  return io::load_gait_robot(gait, file_option->count() > 0 ? file : std::string(), r);
+}
+
+void add_gait_argument(CLI::App* cmd, GaitArgument& gait, const std::string& file_help,
+                       RobotOptions robot) {
   gait.file_option = cmd->add_option("--gait", gait.file, file_help);
   gait.preset_option =
       cmd->add_option("--preset", gait.preset, "Or: a shipped gait by name (gaittrust presets)");
   gait.file_option->excludes(gait.preset_option);
+  gait.refuse_urdf = robot == RobotOptions::none;
+  if (robot != RobotOptions::evaluate) {
+    return;
+  }
+  RobotSource& r = gait.robot_source;
+  gait.robot_options = {
+      cmd->add_option("--robot", r.urdf,
+                      "The robot: a URDF file (default: the gait file's robot.urdf, else the "
+                      "built-in chain)"),
+      cmd->add_option("--head-link", r.head_link,
+                      "With a URDF: the head link (default: the first link with geometry)"),
+      cmd->add_option("--tip-link", r.tip_link,
+                      "With a URDF: the chain's last link (needed where the robot branches)"),
+      cmd->add_option("--camera-link", r.camera_link,
+                      "With a URDF: the camera's link (default: the head link)"),
+      cmd->add_option("--camera-axis", r.camera_axis,
+                      "With a URDF: the camera axis in its link, +x -x +y -y +z -z (default: out "
+                      "of the head)")};
 }
 
 std::map<long long, double> load_vertex_stamps(const std::string& path, const PoseGraph& graph) {

@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <gaittrust/model/gait.hpp>
+#include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/slam/metrics.hpp>
 #include <gaittrust/slam/pose_graph.hpp>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,18 +28,31 @@ void write_png_output(const std::string& path, const std::vector<unsigned char>&
 Gait load_gait(const std::string& path);
 
 // `--gait FILE` or `--preset NAME` (a shipped gait, `gaittrust presets`): every command that takes
-// a gait file takes a preset name in its place, never both.
+// a gait file takes a preset name in its place, never both. Commands that evaluate the gait also
+// take the robot: `--robot FILE.urdf [--head-link L] [--tip-link L] [--camera-link L]
+// [--camera-axis A]` (conventions.md 18), over the gait file's robot.urdf.
 struct GaitArgument {
   std::string file, preset;
+  RobotSource robot_source;  // --robot and its options
   CLI::Option* file_option = nullptr;
   CLI::Option* preset_option = nullptr;
+  std::vector<CLI::Option*> robot_options;  // empty: the command takes no robot
+  bool refuse_urdf = false;
   bool given() const;
   // The gait; InputError naming --preset for an unknown name, or naming --gait when neither was
-  // given ("expected --gait F or --preset NAME").
+  // given ("expected --gait F or --preset NAME"). A command without robot options refuses a gait
+  // file that names a URDF (it would evaluate the built-in chain instead).
   Gait load() const;
+  // The robot the gait is evaluated on; null: the built-in chain. InputError naming the option
+  // (a bad --camera-axis, a link option without a robot), the URDF (its rules) or the counts.
+  std::shared_ptr<const RobotChain> robot(const Gait& gait) const;
 };
+// evaluate: the robot options; phase_only: none, the gait gives only its phase (replay); none:
+// none, and a gait file naming a URDF is refused (the command would use the built-in chain).
+enum class RobotOptions { none, phase_only, evaluate };
 void add_gait_argument(CLI::App* cmd, GaitArgument& gait,
-                       const std::string& file_help = "Gait file (*.gait.json)");
+                       const std::string& file_help = "Gait file (*.gait.json)",
+                       RobotOptions robot = RobotOptions::evaluate);
 
 // Throws InputError naming the option when value is outside [lo, hi].
 void check_int_option(const std::string& option, long long value, long long lo, long long hi);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 
 #include "cli/common.hpp"
 
@@ -30,7 +31,7 @@ CurveSource load_curve_source(const GaitArgument& gait_argument, const CLI::Opti
   }
   check_int_option("--samples", samples, kMinSamples, kMaxSamples);
   const Gait gait = gait_argument.load();
-  out.curve = compute_curve(gait, static_cast<int>(samples));
+  out.curve = compute_curve(gait, gait_argument.robot(gait), static_cast<int>(samples));
   out.name = gait.name;
   out.cycles_per_s = std::fabs(gait.temporal_freq_rad_s) / (2.0 * 3.14159265358979323846);
   return out;

@@ -9,5 +9,6 @@ void bind_curve(pybind11::module_& m);
 void bind_trust(pybind11::module_& m);
 void bind_metrics(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
+void bind_robot(pybind11::module_& m);
 
 }  // namespace gaittrust::python

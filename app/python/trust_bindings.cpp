@@ -5,6 +5,7 @@
 
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/parameter_registry.hpp>
 #include <gaittrust/trust/trust.hpp>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "robot_handle.hpp"
 
 namespace py = pybind11;
 
@@ -57,14 +59,16 @@ TrustRule make_rule(std::optional<double> threshold_deg, std::optional<double> w
   return rule;
 }
 
-TrustTable build_table(const Gait& gait, const TrustRule& rule) {
+TrustTable build_table(const Gait& gait, const TrustRule& rule,
+                       const std::optional<RobotHandle>& robot) {
   validate(gait, "trust_table");
   validate(rule, "trust_table");
+  const std::shared_ptr<const RobotChain> chain = robot_for(gait, robot, "trust_table");
   std::string why;
   TrustTable table;
   {
     py::gil_scoped_release unlocked;
-    const DeviationCurve curve = compute_curve(gait, rule.samples);
+    const DeviationCurve curve = compute_curve(gait, chain, rule.samples);
     table = make_trust_table(curve, rule, gait.name);
     why = explain_untrusted_table(curve, rule, table);
   }
@@ -164,7 +168,9 @@ void bind_trust(py::module_& m) {
       });
 
   m.def("trust_table", &build_table, py::arg("gait"), py::arg("rule"),
-        "The trust table of `rule` on the gait's curve (as `gaittrust trust`)");
+        py::arg("robot") = py::none(),
+        "The trust table of `rule` on the gait's curve (as `gaittrust trust`), on robot (a "
+        "gaittrust.Robot) when given");
   m.def("read_trust", &io::read_trust_file, py::arg("path"),
         "Reads any trust file (JSON, CSV, YAML, ROS 2) by content");
   m.def(

@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <filesystem>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/pose.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
@@ -21,10 +22,13 @@ std::string load_ui_font(ImGuiIO& io, float size_px) {
 }
 
 RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOptions& o) {
-  const DeviationCurve curve = compute_curve(gait, rule.samples);
+  const DeviationCurve curve = compute_curve(gait, o.robot, rule.samples);
   const TrustTable table = make_trust_table(curve, rule, gait.name);
   const auto minima = local_minima(curve);
-  const GaitPose pose = evaluate_pose(gait, o.phase);
+  auto pose_at = [&](double phase) {
+    return o.robot ? evaluate_pose(gait, *o.robot, phase) : evaluate_pose(gait, phase);
+  };
+  const GaitPose pose = pose_at(o.phase);
   // Ghosts: the most aligned and the most deviated phases (the paper's Fig. 3).
   int best = 0, worst = 0;
   for (int i = 0; i < curve.samples; ++i) {
@@ -35,8 +39,17 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
       worst = i;
     }
   }
-  const GaitPose aligned = evaluate_pose(gait, curve.phase(best));
-  const GaitPose deviated = evaluate_pose(gait, curve.phase(worst));
+  const GaitPose aligned = pose_at(curve.phase(best));
+  const GaitPose deviated = pose_at(curve.phase(worst));
+  // A robot's modules are drawn at its mean point spacing.
+  double module_length_m = gait.robot.module_length_m;
+  if (o.robot) {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < pose.chain.positions.size(); ++k) {
+      sum += (pose.chain.positions[k] - pose.chain.positions[k - 1]).norm();
+    }
+    module_length_m = sum / static_cast<double>(pose.chain.positions.size() - 1);
+  }
 
   OffscreenFigure figure(o.width, o.height, "figure", false, o.style);
   char title[256];
@@ -53,8 +66,8 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
     if (o.ghosts) {
       ghosts = {&aligned, &deviated};
     }
-    draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, gait.robot.module_length_m,
-                    cam, SnakeViewStyle{}, false);
+    draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, module_length_m, cam,
+                    SnakeViewStyle{}, false);
   }
   if (o.view != FigureView::snake) {
     DeviationPlotInput in;

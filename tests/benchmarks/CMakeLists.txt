@@ -1,6 +1,6 @@
 # Speed is measured here and reported in docs/performance.md, never asserted in a test.
 find_package(benchmark REQUIRED)
-add_executable(gaittrust_benchmarks bench_curve.cpp bench_replay.cpp
+add_executable(gaittrust_benchmarks bench_curve.cpp bench_chain_curve.cpp bench_replay.cpp
   bench_trust_table.cpp bench_graph_optimizer.cpp bench_json_readers.cpp)
 target_link_libraries(gaittrust_benchmarks PRIVATE gaittrust::core benchmark::benchmark gaittrust_warnings)
 # The graph optimiser's benchmarks read the shipped graphs in tests/data.

@@ -103,6 +103,48 @@ class CurveTest(unittest.TestCase):
             gaittrust.curve(gaittrust.preset("sidewind"), 2)
 
 
+class RobotTest(unittest.TestCase):
+    URDF = os.path.join(DATA, "robots", "lab_snake.urdf")
+
+    def sidewind_12(self):
+        g = gaittrust.preset("sidewind")
+        g.set("robot.joints", 12)
+        return g
+
+    def test_from_urdf_reads_the_chain_and_limits(self):
+        r = gaittrust.Robot.from_urdf(self.URDF)
+        self.assertEqual(r.joints, 12)
+        self.assertEqual(r.joint_names[0], "joint_1")
+        self.assertEqual(r.link_names[0], "module_0_in")
+        self.assertEqual(r.max_joint_speed_rad_s, 2.5)
+        self.assertEqual(r.max_joint_torque_nm, 2.5)
+        self.assertIn("12 joints", repr(r))
+
+    def test_curve_on_the_robot_equals_the_cli(self):
+        g = self.sidewind_12()
+        r = gaittrust.Robot.from_urdf(self.URDF, camera_axis="-z")
+        c = gaittrust.curve(g, 100, robot=r)
+        path = os.path.join(tempfile.mkdtemp(), "s12.gait.json")
+        gaittrust.write_gait(path, g)
+        rows = cli("curve", "--gait", path, "--robot", self.URDF, "--samples", "100").splitlines()
+        table = np.array([[float(x) for x in row.split(",")] for row in rows[1:]])
+        for k, column in enumerate(["phase", "deviation_deg", "angular_speed_deg_s"]):
+            np.testing.assert_allclose(c[column], table[:, k], rtol=1e-12, atol=1e-12)
+        builtin = gaittrust.curve(g, 100)
+        self.assertGreater(np.max(np.abs(builtin["deviation_deg"] - c["deviation_deg"])), 1.0)
+        t = gaittrust.trust_table(g, gaittrust.TrustRule(threshold_deg=20), robot=r)
+        self.assertGreater(t.trusted_fraction(), 0.0)
+
+    def test_errors_name_the_file_link_or_counts(self):
+        with self.assertRaisesRegex(gaittrust.InputError, "tip link nowhere"):
+            gaittrust.Robot.from_urdf(self.URDF, tip_link="nowhere")
+        with self.assertRaisesRegex(gaittrust.InputError, "sideways"):
+            gaittrust.Robot.from_urdf(self.URDF, camera_axis="sideways")
+        with self.assertRaisesRegex(gaittrust.InputError, "12.*16"):
+            gaittrust.curve(gaittrust.preset("sidewind"), 100,
+                            robot=gaittrust.Robot.from_urdf(self.URDF))
+
+
 class TrustTest(unittest.TestCase):
     def test_table_equals_the_cli_byte_for_byte(self):
         g = gaittrust.preset("slither")

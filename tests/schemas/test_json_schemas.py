@@ -82,6 +82,20 @@ must_reject("gait", broken, "1 joint")
 broken = copy.deepcopy(doc)
 broken["extra"] = 1
 must_reject("gait", broken, "an unknown key")
+# A gait naming a URDF robot (conventions.md 18): gaittrust reads it, and writes it back, as the
+# schema says; a robot key without robot.urdf is refused by both.
+robot_gait = copy.deepcopy(doc)
+robot_gait["robot"].update({"joints": 12, "urdf": os.path.abspath(os.path.join(data, "robots", "lab_snake.urdf")),
+                            "camera_axis": "-z", "joint_signs": [1, -1] * 6,
+                            "joint_offsets_rad": [0.0] * 12})
+validate("gait", robot_gait, "a gait with a URDF robot")
+robot_path = os.path.join(tmp, "robot.gait.json")
+with open(robot_path, "w") as f:
+    json.dump(robot_gait, f)
+run("curve", "--gait", robot_path, "--samples", "20")
+broken = copy.deepcopy(doc)
+broken["robot"]["camera_axis"] = "-z"
+must_reject("gait", broken, "camera_axis without urdf")
 
 for rule in (["--threshold-deg", "20"], ["--window", "0.02"], ["--smooth", "10", "30"],
              ["--threshold-deg", "20", "--max-speed-deg-s", "90"]):

@@ -32,6 +32,9 @@ add_executable(gaittrust_unit_tests
   test_curve_spikes.cpp
   test_yaml_documents.cpp
   test_first_use.cpp
+  test_robot_chain.cpp
+  test_urdf_robot.cpp
+  test_cli_robot.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 # The tokenizer test reads core's private io/tokens.hpp.

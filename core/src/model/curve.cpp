@@ -83,6 +83,7 @@ void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, Dev
   }
   out.samples = samples;
   out.temporal_freq_rad_s = gait.temporal_freq_rad_s;
+  out.robot.reset();
   out.deviation_deg.resize(static_cast<std::size_t>(samples));
   const bool speed = parts == CurveParts::deviation_and_speed;
   out.angular_speed_rad_cycle.resize(speed ? static_cast<std::size_t>(samples) : 0);

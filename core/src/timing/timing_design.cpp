@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <gaittrust/timing/timing_design.hpp>
 #include <numbers>
@@ -74,7 +75,7 @@ FineSpeedModel fine_speed_model(const DeviationCurve& curve,
   m.speed_deg_cycle = speed_deg_cycle;
   if (curve.gait && s < kFineSpeedSamples) {
     m.k = (kFineSpeedSamples + s - 1) / s;
-    const DeviationCurve fine = compute_curve(*curve.gait, s * m.k);
+    const DeviationCurve fine = compute_curve(*curve.gait, curve.robot, s * m.k);
     m.speed_deg_cycle.resize(fine.angular_speed_rad_cycle.size());
     for (std::size_t j = 0; j < m.speed_deg_cycle.size(); ++j) {
       m.speed_deg_cycle[j] = fine.angular_speed_rad_cycle[j] * kDegPerRad;

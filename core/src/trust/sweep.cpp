@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <gaittrust/error.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/parameter_registry.hpp>
 #include <gaittrust/text/number_format.hpp>
@@ -160,6 +161,16 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
     }
   };
   check_axis_values(base, axes);
+  if (options.robot) {
+    check_joint_count(base, *options.robot, "sweep");
+    for (const auto& a : axes) {
+      if (a.key == "robot.joints") {
+        throw InputError("--vary robot.joints", "",
+                         "expected no joint count to vary with a robot (it has " +
+                             std::to_string(options.robot->joint_count()) + " movable joints)");
+      }
+    }
+  }
   std::vector<SweepRow> rows(static_cast<std::size_t>(total));
   std::atomic<long long> next{0}, done{0};
   check_sweep_threads(options.threads, "sweep: threads");
@@ -192,7 +203,11 @@ std::vector<SweepRow> run_sweep(const Gait& base, const std::vector<SweepAxis>& 
         for (long long r = begin; r < end; ++r) {
           SweepRow& row = rows[static_cast<std::size_t>(r)];
           make_gait(r, g, row.values);
-          compute_curve(g, options.samples, ws, curve, CurveParts::deviation_only);
+          if (options.robot) {
+            compute_curve(g, options.robot, options.samples, curve, CurveParts::deviation_only);
+          } else {
+            compute_curve(g, options.samples, ws, curve, CurveParts::deviation_only);
+          }
           measure_row(curve, options, row);
         }
         done.fetch_add(end - begin);

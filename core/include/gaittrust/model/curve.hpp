@@ -8,6 +8,8 @@
 
 namespace gaittrust {
 
+struct RobotChain;
+
 struct DeviationCurve {
   int samples = 0;
   double temporal_freq_rad_s = 0.0;
@@ -17,6 +19,8 @@ struct DeviationCurve {
   // from a CSV), so a consumer that needs the speed between samples (the timing designer) can
   // evaluate the same gait more finely.
   std::shared_ptr<const Gait> gait;
+  // The robot it was computed for (compute_curve with a RobotChain); null: the built-in chain.
+  std::shared_ptr<const RobotChain> robot;
 
   double phase(int i) const { return static_cast<double>(i) / samples; }
   double angular_speed_deg_s(int i) const;

@@ -2,6 +2,7 @@
 // The gait model of the paper's eq. 1 with taper, temporal multipliers, robot geometry and camera
 // mount, exactly as docs/conventions.md sections 1 and 2.
 #include <Eigen/Core>
+#include <gaittrust/model/robot_source.hpp>
 #include <map>
 #include <numbers>
 #include <span>
@@ -34,6 +35,7 @@ struct Robot {
   double module_length_m = 0.0639;
   WaveKind first_joint = WaveKind::lateral;  // which wave drives the even (x-axis) joints
   CameraMount camera_mount;
+  RobotSource source;  // a URDF robot the gait names (robot.urdf); empty: this built-in chain
   bool operator==(const Robot&) const = default;
 };
 

@@ -3,10 +3,13 @@
 #include <atomic>
 #include <functional>
 #include <gaittrust/model/gait.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace gaittrust {
+
+struct RobotChain;
 
 struct SweepAxis {
   std::string key;
@@ -36,6 +39,9 @@ struct SweepOptions {
   int threads = 0;  // 0: all cores; else 1..max_sweep_threads()
   // Called now and then from one thread with (done, total); may be empty.
   std::function<void(long long, long long)> progress;
+  // The robot (a URDF's chain); null: the built-in chain. Its joint count is then fixed, so
+  // robot.joints cannot be varied.
+  std::shared_ptr<const RobotChain> robot;
 };
 
 // The most worker threads a sweep takes: 4 x the hardware threads (at least 4).

@@ -2,10 +2,12 @@
 // Headless figures for papers and docs: the workbench's 3D snake view and/or deviation plot,
 // drawn with the same code as the GUI and rasterised on the CPU (no display, no OpenGL).
 #include <gaittrust/model/gait.hpp>
+#include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
 #include <gaittrust/render/plot_widget.hpp>
 #include <gaittrust/render/software_rasterizer.hpp>
 #include <gaittrust/trust/trust.hpp>
+#include <memory>
 #include <string>
 
 namespace gaittrust::render {
@@ -29,6 +31,8 @@ struct FigureOptions {
   // dark background, as the CLI draws them.
   const ImGuiStyle* style = nullptr;
   DeviationPlotColors plot_colors;
+  // The robot (a URDF's chain); null: the built-in chain.
+  std::shared_ptr<const RobotChain> robot;
 };
 
 RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOptions& options);

@@ -1,0 +1,82 @@
+// gaittrust.Robot: a URDF robot (conventions.md 18) for curve(gait, robot=...) and
+// trust_table(gait, rule, robot=...). A Robot holds the core's RobotChain, shared, not copied.
+#include <pybind11/stl.h>
+
+#include <gaittrust/io/urdf_robot.hpp>
+#include <gaittrust/model/robot_chain.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "robot_handle.hpp"
+
+namespace py = pybind11;
+
+namespace gaittrust::python {
+
+namespace {
+
+RobotHandle from_urdf(const std::string& path, const std::optional<std::string>& head_link,
+                      const std::optional<std::string>& tip_link,
+                      const std::optional<std::string>& camera_link,
+                      const std::optional<std::string>& camera_axis) {
+  RobotSource choice;
+  choice.head_link = head_link.value_or("");
+  choice.tip_link = tip_link.value_or("");
+  choice.camera_link = camera_link.value_or("");
+  choice.camera_axis = camera_axis.value_or("");
+  RobotHandle h;
+  h.chain = std::make_shared<const RobotChain>(io::read_urdf_robot(path, choice));
+  return h;
+}
+
+}  // namespace
+
+std::shared_ptr<const RobotChain> robot_for(const Gait& gait,
+                                            const std::optional<RobotHandle>& robot,
+                                            const std::string& function) {
+  if (!robot) {
+    if (!gait.robot.source.empty()) {
+      throw InputError(function, "robot",
+                       "expected robot=gaittrust.Robot.from_urdf(...): the gait names the URDF '" +
+                           gait.robot.source.urdf + "'");
+    }
+    return nullptr;
+  }
+  check_joint_count(gait, *robot->chain, function);
+  return robot->chain;
+}
+
+void bind_robot(py::module_& m) {
+  py::class_<RobotHandle>(m, "Robot",
+                          "A robot as a serial chain of revolute joints, read from URDF "
+                          "(conventions.md 18)")
+      .def_static("from_urdf", &from_urdf, py::arg("path"), py::arg("head_link") = py::none(),
+                  py::arg("tip_link") = py::none(), py::arg("camera_link") = py::none(),
+                  py::arg("camera_axis") = py::none(),
+                  "Reads a URDF file (InputError naming the file and the link or joint)")
+      .def_property_readonly("name", [](const RobotHandle& h) { return h.chain->name; })
+      .def_property_readonly("joints", [](const RobotHandle& h) { return h.chain->joint_count(); })
+      .def_property_readonly("joint_names",
+                             [](const RobotHandle& h) {
+                               std::vector<std::string> names;
+                               for (const ChainJoint& j : h.chain->joints) {
+                                 names.push_back(j.name);
+                               }
+                               return names;
+                             })
+      .def_property_readonly("link_names",
+                             [](const RobotHandle& h) { return h.chain->frame_names; })
+      .def_property_readonly("max_joint_speed_rad_s",
+                             [](const RobotHandle& h) { return h.chain->max_joint_speed_rad_s(); })
+      .def_property_readonly("max_joint_torque_nm",
+                             [](const RobotHandle& h) { return h.chain->max_joint_torque_nm(); })
+      .def("__repr__", [](const RobotHandle& h) {
+        return "<gaittrust.Robot " + h.chain->name + ", " + std::to_string(h.chain->joint_count()) +
+               " joints>";
+      });
+}
+
+}  // namespace gaittrust::python

@@ -1,0 +1,128 @@
+#include <algorithm>
+#include <cmath>
+#include <gaittrust/model/chain_curve.hpp>
+#include <gaittrust/model/virtual_chassis.hpp>
+
+namespace gaittrust {
+
+namespace {
+
+// The per-sample work of one chain: frames, points, chassis, camera.
+struct ChainSampler {
+  const Gait& gait;
+  const RobotChain& chain;
+  Eigen::Matrix3d mount;  // the camera's fixed rotation times the gait's mount M
+  std::vector<double> alpha;
+  std::vector<Eigen::Isometry3d> frames;
+  std::vector<Eigen::Vector3d> points;
+
+  ChainSampler(const Gait& g, const RobotChain& c)
+      : gait(g), chain(c), mount(c.camera.rotation * g.robot.camera_mount.rotation()) {
+    alpha.resize(static_cast<std::size_t>(c.joint_count()));
+    points.resize(c.points.size());
+  }
+
+  // The chassis at phase phi (y continuous with *previous when given); camera_frame gets the
+  // rotation of the camera's link frame.
+  ChassisFrame sample(double phase, const Eigen::Matrix3d* previous,
+                      Eigen::Matrix3d& camera_frame) {
+    gait.joint_angles_rad(phase, alpha);
+    chain_frames(chain, alpha, frames);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const ChainPoint& p = chain.points[k];
+      points[k] = frames[static_cast<std::size_t>(p.frame)] * p.offset_m;
+    }
+    camera_frame = frames[static_cast<std::size_t>(chain.camera.frame)].linear();
+    return virtual_chassis(points, frames[0].linear().col(0), previous);
+  }
+};
+
+// Rotation angle between two rotations A and B: |A - B|_F = 2 sqrt(2) sin(angle / 2).
+double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return 2.0 * std::asin(std::min(1.0, std::sqrt((a - b).squaredNorm() / 8.0)));
+}
+
+}  // namespace
+
+void compute_curve(const Gait& gait, const std::shared_ptr<const RobotChain>& robot, int samples,
+                   DeviationCurve& out, CurveParts parts) {
+  const RobotChain& chain = *robot;
+  ChainSampler sampler(gait, chain);
+  const bool speed = parts == CurveParts::deviation_and_speed;
+  out.samples = samples;
+  out.temporal_freq_rad_s = gait.temporal_freq_rad_s;
+  out.deviation_deg.resize(static_cast<std::size_t>(samples));
+  out.angular_speed_rad_cycle.resize(speed ? static_cast<std::size_t>(samples) : 0);
+  // W_i = V_i^T R_camera,i: the camera frame seen from the chassis, up to the fixed mount, which
+  // conjugates the rotation between samples and leaves its angle unchanged.
+  std::vector<Eigen::Matrix3d> seen(speed ? static_cast<std::size_t>(samples) : 0);
+  Eigen::Matrix3d previous = Eigen::Matrix3d::Identity(), camera_frame, first_axes;
+  for (int i = 0; i < samples; ++i) {
+    const ChassisFrame c =
+        sampler.sample(static_cast<double>(i) / samples, i > 0 ? &previous : nullptr, camera_frame);
+    const Eigen::Vector3d d = camera_frame * sampler.mount.col(2);
+    out.deviation_deg[static_cast<std::size_t>(i)] = angle_between_deg(c.axes.col(0), d);
+    previous = c.axes;
+    if (i == 0) {
+      first_axes = c.axes;
+    }
+    if (speed) {
+      seen[static_cast<std::size_t>(i)] = c.axes.transpose() * camera_frame;
+    }
+  }
+  if (speed) {
+    for (int i = 0; i + 1 < samples; ++i) {
+      out.angular_speed_rad_cycle[static_cast<std::size_t>(i)] =
+          rotation_angle(seen[static_cast<std::size_t>(i)], seen[static_cast<std::size_t>(i + 1)]) *
+          samples;
+    }
+    // The wrapping step: sample 0 re-signed to be continuous with the last sample.
+    Eigen::Matrix3d w0 = seen[0];
+    const std::size_t last = static_cast<std::size_t>(samples - 1);
+    if (first_axes.col(1).dot(previous.col(1)) < 0.0) {
+      w0.row(1) = -w0.row(1);  // y and z = x cross y flip together
+      w0.row(2) = -w0.row(2);
+    }
+    out.angular_speed_rad_cycle[last] = rotation_angle(seen[last], w0) * samples;
+  }
+  if (!speed) {
+    out.gait.reset();
+  } else if (!out.gait || !(*out.gait == gait)) {
+    out.gait = std::make_shared<const Gait>(gait);
+  }
+  out.robot = robot;
+}
+
+DeviationCurve compute_curve(const Gait& gait, const std::shared_ptr<const RobotChain>& robot,
+                             int samples) {
+  if (!robot) {
+    return compute_curve(gait, samples);
+  }
+  DeviationCurve curve;
+  compute_curve(gait, robot, samples, curve);
+  return curve;
+}
+
+GaitPose evaluate_pose(const Gait& gait, const RobotChain& robot, double phase) {
+  ChainSampler sampler(gait, robot);
+  GaitPose pose;
+  pose.phase = phase;
+  Eigen::Matrix3d camera_frame;
+  pose.chassis = sampler.sample(phase, nullptr, camera_frame);
+  pose.joint_angles_rad = sampler.alpha;
+  pose.chain.positions = sampler.points;
+  for (const ChainPoint& p : robot.points) {
+    pose.chain.rotations.push_back(sampler.frames[static_cast<std::size_t>(p.frame)].linear());
+  }
+  const Eigen::Matrix3d camera = camera_frame * sampler.mount;
+  pose.camera_dir = camera.col(2);
+  pose.deviation_deg = angle_between_deg(pose.chassis.axes.col(0), pose.camera_dir);
+  const Eigen::Matrix3d& v = pose.chassis.axes;
+  const Eigen::Vector3d camera_origin =
+      sampler.frames[static_cast<std::size_t>(robot.camera.frame)].translation();
+  pose.chassis_from_camera.linear() = v.transpose() * camera;
+  pose.chassis_from_camera.translation() = v.transpose() * (camera_origin - pose.chassis.origin);
+  return pose;
+}
+
+}  // namespace gaittrust
