@@ -4,7 +4,10 @@
 # A bag command must load rosbag through its plug-in (so the check sees what dlopen brings).
 set -u
 cli=$1 gait=$2
-unwanted='lib(rosbag|roscpp|rostime|cpp_common|roslz4|console_bridge|boost_|opencv_|vtk)'
+# console_bridge is not in the list since issue 22: urdfdom (URDF robots, linked by core) logs
+# through it, so every command maps it with liburdfdom_model and libtinyxml (27 -> 30 objects,
+# docs/performance.md); it no longer tells that ROS was loaded.
+unwanted='lib(rosbag|roscpp|rostime|cpp_common|roslz4|boost_|opencv_|vtk)'
 fail=0
 loaded() {  # the shared objects one run maps, one name a line
   LD_DEBUG=files "$cli" "$@" 2>&1 >/dev/null | sed -n 's/.*file=\([^ ;]*\).*/\1/p' | sort -u

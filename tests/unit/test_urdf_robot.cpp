@@ -221,3 +221,24 @@ TEST(UrdfRobot, GaitFileNamesItsRobotRelativeToItself) {
     EXPECT_TRUE(contains(e.what(), "12") && contains(e.what(), "16")) << e.what();
   }
 }
+
+TEST(UrdfRobot, VectorisedAndSampleBySamplePathsAgree) {
+  // A moved root takes the sample-by-sample path (the kernel needs the head frame at the
+  // identity); a camera on a later link too. Both must give the kernel path's curve where the
+  // geometry is the same.
+  Gait g = *find_preset("slither");
+  g.robot.joints = 12;
+  g.robot.camera_mount.pitch_deg = 25.0;
+  RobotChain chain = io::read_urdf_robot(kLabSnake, {});
+  chain.joints[4].offset_rad = 0.3;
+  chain.joints[7].sign = -1.0;
+  RobotChain moved = chain;
+  moved.root_pose = Eigen::Translation3d(0.2, 0.1, -3.0) *
+                    Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1.0, 0.4).normalized());
+  const DeviationCurve a = compute_curve(g, std::make_shared<const RobotChain>(chain), 300);
+  const DeviationCurve b = compute_curve(g, std::make_shared<const RobotChain>(moved), 300);
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_NEAR(a.deviation_deg[i], b.deviation_deg[i], 1e-9) << i;
+    ASSERT_NEAR(a.angular_speed_rad_cycle[i], b.angular_speed_rad_cycle[i], 1e-8) << i;
+  }
+}

@@ -3,6 +3,8 @@
 #include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/virtual_chassis.hpp>
 
+#include "curve_kernel.hpp"
+
 namespace gaittrust {
 
 namespace {
@@ -42,17 +44,63 @@ double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return 2.0 * std::asin(std::min(1.0, std::sqrt((a - b).squaredNorm() / 8.0)));
 }
 
-}  // namespace
+// The vectorised kernel applies (run_chain_kernel) when the head frame is the identity, the
+// camera is on the head link and every frame has one point, its own: the built-in chain's and
+// every URDF chain's layout.
+bool kernel_applies(const RobotChain& chain) {
+  if (!chain.root_pose.isApprox(Eigen::Isometry3d::Identity(), 0.0) || chain.camera.frame != 0 ||
+      chain.points.size() != chain.joints.size() + 1) {
+    return false;
+  }
+  for (std::size_t k = 0; k < chain.points.size(); ++k) {
+    if (chain.points[k].frame != static_cast<int>(k)) {
+      return false;
+    }
+  }
+  return true;
+}
 
-void compute_curve(const Gait& gait, const std::shared_ptr<const RobotChain>& robot, int samples,
-                   DeviationCurve& out, CurveParts parts) {
-  const RobotChain& chain = *robot;
+void to_array(const Eigen::Matrix3d& m, double* out) {
+  Eigen::Map<Eigen::Matrix3d> target(out);  // column-major, as the kernel's r[3 * col + row]
+  target = m;
+}
+
+// The kernel's joints: M(q) = R_o Rot(a, q) = R_o a a^T + cos q R_o (I - a a^T) + sin q R_o [a]x.
+void run_kernel(const Gait& gait, const RobotChain& chain, int samples, double* deviation_deg,
+                double* speed) {
+  detail::KernelInput in;
+  detail::fill_kernel_input(gait, samples, in);
+  const Eigen::Vector3d dir =
+      chain.camera.rotation * gait.robot.camera_mount.rotation() * Eigen::Vector3d::UnitZ();
+  for (int k = 0; k < 3; ++k) {
+    in.camera_dir[k] = dir(k);
+  }
+  std::vector<detail::ChainKernelJoint> joints(chain.joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const ChainJoint& cj = chain.joints[j];
+    detail::ChainKernelJoint& kj = joints[j];
+    kj.sign = cj.sign;
+    kj.offset_rad = cj.offset_rad;
+    const Eigen::Matrix3d ro = cj.origin.linear();
+    const Eigen::Matrix3d aa = cj.axis * cj.axis.transpose();
+    Eigen::Matrix3d cross;
+    cross << 0.0, -cj.axis.z(), cj.axis.y(), cj.axis.z(), 0.0, -cj.axis.x(), -cj.axis.y(),
+        cj.axis.x(), 0.0;
+    to_array(ro * aa, kj.a);
+    to_array(ro * (Eigen::Matrix3d::Identity() - aa), kj.b);
+    to_array(ro * cross, kj.c);
+    Eigen::Map<Eigen::Vector3d>(kj.t) = cj.origin.translation();
+    Eigen::Map<Eigen::Vector3d>(kj.point) = chain.points[j + 1].offset_m;
+  }
+  const Eigen::Vector3d head = chain.points[0].offset_m;
+  detail::KernelBuffers buffers;
+  detail::run_chain_kernel(in, joints, head.data(), buffers, deviation_deg, speed);
+}
+
+// Sample by sample with Eigen: any chain.
+void sample_by_sample(const Gait& gait, const RobotChain& chain, int samples, DeviationCurve& out,
+                      bool speed) {
   ChainSampler sampler(gait, chain);
-  const bool speed = parts == CurveParts::deviation_and_speed;
-  out.samples = samples;
-  out.temporal_freq_rad_s = gait.temporal_freq_rad_s;
-  out.deviation_deg.resize(static_cast<std::size_t>(samples));
-  out.angular_speed_rad_cycle.resize(speed ? static_cast<std::size_t>(samples) : 0);
   // W_i = V_i^T R_camera,i: the camera frame seen from the chassis, up to the fixed mount, which
   // conjugates the rotation between samples and leaves its angle unchanged.
   std::vector<Eigen::Matrix3d> seen(speed ? static_cast<std::size_t>(samples) : 0);
@@ -84,6 +132,24 @@ void compute_curve(const Gait& gait, const std::shared_ptr<const RobotChain>& ro
       w0.row(2) = -w0.row(2);
     }
     out.angular_speed_rad_cycle[last] = rotation_angle(seen[last], w0) * samples;
+  }
+}
+
+}  // namespace
+
+void compute_curve(const Gait& gait, const std::shared_ptr<const RobotChain>& robot, int samples,
+                   DeviationCurve& out, CurveParts parts) {
+  const RobotChain& chain = *robot;
+  const bool speed = parts == CurveParts::deviation_and_speed;
+  out.samples = samples;
+  out.temporal_freq_rad_s = gait.temporal_freq_rad_s;
+  out.deviation_deg.resize(static_cast<std::size_t>(samples));
+  out.angular_speed_rad_cycle.resize(speed ? static_cast<std::size_t>(samples) : 0);
+  if (kernel_applies(chain)) {
+    run_kernel(gait, chain, samples, out.deviation_deg.data(),
+               speed ? out.angular_speed_rad_cycle.data() : nullptr);
+  } else {
+    sample_by_sample(gait, chain, samples, out, speed);
   }
   if (!speed) {
     out.gait.reset();

@@ -57,9 +57,9 @@ std::vector<CurveMinimum> local_minima(const DeviationCurve& curve) {
   return minima;
 }
 
-void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, DeviationCurve& out,
-                   CurveParts parts) {
-  auto& in = workspace.buffers().input;
+namespace detail {
+
+void fill_kernel_input(const Gait& gait, int samples, KernelInput& in) {
   const int n = gait.robot.joints;
   in.samples = samples;
   in.half_length_m = 0.5 * gait.robot.module_length_m;
@@ -81,6 +81,14 @@ void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, Dev
   for (int k = 0; k < 3; ++k) {
     in.camera_dir[k] = dir(k);
   }
+}
+
+}  // namespace detail
+
+void compute_curve(const Gait& gait, int samples, CurveWorkspace& workspace, DeviationCurve& out,
+                   CurveParts parts) {
+  auto& in = workspace.buffers().input;
+  detail::fill_kernel_input(gait, samples, in);
   out.samples = samples;
   out.temporal_freq_rad_s = gait.temporal_freq_rad_s;
   out.robot.reset();

@@ -294,6 +294,123 @@ void update_tables(const KernelInput& in, KernelBuffers& buf) {
   }
 }
 
+// The joints' spatial phases, once per curve (not per block).
+void spatial_phases(const KernelInput& in, KernelBuffers& buf) {
+  const std::size_t joints = in.joints.size();
+  buf.spatial_sin.resize(joints);
+  buf.spatial_cos.resize(joints);
+  for (std::size_t j = 0; j < joints; ++j) {
+    buf.spatial_sin[j] = std::sin(in.joints[j].spatial_rad);
+    buf.spatial_cos[j] = std::cos(in.joints[j].spatial_rad);
+  }
+}
+
+// Before the blocks: the axes' buffers (for the speed), the temporal tables, the spatial phases.
+[[gnu::always_inline]] inline void prepare_curve(const KernelInput& in, KernelBuffers& buf,
+                                                 bool with_speed) {
+  if (with_speed) {
+    buf.resize(in.samples);
+  }
+  update_tables(in, buf);
+  spatial_phases(in, buf);
+}
+
+// A block's start: the temporal tables of its samples, R = I, the current origin at `origin`
+// (in the head point's frame), no sums yet.
+[[gnu::always_inline]] inline void start_block(Block& blk, const KernelBuffers& buf, int base,
+                                               int m, const double* origin) {
+  for (int w = 0; w < 2; ++w) {
+    std::copy_n(buf.sin_t[w].data() + base, m, blk.st[w]);
+    std::copy_n(buf.cos_t[w].data() + base, m, blk.ct[w]);
+  }
+  for (int k = 0; k < 9; ++k) {
+    std::fill_n(blk.r[k], m, (k % 4 == 0) ? 1.0 : 0.0);
+  }
+  for (int k = 0; k < 3; ++k) {
+    std::fill_n(blk.p[k], m, origin[k]);
+    std::fill_n(blk.s1[k], m, 0.0);
+  }
+  for (auto& v : blk.s2) {
+    std::fill_n(v, m, 0.0);
+  }
+}
+
+// A block's end: the chassis and the deviation from its sums.
+[[gnu::always_inline]] inline void finish_block(const Block& blk, KernelBuffers& buf, int base,
+                                                int m, double inv_count, const double* dir,
+                                                bool with_speed, double* deviation_deg) {
+  if (with_speed) {
+    chassis_block<true>(blk, m, inv_count, dir, buf.ax[0].data() + base, buf.ax[1].data() + base,
+                        buf.ax[2].data() + base, buf.ax[3].data() + base, buf.ax[4].data() + base,
+                        buf.ax[5].data() + base, deviation_deg + base);
+  } else {
+    chassis_block<false>(blk, m, inv_count, dir, nullptr, nullptr, nullptr, nullptr, nullptr,
+                         nullptr, deviation_deg + base);
+  }
+}
+
+// One joint of a general chain applied to a block (conventions.md 18): alpha as in apply_joint,
+// q = sign alpha + offset, the frame's origin moved by R t, R <- R M(q) with
+// M(q) = a + cos q b + sin q c (the origin's rotation times Rot(axis, q), precomputed), then the
+// child point p + R offset into the sums. sin q and cos q in loops of their own (see
+// update_tables: GCC would fuse them into sincos, which has no vector variant).
+[[gnu::always_inline]] inline void apply_chain_joint(Block& blk, const KernelJoint& jt,
+                                                     const ChainKernelJoint& cj, double ss,
+                                                     double cc, int m) {
+  alignas(64) double sq[kBlock];
+  alignas(64) double cq[kBlock];
+  const double* __restrict tst = blk.st[jt.wave];
+  const double* __restrict tct = blk.ct[jt.wave];
+  const double b = jt.offset_rad, amp = jt.amplitude_rad, sign = cj.sign, off = cj.offset_rad;
+#pragma omp simd
+  for (int i = 0; i < m; ++i) {
+    sq[i] = sign * (b + amp * (ss * tct[i] + cc * tst[i])) + off;
+  }
+#pragma omp simd
+  for (int i = 0; i < m; ++i) {
+    cq[i] = std::cos(sq[i]);
+  }
+#pragma omp simd
+  for (int i = 0; i < m; ++i) {
+    sq[i] = std::sin(sq[i]);
+  }
+#pragma omp simd
+  for (int i = 0; i < m; ++i) {
+    double r[9], mm[9], n[9];
+    for (int k = 0; k < 9; ++k) {
+      r[k] = blk.r[k][i];
+      mm[k] = cj.a[k] + cq[i] * cj.b[k] + sq[i] * cj.c[k];
+    }
+    double o[3];
+    for (int row = 0; row < 3; ++row) {
+      o[row] = blk.p[row][i] + r[row] * cj.t[0] + r[3 + row] * cj.t[1] + r[6 + row] * cj.t[2];
+      blk.p[row][i] = o[row];
+    }
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row < 3; ++row) {
+        n[3 * col + row] =
+            r[row] * mm[3 * col] + r[3 + row] * mm[3 * col + 1] + r[6 + row] * mm[3 * col + 2];
+      }
+    }
+    double q[3];
+    for (int row = 0; row < 3; ++row) {
+      q[row] = o[row] + n[row] * cj.point[0] + n[3 + row] * cj.point[1] + n[6 + row] * cj.point[2];
+    }
+    for (int k = 0; k < 9; ++k) {
+      blk.r[k][i] = n[k];
+    }
+    blk.s1[0][i] += q[0];
+    blk.s1[1][i] += q[1];
+    blk.s1[2][i] += q[2];
+    blk.s2[0][i] += q[0] * q[0];
+    blk.s2[1][i] += q[1] * q[1];
+    blk.s2[2][i] += q[2] * q[2];
+    blk.s2[3][i] += q[0] * q[1];
+    blk.s2[4][i] += q[0] * q[2];
+    blk.s2[5][i] += q[1] * q[2];
+  }
+}
+
 }  // namespace
 
 GAITTRUST_CLONES
@@ -301,38 +418,15 @@ void run_curve_kernel(const KernelInput& in, KernelBuffers& buf, double* deviati
                       double* angular_speed_rad_cycle) {
   const int n = in.samples;
   const bool with_speed = angular_speed_rad_cycle != nullptr;
-  if (with_speed) {
-    buf.resize(n);
-  }
-  update_tables(in, buf);
+  prepare_curve(in, buf, with_speed);
   const std::size_t joints = in.joints.size();
-  // The joints' spatial phases, once per curve (not per block).
-  buf.spatial_sin.resize(joints);
-  buf.spatial_cos.resize(joints);
-  for (std::size_t j = 0; j < joints; ++j) {
-    buf.spatial_sin[j] = std::sin(in.joints[j].spatial_rad);
-    buf.spatial_cos[j] = std::cos(in.joints[j].spatial_rad);
-  }
   const double h = in.half_length_m;
   const double inv_count = 1.0 / static_cast<double>(joints + 1);
+  const double origin[3] = {0.0, 0.0, 0.0};
   Block blk;
   for (int base = 0; base < n; base += kBlock) {
     const int m = std::min(kBlock, n - base);
-    for (int w = 0; w < 2; ++w) {
-      std::copy_n(buf.sin_t[w].data() + base, m, blk.st[w]);
-      std::copy_n(buf.cos_t[w].data() + base, m, blk.ct[w]);
-    }
-    for (int k = 0; k < 9; ++k) {
-      std::fill_n(blk.r[k], m, (k % 4 == 0) ? 1.0 : 0.0);
-    }
-    for (auto* group : {blk.p, blk.s1}) {
-      for (int k = 0; k < 3; ++k) {
-        std::fill_n(group[k], m, 0.0);
-      }
-    }
-    for (auto& v : blk.s2) {
-      std::fill_n(v, m, 0.0);
-    }
+    start_block(blk, buf, base, m, origin);
     for (std::size_t j = 0; j < joints; ++j) {
       const KernelJoint& jt = in.joints[j];
       const double ss = buf.spatial_sin[j], cc = buf.spatial_cos[j];
@@ -346,14 +440,32 @@ void run_curve_kernel(const KernelInput& in, KernelBuffers& buf, double* deviati
                  : apply_joint<1, false>(blk, jt, ss, cc, h, m);
       }
     }
-    if (with_speed) {
-      chassis_block<true>(blk, m, inv_count, in.camera_dir, buf.ax[0].data() + base,
-                          buf.ax[1].data() + base, buf.ax[2].data() + base, buf.ax[3].data() + base,
-                          buf.ax[4].data() + base, buf.ax[5].data() + base, deviation_deg + base);
-    } else {
-      chassis_block<false>(blk, m, inv_count, in.camera_dir, nullptr, nullptr, nullptr, nullptr,
-                           nullptr, nullptr, deviation_deg + base);
+    finish_block(blk, buf, base, m, inv_count, in.camera_dir, with_speed, deviation_deg);
+  }
+  if (with_speed) {
+    angular_speed(buf, n, angular_speed_rad_cycle);
+  }
+}
+
+GAITTRUST_CLONES
+void run_chain_kernel(const KernelInput& in, const std::vector<ChainKernelJoint>& chain,
+                      const double* head_point, KernelBuffers& buf, double* deviation_deg,
+                      double* angular_speed_rad_cycle) {
+  const int n = in.samples;
+  const bool with_speed = angular_speed_rad_cycle != nullptr;
+  prepare_curve(in, buf, with_speed);
+  const std::size_t joints = in.joints.size();
+  const double inv_count = 1.0 / static_cast<double>(joints + 1);
+  // Points relative to the head point, which the chassis code takes as the origin.
+  const double origin[3] = {-head_point[0], -head_point[1], -head_point[2]};
+  Block blk;
+  for (int base = 0; base < n; base += kBlock) {
+    const int m = std::min(kBlock, n - base);
+    start_block(blk, buf, base, m, origin);
+    for (std::size_t j = 0; j < joints; ++j) {
+      apply_chain_joint(blk, in.joints[j], chain[j], buf.spatial_sin[j], buf.spatial_cos[j], m);
     }
+    finish_block(blk, buf, base, m, inv_count, in.camera_dir, with_speed, deviation_deg);
   }
   if (with_speed) {
     angular_speed(buf, n, angular_speed_rad_cycle);

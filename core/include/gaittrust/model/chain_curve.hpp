@@ -1,7 +1,9 @@
 #pragma once
 // The deviation curve of a gait on any serial chain (conventions.md section 18): the same chassis,
-// deviation and angular speed as the built-in kernel (sections 4 and 5), by plain forward
-// kinematics per sample. The built-in chain as a RobotChain gives the kernel's curve.
+// deviation and angular speed as the built-in kernel (sections 4 and 5). Chains with the head
+// frame at the identity and the camera on the head link (the built-in chain's and every URDF
+// chain's layout) run in the vectorised kernel; any other sample by sample with Eigen. The
+// built-in chain as a RobotChain gives the kernel's curve.
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/pose.hpp>
 #include <gaittrust/model/robot_chain.hpp>
