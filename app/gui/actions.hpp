@@ -75,6 +75,11 @@ struct LoadRecordedCurve {
   std::string path;
 };
 struct ClearRecordedCurve {};
+// A robot from URDF (conventions.md 18) the gait is evaluated on; Clear: the built-in chain.
+struct LoadRobot {
+  std::string path;
+};
+struct ClearRobot {};
 // Quits; asks first when the gait has unsaved changes.
 struct Quit {};
 // The answer to the unsaved-changes question (asked by Open or Quit, and at start when the last
@@ -170,13 +175,14 @@ using Action =
     std::variant<action::SetValue, action::SetGait, action::SetRule, action::ResetToPreset,
                  action::Undo, action::Redo, action::Open, action::Save, action::SaveAs,
                  action::ExportTrust, action::LoadOverlay, action::ClearOverlay, action::Quit,
-                 action::AnswerUnsaved, action::ExportTiming, action::NewFromPreset, action::ChooseFile,
-                 action::ExportFigure, action::ExportCurveCsv, action::OpenReplay,
-                 action::SetReplayPhaseLog, action::ShowOptimizedReplay, action::DropFiles, action::TogglePlay,
-                 action::StepPhase, action::SetPhase, action::SetTheme, action::SetUiScale,
-                 action::MonitorScaleChanged, action::ShowPanel, action::ResetLayout,
-                 action::ShowHelp, action::DismissMessage, action::ExportPlot,
-                 action::LoadRecordedCurve, action::ClearRecordedCurve>;
+                 action::AnswerUnsaved, action::ExportTiming, action::NewFromPreset,
+                 action::ChooseFile, action::ExportFigure, action::ExportCurveCsv,
+                 action::OpenReplay, action::SetReplayPhaseLog, action::ShowOptimizedReplay,
+                 action::DropFiles, action::TogglePlay, action::StepPhase, action::SetPhase,
+                 action::SetTheme, action::SetUiScale, action::MonitorScaleChanged,
+                 action::ShowPanel, action::ResetLayout, action::ShowHelp, action::DismissMessage,
+                 action::ExportPlot, action::LoadRecordedCurve, action::ClearRecordedCurve,
+                 action::LoadRobot, action::ClearRobot>;
 
 // First in, first out. Only the workbench takes from it.
 class ActionQueue {

@@ -21,7 +21,7 @@ namespace {
 
 constexpr const char* kKinds =
     "a gait file, a session, a trust table, a curve CSV, a phase log, a TUM or KITTI trajectory, "
-    "KITTI times (one time per row), a g2o graph or a simulation folder";
+    "KITTI times (one time per row), a g2o graph, a URDF robot or a simulation folder";
 
 constexpr std::size_t kHeadBytes = 64 * 1024;
 
@@ -119,6 +119,9 @@ DroppedKind classify_dropped_file(const std::string& path) {
   const std::string_view first = first_data_line(head);
   if (!first.empty() && first[0] == '{') {
     return json_kind(path);
+  }
+  if (!first.empty() && first[0] == '<' && head.find("<robot") != std::string::npos) {
+    return DroppedKind::robot;  // the URDF reader says what else is wrong with it
   }
   if (head.find(io::kTrustFormat) != std::string::npos) {
     return DroppedKind::trust_table;  // CSV's comment line, YAML's or ROS 2's format key

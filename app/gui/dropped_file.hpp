@@ -17,6 +17,7 @@ enum class DroppedKind {
   replay_folder,
   curve_csv,      // `gaittrust curve` output (a recorded curve or a model's): the plot's overlay
   replay_stamps,  // one time per row, increasing (KITTI's times.txt): the replay's stamps
+  robot,          // a URDF robot description (XML with a <robot> element)
 };
 
 // Throws InputError naming the file when it is none of them (or cannot be read).

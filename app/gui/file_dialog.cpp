@@ -45,6 +45,8 @@ const char* purpose_title(FilePurpose p) {
       return "Export the plot's visible range (PNG)";
     case FilePurpose::export_plot_csv:
       return "Export the plot's visible range (curve CSV)";
+    case FilePurpose::open_robot:
+      return "Open a robot (URDF)";
   }
   return "Choose a file";
 }

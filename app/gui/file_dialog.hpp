@@ -27,6 +27,7 @@ enum class FilePurpose {
   open_replay_folder,
   export_plot_png,  // the deviation plot's visible range as a figure
   export_plot_csv,  // ... as the curve CSV's rows in that range
+  open_robot,       // a URDF robot description
 };
 
 enum class Chooser { typed, zenity, kdialog, portal };

@@ -219,7 +219,11 @@ std::string probe_text(const Workbench& wb) {
           !(w->Flags & ImGuiWindowFlags_Tooltip)) {
         std::string_view name = w->Name;  // "Title###id", or "##Menu_00" for a menu
         name = name.rfind("##", 0) == 0 ? name.substr(2) : name.substr(0, name.find("##"));
-        popups += (popups.empty() ? "" : "|") + std::string(name);
+        // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "|" + std::string.
+        if (!popups.empty()) {
+          popups += '|';
+        }
+        popups += name;
       }
     }
   }

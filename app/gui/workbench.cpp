@@ -10,10 +10,13 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/curve_csv.hpp>
 #include <gaittrust/io/session_file.hpp>
+#include <gaittrust/io/urdf_robot.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/presets.hpp>
 #include <gaittrust/render/figure.hpp>
 #include <gaittrust/text/atomic_file.hpp>
 #include <gaittrust/timing/timing.hpp>
+#include <utility>
 
 #include "gui/dropped_file.hpp"
 #include "gui/panels/panels.hpp"
@@ -88,9 +91,14 @@ Workbench::Workbench() {
 }
 
 void Workbench::recompute() {
-  if (computed_revision_ != doc.revision()) {
+  const bool robot_changed = std::exchange(robot_changed_, false);
+  if (computed_revision_ != doc.revision() || robot_changed) {
     const auto t0 = std::chrono::steady_clock::now();
-    compute_curve(doc.gait(), doc.rule().samples, workspace_, curve);
+    if (robot_active()) {
+      compute_curve(doc.gait(), robot, doc.rule().samples, curve);
+    } else {
+      compute_curve(doc.gait(), doc.rule().samples, workspace_, curve);
+    }
     table = make_trust_table(curve, doc.rule(), doc.gait().name);
     minima = local_minima(curve);
     curve_compute_ms =
@@ -104,10 +112,13 @@ void Workbench::recompute() {
         worst = i;
       }
     }
-    aligned_pose = evaluate_pose(doc.gait(), curve.phase(best));
-    deviated_pose = evaluate_pose(doc.gait(), curve.phase(worst));
+    aligned_pose = pose_at(curve.phase(best));
+    deviated_pose = pose_at(curve.phase(worst));
     computed_revision_ = doc.revision();
     posed_phase_ = -1.0;
+  }
+  if (robot_changed) {
+    timing.compute(doc.gait().name, curve, table, doc.timing());  // same revision, new curve
   }
   timing.update(computed_revision_, doc.gait().name, curve, table, doc.timing());
   update_poses();
@@ -117,13 +128,19 @@ void Workbench::update_poses() {
   if (posed_phase_ == view.phase) {
     return;
   }
-  pose = evaluate_pose(doc.gait(), view.phase);
+  pose = pose_at(view.phase);
   posed_phase_ = view.phase;
 }
 
 void Workbench::open_now(const std::string& path) {
   doc.open(path);
   fields.gait_path = path;
+  if (!doc.gait().robot.source.empty()) {
+    // The gait names its robot (robot.urdf, relative to the gait file): evaluated on it.
+    robot = io::load_gait_robot(doc.gait(), path, {});
+    robot_path = doc.gait().robot.source.urdf;
+    robot_changed_ = true;
+  }
 }
 
 double Workbench::ui_scale() const {
@@ -259,6 +276,32 @@ void Workbench::apply_one(const action::LoadRecordedCurve& a) {
 void Workbench::apply_one(const action::ClearRecordedCurve&) {
   recorded_curve.reset();
   recorded_curve_path.clear();
+}
+
+void Workbench::apply_one(const action::LoadRobot& a) {
+  // InputError names the file and the link or joint, or both joint counts.
+  auto chain = std::make_shared<const RobotChain>(io::read_urdf_robot(a.path, {}));
+  check_joint_count(doc.gait(), *chain, a.path);
+  robot = std::move(chain);
+  robot_path = a.path;
+  robot_changed_ = true;  // the curve and poses again, on the robot
+  status = "robot " + a.path + " (" + robot->name + ")";
+}
+
+void Workbench::apply_one(const action::ClearRobot&) {
+  robot.reset();
+  robot_path.clear();
+  robot_changed_ = true;
+  status = "the built-in chain";
+}
+
+bool Workbench::robot_active() const {
+  return robot && robot->joint_count() == doc.gait().robot.joints;
+}
+
+GaitPose Workbench::pose_at(double phase) const {
+  return robot_active() ? evaluate_pose(doc.gait(), *robot, phase)
+                        : evaluate_pose(doc.gait(), phase);
 }
 
 void Workbench::apply_one(const action::Quit&) {
@@ -445,6 +488,9 @@ void Workbench::take_file_choice() {
     case FilePurpose::load_recorded_curve:
       actions.push(action::LoadRecordedCurve{path});
       break;
+    case FilePurpose::open_robot:
+      actions.push(action::LoadRobot{path});
+      break;
     case FilePurpose::open_replay:
     case FilePurpose::open_replay_folder:
       actions.push(action::OpenReplay{path, "", ""});
@@ -587,6 +633,9 @@ void Workbench::apply_one(const action::DropFiles& a) {
           break;
         case DroppedKind::replay_stamps:
           stamps = path;
+          break;
+        case DroppedKind::robot:
+          overlay.push_back(action::LoadRobot{path});
           break;
       }
     } catch (const InputError& e) {

@@ -9,10 +9,12 @@
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/pose.hpp>
+#include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/render/orbit_camera.hpp>
 #include <gaittrust/timing/timing.hpp>
 #include <gaittrust/trust/trust.hpp>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -100,6 +102,11 @@ class Workbench {
   std::string overlay_path;
   std::optional<io::CurveCsv> recorded_curve;  // drawn over the deviation plot
   std::string recorded_curve_path;
+  // A robot from URDF (File > Open robot...); used while its joint count is the gait's, else the
+  // built-in chain (the status bar says so).
+  std::shared_ptr<const RobotChain> robot;
+  std::string robot_path;
+  bool robot_active() const;
   std::string last_export;  // the path last written, shown in the panel
   std::string status;       // the last message (errors included)
   DrawnFrame drawn;
@@ -178,6 +185,9 @@ class Workbench {
   void apply_one(const action::ClearOverlay& a);
   void apply_one(const action::LoadRecordedCurve& a);
   void apply_one(const action::ClearRecordedCurve& a);
+  void apply_one(const action::LoadRobot& a);
+  void apply_one(const action::ClearRobot& a);
+  GaitPose pose_at(double phase) const;
   void apply_one(const action::Quit& a);
   void apply_one(const action::AnswerUnsaved& a);
   void apply_one(const action::NewFromPreset& a);
@@ -213,6 +223,7 @@ class Workbench {
   CurveWorkspace workspace_;
   PanelCover cover_;  // panels that need no background or are hidden under another
   long long computed_revision_ = -1;
+  bool robot_changed_ = false;
   double posed_phase_ = -1.0;
   Pending pending_ = Pending::none;
   std::string pending_path_;  // the file to open, or the preset of a new document

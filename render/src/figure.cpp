@@ -41,15 +41,8 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
   }
   const GaitPose aligned = pose_at(curve.phase(best));
   const GaitPose deviated = pose_at(curve.phase(worst));
-  // A robot's modules are drawn at its mean point spacing.
-  double module_length_m = gait.robot.module_length_m;
-  if (o.robot) {
-    double sum = 0.0;
-    for (std::size_t k = 1; k < pose.chain.positions.size(); ++k) {
-      sum += (pose.chain.positions[k] - pose.chain.positions[k - 1]).norm();
-    }
-    module_length_m = sum / static_cast<double>(pose.chain.positions.size() - 1);
-  }
+  // A robot's links are drawn as segments, the view scaled by its mean point spacing.
+  const double module_length_m = o.robot ? mean_point_spacing_m(pose) : gait.robot.module_length_m;
 
   OffscreenFigure figure(o.width, o.height, "figure", false, o.style);
   char title[256];
@@ -66,8 +59,10 @@ RgbaImage render_figure(const Gait& gait, const TrustRule& rule, const FigureOpt
     if (o.ghosts) {
       ghosts = {&aligned, &deviated};
     }
-    draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, module_length_m, cam,
-                    SnakeViewStyle{}, false);
+    SnakeViewStyle style;
+    style.links_as_segments = o.robot != nullptr;
+    draw_snake_view("snake", ImVec2(avail.x, snake_h), pose, ghosts, module_length_m, cam, style,
+                    false);
   }
   if (o.view != FigureView::snake) {
     DeviationPlotInput in;

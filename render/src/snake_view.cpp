@@ -72,6 +72,23 @@ void collect_faces(const GaitPose& pose, double len, const OrbitProjection& view
   }
 }
 
+// A robot's links: segments between consecutive points, a dot at each (the head's larger).
+void draw_segments(ImDrawList* dl, const GaitPose& pose, const OrbitProjection& view,
+                   const SnakeViewStyle& style, float alpha) {
+  const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
+  std::vector<ImVec2> at;
+  for (const auto& q : pose.chain.positions) {
+    at.push_back(view.project(vt * (q - pose.chassis.origin)));
+  }
+  for (std::size_t k = 1; k < at.size(); ++k) {
+    dl->AddLine(at[k - 1], at[k], shade(style.module, 1.0, alpha), 4.0f);
+  }
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    dl->AddCircleFilled(at[k], k == 0 ? 6.0f : 3.5f,
+                        shade(k == 0 ? style.head : style.module, 0.8, alpha));
+  }
+}
+
 void arrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness) {
   dl->AddLine(a, b, color, thickness);
   const float dx = b.x - a.x, dy = b.y - a.y, l = std::sqrt(dx * dx + dy * dy);
@@ -84,6 +101,15 @@ void arrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness) {
 }
 
 }  // namespace
+
+double mean_point_spacing_m(const GaitPose& pose) {
+  const auto& p = pose.chain.positions;
+  double sum = 0.0;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    sum += (p[k] - p[k - 1]).norm();
+  }
+  return p.size() > 1 ? sum / static_cast<double>(p.size() - 1) : 0.0;
+}
 
 void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
                      const std::vector<const GaitPose*>& ghosts, double module_length_m,
@@ -122,12 +148,22 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
     draw_ground_grid(dl, view, GroundPlane{Eigen::Vector3d(0.0, 0.0, z)}, min, max);
   }
 
+  if (style.links_as_segments) {
+    for (const GaitPose* g : ghosts) {
+      draw_segments(dl, *g, view, style, style.ghost_alpha);
+    }
+    draw_segments(dl, pose, view, style, 1.0f);
+  }
   std::vector<Face> faces;
   for (const GaitPose* g : ghosts) {
-    collect_faces(*g, len, view, style, style.ghost_alpha, faces);
+    if (!style.links_as_segments) {
+      collect_faces(*g, len, view, style, style.ghost_alpha, faces);
+    }
   }
   const std::size_t ghost_faces = faces.size();
-  collect_faces(pose, len, view, style, 1.0f, faces);
+  if (!style.links_as_segments) {
+    collect_faces(pose, len, view, style, 1.0f, faces);
+  }
   // Ghosts first, then the pose, each back to front.
   std::sort(faces.begin(), faces.begin() + static_cast<long>(ghost_faces),
             [](const Face& a, const Face& b) { return a.depth < b.depth; });

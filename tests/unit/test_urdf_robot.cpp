@@ -162,6 +162,17 @@ TEST(UrdfRobot, BadInputIsAnInputErrorNamingTheFile) {
       "<joint name=\"ba\" type=\"revolute\"><parent link=\"b\"/><child link=\"a\"/>"
       "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
   EXPECT_TRUE(contains(error_of(loop), "urdfdom")) << error_of(loop);
+  // A second parent joint of a link (urdfdom takes it): a loop back to the head.
+  const std::string back = test_support::small_urdf(
+      "<joint name=\"back\" type=\"fixed\"><parent link=\"m3\"/><child link=\"m1\"/></joint>");
+  EXPECT_TRUE(contains(error_of(back), "link m1")) << error_of(back);
+  EXPECT_TRUE(contains(error_of(back), "loop")) << error_of(back);
+  // A cycle apart from the root (each of its links has one parent, so urdfdom finds one root).
+  const std::string cycle = test_support::small_urdf(
+      "<link name=\"c\"/><link name=\"d\"/>"
+      "<joint name=\"cd\" type=\"fixed\"><parent link=\"c\"/><child link=\"d\"/></joint>"
+      "<joint name=\"dc\" type=\"fixed\"><parent link=\"d\"/><child link=\"c\"/></joint>");
+  EXPECT_TRUE(contains(error_of(cycle), "loop")) << error_of(cycle);
   const std::string orphan =
       "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
       "<joint name=\"ab\" type=\"revolute\"><parent link=\"zz\"/><child link=\"b\"/>"

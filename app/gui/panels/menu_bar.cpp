@@ -97,6 +97,11 @@ void file_menu(PanelContext& c) {
        action::ChooseFile{FilePurpose::load_recorded_curve}, true,
        "A curve CSV (gaittrust curve --recording) drawn in orange over the deviation plot: its "
        "mean deviation and the band from its min to its max over the recorded cycles");
+  item(c, "Open robot...", nullptr, action::ChooseFile{FilePurpose::open_robot}, true,
+       "Evaluates the gait on a URDF robot instead of the built-in chain (conventions.md 18): "
+       "its joint count must be the gait's; the 3D view draws its links as segments");
+  item(c, "Use the built-in chain", nullptr, action::ClearRobot{}, c.wb.robot != nullptr,
+       c.wb.robot ? ("Forget the robot " + c.wb.robot_path).c_str() : "No robot is open");
   item(c, "Clear the recorded curve", nullptr, action::ClearRecordedCurve{},
        c.wb.recorded_curve.has_value(), "Removes the recorded curve from the plot");
   ImGui::Separator();

@@ -41,9 +41,15 @@ void snake_view_panel(PanelContext& c) {
     ghosts = {&wb.aligned_pose, &wb.deviated_pose};
   }
   c.drawn.view_deviation_deg = wb.pose.deviation_deg;
-  render::draw_snake_view("##snake", ImGui::GetContentRegionAvail(), wb.pose, ghosts,
-                          wb.doc.gait().robot.module_length_m, c.view.camera,
-                          render::SnakeViewStyle{}, true);
+  // A URDF robot: its links as segments, the view scaled by its mean point spacing.
+  render::SnakeViewStyle style;
+  double length_m = wb.doc.gait().robot.module_length_m;
+  if (wb.robot_active()) {
+    style.links_as_segments = true;
+    length_m = render::mean_point_spacing_m(wb.pose);
+  }
+  render::draw_snake_view("##snake", ImGui::GetContentRegionAvail(), wb.pose, ghosts, length_m,
+                          c.view.camera, style, true);
 }
 
 }  // namespace gaittrust::gui

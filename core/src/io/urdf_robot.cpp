@@ -85,6 +85,40 @@ void check_joint_numbers(const urdf::ModelInterface& model, const std::string& s
   }
 }
 
+// Every link has at most one parent joint and every link reaches the root going up: no loop
+// (urdfdom takes a second parent joint of a link silently, and a cycle apart from the root).
+void check_tree(const urdf::ModelInterface& model, const std::string& source) {
+  std::map<std::string, std::string> parent_joint;
+  for (const auto& [name, joint] : model.joints_) {
+    const auto [it, first] = parent_joint.emplace(joint->child_link_name, name);
+    if (!first) {
+      throw InputError(source, "link " + joint->child_link_name,
+                       "expected one parent joint, got " + it->second + " and " + name +
+                           " (a loop: URDF describes trees)");
+    }
+  }
+  // With one parent each, a link the root does not reach hangs in a cycle (urdfdom found one
+  // root, the only link without a parent).
+  std::set<const urdf::Link*> reached;
+  std::vector<const urdf::Link*> todo{model.getRoot().get()};
+  while (!todo.empty()) {
+    const urdf::Link* l = todo.back();
+    todo.pop_back();
+    if (reached.insert(l).second) {
+      for (const auto& child : l->child_links) {
+        todo.push_back(child.get());
+      }
+    }
+  }
+  for (const auto& [name, link] : model.links_) {
+    if (!reached.count(link.get())) {
+      throw InputError(
+          source, "link " + name,
+          "expected a path up to the root link " + model.getRoot()->name + ", found a loop");
+    }
+  }
+}
+
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
@@ -344,10 +378,22 @@ RobotChain parse_urdf_robot(std::string_view xml, const std::string& source,
     }
   }
   const urdf::ModelInterfaceSharedPtr model = run_urdfdom(std::string(xml), source);
+  // A loop in the file is a cycle of urdfdom's shared child pointers: cut them when done, or
+  // the model would never be freed.
+  struct CutChildren {
+    const urdf::ModelInterface& m;
+    ~CutChildren() {
+      for (const auto& [name, link] : m.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } cut{*model};
   if (model->links_.size() > kMaxUrdfLinks) {
     throw InputError(source, "", "expected at most 10000 links");
   }
   check_joint_numbers(*model, source);
+  check_tree(*model, source);
   return build_chain(*model, choice, source);
 }
 

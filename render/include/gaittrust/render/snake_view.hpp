@@ -20,7 +20,14 @@ struct SnakeViewStyle {
   float ghost_alpha = 0.22f;
   bool ground_grid = true;  // the chassis x-y plane under the body (ground_grid.hpp)
   bool axis_gizmo = true;   // the chassis frame's triad in the bottom-right corner
+  // A robot from URDF: its links as segments between the chassis points (pose.chain.positions),
+  // the points as dots, instead of module boxes.
+  bool links_as_segments = false;
 };
+
+// The mean distance between consecutive chassis points: a URDF robot's module length for the
+// view's scale.
+double mean_point_spacing_m(const GaitPose& pose);
 
 // Draws into a region of `size` at the cursor; with `interactive`, mouse drags orbit (left), pan
 // (right) and the wheel zooms. Ghosts are drawn faded behind the pose.
