@@ -69,6 +69,9 @@ void add_curve_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
   opt->gait.file_option->excludes(r);
   opt->gait.preset_option->excludes(r);
+  for (CLI::Option* o : opt->gait.robot_options) {
+    o->excludes(r);  // a recording has no robot model
+  }
   cmd->callback([opt, samples, r, p, axis, ref, bins, rate, spikes] {
     if (!r->count()) {
       if (!opt->gait.given()) {

@@ -20,6 +20,12 @@ CurveSource load_curve_source(const GaitArgument& gait_argument, const CLI::Opti
     if (samples_option->count()) {
       throw InputError("--samples", "", "expected no --samples with --curve (its rows are)");
     }
+    for (const CLI::Option* o : gait_argument.robot_options) {
+      if (o->count()) {
+        throw InputError(o->get_name(), "",
+                         "expected no " + o->get_name() + " with --curve (a curve has no robot)");
+      }
+    }
     io::CurveCsv csv = io::read_curve_csv(curve_path);
     out.curve = std::move(csv.curve);
     out.cycles_per_s = csv.cycles_per_s;

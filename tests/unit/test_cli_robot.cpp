@@ -99,6 +99,12 @@ TEST(CliRobot, BadRobotOptionsExit2) {
   const auto missing = run("curve --gait " + gait + " --robot " + kLabSnake + " --tip-link nope");
   EXPECT_EQ(missing.code, 2);
   EXPECT_TRUE(contains(missing.err, "tip link nope")) << missing.err;
+  // A curve CSV or a recording has no robot: the flag is an error, not ignored.
+  const std::string csv = (scratch() / "robot-curve.csv").string();
+  ASSERT_EQ(run("curve --gait " + gait + " --samples 50 --out '" + csv + "'").code, 0);
+  EXPECT_EQ(run("trust --curve '" + csv + "' --robot " + kLabSnake + " --threshold-deg 20").code,
+            2);
+  EXPECT_EQ(run("curve --recording x.tum --phase-log p.csv --robot " + kLabSnake).code, 2);
   const std::string bad = (scratch() / "bad.urdf").string();
   {
     std::FILE* f = std::fopen(bad.c_str(), "w");
