@@ -9,6 +9,7 @@
 #include <gaittrust/io/scene_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/sim/simulation_folder.hpp>
 #include <gaittrust/text/number_format.hpp>
@@ -36,7 +37,7 @@ struct SimulateOptions {
 };
 
 void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
-  cli::add_gait_argument(&app, opt.gait, "Gait file (*.gait.json)", cli::RobotOptions::none);
+  cli::add_gait_argument(&app, opt.gait);
   opt.trust_option = app.add_option("--trust", opt.trust, "Trust table (JSON, CSV or YAML)");
   opt.threshold_option =
       app.add_option("--threshold-deg", opt.threshold_deg, "Or: trust where deviation < T deg");
@@ -132,6 +133,7 @@ void check_simulate_options(const SimulateOptions& opt) {
 sim::SimulationOptions simulation_options(const SimulateOptions& opt) {
   sim::SimulationOptions o;
   o.gait = opt.gait.load();
+  o.robot = opt.gait.robot(o.gait);
   if (opt.cycles_option->count()) {
     o.gait.temporal_freq_rad_s = 2.0 * 3.14159265358979323846 * opt.cycles_per_s;
   }
@@ -141,7 +143,7 @@ sim::SimulationOptions simulation_options(const SimulateOptions& opt) {
     TrustRule rule;
     rule.kind = TrustRuleKind::threshold;
     rule.threshold_deg = opt.threshold_deg;
-    o.trust = make_trust_table(compute_curve(o.gait, rule.samples), rule, o.gait.name);
+    o.trust = make_trust_table(compute_curve(o.gait, o.robot, rule.samples), rule, o.gait.name);
   }
   const std::string dir = opt.direction.empty()
                               ? (o.gait.name.rfind("sidewind", 0) == 0 ? "sideways" : "forward")

@@ -193,6 +193,7 @@ MotionModel motion_model_of(const SimulationOptions& o) {
   }
   ms.dwell_factor = o.dwell_factor;
   ms.timing = o.timing;
+  ms.robot = o.robot;
   return MotionModel(o.gait, ms);
 }
 

@@ -17,6 +17,7 @@ namespace gaittrust::sim {
 
 struct SimulationOptions {
   Gait gait;
+  std::shared_ptr<const RobotChain> robot;  // a URDF robot (--robot); null: the built-in chain
   TrustTable trust;
   MotionDirection direction = MotionDirection::forward;
   double speed_m_s = 0.05;

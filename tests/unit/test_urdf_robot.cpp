@@ -8,6 +8,7 @@
 #include <gaittrust/io/urdf_robot.hpp>
 #include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/presets.hpp>
+#include <gaittrust/sim/motion_model.hpp>
 #include <memory>
 
 #include "urdf_samples.hpp"
@@ -251,5 +252,21 @@ TEST(UrdfRobot, VectorisedAndSampleBySamplePathsAgree) {
   for (int i = 0; i < 300; ++i) {
     ASSERT_NEAR(a.deviation_deg[i], b.deviation_deg[i], 1e-9) << i;
     ASSERT_NEAR(a.angular_speed_rad_cycle[i], b.angular_speed_rad_cycle[i], 1e-8) << i;
+  }
+}
+
+TEST(UrdfRobot, SimulatedCameraOnTheRobotDeviatesAsItsCurve) {
+  // The simulation's motion model on a URDF robot (simulate --robot): the optical axis against
+  // world +x is the robot's head deviation at that frame's phase.
+  Gait g = *find_preset("sidewind");
+  g.robot.joints = 12;
+  MotionSettings s;
+  s.robot = std::make_shared<const RobotChain>(io::read_urdf_robot(kLabSnake, {}));
+  const MotionModel m(g, s);
+  const DeviationCurve curve = compute_curve(g, s.robot, 100);
+  for (int i = 0; i < 100; ++i) {
+    const double t = i / 100.0;  // one cycle per second: sample i
+    const Eigen::Vector3d z = m.world_from_camera(t).linear().col(2);
+    ASSERT_NEAR(angle_between_deg(z, Eigen::Vector3d::UnitX()), curve.deviation_deg[i], 1e-9) << i;
   }
 }

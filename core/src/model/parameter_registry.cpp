@@ -154,7 +154,8 @@ std::string ParameterDef::expected() const {
   }
   std::string text = "expected a number in " + range_text(*this);
   if (!unit.empty()) {
-    text += " " + std::string(unit);
+    text += ' ';  // appended, not " " + std::string: GCC 12 warns falsely (-Wrestrict) on that
+    text += unit;
   }
   return text;
 }

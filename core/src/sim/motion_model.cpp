@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/pose.hpp>
 #include <gaittrust/sim/motion_model.hpp>
 #include <numbers>
@@ -38,7 +39,7 @@ MotionModel::MotionModel(Gait gait, const MotionSettings& settings)
   // The lowest module centre (in the chassis frame, z up) over a cycle, sampled finely.
   double lowest = 0.0;
   for (int k = 0; k < 720; ++k) {
-    const GaitPose p = evaluate_pose(gait_, k / 720.0);
+    const GaitPose p = pose_at(k / 720.0);
     for (const auto& q : p.chain.positions) {
       lowest = std::min(lowest, (p.chassis.axes.transpose() * (q - p.chassis.origin)).z());
     }
@@ -113,8 +114,12 @@ Eigen::Isometry3d MotionModel::world_from_camera(double t_s) const {
   // frame turns it half a turn about the optical axis, so x is right and y down.
   Eigen::Isometry3d optical = Eigen::Isometry3d::Identity();
   optical.linear().diagonal() << -1.0, -1.0, 1.0;
-  return world_from_chassis(t_s) * evaluate_pose(gait_, phase_at(t_s)).chassis_from_camera *
-         optical;
+  return world_from_chassis(t_s) * pose_at(phase_at(t_s)).chassis_from_camera * optical;
+}
+
+GaitPose MotionModel::pose_at(double phase) const {
+  return settings_.robot ? evaluate_pose(gait_, *settings_.robot, phase)
+                         : evaluate_pose(gait_, phase);
 }
 
 }  // namespace gaittrust

@@ -12,9 +12,12 @@
 // head's camera frame, whose y is up, turned half a turn about z).
 #include <Eigen/Geometry>
 #include <gaittrust/model/gait.hpp>
+#include <gaittrust/model/pose.hpp>
+#include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/timing/timing.hpp>
 #include <gaittrust/timing/timing_table.hpp>
 #include <gaittrust/trust/trust.hpp>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -36,6 +39,9 @@ struct MotionSettings {
   double speed_m_s = 0.05;             // constant motion
   double stride_m = kDefaultStride_m;  // stride motion: metres per cycle
   double clearance_m = 0.03;           // lowest module centre above the floor
+  // The robot (a URDF's chain, conventions.md 18); null: the built-in chain. Its chassis points
+  // stand for the module centres, its camera for the head's.
+  std::shared_ptr<const RobotChain> robot;
   // With a table and a factor > 1, the phase advances `factor` times slower where G > 0.
   std::optional<TrustTable> dwell_table;
   double dwell_factor = 1.0;
@@ -67,6 +73,8 @@ class MotionModel {
   Eigen::Isometry3d world_from_camera(double t_s) const;
 
  private:
+  GaitPose pose_at(double phase) const;
+
   Gait gait_;
   MotionSettings settings_;
   double height_m_ = 0.0;
