@@ -88,7 +88,10 @@ add_library(gaittrust_core
   src/text/cpp_identifier.cpp
   src/io/curve_csv.cpp
   src/slam/recorded_curve.cpp
+  src/slam/joint_log_curve.cpp
   src/io/recorded_curve_csv.cpp
+  src/io/joint_log_file.cpp
+  src/io/joint_log_curve_csv.cpp
   src/io/urdf_robot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )

@@ -1,18 +1,28 @@
 // `curve --gait F [--samples S] [--flag-spikes] [--out F]`: the model's curve (with a speed_spike
 // column under --flag-spikes, conventions.md 17); `curve --recording TRAJ
 // --phase-log P [--sensor-axis +z] [--reference travel|+x|-z|...] [--bins S] [--pose-rate-hz R]
-// [--out F]`: the curve of recorded motion (conventions.md 15).
+// [--out F]`: the curve of recorded motion (conventions.md 15); `curve --joint-log LOG [--robot
+// URDF] [--gait G] [--phase-log P | --period auto|S] [--series F] [--out F]`: what the robot did
+// (conventions.md 19).
+#include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/curve_csv.hpp>
+#include <gaittrust/io/joint_log_curve_csv.hpp>
+#include <gaittrust/io/joint_log_file.hpp>
 #include <gaittrust/io/phase_log_file.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/trajectory_file.hpp>
+#include <gaittrust/io/urdf_robot.hpp>
 #include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/curve_spikes.hpp>
+#include <gaittrust/slam/joint_log_curve.hpp>
 #include <gaittrust/slam/recorded_curve.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/common.hpp"
 
@@ -34,14 +44,160 @@ Eigen::Vector3d parse_axis(const std::string& option, const std::string& text, b
 
 }  // namespace
 
+struct CurveOptions {
+  GaitArgument gait;
+  std::string out, recording, phase_log, sensor_axis = "+z", reference = "travel";
+  long long samples = kDefaultSamples, bins = kDefaultRecordedBins;
+  double pose_rate_hz = 0.0;
+  bool flag_spikes = false;
+  // --joint-log and its options
+  std::string joint_log, time_column = "auto", joint_columns, joints, period = "auto", series;
+};
+
+// "auto" or a period in seconds.
+std::optional<double> parse_period(const std::string& text) {
+  if (text == "auto") {
+    return std::nullopt;
+  }
+  double p = 0.0;
+  try {
+    std::size_t used = 0;
+    p = std::stod(text, &used);
+    if (used != text.size()) {
+      p = -1.0;
+    }
+  } catch (const std::exception&) {
+    p = -1.0;
+  }
+  if (!(p > 1e-3 && p < 1e4)) {
+    throw InputError("--period", "",
+                     "expected auto or seconds in (0.001, 10000), got '" + text + "'");
+  }
+  return p;
+}
+
+std::vector<std::string> comma_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    out.push_back(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) {
+      break;
+    }
+    start = comma + 1;
+  }
+  return out;
+}
+
+// The robot of a joint log: the gait's (with --gait), --robot's, or the built-in chain of as many
+// joints as the log has.
+RobotChain joint_log_robot(const CurveOptions& o, const std::optional<Gait>& gait, int joints) {
+  if (gait) {
+    const auto robot = o.gait.robot(*gait);
+    return robot ? *robot : builtin_chain(gait->robot);
+  }
+  if (!o.gait.robot_source.empty()) {
+    return io::read_urdf_robot(o.gait.robot_source.urdf, o.gait.robot_source);
+  }
+  if (joints < kMinJoints || joints > kMaxJoints) {
+    throw InputError(o.joint_log, "",
+                     "expected " + std::to_string(kMinJoints) + " .. " +
+                         std::to_string(kMaxJoints) + " joint columns, got " +
+                         std::to_string(joints));
+  }
+  Robot r;
+  r.joints = joints;
+  return builtin_chain(r);
+}
+
+void run_joint_log_curve(const CurveOptions& o) {
+  check_int_option("--bins", o.bins, kMinSamples, kMaxSamples);
+  JointLogCurveOptions jo;
+  jo.period_s = parse_period(o.period);
+  jo.bins = static_cast<int>(o.bins);
+  io::JointLogColumns columns;
+  columns.time_column = o.time_column;
+  columns.joint_columns = o.joint_columns;
+  if (!o.joints.empty()) {
+    columns.joint_names = comma_list(o.joints);
+  }
+  // Every output is checked before any work.
+  io::check_output_paths({{"--out", o.out}, {"--series", o.series}});
+  const JointLog log = io::read_joint_log(o.joint_log, columns);
+  std::optional<Gait> gait;
+  if (o.gait.given()) {
+    gait = o.gait.load();
+    jo.gait = &*gait;
+    jo.camera_mount = gait->robot.camera_mount;
+  }
+  const RobotChain chain = joint_log_robot(o, gait, log.joints);
+  std::optional<PhaseLog> phase_log;
+  if (!o.phase_log.empty()) {
+    if (o.period != "auto") {
+      throw InputError("--period", "", "expected --period or --phase-log, not both");
+    }
+    phase_log = io::read_phase_log(o.phase_log);
+    jo.phase_log = &*phase_log;
+  }
+  const JointLogCurve c = compute_joint_log_curve(log, chain, jo);
+  io::OutputBatch outputs;
+  std::string to_stdout;
+  const std::string curve = io::format_joint_log_curve_csv(c);
+  if (o.out.empty() || o.out == "-") {
+    to_stdout = curve;
+  } else {
+    outputs.add(o.out, curve);
+  }
+  if (!o.series.empty()) {
+    if (o.series == "-") {
+      throw InputError("--series", "", "expected a file (the curve goes to standard output)");
+    }
+    outputs.add(o.series, io::format_joint_log_series_csv(c));
+  }
+  outputs.commit();
+  if (!to_stdout.empty()) {
+    write_output("-", to_stdout);
+  }
+  // Times to the millisecond, from the log's first row and as in the log.
+  auto ms = [](double s) { return io::format_number(std::round(s * 1000.0) / 1000.0); };
+  const double t_first = log.time_s.front();
+  std::cerr << "curve: joint log " << o.joint_log << ", " << log.rows() << " rows, " << log.joints
+            << " joints; steady window " << ms(c.window_begin_s - t_first) << " s to "
+            << ms(c.window_end_s - t_first) << " s after its first row (log time "
+            << ms(c.window_begin_s) << " to " << ms(c.window_end_s) << ", lines "
+            << log.line_of_row[c.first_row] << " to " << log.line_of_row[c.last_row] << "), period "
+            << io::format_number(std::round(c.period_s * 1e5) / 1e5) << " s"
+            << (jo.phase_log         ? " (from the phase log)"
+                : c.period_estimated ? " (estimated)"
+                                     : " (given)")
+            << ", " << io::format_number(std::round(c.curve.cycles * 100.0) / 100.0) << " cycles"
+            << (gait ? ", phase 0 aligned to the gait" : ", phase 0 at the window's start") << "\n";
+}
+
+void add_joint_log_options(CLI::App* cmd, CurveOptions& o, std::vector<CLI::Option*>& added) {
+  added.push_back(cmd->add_option(
+      "--joint-log", o.joint_log,
+      "Or: a joint log CSV (joint angles in radians and a time column in seconds, one row per "
+      "sample): the curve of what the robot did"));
+  added.push_back(cmd->add_option("--time-column", o.time_column,
+                                  "With --joint-log: auto (default), a column number or a name"));
+  added.push_back(cmd->add_option("--joint-columns", o.joint_columns,
+                                  "With --joint-log: the joint columns A:B (1-based, inclusive)"));
+  added.push_back(cmd->add_option("--joints", o.joints,
+                                  "With --joint-log: the joint columns by header name, "
+                                  "NAME,NAME,... in the robot's joint order"));
+  added.push_back(cmd->add_option(
+      "--period", o.period,
+      "With --joint-log: auto (default: from all joints together) or the gait period in s"));
+  added.push_back(cmd->add_option(
+      "--series", o.series,
+      "With --joint-log: write time_s,phase,deviation_deg,angular_speed_deg_s per log row"));
+}
+
 void add_curve_command(CLI::App& app) {
-  struct Options {
-    GaitArgument gait;
-    std::string out, recording, phase_log, sensor_axis = "+z", reference = "travel";
-    long long samples = kDefaultSamples, bins = kDefaultRecordedBins;
-    double pose_rate_hz = 0.0;
-    bool flag_spikes = false;
-  };
+  using Options = CurveOptions;
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "curve",
@@ -66,17 +222,40 @@ void add_curve_command(CLI::App& app) {
       "--flag-spikes", opt->flag_spikes,
       "With --gait: a fourth column speed_spike, 1 where the speed is an artefact of the chassis' "
       "axes (a flip of the long axis), else 0");
+  std::vector<CLI::Option*> log_options;
+  add_joint_log_options(cmd, *opt, log_options);
+  CLI::Option* joint_log = log_options.front();
+  joint_log->excludes(r);
+  for (CLI::Option* o : log_options) {
+    o->excludes(samples);
+  }
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
   opt->gait.file_option->excludes(r);
   opt->gait.preset_option->excludes(r);
   for (CLI::Option* o : opt->gait.robot_options) {
     o->excludes(r);  // a recording has no robot model
   }
-  cmd->callback([opt, samples, r, p, axis, ref, bins, rate, spikes] {
+  cmd->callback([opt, samples, r, p, axis, ref, bins, rate, spikes, joint_log, log_options] {
+    if (joint_log->count()) {
+      for (const CLI::Option* o : {axis, ref, rate, spikes}) {
+        if (o->count()) {
+          throw InputError(o->get_name(), "", "expected no " + o->get_name() + " with --joint-log");
+        }
+      }
+      run_joint_log_curve(*opt);
+      return;
+    }
+    for (std::size_t k = 1; k < log_options.size(); ++k) {
+      if (log_options[k]->count()) {
+        throw InputError(log_options[k]->get_name(), "",
+                         "expected --joint-log with " + log_options[k]->get_name());
+      }
+    }
     if (!r->count()) {
       if (!opt->gait.given()) {
         throw InputError("curve", "",
-                         "expected --gait F, --preset NAME or --recording F --phase-log P");
+                         "expected --gait F, --preset NAME, --recording F --phase-log P or "
+                         "--joint-log LOG");
       }
       for (const CLI::Option* o : {p, axis, ref, bins, rate}) {
         if (o->count()) {

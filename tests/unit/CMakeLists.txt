@@ -33,6 +33,7 @@ add_executable(gaittrust_unit_tests
   test_yaml_documents.cpp
   test_first_use.cpp
   test_robot_chain.cpp
+  test_joint_log.cpp
   test_urdf_robot.cpp
   test_cli_robot.cpp
 )

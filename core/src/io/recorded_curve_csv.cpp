@@ -76,12 +76,20 @@ void read_curve_comment(const std::string& head, const std::string& source,
                         const std::string& where, CurveCsv& out) {
   for (auto& [key, value] :
        detail::parse_key_value_line(head, "# " + std::string(kCurveFormat), source, where)) {
-    if (key == "cycles_per_s" || key == "recorded_cycles" || key == "poses") {
+    if (key == "window_begin_s" || key == "window_end_s") {
+      // A joint log's steady window (curve --joint-log), in the log's time.
+      if (!value.is_number() || !std::isfinite(value.get<double>())) {
+        throw InputError(source, where + ", key " + key,
+                         "expected a finite time in seconds, got " + value.dump());
+      }
+    } else if (key == "cycles_per_s" || key == "recorded_cycles" || key == "poses" ||
+               key == "period_s") {
       if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0 ||
-          (key == "cycles_per_s" && value.get<double>() <= 0.0)) {
+          ((key == "cycles_per_s" || key == "period_s") && value.get<double>() <= 0.0)) {
         throw InputError(source, where + ", key " + key,
                          std::string("expected a finite number ") +
-                             (key == "cycles_per_s" ? "> 0" : ">= 0") + ", got " + value.dump());
+                             (key == "cycles_per_s" || key == "period_s" ? "> 0" : ">= 0") +
+                             ", got " + value.dump());
       }
       if (key == "cycles_per_s") {
         out.cycles_per_s = value.get<double>();
@@ -111,7 +119,8 @@ void read_curve_comment(const std::string& head, const std::string& source,
     } else if (key.rfind("x-", 0) != 0) {
       throw InputError(source, where + ", key " + key,
                        "expected one of source, cycles_per_s, sensor_axis, reference, "
-                       "recorded_cycles, poses (or an x- key)");
+                       "recorded_cycles, poses, window_begin_s, window_end_s, period_s (or an x- "
+                       "key)");
     }
   }
 }
