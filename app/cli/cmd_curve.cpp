@@ -123,8 +123,26 @@ void run_joint_log_curve(const CurveOptions& o) {
   if (!o.joints.empty()) {
     columns.joint_names = comma_list(o.joints);
   }
-  // Every output is checked before any work.
+  // Every output is checked before any work, and none may be one of the inputs.
+  if (o.series == "-") {
+    throw InputError("--series", "", "expected a file (the curve goes to standard output)");
+  }
+  if (!o.joints.empty() && !o.joint_columns.empty()) {
+    throw InputError("--joints", "", "expected --joints or --joint-columns, not both");
+  }
   io::check_output_paths({{"--out", o.out}, {"--series", o.series}});
+  for (const auto& [option, path] :
+       {std::pair<const char*, const std::string*>{"--out", &o.out}, {"--series", &o.series}}) {
+    for (const std::string* input :
+         {&o.joint_log, &o.phase_log, &o.gait.file, &o.gait.robot_source.urdf}) {
+      if (!path->empty() && *path != "-" && !input->empty() &&
+          io::same_output_file(*path, *input)) {
+        throw InputError(
+            option, "",
+            "expected a file other than the input " + *input + ": it would be overwritten");
+      }
+    }
+  }
   const JointLog log = io::read_joint_log(o.joint_log, columns);
   std::optional<Gait> gait;
   if (o.gait.given()) {
@@ -151,9 +169,6 @@ void run_joint_log_curve(const CurveOptions& o) {
     outputs.add(o.out, curve);
   }
   if (!o.series.empty()) {
-    if (o.series == "-") {
-      throw InputError("--series", "", "expected a file (the curve goes to standard output)");
-    }
     outputs.add(o.series, io::format_joint_log_series_csv(c));
   }
   outputs.commit();
@@ -173,7 +188,10 @@ void run_joint_log_curve(const CurveOptions& o) {
                 : c.period_estimated ? " (estimated)"
                                      : " (given)")
             << ", " << io::format_number(std::round(c.curve.cycles * 100.0) / 100.0) << " cycles"
-            << (gait ? ", phase 0 aligned to the gait" : ", phase 0 at the window's start") << "\n";
+            << (jo.phase_log ? std::string(", the phase from the phase log")
+                : gait       ? ", phase 0 aligned to the gait's at log time " + ms(c.t0_s)
+                             : std::string(", phase 0 at the window's start"))
+            << "\n";
 }
 
 void add_joint_log_options(CLI::App* cmd, CurveOptions& o, std::vector<CLI::Option*>& added) {

@@ -221,3 +221,121 @@ TEST(JointLogCli, CommandsAndStatesOfTheLabSnakeGiveTwoCurvesThatTrustReads) {
   EXPECT_EQ(count.code, 2);
   EXPECT_NE(count.err.find("expected 16 joint columns"), std::string::npos) << count.err;
 }
+
+TEST(JointLogCurve, AbsurdTimeStepsAreAnErrorNotAnOverflow) {
+  // Steps of 1e-300 s: the resampling grid would have 1e300 rows (a float-to-integer overflow
+  // before); a period of a microsecond is a unit mistake, said as such.
+  const JointLog tiny =
+      parse("0,0.1,0\n0,0.2,1e-300\n0.5,0.3,2e-300\n0.1,0.1,3e-300\n0.2,0.2,0.5\n0.1,0.3,1.0\n");
+  Robot two;
+  two.joints = 2;
+  EXPECT_THROW(compute_joint_log_curve(tiny, builtin_chain(two), {}), InputError);
+  // A period of 150 samples 10 ns apart: 1.5 us.
+  JointLog fast;
+  fast.source = "fast.csv";
+  fast.joints = 2;
+  for (int r = 0; r < 3000; ++r) {
+    fast.time_s.push_back(r * 1e-8);
+    fast.line_of_row.push_back(static_cast<std::size_t>(r + 1));
+    fast.angles_rad.push_back(0.5 * std::sin(2.0 * std::numbers::pi * r / 150.0));
+    fast.angles_rad.push_back(0.5 * std::cos(2.0 * std::numbers::pi * r / 150.0));
+  }
+  try {
+    compute_joint_log_curve(fast, builtin_chain(two), {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a period between"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Hostile cases found by a review of the first version (each failed on it).
+TEST(JointLogCurve, ALongLogsPeriodIsItsWholeWindowsAverage) {
+  // 15 minutes of an exact 1 s gait at 100 Hz: estimated on the middle minute only, the period
+  // was 1.000078 s, 0.07 cycles of drift over the log, and the folded curve smeared.
+  Gait g = sidewind();
+  JointLog log;
+  log.source = "long.csv";
+  log.joints = g.robot.joints;
+  std::vector<double> a(static_cast<std::size_t>(log.joints));
+  for (int r = 0; r < 90000; ++r) {
+    const double t = r * 0.01;
+    log.time_s.push_back(t);
+    log.line_of_row.push_back(static_cast<std::size_t>(r + 1));
+    g.joint_angles_rad(t - std::floor(t), a);
+    log.angles_rad.insert(log.angles_rad.end(), a.begin(), a.end());
+  }
+  const JointLogCurve c = compute_joint_log_curve(log, builtin_chain(g.robot), {});
+  EXPECT_NEAR(c.period_s, 1.0, 1e-5);
+  const DeviationCurve model = compute_curve(g, nullptr, 100);
+  double worst = 0.0;
+  for (const RecordedBin& b : c.curve.bins) {
+    worst = std::max(worst, b.deviation_max_deg - b.deviation_min_deg);
+  }
+  EXPECT_LT(worst, 2.0);  // the cycles agree bin by bin
+  EXPECT_NEAR(c.curve.as_curve().max_deviation_deg(), model.max_deviation_deg(), 1.0);
+}
+
+TEST(JointLogFile, HostileFirstRowsDuplicatesAndBackwardTimeNameTheLine) {
+  // One bad cell in the first row is an error, not a header.
+  EXPECT_NE(error_of("0.1,abc,0\n0.1,0.2,0.01\n0.1,0.2,0.02\n").find("line 1, column 2"),
+            std::string::npos);
+  // A headerless log whose Unix time goes back once: the time column is still found, and the
+  // line named.
+  const std::string back =
+      error_of("0.1,0.2,1700000000\n0.1,0.2,1700000000.01\n0.1,0.2,1700000000.005\n");
+  EXPECT_NE(back.find("line 3"), std::string::npos) << back;
+  io::JointLogColumns c;
+  c.joint_names = {"a", "a"};
+  EXPECT_NE(error_of("a,b,time\n0.1,0.2,0\n0.1,0.2,0.01\n", c).find("twice"), std::string::npos);
+  c.joint_names = {"a"};
+  EXPECT_NE(error_of("a,a,time\n0.1,0.2,0\n0.1,0.2,0.01\n", c).find("got several"),
+            std::string::npos);
+}
+
+TEST(JointLogCurve, StillJointsShortPeriodsAndAShortPhaseLogAreErrors) {
+  Robot two;
+  two.joints = 2;
+  JointLog still;
+  still.source = "still.csv";
+  still.joints = 2;
+  for (int r = 0; r < 2000; ++r) {
+    still.time_s.push_back(r * 0.01);
+    still.line_of_row.push_back(static_cast<std::size_t>(r + 1));
+    still.angles_rad.insert(still.angles_rad.end(), {0.1, 0.2});
+  }
+  JointLogCurveOptions o;
+  o.period_s = 1.5;
+  EXPECT_THROW(compute_joint_log_curve(still, builtin_chain(two), o), InputError);
+  const Gait g = sidewind();
+  const JointLog log = parse(synth_log(g, Synth{}));
+  o.period_s = 0.025;  // 2.5 samples at 100 Hz
+  try {
+    compute_joint_log_curve(log, builtin_chain(g.robot), o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 4 samples"), std::string::npos) << e.what();
+  }
+  PhaseLog short_log;  // covers half a cycle of the window
+  short_log.append(log.time_s[700], 0.0);
+  short_log.append(log.time_s[775], 0.5);
+  JointLogCurveOptions p;
+  p.phase_log = &short_log;
+  EXPECT_THROW(compute_joint_log_curve(log, builtin_chain(g.robot), p), InputError);
+}
+
+TEST(JointLogCli, AnOutputThatIsAnInputIsRefusedAndTheLogKept) {
+  const auto dir = scratch() / "joint_log_in_out";
+  std::filesystem::create_directories(dir);
+  const auto copy = dir / "log.csv";
+  std::filesystem::copy_file(kData + "lab_snake_states_sidewinding.csv", copy,
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string before = test_support::slurp(copy);
+  const auto r = run("curve --joint-log '" + copy.string() + "' --robot '" + kData +
+                     "lab_snake.urdf' --out '" + copy.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("it would be overwritten"), std::string::npos) << r.err;
+  EXPECT_EQ(test_support::slurp(copy), before);
+  const auto dash = run("curve --joint-log '" + copy.string() + "' --series -");
+  EXPECT_EQ(dash.code, 2);
+}

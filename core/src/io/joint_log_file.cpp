@@ -77,6 +77,18 @@ Table read_table(std::string_view text, const std::string& source) {
       const bool numbers = std::all_of(cells.begin(), cells.end(), [&](std::string_view c) {
         return detail::parse_number(c, v);
       });
+      const bool names = std::none_of(cells.begin(), cells.end(), [&](std::string_view c) {
+        return detail::parse_number(c, v);
+      });
+      if (!numbers && !names) {  // one bad cell in the first row is not a header
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          if (!detail::parse_finite(cells[c], v)) {
+            throw InputError(source, where + ", column " + std::to_string(c + 1),
+                             "expected a finite number (or a header line of names only), got '" +
+                                 std::string(cells[c]) + "'");
+          }
+        }
+      }
       if (!numbers) {  // a header: names, each non-empty
         for (const auto& c : cells) {
           if (c.empty()) {
@@ -169,6 +181,15 @@ std::size_t auto_time_column(const Table& t, const std::string& source) {
   if (not_angles.size() == 1) {
     return not_angles[0];
   }
+  std::vector<std::size_t> beyond_angles;
+  for (std::size_t c = 0; c < t.columns; ++c) {
+    if (!can_be_angle(t, c)) {
+      beyond_angles.push_back(c);
+    }
+  }
+  if (rising.empty() && beyond_angles.size() == 1) {
+    return beyond_angles[0];  // the time, though it does not increase: check_times names the line
+  }
   if (rising.empty()) {
     throw InputError(source, "",
                      "expected a time column (strictly increasing seconds, or a header naming "
@@ -214,6 +235,13 @@ std::vector<std::size_t> chosen_joint_columns(const Table& t, std::size_t time_c
                        "expected a header line in " + source + " to find joints by name");
     }
     for (const auto& name : choice.joint_names) {
+      if (std::count(choice.joint_names.begin(), choice.joint_names.end(), name) > 1) {
+        throw InputError("--joints", "", "expected each joint once, got '" + name + "' twice");
+      }
+      if (std::count(t.header.begin(), t.header.end(), name) > 1) {
+        throw InputError(source, "header",
+                         "expected one column named '" + name + "' (--joints), got several");
+      }
       const auto c = header_column(t, name);
       if (!c) {
         throw InputError(source, "header", "expected a column named '" + name + "' (--joints)");

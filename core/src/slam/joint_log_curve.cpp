@@ -6,6 +6,7 @@
 #include <gaittrust/slam/joint_log_curve.hpp>
 #include <gaittrust/slam/trajectory.hpp>
 #include <gaittrust/text/number_format.hpp>
+#include <limits>
 #include <numbers>
 
 namespace gaittrust {
@@ -20,6 +21,9 @@ constexpr std::size_t kMaxPeriodRows = 6000;
 constexpr double kSteadyShare = 0.9;
 constexpr int kAlignSteps = 720;
 constexpr std::size_t kMaxAlignRows = 2000;
+// --period's range: a gait cycle of a millisecond or of hours is a unit mistake.
+constexpr double kMinPeriod_s = 1e-3;
+constexpr double kMaxPeriod_s = 1e4;
 
 double median(std::vector<double> v) {
   if (v.empty()) {
@@ -39,7 +43,9 @@ std::vector<std::vector<double>> resampled(const JointLog& log, std::size_t firs
   }
   step_s = median(steps);
   const double span = log.time_s[last] - log.time_s[first];
-  std::size_t n = static_cast<std::size_t>(span / step_s) + 1;
+  const double grid = span / step_s;  // may be huge (or inf) for absurdly small steps
+  std::size_t n = grid < static_cast<double>(kMaxPeriodRows) ? static_cast<std::size_t>(grid) + 1
+                                                             : kMaxPeriodRows + 1;
   double begin = log.time_s[first];
   if (n > kMaxPeriodRows) {  // the middle of the rows
     begin += 0.5 * (span - static_cast<double>(kMaxPeriodRows - 1) * step_s);
@@ -163,6 +169,10 @@ void find_window(const JointLog& log, double period_s, JointLogCurve& out) {
   const double ref = median(
       std::vector<double>(var.begin() + static_cast<std::ptrdiff_t>(mid_lo),
                           var.begin() + static_cast<std::ptrdiff_t>(std::max(mid_hi, mid_lo + 1))));
+  if (!(ref > 1e-12)) {  // an RMS amplitude below a microradian
+    throw InputError(log.source, "",
+                     "expected joints that move, got none moving in the middle of the log");
+  }
   const double floor = kSteadyShare * kSteadyShare * ref;  // a share of the RMS amplitude
   std::size_t first = (mid_lo + mid_hi) / 2, last = first;
   while (first > 0 && var[first - 1] >= floor) {
@@ -173,10 +183,11 @@ void find_window(const JointLog& log, double period_s, JointLogCurve& out) {
   }
   const double begin = log.time_s[first] + (first > 0 ? 0.5 * period_s : 0.0);
   const double end = log.time_s[last] - (last + 1 < log.rows() ? 0.5 * period_s : 0.0);
-  out.first_row = row_at_or_after(log, begin);
-  out.last_row =
-      std::max(out.first_row, row_at_or_after(log, end + 1e-12) - (end < t_last ? 1 : 0));
-  out.last_row = std::min(out.last_row, log.rows() - 1);
+  out.first_row = std::min(row_at_or_after(log, begin), log.rows() - 1);
+  // The last row at or before `end` (none: the window is empty, first_row alone).
+  const auto after_end = static_cast<std::size_t>(
+      std::upper_bound(log.time_s.begin(), log.time_s.end(), end) - log.time_s.begin());
+  out.last_row = after_end > out.first_row ? after_end - 1 : out.first_row;
   out.window_begin_s = log.time_s[out.first_row];
   out.window_end_s = log.time_s[out.last_row];
 }
@@ -211,6 +222,58 @@ double aligned_t0_s(const JointLog& log, const RobotChain& chain, const Gait& ga
   const double shift = (best + delta) / kAlignSteps;
   // phase(t) = (t - begin) / T + shift = (t - t0) / T.
   return w.window_begin_s - shift * w.period_s;
+}
+
+// The window's average period from a first estimate: the shift k T (k whole cycles) that best
+// lays the window's last stretch onto its first (least squares over every joint), so a small
+// error of the first estimate does not add up over a long log.
+double refined_period_s(const JointLog& log, std::size_t first, std::size_t last, double period_s) {
+  const double tb = log.time_s[first], te = log.time_s[last];
+  const double stretch = std::min(4.0 * period_s, 0.25 * (te - tb));
+  // Whole cycles such that every shift tried, (cycles +- 1/2) T, keeps the stretch in the window.
+  const double cycles = std::floor((te - tb - stretch) / period_s - 0.5);
+  if (cycles < 1.0) {
+    return period_s;
+  }
+  const std::size_t a_end = row_at_or_after(log, tb + stretch);
+  constexpr int kSteps = 200;
+  std::vector<double> cost(kSteps + 1, 0.0);
+  for (int k = 0; k <= kSteps; ++k) {
+    const double shift = (cycles + (static_cast<double>(k) / kSteps - 0.5)) * period_s;
+    std::size_t b = first, compared = 0;
+    for (std::size_t r = first; r < a_end; ++r) {
+      const double t = log.time_s[r] + shift;
+      if (t > te) {
+        break;
+      }
+      ++compared;
+      while (b + 1 < last && log.time_s[b + 1] < t) {
+        ++b;
+      }
+      const double w =
+          std::clamp((t - log.time_s[b]) / (log.time_s[b + 1] - log.time_s[b]), 0.0, 1.0);
+      const auto qa = log.row(r), q0 = log.row(b), q1 = log.row(b + 1);
+      for (std::size_t j = 0; j < qa.size(); ++j) {
+        const double e = qa[j] - ((1.0 - w) * q0[j] + w * q1[j]);
+        cost[static_cast<std::size_t>(k)] += e * e;
+      }
+    }
+    // The mean, so a shift that compares fewer rows is not favoured.
+    cost[static_cast<std::size_t>(k)] =
+        compared > 0 ? cost[static_cast<std::size_t>(k)] / static_cast<double>(compared)
+                     : std::numeric_limits<double>::infinity();
+  }
+  const auto best = static_cast<int>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+  double delta = 0.0;
+  if (best > 0 && best < kSteps) {
+    const double prev = cost[static_cast<std::size_t>(best - 1)];
+    const double here = cost[static_cast<std::size_t>(best)];
+    const double next = cost[static_cast<std::size_t>(best + 1)];
+    const double denom = prev - 2.0 * here + next;
+    delta = denom > 0.0 ? std::clamp(0.5 * (prev - next) / denom, -0.5, 0.5) : 0.0;
+  }
+  const double shift = (cycles + ((best + delta) / kSteps - 0.5)) * period_s;
+  return shift / cycles;
 }
 
 }  // namespace
@@ -273,6 +336,13 @@ JointLogCurve compute_joint_log_curve(const JointLog& log, const RobotChain& cha
   // over the whole window.
   const double t_first = log.time_s.front(), t_last = log.time_s.back();
   std::optional<double> period = options.period_s;
+  if (!period && options.phase_log && options.phase_log->timestamp_s.size() >= 2) {
+    const PhaseLog& p = *options.phase_log;  // its average rate
+    const double turns = p.unwrapped_phase.back() - p.unwrapped_phase.front();
+    if (turns > 0.0) {
+      period = (p.timestamp_s.back() - p.timestamp_s.front()) / turns;
+    }
+  }
   if (!period) {
     period =
         estimate_joint_log_period_s(log, row_at_or_after(log, t_first + 0.25 * (t_last - t_first)),
@@ -291,9 +361,25 @@ JointLogCurve compute_joint_log_curve(const JointLog& log, const RobotChain& cha
     if (const auto p = estimate_joint_log_period_s(log, out.first_row, out.last_row)) {
       period = p;
     }
+    period = refined_period_s(log, out.first_row, out.last_row, *period);
     out.period_estimated = true;
   }
   out.period_s = *period;
+  if (!(out.period_s >= kMinPeriod_s && out.period_s <= kMaxPeriod_s)) {
+    throw InputError(log.source, "",
+                     "expected a period between " + io::format_number(kMinPeriod_s) + " and " +
+                         io::format_number(kMaxPeriod_s) + " s, found " +
+                         io::format_number(out.period_s) +
+                         " s (are the times in seconds? --period SECONDS gives it)");
+  }
+  const double step_s =
+      (log.time_s.back() - log.time_s.front()) / static_cast<double>(log.rows() - 1);
+  if (out.period_s < 4.0 * step_s) {
+    throw InputError(log.source, "",
+                     "expected a period of at least 4 samples, got " +
+                         io::format_number(out.period_s) + " s at a mean time step of " +
+                         io::format_number(step_s) + " s");
+  }
   const double cycles = (out.window_end_s - out.window_begin_s) / out.period_s;
   if (!(cycles >= 2.0)) {
     throw InputError(log.source, "",
@@ -342,6 +428,12 @@ JointLogCurve compute_joint_log_curve(const JointLog& log, const RobotChain& cha
   out.curve = compute_recorded_curve(camera, options.phase_log ? *options.phase_log : phase, ro,
                                      log.source);
   if (options.phase_log) {
+    if (!(out.curve.cycles >= 2.0)) {
+      throw InputError(log.source, "",
+                       "expected the phase log to cover at least 2 cycles of the steady window, "
+                       "it covers " +
+                           io::format_number(std::round(out.curve.cycles * 100.0) / 100.0));
+    }
     out.period_s = 1.0 / out.curve.cycles_per_s;
   }
   return out;
