@@ -15,21 +15,6 @@ namespace gaittrust::io {
 
 namespace {
 
-// The cells of a CSV line, each trimmed; an empty cell stays (it is an error later).
-void split_cells(std::string_view line, std::vector<std::string_view>& out) {
-  out.clear();
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    out.push_back(detail::trim(line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) {
-      return;
-    }
-    start = comma + 1;
-  }
-}
-
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) {
@@ -69,7 +54,7 @@ Table read_table(std::string_view text, const std::string& source) {
     if (line.empty() || line[0] == '#') {
       continue;
     }
-    split_cells(line, cells);
+    detail::split_cells(line, cells);
     const std::string where = "line " + std::to_string(line_no);
     if (t.columns == 0) {
       t.columns = cells.size();

@@ -17,20 +17,6 @@ constexpr std::string_view kModelHeader = "phase,deviation_deg,angular_speed_deg
 constexpr std::string_view kRecordedHeader =
     "phase,deviation_deg,angular_speed_deg_s,deviation_min_deg,deviation_max_deg,cycles";
 
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    out.push_back(detail::trim(line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) {
-      return out;
-    }
-    start = comma + 1;
-  }
-}
-
 }  // namespace
 
 std::string format_recorded_curve_csv(const RecordedCurve& curve, const std::string& sensor_axis,
@@ -129,7 +115,8 @@ void read_curve_comment(const std::string& head, const std::string& source,
 void read_curve_row(std::string_view line, const std::string& source, const std::string& where,
                     double rate, std::vector<double>& phases, CurveCsv& out) {
   const std::size_t columns = out.recorded ? 6 : 3;
-  const auto f = split_commas(line);
+  std::vector<std::string_view> f;
+  detail::split_cells(line, f);
   if (f.size() != columns) {
     throw InputError(source, where,
                      "expected " + std::to_string(columns) + " comma-separated values, got " +

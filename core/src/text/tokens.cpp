@@ -88,4 +88,18 @@ bool parse_integer(std::string_view s, long long& out) {
   return true;
 }
 
+void split_cells(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    out.push_back(trim(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) {
+      return;
+    }
+    start = comma + 1;
+  }
+}
+
 }  // namespace gaittrust::io::detail

@@ -18,6 +18,10 @@ std::vector<std::string_view> split_fields(
 void split_fields(std::string_view line, std::vector<std::string_view>& out,
                   Separators separators = Separators::white_space_and_commas);
 
+// The comma-separated cells of a CSV line, each trimmed, an empty cell kept as empty (a reader
+// names it as an error), into `out` (cleared first).
+void split_cells(std::string_view line, std::vector<std::string_view>& out);
+
 // `s` without leading and trailing white space (' ', '\t', '\r').
 std::string_view trim(std::string_view s);
 
