@@ -512,13 +512,17 @@ PY
       xdotool key --delay 0 Right
       frame_sync
     done
+    # The X server may hand a tap over after the frames above (a loaded machine): wait for it
+    # (a lost tap never gets there; an extra one would pass 0.1 and is checked below).
+    phase_is_a_tenth() { near "$(value phase)" 0.1; }
+    wait_until "10 taps of Right to move the phase to 0.1 (it is $(value phase))" phase_is_a_tenth
+    frame_sync
     near "$(value phase)" 0.1 || fail "10 taps of Right moved the phase to $(value phase), not 0.1"
     # Typed text too: a tap of ctrl+z after an edit undoes it.
     edit_amplitude
     xdotool key --delay 0 ctrl+z
-    frame_sync
-    frame_sync
-    near "$(gait_value lateral.amplitude_rad)" "$a0" || fail "the tap of Ctrl+Z was lost"
+    undone() { near "$(gait_value lateral.amplitude_rad)" "$a0"; }
+    wait_until "the tap of Ctrl+Z to undo the drag (it was lost)" undone
     echo "10 taps of Right: phase $(value phase); a tap of Ctrl+Z undid the drag"
     quit
     ;;
