@@ -25,6 +25,7 @@ add_executable(gaittrust
   cli/bag_options.cpp
 )
 target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gaittrust_unity(gaittrust)
 target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render nlohmann_json::nlohmann_json gaittrust_warnings)
 # rosbag input (replay, ate, rpe --bag): rosbag_storage behind it when found (ros/).
 target_link_libraries(gaittrust PRIVATE gaittrust_bag)

@@ -60,4 +60,5 @@ add_dependencies(gaittrust_workbench_tests fake_portal)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE FAKE_PORTAL="$<TARGET_FILE:fake_portal>")
 target_link_libraries(gaittrust_workbench_tests PRIVATE PkgConfig::STB_TEST)  # reads exported PNGs
 # The replay panel optimises in a background thread; the file chooser has a reader thread.
+gaittrust_unity(gaittrust_workbench_tests)
 gaittrust_discover_tests(gaittrust_workbench_tests LABEL gui THREADS "^(ReplayModel|FileDialog)[.]")

@@ -5,7 +5,7 @@
 
 #include "gui/workbench.hpp"
 
-namespace gaittrust::test_support {
+namespace gaittrust::headless {
 
 class HeadlessImGui {
  public:
@@ -37,4 +37,4 @@ class HeadlessImGui {
   ImGuiContext* ctx_;
 };
 
-}  // namespace gaittrust::test_support
+}  // namespace gaittrust::headless

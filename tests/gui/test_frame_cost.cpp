@@ -27,7 +27,7 @@ using namespace gaittrust;
 
 namespace {
 
-using Context = test_support::HeadlessImGui;
+using Context = headless::HeadlessImGui;
 
 struct Box {
   const char* name;

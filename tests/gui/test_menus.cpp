@@ -24,6 +24,7 @@
 #include <optional>
 #include <thread>
 
+#include "../support/shared_helpers.hpp"
 #include "gui/dropped_file.hpp"
 #include "gui/file_dialog.hpp"
 #include "gui/session.hpp"
@@ -31,29 +32,17 @@
 #include "headless_imgui.hpp"
 
 using namespace gaittrust;
-using gaittrust::test_support::HeadlessImGui;
+using gaittrust::headless::HeadlessImGui;
 using gui::DroppedKind;
 
 extern char** environ;
 
+using test_support::slurp;
+
+using test_support::kGaitsDir;
+using test_support::kTestData;
+
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-const std::string kData = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/";
-const std::string kGaits = std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/";
-
-std::filesystem::path scratch(const char* name) {
-  // Per process: other builds may run the same tests at the same time.
-  const auto dir = std::filesystem::temp_directory_path() /
-                   (std::string(name) + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 void write(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
@@ -77,7 +66,7 @@ bool front_of(const char* a, const char* b) {
 
 // The replay panel opened by a dropped TUM run, over four frames.
 bool open_replay_on_a_tum_run(HeadlessImGui& imgui, gui::Workbench& wb, double& t) {
-  wb.actions.push(gui::action::DropFiles{{kData + "freiburg1_xyz-rgbdslam.txt"}});
+  wb.actions.push(gui::action::DropFiles{{kTestData + "freiburg1_xyz-rgbdslam.txt"}});
   for (int i = 0; i < 4; ++i) imgui.frame(wb, t += 0.1);
   return wb.replay.open;
 }
@@ -91,10 +80,10 @@ bool drawn(const char* title) {
 }  // namespace
 
 TEST(DroppedFile, EachKindIsToldByItsContent) {
-  const auto dir = scratch("gaittrust_drop_kinds");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_drop_kinds");
   gui::Workbench wb;
   // Names that say nothing: the content decides.
-  write(dir / "a", slurp(kGaits + "slither.gait.json"));
+  write(dir / "a", slurp(kGaitsDir + "slither.gait.json"));
   write(dir / "b", io::format_session(gui::session_of(wb)));
   write(dir / "c", io::format_trust(wb.table, io::TrustFileFormat::json));
   write(dir / "d", io::format_trust(wb.table, io::TrustFileFormat::csv));
@@ -105,10 +94,11 @@ TEST(DroppedFile, EachKindIsToldByItsContent) {
   for (const char* t : {"c", "d", "e", "f"}) {
     EXPECT_EQ(gui::classify_dropped_file((dir / t).string()), DroppedKind::trust_table) << t;
   }
-  EXPECT_EQ(gui::classify_dropped_file(kData + "freiburg1_xyz-phase.csv"), DroppedKind::phase_log);
+  EXPECT_EQ(gui::classify_dropped_file(kTestData + "freiburg1_xyz-phase.csv"),
+            DroppedKind::phase_log);
   for (const char* f :
        {"freiburg1_xyz-rgbdslam.txt", "KITTI_00_gt.txt", "intel.g2o", "smallGrid3D.g2o"}) {
-    EXPECT_EQ(gui::classify_dropped_file(kData + f), DroppedKind::replay_input) << f;
+    EXPECT_EQ(gui::classify_dropped_file(kTestData + f), DroppedKind::replay_input) << f;
   }
   std::filesystem::create_directories(dir / "sim");
   write(dir / "sim" / "report.json", io::format_simulation_report(SimulationReport{}));
@@ -116,7 +106,7 @@ TEST(DroppedFile, EachKindIsToldByItsContent) {
 }
 
 TEST(DroppedFile, AnythingElseIsAnErrorNamingTheFileAndLine) {
-  const auto dir = scratch("gaittrust_drop_bad");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_drop_bad");
   write(dir / "picture.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
   write(dir / "notes.txt", "1 2 3 4 5 6 7 8\nhello world\n");  // line 1 reads as TUM
   write(dir / "words.txt", "hello world\n");
@@ -140,41 +130,41 @@ TEST(DroppedFile, AnythingElseIsAnErrorNamingTheFileAndLine) {
 TEST(DropFiles, OpenEachKindWhereItsMenuItemWould) {
   HeadlessImGui imgui;
   gui::Workbench wb;
-  const auto dir = scratch("gaittrust_drop_open");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_drop_open");
   const std::string trust = (dir / "t.trust.csv").string();
   io::write_trust_file(trust, wb.table, io::TrustFileFormat::csv);
   wb.actions.push(gui::action::DropFiles{
-      {kGaits + "rolling.gait.json", trust, kData + "freiburg1_xyz-rgbdslam.txt",
-       kData + "freiburg1_xyz-groundtruth.txt", kData + "freiburg1_xyz-phase.csv"}});
+      {kGaitsDir + "rolling.gait.json", trust, kTestData + "freiburg1_xyz-rgbdslam.txt",
+       kTestData + "freiburg1_xyz-groundtruth.txt", kTestData + "freiburg1_xyz-phase.csv"}});
   for (int i = 0; i < 4; ++i) imgui.frame(wb, i);
   EXPECT_EQ(wb.message, "");
-  EXPECT_EQ(wb.doc.path(), kGaits + "rolling.gait.json");
+  EXPECT_EQ(wb.doc.path(), kGaitsDir + "rolling.gait.json");
   EXPECT_EQ(wb.overlay_path, trust);
   ASSERT_TRUE(wb.overlay.has_value());
   EXPECT_TRUE(wb.replay.open);
   ASSERT_TRUE(wb.replay.loaded());
-  EXPECT_EQ(wb.replay.files.input, kData + "freiburg1_xyz-rgbdslam.txt");
-  EXPECT_EQ(wb.replay.files.groundtruth, kData + "freiburg1_xyz-groundtruth.txt");
+  EXPECT_EQ(wb.replay.files.input, kTestData + "freiburg1_xyz-rgbdslam.txt");
+  EXPECT_EQ(wb.replay.files.groundtruth, kTestData + "freiburg1_xyz-groundtruth.txt");
   EXPECT_TRUE(wb.replay.files.use_phase_log);
   EXPECT_TRUE(wb.replay.model().groundtruth().has_value());
 
   // A gait dropped over unsaved changes asks first, as File > Open does.
   wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.3, 100.0, ""});
-  wb.actions.push(gui::action::DropFiles{{kGaits + "slither.gait.json"}});
+  wb.actions.push(gui::action::DropFiles{{kGaitsDir + "slither.gait.json"}});
   for (int i = 0; i < 3; ++i) imgui.frame(wb, 101 + i);
   EXPECT_TRUE(wb.asking_about_unsaved_changes());
-  EXPECT_EQ(wb.doc.path(), kGaits + "rolling.gait.json");
+  EXPECT_EQ(wb.doc.path(), kGaitsDir + "rolling.gait.json");
   wb.actions.push(gui::action::AnswerUnsaved{gui::action::AnswerUnsaved::Choice::discard});
   imgui.frame(wb, 110);
-  EXPECT_EQ(wb.doc.path(), kGaits + "slither.gait.json");
+  EXPECT_EQ(wb.doc.path(), kGaitsDir + "slither.gait.json");
 
   // A file that is none of them: the status bar and the message name it; the rest still opens.
   write(dir / "junk.txt", "hello\n");
-  wb.actions.push(gui::action::DropFiles{{(dir / "junk.txt").string(), kData + "intel.g2o"}});
+  wb.actions.push(gui::action::DropFiles{{(dir / "junk.txt").string(), kTestData + "intel.g2o"}});
   for (int i = 0; i < 3; ++i) imgui.frame(wb, 120 + i);
   EXPECT_NE(wb.message.find("junk.txt: line 1"), std::string::npos) << wb.message;
   EXPECT_NE(wb.status.find("intel.g2o"), std::string::npos) << wb.status;
-  EXPECT_EQ(wb.replay.files.input, kData + "intel.g2o");
+  EXPECT_EQ(wb.replay.files.input, kTestData + "intel.g2o");
   EXPECT_FALSE(wb.replay.files.use_phase_log);  // the old run's phase log is not the graph's
   wb.actions.push(gui::action::DismissMessage{});
   imgui.frame(wb, 130);
@@ -183,13 +173,13 @@ TEST(DropFiles, OpenEachKindWhereItsMenuItemWould) {
 
 TEST(DropFiles, KittiTimesBecomeTheReplayStampsInOneDropOrAfterThePoses) {
   HeadlessImGui imgui;
-  const auto dir = scratch("gaittrust_drop_kitti_times");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_drop_kitti_times");
   // KITTI's times.txt for the 4541 poses: one time per row, increasing (the last row without a
   // newline, as files cut by hand end).
   std::string times;
   for (int k = 0; k < 4541; ++k) times += std::to_string(0.1 * k) + (k < 4540 ? "\n" : "");
   write(dir / "times.txt", times);
-  const std::string stamps = (dir / "times.txt").string(), poses = kData + "KITTI_00_ORB.txt";
+  const std::string stamps = (dir / "times.txt").string(), poses = kTestData + "KITTI_00_ORB.txt";
   EXPECT_EQ(gui::classify_dropped_file(stamps), DroppedKind::replay_stamps);
   write(dir / "down.txt", "0.0\n0.2\n0.1\n");  // not increasing: not times
   EXPECT_THROW(gui::classify_dropped_file((dir / "down.txt").string()), InputError);
@@ -235,7 +225,7 @@ TEST(DropFiles, KittiTimesBecomeTheReplayStampsInOneDropOrAfterThePoses) {
 TEST(Menus, ExportsWriteWhatTheCommandLineWrites) {
   HeadlessImGui imgui;
   gui::Workbench wb;
-  const auto dir = scratch("gaittrust_menu_exports");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_menu_exports");
   wb.actions.push(gui::action::ExportFigure{(dir / "f.png").string()});
   wb.actions.push(gui::action::ExportCurveCsv{(dir / "c.csv").string()});
   wb.actions.push(gui::action::ExportFigure{(dir / "missing" / "f.png").string()});
@@ -250,7 +240,7 @@ TEST(Menus, ExportsWriteWhatTheCommandLineWrites) {
 TEST(Menus, NewFromPresetAsksAboutUnsavedChangesAndHasNoFile) {
   HeadlessImGui imgui;
   gui::Workbench wb;
-  wb.open_now(kGaits + "sidewind.gait.json");
+  wb.open_now(kGaitsDir + "sidewind.gait.json");
   wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.3, 0.0, ""});
   wb.actions.push(gui::action::NewFromPreset{"rolling"});
   imgui.frame(wb, 0.0);
@@ -261,7 +251,7 @@ TEST(Menus, NewFromPresetAsksAboutUnsavedChangesAndHasNoFile) {
   EXPECT_TRUE(wb.doc.path().empty());
   EXPECT_FALSE(wb.doc.dirty());
   EXPECT_FALSE(wb.doc.can_undo());
-  EXPECT_EQ(wb.doc.recent_files().front(), kGaits + "sidewind.gait.json");
+  EXPECT_EQ(wb.doc.recent_files().front(), kGaitsDir + "sidewind.gait.json");
   wb.actions.push(gui::action::NewFromPreset{"no such preset"});
   imgui.frame(wb, 2.0);
   EXPECT_NE(wb.message.find("no such preset"), std::string::npos);
@@ -304,7 +294,7 @@ TEST(Shortcuts, KeysQueueTheMenusActions) {
   io.KeyMap[ImGuiKey_Space] = 32;  // as the GLFW backend maps them
   io.KeyMap[ImGuiKey_RightArrow] = 262;
   io.KeyMap[ImGuiKey_End] = 269;
-  const auto dir = scratch("gaittrust_shortcuts");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_shortcuts");
   const std::string path = (dir / "g.gait.json").string();
   io::write_gait_file(path, *find_preset("slither"));
   gui::Workbench wb;
@@ -388,8 +378,8 @@ TEST(FileDialog, AChoosersChildrenHoldingItsOutputNeverKeepTheWorkbenchWaiting) 
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
   ::unsetenv("DBUS_SESSION_BUS_ADDRESS");
-  ::setenv("XDG_RUNTIME_DIR", scratch("gaittrust_no_runtime_bus2").c_str(), 1);
-  const auto dir = scratch("gaittrust_fake_zenity_children");
+  ::setenv("XDG_RUNTIME_DIR", test_support::fresh_temp_dir("gaittrust_no_runtime_bus2").c_str(), 1);
+  const auto dir = test_support::fresh_temp_dir("gaittrust_fake_zenity_children");
   const auto bin = dir / "bin";
   std::filesystem::create_directories(bin);
   ::setenv("PATH", (bin.string() + ":" + guard.old).c_str(), 1);
@@ -439,8 +429,8 @@ TEST(FileDialog, TheDesktopChooserRunsBesideTheFrameLoop) {
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
   ::unsetenv("DBUS_SESSION_BUS_ADDRESS");  // no session bus: no portal
-  ::setenv("XDG_RUNTIME_DIR", scratch("gaittrust_no_runtime_bus").c_str(), 1);
-  const auto dir = scratch("gaittrust_fake_zenity");
+  ::setenv("XDG_RUNTIME_DIR", test_support::fresh_temp_dir("gaittrust_no_runtime_bus").c_str(), 1);
+  const auto dir = test_support::fresh_temp_dir("gaittrust_fake_zenity");
   const std::string out = (dir / "chosen.png").string();
   ::setenv("PATH", (fake_chooser(dir, out, 0) + ":" + guard.old).c_str(), 1);
   EXPECT_EQ(gui::detect_chooser(), gui::Chooser::zenity);
@@ -594,12 +584,12 @@ TEST(FileDialog, ThePortalChoosesFirstStartingInTheRememberedFolder) {
   HeadlessImGui imgui;
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
-  const auto dir = scratch("gaittrust_portal_open");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_portal_open");
   // zenity on PATH too: the portal comes first, zenity is never started.
   ::setenv("PATH", (fake_chooser(dir, "/nowhere", 0) + ":" + guard.old).c_str(), 1);
   std::filesystem::create_directories(dir / "with space" / "start");
   const std::string gait = (dir / "with space" / "my 100% gait.gait.json").string();
-  write(gait, slurp(kGaits + "rolling.gait.json"));
+  write(gait, slurp(kGaitsDir + "rolling.gait.json"));
   PrivateBus bus(dir);
   ASSERT_FALSE(bus.address().empty());
   bus.start_portal({"uri", file_uri(gait)});
@@ -627,7 +617,7 @@ TEST(FileDialog, ThePortalSavesWithTheProposedNameInTheRememberedFolder) {
   HeadlessImGui imgui;
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
-  const auto dir = scratch("gaittrust_portal_save");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_portal_save");
   const std::string out = (dir / "chosen figure.png").string();
   PrivateBus bus(dir);
   bus.start_portal({"uri", file_uri(out)});
@@ -648,9 +638,9 @@ TEST(FileDialog, CancelledInThePortalNothingOpensAndNoOtherChooserAsks) {
   HeadlessImGui imgui;
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
-  const auto dir = scratch("gaittrust_portal_cancel");
-  ::setenv("PATH", (fake_chooser(dir, kGaits + "rolling.gait.json", 0) + ":" + guard.old).c_str(),
-           1);
+  const auto dir = test_support::fresh_temp_dir("gaittrust_portal_cancel");
+  ::setenv("PATH",
+           (fake_chooser(dir, kGaitsDir + "rolling.gait.json", 0) + ":" + guard.old).c_str(), 1);
   PrivateBus bus(dir);
   bus.start_portal({"cancel"});
   gui::Workbench wb;
@@ -673,7 +663,7 @@ TEST(FileDialog, AQuestionThePortalNeverAnswersIsWithdrawnOrHandedOnWithoutWaiti
   HeadlessImGui imgui;
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
-  const auto dir = scratch("gaittrust_portal_silent");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_portal_silent");
   PrivateBus bus(dir);
   bus.start_portal({"silent"});
   gui::Workbench wb;
@@ -703,7 +693,7 @@ TEST(FileDialog, APortalThatLeavesWithTheCallUnansweredHandsTheQuestionOn) {
   HeadlessImGui imgui;
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
-  const auto dir = scratch("gaittrust_portal_vanish");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_portal_vanish");
   PrivateBus bus(dir);
   bus.start_portal({"vanish"});
   ::setenv("PATH", (dir / "empty").c_str(), 1);
@@ -718,8 +708,8 @@ TEST(FileDialog, WithoutAPortalOnTheBusZenityAsksThenTheTypedPath) {
   HeadlessImGui imgui;
   PathGuard guard;
   ::unsetenv("GAITTRUST_FILE_CHOOSER");
-  const auto dir = scratch("gaittrust_portal_none");
-  const std::string gait = kGaits + "rolling.gait.json";
+  const auto dir = test_support::fresh_temp_dir("gaittrust_portal_none");
+  const std::string gait = kGaitsDir + "rolling.gait.json";
   ::setenv("PATH", (fake_chooser(dir, gait, 0) + ":" + guard.old).c_str(), 1);
   {
     PrivateBus bus(dir);  // a bus, nobody on it
@@ -793,10 +783,10 @@ TEST(UnsavedChanges, SaveOfAnUntitledGaitNeverWritesOverTheFileBeingOpened) {
   HeadlessImGui imgui;
   gui::Workbench wb;
   wb.dialog.chooser = gui::Chooser::typed;
-  const auto dir = scratch("gaittrust_unsaved_untitled");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_unsaved_untitled");
   wb.ui.last_folder = dir.string();
   const std::string victim = (dir / "victim.gait.json").string();
-  write(victim, slurp(kGaits + "sidewind.gait.json"));
+  write(victim, slurp(kGaitsDir + "sidewind.gait.json"));
   const std::string victim_bytes = slurp(victim);
   double t = 0.0;
   wb.actions.push(gui::action::NewFromPreset{"slither"});
@@ -870,7 +860,7 @@ TEST(Layout, ReplayPanelStaysInFrontOfThePanelsItCoversAfterAResetAndANewScale) 
   // A new input brings it to the front as well.
   ImGui::FocusWindow(ImGui::FindWindowByName("Trust"));
   imgui.frame(wb, t += 0.1);
-  wb.actions.push(gui::action::DropFiles{{kData + "intel.g2o"}});
+  wb.actions.push(gui::action::DropFiles{{kTestData + "intel.g2o"}});
   for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 0.1);
   EXPECT_TRUE(front_of("Replay", "Trust"));
 }

@@ -16,20 +16,18 @@
 #include <string>
 #include <vector>
 
+#include "../support/shared_helpers.hpp"
 #include "gui/ui_theme.hpp"
 #include "gui/workbench.hpp"
 #include "headless_imgui.hpp"
 
 using namespace gaittrust;
-using gaittrust::test_support::HeadlessImGui;
+using gaittrust::headless::HeadlessImGui;
 using render::PlotView;
 
-namespace {
+using test_support::slurp;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+namespace {
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;

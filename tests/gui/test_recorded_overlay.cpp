@@ -11,21 +11,15 @@
 #include <gaittrust/model/presets.hpp>
 #include <gaittrust/slam/recorded_curve.hpp>
 
+#include "../support/shared_helpers.hpp"
 #include "gui/dropped_file.hpp"
 #include "gui/workbench.hpp"
 #include "headless_imgui.hpp"
 
 using namespace gaittrust;
-using gaittrust::test_support::HeadlessImGui;
+using gaittrust::headless::HeadlessImGui;
 
 namespace {
-
-std::filesystem::path scratch(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 // A recorded curve of 40 bins: the deviation 10 + 5 sin, its band 1 deg either side.
 std::string recorded_csv() {
@@ -49,7 +43,7 @@ std::string recorded_csv() {
 }  // namespace
 
 TEST(RecordedOverlay, LoadedThroughTheActionItIsDrawnAndClears) {
-  const auto dir = scratch("gaittrust_recorded_overlay");
+  const auto dir = test_support::fresh_temp_dir("gaittrust_recorded_overlay");
   const std::string path = (dir / "run.curve.csv").string();
   std::ofstream(path, std::ios::binary) << recorded_csv();
   HeadlessImGui imgui;

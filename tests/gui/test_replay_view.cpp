@@ -15,7 +15,7 @@
 #include "headless_imgui.hpp"
 
 using namespace gaittrust;
-using gaittrust::test_support::HeadlessImGui;
+using gaittrust::headless::HeadlessImGui;
 
 namespace {
 

@@ -11,19 +11,20 @@
 #include <gaittrust/text/atomic_file.hpp>
 
 #include "../support/scratch_files.hpp"
+#include "../support/shared_helpers.hpp"
 #include "gui/key_event_queue.hpp"
 #include "gui/session.hpp"
 #include "gui/workbench.hpp"
 #include "headless_imgui.hpp"
 
 using namespace gaittrust;
-using gaittrust::test_support::HeadlessImGui;
+using gaittrust::headless::HeadlessImGui;
 using ::test_support::fresh_dir;
 using ::test_support::slurp;
 
-namespace {
+using test_support::kGaitsDir;
 
-const std::string kGaits = std::string(GAITTRUST_SOURCE_DIR) + "/assets/gaits/";
+namespace {
 
 // A session as the workbench leaves it when killed with an edit of sidewind (light theme).
 struct Crashed {
@@ -37,8 +38,8 @@ Crashed crash_with_an_edit(const char* name) {
   c.session = (c.dir / "last.session.json").string();
   c.sidewind = (c.dir / "sidewind.gait.json").string();
   c.slither = (c.dir / "slither.gait.json").string();
-  std::filesystem::copy_file(kGaits + "sidewind.gait.json", c.sidewind);
-  std::filesystem::copy_file(kGaits + "slither.gait.json", c.slither);
+  std::filesystem::copy_file(kGaitsDir + "sidewind.gait.json", c.sidewind);
+  std::filesystem::copy_file(kGaitsDir + "slither.gait.json", c.slither);
   gui::Workbench wb;
   wb.open_now(c.sidewind);
   wb.doc.set_value("lateral.amplitude_rad", 1.25, 0.0);
@@ -120,18 +121,18 @@ TEST(SessionRecovery, NoEditMeansNoQuestionAndTheSessionSurvivesTheFile) {
   const auto dir = fresh_dir("gaittrust_recovery_clean_test");
   const std::string session = (dir / "last.session.json").string();
   gui::Workbench before;
-  before.open_now(kGaits + "sidewind.gait.json");
+  before.open_now(kGaitsDir + "sidewind.gait.json");
   before.ui.theme = gui::Theme::light;
   before.ui.last_folder = "/tmp";
   gui::SessionAutosave(session).flush(before);
   gui::Workbench wb;
-  gui::open_at_start(session, kGaits + "slither.gait.json", wb);
+  gui::open_at_start(session, kGaitsDir + "slither.gait.json", wb);
   EXPECT_EQ(wb.pending(), gui::Workbench::Pending::none);
-  EXPECT_EQ(wb.doc.path(), kGaits + "slither.gait.json");
+  EXPECT_EQ(wb.doc.path(), kGaitsDir + "slither.gait.json");
   EXPECT_EQ(wb.ui.theme, gui::Theme::light);
   EXPECT_EQ(wb.ui.last_folder, "/tmp");
-  EXPECT_EQ(wb.doc.recent_files(), (std::vector<std::string>{kGaits + "slither.gait.json",
-                                                             kGaits + "sidewind.gait.json"}));
+  EXPECT_EQ(wb.doc.recent_files(), (std::vector<std::string>{kGaitsDir + "slither.gait.json",
+                                                             kGaitsDir + "sidewind.gait.json"}));
   // A FILE that does not read ends the start before the session is touched.
   EXPECT_THROW(gui::open_at_start(session, (dir / "missing.gait.json").string(), wb), InputError);
   std::filesystem::remove_all(dir);
@@ -142,7 +143,7 @@ TEST(SessionRecovery, DiscardOnQuitDiscards) {
   const std::string session = (dir / "last.session.json").string();
   HeadlessImGui imgui;
   gui::Workbench wb;
-  wb.open_now(kGaits + "sidewind.gait.json");
+  wb.open_now(kGaitsDir + "sidewind.gait.json");
   const Gait saved = wb.doc.gait();
   wb.doc.set_value("lateral.amplitude_rad", 1.25, 0.0);
   wb.request_quit();
@@ -162,7 +163,7 @@ TEST(SessionRecovery, DiscardOnQuitDiscards) {
 
 TEST(Document, RecentFilesAreListedOnceByAbsolutePath) {
   const auto dir = fresh_dir("gaittrust_recent_test");
-  std::filesystem::copy_file(kGaits + "sidewind.gait.json", dir / "g.gait.json");
+  std::filesystem::copy_file(kGaitsDir + "sidewind.gait.json", dir / "g.gait.json");
   const auto cwd = std::filesystem::current_path();
   std::filesystem::current_path(dir);
   gui::Document doc;
@@ -215,7 +216,7 @@ TEST(FileDialog, SaveAsAndEveryExportStartInTheGaitsFolder) {
   std::filesystem::create_directories(dir / "gaits");
   std::filesystem::create_directories(dir / "elsewhere");
   const std::string gait = (dir / "gaits" / "g.gait.json").string();
-  std::filesystem::copy_file(kGaits + "sidewind.gait.json", gait);
+  std::filesystem::copy_file(kGaitsDir + "sidewind.gait.json", gait);
   // The path the typed-path dialog proposes for `purpose`, in a workbench of its own (the open
   // dialog's field keeps what it holds while it is open).
   auto proposed_for = [&](gui::FilePurpose purpose) {

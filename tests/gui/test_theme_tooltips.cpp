@@ -12,17 +12,18 @@
 #include <utility>
 #include <vector>
 
+#include "../support/shared_helpers.hpp"
 #include "gui/item_tooltip.hpp"
 #include "gui/ui_theme.hpp"
 #include "gui/workbench.hpp"
 #include "headless_imgui.hpp"
 
 using namespace gaittrust;
-using gaittrust::test_support::HeadlessImGui;
+using gaittrust::headless::HeadlessImGui;
+
+using test_support::kTestData;
 
 namespace {
-
-const std::string kData = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/";
 
 // The item whose tooltip starts with `prefix`, in the frame just drawn.
 std::optional<gui::TooltipItem> item_with(const std::string& prefix) {
@@ -83,7 +84,7 @@ TEST(Tooltips, ReplayAndExportControlsShowTheirTooltipWhenHovered) {
 
   // The replay panel on a TUM run: its Load and Export buttons and the timeline.
   wb.actions.push(gui::action::DropFiles{
-      {kData + "freiburg1_xyz-rgbdslam.txt", kData + "freiburg1_xyz-phase.csv"}});
+      {kTestData + "freiburg1_xyz-rgbdslam.txt", kTestData + "freiburg1_xyz-phase.csv"}});
   for (int i = 0; i < 3; ++i) imgui.frame(wb, t += 1.0);
   ASSERT_TRUE(wb.replay.loaded()) << wb.message;
   for (const std::string prefix :
@@ -171,11 +172,11 @@ TEST(UiScale, ReplayPanelWidthsFollowTheFontSizeAndNothingIsClipped) {
     // starts in the column is checked. The optimised-export buttons' tooltips say either
     // "Waits ..." or "Write the optimised ...", so they are counted apart.
     const std::pair<std::vector<std::string>, std::vector<std::string>> runs[] = {
-        {{kData + "freiburg1_xyz-rgbdslam.txt", kData + "freiburg1_xyz-phase.csv"},
+        {{kTestData + "freiburg1_xyz-rgbdslam.txt", kTestData + "freiburg1_xyz-phase.csv"},
          {"A TUM or KITTI trajectory", "A graph's vertex times", "The phase log file",
           "A ground-truth TUM", "Read the files above", "The file Export writes the filtered",
           "Write the filtered run", "Draw the runs up to this time"}},
-        {{kData + "tinyGrid3D.g2o"}, {"The file the optimised graph buttons write"}}};
+        {{kTestData + "tinyGrid3D.g2o"}, {"The file the optimised graph buttons write"}}};
     double t = 0.0;
     for (const auto& [files, tips] : runs) {
       gui::Workbench wb;  // each run on its own workbench, as a first drop

@@ -224,7 +224,7 @@ TEST(ColourLegend, ColoursAreTheMarkersColoursAndTheRangeIsWritten) {
 }
 
 TEST(ViewOverlays, CostFewPrimitivesOnTheTexturedLinePath) {
-  test_support::HeadlessImGui imgui;
+  headless::HeadlessImGui imgui;
   // An empty pose graph view from the top, 500 x 400 px: what it draws is its background, the
   // grid, its label, the gizmo and (second time) the legend.
   Trajectory t;

@@ -13,6 +13,7 @@
 #include <gaittrust/text/atomic_file.hpp>
 #include <gaittrust/timing/timing.hpp>
 
+#include "../support/shared_helpers.hpp"
 #include "gui/document.hpp"
 #include "gui/scripted_run.hpp"
 #include "gui/session.hpp"
@@ -78,7 +79,7 @@ TEST(Document, DirtyUntilSavedAndOpenClearsHistory) {
   std::filesystem::remove_all(dir);
 }
 
-using gaittrust::test_support::HeadlessImGui;
+using gaittrust::headless::HeadlessImGui;
 
 TEST(Workbench, FramesRecomputeInTheSameFrame) {
   // An edit queued before frame N (by a widget in frame N-1, a key, --set) is applied at the start
@@ -233,6 +234,8 @@ TEST(Workbench, CtrlZUndoesAndCtrlShiftZRedoes) {
   press(true, 2.0);
   EXPECT_DOUBLE_EQ(wb.doc.gait().lateral.amplitude_rad, 0.9);
 }
+
+using test_support::slurp;
 
 namespace {
 
@@ -421,11 +424,6 @@ std::filesystem::path scratch_dir(const char* name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace

@@ -50,6 +50,7 @@ add_dependencies(gaittrust_unit_tests gaittrust)
 if(GAITTRUST_BUILD_SIMULATOR)
   add_dependencies(gaittrust_unit_tests gaittrust-simulate)
 endif()
+gaittrust_unity(gaittrust_unit_tests)
 gaittrust_discover_tests(gaittrust_unit_tests LABEL unit DISCOVERY_TIMEOUT 60)
 
 # Code that runs threads, small enough for CI's ThreadSanitizer build (docs/testing.md).

@@ -28,7 +28,7 @@ std::string scratch_path(const std::string& name) {
   return (dir / name).string();
 }
 
-void write(const std::string& path, const std::string& text) {
+void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
@@ -38,7 +38,7 @@ std::string preset_text() {
 
 // The message of the InputError f throws, or "" if it throws none.
 template <class F>
-std::string error_of(F&& f) {
+std::string bounded_error_of(F&& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -51,7 +51,8 @@ TEST(BoundedReads, DeeplyNestedUserKeyIsAnErrorNotACrash) {
   std::string text = preset_text();
   const std::string nested = std::string(100000, '[') + std::string(100000, ']');
   text.insert(text.find('{') + 1, "\"x-deep\": " + nested + ",");
-  const std::string msg = error_of([&] { gaittrust::io::parse_gait(text, "deep.gait.json"); });
+  const std::string msg =
+      bounded_error_of([&] { gaittrust::io::parse_gait(text, "deep.gait.json"); });
   EXPECT_NE(msg.find("deep.gait.json"), std::string::npos) << msg;
   EXPECT_NE(msg.find("nested at most"), std::string::npos) << msg;
 }
@@ -69,32 +70,32 @@ TEST(BoundedReads, BracketsInsideStringsDoNotCount) {
 }
 
 TEST(BoundedReads, DevZeroEndsAtOnceWithAClearError) {
-  const std::string msg = error_of([] { gaittrust::io::read_text_file("/dev/zero"); });
+  const std::string msg = bounded_error_of([] { gaittrust::io::read_text_file("/dev/zero"); });
   EXPECT_NE(msg.find("/dev/zero"), std::string::npos) << msg;
   EXPECT_NE(msg.find("NUL byte"), std::string::npos) << msg;
 }
 
 TEST(BoundedReads, GaitFileFromDevZeroIsAnInputError) {
-  const std::string msg = error_of([] { gaittrust::io::read_gait_file("/dev/zero"); });
+  const std::string msg = bounded_error_of([] { gaittrust::io::read_gait_file("/dev/zero"); });
   EXPECT_NE(msg.find("NUL byte"), std::string::npos) << msg;
 }
 
 TEST(BoundedReads, TextAfterANulByteIsRejectedWithItsLine) {
   const std::string path = scratch_path("nul.gait.json");
-  write(path, preset_text() + std::string("\0garbage", 8));
-  const std::string msg = error_of([&] { gaittrust::io::read_gait_file(path); });
+  write_text(path, preset_text() + std::string("\0garbage", 8));
+  const std::string msg = bounded_error_of([&] { gaittrust::io::read_gait_file(path); });
   EXPECT_NE(msg.find("NUL byte"), std::string::npos) << msg;
   EXPECT_NE(msg.find("line "), std::string::npos) << msg;
   // The same text handed over directly is rejected too.
-  const std::string direct = error_of(
+  const std::string direct = bounded_error_of(
       [&] { gaittrust::io::parse_gait(preset_text() + std::string("\0x", 2), "direct.json"); });
   EXPECT_NE(direct.find("NUL byte"), std::string::npos) << direct;
 }
 
 TEST(BoundedReads, FileLargerThanItsFormatsLimitIsRejected) {
   const std::string path = scratch_path("large.txt");
-  write(path, std::string(5000, 'a'));
-  const std::string msg = error_of([&] { gaittrust::io::read_text_file(path, 4096); });
+  write_text(path, std::string(5000, 'a'));
+  const std::string msg = bounded_error_of([&] { gaittrust::io::read_text_file(path, 4096); });
   EXPECT_NE(msg.find("at most"), std::string::npos) << msg;
   EXPECT_EQ(gaittrust::io::read_text_file(path, 5000).size(), 5000u);
 }
@@ -104,7 +105,7 @@ TEST(BoundedReads, FifoWithAWriterStillReads) {
   ::unlink(path.c_str());
   ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
   const std::string text = preset_text();
-  std::thread writer([&] { write(path, text); });
+  std::thread writer([&] { write_text(path, text); });
   const auto gait = gaittrust::io::read_gait_file(path);
   writer.join();
   EXPECT_EQ(gaittrust::io::format_gait(gait), text);
@@ -123,7 +124,7 @@ TEST(BoundedReads, FifoBeyondTheLimitIsRejected) {
       out << block;
     }
   });
-  const std::string msg = error_of([&] { gaittrust::io::read_text_file(path, 1 << 17); });
+  const std::string msg = bounded_error_of([&] { gaittrust::io::read_text_file(path, 1 << 17); });
   writer.join();
   std::signal(SIGPIPE, previous);
   EXPECT_NE(msg.find("at most"), std::string::npos) << msg;
@@ -136,13 +137,13 @@ TEST(BoundedReads, FifoWithNoWriterIsAnErrorNotAWaitForever) {
   ::unlink(path.c_str());
   ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
   const auto start = std::chrono::steady_clock::now();
-  const std::string msg = error_of([&] { gaittrust::io::read_text_file(path); });
+  const std::string msg = bounded_error_of([&] { gaittrust::io::read_text_file(path); });
   const double waited_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_NE(msg.find("FIFO that no program wrote to"), std::string::npos) << msg;
   EXPECT_LT(waited_s, 10.0);
-  const std::string head = error_of([&] { gaittrust::io::read_file_head(path, 100); });
+  const std::string head = bounded_error_of([&] { gaittrust::io::read_file_head(path, 100); });
   EXPECT_NE(head.find("FIFO that no program wrote to"), std::string::npos) << head;
 }
 
@@ -153,7 +154,7 @@ TEST(BoundedReads, AWriterThatComesLateIsStillRead) {
   const std::string text = preset_text();
   std::thread writer([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    write(path, text);
+    write_text(path, text);
   });
   EXPECT_EQ(gaittrust::io::read_text_file(path), text);
   writer.join();
@@ -164,7 +165,7 @@ TEST(BoundedReads, EveryCommandsInputsRefuseAFifoWithNoWriter) {
   ::unlink(fifo.c_str());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const std::string gait = scratch_path("in.gait.json");
-  write(gait, preset_text());
+  write_text(gait, preset_text());
   const std::string data = GAITTRUST_SOURCE_DIR "/tests/data/";
   const std::string f = "'" + fifo + "'", g = "'" + gait + "'";
   const std::string traj = data + "freiburg1_xyz-rgbdslam.txt";
@@ -197,7 +198,7 @@ TEST(BoundedReads, EveryCommandsInputsRefuseAFifoWithNoWriter) {
 
 TEST(BoundedReads, ByteOrderMarkIsAccepted) {
   const std::string path = scratch_path("bom.gait.json");
-  write(path, "\xEF\xBB\xBF" + preset_text());
+  write_text(path, "\xEF\xBB\xBF" + preset_text());
   EXPECT_EQ(gaittrust::io::format_gait(gaittrust::io::read_gait_file(path)), preset_text());
   EXPECT_EQ(gaittrust::io::format_gait(
                 gaittrust::io::parse_gait("\xEF\xBB\xBF" + preset_text(), "bom.json")),
@@ -206,7 +207,7 @@ TEST(BoundedReads, ByteOrderMarkIsAccepted) {
 
 TEST(BoundedReads, DirectoryIsAnInputError) {
   const std::string msg =
-      error_of([] { gaittrust::io::read_text_file(fs::temp_directory_path().string()); });
+      bounded_error_of([] { gaittrust::io::read_text_file(fs::temp_directory_path().string()); });
   EXPECT_NE(msg.find("directory"), std::string::npos) << msg;
 }
 

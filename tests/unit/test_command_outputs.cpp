@@ -18,12 +18,15 @@
 
 #include "../support/input_error_message.hpp"
 #include "../support/run_program.hpp"
+#include "../support/shared_helpers.hpp"
 
 using namespace gaittrust;
 namespace fs = std::filesystem;
 using test_support::fresh_dir;
 using test_support::run;
 using test_support::slurp;
+
+using test_support::quoted;
 
 namespace {
 
@@ -46,10 +49,6 @@ std::string replay_args(const fs::path& dir, const std::vector<TrustInterval>& t
   const fs::path input = trajectory.empty() ? dir / "ten.tum" : trajectory;
   return "replay --trajectory '" + input.string() + "' --trust '" +
          (dir / "t.trust.json").string() + "' --gait '" + (dir / "g.gait.json").string() + "'";
-}
-
-std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
 }
 
 }  // namespace

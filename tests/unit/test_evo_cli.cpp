@@ -13,17 +13,19 @@
 #include <sstream>
 
 #include "../support/run_program.hpp"
+#include "../support/shared_helpers.hpp"
 
 namespace fs = std::filesystem;
 using test_support::run;
 using test_support::scratch;
 using test_support::slurp;
 
+using test_support::kTestData;
+
 namespace {
 
-const std::string kData = GAITTRUST_SOURCE_DIR "/tests/data/";
-const std::string kGt = kData + "freiburg1_xyz-groundtruth.txt";
-const std::string kEst = kData + "freiburg1_xyz-rgbdslam.txt";
+const std::string kGt = kTestData + "freiburg1_xyz-groundtruth.txt";
+const std::string kEst = kTestData + "freiburg1_xyz-rgbdslam.txt";
 
 // The "name\tvalue" lines of evo's statistics block.
 std::map<std::string, double> stats_of(const std::string& out) {
@@ -125,7 +127,8 @@ TEST(EvoCli, RpeInEvosFormUsesEvosDefaults) {
             0u)
       << r.out;
   EXPECT_NEAR(stats_of(r.out).at("rmse"), 0.005764, 1e-6);
-  const auto k = run("rpe kitti " + kData + "KITTI_00_gt.txt " + kData + "KITTI_00_ORB.txt");
+  const auto k =
+      run("rpe kitti " + kTestData + "KITTI_00_gt.txt " + kTestData + "KITTI_00_ORB.txt");
   ASSERT_EQ(k.code, 0) << k.err;
   EXPECT_NEAR(stats_of(k.out).at("rmse"), 0.028120, 1e-6);
   const auto m = run("rpe tum " + kGt + " " + kEst + " --delta 0.1 --delta_unit m -r angle_deg");
@@ -135,7 +138,8 @@ TEST(EvoCli, RpeInEvosFormUsesEvosDefaults) {
 }
 
 TEST(EvoCli, KittiFormReproducesTheReferenceNumbers) {
-  const auto r = run("ape kitti " + kData + "KITTI_00_gt.txt " + kData + "KITTI_00_ORB.txt -a");
+  const auto r =
+      run("ape kitti " + kTestData + "KITTI_00_gt.txt " + kTestData + "KITTI_00_ORB.txt -a");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto s = stats_of(r.out);
   EXPECT_NEAR(s.at("rmse"), 1.303450, 1e-6);
@@ -185,7 +189,7 @@ TEST(EvoCli, BadInputIsOneLineExit2) {
                         bad.string() + ": line 3: expected 8 values");
   expect_one_line_error(run("ate --estimate " + kEst + " --groundtruth '" + bad.string() + "'"),
                         bad.string() + ": line 3");
-  expect_one_line_error(run("ape tum " + kGt + " " + kData + "KITTI_00_ORB.txt"),
+  expect_one_line_error(run("ape tum " + kGt + " " + kTestData + "KITTI_00_ORB.txt"),
                         "KITTI_00_ORB.txt: expected time stamps (TUM or EuRoC) for the tum form");
   expect_one_line_error(run("ape kitti " + kGt + " " + kEst), "for the kitti form");
   expect_one_line_error(run("ape tum " + kGt + " " + kEst + " -r trans"), "-r/--pose_relation");
@@ -228,7 +232,7 @@ TEST(EvoCli, PlotWritesAPngAndResultsAZipTogether) {
   EXPECT_EQ(slurp(again), slurp(zip));
   // KITTI 00: 4541 poses, more vertices than one 16-bit ImGui draw list holds (it aborted before).
   const auto k = scratch() / "kitti_rpe.png";
-  const auto kr = run("rpe kitti " + kData + "KITTI_00_gt.txt " + kData +
+  const auto kr = run("rpe kitti " + kTestData + "KITTI_00_gt.txt " + kTestData +
                       "KITTI_00_ORB.txt -a --plot '" + k.string() + "' --silent");
   ASSERT_EQ(kr.code, 0) << kr.err;
   EXPECT_EQ(slurp(k).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));

@@ -22,11 +22,11 @@ using namespace gaittrust;
 
 namespace {
 
-Trajectory data(const std::string& name) {
+Trajectory evo_data(const std::string& name) {
   return io::read_trajectory_file(GAITTRUST_SOURCE_DIR "/tests/data/" + name);
 }
 
-std::string input_error_of(const std::function<void()>& f) {
+std::string evo_input_error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -69,8 +69,8 @@ std::pair<Trajectory, Trajectory> random_pair(std::mt19937& rng, std::size_t n) 
 
 TEST(EvoMetrics, ReproducesEvosReferenceNumbersForTum) {
   // tests/data/README.md, row "evo, <= 0.01 s nearest": 785 pairs.
-  const Trajectory gt = data("freiburg1_xyz-groundtruth.txt");
-  const Trajectory est = data("freiburg1_xyz-rgbdslam.txt");
+  const Trajectory gt = evo_data("freiburg1_xyz-groundtruth.txt");
+  const Trajectory est = evo_data("freiburg1_xyz-rgbdslam.txt");
   const EvoResult se3 = evo_ape(gt, est, aligned(false));
   EXPECT_EQ(se3.error.size(), 785u);
   EXPECT_EQ(se3.matched, 785u);
@@ -93,7 +93,7 @@ TEST(EvoMetrics, ReproducesEvosReferenceNumbersForTum) {
 }
 
 TEST(EvoMetrics, ReproducesReferenceNumbersForKitti) {
-  const Trajectory gt = data("KITTI_00_gt.txt"), est = data("KITTI_00_ORB.txt");
+  const Trajectory gt = evo_data("KITTI_00_gt.txt"), est = evo_data("KITTI_00_ORB.txt");
   const EvoResult se3 = evo_ape(gt, est, aligned(false));
   EXPECT_EQ(se3.error.size(), 4541u);
   EXPECT_NEAR(se3.stats.rmse, 1.303450, 1e-6);
@@ -212,7 +212,7 @@ TEST(EvoMetrics, AlignmentsUndoAKnownMotion) {
   EXPECT_EQ(evo_ape(ref, est, none).title, "APE w.r.t. translation part (m)\n(not aligned)");
   EvoOptions both = aligned(false);
   both.align_origin = true;
-  EXPECT_NE(input_error_of([&] { evo_ape(ref, est, both); }).find("--align_origin"),
+  EXPECT_NE(evo_input_error_of([&] { evo_ape(ref, est, both); }).find("--align_origin"),
             std::string::npos);
 }
 
@@ -237,7 +237,7 @@ TEST(EvoMetrics, RpePairsFollowEvosFilters) {
   const EvoResult metres = evo_rpe(ref, est, m);
   EXPECT_NE(metres.title.find("for delta = 0.5 (m)"), std::string::npos);
   EXPECT_GT(metres.error.size(), 2u);
-  EXPECT_NE(input_error_of([&] {
+  EXPECT_NE(evo_input_error_of([&] {
               EvoOptions big;
               big.delta = 100;
               evo_rpe(ref, est, big);
@@ -246,11 +246,11 @@ TEST(EvoMetrics, RpePairsFollowEvosFilters) {
 }
 
 TEST(EvoMetrics, KittiFilesOfDifferentLengthsAreAnError) {
-  Trajectory a = data("KITTI_00_gt.txt"), b = data("KITTI_00_ORB.txt");
+  Trajectory a = evo_data("KITTI_00_gt.txt"), b = evo_data("KITTI_00_ORB.txt");
   b.poses.pop_back();
   EvoOptions o;
   o.est_name = "est.txt";
-  EXPECT_NE(input_error_of([&] { evo_ape(a, b, o); }).find("est.txt: expected as many poses"),
+  EXPECT_NE(evo_input_error_of([&] { evo_ape(a, b, o); }).find("est.txt: expected as many poses"),
             std::string::npos);
 }
 
@@ -357,8 +357,8 @@ TEST(EurocFiles, BadFilesNameFileAndLine) {
       {h, "e.csv: line 1: expected at least one pose"},
   };
   for (const auto& [text, want] : cases) {
-    EXPECT_NE(input_error_of([&] { io::parse_trajectory(text, "e.csv"); }).find(want),
+    EXPECT_NE(evo_input_error_of([&] { io::parse_trajectory(text, "e.csv"); }).find(want),
               std::string::npos)
-        << want << "\ngot: " << input_error_of([&] { io::parse_trajectory(text, "e.csv"); });
+        << want << "\ngot: " << evo_input_error_of([&] { io::parse_trajectory(text, "e.csv"); });
   }
 }

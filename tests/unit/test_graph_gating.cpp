@@ -14,7 +14,7 @@ using namespace gaittrust;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 GraphEdge edge2d(long long from, long long to, double x, double y, double th,
                  Eigen::Vector3d sigma = {0.1, 0.2, 0.05}) {

@@ -25,7 +25,7 @@ using test_support::scratch;
 
 namespace {
 
-const std::string kData = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/robots/";
+const std::string kRobotData = std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/robots/";
 
 struct Synth {
   double period_s = 1.5;
@@ -76,7 +76,7 @@ JointLog parse(const std::string& text, const io::JointLogColumns& c = {}) {
   return io::parse_joint_log(text, "log.csv", c);
 }
 
-std::string error_of(const std::string& text, const io::JointLogColumns& c = {}) {
+std::string log_error_of(const std::string& text, const io::JointLogColumns& c = {}) {
   try {
     parse(text, c);
   } catch (const InputError& e) {
@@ -92,7 +92,7 @@ Gait sidewind() {
 }  // namespace
 
 TEST(JointLogFile, TheLabLogsTimeColumnIsFoundByContentAndTheJointsAreTheRest) {
-  const JointLog log = io::read_joint_log(kData + "lab_snake_states_sidewinding.csv", {});
+  const JointLog log = io::read_joint_log(kRobotData + "lab_snake_states_sidewinding.csv", {});
   EXPECT_EQ(log.joints, 12);
   EXPECT_EQ(log.rows(), 1600u);
   EXPECT_NEAR(log.time_s.front(), 1765000000.12, 0.01);
@@ -116,24 +116,24 @@ TEST(JointLogFile, AHeaderNamesTheTimeColumnAndJointsAreChosenByName) {
 }
 
 TEST(JointLogFile, BadLogsAreErrorsNamingTheLine) {
-  EXPECT_NE(error_of("0.1,0.2,0\n0.1,0.2\n0.1,0.2,0.02\n").find("line 2"), std::string::npos);
-  EXPECT_NE(error_of("0.1,0.2,0\n0.1,abc,0.01\n").find("line 2, column 2"), std::string::npos);
-  EXPECT_NE(error_of("0.1,0.2,0\n0.1,nan,0.01\n").find("expected a finite number"),
+  EXPECT_NE(log_error_of("0.1,0.2,0\n0.1,0.2\n0.1,0.2,0.02\n").find("line 2"), std::string::npos);
+  EXPECT_NE(log_error_of("0.1,0.2,0\n0.1,abc,0.01\n").find("line 2, column 2"), std::string::npos);
+  EXPECT_NE(log_error_of("0.1,0.2,0\n0.1,nan,0.01\n").find("expected a finite number"),
             std::string::npos);
-  const std::string back = error_of("a,b,time\n0.1,0.2,0\n0.1,0.2,0.02\n0.1,0.2,0.01\n");
+  const std::string back = log_error_of("a,b,time\n0.1,0.2,0\n0.1,0.2,0.02\n0.1,0.2,0.01\n");
   EXPECT_NE(back.find("line 4"), std::string::npos) << back;
   EXPECT_NE(back.find("expected time to increase"), std::string::npos) << back;
-  const std::string gap = error_of("a,b,time\n0.1,0.2,0\n0.1,0.2,1.5\n");
+  const std::string gap = log_error_of("a,b,time\n0.1,0.2,0\n0.1,0.2,1.5\n");
   EXPECT_NE(gap.find("gap of 1.5 s"), std::string::npos) << gap;
-  EXPECT_NE(error_of("0.1,0.2,0\n").find("at least two rows"), std::string::npos);
+  EXPECT_NE(log_error_of("0.1,0.2,0\n").find("at least two rows"), std::string::npos);
   // Two increasing columns that could both be angles: the flag that decides is named.
-  const std::string two = error_of("0.1,0.2,0.5\n0.2,0.3,0.4\n0.3,0.4,0.6\n");
+  const std::string two = log_error_of("0.1,0.2,0.5\n0.2,0.3,0.4\n0.3,0.4,0.6\n");
   EXPECT_NE(two.find("--time-column"), std::string::npos) << two;
   // Degrees are not radians.
-  EXPECT_NE(error_of("a,time\n45,0\n46,0.01\n").find("within +-4 pi"), std::string::npos);
+  EXPECT_NE(log_error_of("a,time\n45,0\n46,0.01\n").find("within +-4 pi"), std::string::npos);
   io::JointLogColumns c;
   c.joint_names = {"nope"};
-  EXPECT_NE(error_of("a,time\n0.1,0\n0.2,0.01\n", c).find("'nope'"), std::string::npos);
+  EXPECT_NE(log_error_of("a,time\n0.1,0\n0.2,0.01\n", c).find("'nope'"), std::string::npos);
 }
 
 TEST(JointLogCurve, AnExactLogOfAGaitFoldsToItsCurveAndPhaseZeroAlignsWithTheGait) {
@@ -197,13 +197,13 @@ TEST(JointLogCurve, FewerThanTwoCyclesOrAWrongJointCountIsAnError) {
 TEST(JointLogCli, CommandsAndStatesOfTheLabSnakeGiveTwoCurvesThatTrustReads) {
   const auto dir = scratch() / "joint_log_cli";
   std::filesystem::create_directories(dir);
-  const std::string urdf = "'" + kData + "lab_snake.urdf'";
+  const std::string urdf = "'" + kRobotData + "lab_snake.urdf'";
   for (const std::string which : {"commands", "states"}) {
     const std::string out = (dir / (which + ".curve.csv")).string();
     const std::string series = (dir / (which + ".series.csv")).string();
     const auto r =
-        run("curve --joint-log '" + kData + "lab_snake_" + which + "_sidewinding.csv' --robot " +
-            urdf + " --out '" + out + "' --series '" + series + "'");
+        run("curve --joint-log '" + kRobotData + "lab_snake_" + which +
+            "_sidewinding.csv' --robot " + urdf + " --out '" + out + "' --series '" + series + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("steady window"), std::string::npos) << r.err;
     const io::CurveCsv csv = io::read_curve_csv(out);
@@ -214,9 +214,9 @@ TEST(JointLogCli, CommandsAndStatesOfTheLabSnakeGiveTwoCurvesThatTrustReads) {
         test_support::slurp(series).rfind("time_s,phase,deviation_deg,angular_speed_deg_s\n", 0),
         0u);
   }
-  const auto bad = run("curve --joint-log '" + kData + "lab_snake.urdf' --robot " + urdf);
+  const auto bad = run("curve --joint-log '" + kRobotData + "lab_snake.urdf' --robot " + urdf);
   EXPECT_EQ(bad.code, 2) << bad.err;
-  const auto count = run("curve --joint-log '" + kData + "lab_snake_states_sidewinding.csv'" +
+  const auto count = run("curve --joint-log '" + kRobotData + "lab_snake_states_sidewinding.csv'" +
                          " --preset sidewind");
   EXPECT_EQ(count.code, 2);
   EXPECT_NE(count.err.find("expected 16 joint columns"), std::string::npos) << count.err;
@@ -278,18 +278,19 @@ TEST(JointLogCurve, ALongLogsPeriodIsItsWholeWindowsAverage) {
 
 TEST(JointLogFile, HostileFirstRowsDuplicatesAndBackwardTimeNameTheLine) {
   // One bad cell in the first row is an error, not a header.
-  EXPECT_NE(error_of("0.1,abc,0\n0.1,0.2,0.01\n0.1,0.2,0.02\n").find("line 1, column 2"),
+  EXPECT_NE(log_error_of("0.1,abc,0\n0.1,0.2,0.01\n0.1,0.2,0.02\n").find("line 1, column 2"),
             std::string::npos);
   // A headerless log whose Unix time goes back once: the time column is still found, and the
   // line named.
   const std::string back =
-      error_of("0.1,0.2,1700000000\n0.1,0.2,1700000000.01\n0.1,0.2,1700000000.005\n");
+      log_error_of("0.1,0.2,1700000000\n0.1,0.2,1700000000.01\n0.1,0.2,1700000000.005\n");
   EXPECT_NE(back.find("line 3"), std::string::npos) << back;
   io::JointLogColumns c;
   c.joint_names = {"a", "a"};
-  EXPECT_NE(error_of("a,b,time\n0.1,0.2,0\n0.1,0.2,0.01\n", c).find("twice"), std::string::npos);
+  EXPECT_NE(log_error_of("a,b,time\n0.1,0.2,0\n0.1,0.2,0.01\n", c).find("twice"),
+            std::string::npos);
   c.joint_names = {"a"};
-  EXPECT_NE(error_of("a,a,time\n0.1,0.2,0\n0.1,0.2,0.01\n", c).find("got several"),
+  EXPECT_NE(log_error_of("a,a,time\n0.1,0.2,0\n0.1,0.2,0.01\n", c).find("got several"),
             std::string::npos);
 }
 
@@ -328,10 +329,10 @@ TEST(JointLogCli, AnOutputThatIsAnInputIsRefusedAndTheLogKept) {
   const auto dir = scratch() / "joint_log_in_out";
   std::filesystem::create_directories(dir);
   const auto copy = dir / "log.csv";
-  std::filesystem::copy_file(kData + "lab_snake_states_sidewinding.csv", copy,
+  std::filesystem::copy_file(kRobotData + "lab_snake_states_sidewinding.csv", copy,
                              std::filesystem::copy_options::overwrite_existing);
   const std::string before = test_support::slurp(copy);
-  const auto r = run("curve --joint-log '" + copy.string() + "' --robot '" + kData +
+  const auto r = run("curve --joint-log '" + copy.string() + "' --robot '" + kRobotData +
                      "lab_snake.urdf' --out '" + copy.string() + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("it would be overwritten"), std::string::npos) << r.err;

@@ -117,7 +117,7 @@ TEST(Metrics, RigidlyMovedCopyHasZeroErrorAfterAlignment) {
 }
 
 namespace {
-std::string error_of(const std::string& text) {
+std::string metrics_error_of(const std::string& text) {
   try {
     io::parse_trajectory(text, "bad.txt");
   } catch (const InputError& e) {
@@ -143,7 +143,7 @@ TEST(TrajectoryErrors, NameFileAndLine) {
       {good + "2 0 0 1e999 0 0 0 1\n", "line 2"},
   };
   for (const auto& [text, where] : cases) {
-    const std::string msg = error_of(text);
+    const std::string msg = metrics_error_of(text);
     EXPECT_EQ(msg.rfind("bad.txt: " + where, 0), 0u) << text << " -> " << msg;
     EXPECT_NE(msg.find("expected"), std::string::npos) << msg;
   }

@@ -14,10 +14,13 @@
 #include <vector>
 
 #include "../support/run_program.hpp"
+#include "../support/shared_helpers.hpp"
 
 namespace fs = std::filesystem;
 using test_support::run;
 using test_support::slurp;
+
+using test_support::quoted;
 
 namespace {
 
@@ -62,14 +65,6 @@ std::vector<Command> writing_commands() {
                    "trust " + gait + " --threshold-deg 10 --samples 200 --format " + format});
   }
   return out;
-}
-
-std::string quoted(const fs::path& p) {
-  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "'" + std::string&&.
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
 }
 
 std::string with_inputs(std::string args) {

@@ -15,7 +15,7 @@ using namespace gaittrust;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
+std::string ply_error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -128,7 +128,7 @@ TEST(PlyBinary, BadFilesAreErrorsNamingTheLineOrPoint) {
        "m.ply: line 3: expected a PLY header line"},
   };
   for (const auto& [bytes, want] : cases) {
-    const std::string got = error_of([&] { io::parse_ply(bytes, "m.ply"); });
+    const std::string got = ply_error_of([&] { io::parse_ply(bytes, "m.ply"); });
     EXPECT_NE(got.find(want), std::string::npos) << "want: " << want << "\ngot:  " << got;
   }
 }
@@ -142,7 +142,7 @@ TEST(PlyBinary, AFileLongerThanItsHeaderStopsReadingOncePast) {
     out << vtk_header("binary_little_endian", 1);
     out << std::string(1 << 20, '\0');
   }
-  const std::string got = error_of([&] { io::read_ply_file(path.string()); });
+  const std::string got = ply_error_of([&] { io::read_ply_file(path.string()); });
   EXPECT_NE(got.find(path.string()), std::string::npos) << got;
   EXPECT_NE(got.find("bytes as its header declares"), std::string::npos) << got;
   // An ASCII file with a NUL byte is text that is not text.
@@ -151,5 +151,5 @@ TEST(PlyBinary, AFileLongerThanItsHeaderStopsReadingOncePast) {
       "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty "
       "float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n\0\n";
   std::ofstream(bad, std::ios::binary) << std::string(kNul, sizeof kNul - 1);
-  EXPECT_NE(error_of([&] { io::read_ply_file(bad.string()); }).find("NUL"), std::string::npos);
+  EXPECT_NE(ply_error_of([&] { io::read_ply_file(bad.string()); }).find("NUL"), std::string::npos);
 }

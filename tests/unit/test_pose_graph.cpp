@@ -11,7 +11,11 @@
 #include <gaittrust/text/atomic_file.hpp>
 #include <sstream>
 
+#include "../support/shared_helpers.hpp"
+
 using namespace gaittrust;
+
+using test_support::kTestData;
 
 namespace {
 
@@ -37,8 +41,6 @@ Scan scan(const std::string& path) {
   return s;
 }
 
-const std::string kData = GAITTRUST_SOURCE_DIR "/tests/data/";
-
 }  // namespace
 
 TEST(PoseGraph, InfoCountsEveryShippedGraph) {
@@ -53,8 +55,8 @@ TEST(PoseGraph, InfoCountsEveryShippedGraph) {
         Expected{"MIT.g2o", 2, 808, 827}, Expected{"tinyGrid3D.g2o", 3, 9, 11},
         Expected{"smallGrid3D.g2o", 3, 125, 297}, Expected{"pose3example.txt", 3, 5, 6},
         Expected{"pose2example.txt", 2, 11, 12}}) {
-    const GraphInfo i = graph_info(io::read_g2o_file(kData + e.file));
-    const Scan s = scan(kData + e.file);
+    const GraphInfo i = graph_info(io::read_g2o_file(kTestData + e.file));
+    const Scan s = scan(kTestData + e.file);
     EXPECT_EQ(i.dimension, e.dimension) << e.file;
     EXPECT_EQ(i.vertices, e.vertices) << e.file;
     EXPECT_EQ(i.edges, e.edges) << e.file;
@@ -69,7 +71,7 @@ TEST(PoseGraph, InfoCountsEveryShippedGraph) {
 TEST(PoseGraph, WriteThenReadIsIdentical) {
   for (const char* f :
        {"sphere2500.g2o", "intel.g2o", "MIT.g2o", "pose3example.txt", "pose2example.txt"}) {
-    const PoseGraph g = io::read_g2o_file(kData + f);
+    const PoseGraph g = io::read_g2o_file(kTestData + f);
     const std::string text = io::format_g2o(g);
     const PoseGraph back = io::parse_g2o(text, "mem");
     EXPECT_EQ(io::format_g2o(back), text) << f;

@@ -26,7 +26,7 @@ namespace {
 const std::string kBom = "\xEF\xBB\xBF";
 
 // The message of the InputError `f` throws; fails the test if it throws anything else or nothing.
-std::string input_error_of(const std::function<void()>& f) {
+std::string strict_input_error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -39,10 +39,10 @@ std::string input_error_of(const std::function<void()>& f) {
   return "";
 }
 
-#define EXPECT_INPUT_ERROR_AT(call, where)               \
-  do {                                                   \
-    const std::string m = input_error_of([&] { call; }); \
-    EXPECT_NE(m.find(where), std::string::npos) << m;    \
+#define EXPECT_INPUT_ERROR_AT(call, where)                      \
+  do {                                                          \
+    const std::string m = strict_input_error_of([&] { call; }); \
+    EXPECT_NE(m.find(where), std::string::npos) << m;           \
   } while (0)
 
 const std::string kPlyHeader =
@@ -269,7 +269,7 @@ TEST(TrustYamlReader, DeepFlowNestingInAUserKeyIsAnErrorNamingTheLimit) {
   const std::string text = io::format_trust(table, io::TrustFileFormat::yaml) +
                            "\nx-deep: " + std::string(100000, '[') + std::string(100000, ']') +
                            "\n";
-  const std::string m = input_error_of([&] { io::parse_trust(text, "deep.yaml"); });
+  const std::string m = strict_input_error_of([&] { io::parse_trust(text, "deep.yaml"); });
   EXPECT_NE(m.find("deep.yaml: line"), std::string::npos) << m;
   EXPECT_NE(m.find("nested at most"), std::string::npos) << m;
 }
@@ -283,7 +283,7 @@ TEST(TrustYamlReader, DeepBlockNestingInAUserKeyIsAnErrorNamingTheLimit) {
     deep += std::string(static_cast<std::size_t>(2 * level), ' ') + "k:\n";
   }
   deep += std::string(602, ' ') + "k: 1\n";
-  const std::string m = input_error_of([&] {
+  const std::string m = strict_input_error_of([&] {
     io::parse_trust(io::format_trust(table, io::TrustFileFormat::yaml) + "\n" + deep, "deep.yaml");
   });
   EXPECT_NE(m.find("deep.yaml: line"), std::string::npos) << m;

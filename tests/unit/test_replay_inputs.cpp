@@ -18,7 +18,7 @@ using test_support::input_error_of;
 
 namespace {
 
-std::string data(const std::string& name) {
+std::string data_path(const std::string& name) {
   return std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/" + name;
 }
 
@@ -62,9 +62,9 @@ SimulationReport sample_report() {
 
 TEST(ReplayInputs, StampsOnATrajectoryAreAnErrorAsOnTheCommandLine) {
   ReplayPaths p;
-  p.input = data("freiburg1_xyz-rgbdslam.txt");
-  p.phase_log = data("freiburg1_xyz-phase.csv");
-  p.stamps = data("freiburg1_xyz-groundtruth.txt");
+  p.input = data_path("freiburg1_xyz-rgbdslam.txt");
+  p.phase_log = data_path("freiburg1_xyz-phase.csv");
+  p.stamps = data_path("freiburg1_xyz-groundtruth.txt");
   EXPECT_NE(input_error_of([&] { load_replay_inputs(p); }).find("--stamps"), std::string::npos);
   p.stamps.clear();
   const ReplayInputs in = load_replay_inputs(p);

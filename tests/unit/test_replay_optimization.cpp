@@ -28,7 +28,7 @@ using test_support::slurp;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 using Result = test_support::RunResult;
 
 // Vertex i at time i, one gait cycle per 10 s: vertex i has phase i / 10.

@@ -19,6 +19,7 @@
 #include <random>
 
 #include "../support/run_program.hpp"
+#include "../support/shared_helpers.hpp"
 #include "reference_model.hpp"
 #include "test_support.hpp"
 
@@ -26,19 +27,19 @@ using namespace gaittrust;
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using test_support::kDegPerRad;
 
 // What the checks know, from the independent implementation: the head's rotation per cycle over
 // each sample step (deg) and which samples a threshold trusts.
-struct Reference {
+struct TimingReference {
   int samples = 0;
   std::vector<double> speed_deg_cycle;
   std::vector<bool> trusted;
 };
 
-Reference reference_of(const Gait& g, int samples, const TrustTable& trust) {
+TimingReference reference_of(const Gait& g, int samples, const TrustTable& trust) {
   const reference::Curve c = reference::curve(g, samples);
-  Reference r;
+  TimingReference r;
   r.samples = samples;
   for (int i = 0; i < samples; ++i) {
     r.speed_deg_cycle.push_back(c.speed_rad_cycle[i] * kDegPerRad);
@@ -53,7 +54,7 @@ Reference reference_of(const Gait& g, int samples, const TrustTable& trust) {
 // the designer knows the speed finer than the step's average; test_timing_fine_limit.cpp checks
 // every phase with G > 0 against a finer model.) A sample step that turns more than 90 deg is
 // the chassis frame flipping, not motion, and is not read.
-double worst_ratio(const TimingTable& t, const Reference& ref, double limit_deg_s) {
+double worst_ratio(const TimingTable& t, const TimingReference& ref, double limit_deg_s) {
   double worst = 0.0;
   const double step = 1.0 / ref.samples;
   for (int i = 0; i < ref.samples; ++i) {
@@ -69,7 +70,7 @@ double worst_ratio(const TimingTable& t, const Reference& ref, double limit_deg_
 
 // The least cycle time any warp can have: every trusted sample's step at its own limit (or the
 // base rate), the rest at the base rate. No warp meeting the limit on the step average is faster.
-double least_cycle_s(const Reference& ref, double limit_deg_s, double base) {
+double least_cycle_s(const TimingReference& ref, double limit_deg_s, double base) {
   double t = 0.0;
   for (int i = 0; i < ref.samples; ++i) {
     double rate = base;
@@ -126,7 +127,7 @@ TEST(TimingDesign, NoSlowerThanBruteForceSearchOnASmallGait) {
   const int s = 24;
   const DeviationCurve c = compute_curve(g, s);
   const TrustTable trust = threshold_table(c, quantile_threshold(c, 0.3), g.name);
-  const Reference ref = reference_of(g, s, trust);
+  const TimingReference ref = reference_of(g, s, trust);
   const double base = 2.0, limit = 40.0;
   const TimingDesigner designer(c, trust, limit);
   const TimingTable t = designer.design(base, g.name, "head_camera");
@@ -177,7 +178,7 @@ TEST(TimingDesign, RandomGaitsMeetTheLimitWithValidKnots) {
     const int s = 600;
     const DeviationCurve c = compute_curve(g, s);
     const TrustTable trust = threshold_table(c, quantile_threshold(c, share(rng)), g.name);
-    const Reference ref = reference_of(g, s, trust);
+    const TimingReference ref = reference_of(g, s, trust);
     double peak = 0.0;
     for (int i = 0; i < s; ++i)
       if (ref.trusted[i]) peak = std::max(peak, ref.speed_deg_cycle[i]);
@@ -212,7 +213,7 @@ TEST(TimingDesign, WindowAndSmoothTablesMeetTheLimit) {
   smooth.zero_deg = 9;
   for (const TrustRule& rule : {window, smooth}) {
     const TrustTable trust = make_trust_table(c, rule, g.name);
-    const Reference ref = reference_of(g, 1000, trust);
+    const TimingReference ref = reference_of(g, 1000, trust);
     const TimingDesigner designer(c, trust, 20.0);
     const TimingTable t = designer.design(1.5, g.name, "head_camera");
     expect_valid_knots(t);
@@ -227,7 +228,7 @@ TEST(TimingDesign, FineSamplingIsWithinTwoPercentOfTheExactIntegral) {
   const Gait g = *find_preset("sidewind");
   const double limit = 30.0, base = 1.0;
   const DeviationCurve fine = compute_curve(g, 16000);
-  const Reference exact = reference_of(g, 16000, threshold_table(fine, 20.0, g.name));
+  const TimingReference exact = reference_of(g, 16000, threshold_table(fine, 20.0, g.name));
   const double integral = least_cycle_s(exact, limit, base);
   const DeviationCurve c = compute_curve(g, 1000);
   const TimingTable t =

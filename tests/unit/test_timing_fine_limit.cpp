@@ -15,6 +15,7 @@
 #include <numbers>
 #include <random>
 
+#include "../support/shared_helpers.hpp"
 #include "reference_model.hpp"
 #include "test_support.hpp"
 
@@ -22,7 +23,7 @@ using namespace gaittrust;
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using test_support::kDegPerRad;
 // The checks' own sampling: prime, so it shares no phase with the designer's but 0.
 constexpr int kCheckSamples = 4999;
 // The speed the check reads at a phase is the reference's rotation over the check step on either

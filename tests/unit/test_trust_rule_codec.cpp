@@ -11,7 +11,7 @@
 #include "text/json_reader.hpp"
 
 using namespace gaittrust;
-namespace detail = gaittrust::io::detail;
+namespace codec = gaittrust::io::detail;
 
 namespace {
 
@@ -41,20 +41,20 @@ TrustRule table_part(const TrustRule& r) {
 }
 
 TrustRule read_table_rule(const std::string& text) {
-  const nlohmann::json doc = detail::parse_json(text, "t.json");
-  detail::ObjectReader r(doc, "t.json", "rule");
-  return detail::read_trust_rule(r, nullptr);
+  const nlohmann::json doc = codec::parse_json(text, "t.json");
+  codec::ObjectReader r(doc, "t.json", "rule");
+  return codec::read_trust_rule(r, nullptr);
 }
 
 TrustRule read_settings(const std::string& text) {
-  const nlohmann::json doc = detail::parse_json(text, "s.json");
-  detail::ObjectReader r(doc, "s.json", "rule");
-  return detail::read_trust_rule_settings(r, nullptr);
+  const nlohmann::json doc = codec::parse_json(text, "s.json");
+  codec::ObjectReader r(doc, "s.json", "rule");
+  return codec::read_trust_rule_settings(r, nullptr);
 }
 
 std::string settings_with(const std::string& key, const std::string& value_json) {
   nlohmann::json doc = nlohmann::json::parse(
-      detail::write_trust_rule_settings(rule_of(TrustRuleKind::window, 300.0, 1000)).dump());
+      codec::write_trust_rule_settings(rule_of(TrustRuleKind::window, 300.0, 1000)).dump());
   doc[key] = nlohmann::json::parse(value_json);
   return doc.dump();
 }
@@ -76,10 +76,10 @@ TEST(TrustRuleCodec, BothFormsRoundTripEveryKind) {
   for (auto kind : {TrustRuleKind::threshold, TrustRuleKind::window, TrustRuleKind::smooth}) {
     for (std::optional<double> speed : {std::optional<double>(), std::optional<double>(250.5)}) {
       const TrustRule rule = rule_of(kind, speed, 777);
-      const auto settings = detail::write_trust_rule_settings(rule);
+      const auto settings = codec::write_trust_rule_settings(rule);
       EXPECT_EQ(settings["kind"], std::string(rule_kind_name(kind)));
       EXPECT_EQ(read_settings(settings.dump()), rule) << settings.dump();
-      const auto table = detail::write_trust_rule(rule);
+      const auto table = codec::write_trust_rule(rule);
       EXPECT_FALSE(table.contains("kind")) << table.dump();
       EXPECT_EQ(read_table_rule(table.dump()), table_part(rule)) << table.dump();
     }
@@ -87,12 +87,11 @@ TEST(TrustRuleCodec, BothFormsRoundTripEveryKind) {
 }
 
 TEST(TrustRuleCodec, TableFormIsTheTrustFilesRule) {
-  EXPECT_EQ(detail::write_trust_rule(rule_of(TrustRuleKind::smooth, std::nullopt, 1000)).dump(),
+  EXPECT_EQ(codec::write_trust_rule(rule_of(TrustRuleKind::smooth, std::nullopt, 1000)).dump(),
             R"({"full_deg":10.0,"zero_deg":22.5,"max_speed_deg_s":null,"samples":1000})");
-  EXPECT_EQ(
-      detail::write_trust_rule_settings(rule_of(TrustRuleKind::threshold, 360.0, 1000)).dump(),
-      R"({"kind":"threshold","threshold_deg":14.36,"window":0.02,"full_deg":10.0,)"
-      R"("zero_deg":22.5,"max_speed_deg_s":360.0,"samples":1000})");
+  EXPECT_EQ(codec::write_trust_rule_settings(rule_of(TrustRuleKind::threshold, 360.0, 1000)).dump(),
+            R"({"kind":"threshold","threshold_deg":14.36,"window":0.02,"full_deg":10.0,)"
+            R"("zero_deg":22.5,"max_speed_deg_s":360.0,"samples":1000})");
   // Left out: no speed limit and the default samples.
   const TrustRule r = read_table_rule(R"({"window": 0.05})");
   EXPECT_EQ(r.kind, TrustRuleKind::window);

@@ -11,9 +11,12 @@
 #include <gaittrust/sim/motion_model.hpp>
 #include <memory>
 
+#include "../support/shared_helpers.hpp"
 #include "urdf_samples.hpp"
 
 using namespace gaittrust;
+
+using test_support::contains;
 
 namespace {
 
@@ -21,7 +24,7 @@ const std::string kLabSnake =
     std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/robots/lab_snake.urdf";
 
 // The InputError's message (fails the test when parsing succeeds).
-std::string error_of(const std::string& xml, const RobotSource& choice = {}) {
+std::string urdf_error_of(const std::string& xml, const RobotSource& choice = {}) {
   try {
     io::parse_urdf_robot(xml, "robot.urdf", choice);
   } catch (const InputError& e) {
@@ -30,10 +33,6 @@ std::string error_of(const std::string& xml, const RobotSource& choice = {}) {
   }
   ADD_FAILURE() << "expected an InputError";
   return "";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 }  // namespace
@@ -105,7 +104,7 @@ TEST(UrdfRobot, TreeNeedsATipLink) {
       "<link name=\"arm\"/><joint name=\"ja\" type=\"revolute\"><parent link=\"m1\"/>"
       "<child link=\"arm\"/><axis xyz=\"0 0 1\"/>"
       "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n");
-  const std::string e = error_of(tree);
+  const std::string e = urdf_error_of(tree);
   EXPECT_TRUE(contains(e, "link m1")) << e;
   EXPECT_TRUE(contains(e, "--tip-link")) << e;
   RobotSource choice;
@@ -128,10 +127,10 @@ TEST(UrdfRobot, FixedSideBranchesAndACameraLinkOnThem) {
   // cam's +z is the head's +x (pitched 90 deg about y).
   EXPECT_LT((c.camera.rotation.col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);
   choice.camera_link = "nowhere";
-  EXPECT_TRUE(contains(error_of(xml, choice), "camera link nowhere"));
+  EXPECT_TRUE(contains(urdf_error_of(xml, choice), "camera link nowhere"));
   choice.camera_link = "";
   choice.camera_axis = "sideways";
-  EXPECT_TRUE(contains(error_of(xml, choice), "sideways"));
+  EXPECT_TRUE(contains(urdf_error_of(xml, choice), "sideways"));
 }
 
 TEST(UrdfRobot, HeadLinkChoosesTheChainsStart) {
@@ -141,12 +140,12 @@ TEST(UrdfRobot, HeadLinkChoosesTheChainsStart) {
   EXPECT_EQ(c.joint_count(), 2);
   EXPECT_EQ(c.frame_names[0], "m1");
   choice.head_link = "m9";
-  EXPECT_TRUE(contains(error_of(test_support::small_urdf(), choice), "head link m9"));
+  EXPECT_TRUE(contains(urdf_error_of(test_support::small_urdf(), choice), "head link m9"));
 }
 
 TEST(UrdfRobot, PrismaticPlanarFloatingJointsAreErrorsNamingTheJoint) {
   for (const char* type : {"prismatic", "planar", "floating"}) {
-    const std::string e = error_of(test_support::small_urdf("", type));
+    const std::string e = urdf_error_of(test_support::small_urdf("", type));
     EXPECT_TRUE(contains(e, "joint j1")) << e;
     EXPECT_TRUE(contains(e, type)) << e;
   }
@@ -154,36 +153,36 @@ TEST(UrdfRobot, PrismaticPlanarFloatingJointsAreErrorsNamingTheJoint) {
 
 TEST(UrdfRobot, BadInputIsAnInputErrorNamingTheFile) {
   // Not XML, not a robot, no movable joint, a loop, a missing parent.
-  EXPECT_TRUE(contains(error_of("this is not XML"), "urdfdom"));
-  EXPECT_TRUE(contains(error_of("<robot name=\"r\"><link name=\"a\"/></robot>"), "link a"));
+  EXPECT_TRUE(contains(urdf_error_of("this is not XML"), "urdfdom"));
+  EXPECT_TRUE(contains(urdf_error_of("<robot name=\"r\"><link name=\"a\"/></robot>"), "link a"));
   const std::string loop =
       "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
       "<joint name=\"ab\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
       "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
       "<joint name=\"ba\" type=\"revolute\"><parent link=\"b\"/><child link=\"a\"/>"
       "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
-  EXPECT_TRUE(contains(error_of(loop), "urdfdom")) << error_of(loop);
+  EXPECT_TRUE(contains(urdf_error_of(loop), "urdfdom")) << urdf_error_of(loop);
   // A second parent joint of a link (urdfdom takes it): a loop back to the head.
   const std::string back = test_support::small_urdf(
       "<joint name=\"back\" type=\"fixed\"><parent link=\"m3\"/><child link=\"m1\"/></joint>");
-  EXPECT_TRUE(contains(error_of(back), "link m1")) << error_of(back);
-  EXPECT_TRUE(contains(error_of(back), "loop")) << error_of(back);
+  EXPECT_TRUE(contains(urdf_error_of(back), "link m1")) << urdf_error_of(back);
+  EXPECT_TRUE(contains(urdf_error_of(back), "loop")) << urdf_error_of(back);
   // A cycle apart from the root (each of its links has one parent, so urdfdom finds one root).
   const std::string cycle = test_support::small_urdf(
       "<link name=\"c\"/><link name=\"d\"/>"
       "<joint name=\"cd\" type=\"fixed\"><parent link=\"c\"/><child link=\"d\"/></joint>"
       "<joint name=\"dc\" type=\"fixed\"><parent link=\"d\"/><child link=\"c\"/></joint>");
-  EXPECT_TRUE(contains(error_of(cycle), "loop")) << error_of(cycle);
+  EXPECT_TRUE(contains(urdf_error_of(cycle), "loop")) << urdf_error_of(cycle);
   const std::string orphan =
       "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
       "<joint name=\"ab\" type=\"revolute\"><parent link=\"zz\"/><child link=\"b\"/>"
       "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
-  EXPECT_TRUE(contains(error_of(orphan), "urdfdom")) << error_of(orphan);
+  EXPECT_TRUE(contains(urdf_error_of(orphan), "urdfdom")) << urdf_error_of(orphan);
 }
 
 TEST(UrdfRobot, NonFiniteAndHugeNumbersAreErrors) {
   for (const char* origin : {"nan 0 0", "0 0 1e400", "0 0 1e7", "inf 0 0"}) {
-    const std::string e = error_of(test_support::small_urdf("", "revolute", origin));
+    const std::string e = urdf_error_of(test_support::small_urdf("", "revolute", origin));
     EXPECT_TRUE(contains(e, "j0") || contains(e, "urdfdom")) << origin << ": " << e;
   }
 }
@@ -194,8 +193,8 @@ TEST(UrdfRobot, TooManyLinksOrBytesAreRefusedBeforeParsing) {
     many += "<link name=\"l" + std::to_string(i) + "\"/>";
   }
   many += "</robot>";
-  EXPECT_TRUE(contains(error_of(many), "10000"));
-  EXPECT_TRUE(contains(error_of(std::string((16u << 20) + 1, ' ')), "16 MiB"));
+  EXPECT_TRUE(contains(urdf_error_of(many), "10000"));
+  EXPECT_TRUE(contains(urdf_error_of(std::string((16u << 20) + 1, ' ')), "16 MiB"));
 }
 
 TEST(UrdfRobot, GaitFileNamesItsRobotRelativeToItself) {

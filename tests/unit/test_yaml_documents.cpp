@@ -59,7 +59,7 @@ std::vector<Reader> readers() {
   };
 }
 
-std::string error_of(const std::function<void()>& f) {
+std::string yaml_error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -87,7 +87,7 @@ TEST(YamlDocuments, AliasBombIsAnErrorNamingFileAndLineAtOnce) {
   // 10^7 strings (the issue's 721-byte bomb has 10^9): today's readers copy them all.
   for (const auto& r : readers()) {
     const auto start = std::chrono::steady_clock::now();
-    const std::string msg = error_of([&] { r.read(r.base + alias_bomb(10, 8)); });
+    const std::string msg = yaml_error_of([&] { r.read(r.base + alias_bomb(10, 8)); });
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_NE(msg.find(r.name), std::string::npos) << r.name << ": " << msg;
@@ -106,7 +106,7 @@ TEST(YamlDocuments, WideBombsOfOtherShapesAreErrorsToo) {
     return s;
   }() + "}\n";
   for (const auto& r : readers()) {
-    const std::string msg = error_of([&] { r.read(r.base + maps); });
+    const std::string msg = yaml_error_of([&] { r.read(r.base + maps); });
     EXPECT_NE(msg.find("aliases"), std::string::npos) << r.name << ": " << msg;
   }
 }
@@ -116,7 +116,7 @@ TEST(YamlDocuments, TooManyAliasesAreAnError) {
   for (int i = 0; i < 10001; ++i) many += i ? ", *a" : "*a";
   many += "]\n";
   for (const auto& r : readers()) {
-    const std::string msg = error_of([&] { r.read(r.base + many); });
+    const std::string msg = yaml_error_of([&] { r.read(r.base + many); });
     EXPECT_NE(msg.find("at most 10000 aliases"), std::string::npos) << r.name << ": " << msg;
   }
 }
@@ -124,7 +124,7 @@ TEST(YamlDocuments, TooManyAliasesAreAnError) {
 TEST(YamlDocuments, AnAliasInsideItsOwnAnchorIsAnError) {
   for (const auto& r : readers()) {
     for (const char* extra : {"x-a: &a [1, *a]\n", "x-a: &a {b: [*a]}\n"}) {
-      const std::string msg = error_of([&] { r.read(r.base + extra); });
+      const std::string msg = yaml_error_of([&] { r.read(r.base + extra); });
       EXPECT_NE(msg.find("alias"), std::string::npos) << r.name << ": " << msg;
     }
   }
@@ -138,7 +138,7 @@ TEST(YamlDocuments, NestingGrownByAliasesIsBounded) {
              (k ? "*n" + std::to_string(k - 1) : std::string("1")) + std::string(60, ']') + "\n";
   }
   for (const auto& r : readers()) {
-    const std::string msg = error_of([&] { r.read(r.base + chain); });
+    const std::string msg = yaml_error_of([&] { r.read(r.base + chain); });
     EXPECT_NE(msg.find("nested at most"), std::string::npos) << r.name << ": " << msg;
   }
 }
@@ -158,19 +158,19 @@ TEST(YamlDocuments, TextAfterTheFirstDocumentIsAnError) {
   for (const auto& r : all) {
     for (const char* extra : {"---\ngarbage: [\n", "---\n\"unclosed\n", "---\na: 1\n", "---\n",
                               "...\n---\n- 1\n", "--- [1, 2]\n"}) {
-      const std::string msg = error_of([&] { r.read(r.base + extra); });
+      const std::string msg = yaml_error_of([&] { r.read(r.base + extra); });
       EXPECT_NE(msg.find(r.name), std::string::npos) << r.name << " + " << extra << ": " << msg;
       EXPECT_NE(msg.find("line "), std::string::npos) << msg;
     }
-    EXPECT_EQ(error_of([&] { r.read(r.base + "...\n"); }), "") << r.name;
-    EXPECT_EQ(error_of([&] { r.read("---\n" + r.base + "...\n\n"); }), "") << r.name;
+    EXPECT_EQ(yaml_error_of([&] { r.read(r.base + "...\n"); }), "") << r.name;
+    EXPECT_EQ(yaml_error_of([&] { r.read("---\n" + r.base + "...\n\n"); }), "") << r.name;
   }
 }
 
 TEST(YamlDocuments, MessagesOfRos2FilesNameKeysBelowRosParameters) {
   std::string text = ros2_trust_yaml();
   text.replace(text.find("threshold_deg: 14.36"), 20, "threshold_deg: abc");
-  const std::string msg = error_of([&] { io::parse_trust(text, "t.yaml"); });
+  const std::string msg = yaml_error_of([&] { io::parse_trust(text, "t.yaml"); });
   EXPECT_NE(msg.find("key rule.threshold_deg"), std::string::npos) << msg;
   EXPECT_NE(msg.find("line "), std::string::npos) << msg;
 }
