@@ -93,6 +93,7 @@ add_library(gaittrust_core
   src/io/joint_log_file.cpp
   src/io/joint_log_curve_csv.cpp
   src/io/urdf_robot.cpp
+  src/io/bag_topic_rows.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )
 add_library(gaittrust::core ALIAS gaittrust_core)

@@ -5,6 +5,7 @@
 // URDF] [--gait G] [--phase-log P | --period auto|S] [--series F] [--out F]`: what the robot did
 // (conventions.md 19).
 #include <cmath>
+#include <gaittrust/bag/bag_reader.hpp>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/curve_csv.hpp>
 #include <gaittrust/io/joint_log_curve_csv.hpp>
@@ -52,6 +53,7 @@ struct CurveOptions {
   bool flag_spikes = false;
   // --joint-log and its options
   std::string joint_log, time_column = "auto", joint_columns, joints, period = "auto", series;
+  std::string bag, joint_topic;  // or the joint log from a bag's sensor_msgs/JointState topic
 };
 
 // "auto" or a period in seconds.
@@ -93,23 +95,52 @@ std::vector<std::string> comma_list(const std::string& text) {
 
 // The robot of a joint log: the gait's (with --gait), --robot's, or the built-in chain of as many
 // joints as the log has.
-RobotChain joint_log_robot(const CurveOptions& o, const std::optional<Gait>& gait, int joints) {
+// `from_urdf` says which (a URDF's joints have the names a bag's joints are mapped onto).
+RobotChain joint_log_robot(const CurveOptions& o, const std::optional<Gait>& gait,
+                           const JointLog& log, bool& from_urdf) {
+  const int joints = log.joints;
+  from_urdf = true;
   if (gait) {
     const auto robot = o.gait.robot(*gait);
+    from_urdf = robot != nullptr;
     return robot ? *robot : builtin_chain(gait->robot);
   }
   if (!o.gait.robot_source.empty()) {
     return io::read_urdf_robot(o.gait.robot_source.urdf, o.gait.robot_source);
   }
+  from_urdf = false;
   if (joints < kMinJoints || joints > kMaxJoints) {
-    throw InputError(o.joint_log, "",
+    throw InputError(log.source, "",
                      "expected " + std::to_string(kMinJoints) + " .. " +
-                         std::to_string(kMaxJoints) + " joint columns, got " +
-                         std::to_string(joints));
+                         std::to_string(kMaxJoints) + " joints, got " + std::to_string(joints) +
+                         (o.bag.empty() ? " columns" : " joints"));
   }
   Robot r;
   r.joints = joints;
   return builtin_chain(r);
+}
+
+// The log of --joint-log, or of --bag's --joint-topic (its joints picked by --joints names).
+JointLog load_joint_log(const CurveOptions& o, const io::JointLogColumns& columns) {
+  if (o.bag.empty()) {
+    return io::read_joint_log(o.joint_log, columns);
+  }
+  if (o.joint_topic.empty()) {
+    throw InputError("--bag", "", "expected --joint-topic T with --bag (or --joint-log LOG)");
+  }
+  for (const auto& [option, given] : {std::pair{"--time-column", o.time_column != "auto"},
+                                      std::pair{"--joint-columns", !o.joint_columns.empty()}}) {
+    if (given) {
+      throw InputError(option, "",
+                       std::string("expected --joint-log with ") + option +
+                           " (a bag's joints are chosen by name: --joints)");
+    }
+  }
+  JointLog log = bag::read_bag_joint_log(o.bag, o.joint_topic);
+  if (!columns.joint_names.empty()) {
+    log = io::select_joints_by_name(log, columns.joint_names, "--joints");
+  }
+  return log;
 }
 
 void run_joint_log_curve(const CurveOptions& o) {
@@ -134,7 +165,7 @@ void run_joint_log_curve(const CurveOptions& o) {
   for (const auto& [option, path] :
        {std::pair<const char*, const std::string*>{"--out", &o.out}, {"--series", &o.series}}) {
     for (const std::string* input :
-         {&o.joint_log, &o.phase_log, &o.gait.file, &o.gait.robot_source.urdf}) {
+         {&o.joint_log, &o.bag, &o.phase_log, &o.gait.file, &o.gait.robot_source.urdf}) {
       if (!path->empty() && *path != "-" && !input->empty() &&
           io::same_output_file(*path, *input)) {
         throw InputError(
@@ -143,14 +174,23 @@ void run_joint_log_curve(const CurveOptions& o) {
       }
     }
   }
-  const JointLog log = io::read_joint_log(o.joint_log, columns);
+  JointLog log = load_joint_log(o, columns);
   std::optional<Gait> gait;
   if (o.gait.given()) {
     gait = o.gait.load();
     jo.gait = &*gait;
     jo.camera_mount = gait->robot.camera_mount;
   }
-  const RobotChain chain = joint_log_robot(o, gait, log.joints);
+  bool from_urdf = false;
+  const RobotChain chain = joint_log_robot(o, gait, log, from_urdf);
+  if (!o.bag.empty() && from_urdf && columns.joint_names.empty()) {
+    // A bag's joints by name onto the URDF's, in the chain's order from the head.
+    std::vector<std::string> names;
+    for (const auto& j : chain.joints) {
+      names.push_back(j.name);
+    }
+    log = io::select_joints_by_name(log, names, "a joint of the robot " + chain.name);
+  }
   std::optional<PhaseLog> phase_log;
   if (!o.phase_log.empty()) {
     if (o.period != "auto") {
@@ -178,10 +218,11 @@ void run_joint_log_curve(const CurveOptions& o) {
   // Times to the millisecond, from the log's first row and as in the log.
   auto ms = [](double s) { return io::format_number(std::round(s * 1000.0) / 1000.0); };
   const double t_first = log.time_s.front();
-  std::cerr << "curve: joint log " << o.joint_log << ", " << log.rows() << " rows, " << log.joints
+  const char* row_word = o.bag.empty() ? "lines " : "messages ";
+  std::cerr << "curve: joint log " << log.source << ", " << log.rows() << " rows, " << log.joints
             << " joints; steady window " << ms(c.window_begin_s - t_first) << " s to "
             << ms(c.window_end_s - t_first) << " s after its first row (log time "
-            << ms(c.window_begin_s) << " to " << ms(c.window_end_s) << ", lines "
+            << ms(c.window_begin_s) << " to " << ms(c.window_end_s) << ", " << row_word
             << log.line_of_row[c.first_row] << " to " << log.line_of_row[c.last_row] << "), period "
             << io::format_number(std::round(c.period_s * 1e5) / 1e5) << " s"
             << (jo.phase_log         ? " (from the phase log)"
@@ -199,6 +240,12 @@ void add_joint_log_options(CLI::App* cmd, CurveOptions& o, std::vector<CLI::Opti
       "--joint-log", o.joint_log,
       "Or: a joint log CSV (joint angles in radians and a time column in seconds, one row per "
       "sample): the curve of what the robot did"));
+  added.push_back(cmd->add_option(
+      "--bag", o.bag,
+      "Or: a ROS 1 bag whose --joint-topic (sensor_msgs/JointState) is the joint log; joints "
+      "mapped by name onto --robot's (else the first message's order)"));
+  added.push_back(cmd->add_option("--joint-topic", o.joint_topic,
+                                  "With --bag: the sensor_msgs/JointState topic"));
   added.push_back(cmd->add_option("--time-column", o.time_column,
                                   "With --joint-log: auto (default), a column number or a name"));
   added.push_back(cmd->add_option("--joint-columns", o.joint_columns,
@@ -212,6 +259,15 @@ void add_joint_log_options(CLI::App* cmd, CurveOptions& o, std::vector<CLI::Opti
   added.push_back(cmd->add_option(
       "--series", o.series,
       "With --joint-log: write time_s,phase,deviation_deg,angular_speed_deg_s per log row"));
+}
+
+// The options of a recording or a model curve that a joint log does not take.
+void refuse_with_joint_log(std::initializer_list<const CLI::Option*> options) {
+  for (const CLI::Option* o : options) {
+    if (o->count()) {
+      throw InputError(o->get_name(), "", "expected no " + o->get_name() + " with --joint-log");
+    }
+  }
 }
 
 void add_curve_command(CLI::App& app) {
@@ -242,8 +298,11 @@ void add_curve_command(CLI::App& app) {
       "axes (a flip of the long axis), else 0");
   std::vector<CLI::Option*> log_options;
   add_joint_log_options(cmd, *opt, log_options);
-  CLI::Option* joint_log = log_options.front();
+  CLI::Option* joint_log = log_options[0];
+  CLI::Option* bag = log_options[1];
   joint_log->excludes(r);
+  joint_log->excludes(bag);
+  bag->excludes(r);
   for (CLI::Option* o : log_options) {
     o->excludes(samples);
   }
@@ -253,17 +312,13 @@ void add_curve_command(CLI::App& app) {
   for (CLI::Option* o : opt->gait.robot_options) {
     o->excludes(r);  // a recording has no robot model
   }
-  cmd->callback([opt, samples, r, p, axis, ref, bins, rate, spikes, joint_log, log_options] {
-    if (joint_log->count()) {
-      for (const CLI::Option* o : {axis, ref, rate, spikes}) {
-        if (o->count()) {
-          throw InputError(o->get_name(), "", "expected no " + o->get_name() + " with --joint-log");
-        }
-      }
+  cmd->callback([opt, samples, r, p, axis, ref, bins, rate, spikes, joint_log, bag, log_options] {
+    if (joint_log->count() || bag->count()) {
+      refuse_with_joint_log({axis, ref, rate, spikes});
       run_joint_log_curve(*opt);
       return;
     }
-    for (std::size_t k = 1; k < log_options.size(); ++k) {
+    for (std::size_t k = 2; k < log_options.size(); ++k) {
       if (log_options[k]->count()) {
         throw InputError(log_options[k]->get_name(), "",
                          "expected --joint-log with " + log_options[k]->get_name());

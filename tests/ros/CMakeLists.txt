@@ -13,6 +13,13 @@ add_test(NAME ros_bag_input
           ${PROJECT_SOURCE_DIR}/assets/gaits/lateral_undulation.gait.json)
 set_tests_properties(ros_bag_input PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
 
+# curve --bag --joint-topic: JointState bags written by python3-rosbag from the lab snake's log
+# must give the curve its CSV gives, byte for byte (skipped, 77, without the Python modules).
+add_test(NAME ros_bag_joint_log
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bag_joint_log.py
+          $<TARGET_FILE:gaittrust> ${PROJECT_SOURCE_DIR}/tests/data)
+set_tests_properties(ros_bag_joint_log PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # The gaittrust_gate node against a real rosmaster on a free port, fed by rospy.
 if(TARGET gaittrust_gate)
   add_test(NAME ros_gate_node

@@ -107,4 +107,42 @@ TEST(BagMessages, TwoDefinitionsOfOneTypeAreToldApartByTheirMd5) {
             "nav_msgs/Odometry");
 }
 
+// sensor_msgs/JointState: header, string[] name, float64[] position, velocity, effort.
+Bytes joint_state(std::uint32_t names, std::uint32_t positions) {
+  Bytes b;
+  b.header("");
+  b.u32(names);
+  for (std::uint32_t i = 0; i < names && i < 3; ++i)
+    b.str(std::string{'j', static_cast<char>('0' + i)});
+  b.u32(positions);
+  for (std::uint32_t i = 0; i < positions && i < 3; ++i) b.f64(0.5 * i);
+  b.u32(0);  // velocity
+  b.u32(0);  // effort
+  return b;
+}
+
+TEST(BagMessages, JointStateDecodesNamesPositionsAndStamp) {
+  const Bytes b = joint_state(3, 3);
+  const JointStateMessage m = decode_joint_state(b.data.data(), b.data.size());
+  EXPECT_EQ(m.stamp_s, 12.5);
+  EXPECT_EQ(m.names, (std::vector<std::string>{"j0", "j1", "j2"}));
+  EXPECT_EQ(m.position_rad, (std::vector<double>{0.0, 0.5, 1.0}));
+  EXPECT_TRUE(is_joint_state("sensor_msgs/JointState", "3066dcd76a6cfaef579bd0f34173e9fd"));
+  EXPECT_FALSE(is_joint_state("sensor_msgs/JointState", "0066dcd76a6cfaef579bd0f34173e9fd"));
+}
+
+TEST(BagMessages, JointStateLengthsPastTheEndThrowBeforeAllocating) {
+  // 4e9 names or positions in a message of 70 bytes: refused, not reserved.
+  for (const auto& b : {joint_state(0xffffffffu, 3), joint_state(3, 0xffffffffu)}) {
+    EXPECT_THROW(decode_joint_state(b.data.data(), b.data.size()), MessageTooShort);
+  }
+  Bytes longer = joint_state(3, 3);
+  longer.u32(0);
+  EXPECT_THROW(decode_joint_state(longer.data.data(), longer.data.size()), MessageTooShort);
+  for (std::size_t cut = 0; cut < joint_state(3, 3).data.size(); ++cut) {
+    const Bytes whole = joint_state(3, 3);
+    EXPECT_THROW(decode_joint_state(whole.data.data(), cut), MessageTooShort) << cut;
+  }
+}
+
 }  // namespace

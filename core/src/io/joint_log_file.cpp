@@ -265,26 +265,6 @@ std::vector<std::size_t> chosen_joint_columns(const Table& t, std::size_t time_c
   return out;
 }
 
-void check_times(const JointLog& log) {
-  for (std::size_t r = 1; r < log.rows(); ++r) {
-    const double dt = log.time_s[r] - log.time_s[r - 1];
-    const std::string where = "line " + std::to_string(log.line_of_row[r]);
-    if (!(dt > 0.0)) {
-      throw InputError(log.source, where,
-                       "expected time to increase, got " + format_number(log.time_s[r]) +
-                           " s after " + format_number(log.time_s[r - 1]) + " s on line " +
-                           std::to_string(log.line_of_row[r - 1]));
-    }
-    if (dt > kMaxJointLogGap_s) {
-      throw InputError(log.source, where,
-                       "expected samples at most " + format_number(kMaxJointLogGap_s) +
-                           " s apart, got a gap of " + format_number(dt) + " s after line " +
-                           std::to_string(log.line_of_row[r - 1]) +
-                           " (split the log where the recording stopped)");
-    }
-  }
-}
-
 }  // namespace
 
 JointLog parse_joint_log(std::string_view text, const std::string& source,
@@ -306,12 +286,7 @@ JointLog parse_joint_log(std::string_view text, const std::string& source,
   log.time_s.reserve(t.rows());
   log.angles_rad.reserve(t.rows() * joint_columns.size());
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    const double time = t.at(r, time_column);
-    if (std::fabs(time) > detail::kMaxAbsTimestamp_s) {
-      throw InputError(source, "line " + std::to_string(t.line_of_row[r]),
-                       "expected a time within +-1e12 s, got " + format_number(time));
-    }
-    log.time_s.push_back(time);
+    log.time_s.push_back(t.at(r, time_column));  // checked with the times' order below
     for (const std::size_t c : joint_columns) {
       const double a = t.at(r, c);
       if (std::fabs(a) > 4.0 * std::numbers::pi) {
@@ -323,8 +298,82 @@ JointLog parse_joint_log(std::string_view text, const std::string& source,
       log.angles_rad.push_back(a);
     }
   }
-  check_times(log);
+  check_joint_log(log, "line");
   return log;
+}
+
+void check_joint_log(const JointLog& log, const std::string& row_word) {
+  auto where = [&](std::size_t r) { return row_word + " " + std::to_string(log.line_of_row[r]); };
+  if (log.rows() < 2) {
+    throw InputError(
+        log.source, "",
+        "expected at least two rows of joint angles, got " + std::to_string(log.rows()));
+  }
+  for (std::size_t r = 0; r < log.rows(); ++r) {
+    if (!(std::fabs(log.time_s[r]) <= detail::kMaxAbsTimestamp_s)) {
+      throw InputError(log.source, where(r),
+                       "expected a time within +-1e12 s, got " + format_number(log.time_s[r]));
+    }
+    for (int j = 0; j < log.joints; ++j) {
+      const double a = log.row(r)[static_cast<std::size_t>(j)];
+      if (!(std::fabs(a) <= 4.0 * std::numbers::pi)) {
+        const std::string joint = static_cast<std::size_t>(j) < log.joint_names.size()
+                                      ? log.joint_names[static_cast<std::size_t>(j)]
+                                      : std::to_string(j + 1);
+        throw InputError(
+            log.source, where(r) + ", joint " + joint,
+            "expected a joint angle in radians within +-4 pi, got " + format_number(a));
+      }
+    }
+    if (r == 0) {
+      continue;
+    }
+    const double dt = log.time_s[r] - log.time_s[r - 1];
+    if (!(dt > 0.0)) {
+      throw InputError(log.source, where(r),
+                       "expected time to increase, got " + format_number(log.time_s[r]) +
+                           " s after " + format_number(log.time_s[r - 1]) + " s on " +
+                           where(r - 1));
+    }
+    if (dt > kMaxJointLogGap_s) {
+      throw InputError(log.source, where(r),
+                       "expected samples at most " + format_number(kMaxJointLogGap_s) +
+                           " s apart, got a gap of " + format_number(dt) + " s after " +
+                           where(r - 1) + " (split the log where the recording stopped)");
+    }
+  }
+}
+
+JointLog select_joints_by_name(const JointLog& log, const std::vector<std::string>& names,
+                               const std::string& what) {
+  std::vector<std::size_t> from;
+  for (const auto& name : names) {
+    if (std::count(names.begin(), names.end(), name) > 1) {
+      throw InputError(what, "", "expected each joint once, got '" + name + "' twice");
+    }
+    const auto it = std::find(log.joint_names.begin(), log.joint_names.end(), name);
+    if (it == log.joint_names.end()) {
+      std::string have;
+      for (const auto& n : log.joint_names) {
+        have += (have.empty() ? "" : ", ") + n;
+      }
+      throw InputError(log.source, "joint " + name,
+                       "expected a joint named '" + name + "' (" + what + "), the log has " +
+                           (have.empty() ? std::string("no joint names") : have));
+    }
+    from.push_back(static_cast<std::size_t>(it - log.joint_names.begin()));
+  }
+  JointLog out = log;
+  out.joint_names = names;
+  out.joints = static_cast<int>(names.size());
+  out.angles_rad.clear();
+  out.angles_rad.reserve(log.rows() * names.size());
+  for (std::size_t r = 0; r < log.rows(); ++r) {
+    for (const std::size_t j : from) {
+      out.angles_rad.push_back(log.row(r)[j]);
+    }
+  }
+  return out;
 }
 
 JointLog read_joint_log(const std::string& path, const JointLogColumns& columns) {

@@ -12,6 +12,7 @@ constexpr std::string_view kPoseWithCovarianceStampedMd5 = "953b798c0f514ff060a5
 constexpr std::string_view kOdometryMd5 = "cd5e73d190d741a2f92e81eda573aca7";
 constexpr std::string_view kTfMessageMd5 = "94810edda583a504dfda3829e70d7eec";
 constexpr std::string_view kFloat64Md5 = "fdb28210bfa9d7c91146260178d9a584";
+constexpr std::string_view kJointStateMd5 = "3066dcd76a6cfaef579bd0f34173e9fd";
 
 // Reads forward through the bytes of one message; never past its end.
 class Cursor {
@@ -34,6 +35,14 @@ class Cursor {
     std::string s(reinterpret_cast<const char*>(data_ + off_), n);
     off_ += n;
     return s;
+  }
+  // A float64[]: its length is checked against the bytes left before anything is reserved.
+  std::vector<double> f64_array() {
+    const std::uint32_t n = u32();
+    need(std::size_t{n} * sizeof(double));
+    std::vector<double> v(n);
+    take(v.data(), v.size() * sizeof(double));
+    return v;
   }
   void skip(std::size_t n) {
     need(n);
@@ -160,6 +169,26 @@ std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, st
   c.finish();
   out.push_back(std::move(f));
   return out;
+}
+
+bool is_joint_state(std::string_view datatype, std::string_view md5sum) {
+  return datatype == "sensor_msgs/JointState" && md5sum == kJointStateMd5;
+}
+
+JointStateMessage decode_joint_state(const std::uint8_t* data, std::size_t size) {
+  Cursor c(data, size);
+  JointStateMessage m;
+  std::string frame;
+  m.stamp_s = c.header(frame);
+  const std::uint32_t names = c.u32();
+  for (std::uint32_t i = 0; i < names; ++i) {
+    m.names.push_back(c.str());  // each string needs 4 bytes at least, so this loop is bounded
+  }
+  m.position_rad = c.f64_array();
+  c.f64_array();  // velocity
+  c.f64_array();  // effort
+  c.finish();
+  return m;
 }
 
 bool is_float64(std::string_view datatype, std::string_view md5sum) {

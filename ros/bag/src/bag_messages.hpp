@@ -5,6 +5,7 @@
 // (or go on past the message's last field).
 #include <cstddef>
 #include <cstdint>
+#include <gaittrust/io/bag_topic_rows.hpp>
 #include <gaittrust/slam/trajectory.hpp>
 #include <stdexcept>
 #include <string>
@@ -26,10 +27,8 @@ inline constexpr const char* kPoseTypes =
     "geometry_msgs/PoseStamped, geometry_msgs/PoseWithCovarianceStamped, nav_msgs/Odometry or "
     "tf2_msgs/TFMessage";
 
-struct FramedPose {
-  std::string parent_frame, child_frame;  // leading '/' removed; child empty for PoseStamped
-  StampedPose pose;                       // at the header stamp; quaternion as stored
-};
+// Leading '/' removed; child empty for PoseStamped; at the header stamp, quaternion as stored.
+using FramedPose = io::FramedPose;
 
 // What a topic with two connections of different types, or of one type with two definitions,
 // expected: names both types, or the type and both md5 sums.
@@ -38,6 +37,12 @@ std::string one_type_expected(std::string_view type_a, std::string_view md5_a,
 
 // One pose (tf: every transform of the message).
 std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, std::size_t size);
+
+// sensor_msgs/JointState: the header stamp, the names and the positions (velocity and effort
+// are read past, to check the message is whole).
+using JointStateMessage = io::JointStateMessage;
+bool is_joint_state(std::string_view datatype, std::string_view md5sum);
+JointStateMessage decode_joint_state(const std::uint8_t* data, std::size_t size);
 
 bool is_float64(std::string_view datatype, std::string_view md5sum);
 double decode_float64(const std::uint8_t* data, std::size_t size);

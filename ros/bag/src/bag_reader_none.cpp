@@ -26,4 +26,8 @@ PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string&) {
   unsupported(bag_path);
 }
 
+JointLog read_bag_joint_log(const std::string& bag_path, const std::string&) {
+  unsupported(bag_path);
+}
+
 }  // namespace gaittrust::bag

@@ -121,4 +121,12 @@ PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topi
   return out;
 }
 
+JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic) {
+  JointLog out;
+  PluginError error;
+  plugin(bag_path).read_joint_log(bag_path, topic, out, error);
+  rethrow(error);
+  return out;
+}
+
 }  // namespace gaittrust::bag

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <gaittrust/bag/bag_reader.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/bag_topic_rows.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <map>
 #include <set>
@@ -198,57 +199,17 @@ Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& 
   }
   const std::string parent = without_slash(query.parent_frame);
   const std::string child = without_slash(query.child_frame);
-  std::vector<StampedPose> poses;
-  std::set<std::string> pairs_seen;  // for the message when no transform matches
+  std::vector<std::pair<std::vector<detail::FramedPose>, std::string>> decoded;
   for (std::size_t k = 0; k < msgs.messages.size(); ++k) {
     const RawMessage& m = msgs.messages[k];
-    std::vector<detail::FramedPose> decoded;
+    const std::string at = message_where(query.topic, k, m.receive_time_s);
     try {
-      decoded = detail::decode_poses(type, m.data.data(), m.data.size());
+      decoded.emplace_back(detail::decode_poses(type, m.data.data(), m.data.size()), at);
     } catch (const detail::MessageTooShort& e) {
-      throw InputError(bag_path, message_where(query.topic, k, m.receive_time_s),
-                       "expected a whole " + msgs.datatype + ": " + e.what());
-    }
-    for (auto& f : decoded) {
-      if (tf && (f.parent_frame != parent || f.child_frame != child)) {
-        if (pairs_seen.size() < 20) {
-          pairs_seen.insert(f.parent_frame + " -> " + f.child_frame);
-        }
-        continue;
-      }
-      const Eigen::Quaterniond& q = f.pose.orientation;
-      if (!f.pose.position.allFinite() || !(q.norm() >= 1e-12 && std::isfinite(q.norm()))) {
-        throw InputError(bag_path, message_where(query.topic, k, m.receive_time_s),
-                         "expected a finite position and a non-zero quaternion of finite length");
-      }
-      f.pose.orientation.normalize();
-      poses.push_back(f.pose);
+      throw InputError(bag_path, at, "expected a whole " + msgs.datatype + ": " + e.what());
     }
   }
-  if (poses.empty()) {
-    std::string list;
-    for (const auto& p : pairs_seen) {
-      list += (list.empty() ? "" : ", ") + p;
-    }
-    throw InputError(bag_path, where,
-                     "expected transforms from " + parent + " to " + child + ", got only " +
-                         (list.empty() ? std::string("empty messages") : list));
-  }
-  // Header stamps, not arrival order, place the poses.
-  std::stable_sort(poses.begin(), poses.end(), [](const StampedPose& a, const StampedPose& b) {
-    return a.timestamp_s < b.timestamp_s;
-  });
-  Trajectory traj;
-  for (const auto& p : poses) {
-    if (!traj.poses.empty() && traj.poses.back().timestamp_s == p.timestamp_s) {
-      traj.warnings.push_back(bag_path + ": " + where + ": repeated stamp " +
-                              io::format_number(p.timestamp_s) + ", keeping the later message");
-      traj.poses.back() = p;
-      continue;
-    }
-    traj.poses.push_back(p);
-  }
-  return traj;
+  return io::trajectory_of_poses(bag_path, where, decoded, tf, parent, child);
 }
 
 PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topic) {
@@ -297,6 +258,25 @@ PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topi
     throw InputError(bag_path, where, "expected at least two phase messages at different times");
   }
   return log;
+}
+
+JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic) {
+  const TopicMessages msgs = read_topic(bag_path, topic);
+  const std::string where = "topic " + topic;
+  if (!detail::is_joint_state(msgs.datatype, msgs.md5sum)) {
+    throw InputError(bag_path, where, "expected sensor_msgs/JointState, got " + msgs.datatype);
+  }
+  std::vector<std::pair<detail::JointStateMessage, std::size_t>> states;  // with their index
+  for (std::size_t k = 0; k < msgs.messages.size(); ++k) {
+    const RawMessage& m = msgs.messages[k];
+    try {
+      states.emplace_back(detail::decode_joint_state(m.data.data(), m.data.size()), k);
+    } catch (const detail::MessageTooShort& e) {
+      throw InputError(bag_path, message_where(topic, k, m.receive_time_s),
+                       "expected a whole " + msgs.datatype + ": " + e.what());
+    }
+  }
+  return io::joint_log_of_states(bag_path + " (" + where + ")", std::move(states));
 }
 
 }  // namespace gaittrust::bag

@@ -29,4 +29,14 @@ JointLog parse_joint_log(std::string_view text, const std::string& source,
                          const JointLogColumns& columns);
 JointLog read_joint_log(const std::string& path, const JointLogColumns& columns);
 
+// The rules of every joint log, whatever it was read from (a bag's messages too): at least two
+// rows, times within +-1e12 s that increase by at most kMaxJointLogGap_s, angles within +-4 pi.
+// InputError naming log.source and the row as `row_word` line_of_row[r] ("line 7", "message 3").
+void check_joint_log(const JointLog& log, const std::string& row_word);
+
+// The joints called `names`, in that order (a bag's JointState names onto a URDF's joints):
+// InputError naming log.source and the first name the log lacks (`what` says who asked).
+JointLog select_joints_by_name(const JointLog& log, const std::vector<std::string>& names,
+                               const std::string& what);
+
 }  // namespace gaittrust::io

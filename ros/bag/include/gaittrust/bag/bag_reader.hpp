@@ -1,5 +1,6 @@
 #pragma once
-// Trajectories and phase logs from ROS 1 bags, for replay, ate and rpe (docs/ros.md). This library
+// Trajectories and phase logs from ROS 1 bags, for replay, ate and rpe (docs/ros.md); joint logs
+// for curve. This library
 // is the only place that knows rosbag: core stays ROS-free. Built with Debian's rosbag_storage
 // when CMake finds it; otherwise every reader throws InputError saying the program was built
 // without rosbag support (rosbag_support() tells which).
@@ -8,6 +9,7 @@
 // no message headers are needed; a message shorter than its type is an InputError naming the bag,
 // the topic and the message's index. A bag that does not open, is truncated or lacks the topic is
 // an InputError naming the bag and the topic.
+#include <gaittrust/slam/joint_log.hpp>
 #include <gaittrust/slam/phase_log.hpp>
 #include <gaittrust/slam/trajectory.hpp>
 #include <string>
@@ -32,5 +34,11 @@ Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& 
 // `Header header` then `float64 NAME` at its header stamp; the phase in cycles (any finite real,
 // its fraction used), unwrapped the short way round as a phase log's rows are. At least two.
 PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topic);
+
+// sensor_msgs/JointState: one row per message at its header stamp (sorted; a repeated stamp keeps
+// the later message), the joints named and ordered as in the first message (later messages are
+// mapped by name), positions in radians. line_of_row holds each row's message index (in receive
+// order); the rules of io::check_joint_log apply, naming "message K".
+JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic);
 
 }  // namespace gaittrust::bag
