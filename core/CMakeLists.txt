@@ -94,6 +94,9 @@ add_library(gaittrust_core
   src/io/joint_log_curve_csv.cpp
   src/io/urdf_robot.cpp
   src/io/bag_topic_rows.cpp
+  src/io/mcap_file.cpp
+  src/io/ros2_messages.cpp
+  src/io/mcap_topics.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )
 add_library(gaittrust::core ALIAS gaittrust_core)
@@ -108,9 +111,13 @@ target_include_directories(gaittrust_core
 find_package(Ceres 2.1 REQUIRED)
 # urdfdom (URDF robots, io/urdf_robot.cpp only) is private the same way.
 find_package(urdfdom REQUIRED)
+# zstd and lz4 (MCAP chunks, io/mcap_file.cpp only) are private too; Debian's libzstd-dev and
+# liblz4-dev, linked by name so a static core hands consumers plain -lzstd -llz4.
+find_library(GAITTRUST_ZSTD_LIBRARY zstd REQUIRED)
+find_library(GAITTRUST_LZ4_LIBRARY lz4 REQUIRED)
 target_link_libraries(gaittrust_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json yaml-cpp Ceres::ceres urdfdom::urdfdom_model
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp Ceres::ceres urdfdom::urdfdom_model zstd lz4
           $<BUILD_INTERFACE:gaittrust_warnings>)
 target_compile_features(gaittrust_core PUBLIC cxx_std_20)
 

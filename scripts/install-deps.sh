@@ -11,6 +11,7 @@ packages=(
   python3-rosbag python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-nav-msgs
   python3-tf2-msgs
   liburdfdom-dev
+  libzstd-dev liblz4-dev python3-zstandard python3-lz4
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core

@@ -54,6 +54,7 @@ struct CurveOptions {
   // --joint-log and its options
   std::string joint_log, time_column = "auto", joint_columns, joints, period = "auto", series;
   std::string bag, joint_topic;  // or the joint log from a bag's sensor_msgs/JointState topic
+  std::string robot_topic;       // the robot's URDF from the bag (std_msgs/String)
 };
 
 // "auto" or a period in seconds.
@@ -100,6 +101,19 @@ RobotChain joint_log_robot(const CurveOptions& o, const std::optional<Gait>& gai
                            const JointLog& log, bool& from_urdf) {
   const int joints = log.joints;
   from_urdf = true;
+  if (!o.robot_topic.empty()) {
+    if (!o.gait.robot_source.empty()) {
+      throw InputError("--robot-topic", "", "expected --robot-topic or --robot, not both");
+    }
+    // The URDF the bag carries, read by the same rules as a file's (the chain options apply).
+    const std::string source = o.bag + " (topic " + o.robot_topic + ")";
+    RobotChain chain = io::parse_urdf_robot(bag::read_bag_string(o.bag, o.robot_topic), source,
+                                            o.gait.robot_source);
+    if (gait) {
+      check_joint_count(*gait, chain, source);
+    }
+    return chain;
+  }
   if (gait) {
     const auto robot = o.gait.robot(*gait);
     from_urdf = robot != nullptr;
@@ -122,12 +136,16 @@ RobotChain joint_log_robot(const CurveOptions& o, const std::optional<Gait>& gai
 
 // The log of --joint-log, or of --bag's --joint-topic (its joints picked by --joints names).
 JointLog load_joint_log(const CurveOptions& o, const io::JointLogColumns& columns) {
+  if (!o.robot_topic.empty() && o.bag.empty()) {
+    throw InputError("--robot-topic", "", "expected --bag B with --robot-topic");
+  }
   if (o.bag.empty()) {
     return io::read_joint_log(o.joint_log, columns);
   }
   if (o.joint_topic.empty()) {
     throw InputError("--bag", "", "expected --joint-topic T with --bag (or --joint-log LOG)");
   }
+
   for (const auto& [option, given] : {std::pair{"--time-column", o.time_column != "auto"},
                                       std::pair{"--joint-columns", !o.joint_columns.empty()}}) {
     if (given) {
@@ -246,6 +264,9 @@ void add_joint_log_options(CLI::App* cmd, CurveOptions& o, std::vector<CLI::Opti
       "mapped by name onto --robot's (else the first message's order)"));
   added.push_back(cmd->add_option("--joint-topic", o.joint_topic,
                                   "With --bag: the sensor_msgs/JointState topic"));
+  added.push_back(cmd->add_option(
+      "--robot-topic", o.robot_topic,
+      "With --bag (MCAP): the robot's URDF from this std_msgs/String topic (/robot_description)"));
   added.push_back(cmd->add_option("--time-column", o.time_column,
                                   "With --joint-log: auto (default), a column number or a name"));
   added.push_back(cmd->add_option("--joint-columns", o.joint_columns,

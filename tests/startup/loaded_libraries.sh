@@ -24,6 +24,16 @@ for args in "--version" "trust --gait $gait --threshold-deg 15" "curve --gait $g
     echo "ok: gaittrust $args maps $count shared objects, none of ROS, Boost, OpenCV, VTK"
   fi
 done
+# An MCAP file (a ROS 2 bag) is read by core's own reader: no plug-in, no ROS, even for --bag.
+mcap="$(dirname "$(dirname "$(dirname "$gait")")")/tests/data/mcap/ros2_lab_snake.mcap"
+libs=$(loaded curve --bag "$mcap" --joint-topic /joint_states --robot-topic /robot_description)
+bad=$(printf '%s\n' "$libs" | grep -E "$unwanted|gaittrust_bag_rosbag")
+if [ -n "$bad" ] || ! printf '%s\n' "$libs" | grep -q libzstd; then
+  echo "FAIL: curve --bag FILE.mcap loads $(echo $bad) (or no libzstd)"
+  fail=1
+else
+  echo "ok: curve --bag FILE.mcap maps no ROS library and no rosbag plug-in"
+fi
 if [ "${3:-}" = with-rosbag ]; then
   libs=$(loaded replay --bag /nonexistent.bag --pose-topic /p --phase-topic /ph --trust x)
   if printf '%s\n' "$libs" | grep -q librosbag_storage; then

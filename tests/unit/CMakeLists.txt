@@ -36,6 +36,8 @@ add_executable(gaittrust_unit_tests
   test_joint_log.cpp
   test_urdf_robot.cpp
   test_cli_robot.cpp
+  test_mcap_reader.cpp
+  test_cli_mcap.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 # The tokenizer test reads core's private io/tokens.hpp.

@@ -8,6 +8,14 @@
 
 namespace gaittrust::io {
 
+StampedPose pose_of_fields(double stamp_s, const std::array<double, 7>& f) {
+  StampedPose p;
+  p.timestamp_s = stamp_s;
+  p.position = Eigen::Vector3d(f[0], f[1], f[2]);
+  p.orientation = Eigen::Quaterniond(f[6], f[3], f[4], f[5]);
+  return p;
+}
+
 JointLog joint_log_of_states(const std::string& source,
                              std::vector<std::pair<JointStateMessage, std::size_t>> states) {
   // Header stamps, not arrival order, place the rows.

@@ -1,5 +1,6 @@
 #include "bag_messages.hpp"
 
+#include <array>
 #include <cstring>
 #include <sstream>
 
@@ -56,13 +57,11 @@ class Cursor {
     return static_cast<double>(sec) + static_cast<double>(nsec) * 1e-9;
   }
   StampedPose pose(double stamp_s) {
-    StampedPose p;
-    p.timestamp_s = stamp_s;
-    const double x = f64(), y = f64(), z = f64();
-    p.position = Eigen::Vector3d(x, y, z);
-    const double qx = f64(), qy = f64(), qz = f64(), qw = f64();
-    p.orientation = Eigen::Quaterniond(qw, qx, qy, qz);  // normalised by the caller's check
-    return p;
+    std::array<double, 7> f{};
+    for (double& v : f) {
+      v = f64();
+    }
+    return io::pose_of_fields(stamp_s, f);
   }
 
   // The message is read whole: bytes after its last field are not a message of this type.

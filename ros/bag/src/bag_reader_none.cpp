@@ -1,6 +1,8 @@
 // The bag readers of a build without rosbag_storage: the options exist, their use says why not.
 #include <gaittrust/bag/bag_reader.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/mcap_file.hpp>
+#include <gaittrust/io/mcap_topics.hpp>
 
 namespace gaittrust::bag {
 
@@ -18,16 +20,33 @@ bool rosbag_support() {
   return false;
 }
 
-Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic&) {
+Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& pose) {
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_trajectory(bag_path, pose.topic, pose.parent_frame, pose.child_frame);
+  }
   unsupported(bag_path);
 }
 
-PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string&) {
+PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topic) {
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_phase_log(bag_path, topic);
+  }
   unsupported(bag_path);
 }
 
-JointLog read_bag_joint_log(const std::string& bag_path, const std::string&) {
+JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic) {
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_joint_log(bag_path, topic);
+  }
   unsupported(bag_path);
+}
+
+std::string read_bag_string(const std::string& bag_path, const std::string& topic) {
+  if (!io::is_mcap_file(bag_path)) {
+    throw InputError(bag_path, "topic " + topic,
+                     "expected an MCAP file (a ROS 2 bag) to read a string topic from");
+  }
+  return io::read_mcap_string(bag_path, topic);
 }
 
 }  // namespace gaittrust::bag

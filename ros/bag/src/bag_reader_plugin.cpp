@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <gaittrust/bag/bag_reader.hpp>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/mcap_file.hpp>
+#include <gaittrust/io/mcap_topics.hpp>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -106,6 +108,9 @@ bool rosbag_support() {
 }
 
 Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& pose) {
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_trajectory(bag_path, pose.topic, pose.parent_frame, pose.child_frame);
+  }
   Trajectory out;
   PluginError error;
   plugin(bag_path).read_trajectory(bag_path, pose, out, error);
@@ -114,6 +119,9 @@ Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& 
 }
 
 PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topic) {
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_phase_log(bag_path, topic);
+  }
   PhaseLog out;
   PluginError error;
   plugin(bag_path).read_phase_log(bag_path, topic, out, error);
@@ -122,11 +130,22 @@ PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topi
 }
 
 JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic) {
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_joint_log(bag_path, topic);
+  }
   JointLog out;
   PluginError error;
   plugin(bag_path).read_joint_log(bag_path, topic, out, error);
   rethrow(error);
   return out;
+}
+
+std::string read_bag_string(const std::string& bag_path, const std::string& topic) {
+  if (!io::is_mcap_file(bag_path)) {
+    throw InputError(bag_path, "topic " + topic,
+                     "expected an MCAP file (a ROS 2 bag) to read a string topic from");
+  }
+  return io::read_mcap_string(bag_path, topic);
 }
 
 }  // namespace gaittrust::bag

@@ -1,6 +1,7 @@
 #pragma once
 // The rows a bag topic gives, whichever bag format (ROS 1 or MCAP) its messages came from: a joint
 // log of sensor_msgs/JointState messages and a trajectory of poses, with the same rules for both.
+#include <array>
 #include <cstddef>
 #include <gaittrust/slam/joint_log.hpp>
 #include <gaittrust/slam/trajectory.hpp>
@@ -24,6 +25,10 @@ struct JointStateMessage {
 // check_joint_log refuses.
 JointLog joint_log_of_states(const std::string& source,
                              std::vector<std::pair<JointStateMessage, std::size_t>> states);
+
+// A Pose's (or a Transform's) seven numbers as serialised, x y z then qx qy qz qw, at a stamp;
+// the quaternion as stored (trajectory_of_poses checks and normalises it).
+StampedPose pose_of_fields(double stamp_s, const std::array<double, 7>& fields);
 
 // A pose in a parent frame (PoseStamped's header frame, Odometry's and tf's child frame), its
 // frames without a leading '/'.

@@ -1,6 +1,7 @@
 #pragma once
 // Trajectories and phase logs from ROS 1 bags, for replay, ate and rpe (docs/ros.md); joint logs
-// for curve. This library
+// for curve. An MCAP file (a ROS 2 bag, told by its magic bytes) is read by core's MCAP reader
+// instead (io/mcap_topics.hpp), without the plug-in. This library
 // is the only place that knows rosbag: core stays ROS-free. Built with Debian's rosbag_storage
 // when CMake finds it; otherwise every reader throws InputError saying the program was built
 // without rosbag support (rosbag_support() tells which).
@@ -40,5 +41,9 @@ PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topi
 // mapped by name), positions in radians. line_of_row holds each row's message index (in receive
 // order); the rules of io::check_joint_log apply, naming "message K".
 JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic);
+
+// An MCAP file's std_msgs/msg/String topic (a URDF on /robot_description): its last message.
+// InputError for a ROS 1 bag.
+std::string read_bag_string(const std::string& bag_path, const std::string& topic);
 
 }  // namespace gaittrust::bag
