@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/joint_log_file.hpp>
 #include <gaittrust/io/mcap_file.hpp>
@@ -16,6 +18,8 @@
 #include <gaittrust/text/text_file.hpp>
 #include <string>
 #include <vector>
+
+#include "../support/scratch_files.hpp"
 
 using namespace gaittrust;
 
@@ -29,7 +33,7 @@ const std::string kLabSnake = data_file("mcap/ros2_lab_snake.mcap");
 const std::string kFr1 = data_file("mcap/ros2_fr1_xyz.mcap");
 
 std::string bytes_of(const std::string& path) {
-  return io::read_binary_file(path, io::kMcapMaxBytes);
+  return io::read_binary_file(path, std::size_t{64} << 20);
 }
 
 // The top-level records: {offset, opcode}.
@@ -228,4 +232,37 @@ TEST(McapReader, TellsMcapFromRos1BagsByContent) {
   EXPECT_TRUE(io::is_mcap("\x89MCAP0\r\n"));
   EXPECT_FALSE(io::is_mcap("#ROSBAG V2.0\n"));
   EXPECT_EQ(io::mcap_crc32("123456789"), 0xCBF43926u);  // the CRC-32 check value
+}
+
+// A 3 MiB attachment among the records is read past in blocks, its bytes still in the data
+// section's CRC; the file is read from disk a record at a time.
+TEST(McapReader, LargeRecordsAreReadPastAndStillSummed) {
+  std::string b = bytes_of(kSmall);
+  const std::size_t header_end = [&] {
+    std::uint64_t len = 0;
+    std::memcpy(&len, b.data() + 9, 8);
+    return static_cast<std::size_t>(8 + 9 + len);
+  }();
+  std::string attachment(1, '\x09');
+  const std::uint64_t len = std::uint64_t{3} << 20;
+  attachment.append(reinterpret_cast<const char*>(&len), 8);
+  attachment.append(static_cast<std::size_t>(len), 'x');
+  b.insert(header_end, attachment);
+  const std::size_t data_end = first_record(b, 0x0F);
+  const std::uint32_t crc = io::mcap_crc32(std::string_view(b).substr(0, data_end));
+  std::memcpy(b.data() + data_end + 9, &crc, 4);
+  std::memset(b.data() + b.size() - 8 - 4, 0, 4);  // the summary moved: its CRC not given
+  const std::string path = (test_support::scratch() / "large.mcap").string();
+  std::ofstream(path, std::ios::binary) << b;
+  EXPECT_EQ(io::read_mcap_joint_log(path, "/joint_states").rows(), 3u);
+  b[header_end + 9 + 1000] ^= 0x01;  // a byte of the attachment: the data section's CRC says so
+  std::ofstream(path, std::ios::binary) << b;
+  try {
+    io::read_mcap_joint_log(path, "/joint_states");
+    ADD_FAILURE() << "a changed attachment byte passed the data section's CRC";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has(e.what(), "data_section_crc")) << e.what();
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(io::read_mcap_topic("/dev/null", "/x"), InputError);  // not a regular file
 }

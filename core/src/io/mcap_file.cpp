@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
+#include <fstream>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/mcap_file.hpp>
 #include <gaittrust/text/text_file.hpp>
@@ -167,20 +169,89 @@ std::string decompressed(const std::string& compression, std::string_view stored
   return out;
 }
 
+// Where the bytes come from: the file, read a record at a time (a bag that also holds camera
+// images is never held whole), or bytes already in memory (tests, the fuzz target).
+class Bytes {
+ public:
+  virtual ~Bytes() = default;
+  virtual std::uint64_t size() const = 0;
+  virtual std::string read(std::uint64_t at, std::size_t n) = 0;  // exactly n bytes
+};
+
+class MemoryBytes final : public Bytes {
+ public:
+  explicit MemoryBytes(std::string_view b) : b_(b) {}
+  std::uint64_t size() const override { return b_.size(); }
+  std::string read(std::uint64_t at, std::size_t n) override {
+    return std::string(b_.substr(static_cast<std::size_t>(at), n));
+  }
+
+ private:
+  std::string_view b_;
+};
+
+class FileBytes final : public Bytes {
+ public:
+  explicit FileBytes(const std::string& path) : path_(path), f_(path, std::ios::binary) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::is_regular_file(status) || !f_) {
+      throw InputError(path, "",
+                       "expected a readable regular file (an MCAP file is read by seeking)");
+    }
+    size_ = std::filesystem::file_size(path, ec);
+    if (ec) {
+      throw InputError(path, "", "expected a readable regular file: " + ec.message());
+    }
+  }
+  std::uint64_t size() const override { return size_; }
+  std::string read(std::uint64_t at, std::size_t n) override {
+    std::string out(n, '\0');
+    f_.clear();
+    f_.seekg(static_cast<std::streamoff>(at));
+    f_.read(out.data(), static_cast<std::streamsize>(n));
+    if (static_cast<std::size_t>(f_.gcount()) != n) {
+      throw InputError(path_, "byte " + std::to_string(at),
+                       "expected " + std::to_string(n) +
+                           " bytes to read there (the file changed "
+                           "while it was read?)");
+    }
+    return out;
+  }
+
+ private:
+  const std::string& path_;
+  std::ifstream f_;
+  std::uint64_t size_ = 0;
+};
+
+// Records read whole (Schema, Channel, Message, Chunk...) are at most this; others are read
+// past in blocks.
+constexpr std::uint64_t kMaxWholeRecordBytes = std::uint64_t{1} << 30;
+constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
+
 class Reader {
  public:
   Reader(const std::string& source, const std::string& topic)
       : source_(source), wanted_(without_slash(topic)) {}
 
-  McapTopic read(std::string_view file);
+  McapTopic read(Bytes& in);
 
  private:
-  // The records in `data` (the file, or a chunk's records at `chunk_at`).
-  std::size_t records(std::string_view data, std::size_t from, std::int64_t chunk_at);
+  // One top-level record at `off` of `length` bytes after its 9-byte head.
+  void top_record(Bytes& in, std::uint64_t off, std::uint8_t op, std::uint64_t length,
+                  const std::string& where);
+  // The records inside a chunk's (decompressed) records.
+  void chunk_records(std::string_view data, std::uint64_t chunk_at);
   void record(std::uint8_t op, std::string_view content, const std::string& where);
-  void chunk(std::string_view content, std::size_t at, const std::string& where);
-  void footer(std::string_view file, std::size_t at, std::string_view content,
-              const std::string& where);
+  void chunk(std::string_view content, std::uint64_t at, const std::string& where);
+  void footer(Bytes& in, std::uint64_t at, std::uint64_t length, const std::string& where);
+  // The CRC of the data section so far (until Data End).
+  void sum(std::string_view b) {
+    if (!data_ended_) {
+      crc_ = mcap_crc32(b, crc_);
+    }
+  }
   McapTopic result() const;
 
   const std::string& source_;
@@ -189,70 +260,121 @@ class Reader {
   std::map<std::uint16_t, Channel> channels_;
   std::set<std::uint16_t> wanted_channels_;
   std::vector<McapMessage> messages_;
-  bool footer_seen_ = false;
+  std::uint32_t crc_ = 0;
+  bool data_ended_ = false;
 };
 
-std::string where_at(std::int64_t chunk_at, std::size_t off, std::uint8_t op) {
+std::string where_at(std::int64_t chunk_at, std::uint64_t off, std::uint8_t op) {
   return (chunk_at < 0 ? "byte " + std::to_string(off)
                        : "chunk at byte " + std::to_string(chunk_at) + ", byte " +
                              std::to_string(off) + " of its records") +
          " (" + record_name(op) + ")";
 }
 
-McapTopic Reader::read(std::string_view file) {
-  if (file.size() < kMagic.size() || file.substr(0, kMagic.size()) != kMagic) {
-    throw InputError(source_, "byte 0", "expected the MCAP magic \\x89MCAP0\\r\\n");
+std::uint64_t le64(std::string_view b) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i) {
+    v |= std::uint64_t{static_cast<unsigned char>(b[i])} << (8 * i);
   }
-  if (file.size() < 9 || static_cast<std::uint8_t>(file[8]) != kHeader) {
-    throw InputError(source_, "byte 8", "expected a Header record after the magic");
-  }
-  const std::size_t end = records(file, kMagic.size(), -1);
-  if (!footer_seen_) {
-    throw InputError(source_, "byte " + std::to_string(end),
-                     "expected a Footer record and the closing magic, the file ends there (cut "
-                     "short?)");
-  }
-  return result();
+  return v;
 }
 
-std::size_t Reader::records(std::string_view data, std::size_t off, std::int64_t chunk_at) {
-  while (off < data.size()) {
+McapTopic Reader::read(Bytes& in) {
+  const std::uint64_t size = in.size();
+  if (size < kMagic.size() || in.read(0, kMagic.size()) != kMagic) {
+    throw InputError(source_, "byte 0", "expected the MCAP magic \\x89MCAP0\\r\\n");
+  }
+  sum(kMagic);
+  for (std::uint64_t off = kMagic.size(); off < size;) {
+    if (size - off < 9) {
+      throw InputError(source_, "byte " + std::to_string(off),
+                       "expected a record's opcode and 8-byte length, " +
+                           std::to_string(size - off) + " bytes are left");
+    }
+    const std::string head = in.read(off, 9);
+    const auto op = static_cast<std::uint8_t>(head[0]);
+    const std::uint64_t length = le64(std::string_view(head).substr(1));
+    const std::string where = where_at(-1, off, op);
+    if (off == kMagic.size() && op != kHeader) {
+      throw InputError(source_, where, "expected a Header record after the magic");
+    }
+    if (length > size - off - 9) {
+      throw InputError(source_, where,
+                       "expected a record of " + std::to_string(length) +
+                           " bytes within the file, which has " + std::to_string(size - off - 9) +
+                           " bytes left");
+    }
+    if (op == kFooter) {
+      footer(in, off, length, where);
+      return result();
+    }
+    if (op != kDataEnd) {
+      sum(head);  // the data section's CRC covers every byte before the Data End record
+    }
+    top_record(in, off, op, length, where);
+    off += 9 + length;
+  }
+  throw InputError(source_, "byte " + std::to_string(size),
+                   "expected a Footer record and the closing magic, the file ends there (cut "
+                   "short?)");
+}
+
+void Reader::top_record(Bytes& in, std::uint64_t off, std::uint8_t op, std::uint64_t length,
+                        const std::string& where) {
+  const bool whole = op == kHeader || op == kSchema || op == kChannel || op == kMessage ||
+                     op == kChunk || op == kDataEnd;
+  if (!whole) {  // read past; in blocks while the data section's CRC needs its bytes
+    for (std::uint64_t done = 0; !data_ended_ && done < length;) {
+      const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlockBytes, length - done));
+      sum(in.read(off + 9 + done, n));
+      done += n;
+    }
+    return;
+  }
+  if (length > kMaxWholeRecordBytes) {
+    throw InputError(
+        source_, where,
+        "expected a record of at most 1 GiB, got " + std::to_string(length) + " bytes");
+  }
+  const std::string content = in.read(off + 9, static_cast<std::size_t>(length));
+  if (op == kDataEnd) {
+    const auto crc = static_cast<std::uint32_t>(Fields(content, source_, where).uint(4));
+    if (crc != 0 && !data_ended_ && crc != crc_) {
+      throw InputError(source_, where,
+                       "expected data_section_crc " + std::to_string(crc) +
+                           " to be the CRC-32 of the bytes before it, it is " +
+                           std::to_string(crc_));
+    }
+    data_ended_ = true;
+    return;
+  }
+  sum(content);
+  if (op == kChunk) {
+    chunk(content, off, where);
+  } else {
+    record(op, content, where);
+  }
+}
+
+void Reader::chunk_records(std::string_view data, std::uint64_t chunk_at) {
+  for (std::size_t off = 0; off < data.size();) {
     const auto op = static_cast<std::uint8_t>(data[off]);
-    const std::string where = where_at(chunk_at, off, op);
+    const std::string where = where_at(static_cast<std::int64_t>(chunk_at), off, op);
     if (data.size() - off < 9) {
       throw InputError(source_, where,
                        "expected an opcode and an 8-byte length, " +
                            std::to_string(data.size() - off) + " bytes are left");
     }
-    Fields head(data.substr(off + 1, 8), source_, where);
-    const std::uint64_t length = head.uint(8);
+    const std::uint64_t length = le64(data.substr(off + 1, 8));
     if (length > data.size() - off - 9) {
       throw InputError(source_, where,
-                       "expected a record of " + std::to_string(length) + " bytes within the " +
-                           (chunk_at < 0 ? "file" : "chunk") + ", which has " +
+                       "expected a record of " + std::to_string(length) +
+                           " bytes within the chunk, which has " +
                            std::to_string(data.size() - off - 9) + " bytes left");
     }
-    const std::string_view content = data.substr(off + 9, static_cast<std::size_t>(length));
-    if (chunk_at < 0 && op == kFooter) {
-      footer(data, off, content, where);
-      return off + 9 + static_cast<std::size_t>(length);
-    }
-    if (chunk_at < 0 && op == kChunk) {
-      chunk(content, off, where);
-    } else if (chunk_at < 0 && op == kDataEnd) {
-      const auto crc = static_cast<std::uint32_t>(Fields(content, source_, where).uint(4));
-      if (crc != 0 && crc != mcap_crc32(data.substr(0, off))) {
-        throw InputError(source_, where,
-                         "expected data_section_crc " + std::to_string(crc) +
-                             " to be the CRC-32 of the bytes before it, it is " +
-                             std::to_string(mcap_crc32(data.substr(0, off))));
-      }
-    } else {
-      record(op, content, where);
-    }
+    record(op, data.substr(off + 9, static_cast<std::size_t>(length)), where);
     off += 9 + static_cast<std::size_t>(length);
   }
-  return off;
 }
 
 void Reader::record(std::uint8_t op, std::string_view content, const std::string& where) {
@@ -316,7 +438,7 @@ void Reader::record(std::uint8_t op, std::string_view content, const std::string
   // Index, attachment, statistics and metadata records are not needed to read in order.
 }
 
-void Reader::chunk(std::string_view content, std::size_t at, const std::string& where) {
+void Reader::chunk(std::string_view content, std::uint64_t at, const std::string& where) {
   Fields f(content, source_, where);
   f.uint(8);  // message_start_time
   f.uint(8);  // message_end_time
@@ -331,38 +453,45 @@ void Reader::chunk(std::string_view content, std::size_t at, const std::string& 
                          " to be the CRC-32 of the chunk's records, it is " +
                          std::to_string(mcap_crc32(records_bytes)));
   }
-  records(records_bytes, 0, static_cast<std::int64_t>(at));
+  chunk_records(records_bytes, at);
 }
 
-void Reader::footer(std::string_view file, std::size_t at, std::string_view content,
-                    const std::string& where) {
+void Reader::footer(Bytes& in, std::uint64_t at, std::uint64_t length, const std::string& where) {
+  if (length > 4096) {
+    throw InputError(source_, where,
+                     "expected a Footer of 20 bytes, got " + std::to_string(length));
+  }
+  const std::string content = in.read(at + 9, static_cast<std::size_t>(length));
   Fields f(content, source_, where);
   const std::uint64_t summary_start = f.uint(8);
   f.uint(8);  // summary_offset_start
   const auto crc = static_cast<std::uint32_t>(f.uint(4));
-  const std::size_t end = at + 9 + content.size();
-  if (file.size() - end != kMagic.size() || file.substr(end) != kMagic) {
+  const std::uint64_t end = at + 9 + length;
+  if (in.size() - end != kMagic.size() || in.read(end, kMagic.size()) != kMagic) {
     throw InputError(source_, "byte " + std::to_string(end),
                      "expected the closing magic right after the Footer, the file's last bytes");
   }
-  if (crc != 0 && summary_start != 0) {
-    if (summary_start > at) {
-      throw InputError(
-          source_, where,
-          "expected summary_start before the Footer, got " + std::to_string(summary_start));
-    }
-    // From the summary's start through the footer's summary_offset_start field.
-    const std::string_view summed =
-        file.substr(static_cast<std::size_t>(summary_start),
-                    at + 9 + 16 - static_cast<std::size_t>(summary_start));
-    if (mcap_crc32(summed) != crc) {
-      throw InputError(source_, where,
-                       "expected summary_crc " + std::to_string(crc) +
-                           " to be the CRC-32 of the summary, it is " +
-                           std::to_string(mcap_crc32(summed)));
-    }
+  if (crc == 0 || summary_start == 0) {
+    return;
   }
-  footer_seen_ = true;
+  if (summary_start > at) {
+    throw InputError(
+        source_, where,
+        "expected summary_start before the Footer, got " + std::to_string(summary_start));
+  }
+  // From the summary's start through the footer's summary_offset_start field.
+  std::uint32_t sum = 0;
+  for (std::uint64_t p = summary_start; p < at;) {
+    const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlockBytes, at - p));
+    sum = mcap_crc32(in.read(p, n), sum);
+    p += n;
+  }
+  sum = mcap_crc32(in.read(at, 9 + 16), sum);
+  if (sum != crc) {
+    throw InputError(source_, where,
+                     "expected summary_crc " + std::to_string(crc) +
+                         " to be the CRC-32 of the summary, it is " + std::to_string(sum));
+  }
 }
 
 McapTopic Reader::result() const {
@@ -429,6 +558,10 @@ bool is_mcap(std::string_view first_bytes) {
 }
 
 bool is_mcap_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    return false;  // a bag is a regular file: the ROS 1 reader says so
+  }
   try {
     return is_mcap(read_file_head(path, kMagic.size()));
   } catch (const InputError&) {
@@ -438,12 +571,13 @@ bool is_mcap_file(const std::string& path) {
 
 McapTopic parse_mcap_topic(std::string_view bytes, const std::string& source,
                            const std::string& topic) {
-  return Reader(source, topic).read(bytes);
+  MemoryBytes in(bytes);
+  return Reader(source, topic).read(in);
 }
 
 McapTopic read_mcap_topic(const std::string& path, const std::string& topic) {
-  const std::string bytes = read_binary_file(path, kMcapMaxBytes);
-  return parse_mcap_topic(bytes, path, topic);
+  FileBytes in(path);
+  return Reader(path, topic).read(in);
 }
 
 }  // namespace gaittrust::io

@@ -2,9 +2,11 @@
 // MCAP files (ROS 2 bags; formats.md "MCAP"), read from the published specification
 // (github.com/foxglove/mcap, website/docs/spec): the records are read in file order, Schema,
 // Channel and Message records at the top level and inside Chunks (uncompressed, zstd or lz4);
-// the index and the summary are not needed. Every length is checked against the bytes it lies in
-// before anything is allocated, and every CRC that is not zero is checked (a chunk's records, the
-// data section at Data End, the summary at the Footer).
+// the index and the summary are not needed. The file is read a record at a time (a bag that also
+// holds images is never in memory whole; a record read whole, such as a chunk, is at most 1 GiB).
+// Every length is checked against the bytes it lies in before anything is allocated, and every CRC
+// that is not zero is checked (a chunk's records, the data section at Data End, the summary at the
+// Footer).
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -13,7 +15,6 @@
 
 namespace gaittrust::io {
 
-inline constexpr std::size_t kMcapMaxBytes = std::size_t{4} << 30;
 // A chunk's records, uncompressed, are at most this (and at most 1000 times their stored size).
 inline constexpr std::uint64_t kMcapMaxChunkBytes = std::uint64_t{1} << 30;
 
@@ -42,6 +43,7 @@ struct McapTopic {
 // listed), has no messages, or has channels of different schemas.
 McapTopic parse_mcap_topic(std::string_view bytes, const std::string& source,
                            const std::string& topic);
+// The file must be a regular file (it is read by seeking).
 McapTopic read_mcap_topic(const std::string& path, const std::string& topic);
 
 // CRC-32 (ISO-HDLC, as zlib's crc32), the checksum MCAP uses.
