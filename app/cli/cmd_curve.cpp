@@ -260,8 +260,8 @@ void add_joint_log_options(CLI::App* cmd, CurveOptions& o, std::vector<CLI::Opti
       "sample): the curve of what the robot did"));
   added.push_back(cmd->add_option(
       "--bag", o.bag,
-      "Or: a ROS 1 bag whose --joint-topic (sensor_msgs/JointState) is the joint log; joints "
-      "mapped by name onto --robot's (else the first message's order)"));
+      "Or: a ROS 1 bag or an MCAP file (ROS 2) whose --joint-topic (sensor_msgs/JointState) is "
+      "the joint log; joints mapped by name onto the robot's (else the first message's order)"));
   added.push_back(cmd->add_option("--joint-topic", o.joint_topic,
                                   "With --bag: the sensor_msgs/JointState topic"));
   added.push_back(cmd->add_option(
@@ -341,8 +341,11 @@ void add_curve_command(CLI::App& app) {
     }
     for (std::size_t k = 2; k < log_options.size(); ++k) {
       if (log_options[k]->count()) {
-        throw InputError(log_options[k]->get_name(), "",
-                         "expected --joint-log with " + log_options[k]->get_name());
+        const bool bag_only = k < 4;  // --joint-topic, --robot-topic
+        throw InputError(
+            log_options[k]->get_name(), "",
+            std::string(bag_only ? "expected --bag B with " : "expected --joint-log with ") +
+                log_options[k]->get_name());
       }
     }
     if (!r->count()) {
