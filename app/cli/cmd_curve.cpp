@@ -266,7 +266,7 @@ void add_joint_log_options(CLI::App* cmd, CurveOptions& o, std::vector<CLI::Opti
                                   "With --bag: the sensor_msgs/JointState topic"));
   added.push_back(cmd->add_option(
       "--robot-topic", o.robot_topic,
-      "With --bag (MCAP): the robot's URDF from this std_msgs/String topic (/robot_description)"));
+      "With --bag: the robot's URDF from this std_msgs/String topic (/robot_description)"));
   added.push_back(cmd->add_option("--time-column", o.time_column,
                                   "With --joint-log: auto (default), a column number or a name"));
   added.push_back(cmd->add_option("--joint-columns", o.joint_columns,

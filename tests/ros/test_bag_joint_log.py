@@ -7,6 +7,7 @@ a shuffled order, with an extra joint the robot does not have, received out of s
 same rows (stamps rebuilt from their digits, so both sides hold the same doubles) are written as a
 CSV joint log. Every bag form must give, byte for byte, what the CSV gives: with --robot (joints
 mapped by name onto the URDF's), with --joints NAME,... and the built-in chain, with --series.
+With --robot-topic, the URDF from the bag (std_msgs/String, the last message) gives the same.
 Then the errors: a joint the robot has and the bag lacks, a message whose positions do not match
 its names, a wrong topic type, --time-column with --bag, --bag without --joint-topic: exit 2,
 naming what is wrong, nothing written.
@@ -23,7 +24,7 @@ try:
     import rosbag
     import rospy
     from sensor_msgs.msg import JointState
-    from std_msgs.msg import Float64
+    from std_msgs.msg import Float64, String
 except ImportError as e:
     print(f"SKIP: rosbag or message modules not importable ({e}); install python3-rosbag "
           "python3-sensor-msgs python3-std-msgs")
@@ -67,7 +68,11 @@ def write_csv(path, rows):
 
 def write_bag(path, rows, drop=None, bad_message=None):
     rng = random.Random(7)
+    with open(URDF) as f:
+        urdf = f.read()
     with rosbag.Bag(path, "w") as bag:
+        bag.write("/robot_description", String("<robot name='old'/>"), t=rospy.Time(1))
+        bag.write("/robot_description", String(urdf), t=rospy.Time(2))  # the last one holds
         for k, (sec, nsec, angles) in enumerate(rows):
             m = JointState()
             m.header.stamp = rospy.Time(sec, nsec)
@@ -119,6 +124,8 @@ def main():
         topic = ["--bag", bag, "--joint-topic", "/joint_states"]
         same_outputs(topic + ["--robot", URDF], ["--joint-log", csv, "--robot", URDF], tmp,
                      "--robot")
+        same_outputs(topic + ["--robot-topic", "/robot_description"],
+                     ["--joint-log", csv, "--robot", URDF], tmp, "--robot-topic")
         same_outputs(topic + ["--joints", ",".join(NAMES), "--period", "1.5"],
                      ["--joint-log", csv, "--period", "1.5"], tmp, "--joints, built-in chain")
         out = os.path.join(tmp, "out.csv")
@@ -135,6 +142,8 @@ def main():
               "a Float64 topic")
         error(topic[:2] + ["--joint-topic", "/none"], out, "/none", "a missing topic")
         error(topic + ["--time-column", "1"], out, "--time-column", "--time-column with --bag")
+        error(topic + ["--robot-topic", "/phase"], out, "expected std_msgs/String",
+              "--robot-topic on a Float64 topic")
         error(["--bag", bag], out, "--joint-topic", "--bag without --joint-topic")
         error(topic + ["--joints", "joint_1,joint_99"], out, "joint_99", "--joints naming none")
         error(["--bag", csv, "--joint-topic", "/joint_states"], out, csv, "a CSV as the bag")

@@ -121,6 +121,16 @@ Bytes joint_state(std::uint32_t names, std::uint32_t positions) {
   return b;
 }
 
+TEST(BagMessages, StringDecodesWhole) {
+  Bytes b;
+  b.str("<robot/>");
+  EXPECT_EQ(decode_string(b.data.data(), b.data.size()), "<robot/>");
+  EXPECT_THROW(decode_string(b.data.data(), b.data.size() - 1), MessageTooShort);
+  b.u32(0);
+  EXPECT_THROW(decode_string(b.data.data(), b.data.size()), MessageTooShort);
+  EXPECT_TRUE(is_string("std_msgs/String", "992ce8a1687cec8c8bd883ec73ca41d1"));
+}
+
 TEST(BagMessages, JointStateDecodesNamesPositionsAndStamp) {
   const Bytes b = joint_state(3, 3);
   const JointStateMessage m = decode_joint_state(b.data.data(), b.data.size());

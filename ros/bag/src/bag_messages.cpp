@@ -14,6 +14,7 @@ constexpr std::string_view kOdometryMd5 = "cd5e73d190d741a2f92e81eda573aca7";
 constexpr std::string_view kTfMessageMd5 = "94810edda583a504dfda3829e70d7eec";
 constexpr std::string_view kFloat64Md5 = "fdb28210bfa9d7c91146260178d9a584";
 constexpr std::string_view kJointStateMd5 = "3066dcd76a6cfaef579bd0f34173e9fd";
+constexpr std::string_view kStringMd5 = "992ce8a1687cec8c8bd883ec73ca41d1";
 
 // Reads forward through the bytes of one message; never past its end.
 class Cursor {
@@ -188,6 +189,17 @@ JointStateMessage decode_joint_state(const std::uint8_t* data, std::size_t size)
   c.f64_array();  // effort
   c.finish();
   return m;
+}
+
+bool is_string(std::string_view datatype, std::string_view md5sum) {
+  return datatype == "std_msgs/String" && md5sum == kStringMd5;
+}
+
+std::string decode_string(const std::uint8_t* data, std::size_t size) {
+  Cursor c(data, size);
+  std::string s = c.str();
+  c.finish();
+  return s;
 }
 
 bool is_float64(std::string_view datatype, std::string_view md5sum) {

@@ -44,6 +44,9 @@ using JointStateMessage = io::JointStateMessage;
 bool is_joint_state(std::string_view datatype, std::string_view md5sum);
 JointStateMessage decode_joint_state(const std::uint8_t* data, std::size_t size);
 
+bool is_string(std::string_view datatype, std::string_view md5sum);  // std_msgs/String
+std::string decode_string(const std::uint8_t* data, std::size_t size);
+
 bool is_float64(std::string_view datatype, std::string_view md5sum);
 double decode_float64(const std::uint8_t* data, std::size_t size);
 

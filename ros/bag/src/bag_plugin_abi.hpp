@@ -22,10 +22,12 @@ struct PluginTable {
                          PluginError& error);
   void (*read_joint_log)(const std::string& bag_path, const std::string& topic, JointLog& out,
                          PluginError& error);
+  void (*read_string)(const std::string& bag_path, const std::string& topic, std::string& out,
+                      PluginError& error);
 };
 
 // Raised whenever PluginTable or the types it carries change shape.
-inline constexpr int kPluginAbiVersion = 2;
+inline constexpr int kPluginAbiVersion = 3;
 inline constexpr const char* kPluginEntryName = "gaittrust_bag_plugin_table";
 
 }  // namespace gaittrust::bag

@@ -37,8 +37,13 @@ void read_joint_log_entry(const std::string& bag_path, const std::string& topic,
   guarded(error, [&] { out = read_bag_joint_log(bag_path, topic); });
 }
 
+void read_string_entry(const std::string& bag_path, const std::string& topic, std::string& out,
+                       PluginError& error) {
+  guarded(error, [&] { out = read_bag_string(bag_path, topic); });
+}
+
 constexpr PluginTable kTable{kPluginAbiVersion, &read_trajectory_entry, &read_phase_log_entry,
-                             &read_joint_log_entry};
+                             &read_joint_log_entry, &read_string_entry};
 
 }  // namespace
 }  // namespace gaittrust::bag

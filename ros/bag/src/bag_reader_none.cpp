@@ -42,11 +42,10 @@ JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topi
 }
 
 std::string read_bag_string(const std::string& bag_path, const std::string& topic) {
-  if (!io::is_mcap_file(bag_path)) {
-    throw InputError(bag_path, "topic " + topic,
-                     "expected an MCAP file (a ROS 2 bag) to read a string topic from");
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_string(bag_path, topic);
   }
-  return io::read_mcap_string(bag_path, topic);
+  unsupported(bag_path);
 }
 
 }  // namespace gaittrust::bag

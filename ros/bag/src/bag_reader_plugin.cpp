@@ -141,11 +141,14 @@ JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topi
 }
 
 std::string read_bag_string(const std::string& bag_path, const std::string& topic) {
-  if (!io::is_mcap_file(bag_path)) {
-    throw InputError(bag_path, "topic " + topic,
-                     "expected an MCAP file (a ROS 2 bag) to read a string topic from");
+  if (io::is_mcap_file(bag_path)) {
+    return io::read_mcap_string(bag_path, topic);
   }
-  return io::read_mcap_string(bag_path, topic);
+  std::string out;
+  PluginError error;
+  plugin(bag_path).read_string(bag_path, topic, out, error);
+  rethrow(error);
+  return out;
 }
 
 }  // namespace gaittrust::bag

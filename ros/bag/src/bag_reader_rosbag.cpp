@@ -279,4 +279,18 @@ JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topi
   return io::joint_log_of_states(bag_path + " (" + where + ")", std::move(states));
 }
 
+std::string read_bag_string(const std::string& bag_path, const std::string& topic) {
+  const TopicMessages msgs = read_topic(bag_path, topic);
+  if (!detail::is_string(msgs.datatype, msgs.md5sum)) {
+    throw InputError(bag_path, "topic " + topic, "expected std_msgs/String, got " + msgs.datatype);
+  }
+  const RawMessage& m = msgs.messages.back();  // a latched description: the last one holds
+  try {
+    return detail::decode_string(m.data.data(), m.data.size());
+  } catch (const detail::MessageTooShort& e) {
+    throw InputError(bag_path, message_where(topic, msgs.messages.size() - 1, m.receive_time_s),
+                     "expected a whole std_msgs/String: " + std::string(e.what()));
+  }
+}
+
 }  // namespace gaittrust::bag

@@ -42,8 +42,7 @@ PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topi
 // order); the rules of io::check_joint_log apply, naming "message K".
 JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic);
 
-// An MCAP file's std_msgs/msg/String topic (a URDF on /robot_description): its last message.
-// InputError for a ROS 1 bag.
+// A std_msgs/String topic (a URDF on /robot_description): its last message's text.
 std::string read_bag_string(const std::string& bag_path, const std::string& topic);
 
 }  // namespace gaittrust::bag
