@@ -44,6 +44,16 @@ TEST(CliMcap, JointStatesGiveTheCsvLogsCurveAndTheBagsUrdfTheFilesOne) {
   EXPECT_EQ(bag.out, csv.out);
   EXPECT_EQ(topic.out, csv.out);
   EXPECT_TRUE(has(bag.err, "messages 348 to 1277")) << bag.err;
+  // A rosbag2 folder with the file in it reads as the file.
+  const auto folder = scratch() / "rosbag2_snake";
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(
+      std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/mcap/ros2_lab_snake.mcap",
+      folder / "rosbag2_snake_0.mcap", std::filesystem::copy_options::overwrite_existing);
+  const auto in_folder =
+      run("curve --bag '" + folder.string() + "' --joint-topic /joint_states --robot " + kUrdf);
+  ASSERT_EQ(in_folder.code, 0) << in_folder.err;
+  EXPECT_EQ(in_folder.out, csv.out);
 }
 
 TEST(CliMcap, AteRpeAndReplayTakeMcapAsTheyTakeTextFiles) {

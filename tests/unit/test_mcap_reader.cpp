@@ -266,3 +266,23 @@ TEST(McapReader, LargeRecordsAreReadPastAndStillSummed) {
   std::filesystem::remove(path);
   EXPECT_THROW(io::read_mcap_topic("/dev/null", "/x"), InputError);  // not a regular file
 }
+
+// `ros2 bag record -o run` writes a folder: run/metadata.yaml and run/run_0.mcap.
+TEST(McapReader, ARosbag2FolderNamesItsOneMcapFile) {
+  const auto folder = test_support::scratch() / "rosbag2_run";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  EXPECT_THROW(io::mcap_file_of_folder(folder.string()), InputError);  // no .mcap file
+  std::ofstream(folder / "metadata.yaml") << "rosbag2_bagfile_information:\n";
+  std::filesystem::copy_file(kSmall, folder / "run_0.mcap");
+  EXPECT_EQ(io::mcap_file_of_folder(folder.string()), (folder / "run_0.mcap").string());
+  EXPECT_EQ(io::mcap_file_of_folder(kSmall), kSmall);  // a file is itself
+  std::filesystem::copy_file(kSmall, folder / "run_1.mcap");
+  try {
+    io::mcap_file_of_folder(folder.string());
+    ADD_FAILURE() << "a split bag was taken";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has(e.what(), "run_1.mcap")) << e.what();
+  }
+  std::filesystem::remove_all(folder);
+}

@@ -569,6 +569,33 @@ bool is_mcap_file(const std::string& path) {
   }
 }
 
+std::string mcap_file_of_folder(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) {
+    return path;
+  }
+  std::vector<std::string> found;
+  for (const auto& e : std::filesystem::directory_iterator(path, ec)) {
+    if (e.path().extension() == ".mcap" && e.is_regular_file(ec)) {
+      found.push_back(e.path().string());
+    }
+  }
+  std::sort(found.begin(), found.end());
+  if (found.size() == 1) {
+    return found.front();
+  }
+  std::string list;
+  for (const auto& f : found) {
+    list += (list.empty() ? "" : ", ") + f;
+  }
+  throw InputError(path, "",
+                   found.empty() ? std::string("expected a bag file, or a rosbag2 folder with "
+                                               "its .mcap file, got a folder without one")
+                                 : "expected one .mcap file in the rosbag2 folder (a split bag is "
+                                   "not joined: pass one file), got " +
+                                       list);
+}
+
 McapTopic parse_mcap_topic(std::string_view bytes, const std::string& source,
                            const std::string& topic) {
   MemoryBytes in(bytes);

@@ -20,28 +20,32 @@ bool rosbag_support() {
   return false;
 }
 
-Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& pose) {
+Trajectory read_bag_trajectory(const std::string& given_path, const BagPoseTopic& pose) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_trajectory(bag_path, pose.topic, pose.parent_frame, pose.child_frame);
   }
   unsupported(bag_path);
 }
 
-PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topic) {
+PhaseLog read_bag_phase_log(const std::string& given_path, const std::string& topic) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_phase_log(bag_path, topic);
   }
   unsupported(bag_path);
 }
 
-JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic) {
+JointLog read_bag_joint_log(const std::string& given_path, const std::string& topic) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_joint_log(bag_path, topic);
   }
   unsupported(bag_path);
 }
 
-std::string read_bag_string(const std::string& bag_path, const std::string& topic) {
+std::string read_bag_string(const std::string& given_path, const std::string& topic) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_string(bag_path, topic);
   }

@@ -107,7 +107,8 @@ bool rosbag_support() {
   return true;
 }
 
-Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& pose) {
+Trajectory read_bag_trajectory(const std::string& given_path, const BagPoseTopic& pose) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_trajectory(bag_path, pose.topic, pose.parent_frame, pose.child_frame);
   }
@@ -118,7 +119,8 @@ Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& 
   return out;
 }
 
-PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topic) {
+PhaseLog read_bag_phase_log(const std::string& given_path, const std::string& topic) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_phase_log(bag_path, topic);
   }
@@ -129,7 +131,8 @@ PhaseLog read_bag_phase_log(const std::string& bag_path, const std::string& topi
   return out;
 }
 
-JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topic) {
+JointLog read_bag_joint_log(const std::string& given_path, const std::string& topic) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_joint_log(bag_path, topic);
   }
@@ -140,7 +143,8 @@ JointLog read_bag_joint_log(const std::string& bag_path, const std::string& topi
   return out;
 }
 
-std::string read_bag_string(const std::string& bag_path, const std::string& topic) {
+std::string read_bag_string(const std::string& given_path, const std::string& topic) {
+  const std::string bag_path = io::mcap_file_of_folder(given_path);
   if (io::is_mcap_file(bag_path)) {
     return io::read_mcap_string(bag_path, topic);
   }

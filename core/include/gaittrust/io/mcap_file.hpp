@@ -23,6 +23,11 @@ bool is_mcap(std::string_view first_bytes);
 // Whether the file begins with them (false when it cannot be read: its reader will say why).
 bool is_mcap_file(const std::string& path);
 
+// A rosbag2 folder (`ros2 bag record -o run` writes run/metadata.yaml and run/run_0.mcap) names
+// its one .mcap file; any other path is returned as it is. InputError naming the folder when it
+// holds no .mcap file, or several (a split bag: pass one file).
+std::string mcap_file_of_folder(const std::string& path);
+
 struct McapMessage {
   std::uint64_t log_time_ns = 0;
   std::uint64_t publish_time_ns = 0;
