@@ -286,3 +286,10 @@ TEST(McapReader, ARosbag2FolderNamesItsOneMcapFile) {
   }
   std::filesystem::remove_all(folder);
 }
+
+// Far better than 1000:1 (a chunk of black images): within the 64 MiB floor, read.
+TEST(McapReader, HighlyCompressibleChunksAreRead) {
+  const std::string path = data_file("mcap/ros2_compressible_zstd.mcap");
+  EXPECT_LT(bytes_of(path).size(), 4096u);
+  EXPECT_EQ(io::read_mcap_string(path, "/robot_description"), std::string(4 << 20, 'a'));
+}

@@ -140,14 +140,17 @@ std::string decompressed(const std::string& compression, std::string_view stored
     }
     return std::string(stored);
   }
-  // Bounded before the buffer is made: a 4 GiB uncompressed_size is refused, not reserved.
-  const std::uint64_t bound =
-      std::min<std::uint64_t>(kMcapMaxChunkBytes, 1000 * std::uint64_t{stored.size()} + 65536);
+  // Bounded before the buffer is made: a 4 GiB uncompressed_size is refused, not reserved. The
+  // ROS 1 bags' rule: 1000 times the stored bytes, 64 MiB at least (a chunk of black camera
+  // images compresses far better than 1000:1), 1 GiB at most.
+  const std::uint64_t bound = std::min<std::uint64_t>(
+      kMcapMaxChunkBytes,
+      std::max<std::uint64_t>(std::uint64_t{64} << 20, 1000 * std::uint64_t{stored.size()}));
   if (size > bound) {
     throw InputError(source, where,
                      "expected uncompressed_size at most " + std::to_string(bound) +
                          " (1000 times the stored " + std::to_string(stored.size()) +
-                         " bytes, 1 GiB at most), got " + std::to_string(size));
+                         " bytes, 64 MiB at least, 1 GiB at most), got " + std::to_string(size));
   }
   if (compression == "lz4") {
     return lz4_frame(stored, size, source, where);

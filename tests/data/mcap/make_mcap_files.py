@@ -16,6 +16,7 @@ writer's habits. Chunks are uncompressed, zstd (Debian's python3-zstandard) or l
   ros2_small_be.mcap   big-endian CDR, no chunks (records at the top level) and one uncompressed
                        chunk, every type with a few messages of known values
   ros2_schema_mismatch.mcap  a JointState whose schema says float32[] position
+  ros2_compressible_zstd.mcap  a 4 MiB string in one zstd chunk of a few hundred bytes
   ../../fuzz/corpus/mcap/*.mcap  small seeds of fuzz_mcap_reader (one without chunks or CRCs)
 
 Run from anywhere: /usr/bin/python3 tests/data/mcap/make_mcap_files.py
@@ -331,6 +332,14 @@ def schema_mismatch():
     w.close(os.path.join(HERE, "ros2_schema_mismatch.mcap"))
 
 
+def compressible():
+    """One chunk 5000 times smaller compressed (a black camera image compresses so): read."""
+    w = Writer("zstd", chunk_bytes=1 << 30)
+    st = w.channel("/robot_description", "std_msgs/msg/String")
+    w.message(st, 0, 1, string_message("a" * (4 << 20)))
+    w.close(os.path.join(HERE, "ros2_compressible_zstd.mcap"))
+
+
 def fuzz_seeds():
     """Small files of each compression for the fuzz target's corpus (tests/fuzz/corpus/mcap)."""
     folder = os.path.join(DATA, "..", "fuzz", "corpus", "mcap")
@@ -355,4 +364,5 @@ lab_snake()
 fr1_xyz()
 small_be()
 schema_mismatch()
+compressible()
 fuzz_seeds()

@@ -15,7 +15,8 @@
 
 namespace gaittrust::io {
 
-// A chunk's records, uncompressed, are at most this (and at most 1000 times their stored size).
+// A chunk's records, uncompressed, are at most this (and at most 1000 times their stored size, or
+// 64 MiB when that is more).
 inline constexpr std::uint64_t kMcapMaxChunkBytes = std::uint64_t{1} << 30;
 
 // The 8 magic bytes, "\x89MCAP0\r\n", that begin and end an MCAP file.
