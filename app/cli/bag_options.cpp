@@ -44,7 +44,8 @@ Trajectory read_file(const std::string& path) {
 }  // namespace
 
 void add_bag_options(CLI::App* cmd, BagOptions& o, bool with_phase, bool with_groundtruth) {
-  auto* bag = cmd->add_option("--bag", o.bag, "ROS 1 bag to read the trajectory from");
+  auto* bag = cmd->add_option("--bag", o.bag,
+                              "ROS 1 bag or MCAP file (ROS 2 bag) to read the trajectory from");
   cmd->add_option("--pose-topic", o.pose_topic,
                   "Bag topic of the poses: PoseStamped, PoseWithCovarianceStamped, Odometry or "
                   "tf (with --frames)")

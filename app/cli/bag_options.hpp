@@ -1,8 +1,9 @@
 #pragma once
 // The rosbag options of replay, ate and rpe (docs/ros.md): `--bag F --pose-topic T
 // [--frames PARENT CHILD]` for the trajectory (the estimate), `--phase-topic T` (replay) and
-// `--groundtruth-topic T [--groundtruth-frames PARENT CHILD]` (ate, rpe). The readers are in the
-// gaittrust_bag library, which says "built without rosbag support" when it was.
+// `--groundtruth-topic T [--groundtruth-frames PARENT CHILD]` (ate, rpe); F a ROS 1 bag or an MCAP
+// file (told apart by content). The readers are in the gaittrust_bag library, which says "built
+// without rosbag support" when it was (MCAP is read without it).
 #include <CLI/CLI.hpp>
 #include <gaittrust/slam/phase_log.hpp>
 #include <gaittrust/slam/trajectory.hpp>
