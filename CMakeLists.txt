@@ -17,6 +17,7 @@ option(GAITTRUST_TEST_INSTALL "Test cmake --install with a find_package consumer
 option(GAITTRUST_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(GAITTRUST_BUILD_SIMULATOR "Build gaittrust-simulate and its tests (VTK, OpenCV)" ON)
 option(GAITTRUST_BUILD_ROS "ROS 1 rosbag input and the gaittrust_gate node, where Debian's ROS 1 is found" ON)
+option(GAITTRUST_BUILD_PHYSICS "Locomotion physics (gaittrust locomote) on MuJoCo, where libmujoco-dev is found" ON)
 
 include(GNUInstallDirs)
 
@@ -61,6 +62,7 @@ target_compile_options(gaittrust_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(ros)
+add_subdirectory(physics)
 add_subdirectory(app)
 
 if(GAITTRUST_BUILD_TESTS)

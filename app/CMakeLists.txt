@@ -23,12 +23,15 @@ add_executable(gaittrust
   cli/cmd_graph.cpp
   cli/cmd_replay.cpp
   cli/bag_options.cpp
+  cli/cmd_locomote.cpp
 )
 target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaittrust_unity(gaittrust)
 target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render nlohmann_json::nlohmann_json gaittrust_warnings)
 # rosbag input (replay, ate, rpe --bag): rosbag_storage behind it when found (ros/).
 target_link_libraries(gaittrust PRIVATE gaittrust_bag)
+# locomote: MuJoCo physics behind it when found (physics/).
+target_link_libraries(gaittrust PRIVATE gaittrust_physics)
 install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The workbench GUI.

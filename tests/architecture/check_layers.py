@@ -3,8 +3,8 @@
 
 Inside core/ a file's room is its folder under core/src or core/include/gaittrust (a file at the
 top, error.hpp or error.cpp, is in `base`); a room includes only its own and the rooms below it.
-Across layers core includes neither render/ nor app/ nor ros/, render/ includes no app/ and no
-ros/ header, ros/ no render/ or app/ one. Prints every upward arrow as FILE:LINE: INCLUDE.
+Across layers core includes neither render/ nor app/ nor ros/ nor physics/, render/ includes no
+app/, ros/ or physics/ header, ros/ no render/, app/ or physics/ one, physics/ only core. Prints every upward arrow as FILE:LINE: INCLUDE.
 
 usage: check_layers.py SOURCE_DIR
 """
@@ -18,12 +18,14 @@ ORDER = ["base", "text", "model", "trust", "timing", "slam", "sim", "io"]
 ALLOWED = {room: set(ORDER[: i + 1]) for i, room in enumerate(ORDER)}
 ALLOWED["vision"] = {"base", "text", "vision"}
 CORE_ROOMS = set(ALLOWED)
-# Layers: core < render, core < ros (the bag readers and the gate), app on top of all three.
+# Layers: core < render, core < ros (the bag readers and the gate), core < physics (MuJoCo
+# locomotion), app on top of all four.
 LAYER_ALLOWED = {
     "core": {"core"},
     "render": {"core", "render"},
     "ros": {"core", "ros"},
-    "app": {"core", "render", "ros", "app"},
+    "physics": {"core", "physics"},
+    "app": {"core", "render", "ros", "physics", "app"},
 }
 # Upward includes still there, each to be removed (docs/architecture.md says how): listed so that
 # no new one comes in meanwhile. One that is gone must leave the list too (the test says so).
@@ -55,7 +57,8 @@ def target_of(root, rel, kind, inc):
     # The include directories of the targets: core's public and private ones, render's, the bag's,
     # app's own folder (app/gui/..., app/cli/..., app/sim/...).
     for base in ("core/include", "core/src", "render/include", "render/src",
-                 "render/kinect/include", "ros/bag/include", "ros/bag/src", "app"):
+                 "render/kinect/include", "ros/bag/include", "ros/bag/src", "physics/include",
+                 "physics/src", "app"):
         candidates.append(os.path.normpath(os.path.join(base, inc)))
     for cand in candidates:
         if os.path.isfile(os.path.join(root, cand)):

@@ -1,4 +1,4 @@
-# Labels for ctest -L (docs/testing.md): unit, gui, sim, ros, python, slow, threads. The CI's
+# Labels for ctest -L (docs/testing.md): unit, gui, sim, ros, python, slow, threads, physics. The CI's
 # sanitizer stages select by label and build only what those tests run.
 #
 # gaittrust_discover_tests(TARGET LABEL <label> [THREADS <regex>] [DISCOVERY_TIMEOUT <s>])

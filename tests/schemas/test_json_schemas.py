@@ -168,6 +168,20 @@ validate("session", load(os.path.join(src, "tests", "fuzz", "corpus", "session",
 for scene in glob.glob(os.path.join(src, "assets", "scenes", "*.scene.json")):
     validate("scene", load(scene), os.path.basename(scene))
 
+# gaittrust locomote's report (docs/physics.md), when the build has physics.
+loco_dir = os.path.join(tmp, "locomote")
+p = subprocess.run([exe, "locomote", "--preset", "sidewind", "--cycles", "1", "--out", loco_dir],
+                   capture_output=True, text=True)
+if p.returncode == 0:
+    loco = load(os.path.join(loco_dir, "report.json"))
+    validate("locomotion-report", loco, "locomote --preset sidewind")
+    must_reject("locomotion-report", {**loco, "slip": -1}, "a negative slip")
+    must_reject("locomotion-report", {k: v for k, v in loco.items() if k != "direction_deg"},
+                "no direction_deg")
+else:
+    check("without MuJoCo" in p.stderr, f"locomote failed: {p.stderr.strip()}")
+    validated.add("locomotion-report")
+
 # The workbench's --frame-stats, when a display can be had.
 if shutil.which("xvfb-run"):
     stats = os.path.join(tmp, "frames.json")

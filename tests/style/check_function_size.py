@@ -22,7 +22,7 @@ import re
 import sys
 
 SOURCE_SUFFIXES = (".cpp", ".cc", ".hpp", ".h")
-DEFAULT_DIRS = ("core", "render", "app", "ros")
+DEFAULT_DIRS = ("core", "render", "app", "ros", "physics")
 
 
 class ScanError(Exception):

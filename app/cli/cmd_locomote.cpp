@@ -1,0 +1,259 @@
+// `locomote (--gait G [--timing T] | --commands LOG) [--robot URDF] [--cycles N | --duration S]
+//  [--cycles-per-s R] [--ground G] [--friction MU] [--friction-ratio R] [--servo-kp KP]
+//  [--servo-kd KD] [--max-joint-speed W] [--max-joint-torque NM] [--module-radius-m R]
+//  [--module-mass-kg M] [--dt S] [--seed N] --out DIR`: the gait on MuJoCo (docs/physics.md).
+#include <cmath>
+#include <filesystem>
+#include <gaittrust/error.hpp>
+#include <gaittrust/io/joint_log_file.hpp>
+#include <gaittrust/io/timing_file.hpp>
+#include <gaittrust/io/urdf_robot.hpp>
+#include <gaittrust/physics/locomotion.hpp>
+#include <gaittrust/physics/locomotion_files.hpp>
+#include <gaittrust/text/atomic_file.hpp>
+#include <gaittrust/text/number_format.hpp>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <optional>
+
+#include "cli/common.hpp"
+
+namespace gaittrust::cli {
+
+namespace {
+
+struct LocomoteOptions {
+  GaitArgument gait;
+  std::string timing, commands, ground = "plane", out;
+  double cycles = 4.0, duration_s = 0.0, cycles_per_s = 0.0;
+  double max_speed = 0.0, max_torque = 0.0;
+  long long seed = 0;
+  physics::LocomotionSettings settings;
+  CLI::Option *timing_option = nullptr, *commands_option = nullptr, *cycles_option = nullptr;
+  CLI::Option *duration_option = nullptr, *rate_option = nullptr;
+  CLI::Option *max_speed_option = nullptr, *max_torque_option = nullptr;
+};
+
+void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
+  add_gait_argument(cmd, o.gait);
+  physics::LocomotionSettings& s = o.settings;
+  o.timing_option = cmd->add_option("--timing", o.timing,
+                                    "A timing table: the phase follows it (as simulate --timing)");
+  o.commands_option = cmd->add_option("--commands", o.commands,
+                                      "Or: a joint log (CSV, formats.md) of commands to replay");
+  o.commands_option->excludes(o.gait.file_option)->excludes(o.gait.preset_option);
+  o.commands_option->excludes(o.timing_option);
+  o.cycles_option = cmd->add_option("--cycles", o.cycles, "Gait cycles to simulate (default 4)");
+  o.duration_option = cmd->add_option("--duration", o.duration_s, "Or: seconds to simulate");
+  o.cycles_option->excludes(o.duration_option);
+  o.rate_option = cmd->add_option("--cycles-per-s", o.cycles_per_s,
+                                  "Gait cycles per second (default: the gait's own; with "
+                                  "--commands: what one cycle of the log is, default 1)");
+  o.rate_option->excludes(o.timing_option);
+  cmd->add_option("--ground", o.ground, "plane (default), slope:DEG or bumps:HEIGHT_M");
+  cmd->add_option("--friction", s.friction, "Floor friction coefficient (default 0.5)");
+  cmd->add_option("--friction-ratio", s.friction_ratio,
+                  "Lateral / forward friction of a link (default 1: isotropic)");
+  cmd->add_option("--servo-kp", s.servo_kp_nm_rad, "Servo position gain, N m/rad (default 20)");
+  cmd->add_option("--servo-kd", s.servo_kd_nm_s_rad, "Servo damping, N m s/rad (default 0.2)");
+  o.max_speed_option = cmd->add_option("--max-joint-speed", o.max_speed,
+                                       "Joint speed limit, rad/s (default: the robot's, else 10)");
+  o.max_torque_option = cmd->add_option("--max-joint-torque", o.max_torque,
+                                        "Joint torque limit, N m (default: the robot's, else 5)");
+  cmd->add_option("--module-radius-m", s.module_radius_m,
+                  "Radius of every link's capsule (default 0.025)");
+  cmd->add_option("--module-mass-kg", s.module_mass_kg, "Mass of every link (default 0.15)");
+  cmd->add_option("--dt", s.dt_s, "Time step, s (default 0.002)");
+  cmd->add_option("--seed", o.seed, "Seed of the bumps (default 0)");
+  cmd->add_option("--out", o.out, "Output folder (made when missing)")->required();
+}
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// What drives the joints, and how long one cycle is.
+struct Drive {
+  physics::JointDrive joints;
+  double cycle_s = 1.0;
+  std::string name;
+};
+
+Drive gait_drive(const LocomoteOptions& o, const Gait& gait) {
+  double omega = gait.temporal_freq_rad_s;
+  if (o.rate_option->count()) {
+    check_number_option("--cycles-per-s", o.cycles_per_s, 1e-3, 20.0);
+    omega = (omega < 0.0 ? -kTwoPi : kTwoPi) * o.cycles_per_s;
+  }
+  if (omega == 0.0) {
+    throw InputError(o.gait.file.empty() ? "--preset" : o.gait.file, "temporal_freq_rad_s",
+                     "a gait that moves (omega != 0), or --cycles-per-s");
+  }
+  Drive d;
+  d.cycle_s = kTwoPi / std::abs(omega);
+  d.name = "gait";
+  d.joints.command = [gait, omega](double t, std::span<double> a) {
+    gait.joint_angles_rad(omega * t / kTwoPi, a);
+  };
+  d.joints.cycles = [omega](double t) { return std::abs(omega) * t / kTwoPi; };
+  return d;
+}
+
+Drive timing_drive(const LocomoteOptions& o, const Gait& gait) {
+  auto table = std::make_shared<const TimingTable>(io::read_timing_file(o.timing));
+  Drive d;
+  d.cycle_s = table->cycle_time_s;
+  d.name = "timing " + o.timing;
+  d.joints.command = [gait, table](double t, std::span<double> a) {
+    gait.joint_angles_rad(table->phase_at(t), a);
+  };
+  d.joints.cycles = [table](double t) {
+    return std::floor(t / table->cycle_time_s) + table->phase_at(t);
+  };
+  return d;
+}
+
+// The log's commands, linear between rows, held before the first and after the last.
+Drive commands_drive(const LocomoteOptions& o, const JointLog& log) {
+  auto shared = std::make_shared<const JointLog>(log);
+  Drive d;
+  const double rate = o.rate_option->count() ? o.cycles_per_s : 1.0;
+  check_number_option("--cycles-per-s", rate, 1e-3, 20.0);
+  d.cycle_s = 1.0 / rate;
+  d.name = "commands " + o.commands;
+  d.joints.command = [shared](double t, std::span<double> a) {
+    const std::vector<double>& time = shared->time_s;
+    const double at = time.front() + t;
+    const auto upper = std::upper_bound(time.begin(), time.end(), at);
+    const std::size_t i =
+        upper == time.begin() ? 0 : static_cast<std::size_t>(upper - time.begin()) - 1;
+    const std::size_t k = std::min(i + 1, time.size() - 1);
+    const double w = k == i ? 0.0 : std::clamp((at - time[i]) / (time[k] - time[i]), 0.0, 1.0);
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      a[j] = (1.0 - w) * shared->row(i)[j] + w * shared->row(k)[j];
+    }
+  };
+  d.joints.cycles = [rate](double t) { return rate * t; };
+  return d;
+}
+
+RobotChain commands_robot(const LocomoteOptions& o, int joints) {
+  if (!o.gait.robot_source.empty()) {
+    RobotChain chain = io::read_urdf_robot(o.gait.robot_source.urdf, o.gait.robot_source);
+    if (chain.joint_count() != joints) {
+      throw InputError(o.commands, "",
+                       "expected as many joint columns as " + o.gait.robot_source.urdf +
+                           " has movable joints (" + std::to_string(chain.joint_count()) +
+                           "), got " + std::to_string(joints));
+    }
+    return chain;
+  }
+  if (joints < kMinJoints || joints > kMaxJoints) {
+    throw InputError(o.commands, "",
+                     "expected 2 .. 256 joint columns, got " + std::to_string(joints));
+  }
+  Robot r;
+  r.joints = joints;
+  return builtin_chain(r);
+}
+
+// The folder's files checked before any work: an existing folder's files, or the folder's place.
+void check_out_folder(const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw InputError("--out", "", "expected a folder, got the file " + out);
+  }
+  if (!fs::exists(out, ec)) {
+    io::check_output_path(out);
+    return;
+  }
+  std::vector<io::NamedOutput> outputs;
+  for (const char* name :
+       {"chassis.tum", "head.tum", "joints.csv", "commands.csv", "phase.csv", "report.json"}) {
+    outputs.push_back({"--out", (fs::path(out) / name).string()});
+  }
+  io::check_output_paths(outputs);
+}
+
+void apply_limits(LocomoteOptions& o, const RobotChain& chain) {
+  physics::LocomotionSettings& s = o.settings;
+  s.max_joint_speed_rad_s =
+      o.max_speed_option->count() ? o.max_speed : physics::default_max_joint_speed_rad_s(chain);
+  s.max_joint_torque_nm =
+      o.max_torque_option->count() ? o.max_torque : physics::default_max_joint_torque_nm(chain);
+  check_int_option("--seed", o.seed, 0, 4294967295LL);
+  s.seed = static_cast<unsigned>(o.seed);
+  s.ground = physics::parse_ground(o.ground, "--ground");
+}
+
+void run_locomote(LocomoteOptions& o) {
+  if (!o.commands_option->count() && !o.gait.given()) {
+    throw InputError("locomote", "", "expected --gait F, --preset NAME or --commands LOG");
+  }
+  check_out_folder(o.out);
+  std::optional<Gait> gait;
+  std::optional<RobotChain> chain;
+  Drive drive;
+  physics::RunDescription description;
+  if (o.commands_option->count()) {
+    const JointLog log = io::read_joint_log(o.commands, io::JointLogColumns{});
+    chain = commands_robot(o, log.joints);
+    drive = commands_drive(o, log);
+    o.settings.duration_s = log.time_s.back() - log.time_s.front();
+  } else {
+    gait = o.gait.load();
+    const auto robot = o.gait.robot(*gait);
+    chain = robot ? *robot : builtin_chain(gait->robot);
+    drive = o.timing_option->count() ? timing_drive(o, *gait) : gait_drive(o, *gait);
+    description.gait = gait->name;
+    for (int j = 0; j < gait->robot.joints; ++j) {
+      if (gait->wave_of_joint(j) == WaveKind::lateral) {
+        o.settings.vertical_joint = j;
+        break;
+      }
+    }
+  }
+  if (o.cycles_option->count() || !o.commands_option->count()) {
+    check_number_option("--cycles", o.cycles, 1e-3, 1e4);
+    o.settings.duration_s = o.cycles * drive.cycle_s;
+  }
+  if (o.duration_option->count()) {
+    o.settings.duration_s = o.duration_s;
+  }
+  apply_limits(o, *chain);
+  description.robot = chain->name;
+  description.drive = drive.name;
+  description.cycles_per_s = 1.0 / drive.cycle_s;
+  description.duration_s = o.settings.duration_s;
+  const Eigen::Matrix3d mount =
+      gait ? gait->robot.camera_mount.rotation() : Eigen::Matrix3d::Identity();
+  const physics::LocomotionRun run =
+      physics::run_locomotion(*chain, drive.joints, o.settings, mount);
+  for (const std::string& w : run.warnings) {
+    std::cerr << "gaittrust: warning: " << w << "\n";
+  }
+  std::filesystem::create_directory(o.out);
+  io::OutputBatch batch;
+  for (const auto& [name, content] :
+       physics::locomotion_files(run, *chain, o.settings, description)) {
+    batch.add((std::filesystem::path(o.out) / name).string(), content);
+  }
+  batch.commit();
+  const physics::LocomotionMetrics& m = run.metrics;
+  std::cerr << "locomote: " << io::format_number(m.distance_m_per_cycle)
+            << " m per cycle, direction " << io::format_number(m.direction_deg)
+            << " deg, realtime x" << io::format_number(std::round(run.realtime_factor())) << "\n";
+}
+
+}  // namespace
+
+void add_locomote_command(CLI::App& app) {
+  auto opt = std::make_shared<LocomoteOptions>();
+  auto* cmd = app.add_subcommand(
+      "locomote",
+      "The gait on MuJoCo physics: chassis, camera, joints and a report (docs/physics.md)");
+  add_locomote_options(cmd, *opt);
+  cmd->callback([opt] { run_locomote(*opt); });
+}
+
+}  // namespace gaittrust::cli

@@ -1,0 +1,143 @@
+// `gaittrust locomote` as a user runs it (docs/cli.md, docs/physics.md): the folder's files, the
+// same bytes twice, a command log replayed, and bad input: exit 2, one line, nothing written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("gaittrust_locomote_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+Result run(const std::string& args) {
+  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
+  const std::string cmd =
+      std::string(GAITTRUST_CLI) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+const char* kFiles[] = {"chassis.tum",  "head.tum",  "joints.csv",
+                        "commands.csv", "phase.csv", "report.json"};
+
+TEST(LocomoteCli, WritesTheFolderAndTheSameBytesTwice) {
+  const fs::path a = scratch() / "a", b = scratch() / "b";
+  for (const fs::path& dir : {a, b}) {
+    const Result r = run("locomote --preset sidewind --cycles 2 --out '" + dir.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  for (const char* name : kFiles) {
+    ASSERT_TRUE(fs::exists(a / name)) << name;
+    if (std::string(name) != "report.json") {
+      EXPECT_EQ(slurp(a / name), slurp(b / name)) << name;
+    }
+  }
+  auto report_a = nlohmann::json::parse(slurp(a / "report.json"));
+  auto report_b = nlohmann::json::parse(slurp(b / "report.json"));
+  EXPECT_GT(report_a.at("realtime_factor").get<double>(), 1.0);
+  report_a.erase("realtime_factor");  // wall time: the one number that differs
+  report_b.erase("realtime_factor");
+  EXPECT_EQ(report_a, report_b);
+  EXPECT_EQ(report_a.at("mujoco_version"), "2.2.2");
+  EXPECT_EQ(report_a.at("joint_tracking").size(), 16u);
+  // 2 s at 100 Hz, both ends: 201 rows after the header.
+  const std::string joints = slurp(a / "joints.csv");
+  EXPECT_EQ(joints.substr(0, joints.find('\n')),
+            "time_s,joint_0,joint_1,joint_2,joint_3,joint_4,joint_5,joint_6,joint_7,joint_8,"
+            "joint_9,joint_10,joint_11,joint_12,joint_13,joint_14,joint_15");
+  EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 202);
+  EXPECT_EQ(slurp(a / "phase.csv").substr(0, 18), "timestamp_s,phase\n");
+}
+
+TEST(LocomoteCli, ARecordedCommandLogReplaysTheGait) {
+  const fs::path gait = scratch() / "gait", replay = scratch() / "replay";
+  ASSERT_EQ(run("locomote --preset sidewind --cycles 3 --out '" + gait.string() + "'").code, 0);
+  const Result r = run("locomote --commands '" + (gait / "commands.csv").string() + "' --out '" +
+                       replay.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto g = nlohmann::json::parse(slurp(gait / "report.json"));
+  const auto c = nlohmann::json::parse(slurp(replay / "report.json"));
+  EXPECT_EQ(c.at("duration_s"), 3.0);  // the log's span
+  const double dg = g.at("distance_m_per_cycle"), dc = c.at("distance_m_per_cycle");
+  EXPECT_NEAR(dc, dg, 0.1 * dg);
+  EXPECT_NEAR(c.at("direction_deg").get<double>(), g.at("direction_deg").get<double>(), 10.0);
+}
+
+TEST(LocomoteCli, BadInputIsExitTwoWithOneLineAndNothingWritten) {
+  const std::string cases[] = {
+      "--preset sidewind --friction -1",
+      "--preset sidewind --ground slope:90",
+      "--preset sidewind --ground hills",
+      "--preset sidewind --dt 0.02 --servo-kp 1000",  // unstable: the time step named
+      "--preset sidewind --cycles 0",
+      "--preset sidewind --max-joint-speed 0",
+      "--commands /nonexistent.csv",
+      "--preset nosuchgait",
+      "--preset sidewind --timing x.json --cycles-per-s 2",
+  };
+  for (const std::string& c : cases) {
+    const fs::path out = scratch() / "never";
+    const Result r = run("locomote " + c + " --out '" + out.string() + "'");
+    EXPECT_EQ(r.code, 2) << c << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c;
+  }
+  const Result unstable = run("locomote --preset sidewind --dt 0.02 --servo-kp 1000 --out '" +
+                              (scratch() / "never").string() + "'");
+  EXPECT_NE(unstable.err.find("--dt"), std::string::npos) << unstable.err;
+}
+
+// Every option of `locomote --help` is in docs/cli.md's locomote section.
+TEST(LocomoteCli, EveryOptionIsDocumented) {
+  const Result help = run("locomote --help");
+  ASSERT_EQ(help.code, 0);
+  const std::string doc = slurp(fs::path(GAITTRUST_SOURCE_DIR) / "docs" / "cli.md");
+  const auto at = doc.find("## `gaittrust locomote`");
+  ASSERT_NE(at, std::string::npos);
+  const std::string section = doc.substr(at, doc.find("\n## ", at + 1) - at);
+  std::istringstream lines(help.out);
+  std::string line;
+  int options = 0;
+  while (std::getline(lines, line)) {
+    const auto dash = line.find("--");
+    if (dash == std::string::npos || line.find_first_not_of(' ') != dash) {
+      continue;
+    }
+    const std::string option = line.substr(dash, line.find_first_of(" ,=", dash) - dash);
+    if (option == "--help") {
+      continue;
+    }
+    ++options;
+    EXPECT_NE(section.find(option), std::string::npos) << option;
+  }
+  EXPECT_GT(options, 15);
+}
+
+}  // namespace
