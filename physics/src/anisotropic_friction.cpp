@@ -75,9 +75,15 @@ void AnisotropicFriction::apply(const mjModel* m, mjData* d) const {
     axis.normalize();
     const Eigen::Vector3d lateral = n.cross(axis);
     const Eigen::Vector3d v = point_velocity(m, d, g, point_[b]);
-    auto coulomb = [](double speed) { return speed / std::max(std::abs(speed), kSlideSpeed_m_s); };
-    Eigen::Vector3d f = -lateral_excess_ * load_[b] * coulomb(v.dot(lateral)) * lateral -
-                        axial_excess_ * load_[b] * coulomb(v.dot(axis)) * axis;
+    // Coulomb's force, never more than half of what stops the link's sliding in one step (the
+    // force is explicit: a stiffer one overshoots and grows; ratio 10 ran away at 0.05 s).
+    const double stop = 0.5 * m->body_mass[b] / m->opt.timestep;
+    auto resist = [&](double excess, double speed) {
+      const double coulomb = excess * load_[b] * speed / std::max(std::abs(speed), kSlideSpeed_m_s);
+      return std::copysign(std::min(std::abs(coulomb), stop * std::abs(speed)), coulomb);
+    };
+    const Eigen::Vector3d f = -resist(lateral_excess_, v.dot(lateral)) * lateral -
+                              resist(axial_excess_, v.dot(axis)) * axis;
     mjtNum force[3] = {f.x(), f.y(), f.z()}, torque[3] = {0.0, 0.0, 0.0};
     mjtNum point[3] = {point_[b].x(), point_[b].y(), point_[b].z()};
     mj_applyFT(m, d, force, torque, point, b, d->qfrc_applied);

@@ -2,7 +2,8 @@
 // Anisotropic floor friction (docs/physics.md "Friction"): MuJoCo's contact is isotropic, with the
 // smaller of the two coefficients; the excess of the other (lateral, or along the link) is a
 // force of ours at each link's contact, mu_excess N against the sliding velocity's component in
-// that direction, regularised below kSlideSpeed_m_s so that it stays stable at the time step.
+// that direction, regularised below kSlideSpeed_m_s and capped by half of what stops the link's
+// sliding in one step, so that it stays stable at the time step.
 #include <mujoco/mujoco.h>
 
 #include <gaittrust/physics/locomotion_settings.hpp>

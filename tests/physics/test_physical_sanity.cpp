@@ -128,6 +128,21 @@ TEST(PhysicalSanity, ASpeedLimitBelowTheGaitsPeakLowersTheAmplitude) {
   EXPECT_EQ(free.metrics.speed_limited_share, 0.0);
 }
 
+TEST(PhysicalSanity, LateralFrictionDrivesAnUndulationAgainstItsWave) {
+  // The preset's wave runs toward the head (sin(Omega n + 2 pi phi)): with lateral friction five
+  // times the forward one the body goes tail first, and the other way with the wave reversed.
+  // Isotropic friction gives no such push (measured: 0.014 m per cycle toward the head).
+  Gait wave = *find_preset("lateral_undulation");
+  LocomotionSettings s;
+  s.friction_ratio = 5.0;
+  const LocomotionRun ahead = run_gait(wave, 6.0, s);
+  wave.temporal_freq_rad_s = -wave.temporal_freq_rad_s;
+  const LocomotionRun back = run_gait(wave, 6.0, s);
+  EXPECT_GT(ahead.metrics.distance_m_per_cycle, 0.01);
+  EXPECT_GT(std::abs(ahead.metrics.direction_deg), 160.0) << ahead.metrics.direction_deg;
+  EXPECT_LT(std::abs(back.metrics.direction_deg), 20.0) << back.metrics.direction_deg;
+}
+
 TEST(PhysicalSanity, TheSameSettingsGiveTheSameRunAndTheSeedDrawsTheBumps) {
   LocomotionSettings s;
   s.ground.kind = GroundKind::bumps;
