@@ -25,7 +25,7 @@ namespace {
 
 struct LocomoteOptions {
   GaitArgument gait;
-  std::string timing, commands, ground = "plane", out;
+  std::string timing, commands, ground = "plane", inertia = "urdf", out;
   double cycles = 4.0, duration_s = 0.0, cycles_per_s = 0.0;
   double max_speed = 0.0, max_torque = 0.0;
   long long seed = 0;
@@ -64,6 +64,9 @@ void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
   cmd->add_option("--module-radius-m", s.module_radius_m,
                   "Radius of every link's capsule (default 0.025)");
   cmd->add_option("--module-mass-kg", s.module_mass_kg, "Mass of every link (default 0.15)");
+  cmd->add_option("--inertia", o.inertia,
+                  "urdf (default: a URDF's inertials, an implausible one replaced by its solid) "
+                  "or geometry (every link's from its collision shapes and mass)");
   cmd->add_option("--dt", s.dt_s, "Time step, s (default 0.002)");
   cmd->add_option("--seed", o.seed, "Seed of the bumps (default 0)");
   cmd->add_option("--out", o.out, "Output folder (made when missing)")->required();
@@ -184,6 +187,12 @@ void apply_limits(LocomoteOptions& o, const RobotChain& chain) {
   check_int_option("--seed", o.seed, 0, 4294967295LL);
   s.seed = static_cast<unsigned>(o.seed);
   s.ground = physics::parse_ground(o.ground, "--ground");
+  if (o.inertia != "urdf" && o.inertia != "geometry") {
+    throw InputError("--inertia", "", "expected urdf or geometry, got '" + o.inertia + "'");
+  }
+  // The built-in chain has no inertials: its links are always solids of their capsules.
+  s.inertia = o.inertia == "urdf" && !chain.bodies.empty() ? physics::InertiaSource::urdf
+                                                           : physics::InertiaSource::geometry;
 }
 
 void run_locomote(LocomoteOptions& o) {

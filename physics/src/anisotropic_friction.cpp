@@ -4,14 +4,16 @@
 
 namespace gaittrust::physics {
 
-AnisotropicFriction::AnisotropicFriction(const mjModel* m, const LocomotionSettings& s)
+AnisotropicFriction::AnisotropicFriction(const mjModel* m, const LocomotionSettings& s,
+                                         std::vector<Eigen::Vector3d> axis_in_body)
     : link_geom_(m->nbody, -1),
       load_(m->nbody, 0.0),
       point_(m->nbody, Eigen::Vector3d::Zero()),
       normal_(m->nbody, Eigen::Vector3d::UnitZ()),
+      axis_in_body_(std::move(axis_in_body)),
       model_(m) {
   for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_bodyid[g] > 0) {
+    if (m->geom_bodyid[g] > 0 && link_geom_[m->geom_bodyid[g]] < 0) {
       link_geom_[m->geom_bodyid[g]] = g;
     }
   }
@@ -66,8 +68,8 @@ void AnisotropicFriction::apply(const mjModel* m, mjData* d) const {
       continue;
     }
     const Eigen::Vector3d& n = normal_[b];
-    Eigen::Vector3d axis =
-        Eigen::Vector3d(d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(d->xmat + 9 * b);
+    Eigen::Vector3d axis = r * axis_in_body_[b];
     axis -= axis.dot(n) * n;
     if (axis.norm() < 1e-6) {
       continue;  // a link standing on its end has no floor direction

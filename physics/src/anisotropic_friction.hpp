@@ -17,7 +17,9 @@ inline constexpr double kSlideSpeed_m_s = 0.02;
 
 class AnisotropicFriction {
  public:
-  AnisotropicFriction(const mjModel* m, const LocomotionSettings& s);
+  // axis_in_body: each body's long direction in its own frame (index = body id; 0: the world).
+  AnisotropicFriction(const mjModel* m, const LocomotionSettings& s,
+                      std::vector<Eigen::Vector3d> axis_in_body);
   // After a step: each link's normal force and contact point (MuJoCo's solution of that step).
   void collect(const mjModel* m, mjData* d);
   // Before the next step's integration (after mj_step1): the excess forces into qfrc_applied.
@@ -31,7 +33,7 @@ class AnisotropicFriction {
                                  const Eigen::Vector3d& point) const;
   std::vector<int> link_geom_;  // per body (0: none)
   std::vector<double> load_;    // per body: normal force of the last step
-  std::vector<Eigen::Vector3d> point_, normal_;
+  std::vector<Eigen::Vector3d> point_, normal_, axis_in_body_;
   double lateral_excess_ = 0.0, axial_excess_ = 0.0;
   const mjModel* model_;
 };

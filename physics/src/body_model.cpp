@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <cstdio>
 #include <gaittrust/physics/body_model.hpp>
+#include <gaittrust/physics/link_inertia.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <random>
 #include <sstream>
@@ -119,6 +122,139 @@ void write_floor(std::ostringstream& xml, const LocomotionSettings& s, double mu
   }
 }
 
+std::string contact_attributes(double mu_contact) {
+  return " contype=\"2\" conaffinity=\"1\" condim=\"3\" solref=\"0.005 1\" friction=\"" +
+         num(mu_contact) + " 0.005 0.0001\"";
+}
+
+std::string link_name(const RobotChain& chain, int k) {
+  return k < static_cast<int>(chain.frame_names.size()) ? chain.frame_names[k]
+                                                        : "link_" + std::to_string(k);
+}
+
+// The capsule between the link's joints (a sphere when they coincide), `mass` written when > 0.
+void write_segment(std::ostringstream& xml, const std::string& indent, const LinkSegment& seg,
+                   double radius, double mass, const std::string& contact) {
+  if ((seg.to - seg.from).norm() < 1e-9) {
+    xml << indent << "<geom type=\"sphere\" size=\"" << num(radius) << "\"";
+  } else {
+    xml << indent << "<geom type=\"capsule\" fromto=\"" << vec(seg.from) << " " << vec(seg.to)
+        << "\" size=\"" << num(radius) << "\"";
+  }
+  if (mass > 0.0) {
+    xml << " mass=\"" << num(mass) << "\"";
+  }
+  xml << contact << "/>\n";
+}
+
+void write_shape(std::ostringstream& xml, const std::string& indent, const ChainShape& shape,
+                 const std::string& contact) {
+  const Eigen::Vector3d& z = shape.size;
+  const std::string size = shape.kind == ShapeKind::box        ? vec(0.5 * z)
+                           : shape.kind == ShapeKind::cylinder ? num(z.x()) + " " + num(0.5 * z.y())
+                                                               : num(z.x());
+  const char* type = shape.kind == ShapeKind::box        ? "box"
+                     : shape.kind == ShapeKind::cylinder ? "cylinder"
+                                                         : "sphere";
+  xml << indent << "<geom type=\"" << type << "\" size=\"" << size << "\" pos=\""
+      << vec(shape.pose.translation()) << "\" quat=\"" << quat(shape.pose.linear()) << "\""
+      << contact << "/>\n";
+}
+
+// The mass parts of a URDF body: its inertials (an implausible one replaced by the solid of its
+// link's shape, with a warning), or with --inertia geometry (or no mass given) the solids of its
+// shapes sharing the body's mass by volume.
+std::vector<MassPart> urdf_mass_parts(const ChainBody& body, const std::vector<ChainShape>& usable,
+                                      const LocomotionSettings& s, BodyModel& model) {
+  double mass = 0.0;
+  for (const ChainInertial& in : body.inertials) {
+    mass += std::max(0.0, in.mass_kg);
+  }
+  std::vector<MassPart> parts;
+  if (s.inertia == InertiaSource::urdf && mass > 0.0) {
+    for (const ChainInertial& in : body.inertials) {
+      const auto shape = std::find_if(usable.begin(), usable.end(),
+                                      [&](const ChainShape& c) { return c.link == in.link; });
+      const double ratio = shape == usable.end() ? 1.0 : inertia_ratio(in, *shape);
+      if (in.mass_kg > 0.0 &&
+          (ratio > kImplausibleInertiaRatio || ratio < 1.0 / kImplausibleInertiaRatio)) {
+        model.warnings.push_back(
+            "link " + in.link + ": its URDF inertia is " + io::format_number(ratio) +
+            " times a solid of its mass and collision shape; that solid's is used "
+            "(--inertia geometry recomputes every link)");
+        parts.push_back(solid_part(*shape, in.mass_kg));
+      } else if (in.mass_kg > 0.0) {
+        parts.push_back(inertial_part(in));
+      }
+    }
+    return parts;
+  }
+  double volume = 0.0;
+  for (const ChainShape& c : usable) {
+    volume += shape_volume_m3(c);
+  }
+  const double body_mass = mass > 0.0 ? mass : s.module_mass_kg;
+  for (const ChainShape& c : usable) {
+    parts.push_back(solid_part(c, body_mass * shape_volume_m3(c) / volume));
+  }
+  return parts;
+}
+
+// One link's geoms (and, for a URDF body, its <inertial>).
+void write_link(std::ostringstream& xml, const std::string& indent, const RobotChain& chain, int k,
+                const LinkSegment& seg, const LocomotionSettings& s, BodyModel& model) {
+  const std::string contact = contact_attributes(s.friction * std::min(1.0, s.friction_ratio));
+  if (chain.bodies.empty()) {
+    write_segment(xml, indent, seg, s.module_radius_m, s.module_mass_kg, contact);
+    model.total_mass_kg += s.module_mass_kg;
+    return;
+  }
+  const ChainBody& body = chain.bodies[k];
+  std::vector<ChainShape> usable;
+  for (const ChainShape& c : body.shapes) {
+    if (c.kind != ShapeKind::mesh && shape_volume_m3(c) > 0.0 && c.size.allFinite()) {
+      usable.push_back(c);
+    }
+  }
+  if (usable.size() < body.shapes.size()) {
+    model.warnings.push_back("link " + link_name(chain, k) +
+                             ": a collision mesh (or empty shape) is not loaded");
+  }
+  if (usable.empty()) {
+    // No shape of its own: the capsule between its joints stands in.
+    ChainShape capsule_solid{link_name(chain, k), ShapeKind::cylinder,
+                             Eigen::Isometry3d::Identity(),
+                             Eigen::Vector3d(s.module_radius_m, (seg.to - seg.from).norm(), 0.0)};
+    const Eigen::Vector3d dir = seg.to - seg.from;
+    capsule_solid.pose.translation() = 0.5 * (seg.from + seg.to);
+    if (dir.norm() > 1e-9) {
+      capsule_solid.pose.linear() =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), dir).toRotationMatrix();
+    } else {
+      capsule_solid.kind = ShapeKind::sphere;
+    }
+    write_segment(xml, indent, seg, s.module_radius_m, 0.0, contact);
+    usable.push_back(capsule_solid);
+  }
+  for (const ChainShape& c : body.shapes) {
+    if (c.kind != ShapeKind::mesh && shape_volume_m3(c) > 0.0 && c.size.allFinite()) {
+      write_shape(xml, indent, c, contact);
+    }
+  }
+  const std::vector<MassPart> parts = urdf_mass_parts(body, usable, s, model);
+  MassPart total = combine(parts);
+  if (!(total.mass_kg > 0.0)) {
+    total = solid_part(usable.front(), s.module_mass_kg);
+  }
+  const Eigen::Matrix3d& i = total.inertia_kg_m2;
+  const double floor = 1e-12;
+  xml << indent << "<inertial pos=\"" << vec(total.centre) << "\" mass=\"" << num(total.mass_kg)
+      << "\" fullinertia=\"" << num(std::max(i(0, 0), floor)) << " "
+      << num(std::max(i(1, 1), floor)) << " " << num(std::max(i(2, 2), floor)) << " "
+      << num(i(0, 1)) << " " << num(i(0, 2)) << " " << num(i(1, 2)) << "\"/>\n";
+  model.total_mass_kg += total.mass_kg;
+}
+
 }  // namespace
 
 BodyModel body_model(const RobotChain& chain, const LocomotionSettings& s) {
@@ -134,7 +270,8 @@ BodyModel body_model(const RobotChain& chain, const LocomotionSettings& s) {
   const double mu_contact = s.friction * std::min(1.0, s.friction_ratio);
   std::ostringstream xml;
   xml << "<mujoco model=\"gaittrust\">\n"
-         "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"true\"/>\n"
+         "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"auto\" "
+         "balanceinertia=\"true\"/>\n"
          "  <option timestep=\""
       << num(s.dt_s) << "\" gravity=\"" << vec(gravity)
       << "\" integrator=\"Euler\" cone=\"elliptic\"/>\n"
@@ -156,20 +293,7 @@ BodyModel body_model(const RobotChain& chain, const LocomotionSettings& s) {
           << indent << "  <joint name=\"joint_" << k - 1 << "\" type=\"hinge\" axis=\""
           << vec(joint.axis) << "\" damping=\"" << num(s.servo_kd_nm_s_rad) << "\"/>\n";
     }
-    const LinkSegment& seg = segments[k];
-    if ((seg.to - seg.from).norm() < 1e-9) {
-      model.warnings.push_back(
-          "link " + (k < static_cast<int>(chain.frame_names.size()) ? chain.frame_names[k] : name) +
-          " has no length between its joints: a sphere of the module radius");
-      xml << indent << "  <geom type=\"sphere\" size=\"" << num(s.module_radius_m) << "\"";
-    } else {
-      xml << indent << "  <geom type=\"capsule\" fromto=\"" << vec(seg.from) << " " << vec(seg.to)
-          << "\" size=\"" << num(s.module_radius_m) << "\"";
-    }
-    xml << " mass=\"" << num(s.module_mass_kg)
-        << "\" contype=\"2\" conaffinity=\"1\" condim=\"3\" solref=\"0.005 1\" friction=\""
-        << num(mu_contact) << " 0.005 0.0001\"/>\n";
-    model.total_mass_kg += s.module_mass_kg;
+    write_link(xml, indent + "  ", chain, k, segments[k], s, model);
     indent += "  ";
   }
   for (int k = n; k >= 0; --k) {

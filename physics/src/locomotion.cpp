@@ -57,6 +57,24 @@ Eigen::Isometry3d body_pose(const mjData* d, int body) {
   return pose;
 }
 
+// How far a geom reaches below its centre (world z down).
+double reach_below(const mjModel* m, const mjData* d, int g) {
+  const double* size = m->geom_size + 3 * g;
+  const double* r = d->geom_xmat + 9 * g;  // row-major: r[6..8] is the world z row
+  const double az = std::abs(r[8]);
+  switch (m->geom_type[g]) {
+    case mjGEOM_CAPSULE:
+      return az * size[1] + size[0];
+    case mjGEOM_CYLINDER:
+      return az * size[1] + size[0] * std::sqrt(std::max(0.0, 1.0 - az * az));
+    case mjGEOM_BOX:
+      return std::abs(r[6]) * size[0] + std::abs(r[7]) * size[1] + az * size[2];
+    default:
+      break;
+  }
+  return m->geom_rbound[g];
+}
+
 class Simulation {
  public:
   Simulation(const RobotChain& chain, const JointDrive& drive, const LocomotionSettings& s,
@@ -67,7 +85,12 @@ class Simulation {
     data_.reset(mj_makeData(model_.get()));
     command_.assign(n_, 0.0);
     setpoint_.assign(n_, 0.0);
-    friction_ = std::make_unique<AnisotropicFriction>(model_.get(), s);
+    std::vector<Eigen::Vector3d> axes(1, Eigen::Vector3d::UnitZ());
+    for (const LinkSegment& seg : link_segments(chain)) {
+      const Eigen::Vector3d d = seg.to - seg.from;
+      axes.push_back(d.norm() > 1e-12 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::UnitZ());
+    }
+    friction_ = std::make_unique<AnisotropicFriction>(model_.get(), s, std::move(axes));
   }
   LocomotionRun run();
 
@@ -99,7 +122,19 @@ class Simulation {
   StepStatistics stats_;
 };
 
-// The drive's first pose, at rest, its lowest point on the floor and its chassis over the origin.
+// The link points of the chain in the world, for the chassis.
+std::vector<Eigen::Vector3d> world_points(const RobotChain& chain, const mjData* d) {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(chain.points.size());
+  for (const ChainPoint& p : chain.points) {
+    points.push_back(body_pose(d, p.frame + 1) * p.offset_m);
+  }
+  return points;
+}
+
+// The drive's first pose, at rest: turned (the least turn) so that its virtual chassis lies level
+// (z, the direction of least extent, vertical), its lowest point on the floor, its chassis over
+// the origin. Without the turn a sidewinder's first pose stood on end and fell over.
 void Simulation::place_at_rest() {
   mjModel* m = model_.get();
   mjData* d = data_.get();
@@ -109,19 +144,33 @@ void Simulation::place_at_rest() {
     d->qpos[7 + j] = setpoint_[j];
   }
   mj_kinematics(m, d);
+  const ChassisFrame start =
+      virtual_chassis(world_points(chain_, d), body_pose(d, 1).linear().col(0));
+  const Eigen::Vector3d up = start.axes.col(2).z() >= 0.0
+                                 ? Eigen::Vector3d::UnitZ()
+                                 : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(start.axes.col(2), up);
+  const Eigen::Quaterniond root(d->qpos[3], d->qpos[4], d->qpos[5], d->qpos[6]);
+  const Eigen::Quaterniond turned = (turn * root).normalized();
+  const Eigen::Vector3d position =
+      turn * (Eigen::Vector3d(d->qpos[0], d->qpos[1], d->qpos[2]) - start.origin) + start.origin;
+  d->qpos[0] = position.x();
+  d->qpos[1] = position.y();
+  d->qpos[2] = position.z();
+  d->qpos[3] = turned.w();
+  d->qpos[4] = turned.x();
+  d->qpos[5] = turned.y();
+  d->qpos[6] = turned.z();
+  mj_kinematics(m, d);
   double lowest = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_bodyid[g] == 0) {
-      continue;
+    if (m->geom_bodyid[g] != 0) {
+      lowest = std::min(lowest, d->geom_xpos[3 * g + 2] - reach_below(m, d, g));
     }
-    const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
-    const double half = m->geom_type[g] == mjGEOM_CAPSULE ? m->geom_size[3 * g + 1] : 0.0;
-    const double axis_z = d->geom_xmat[9 * g + 8];
-    lowest = std::min(lowest, c.z() - std::abs(axis_z) * half - m->geom_size[3 * g]);
   }
-  for (const ChainPoint& p : chain_.points) {
-    centre += body_pose(d, p.frame + 1) * p.offset_m / chain_.points.size();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : world_points(chain_, d)) {
+    centre += p / static_cast<double>(chain_.points.size());
   }
   const double bump = s_.ground.kind == GroundKind::bumps ? s_.ground.bump_height_m : 0.0;
   d->qpos[0] -= centre.x();
@@ -132,11 +181,7 @@ void Simulation::place_at_rest() {
 
 void Simulation::sample(LocomotionRun& run, double t) {
   const mjData* d = data_.get();
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(chain_.points.size());
-  for (const ChainPoint& p : chain_.points) {
-    points.push_back(body_pose(d, p.frame + 1) * p.offset_m);
-  }
+  const std::vector<Eigen::Vector3d> points = world_points(chain_, d);
   const Eigen::Isometry3d head = body_pose(d, 1);
   const ChassisFrame frame =
       virtual_chassis(points, head.linear().col(0), have_axes_ ? &previous_axes_ : nullptr);

@@ -100,8 +100,14 @@ TEST(PhysicalSanity, AMirroredGaitTravelsOnTheMirroredPath) {
 }
 
 TEST(PhysicalSanity, DisplacementPerCycleDoesNotDependOnTheRateOfAQuasiStaticGait) {
-  const double slow = run_gait(sidewind(), 3.0, {}, 0.25).metrics.distance_m_per_cycle;
-  const double fast = run_gait(sidewind(), 3.0, {}, 1.0).metrics.distance_m_per_cycle;
+  // Sidewinding at 0.4 rad: its links accelerate at most about 0.1 g at 1 cycle/s, so friction,
+  // not inertia, sets the motion (the preset's 0.6 rad is not quasi-static at 1 cycle/s: 0.69
+  // against 0.84 m per cycle, measured).
+  Gait gentle = sidewind();
+  gentle.lateral.amplitude_rad = 0.4;
+  gentle.dorsal.amplitude_rad = 0.4;
+  const double slow = run_gait(gentle, 3.0, {}, 0.25).metrics.distance_m_per_cycle;
+  const double fast = run_gait(gentle, 3.0, {}, 1.0).metrics.distance_m_per_cycle;
   ASSERT_GT(slow, 0.2);
   EXPECT_LT(std::abs(fast - slow) / slow, 0.15) << slow << " m at 0.25/s, " << fast << " m at 1/s";
 }

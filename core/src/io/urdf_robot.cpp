@@ -317,6 +317,61 @@ CameraAxis default_camera_axis(const RobotChain& chain, const LinkPlace& camera,
   return u(k) >= 0.0 ? plus[k] : minus[k];
 }
 
+// Each link's collision shapes and inertial, on the frame it is fixed to (links above the head
+// or off the chain behind a movable joint have none).
+void add_bodies(const urdf::ModelInterface& model, const std::map<std::string, LinkPlace>& places,
+                RobotChain& chain) {
+  chain.bodies.assign(chain.frame_names.size(), ChainBody{});
+  for (const auto& [name, link] : model.links_) {
+    Eigen::Isometry3d below = Eigen::Isometry3d::Identity();
+    const LinkPlace* place = nullptr;
+    for (const urdf::Link* l = link.get(); l && !place; l = l->getParent().get()) {
+      const auto it = places.find(l->name);
+      if (it != places.end()) {
+        place = &it->second;
+      } else if (!l->parent_joint || l->parent_joint->type != urdf::Joint::FIXED) {
+        break;
+      } else {
+        below = to_isometry(l->parent_joint->parent_to_joint_origin_transform) * below;
+      }
+    }
+    if (!place) {
+      continue;
+    }
+    const Eigen::Isometry3d in_frame = place->in_frame * below;
+    ChainBody& body = chain.bodies[static_cast<std::size_t>(place->frame)];
+    std::vector<urdf::CollisionSharedPtr> collisions = link->collision_array;
+    if (collisions.empty() && link->collision) {
+      collisions.push_back(link->collision);
+    }
+    for (const auto& c : collisions) {
+      if (!c || !c->geometry) {
+        continue;
+      }
+      ChainShape shape{name, ShapeKind::mesh, in_frame * to_isometry(c->origin),
+                       Eigen::Vector3d::Zero()};
+      if (const auto* box = dynamic_cast<const urdf::Box*>(c->geometry.get())) {
+        shape.kind = ShapeKind::box;
+        shape.size = Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z);
+      } else if (const auto* cyl = dynamic_cast<const urdf::Cylinder*>(c->geometry.get())) {
+        shape.kind = ShapeKind::cylinder;
+        shape.size = Eigen::Vector3d(cyl->radius, cyl->length, 0.0);
+      } else if (const auto* sphere = dynamic_cast<const urdf::Sphere*>(c->geometry.get())) {
+        shape.kind = ShapeKind::sphere;
+        shape.size = Eigen::Vector3d(sphere->radius, 0.0, 0.0);
+      }
+      body.shapes.push_back(shape);
+    }
+    if (const urdf::Inertial* in = link->inertial.get()) {
+      ChainInertial inertial{name, in->mass, in_frame * to_isometry(in->origin),
+                             Eigen::Matrix3d::Zero()};
+      inertial.inertia_kg_m2 << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz,
+          in->iyz, in->izz;
+      body.inertials.push_back(inertial);
+    }
+  }
+}
+
 RobotChain build_chain(const urdf::ModelInterface& model, const RobotSource& choice,
                        const std::string& source) {
   const urdf::Link* start = choice.head_link.empty()
@@ -360,6 +415,7 @@ RobotChain build_chain(const urdf::ModelInterface& model, const RobotSource& cho
   }
   chain.camera.frame = camera.frame;
   chain.camera.rotation = camera.in_frame.linear() * camera_axis_rotation(axis);
+  add_bodies(model, places, chain);
   return chain;
 }
 

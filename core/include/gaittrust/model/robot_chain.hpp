@@ -50,6 +50,28 @@ struct ChainCamera {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
+// A link's collision shape and inertial element, placed in a chain frame (URDF robots; physics
+// builds its bodies from them, the curve never reads them). size: a box's edge lengths, a
+// cylinder's (radius, length, 0) along its z, a sphere's (radius, 0, 0); a mesh is not opened.
+enum class ShapeKind { box, cylinder, sphere, mesh };
+struct ChainShape {
+  std::string link;
+  ShapeKind kind = ShapeKind::box;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+};
+struct ChainInertial {
+  std::string link;
+  double mass_kg = 0.0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // centre of mass, inertia axes
+  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();
+};
+// What hangs rigidly on one frame: its link and the links fixed to it.
+struct ChainBody {
+  std::vector<ChainShape> shapes;
+  std::vector<ChainInertial> inertials;
+};
+
 struct RobotChain {
   std::string name;
   // The head link's pose in the frame the chain is computed in (identity for a URDF and the
@@ -60,6 +82,8 @@ struct RobotChain {
   ChainCamera camera;
   // Link names of the frames (frame 0 = head link), for messages and drawings; may be empty.
   std::vector<std::string> frame_names;
+  // Per frame (joints.size() + 1), from a URDF; empty for the built-in chain.
+  std::vector<ChainBody> bodies;
 
   int joint_count() const { return static_cast<int>(joints.size()); }
   // The smallest joint limits (infinity when no joint has one).
