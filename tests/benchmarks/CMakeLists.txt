@@ -11,3 +11,9 @@ target_link_libraries(gaittrust_benchmarks PRIVATE gaittrust_gui_lib)
 # The synthetic inputs of the whole-process replay measurements (replay_speed.sh).
 add_executable(gaittrust_make_bench_data make_bench_data.cpp)
 target_link_libraries(gaittrust_make_bench_data PRIVATE gaittrust::core gaittrust_warnings)
+# Locomotion on MuJoCo (physics/): its own program, so the other benchmarks need no MuJoCo.
+if(GAITTRUST_PHYSICS_FOUND)
+  add_executable(gaittrust_physics_benchmarks bench_locomotion.cpp)
+  target_link_libraries(gaittrust_physics_benchmarks PRIVATE gaittrust_physics benchmark::benchmark
+    gaittrust_warnings)
+endif()
