@@ -178,8 +178,10 @@ std::vector<MassPart> urdf_mass_parts(const ChainBody& body, const std::vector<C
       const double ratio = shape == usable.end() ? 1.0 : inertia_ratio(in, *shape);
       if (in.mass_kg > 0.0 &&
           (ratio > kImplausibleInertiaRatio || ratio < 1.0 / kImplausibleInertiaRatio)) {
+        char times[32];  // 3 digits: 8.17e+06, not 8169118.381691772
+        std::snprintf(times, sizeof times, "%.3g", ratio);
         model.warnings.push_back(
-            "link " + in.link + ": its URDF inertia is " + io::format_number(ratio) +
+            "link " + in.link + ": its URDF inertia is " + std::string(times) +
             " times a solid of its mass and collision shape; that solid's is used "
             "(--inertia geometry recomputes every link)");
         parts.push_back(solid_part(*shape, in.mass_kg));
