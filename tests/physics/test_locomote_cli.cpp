@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +113,53 @@ TEST(LocomoteCli, BadInputIsExitTwoWithOneLineAndNothingWritten) {
   const Result unstable = run("locomote --preset sidewind --dt 0.02 --servo-kp 1000 --out '" +
                               (scratch() / "never").string() + "'");
   EXPECT_NE(unstable.err.find("--dt"), std::string::npos) << unstable.err;
+}
+
+// With a timing table the phase is the table's, cycle after cycle (as simulate --timing), and a
+// cycle lasts the table's cycle_time_s.
+TEST(LocomoteCli, ATimingTableSetsThePhase) {
+  const fs::path table = scratch() / "sw.timing.json", out = scratch() / "timed";
+  ASSERT_EQ(run("timing --preset sidewind --threshold-deg 20 --max-speed-deg-s 60 --cycles-per-s "
+                "1 --out '" +
+                table.string() + "'")
+                .code,
+            0);
+  const Result r = run("locomote --preset sidewind --timing '" + table.string() +
+                       "' --cycles 2 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto timing = nlohmann::json::parse(slurp(table));
+  const double cycle = timing.at("cycle_time_s");
+  std::vector<double> knot_phase, knot_time;
+  for (const auto& k : timing.at("knots")) {
+    knot_phase.push_back(k.at("phase"));
+    knot_time.push_back(k.at("time_s"));
+  }
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_NEAR(report.at("duration_s").get<double>(), 2.0 * cycle, 1e-9);
+  EXPECT_NEAR(report.at("cycles_per_s").get<double>(), 1.0 / cycle, 1e-9);
+  std::istringstream phases(slurp(out / "phase.csv"));
+  std::string line;
+  std::getline(phases, line);
+  int rows = 0;
+  double worst = 0.0;
+  while (std::getline(phases, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    const double phase = std::stod(line.substr(line.find(',') + 1));
+    const double in_cycle = std::fmod(t, cycle);
+    std::size_t k = 1;
+    while (k + 1 < knot_time.size() && knot_time[k] < in_cycle) {
+      ++k;
+    }
+    const double w = (in_cycle - knot_time[k - 1]) / (knot_time[k] - knot_time[k - 1]);
+    double expected = knot_phase[k - 1] + w * (knot_phase[k] - knot_phase[k - 1]);
+    expected -= std::floor(expected);
+    worst = std::max(worst, std::abs(std::remainder(phase - expected, 1.0)));
+    ++rows;
+  }
+  EXPECT_GT(rows, 300);
+  EXPECT_LT(worst, 1e-6);
+  // The phase dwells: a table that slows where trusted is no uniform rate.
+  EXPECT_GT(cycle, 1.2);
 }
 
 // Every option of `locomote --help` is in docs/cli.md's locomote section.
