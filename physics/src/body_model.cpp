@@ -268,7 +268,7 @@ BodyModel body_model(const RobotChain& chain, const LocomotionSettings& s) {
   // The floor is z = 0 of the world; a slope tilts gravity instead (uphill is +x).
   const Eigen::Vector3d gravity(-g * std::sin(slope), 0.0, -g * std::cos(slope));
   // Anisotropy: MuJoCo's contact takes the smaller coefficient every way; the excess along the
-  // other direction is a force of the simulation's own (lateral_friction.hpp).
+  // other direction is a force of the simulation's own (anisotropic_friction.hpp).
   const double mu_contact = s.friction * std::min(1.0, s.friction_ratio);
   std::ostringstream xml;
   xml << "<mujoco model=\"gaittrust\">\n"
