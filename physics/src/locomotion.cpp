@@ -231,8 +231,8 @@ void Simulation::check_stable(double t) const {
   if (!what.empty()) {
     throw InputError(
         "locomote", "t = " + io::format_number(t) + " s",
-        "a stable simulation, but " + what + ": the time step (--dt " + io::format_number(s_.dt_s) +
-            " s) is likely too long for the servo gains (--servo-kp " +
+        "expected a stable simulation, but " + what + ": the time step (--dt " +
+            io::format_number(s_.dt_s) + " s) is likely too long for the servo gains (--servo-kp " +
             io::format_number(s_.servo_kp_nm_rad) + ", --servo-kd " +
             io::format_number(s_.servo_kd_nm_s_rad) + "); try a smaller --dt or lower gains");
   }

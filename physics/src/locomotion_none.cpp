@@ -12,7 +12,7 @@ std::string mujoco_version() {
 LocomotionRun run_locomotion(const RobotChain&, const JointDrive&, const LocomotionSettings&,
                              const Eigen::Matrix3d&) {
   throw InputError("locomote", "",
-                   "a gaittrust built with physics; this one was built without MuJoCo "
+                   "expected a gaittrust built with physics; this one was built without MuJoCo "
                    "(GAITTRUST_BUILD_PHYSICS, libmujoco-dev)");
 }
 

@@ -56,6 +56,22 @@ TEST(PhysicalSanity, NoWaveNoDrift) {
   EXPECT_GT(run_gait(sidewind(), 3.0).metrics.distance_m_per_cycle, 0.1);
 }
 
+TEST(PhysicalSanity, AStillBodyHoldsOnASlopeBelowItsFrictionAngleAndSlidesDownAbove) {
+  // mu 0.5: the friction angle is atan 0.5 = 26.6 deg. The floor rises along +x.
+  Gait still = sidewind();
+  still.lateral.amplitude_rad = 0.0;
+  still.dorsal.amplitude_rad = 0.0;
+  LocomotionSettings s;
+  s.ground.kind = GroundKind::slope;
+  s.ground.slope_deg = 10.0;
+  EXPECT_LT(run_gait(still, 3.0, s).metrics.distance_m_per_cycle, 1e-3);
+  s.ground.slope_deg = 35.0;
+  const LocomotionRun sliding = run_gait(still, 3.0, s);
+  const Eigen::Vector2d down = travel(sliding);
+  EXPECT_GT(down.norm(), 0.5);  // g (sin 35 - 0.5 cos 35) = 1.6 m/s^2 for 2 s: about 3 m
+  EXPECT_LT(down.normalized().x(), -0.99) << down.transpose();
+}
+
 TEST(PhysicalSanity, ReversingTheTemporalFrequencyReversesTheTravel) {
   Gait backward = sidewind();
   backward.temporal_freq_rad_s = -backward.temporal_freq_rad_s;
