@@ -24,6 +24,7 @@ add_executable(gaittrust
   cli/cmd_replay.cpp
   cli/bag_options.cpp
   cli/cmd_locomote.cpp
+  cli/cmd_servo.cpp
 )
 target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaittrust_unity(gaittrust)

@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_graph_command(app);
   gaittrust::cli::add_replay_command(app);
   gaittrust::cli::add_locomote_command(app);
+  gaittrust::cli::add_servo_command(app);
   // Listed for --help; the command itself is gaittrust-simulate (exec_simulate above).
   app.add_subcommand("simulate",
                      "Simulated Kinect experiment: render, odometry, maps, report (--help for "

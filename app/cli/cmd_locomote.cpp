@@ -10,6 +10,7 @@
 #include <gaittrust/io/urdf_robot.hpp>
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/physics/locomotion_files.hpp>
+#include <gaittrust/physics/servo_model.hpp>
 #include <gaittrust/text/atomic_file.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <iostream>
@@ -25,14 +26,14 @@ namespace {
 
 struct LocomoteOptions {
   GaitArgument gait;
-  std::string timing, commands, ground = "plane", inertia = "urdf", out;
+  std::string timing, commands, ground = "plane", inertia = "urdf", servo, out;
   double cycles = 4.0, duration_s = 0.0, cycles_per_s = 0.0;
   double max_speed = 0.0, max_torque = 0.0;
   long long seed = 0;
   physics::LocomotionSettings settings;
   CLI::Option *timing_option = nullptr, *commands_option = nullptr, *cycles_option = nullptr;
   CLI::Option *duration_option = nullptr, *rate_option = nullptr;
-  CLI::Option *max_speed_option = nullptr, *max_torque_option = nullptr;
+  CLI::Option *max_speed_option = nullptr, *max_torque_option = nullptr, *servo_option = nullptr;
 };
 
 void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
@@ -61,6 +62,10 @@ void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
                                        "Joint speed limit, rad/s (default: the robot's, else 10)");
   o.max_torque_option = cmd->add_option("--max-joint-torque", o.max_torque,
                                         "Joint torque limit, N m (default: the robot's, else 5)");
+  o.servo_option = cmd->add_option(
+      "--servo", o.servo,
+      "A servo model (servo fit's servo.json): delay, lag and speed limit of the setpoints");
+  o.servo_option->excludes(o.max_speed_option);
   cmd->add_option("--module-radius-m", s.module_radius_m,
                   "Radius of every link's capsule (default 0.025)");
   cmd->add_option("--module-mass-kg", s.module_mass_kg, "Mass of every link (default 0.15)");
@@ -184,6 +189,12 @@ void apply_limits(LocomoteOptions& o, const RobotChain& chain) {
       o.max_speed_option->count() ? o.max_speed : physics::default_max_joint_speed_rad_s(chain);
   s.max_joint_torque_nm =
       o.max_torque_option->count() ? o.max_torque : physics::default_max_joint_torque_nm(chain);
+  if (o.servo_option->count()) {
+    const physics::ServoModel servo = physics::read_servo_file(o.servo);
+    s.servo_delay_s = servo.delay_s;
+    s.servo_time_constant_s = servo.time_constant_s;
+    s.max_joint_speed_rad_s = servo.max_speed_rad_s;
+  }
   check_int_option("--seed", o.seed, 0, 4294967295LL);
   s.seed = static_cast<unsigned>(o.seed);
   s.ground = physics::parse_ground(o.ground, "--ground");

@@ -109,6 +109,7 @@ void add_rpe_command(CLI::App& app);
 void add_graph_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
 void add_locomote_command(CLI::App& app);
+void add_servo_command(CLI::App& app);
 // "WxH" with sane limits; throws InputError naming --size.
 void parse_size(const std::string& text, int* width, int* height);
 

@@ -62,6 +62,8 @@ nlohmann::json settings_json(const LocomotionSettings& s) {
           {"servo_kd_nm_s_rad", s.servo_kd_nm_s_rad},
           {"max_joint_speed_rad_s", finite_or_null(s.max_joint_speed_rad_s)},
           {"max_joint_torque_nm", finite_or_null(s.max_joint_torque_nm)},
+          {"servo_delay_s", s.servo_delay_s},
+          {"servo_time_constant_s", s.servo_time_constant_s},
           {"module_radius_m", s.module_radius_m},
           {"module_mass_kg", s.module_mass_kg},
           {"inertia", s.inertia == InertiaSource::urdf ? "urdf" : "geometry"},

@@ -96,6 +96,8 @@ void validate(const LocomotionSettings& s) {
   check_limit("--max-joint-speed", s.max_joint_speed_rad_s, 1e4);
   check_limit("--max-joint-torque", s.max_joint_torque_nm, 1e6);
   check_range("--dt", s.dt_s, 1e-5, 0.05, false);
+  check_range("--servo", s.servo_delay_s, 0.0, 10.0, false);
+  check_range("--servo", s.servo_time_constant_s, 0.0, 100.0, false);
   // At most 10^7 steps: about 3 minutes of one core for a 16-module snake.
   check_range("--duration", s.duration_s, 0.0, std::min(3600.0, 1e7 * s.dt_s), true);
 }

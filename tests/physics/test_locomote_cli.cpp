@@ -162,6 +162,33 @@ TEST(LocomoteCli, ATimingTableSetsThePhase) {
   EXPECT_GT(cycle, 1.2);
 }
 
+// servo fit writes the model and locomote --servo reads it; logs that do not fit together are
+// exit 2.
+TEST(LocomoteCli, ServoFitWritesAModelThatLocomoteReads) {
+  const std::string data = GAITTRUST_SOURCE_DIR "/tests/data/robots/";
+  const fs::path servo = scratch() / "servo.json", out = scratch() / "served";
+  Result r =
+      run("servo fit --commands '" + data + "lab_snake_commands_sidewinding.csv' --states '" +
+          data + "lab_snake_states_sidewinding.csv' --out '" + servo.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto model = nlohmann::json::parse(slurp(servo));
+  EXPECT_EQ(model.at("format"), "gaittrust.servo/1");
+  r = run("locomote --preset sidewind --cycles 2 --servo '" + servo.string() + "' --out '" +
+          out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report.at("settings").at("servo_time_constant_s"), model.at("time_constant_s"));
+  EXPECT_EQ(report.at("max_joint_speed_rad_s"), model.at("max_speed_rad_s"));
+  EXPECT_LT(report.at("amplitude_ratio").get<double>(), 0.7);
+  // 16 joints against 12: exit 2, one line, nothing written.
+  const fs::path never = scratch() / "never.servo.json";
+  r = run("servo fit --commands '" + (out / "commands.csv").string() + "' --states '" + data +
+          "lab_snake_states_sidewinding.csv' --out '" + never.string() + "'");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(never));
+}
+
 // Every option of `locomote --help` is in docs/cli.md's locomote section.
 TEST(LocomoteCli, EveryOptionIsDocumented) {
   const Result help = run("locomote --help");

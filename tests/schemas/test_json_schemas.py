@@ -181,6 +181,12 @@ if p.returncode == 0:
 else:
     check("without MuJoCo" in p.stderr, f"locomote failed: {p.stderr.strip()}")
     validated.add("locomotion-report")
+# servo fit's servo.json (docs/physics.md), from the lab snake's logs.
+servo = json.loads(run("servo", "fit", "--commands",
+                       os.path.join(data, "robots", "lab_snake_commands_sidewinding.csv"),
+                       "--states", os.path.join(data, "robots", "lab_snake_states_sidewinding.csv")))
+validate("servo", servo, "servo fit on lab_snake's logs")
+must_reject("servo", {**servo, "delay_s": -1}, "a negative delay")
 
 # The workbench's --frame-stats, when a display can be had.
 if shutil.which("xvfb-run"):

@@ -36,7 +36,11 @@ struct LocomotionSettings {
   double servo_kp_nm_rad = 20.0;            // position gain
   double servo_kd_nm_s_rad = 0.2;           // damping (the joint's, integrated implicitly)
   double max_joint_speed_rad_s = kNoLimit;  // the setpoint's rate limit
-  double max_joint_torque_nm = kNoLimit;    // the actuator's force range
+  // A servo model (servo_model.hpp, `--servo`): the setpoint follows the command this late and
+  // with this first-order lag (0: at once).
+  double servo_delay_s = 0.0;
+  double servo_time_constant_s = 0.0;
+  double max_joint_torque_nm = kNoLimit;  // the actuator's force range
   double dt_s = 0.002;
   unsigned seed = 0;
   double duration_s = 5.0;
