@@ -20,8 +20,11 @@
 #include <vector>
 
 #include "../support/scratch_files.hpp"
+#include "../support/shared_helpers.hpp"
 
 using namespace gaittrust;
+
+using test_support::contains;
 
 namespace {
 
@@ -29,8 +32,8 @@ std::string data_file(const std::string& name) {
   return std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/" + name;
 }
 const std::string kSmall = data_file("mcap/ros2_small_be.mcap");
-const std::string kLabSnake = data_file("mcap/ros2_lab_snake.mcap");
-const std::string kFr1 = data_file("mcap/ros2_fr1_xyz.mcap");
+const std::string kLabSnakeMcap = data_file("mcap/ros2_lab_snake.mcap");
+const std::string kFr1Mcap = data_file("mcap/ros2_fr1_xyz.mcap");
 
 std::string bytes_of(const std::string& path) {
   return io::read_binary_file(path, std::size_t{64} << 20);
@@ -67,10 +70,6 @@ std::string error_of(const std::string& bytes, const std::string& topic = "/join
     return e.what();
   }
   return {};
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 }  // namespace
@@ -111,7 +110,7 @@ TEST(McapReader, PosesOdometryTfAndStringsRoundTrip) {
 // zstd chunks: the same joint angles as the lab snake's CSV log, in the URDF's joint order.
 TEST(McapReader, ZstdJointStatesEqualTheCsvLog) {
   const JointLog bag = io::select_joints_by_name(
-      io::read_mcap_joint_log(kLabSnake, "/joint_states"),
+      io::read_mcap_joint_log(kLabSnakeMcap, "/joint_states"),
       {"joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6", "joint_7", "joint_8",
        "joint_9", "joint_10", "joint_11", "joint_12"},
       "test");
@@ -124,7 +123,7 @@ TEST(McapReader, ZstdJointStatesEqualTheCsvLog) {
   for (std::size_t k = 0; k < csv.rows(); ++k) {
     ASSERT_NEAR(bag.time_s[k], csv.time_s[k], 1e-6) << k;  // ns stamps against decimal text
   }
-  EXPECT_TRUE(has(io::read_mcap_string(kLabSnake, "/robot_description"), "<robot"));
+  EXPECT_TRUE(contains(io::read_mcap_string(kLabSnakeMcap, "/robot_description"), "<robot"));
 }
 
 // lz4 chunks: the RGBDSLAM estimate as written from its TUM file.
@@ -132,7 +131,7 @@ TEST(McapReader, Lz4PosesEqualTheTumFile) {
   const Trajectory tum = io::read_trajectory_file(data_file("freiburg1_xyz-rgbdslam.txt"));
   for (const auto& [topic, parent, child] :
        {std::tuple{"/est/pose", "", ""}, std::tuple{"/tf", "world", "camera"}}) {
-    const Trajectory bag = io::read_mcap_trajectory(kFr1, topic, parent, child);
+    const Trajectory bag = io::read_mcap_trajectory(kFr1Mcap, topic, parent, child);
     ASSERT_EQ(bag.poses.size(), tum.poses.size()) << topic;
     for (std::size_t k = 0; k < tum.poses.size(); ++k) {
       ASSERT_EQ(bag.poses[k].position, tum.poses[k].position) << topic << k;
@@ -140,7 +139,7 @@ TEST(McapReader, Lz4PosesEqualTheTumFile) {
       ASSERT_LT(bag.poses[k].orientation.angularDistance(tum.poses[k].orientation), 1e-12);
     }
   }
-  EXPECT_EQ(io::read_mcap_trajectory(kFr1, "/groundtruth", "", "").poses.size(), 3000u);
+  EXPECT_EQ(io::read_mcap_trajectory(kFr1Mcap, "/groundtruth", "", "").poses.size(), 3000u);
 }
 
 TEST(McapReader, SchemaThatDoesNotMatchNamesTheTopic) {
@@ -148,8 +147,8 @@ TEST(McapReader, SchemaThatDoesNotMatchNamesTheTopic) {
     io::read_mcap_joint_log(data_file("mcap/ros2_schema_mismatch.mcap"), "/joint_states");
     FAIL() << "a float32[] position was taken";
   } catch (const InputError& e) {
-    EXPECT_TRUE(has(e.what(), "topic /joint_states")) << e.what();
-    EXPECT_TRUE(has(e.what(), "float32[] position")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "topic /joint_states")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "float32[] position")) << e.what();
   }
   // The layouts decoded here, against schema texts.
   EXPECT_EQ(io::ros2_schema_mismatch(io::Ros2Type::string, "string data\n"), "");
@@ -158,15 +157,15 @@ TEST(McapReader, SchemaThatDoesNotMatchNamesTheTopic) {
 }
 
 TEST(McapReader, FourGibLengthsAreRefusedNamingOffsetAndRecord) {
-  const std::string good = bytes_of(kLabSnake);
+  const std::string good = bytes_of(kLabSnakeMcap);
   for (const int op : {0x03, 0x04, 0x06, 0x07}) {
     std::string b = good;
     const std::size_t at = first_record(b, op);
     const std::uint64_t huge = std::uint64_t{4} << 30;
     std::memcpy(b.data() + at + 1, &huge, 8);
     const std::string e = error_of(b);
-    EXPECT_TRUE(has(e, "hostile.mcap: byte " + std::to_string(at) + " (")) << e;
-    EXPECT_TRUE(has(e, "4294967296 bytes")) << e;
+    EXPECT_TRUE(contains(e, "hostile.mcap: byte " + std::to_string(at) + " (")) << e;
+    EXPECT_TRUE(contains(e, "4294967296 bytes")) << e;
   }
   // A chunk whose uncompressed_size says 4 GiB: refused before the buffer is made.
   std::string b = good;
@@ -174,8 +173,8 @@ TEST(McapReader, FourGibLengthsAreRefusedNamingOffsetAndRecord) {
   const std::uint64_t huge = std::uint64_t{4} << 30;
   std::memcpy(b.data() + chunk + 9 + 16, &huge, 8);
   const std::string e = error_of(b);
-  EXPECT_TRUE(has(e, "byte " + std::to_string(chunk) + " (Chunk record)")) << e;
-  EXPECT_TRUE(has(e, "uncompressed_size at most")) << e;
+  EXPECT_TRUE(contains(e, "byte " + std::to_string(chunk) + " (Chunk record)")) << e;
+  EXPECT_TRUE(contains(e, "uncompressed_size at most")) << e;
 }
 
 TEST(McapReader, WrongCrcsAreRefused) {
@@ -185,14 +184,14 @@ TEST(McapReader, WrongCrcsAreRefused) {
   std::string b = small;
   const std::size_t chunk = first_record(b, 0x06);
   b[b.size() - 8 - 29 + 9 + 8] ^= 0x01;  // the Footer's summary_offset_start: the summary's CRC
-  EXPECT_TRUE(has(error_of(b), "summary_crc")) << error_of(b);
+  EXPECT_TRUE(contains(error_of(b), "summary_crc")) << error_of(b);
   b = small;
   b[chunk + 200] ^= 0x01;
-  EXPECT_TRUE(has(error_of(b), "uncompressed_crc")) << error_of(b);
+  EXPECT_TRUE(contains(error_of(b), "uncompressed_crc")) << error_of(b);
   b = small;
   b[first_record(b, 0x05) + 40] ^= 0x01;  // a top-level message: the data section's CRC
-  EXPECT_TRUE(has(error_of(b), "data_section_crc")) << error_of(b);
-  EXPECT_TRUE(has(error_of(b), "(Data End record)")) << error_of(b);
+  EXPECT_TRUE(contains(error_of(b), "data_section_crc")) << error_of(b);
+  EXPECT_TRUE(contains(error_of(b), "(Data End record)")) << error_of(b);
 }
 
 TEST(McapReader, EveryCutFileIsAnInputError) {
@@ -203,10 +202,10 @@ TEST(McapReader, EveryCutFileIsAnInputError) {
       ASSERT_NE(error_of(good.substr(0, n)), "") << path << " cut at " << n;
     }
   }
-  const std::string snake = bytes_of(kLabSnake);
+  const std::string snake = bytes_of(kLabSnakeMcap);
   const std::size_t chunk = first_record(snake, 0x06);
   const std::string e = error_of(snake.substr(0, chunk + 500));
-  EXPECT_TRUE(has(e, "byte " + std::to_string(chunk) + " (Chunk record)")) << e;
+  EXPECT_TRUE(contains(e, "byte " + std::to_string(chunk) + " (Chunk record)")) << e;
   EXPECT_EQ(error_of("not an mcap file"),
             "hostile.mcap: byte 0: expected the MCAP magic "
             "\\x89MCAP0\\r\\n");
@@ -261,7 +260,7 @@ TEST(McapReader, LargeRecordsAreReadPastAndStillSummed) {
     io::read_mcap_joint_log(path, "/joint_states");
     ADD_FAILURE() << "a changed attachment byte passed the data section's CRC";
   } catch (const InputError& e) {
-    EXPECT_TRUE(has(e.what(), "data_section_crc")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "data_section_crc")) << e.what();
   }
   std::filesystem::remove(path);
   EXPECT_THROW(io::read_mcap_topic("/dev/null", "/x"), InputError);  // not a regular file
@@ -282,7 +281,7 @@ TEST(McapReader, ARosbag2FolderNamesItsOneMcapFile) {
     io::mcap_file_of_folder(folder.string());
     ADD_FAILURE() << "a split bag was taken";
   } catch (const InputError& e) {
-    EXPECT_TRUE(has(e.what(), "run_1.mcap")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "run_1.mcap")) << e.what();
   }
   std::filesystem::remove_all(folder);
 }
