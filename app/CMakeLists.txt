@@ -9,6 +9,8 @@ add_executable(gaittrust
   cli/ascii_plot.cpp
   cli/cmd_presets.cpp
   cli/cmd_curve.cpp
+  cli/joint_log_arguments.cpp
+  cli/cmd_gait_fit.cpp
   cli/curve_source.cpp
   cli/cmd_trust.cpp
   cli/cmd_timing.cpp
@@ -22,6 +24,7 @@ add_executable(gaittrust
   cli/evo_forms.cpp
   cli/cmd_graph.cpp
   cli/cmd_replay.cpp
+  cli/cmd_robot.cpp
   cli/bag_options.cpp
   cli/cmd_locomote.cpp
   cli/cmd_servo.cpp

@@ -94,6 +94,9 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_replay_command(app);
   gaittrust::cli::add_locomote_command(app);
   gaittrust::cli::add_servo_command(app);
+
+  gaittrust::cli::add_robot_command(app);
+  gaittrust::cli::add_gait_command(app);
   // Listed for --help; the command itself is gaittrust-simulate (exec_simulate above).
   app.add_subcommand("simulate",
                      "Simulated Kinect experiment: render, odometry, maps, report (--help for "

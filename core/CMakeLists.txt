@@ -89,6 +89,7 @@ add_library(gaittrust_core
   src/io/curve_csv.cpp
   src/slam/recorded_curve.cpp
   src/slam/joint_log_curve.cpp
+  src/slam/gait_fit.cpp
   src/io/recorded_curve_csv.cpp
   src/io/joint_log_file.cpp
   src/io/joint_log_curve_csv.cpp
@@ -97,6 +98,9 @@ add_library(gaittrust_core
   src/io/mcap_file.cpp
   src/io/ros2_messages.cpp
   src/io/mcap_topics.cpp
+
+  src/io/builtin_urdf.cpp
+  src/io/gait_fit_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )
 add_library(gaittrust::core ALIAS gaittrust_core)

@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "cli/common.hpp"
+#include "cli/joint_log_arguments.hpp"
 
 namespace gaittrust::cli {
 
@@ -57,47 +58,10 @@ struct CurveOptions {
   std::string robot_topic;       // the robot's URDF from the bag (std_msgs/String)
 };
 
-// "auto" or a period in seconds.
-std::optional<double> parse_period(const std::string& text) {
-  if (text == "auto") {
-    return std::nullopt;
-  }
-  double p = 0.0;
-  try {
-    std::size_t used = 0;
-    p = std::stod(text, &used);
-    if (used != text.size()) {
-      p = -1.0;
-    }
-  } catch (const std::exception&) {
-    p = -1.0;
-  }
-  if (!(p > 1e-3 && p < 1e4)) {
-    throw InputError("--period", "",
-                     "expected auto or seconds in (0.001, 10000), got '" + text + "'");
-  }
-  return p;
-}
-
-std::vector<std::string> comma_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const auto comma = text.find(',', start);
-    out.push_back(
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) {
-      break;
-    }
-    start = comma + 1;
-  }
-  return out;
-}
-
 // The robot of a joint log: the gait's (with --gait), --robot's, or the built-in chain of as many
 // joints as the log has.
 // `from_urdf` says which (a URDF's joints have the names a bag's joints are mapped onto).
-RobotChain joint_log_robot(const CurveOptions& o, const std::optional<Gait>& gait,
+RobotChain curve_log_robot(const CurveOptions& o, const std::optional<Gait>& gait,
                            const JointLog& log, bool& from_urdf) {
   const int joints = log.joints;
   from_urdf = true;
@@ -200,7 +164,7 @@ void run_joint_log_curve(const CurveOptions& o) {
     jo.camera_mount = gait->robot.camera_mount;
   }
   bool from_urdf = false;
-  const RobotChain chain = joint_log_robot(o, gait, log, from_urdf);
+  const RobotChain chain = curve_log_robot(o, gait, log, from_urdf);
   if (!o.bag.empty() && from_urdf && columns.joint_names.empty()) {
     // A bag's joints by name onto the URDF's, in the chain's order from the head.
     std::vector<std::string> names;

@@ -289,9 +289,12 @@ void add_gait_argument(CLI::App* cmd, GaitArgument& gait, const std::string& fil
       cmd->add_option("--preset", gait.preset, "Or: a shipped gait by name (gaittrust presets)");
   gait.file_option->excludes(gait.preset_option);
   gait.refuse_urdf = robot == RobotOptions::none;
-  if (robot != RobotOptions::evaluate) {
-    return;
+  if (robot == RobotOptions::evaluate) {
+    add_robot_options(cmd, gait);
   }
+}
+
+void add_robot_options(CLI::App* cmd, GaitArgument& gait) {
   RobotSource& r = gait.robot_source;
   gait.robot_options = {
       cmd->add_option("--robot", r.urdf,

@@ -53,6 +53,9 @@ enum class RobotOptions { none, phase_only, evaluate };
 void add_gait_argument(CLI::App* cmd, GaitArgument& gait,
                        const std::string& file_help = "Gait file (*.gait.json)",
                        RobotOptions robot = RobotOptions::evaluate);
+// Only the robot options (--robot, --head-link, --tip-link, --camera-link, --camera-axis), for a
+// command whose gait comes by another option (gait fit --like).
+void add_robot_options(CLI::App* cmd, GaitArgument& gait);
 
 // Throws InputError naming the option when value is outside [lo, hi].
 void check_int_option(const std::string& option, long long value, long long lo, long long hi);
@@ -110,6 +113,9 @@ void add_graph_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
 void add_locomote_command(CLI::App& app);
 void add_servo_command(CLI::App& app);
+
+void add_robot_command(CLI::App& app);
+void add_gait_command(CLI::App& app);
 // "WxH" with sane limits; throws InputError naming --size.
 void parse_size(const std::string& text, int* width, int* height);
 

@@ -45,7 +45,7 @@ case "$what" in
     "$check" differ "$out/before.png" "$out/after.png" 445 470 845 715 0.01
     # The gait panel must not be what changed alone: the same --set through the slider path
     # shows the new amplitude in its slider.
-    "$check" differ "$out/before.png" "$out/after.png" 8 414 210 436 0.005
+    "$check" differ "$out/before.png" "$out/after.png" 8 518 210 540 0.005
     ;;
   recorded-overlay)
     # Sidewind with a lateral slope of 0.2 rad/joint (two speed artefacts a cycle, marked at the

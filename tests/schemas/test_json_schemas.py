@@ -131,6 +131,16 @@ run("graph", "optimize", os.path.join(data, "intel.g2o"), "--out", os.path.join(
     "--report", report, "--robust", "huber", "--iterations", "3")
 validate("graph-optimize-report", load(report), "graph optimize --robust huber")
 
+fit_report = os.path.join(tmp, "fit.json")
+run("gait", "fit", "--joint-log", os.path.join(data, "robots", "lab_snake_states_sidewinding.csv"),
+    "--against", os.path.join(data, "robots", "lab_snake_commands_sidewinding.csv"),
+    "--report", fit_report)
+validate("gait-fit-report", load(fit_report), "gait fit --against")
+run("gait", "fit", "--joint-log", os.path.join(data, "robots", "lab_snake_states_sidewinding.csv"),
+    "--report", fit_report)
+validate("gait-fit-report", load(fit_report), "gait fit")
+must_reject("gait-fit-report", {**load(fit_report), "window_s": [1.0]}, "a one-number window")
+
 trust = os.path.join(tmp, "t.json")
 with open(trust, "w") as f:
     f.write(run("trust", "--gait", gait, "--threshold-deg", "20"))

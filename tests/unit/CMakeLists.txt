@@ -38,6 +38,9 @@ add_executable(gaittrust_unit_tests
   test_cli_robot.cpp
   test_mcap_reader.cpp
   test_cli_mcap.cpp
+
+  test_builtin_urdf.cpp
+  test_gait_fit.cpp
 )
 target_link_libraries(gaittrust_unit_tests PRIVATE gaittrust::core nlohmann_json::nlohmann_json GTest::gtest_main gaittrust_warnings)
 # The tokenizer test reads core's private io/tokens.hpp.

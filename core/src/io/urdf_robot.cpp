@@ -372,6 +372,25 @@ void add_bodies(const urdf::ModelInterface& model, const std::map<std::string, L
   }
 }
 
+// A point's link may name where its module's point lies: a child link `<link>_chassis_point`
+// joined by a fixed joint (how `robot urdf` puts the points at the module centres, where the
+// link frames must sit at the joints). Without one, the point is the link's origin.
+Eigen::Vector3d chassis_point_offset(const urdf::Link& link, const std::string& source) {
+  const std::string marker = link.name + kChassisPointSuffix;
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (child->name != marker) {
+      continue;
+    }
+    if (child->parent_joint->type != urdf::Joint::FIXED) {
+      throw InputError(source, "link " + marker,
+                       "expected a fixed joint to a chassis point link (its name ends in " +
+                           std::string(kChassisPointSuffix) + ")");
+    }
+    return to_isometry(child->parent_joint->parent_to_joint_origin_transform).translation();
+  }
+  return Eigen::Vector3d::Zero();
+}
+
 RobotChain build_chain(const urdf::ModelInterface& model, const RobotSource& choice,
                        const std::string& source) {
   const urdf::Link* start = choice.head_link.empty()
@@ -386,7 +405,7 @@ RobotChain build_chain(const urdf::ModelInterface& model, const RobotSource& cho
   chain.name = "URDF robot '" + model.getName() + "'";
   std::map<std::string, LinkPlace> places{{path[h]->name, LinkPlace{}}};
   chain.frame_names.push_back(path[h]->name);
-  chain.points.push_back(ChainPoint{});
+  chain.points.push_back(ChainPoint{0, chassis_point_offset(*path[h], source)});
   Eigen::Isometry3d before = Eigen::Isometry3d::Identity();  // link in the current frame
   for (std::size_t k = h + 1; k < path.size(); ++k) {
     const urdf::Joint& j = *path[k]->parent_joint;
@@ -399,7 +418,7 @@ RobotChain build_chain(const urdf::ModelInterface& model, const RobotSource& cho
     before.setIdentity();
     places[path[k]->name] = LinkPlace{chain.joint_count(), before};
     chain.frame_names.push_back(path[k]->name);
-    chain.points.push_back(ChainPoint{chain.joint_count(), Eigen::Vector3d::Zero()});
+    chain.points.push_back(ChainPoint{chain.joint_count(), chassis_point_offset(*path[k], source)});
   }
   if (chain.joints.empty()) {
     throw InputError(source, "link " + path[h]->name,

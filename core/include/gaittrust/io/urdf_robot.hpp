@@ -15,6 +15,9 @@ namespace gaittrust::io {
 inline constexpr std::size_t kUrdfMaxBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxUrdfLinks = 10000;
 inline constexpr double kMaxUrdfCoordinate = 1e6;  // |x| of every origin, axis and limit number
+// A fixed child link named `<point link>` + this suffix places that link's chassis point at its
+// origin instead of the point link's own origin (conventions.md 18).
+inline constexpr const char* kChassisPointSuffix = "_chassis_point";
 
 // The chain `choice` selects (head_link, tip_link, camera_link, camera_axis; its urdf and joint
 // mapping are not used here). InputError naming `source` and the link or joint for anything the

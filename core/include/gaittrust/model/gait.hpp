@@ -35,6 +35,12 @@ struct Robot {
   double module_length_m = 0.0639;
   WaveKind first_joint = WaveKind::lateral;  // which wave drives the even (x-axis) joints
   CameraMount camera_mount;
+  // The built-in chain's physical module (robot urdf writes them; curves do not use them).
+  double module_mass_kg = 0.15;
+  double module_radius_m = 0.025;
+  // Joint limits of the built-in chain; 0: none (URDF's own "none").
+  double max_joint_speed_rad_s = 0.0;
+  double max_joint_torque_nm = 0.0;
   RobotSource source;  // a URDF robot the gait names (robot.urdf); empty: this built-in chain
   bool operator==(const Robot&) const = default;
 };
@@ -75,6 +81,8 @@ inline constexpr int kMaxJoints = 256;
 inline constexpr int kMaxTemporalMultiplier = 64;
 inline constexpr double kMaxAbsAngleRad = 1000.0;  // offsets, amplitudes, frequencies, shift
 inline constexpr double kMaxModuleLengthM = 100.0;
+inline constexpr double kMaxModuleMassKg = 1000.0;
+inline constexpr double kMaxJointTorqueNm = 1e6;
 inline constexpr double kMaxAbsTemporalFreqRadS = 1e4;
 
 }  // namespace gaittrust
