@@ -5,7 +5,8 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 # NO_EXTRAS: no link-time optimisation, which only slows the build of these thin wrappers.
 pybind11_add_module(gaittrust_python NO_EXTRAS module.cpp gait_bindings.cpp curve_bindings.cpp
-  trust_bindings.cpp metrics_bindings.cpp sweep_bindings.cpp robot_bindings.cpp)
+  trust_bindings.cpp metrics_bindings.cpp sweep_bindings.cpp robot_bindings.cpp
+  joint_log_bindings.cpp)
 set_target_properties(gaittrust_python PROPERTIES OUTPUT_NAME gaittrust
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(gaittrust_python PRIVATE gaittrust::core gaittrust_warnings)

@@ -10,5 +10,6 @@ void bind_trust(pybind11::module_& m);
 void bind_metrics(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
+void bind_joint_log(pybind11::module_& m);
 
 }  // namespace gaittrust::python

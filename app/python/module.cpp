@@ -17,6 +17,7 @@ PYBIND11_MODULE(gaittrust, m) {
   py::register_exception<gaittrust::OutputError>(m, "OutputError", PyExc_OSError);
   gaittrust::python::bind_gait(m);
   gaittrust::python::bind_robot(m);
+  gaittrust::python::bind_joint_log(m);
   gaittrust::python::bind_curve(m);
   gaittrust::python::bind_trust(m);
   gaittrust::python::bind_metrics(m);

@@ -335,5 +335,60 @@ class DocsTest(unittest.TestCase):
                 gaittrust.trust_table(gait, gaittrust.TrustRule(threshold_deg=10.0))
 
 
+class JointLogTest(unittest.TestCase):
+    """joint_log_curve and fit_gait hold what `curve --joint-log` and `gait fit` write."""
+    STATES = os.path.join(DATA, "robots", "lab_snake_states_sidewinding.csv")
+    COMMANDS = os.path.join(DATA, "robots", "lab_snake_commands_sidewinding.csv")
+    URDF = os.path.join(DATA, "robots", "lab_snake.urdf")
+
+    def test_joint_log_curve_equals_the_cli(self):
+        robot = gaittrust.Robot.from_urdf(self.URDF)
+        c = gaittrust.joint_log_curve(self.STATES, robot=robot, bins=50)
+        with tempfile.TemporaryDirectory() as d:
+            out, series = os.path.join(d, "c.csv"), os.path.join(d, "s.csv")
+            cli("curve", "--joint-log", self.STATES, "--robot", self.URDF, "--bins", "50",
+                "--out", out, "--series", series)
+            rows = [l.split(",") for l in open(out) if l[0].isdigit()]
+            srows = [l.split(",") for l in open(series) if l[0].isdigit()]
+        self.assertEqual(len(c["curve"]["deviation_deg"]), 50)
+        self.assertEqual(len(rows), 50)
+        dev = np.array([float(r[1]) for r in rows])
+        np.testing.assert_allclose(c["curve"]["deviation_deg"], dev, atol=1e-4)
+        self.assertEqual(len(c["series"]["time_s"]), len(srows))
+        np.testing.assert_allclose(c["series"]["deviation_deg"],
+                                   [float(r[2]) for r in srows], atol=1e-4)
+        self.assertLess(c["window_s"][0], c["window_s"][1])
+        self.assertAlmostEqual(c["period_s"], 2 * math.pi / 4, delta=0.01)
+
+    def test_fit_gait_equals_the_cli_report(self):
+        f = gaittrust.fit_gait(self.STATES, against=self.COMMANDS)
+        with tempfile.TemporaryDirectory() as d:
+            report = os.path.join(d, "r.json")
+            cli("gait", "fit", "--joint-log", self.STATES, "--against", self.COMMANDS,
+                "--report", report)
+            doc = json.load(open(report))
+        self.assertEqual(doc["window_s"], list(f["window_s"]))
+        self.assertEqual(doc["t0_s"], f["t0_s"])
+        self.assertEqual(len(f["joints"]), 12)
+        for a, b in zip(doc["joints"], f["joints"]):
+            self.assertEqual(a, b)
+        # The lab servo (tau 0.25 s at 4 rad/s): gain 1 / sqrt(2), lag atan(1) / 4 s.
+        ratios = [j["amplitude_ratio"] for j in f["joints"]]
+        lags = [j["lag_s"] for j in f["joints"]]
+        self.assertAlmostEqual(float(np.median(ratios)), 1 / math.sqrt(2), delta=0.03)
+        self.assertAlmostEqual(float(np.median(lags)), math.atan(1.0) / 4, delta=0.02)
+        self.assertIsInstance(f["gait"], gaittrust.Gait)
+        self.assertAlmostEqual(f["gait"].cycles_per_s * 2 * math.pi, 4.0, delta=0.05)
+
+    def test_a_bad_log_is_an_input_error_naming_it(self):
+        with tempfile.TemporaryDirectory() as d:
+            bad = os.path.join(d, "short.csv")
+            with open(bad, "w") as f:
+                f.write("0.1,0.2,0\n0.1,0.2,0.01\n")
+            with self.assertRaises(gaittrust.InputError) as e:
+                gaittrust.fit_gait(bad)
+            self.assertIn("short.csv", str(e.exception))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
