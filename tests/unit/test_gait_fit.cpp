@@ -149,6 +149,24 @@ double window_rms(const JointLog& log, const GaitFit& f) {
   return std::sqrt(s / static_cast<double>(count));
 }
 
+// What a linear first-order servo of time constant tau makes of a gait in steady state: each
+// wave scaled by its gain 1 / sqrt(1 + (k omega tau)^2) and delayed by atan(k omega tau); seen
+// from the lateral wave's delay, the dorsal wave's phase shift changes by the difference.
+Gait servo_gait(const Gait& g, double tau) {
+  Gait out = g;
+  double lag[2];
+  Wave* waves[2] = {&out.lateral, &out.dorsal};
+  for (int w = 0; w < 2; ++w) {
+    const double kw = waves[w]->temporal_multiplier * g.temporal_freq_rad_s * tau;
+    waves[w]->amplitude_rad /= std::sqrt(1.0 + kw * kw);
+    waves[w]->amplitude_slope_rad /= std::sqrt(1.0 + kw * kw);
+    lag[w] = std::atan(kw);
+  }
+  out.dorsal_phase_shift_rad +=
+      -lag[1] + lag[0] * g.dorsal.temporal_multiplier / g.lateral.temporal_multiplier;
+  return out;
+}
+
 RobotChain chain_of(const Gait& g) {
   return builtin_chain(g.robot);
 }
@@ -172,17 +190,24 @@ std::string write(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-// Tolerances, from the synthetic run (noise 0.01 rad on 16 joints x ~1100 rows, so the noise
-// moves a parameter by well under 1e-3; the +-2 % random walk of the rate is what is left): the
-// motion within 0.05 rad of the preset's over the whole cycle (the phase wanders around the fit's
-// constant rate), the rate within 2 % (the walk's average over the window is within its +-2 %).
+// Tolerances, from the synthetic run through a 0.05 s first-order servo limited to 8 rad/s (noise
+// 0.01 rad on 16 joints x ~1100 rows moves a parameter by well under 1e-3; the +-2 % random walk
+// of the rate is what is left): the motion within 0.05 rad of the servo's steady response to the
+// preset over the whole cycle (the phase wanders around the fit's constant rate), the rate within
+// 2 % (the walk's average over the window is within its +-2 %).
 TEST(GaitFit, LogsOfEveryPresetFitBackToThePreset) {
   for (const Gait& g : presets()) {
     SynthRun r;
     r.seed = static_cast<unsigned>(g.name.size());
+    r.servo_tau_s = 0.05;
+    r.servo_max_rad_s = 8.0;  // the servo moves at most 5.6 rad/s (slither's tail)
     const Logs logs = synthesise(g, r);
     const GaitFit f = fit_gait(logs.state, chain_of(g), {});
-    EXPECT_LE(motion_difference(f.gait, g), 0.05) << g.name;
+    EXPECT_LE(motion_difference(f.gait, servo_gait(g, 0.05)), 0.05) << g.name;
+    // The fit is of the servo's motion, not the command's: slither's fast wave (k = 2) loses 15 %.
+    if (g.name == "slither") {
+      EXPECT_GT(motion_difference(f.gait, g), 0.05);
+    }
     EXPECT_NEAR(f.gait.temporal_freq_rad_s / g.temporal_freq_rad_s, 1.0, 0.02) << g.name;
     for (const auto& [fitted, truth] :
          {std::pair{&f.gait.lateral, &g.lateral}, {&f.gait.dorsal, &g.dorsal}}) {
