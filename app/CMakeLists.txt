@@ -26,17 +26,22 @@ add_executable(gaittrust
   cli/cmd_replay.cpp
   cli/cmd_robot.cpp
   cli/bag_options.cpp
-  cli/cmd_locomote.cpp
-  cli/cmd_servo.cpp
 )
 target_include_directories(gaittrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaittrust_unity(gaittrust)
 target_link_libraries(gaittrust PRIVATE gaittrust_app_common gaittrust::render nlohmann_json::nlohmann_json gaittrust_warnings)
 # rosbag input (replay, ate, rpe --bag): rosbag_storage behind it when found (ros/).
 target_link_libraries(gaittrust PRIVATE gaittrust_bag)
-# locomote: MuJoCo physics behind it when found (physics/).
-target_link_libraries(gaittrust PRIVATE gaittrust_physics)
 install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# locomote and servo fit: a program of their own (run by the front from its folder) with MuJoCo
+# physics behind it when found (physics/), so the other commands map no libmujoco.
+add_executable(gaittrust-physics main_physics.cpp cli/cmd_locomote.cpp cli/cmd_servo.cpp)
+target_include_directories(gaittrust-physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaittrust-physics PRIVATE gaittrust_app_common gaittrust_physics
+  nlohmann_json::nlohmann_json gaittrust_warnings)
+install(TARGETS gaittrust-physics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Every `gaittrust` in the build tree has its physics commands beside it.
+add_dependencies(gaittrust gaittrust-physics)
 
 # The workbench GUI.
 find_package(PkgConfig REQUIRED)

@@ -16,19 +16,21 @@
 namespace {
 
 // `gaittrust simulate ...` runs gaittrust-simulate from the same folder (it loads VTK and
-// OpenCV, which the other commands should not pay for at start).
-[[noreturn]] void exec_simulate(int argc, char** argv) {
+// OpenCV), `gaittrust locomote` and `gaittrust servo` gaittrust-physics (it loads MuJoCo): the
+// other commands should not pay for them at start. The program gets the arguments from `first`.
+[[noreturn]] void exec_sibling(const char* name, int first, int argc, char** argv) {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::string program =
-      ((ec ? std::filesystem::path(argv[0]) : self).parent_path() / "gaittrust-simulate").string();
+      ((ec ? std::filesystem::path(argv[0]) : self).parent_path() / name).string();
   std::vector<char*> args{const_cast<char*>(program.c_str())};
-  for (int i = 2; i < argc; ++i) {
+  for (int i = first; i < argc; ++i) {
     args.push_back(argv[i]);
   }
   args.push_back(nullptr);
   ::execv(program.c_str(), args.data());
-  std::fprintf(stderr, "gaittrust: cannot run %s: %s\n", program.c_str(), std::strerror(errno));
+  std::fprintf(stderr, "gaittrust: %s needs %s, installed beside gaittrust: cannot run %s: %s\n",
+               argv[1], name, program.c_str(), std::strerror(errno));
   std::exit(1);
 }
 
@@ -74,7 +76,10 @@ void check_subcommand_names(const CLI::App& app, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "simulate") == 0) {
-    exec_simulate(argc, argv);
+    exec_sibling("gaittrust-simulate", 2, argc, argv);
+  }
+  if (argc > 1 && (std::strcmp(argv[1], "locomote") == 0 || std::strcmp(argv[1], "servo") == 0)) {
+    exec_sibling("gaittrust-physics", 1, argc, argv);
   }
   CLI::App app{"gaittrust: gait deviation curves and trust tables for snake-robot head cameras"};
   app.require_subcommand(1);
@@ -92,12 +97,14 @@ int main(int argc, char** argv) {
   gaittrust::cli::add_ape_command(app);
   gaittrust::cli::add_graph_command(app);
   gaittrust::cli::add_replay_command(app);
-  gaittrust::cli::add_locomote_command(app);
-  gaittrust::cli::add_servo_command(app);
-
   gaittrust::cli::add_robot_command(app);
   gaittrust::cli::add_gait_command(app);
-  // Listed for --help; the command itself is gaittrust-simulate (exec_simulate above).
+  // Listed for --help; the commands themselves are gaittrust-physics and gaittrust-simulate
+  // (exec_sibling above).
+  app.add_subcommand("locomote",
+                     "The gait on MuJoCo physics: chassis, camera, joints and a report "
+                     "(docs/physics.md)");
+  app.add_subcommand("servo", "Servo models from a robot's logs");
   app.add_subcommand("simulate",
                      "Simulated Kinect experiment: render, odometry, maps, report (--help for "
                      "its options)");

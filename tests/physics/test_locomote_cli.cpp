@@ -37,10 +37,10 @@ fs::path scratch() {
   return dir;
 }
 
-Result run(const std::string& args) {
+Result run(const std::string& args, const std::string& program = GAITTRUST_CLI) {
   const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
   const std::string cmd =
-      std::string(GAITTRUST_CLI) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+      "'" + program + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -213,6 +213,30 @@ TEST(LocomoteCli, EveryOptionIsDocumented) {
     EXPECT_NE(section.find(option), std::string::npos) << option;
   }
   EXPECT_GT(options, 15);
+}
+
+// locomote and servo fit are gaittrust-physics, which the front runs from its own folder (so the
+// other commands map no MuJoCo): a gaittrust without it says so, exit 1, one line, nothing written,
+// and its other commands still work.
+TEST(LocomoteCli, AFrontWithoutItsPhysicsProgramSaysWhatIsMissing) {
+  const fs::path alone = scratch() / "alone";
+  fs::create_directories(alone);
+  const fs::path front = alone / "gaittrust";
+  fs::copy_file(GAITTRUST_CLI, front, fs::copy_options::overwrite_existing);
+  const fs::path never = scratch() / "never_locomoted";
+  for (const std::string& args :
+       {"locomote --preset sidewind --cycles 1 --out '" + never.string() + "'",
+        std::string("servo fit --help")}) {
+    const Result r = run(args, front.string());
+    EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("needs gaittrust-physics"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find((alone / "gaittrust-physics").string()), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(never));
+  EXPECT_EQ(run("presets", front.string()).code, 0);
+  // Beside it, the same command runs (the build tree's pair).
+  EXPECT_EQ(run("servo fit --help").code, 0);
 }
 
 }  // namespace
