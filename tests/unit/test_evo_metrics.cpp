@@ -237,10 +237,11 @@ TEST(EvoMetrics, RpePairsFollowEvosFilters) {
   const EvoResult metres = evo_rpe(ref, est, m);
   EXPECT_NE(metres.title.find("for delta = 0.5 (m)"), std::string::npos);
   EXPECT_GT(metres.error.size(), 2u);
-  EXPECT_NE(evo_input_error_of([&] {
+  // Init-captures: clang 14 cannot capture structured bindings (a C++20 rule it lacks).
+  EXPECT_NE(evo_input_error_of([&r = ref, &e = est] {
               EvoOptions big;
               big.delta = 100;
-              evo_rpe(ref, est, big);
+              evo_rpe(r, e, big);
             }).find("--delta"),
             std::string::npos);
 }
@@ -357,8 +358,9 @@ TEST(EurocFiles, BadFilesNameFileAndLine) {
       {h, "e.csv: line 1: expected at least one pose"},
   };
   for (const auto& [text, want] : cases) {
-    EXPECT_NE(evo_input_error_of([&] { io::parse_trajectory(text, "e.csv"); }).find(want),
+    EXPECT_NE(evo_input_error_of([&t = text] { io::parse_trajectory(t, "e.csv"); }).find(want),
               std::string::npos)
-        << want << "\ngot: " << evo_input_error_of([&] { io::parse_trajectory(text, "e.csv"); });
+        << want
+        << "\ngot: " << evo_input_error_of([&t = text] { io::parse_trajectory(t, "e.csv"); });
   }
 }

@@ -128,7 +128,7 @@ TEST(PlyBinary, BadFilesAreErrorsNamingTheLineOrPoint) {
        "m.ply: line 3: expected a PLY header line"},
   };
   for (const auto& [bytes, want] : cases) {
-    const std::string got = ply_error_of([&] { io::parse_ply(bytes, "m.ply"); });
+    const std::string got = ply_error_of([&b = bytes] { io::parse_ply(b, "m.ply"); });
     EXPECT_NE(got.find(want), std::string::npos) << "want: " << want << "\ngot:  " << got;
   }
 }
