@@ -1,6 +1,6 @@
 # app/ wires the command line (and, later, the GUI) to core/.
 # Option checks, output and progress conventions shared by both programs.
-add_library(gaittrust_app_common STATIC cli/common.cpp)
+add_library(gaittrust_app_common STATIC cli/common.cpp cli/rule_options.cpp)
 target_include_directories(gaittrust_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust_app_common PUBLIC gaittrust::core CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE gaittrust_warnings)
 
@@ -40,8 +40,18 @@ target_include_directories(gaittrust-physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(gaittrust-physics PRIVATE gaittrust_app_common gaittrust_physics
   nlohmann_json::nlohmann_json gaittrust_warnings)
 install(TARGETS gaittrust-physics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# Every `gaittrust` in the build tree has its physics commands beside it.
-add_dependencies(gaittrust gaittrust-physics)
+# optimize: a program of its own too, since pagmo links Boost (the front maps none at start).
+find_package(Pagmo REQUIRED)
+add_library(gaittrust_optimize STATIC optimize/trust_objectives.cpp optimize/pareto_search.cpp)
+target_include_directories(gaittrust_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaittrust_optimize PUBLIC gaittrust::core PRIVATE Pagmo::pagmo
+  gaittrust_warnings)
+add_executable(gaittrust-optimize main_optimize.cpp cli/cmd_optimize.cpp)
+target_link_libraries(gaittrust-optimize PRIVATE gaittrust_app_common gaittrust_optimize
+  nlohmann_json::nlohmann_json gaittrust_warnings)
+install(TARGETS gaittrust-optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Every `gaittrust` in the build tree has its physics and optimiser commands beside it.
+add_dependencies(gaittrust gaittrust-physics gaittrust-optimize)
 
 # The workbench GUI.
 find_package(PkgConfig REQUIRED)

@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
   if (argc > 1 && (std::strcmp(argv[1], "locomote") == 0 || std::strcmp(argv[1], "servo") == 0)) {
     exec_sibling("gaittrust-physics", 1, argc, argv);
   }
+  if (argc > 1 && std::strcmp(argv[1], "optimize") == 0) {
+    exec_sibling("gaittrust-optimize", 1, argc, argv);
+  }
   CLI::App app{"gaittrust: gait deviation curves and trust tables for snake-robot head cameras"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("gaittrust ") + gaittrust::kVersion);
@@ -105,6 +108,8 @@ int main(int argc, char** argv) {
                      "The gait on MuJoCo physics: chassis, camera, joints and a report "
                      "(docs/physics.md)");
   app.add_subcommand("servo", "Servo models from a robot's logs");
+  app.add_subcommand("optimize",
+                     "The Pareto front of trust objectives over ranges of gait keys (NSGA-II)");
   app.add_subcommand("simulate",
                      "Simulated Kinect experiment: render, odometry, maps, report (--help for "
                      "its options)");

@@ -10,7 +10,7 @@ packages=(
   libroscpp-dev librosbag-storage-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
   python3-rosbag python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-nav-msgs
   python3-tf2-msgs
-  liburdfdom-dev libmujoco-dev
+  liburdfdom-dev libmujoco-dev libpagmo-dev
   libzstd-dev liblz4-dev python3-zstandard python3-lz4
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev

@@ -164,25 +164,6 @@ RobotChain commands_robot(const LocomoteOptions& o, int joints) {
   return builtin_chain(r);
 }
 
-// The folder's files checked before any work: an existing folder's files, or the folder's place.
-void check_out_folder(const std::string& out) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
-    throw InputError("--out", "", "expected a folder, got the file " + out);
-  }
-  if (!fs::exists(out, ec)) {
-    io::check_output_path(out);
-    return;
-  }
-  std::vector<io::NamedOutput> outputs;
-  for (const char* name :
-       {"chassis.tum", "head.tum", "joints.csv", "commands.csv", "phase.csv", "report.json"}) {
-    outputs.push_back({"--out", (fs::path(out) / name).string()});
-  }
-  io::check_output_paths(outputs);
-}
-
 void apply_limits(LocomoteOptions& o, const RobotChain& chain) {
   physics::LocomotionSettings& s = o.settings;
   s.max_joint_speed_rad_s =
@@ -210,7 +191,8 @@ void run_locomote(LocomoteOptions& o) {
   if (!o.commands_option->count() && !o.gait.given()) {
     throw InputError("locomote", "", "expected --gait F, --preset NAME or --commands LOG");
   }
-  check_out_folder(o.out);
+  check_out_folder(
+      o.out, {"chassis.tum", "head.tum", "joints.csv", "commands.csv", "phase.csv", "report.json"});
   std::optional<Gait> gait;
   std::optional<RobotChain> chain;
   Drive drive;

@@ -11,6 +11,7 @@
 
 #include "cli/common.hpp"
 #include "cli/curve_source.hpp"
+#include "cli/rule_options.hpp"
 
 namespace gaittrust::cli {
 
@@ -18,8 +19,7 @@ void add_trust_command(CLI::App& app) {
   struct Options {
     GaitArgument gait;
     std::string curve, out, format, ros2_node = std::string(io::kDefaultRos2Node);
-    double threshold_deg = 0.0, window = 0.0, max_speed = 0.0;
-    std::vector<double> smooth;
+    RuleOptions rule;
     long long samples = kDefaultSamples;
   };
   auto opt = std::make_shared<Options>();
@@ -27,18 +27,7 @@ void add_trust_command(CLI::App& app) {
   add_gait_argument(cmd, opt->gait);
   auto* cf = cmd->add_option("--curve", opt->curve,
                              "Or: a curve CSV (gaittrust curve, of a gait or a recording)");
-  auto* t = cmd->add_option("--threshold-deg", opt->threshold_deg,
-                            "Step: trusted where the deviation is at most T degrees");
-  auto* w = cmd->add_option("--window", opt->window,
-                            "Step: an interval of this phase width around each deviation minimum");
-  auto* s =
-      cmd->add_option("--smooth", opt->smooth,
-                      "Sampled: G = 1 at or below FULL_DEG, 0 at or above ZERO_DEG, linear between")
-          ->expected(2);
-  t->excludes(w)->excludes(s);
-  w->excludes(s);
-  auto* v = cmd->add_option("--max-speed-deg-s", opt->max_speed,
-                            "Also untrusted where the head turns faster than this (deg/s)");
+  add_rule_options(cmd, opt->rule);
   auto* n = cmd->add_option("--samples", opt->samples, "Samples per cycle (default 1000)");
   cmd->add_option(
       "--format", opt->format,
@@ -46,39 +35,9 @@ void add_trust_command(CLI::App& app) {
   cmd->add_option("--ros2-node", opt->ros2_node,
                   "Node name of --format ros2 (default " + std::string(io::kDefaultRos2Node) + ")");
   cmd->add_option("--out", opt->out, "Output file (default: standard output)");
-  cmd->callback([opt, cf, n, t, w, s, v] {
-    TrustRule rule;
-    if (t->count()) {
-      rule.kind = TrustRuleKind::threshold;
-      rule.threshold_deg = opt->threshold_deg;
-    } else if (w->count()) {
-      rule.kind = TrustRuleKind::window;
-      rule.window = opt->window;
-    } else if (s->count()) {
-      rule.kind = TrustRuleKind::smooth;
-      rule.full_deg = opt->smooth[0];
-      rule.zero_deg = opt->smooth[1];
-    } else {
-      throw InputError("trust", "", "expected one of --threshold-deg, --window or --smooth");
-    }
-    if (v->count()) {
-      rule.max_speed_deg_s = opt->max_speed;
-    }
+  cmd->callback([opt, cf, n] {
     check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
-    rule.samples = static_cast<int>(opt->samples);
-    try {
-      validate(rule, "trust");
-    } catch (const InputError& e) {
-      // Name the option, not the file key: "rule.threshold_deg" came from --threshold-deg.
-      static const std::map<std::string, std::string> option_of = {
-          {"key rule.threshold_deg", "--threshold-deg"},
-          {"key rule.window", "--window"},
-          {"key rule.full_deg", "--smooth"},
-          {"key rule.zero_deg", "--smooth"},
-          {"key rule.max_speed_deg_s", "--max-speed-deg-s"}};
-      const auto it = option_of.find(e.where());
-      throw InputError(it != option_of.end() ? it->second : "trust", "", e.expected());
-    }
+    TrustRule rule = rule_from_options(opt->rule, static_cast<int>(opt->samples), "trust");
     const io::TrustFileFormat format =
         opt->format.empty()
             ? (opt->out.empty() || opt->out == "-" ? io::TrustFileFormat::json

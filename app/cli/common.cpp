@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/replay_inputs.hpp>
@@ -331,6 +332,23 @@ void check_int_option(const std::string& option, long long value, long long lo, 
                      "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
                          ", got " + std::to_string(value));
   }
+}
+
+void check_out_folder(const std::string& out, const std::vector<std::string>& names) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw InputError("--out", "", "expected a folder, got the file " + out);
+  }
+  if (!fs::exists(out, ec)) {
+    io::check_output_path(out);
+    return;
+  }
+  std::vector<io::NamedOutput> outputs;
+  for (const std::string& name : names) {
+    outputs.push_back({"--out", (fs::path(out) / name).string()});
+  }
+  io::check_output_paths(outputs);
 }
 
 void check_number_option(const std::string& option, double value, double lo, double hi) {

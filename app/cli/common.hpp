@@ -15,6 +15,11 @@
 
 namespace gaittrust::cli {
 
+// An output folder (--out DIR) checked before any work: a folder that exists, its files `names`
+// (io::check_output_paths); else the folder's place (io::check_output_path). A file there is an
+// InputError naming --out.
+void check_out_folder(const std::string& out, const std::vector<std::string>& names);
+
 // "-" or empty: standard output; else written atomically (only when the command succeeded).
 void write_output(const std::string& path, std::string_view content);
 
@@ -113,6 +118,7 @@ void add_graph_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
 void add_locomote_command(CLI::App& app);
 void add_servo_command(CLI::App& app);
+void add_gait_optimize_command(CLI::App& app);
 
 void add_robot_command(CLI::App& app);
 void add_gait_command(CLI::App& app);

@@ -1,0 +1,9 @@
+# `gaittrust optimize` (issue 24, docs/optimise.md), label `unit`: the objectives' arithmetic on
+# known tables, and the command as a user runs it through the front (a second each).
+add_executable(gaittrust_optimize_tests test_trust_objectives.cpp test_optimize_cli.cpp)
+target_link_libraries(gaittrust_optimize_tests PRIVATE gaittrust_optimize gaittrust::core
+  GTest::gtest_main gaittrust_warnings)
+target_compile_definitions(gaittrust_optimize_tests PRIVATE GAITTRUST_CLI="$<TARGET_FILE:gaittrust>"
+  GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gaittrust_optimize_tests gaittrust gaittrust-optimize)
+gaittrust_discover_tests(gaittrust_optimize_tests LABEL unit DISCOVERY_TIMEOUT 60)
