@@ -198,6 +198,15 @@ servo = json.loads(run("servo", "fit", "--commands",
 validate("servo", servo, "servo fit on lab_snake's logs")
 must_reject("servo", {**servo, "delay_s": -1}, "a negative delay")
 
+# optimize's summary.json (docs/optimise.md).
+opt_dir = os.path.join(tmp, "optimize")
+run("optimize", "--preset", "sidewind", "--vary", "lateral.amplitude_rad=0.3:0.9",
+    "--objectives", "trusted-share,blur", "--constraint", "trusted-share>=0.02",
+    "--threshold-deg", "15", "--population", "8", "--generations", "2", "--out", opt_dir)
+opt = load(os.path.join(opt_dir, "summary.json"))
+validate("optimize-summary", opt, "optimize --preset sidewind")
+must_reject("optimize-summary", {**opt, "population": 10}, "a population not a multiple of 4")
+
 # The workbench's --frame-stats, when a display can be had.
 if shutil.which("xvfb-run"):
     stats = os.path.join(tmp, "frames.json")
