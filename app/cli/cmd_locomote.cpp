@@ -34,6 +34,7 @@ struct LocomoteOptions {
   CLI::Option *timing_option = nullptr, *commands_option = nullptr, *cycles_option = nullptr;
   CLI::Option *duration_option = nullptr, *rate_option = nullptr;
   CLI::Option *max_speed_option = nullptr, *max_torque_option = nullptr, *servo_option = nullptr;
+  CLI::Option *radius_option = nullptr, *mass_option = nullptr;
 };
 
 void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
@@ -58,17 +59,24 @@ void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
                   "Lateral / forward friction of a link (default 1: isotropic)");
   cmd->add_option("--servo-kp", s.servo_kp_nm_rad, "Servo position gain, N m/rad (default 20)");
   cmd->add_option("--servo-kd", s.servo_kd_nm_s_rad, "Servo damping, N m s/rad (default 0.2)");
-  o.max_speed_option = cmd->add_option("--max-joint-speed", o.max_speed,
-                                       "Joint speed limit, rad/s (default: the robot's, else 10)");
-  o.max_torque_option = cmd->add_option("--max-joint-torque", o.max_torque,
-                                        "Joint torque limit, N m (default: the robot's, else 5)");
+  o.max_speed_option =
+      cmd->add_option("--max-joint-speed", o.max_speed,
+                      "Joint speed limit, rad/s (default: the URDF's, else the gait's "
+                      "robot.max_joint_speed_rad_s if > 0, else 10)");
+  o.max_torque_option =
+      cmd->add_option("--max-joint-torque", o.max_torque,
+                      "Joint torque limit, N m (default: the URDF's, else the gait's "
+                      "robot.max_joint_torque_nm if > 0, else 5)");
   o.servo_option = cmd->add_option(
       "--servo", o.servo,
       "A servo model (servo fit's servo.json): delay, lag and speed limit of the setpoints");
   o.servo_option->excludes(o.max_speed_option);
-  cmd->add_option("--module-radius-m", s.module_radius_m,
-                  "Radius of every link's capsule (default 0.025)");
-  cmd->add_option("--module-mass-kg", s.module_mass_kg, "Mass of every link (default 0.15)");
+  o.radius_option = cmd->add_option("--module-radius-m", s.module_radius_m,
+                                    "Radius of every link's capsule (default: the gait's "
+                                    "robot.module_radius_m, else 0.025)");
+  o.mass_option =
+      cmd->add_option("--module-mass-kg", s.module_mass_kg,
+                      "Mass of every link (default: the gait's robot.module_mass_kg, else 0.15)");
   cmd->add_option("--inertia", o.inertia,
                   "urdf (default: a URDF's inertials, an implausible one replaced by its solid) "
                   "or geometry (every link's from its collision shapes and mass)");
@@ -164,12 +172,23 @@ RobotChain commands_robot(const LocomoteOptions& o, int joints) {
   return builtin_chain(r);
 }
 
-void apply_limits(LocomoteOptions& o, const RobotChain& chain) {
+// The gait's robot keys are the body's and the servos' defaults; the options override them.
+void apply_limits(LocomoteOptions& o, const RobotChain& chain, const Robot* gait_robot) {
   physics::LocomotionSettings& s = o.settings;
-  s.max_joint_speed_rad_s =
-      o.max_speed_option->count() ? o.max_speed : physics::default_max_joint_speed_rad_s(chain);
-  s.max_joint_torque_nm =
-      o.max_torque_option->count() ? o.max_torque : physics::default_max_joint_torque_nm(chain);
+  if (gait_robot && !o.radius_option->count()) {
+    s.module_radius_m = gait_robot->module_radius_m;
+  }
+  if (gait_robot && !o.mass_option->count()) {
+    s.module_mass_kg = gait_robot->module_mass_kg;
+  }
+  const double gait_speed = gait_robot ? gait_robot->max_joint_speed_rad_s : 0.0;
+  const double gait_torque = gait_robot ? gait_robot->max_joint_torque_nm : 0.0;
+  s.max_joint_speed_rad_s = o.max_speed_option->count()
+                                ? o.max_speed
+                                : physics::default_max_joint_speed_rad_s(chain, gait_speed);
+  s.max_joint_torque_nm = o.max_torque_option->count()
+                              ? o.max_torque
+                              : physics::default_max_joint_torque_nm(chain, gait_torque);
   if (o.servo_option->count()) {
     const physics::ServoModel servo = physics::read_servo_file(o.servo);
     s.servo_delay_s = servo.delay_s;
@@ -222,7 +241,7 @@ void run_locomote(LocomoteOptions& o) {
   if (o.duration_option->count()) {
     o.settings.duration_s = o.duration_s;
   }
-  apply_limits(o, *chain);
+  apply_limits(o, *chain, gait ? &gait->robot : nullptr);
   description.robot = chain->name;
   description.drive = drive.name;
   description.cycles_per_s = 1.0 / drive.cycle_s;

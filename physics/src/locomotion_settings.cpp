@@ -76,14 +76,20 @@ std::string ground_text(const Ground& ground) {
   return "plane";
 }
 
-double default_max_joint_speed_rad_s(const RobotChain& chain) {
+double default_max_joint_speed_rad_s(const RobotChain& chain, double gait_limit_rad_s) {
   const double v = chain.max_joint_speed_rad_s();
-  return std::isfinite(v) ? v : kDefaultMaxJointSpeedRadS;
+  if (std::isfinite(v)) {
+    return v;
+  }
+  return gait_limit_rad_s > 0.0 ? gait_limit_rad_s : kDefaultMaxJointSpeedRadS;
 }
 
-double default_max_joint_torque_nm(const RobotChain& chain) {
+double default_max_joint_torque_nm(const RobotChain& chain, double gait_limit_nm) {
   const double v = chain.max_joint_torque_nm();
-  return std::isfinite(v) ? v : kDefaultMaxJointTorqueNm;
+  if (std::isfinite(v)) {
+    return v;
+  }
+  return gait_limit_nm > 0.0 ? gait_limit_nm : kDefaultMaxJointTorqueNm;
 }
 
 void validate(const LocomotionSettings& s) {

@@ -162,6 +162,49 @@ TEST(LocomoteCli, ATimingTableSetsThePhase) {
   EXPECT_GT(cycle, 1.2);
 }
 
+// The gait file's robot keys are the body's and the servos' defaults (docs/physics.md "Parameters
+// and their defaults"); the options override them; 0 in the gait is "none stated".
+TEST(LocomoteCli, TheGaitsRobotKeysAreTheDefaults) {
+  const fs::path gait = scratch() / "heavy.gait.json";
+  ASSERT_EQ(run("preset sidewind --out '" + gait.string() + "'").code, 0);
+  auto g = nlohmann::json::parse(slurp(gait));
+  g["robot"]["module_mass_kg"] = 0.3;
+  g["robot"]["module_radius_m"] = 0.03;
+  g["robot"]["max_joint_speed_rad_s"] = 2.0;  // under the gait's 3.8 rad/s peak
+  g["robot"]["max_joint_torque_nm"] = 3.0;
+  std::ofstream(gait) << g.dump(2);
+  const fs::path keys = scratch() / "keys", over = scratch() / "over", plain = scratch() / "plain";
+  ASSERT_EQ(
+      run("locomote --gait '" + gait.string() + "' --cycles 2 --out '" + keys.string() + "'").code,
+      0);
+  Result r = run("locomote --gait '" + gait.string() +
+                 "' --cycles 2 --module-mass-kg 0.2 --module-radius-m 0.02 --max-joint-speed 8 "
+                 "--max-joint-torque 4 --out '" +
+                 over.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("locomote --preset sidewind --cycles 2 --out '" + plain.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto k = nlohmann::json::parse(slurp(keys / "report.json"));
+  const auto o = nlohmann::json::parse(slurp(over / "report.json"));
+  const auto p = nlohmann::json::parse(slurp(plain / "report.json"));
+  EXPECT_EQ(k.at("settings").at("module_mass_kg"), 0.3);
+  EXPECT_EQ(k.at("settings").at("module_radius_m"), 0.03);
+  EXPECT_EQ(k.at("settings").at("max_joint_speed_rad_s"), 2.0);
+  EXPECT_EQ(k.at("settings").at("max_joint_torque_nm"), 3.0);
+  EXPECT_NEAR(k.at("total_mass_kg").get<double>(), 17 * 0.3, 1e-9);
+  // The limit reached the servos: the joints lose amplitude (the preset's own run: about 1).
+  EXPECT_LT(k.at("amplitude_ratio").get<double>(), 0.8);
+  EXPECT_GT(p.at("amplitude_ratio").get<double>(), 0.95);
+  EXPECT_EQ(o.at("settings").at("module_mass_kg"), 0.2);
+  EXPECT_EQ(o.at("settings").at("module_radius_m"), 0.02);
+  EXPECT_EQ(o.at("settings").at("max_joint_speed_rad_s"), 8.0);
+  EXPECT_EQ(o.at("settings").at("max_joint_torque_nm"), 4.0);
+  // The presets state no limits (0): the stated defaults.
+  EXPECT_EQ(p.at("settings").at("max_joint_speed_rad_s"), 10.0);
+  EXPECT_EQ(p.at("settings").at("max_joint_torque_nm"), 5.0);
+  EXPECT_EQ(p.at("settings").at("module_mass_kg"), 0.15);
+}
+
 // servo fit writes the model and locomote --servo reads it; logs that do not fit together are
 // exit 2.
 TEST(LocomoteCli, ServoFitWritesAModelThatLocomoteReads) {

@@ -53,9 +53,11 @@ struct LocomotionSettings {
 // The stated defaults of the built-in chain, replaced by the robot's own limits when it has them.
 inline constexpr double kDefaultMaxJointTorqueNm = 5.0;
 inline constexpr double kDefaultMaxJointSpeedRadS = 10.0;
-// The speed and torque limits for `chain`: its URDF limits where finite, else the defaults.
-double default_max_joint_speed_rad_s(const RobotChain& chain);
-double default_max_joint_torque_nm(const RobotChain& chain);
+// The speed and torque limits for `chain`: its URDF limits where finite, else the gait's
+// `robot.max_joint_speed_rad_s` / `robot.max_joint_torque_nm` when > 0 (`gait_limit`; 0: the gait
+// states none), else the defaults.
+double default_max_joint_speed_rad_s(const RobotChain& chain, double gait_limit_rad_s = 0.0);
+double default_max_joint_torque_nm(const RobotChain& chain, double gait_limit_nm = 0.0);
 
 // InputError naming the option of the first value out of its range (docs/physics.md).
 void validate(const LocomotionSettings& settings);
