@@ -37,7 +37,7 @@ install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_IN
 # physics behind it when found (physics/), so the other commands map no libmujoco.
 add_executable(gaittrust-physics main_physics.cpp cli/cmd_locomote.cpp cli/cmd_servo.cpp)
 target_include_directories(gaittrust-physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaittrust-physics PRIVATE gaittrust_app_common gaittrust_physics
+target_link_libraries(gaittrust-physics PRIVATE gaittrust_app_common gaittrust_physics gaittrust::render
   nlohmann_json::nlohmann_json gaittrust_warnings)
 install(TARGETS gaittrust-physics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # optimize: a program of its own too, since pagmo links Boost (the front maps none at start).

@@ -16,6 +16,7 @@ add_library(gaittrust_render STATIC
   src/opaque_fill.cpp
   src/error_figure.cpp
   src/xy_figure.cpp
+  src/locomotion_figure.cpp
   src/ground_grid.cpp
   src/axis_gizmo.cpp
   src/colour_legend.cpp

@@ -8,9 +8,11 @@
 #include <gaittrust/io/joint_log_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/urdf_robot.hpp>
+#include <gaittrust/physics/body_points.hpp>
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/physics/locomotion_files.hpp>
 #include <gaittrust/physics/servo_model.hpp>
+#include <gaittrust/render/locomotion_figure.hpp>
 #include <gaittrust/text/atomic_file.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <iostream>
@@ -26,7 +28,7 @@ namespace {
 
 struct LocomoteOptions {
   GaitArgument gait;
-  std::string timing, commands, ground = "plane", inertia = "urdf", servo, out;
+  std::string timing, commands, ground = "plane", inertia = "urdf", servo, out, render;
   double cycles = 4.0, duration_s = 0.0, cycles_per_s = 0.0;
   double max_speed = 0.0, max_torque = 0.0;
   long long seed = 0;
@@ -82,6 +84,8 @@ void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
                   "or geometry (every link's from its collision shapes and mass)");
   cmd->add_option("--dt", s.dt_s, "Time step, s (default 0.002)");
   cmd->add_option("--seed", o.seed, "Seed of the bumps (default 0)");
+  cmd->add_option("--render", o.render,
+                  "A figure (.png): the body at 4 phases of the last cycle over the chassis' path");
   cmd->add_option("--out", o.out, "Output folder (made when missing)")->required();
 }
 
@@ -206,12 +210,49 @@ void apply_limits(LocomoteOptions& o, const RobotChain& chain, const Robot* gait
                                                            : physics::InertiaSource::geometry;
 }
 
+// The figure of --render: the chassis' path and the body at phases 0, 1/4, 1/2 and 3/4 of the
+// last cycle (the samples nearest them; a run shorter than a cycle: of the whole run).
+render::LocomotionFigureInput locomotion_figure(const physics::LocomotionRun& run,
+                                                const RobotChain& chain, double radius_m,
+                                                const std::string& title) {
+  render::LocomotionFigureInput in;
+  in.title = title;
+  in.body_radius_m = radius_m;
+  for (const Eigen::Isometry3d& c : run.chassis) {
+    in.path.push_back({c.translation().x(), c.translation().y()});
+  }
+  const double end = run.cycles.back(), begin = std::max(run.cycles.front(), end - 1.0);
+  const auto first = std::lower_bound(run.cycles.begin(), run.cycles.end(), begin);
+  in.last_cycle_begin = static_cast<std::size_t>(first - run.cycles.begin());
+  for (int k = 0; k < 4; ++k) {
+    const double want = begin + 0.25 * k * (end - begin);
+    std::size_t best = in.last_cycle_begin;
+    for (std::size_t i = in.last_cycle_begin; i < run.cycles.size(); ++i) {
+      if (std::abs(run.cycles[i] - want) < std::abs(run.cycles[best] - want)) {
+        best = i;
+      }
+    }
+    render::LocomotionFigureBody body;
+    const double phase = run.cycles[best] - std::floor(run.cycles[best]);
+    body.label = "phase " + io::format_number(std::round(phase * 100.0) / 100.0) +
+                 " (t = " + io::format_number(std::round(run.time_s[best] * 100.0) / 100.0) + " s)";
+    for (const Eigen::Vector3d& p : physics::body_points(chain, run, best)) {
+      body.points.push_back({p.x(), p.y()});
+    }
+    in.bodies.push_back(std::move(body));
+  }
+  return in;
+}
+
 void run_locomote(LocomoteOptions& o) {
   if (!o.commands_option->count() && !o.gait.given()) {
     throw InputError("locomote", "", "expected --gait F, --preset NAME or --commands LOG");
   }
   check_out_folder(
       o.out, {"chassis.tum", "head.tum", "joints.csv", "commands.csv", "phase.csv", "report.json"});
+  if (!o.render.empty()) {
+    check_png_output("--render", o.render);
+  }
   std::optional<Gait> gait;
   std::optional<RobotChain> chain;
   Drive drive;
@@ -259,8 +300,24 @@ void run_locomote(LocomoteOptions& o) {
        physics::locomotion_files(run, *chain, o.settings, description)) {
     batch.add((std::filesystem::path(o.out) / name).string(), content);
   }
-  batch.commit();
   const physics::LocomotionMetrics& m = run.metrics;
+  std::vector<unsigned char> png;
+  if (!o.render.empty()) {
+    const std::string title =
+        "locomote: " + (gait ? gait->name : drive.name) + ", " +
+        io::format_number(std::round(m.distance_m_per_cycle * 1000.0) / 1000.0) +
+        " m per cycle at " + io::format_number(std::round(m.direction_deg)) +
+        " deg to the long axis; the body over the last cycle";
+    png = render::encode_png(render::render_locomotion_figure(
+        locomotion_figure(run, *chain, o.settings.module_radius_m, title)));
+    if (o.render != "-") {
+      batch.add(o.render, std::string(png.begin(), png.end()));
+    }
+  }
+  batch.commit();
+  if (o.render == "-") {
+    write_png_output(o.render, png);
+  }
   std::cerr << "locomote: " << io::format_number(m.distance_m_per_cycle)
             << " m per cycle, direction " << io::format_number(m.direction_deg)
             << " deg, realtime x" << io::format_number(std::round(run.realtime_factor())) << "\n";

@@ -197,6 +197,7 @@ void Simulation::sample(LocomotionRun& run, double t) {
   run.cycles.push_back(drive_.cycles(t));
   run.chassis.push_back(chassis);
   run.camera.push_back(camera);
+  run.head.push_back(head);
   drive_.command(t, command_);
   for (int j = 0; j < n_; ++j) {
     run.measured_rad.push_back(alpha_of(j, d->qpos[7 + j]));

@@ -205,6 +205,34 @@ TEST(LocomoteCli, TheGaitsRobotKeysAreTheDefaults) {
   EXPECT_EQ(p.at("settings").at("module_mass_kg"), 0.15);
 }
 
+// --render writes a PNG of the figure with the folder; a name that is not .png is exit 2 and
+// nothing is written.
+TEST(LocomoteCli, RenderWritesAPngWithTheFolder) {
+  const fs::path out = scratch() / "rendered", png = scratch() / "body.png";
+  Result r = run("locomote --preset sidewind --cycles 2 --render '" + png.string() + "' --out '" +
+                 out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string bytes = slurp(png);
+  ASSERT_GT(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 1200u);  // IHDR width, height
+  EXPECT_EQ(be32(20), 900u);
+  EXPECT_TRUE(fs::exists(out / "report.json"));
+  const fs::path never = scratch() / "never_rendered";
+  r = run("locomote --preset sidewind --cycles 2 --render '" + (scratch() / "body.jpg").string() +
+          "' --out '" + never.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--render"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(never));
+  EXPECT_FALSE(fs::exists(scratch() / "body.jpg"));
+}
+
 // servo fit writes the model and locomote --servo reads it; logs that do not fit together are
 // exit 2.
 TEST(LocomoteCli, ServoFitWritesAModelThatLocomoteReads) {

@@ -52,6 +52,7 @@ struct LocomotionRun {
   std::vector<double> time_s, cycles;               // per sample
   std::vector<Eigen::Isometry3d> chassis;           // world_from_chassis
   std::vector<Eigen::Isometry3d> camera;            // world_from_camera (optical frame)
+  std::vector<Eigen::Isometry3d> head;              // world_from_frame_0 (the head body)
   std::vector<double> measured_rad, commanded_rad;  // samples x joints, gait convention
   LocomotionMetrics metrics;
   std::vector<std::string> warnings;
