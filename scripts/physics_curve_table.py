@@ -2,8 +2,10 @@
 """The model's curve against the physical one (docs/experiment.md, "The curve on a robot that
 slips"): for every preset, the deviation curve of the kinematic model (`curve --preset P`), and of
 `locomote` runs with ideal servos (no speed or torque limit) and with servo limits (LIMIT_RAD_S,
-default 2 rad/s, and 5 N m), each taken two ways: `curve --joint-log DIR/joints.csv --period 1`
+default 2 rad/s, and 5 N m), each taken three ways: `curve --joint-log DIR/joints.csv --period 1`
 (the measured joints through the model: the camera against the chassis' long axis) and
+`curve --recording DIR/head.tum --phase-log DIR/phase.csv --reference-frames DIR/chassis.tum`
+(the simulated camera against the simulated chassis' long axis, from the recorded poses) and
 `curve --recording DIR/head.tum --phase-log DIR/phase.csv` (the simulated camera against the
 direction of travel over the surrounding cycle, the paper's wording). Each curve's trusted windows
 under the default 15 deg rule (`trust --curve C --threshold-deg 15`), its peak deviation and its
@@ -93,6 +95,12 @@ def main():
             # The joint log's curve starts its phase at its window's start: moved to the gait's.
             shift = phase_at(folder, float(header(joints)["window_begin_s"]))
             print(row(preset, f"physics, {servo}", "chassis axis (joints)", joints, shift))
+            chassis = folder + "_chassis.csv"
+            run(["curve", "--recording", os.path.join(folder, "head.tum"), "--phase-log",
+                 os.path.join(folder, "phase.csv"), "--reference-frames",
+                 os.path.join(folder, "chassis.tum"), "--out", chassis])
+            print(row(preset, f"physics, {servo}", "chassis axis (head.tum in chassis.tum)",
+                      chassis))
             travel = folder + "_travel.csv"
             run(["curve", "--recording", os.path.join(folder, "head.tum"), "--phase-log",
                  os.path.join(folder, "phase.csv"), "--out", travel])

@@ -1,9 +1,9 @@
 // `curve --gait F [--samples S] [--flag-spikes] [--out F]`: the model's curve (with a speed_spike
 // column under --flag-spikes, conventions.md 17); `curve --recording TRAJ
-// --phase-log P [--sensor-axis +z] [--reference travel|+x|-z|...] [--bins S] [--pose-rate-hz R]
-// [--out F]`: the curve of recorded motion (conventions.md 15); `curve --joint-log LOG [--robot
-// URDF] [--gait G] [--phase-log P | --period auto|S] [--series F] [--out F]`: what the robot did
-// (conventions.md 19).
+// --phase-log P [--sensor-axis +z] [--reference travel|+x|-z|...] [--reference-frames F] [--bins S]
+// [--pose-rate-hz R] [--out F]`: the curve of recorded motion (conventions.md 15); `curve
+// --joint-log LOG [--robot URDF] [--gait G] [--phase-log P | --period auto|S] [--series F] [--out
+// F]`: what the robot did (conventions.md 19).
 #include <cmath>
 #include <gaittrust/bag/bag_reader.hpp>
 #include <gaittrust/error.hpp>
@@ -49,6 +49,7 @@ Eigen::Vector3d parse_axis(const std::string& option, const std::string& text, b
 struct CurveOptions {
   GaitArgument gait;
   std::string out, recording, phase_log, sensor_axis = "+z", reference = "travel";
+  std::string reference_frames;  // --reference-frames: the reference axis in these poses' frame
   long long samples = kDefaultSamples, bins = kDefaultRecordedBins;
   double pose_rate_hz = 0.0;
   bool flag_spikes = false;
@@ -255,6 +256,57 @@ void refuse_with_joint_log(std::initializer_list<const CLI::Option*> options) {
   }
 }
 
+// curve --recording: the recorded curve CSV (conventions.md 15).
+void run_recorded_curve(const CurveOptions& opt, bool rate_given, bool reference_given) {
+  RecordedCurveOptions o;
+  o.sensor_axis = parse_axis("--sensor-axis", opt.sensor_axis, false);
+  // With reference frames the axis is theirs: +x (a chassis' long axis) unless given.
+  std::string reference = opt.reference;
+  std::optional<Trajectory> frames;
+  if (!opt.reference_frames.empty()) {
+    if (!reference_given) {
+      reference = "+x";
+    } else if (reference == "travel") {
+      throw InputError("--reference", "",
+                       "expected an axis of the --reference-frames poses (+x, -z, ...), got "
+                       "travel");
+    }
+    frames = io::read_trajectory_file(opt.reference_frames);
+    o.reference_frames = &*frames;
+  }
+  if (reference != "travel") {
+    o.reference_axis = parse_axis("--reference", reference, true);
+  }
+  check_int_option("--bins", opt.bins, kMinSamples, kMaxSamples);
+  o.bins = static_cast<int>(opt.bins);
+  if (rate_given) {
+    check_number_option("--pose-rate-hz", opt.pose_rate_hz, 1e-6, 1e9);
+  }
+  Trajectory poses = io::read_trajectory_file(opt.recording);
+  for (const auto& w : poses.warnings) {
+    std::cerr << "gaittrust: warning: " << w << "\n";
+  }
+  if (!poses.stamped) {
+    if (!rate_given) {
+      throw InputError(opt.recording, "",
+                       "expected --pose-rate-hz R for KITTI poses (they have no time stamps)");
+    }
+    for (auto& pose : poses.poses) {
+      pose.timestamp_s /= opt.pose_rate_hz;  // the row index
+    }
+  } else if (rate_given) {
+    throw InputError("--pose-rate-hz", "",
+                     "expected no --pose-rate-hz for a TUM trajectory (it has time stamps)");
+  }
+  const PhaseLog log = io::read_phase_log(opt.phase_log);
+  const RecordedCurve curve =
+      compute_recorded_curve(poses, log, o, opt.recording, opt.reference_frames);
+  write_output(opt.out, io::format_recorded_curve_csv(curve, opt.sensor_axis,
+                                                      frames ? "frames:" + reference : reference));
+  std::cerr << "curve: " << curve.poses_used << " poses over " << curve.cycles << " cycles at "
+            << curve.cycles_per_s << " cycles/s on average\n";
+}
+
 void add_curve_command(CLI::App& app) {
   using Options = CurveOptions;
   auto opt = std::make_shared<Options>();
@@ -274,6 +326,10 @@ void add_curve_command(CLI::App& app) {
   auto* ref = cmd->add_option("--reference", opt->reference,
                               "With --recording: travel (default: the direction of travel over the "
                               "surrounding cycle) or a world axis (+x, -z, ...)");
+  auto* frames = cmd->add_option(
+      "--reference-frames", opt->reference_frames,
+      "With --recording: a trajectory (TUM, e.g. locomote's chassis.tum) whose frame holds the "
+      "--reference axis (default then +x) at each pose's time; the speed is relative to it");
   auto* bins = cmd->add_option("--bins", opt->bins, "With --recording: phase bins (default 100)");
   auto* rate = cmd->add_option("--pose-rate-hz", opt->pose_rate_hz,
                                "With a KITTI recording: poses per second (row k at k / R s)");
@@ -297,83 +353,54 @@ void add_curve_command(CLI::App& app) {
   for (CLI::Option* o : opt->gait.robot_options) {
     o->excludes(r);  // a recording has no robot model
   }
-  cmd->callback([opt, samples, r, p, axis, ref, bins, rate, spikes, joint_log, bag, log_options] {
-    if (joint_log->count() || bag->count()) {
-      refuse_with_joint_log({axis, ref, rate, spikes});
-      run_joint_log_curve(*opt);
-      return;
-    }
-    for (std::size_t k = 2; k < log_options.size(); ++k) {
-      if (log_options[k]->count()) {
-        const bool bag_only = k < 4;  // --joint-topic, --robot-topic
-        throw InputError(
-            log_options[k]->get_name(), "",
-            std::string(bag_only ? "expected --bag B with " : "expected --joint-log with ") +
-                log_options[k]->get_name());
-      }
-    }
-    if (!r->count()) {
-      if (!opt->gait.given()) {
-        throw InputError("curve", "",
-                         "expected --gait F, --preset NAME, --recording F --phase-log P or "
-                         "--joint-log LOG");
-      }
-      for (const CLI::Option* o : {p, axis, ref, bins, rate}) {
-        if (o->count()) {
-          throw InputError(o->get_name(), "", "expected --recording with " + o->get_name());
+  cmd->callback(
+      [opt, samples, r, p, axis, ref, frames, bins, rate, spikes, joint_log, bag, log_options] {
+        if (joint_log->count() || bag->count()) {
+          refuse_with_joint_log({axis, ref, frames, rate, spikes});
+          run_joint_log_curve(*opt);
+          return;
         }
-      }
-      check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
-      const Gait gait = opt->gait.load();
-      const DeviationCurve curve =
-          compute_curve(gait, opt->gait.robot(gait), static_cast<int>(opt->samples));
-      write_output(opt->out, opt->flag_spikes
-                                 ? io::format_curve_csv(curve, flag_speed_spikes(curve))
-                                 : io::format_curve_csv(curve));
-      return;
-    }
-    if (spikes->count()) {
-      throw InputError("--flag-spikes", "",
-                       "expected --gait with --flag-spikes (a recorded curve has no chassis)");
-    }
-    if (samples->count()) {
-      throw InputError("--samples", "", "expected --bins with --recording");
-    }
-    if (!p->count()) {
-      throw InputError("--phase-log", "", "expected a phase log with --recording");
-    }
-    RecordedCurveOptions o;
-    o.sensor_axis = parse_axis("--sensor-axis", opt->sensor_axis, false);
-    if (opt->reference != "travel") {
-      o.reference_axis = parse_axis("--reference", opt->reference, true);
-    }
-    check_int_option("--bins", opt->bins, kMinSamples, kMaxSamples);
-    o.bins = static_cast<int>(opt->bins);
-    if (rate->count()) {
-      check_number_option("--pose-rate-hz", opt->pose_rate_hz, 1e-6, 1e9);
-    }
-    Trajectory poses = io::read_trajectory_file(opt->recording);
-    for (const auto& w : poses.warnings) {
-      std::cerr << "gaittrust: warning: " << w << "\n";
-    }
-    if (!poses.stamped) {
-      if (!rate->count()) {
-        throw InputError(opt->recording, "",
-                         "expected --pose-rate-hz R for KITTI poses (they have no time stamps)");
-      }
-      for (auto& pose : poses.poses) {
-        pose.timestamp_s /= opt->pose_rate_hz;  // the row index
-      }
-    } else if (rate->count()) {
-      throw InputError("--pose-rate-hz", "",
-                       "expected no --pose-rate-hz for a TUM trajectory (it has time stamps)");
-    }
-    const PhaseLog log = io::read_phase_log(opt->phase_log);
-    const RecordedCurve curve = compute_recorded_curve(poses, log, o, opt->recording);
-    write_output(opt->out, io::format_recorded_curve_csv(curve, opt->sensor_axis, opt->reference));
-    std::cerr << "curve: " << curve.poses_used << " poses over " << curve.cycles << " cycles at "
-              << curve.cycles_per_s << " cycles/s on average\n";
-  });
+        for (std::size_t k = 2; k < log_options.size(); ++k) {
+          if (log_options[k]->count()) {
+            const bool bag_only = k < 4;  // --joint-topic, --robot-topic
+            throw InputError(
+                log_options[k]->get_name(), "",
+                std::string(bag_only ? "expected --bag B with " : "expected --joint-log with ") +
+                    log_options[k]->get_name());
+          }
+        }
+        if (!r->count()) {
+          if (!opt->gait.given()) {
+            throw InputError("curve", "",
+                             "expected --gait F, --preset NAME, --recording F --phase-log P or "
+                             "--joint-log LOG");
+          }
+          for (const CLI::Option* o : {p, axis, ref, frames, bins, rate}) {
+            if (o->count()) {
+              throw InputError(o->get_name(), "", "expected --recording with " + o->get_name());
+            }
+          }
+          check_int_option("--samples", opt->samples, kMinSamples, kMaxSamples);
+          const Gait gait = opt->gait.load();
+          const DeviationCurve curve =
+              compute_curve(gait, opt->gait.robot(gait), static_cast<int>(opt->samples));
+          write_output(opt->out, opt->flag_spikes
+                                     ? io::format_curve_csv(curve, flag_speed_spikes(curve))
+                                     : io::format_curve_csv(curve));
+          return;
+        }
+        if (spikes->count()) {
+          throw InputError("--flag-spikes", "",
+                           "expected --gait with --flag-spikes (a recorded curve has no chassis)");
+        }
+        if (samples->count()) {
+          throw InputError("--samples", "", "expected --bins with --recording");
+        }
+        if (!p->count()) {
+          throw InputError("--phase-log", "", "expected a phase log with --recording");
+        }
+        run_recorded_curve(*opt, rate->count() > 0, ref->count() > 0);
+      });
 }
 
 }  // namespace gaittrust::cli

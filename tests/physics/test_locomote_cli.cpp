@@ -224,13 +224,22 @@ TEST(LocomoteCli, RenderWritesAPngWithTheFolder) {
   EXPECT_EQ(be32(16), 1200u);  // IHDR width, height
   EXPECT_EQ(be32(20), 900u);
   EXPECT_TRUE(fs::exists(out / "report.json"));
+  // The other figures' rule: "-" is standard output, a name not ending in .png is exit 2.
+  r = run("locomote --preset sidewind --cycles 0.5 --render - --out '" +
+          (scratch() / "to_stdout").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, 8), bytes.substr(0, 8));
   const fs::path never = scratch() / "never_rendered";
-  r = run("locomote --preset sidewind --cycles 2 --render '" + (scratch() / "body.jpg").string() +
-          "' --out '" + never.string() + "'");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--render"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(never));
-  EXPECT_FALSE(fs::exists(scratch() / "body.jpg"));
+  for (const char* bad : {"body.jpg", "body", "body.png.txt"}) {
+    r = run("locomote --preset sidewind --cycles 2 --render '" + (scratch() / bad).string() +
+            "' --out '" + never.string() + "'");
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_NE(r.err.find("--render: expected a .png file or - for standard output"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(never)) << bad;
+    EXPECT_FALSE(fs::exists(scratch() / bad)) << bad;
+  }
 }
 
 // servo fit writes the model and locomote --servo reads it; logs that do not fit together are

@@ -134,6 +134,19 @@ TEST(RecordedCurve, UnderADesignedTimingWithStrideMotionItIsStillTheModelsCurve)
   EXPECT_LT(w.speed_rel, 5e-3);
 }
 
+namespace {
+
+// Bin i of 40 of a sensor yawing 30 sin(2 pi phase) deg (relative to its reference): the
+// deviation is the yaw, the speed the yaw step to the next bin times 40 (deg/s at 1 cycle/s).
+void expect_yaw_bin(const RecordedBin& b, int i) {
+  const double yaw0 = 30.0 * std::sin(2.0 * std::numbers::pi * i / 40.0);
+  const double yaw1 = 30.0 * std::sin(2.0 * std::numbers::pi * (i + 1) / 40.0);
+  EXPECT_NEAR(b.deviation_deg, std::fabs(yaw0), 1e-9) << i;
+  EXPECT_NEAR(b.angular_speed_deg_s, std::fabs(yaw1 - yaw0) * 40.0, 1e-7) << i;
+}
+
+}  // namespace
+
 TEST(RecordedCurve, ASensorThatOnlyYawsByHand) {
   // Travelling along +x at 0.2 m/s, the sensor's +x axis yawing 30 sin(2 pi phase) deg, phase =
   // t (1 cycle/s), poses exactly at the 40 bins' phases for 3 cycles: the deviation from travel
@@ -158,10 +171,7 @@ TEST(RecordedCurve, ASensorThatOnlyYawsByHand) {
   EXPECT_NEAR(rec.cycles_per_s, 1.0, 1e-12);
   for (int i = 0; i < 40; ++i) {
     const auto& b = rec.bins[static_cast<std::size_t>(i)];
-    const double yaw0 = 30.0 * std::sin(2.0 * std::numbers::pi * i / 40.0);
-    const double yaw1 = 30.0 * std::sin(2.0 * std::numbers::pi * (i + 1) / 40.0);
-    EXPECT_NEAR(b.deviation_deg, std::fabs(yaw0), 1e-9) << i;
-    EXPECT_NEAR(b.angular_speed_deg_s, std::fabs(yaw1 - yaw0) * 40.0, 1e-7) << i;
+    expect_yaw_bin(b, i);
     // Travel: a whole cycle centred on each phase fits in cycles 0.5 .. 2.5, so two cycles.
     EXPECT_EQ(b.cycles, i == 20 ? 3 : 2) << i;
     EXPECT_EQ(b.speed_cycles, 3) << i;
@@ -173,6 +183,62 @@ TEST(RecordedCurve, ASensorThatOnlyYawsByHand) {
     const double yaw0 = 30.0 * std::sin(2.0 * std::numbers::pi * i / 40.0);
     EXPECT_NEAR(fixed.bins[static_cast<std::size_t>(i)].deviation_deg, 90.0 - yaw0, 1e-9) << i;
     EXPECT_EQ(fixed.bins[static_cast<std::size_t>(i)].cycles, i == 0 ? 4 : 3) << i;
+  }
+}
+
+// Against reference frames (a chassis that turns, e.g. locomote's chassis.tum): the deviation and
+// the speed are the sensor's relative to them. The chassis yaws 50 deg/s, its poses half a bin off
+// the sensor's (interpolated in time); the sensor yaws 30 sin(2 pi phase) deg within it.
+TEST(RecordedCurve, AgainstReferenceFramesItIsRelativeToThem) {
+  const double kDeg = std::numbers::pi / 180.0;
+  auto yaw_pose = [](double t, double yaw_rad) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Eigen::Vector3d(0.2 * t, 0.0, 0.0);
+    p.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return p;
+  };
+  Trajectory sensor, chassis;
+  std::string log = "timestamp_s,phase\n";
+  for (int k = 0; k <= 120; ++k) {
+    const double time = k / 40.0;
+    const double relative = 30.0 * std::sin(2.0 * std::numbers::pi * time) * kDeg;
+    sensor.poses.push_back(stamped_pose(time, yaw_pose(time, 50.0 * time * kDeg + relative)));
+    log += io::format_number(time) + "," + io::format_number(time - std::floor(time)) + "\n";
+  }
+  for (int k = -1; k <= 120; ++k) {
+    const double time = (k + 0.5) / 40.0;
+    chassis.poses.push_back(stamped_pose(time, yaw_pose(time, 50.0 * time * kDeg)));
+  }
+  RecordedCurveOptions o;
+  o.sensor_axis = Eigen::Vector3d::UnitX();
+  o.reference_axis = Eigen::Vector3d::UnitX();
+  o.bins = 40;
+  o.reference_frames = &chassis;
+  const PhaseLog pl = io::parse_phase_log(log, "p.csv");
+  const RecordedCurve rec = compute_recorded_curve(sensor, pl, o, "head.tum", "chassis.tum");
+  const RecordedCurve world = [&] {
+    RecordedCurveOptions w = o;
+    w.reference_frames = nullptr;
+    return compute_recorded_curve(sensor, pl, w, "head.tum");
+  }();
+  double world_off = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const auto& b = rec.bins[static_cast<std::size_t>(i)];
+    expect_yaw_bin(b, i);
+    world_off = std::max(
+        world_off,
+        std::fabs(world.bins[static_cast<std::size_t>(i)].deviation_deg - b.deviation_deg));
+  }
+  EXPECT_GT(world_off, 10.0);  // against the world's +x the chassis' turn is in the deviation
+  // Fewer than two reference poses: an error naming the reference's file.
+  Trajectory one;
+  one.poses.push_back(chassis.poses.front());
+  o.reference_frames = &one;
+  try {
+    compute_recorded_curve(sensor, pl, o, "head.tum", "chassis.tum");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("chassis.tum"), std::string::npos) << e.what();
   }
 }
 
@@ -308,9 +374,11 @@ TEST(CurveCsv, BadFilesNameTheLine) {
       {"# gaittrust.curve/1 source=gait cycles_per_s=0.5\n" + model,
        "line 1, key source: expected recording"},
       {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 reference=up\n" + model,
-       "line 1, key reference: expected travel or an axis"},
+       "line 1, key reference: expected travel, an axis"},
       {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 reference=+w\n" + model,
-       "line 1, key reference: expected travel or an axis"},
+       "line 1, key reference: expected travel, an axis"},
+      {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 reference=frames:up\n" + model,
+       "line 1, key reference: expected travel, an axis"},
       {"# gaittrust.curve/1 source=recording cycles_per_s=0.5 poses=2.5\n" + model,
        "line 1, key poses: expected a whole number"},
       {"# gaittrust.trust/1 x=1\n" + model, "line 1: expected the comment line"},
@@ -437,4 +505,34 @@ TEST(CurveCommand, RecordingToCurveToTrustAndTiming) {
   const io::CurveCsv k = io::parse_curve_csv(res3.out, "k");
   for (int i = 0; i < 100; ++i)
     EXPECT_NEAR(k.curve.deviation_deg[i], csv.curve.deviation_deg[i], 1e-9);
+}
+
+// curve --reference-frames: the recording against itself is its own axes (+z against +x: 90 deg,
+// no turn); the comment line says so and reads back; travel with it, or it without --recording,
+// is exit 2 naming the option.
+TEST(CurveCommand, ReferenceFramesAreReadAndChecked) {
+  const Gait g = *find_preset("sidewind");
+  const Recording r = record(MotionModel(g, MotionDirection::forward, 0.05, 0.03), 3.0, 100.0);
+  const std::string tum = write("rf_groundtruth.tum", r.tum);
+  const std::string log = write("rf_phase.csv", r.phase_csv);
+  const std::string out = (test_support::scratch() / "rf_curve.csv").string();
+  const std::string base = "curve --recording '" + tum + "' --phase-log '" + log + "'";
+  auto res = test_support::run(base + " --reference-frames '" + tum + "' --out '" + out + "'");
+  ASSERT_EQ(res.code, 0) << res.err;
+  const io::CurveCsv csv = io::read_curve_csv(out);
+  ASSERT_EQ(csv.curve.samples, 100);
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_NEAR(csv.curve.deviation_deg[i], 90.0, 1e-6) << i;
+    EXPECT_NEAR(csv.curve.angular_speed_deg_s(i), 0.0, 1e-6) << i;
+  }
+  std::ifstream in(out);
+  std::string head;
+  std::getline(in, head);
+  EXPECT_NE(head.find("reference=frames:+x"), std::string::npos) << head;
+  res = test_support::run(base + " --reference travel --reference-frames '" + tum + "'");
+  EXPECT_EQ(res.code, 2);
+  EXPECT_NE(res.err.find("--reference"), std::string::npos) << res.err;
+  res = test_support::run("curve --preset sidewind --reference-frames '" + tum + "'");
+  EXPECT_EQ(res.code, 2);
+  EXPECT_NE(res.err.find("--reference-frames"), std::string::npos) << res.err;
 }

@@ -86,21 +86,25 @@ void read_curve_comment(const std::string& head, const std::string& source,
       }
     } else if (key == "source" || key == "sensor_axis" || key == "reference") {
       // Each says what `curve --recording` measured, in the words it writes.
-      const bool is_axis =
-          value.is_string() && value.get<std::string>().size() == 2 &&
-          std::string_view("+-").find(value.get<std::string>()[0]) != std::string_view::npos &&
-          std::string_view("xyz").find(value.get<std::string>()[1]) != std::string_view::npos;
+      auto axis_text = [](std::string_view a) {
+        return a.size() == 2 && std::string_view("+-").find(a[0]) != std::string_view::npos &&
+               std::string_view("xyz").find(a[1]) != std::string_view::npos;
+      };
+      const std::string text = value.is_string() ? value.get<std::string>() : "";
+      const bool is_axis = value.is_string() && axis_text(text);
+      // frames:AXIS: the axis of --reference-frames' poses (conventions.md 15).
+      const bool frames_axis = text.rfind("frames:", 0) == 0 && axis_text(text.substr(7));
       const bool ok = key == "source"        ? value == "recording"
                       : key == "sensor_axis" ? is_axis
-                                             : is_axis || value == "travel";
+                                             : is_axis || frames_axis || value == "travel";
       if (!ok) {
-        throw InputError(
-            source, where + ", key " + key,
-            std::string("expected ") +
-                (key == "source"        ? "recording (a gait's curve has no comment line)"
-                 : key == "sensor_axis" ? "an axis +x, -x, +y, -y, +z or -z"
-                                        : "travel or an axis +x, -x, +y, -y, +z or -z") +
-                ", got " + value.dump());
+        throw InputError(source, where + ", key " + key,
+                         std::string("expected ") +
+                             (key == "source" ? "recording (a gait's curve has no comment line)"
+                              : key == "sensor_axis"
+                                  ? "an axis +x, -x, +y, -y, +z or -z"
+                                  : "travel, an axis +x, -x, +y, -y, +z or -z, or frames:AXIS") +
+                             ", got " + value.dump());
       }
     } else if (key.rfind("x-", 0) != 0) {
       throw InputError(source, where + ", key " + key,

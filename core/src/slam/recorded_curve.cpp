@@ -9,6 +9,7 @@
 #include <gaittrust/text/number_format.hpp>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace gaittrust {
 
@@ -134,6 +135,57 @@ PhaseTrack track_of(const Trajectory& sensor, const PhaseLog& log, const std::st
   return tr;
 }
 
+// Reference frames (a chassis) as a function of time: orientations by slerp between the poses
+// around t; none outside their span.
+class FrameTrack {
+ public:
+  FrameTrack(const Trajectory& frames, const std::string& source) {
+    std::vector<StampedPose> poses = frames.poses;
+    std::stable_sort(poses.begin(), poses.end(), [](const StampedPose& a, const StampedPose& b) {
+      return a.timestamp_s < b.timestamp_s;
+    });
+    for (const StampedPose& p : poses) {
+      if (t_.empty() || p.timestamp_s > t_.back()) {
+        t_.push_back(p.timestamp_s);
+        q_.push_back(p.orientation.normalized());
+      }
+    }
+    if (t_.size() < 2) {
+      throw InputError(source, "",
+                       "expected at least two reference poses at different times, got " +
+                           std::to_string(t_.size()));
+    }
+  }
+  std::optional<Eigen::Quaterniond> at(double t) const {
+    if (!(t >= t_.front() && t <= t_.back())) {
+      return std::nullopt;
+    }
+    const auto it = std::upper_bound(t_.begin(), t_.end(), t);
+    const std::size_t k =
+        it == t_.end() ? t_.size() - 2 : static_cast<std::size_t>(it - t_.begin()) - 1;
+    return q_[k].slerp((t - t_[k]) / (t_[k + 1] - t_[k]), q_[k + 1]);
+  }
+
+ private:
+  std::vector<double> t_;
+  std::vector<Eigen::Quaterniond> q_;
+};
+
+// The sensor's orientation at u: in the world, or relative to the reference frames at its time
+// (none where they do not reach).
+std::optional<Eigen::Quaterniond> orientation_at(const PhaseTrack& tr, const FrameTrack* frames,
+                                                 double u, std::size_t& hint) {
+  const Eigen::Quaterniond q = tr.orientation(u, hint);
+  if (!frames) {
+    return q;
+  }
+  const auto frame = frames->at(tr.time(u, hint));
+  if (!frame) {
+    return std::nullopt;
+  }
+  return frame->conjugate() * q;
+}
+
 }  // namespace
 
 bool RecordedCurve::complete() const {
@@ -154,9 +206,14 @@ DeviationCurve RecordedCurve::as_curve() const {
 }
 
 RecordedCurve compute_recorded_curve(const Trajectory& sensor, const PhaseLog& log,
-                                     const RecordedCurveOptions& options,
-                                     const std::string& source) {
+                                     const RecordedCurveOptions& options, const std::string& source,
+                                     const std::string& reference_source) {
   const PhaseTrack tr = track_of(sensor, log, source);
+  std::optional<FrameTrack> frame_track;
+  if (options.reference_frames && options.reference_axis) {
+    frame_track.emplace(*options.reference_frames, reference_source);
+  }
+  const FrameTrack* frames = frame_track ? &*frame_track : nullptr;
   const int s = options.bins;
   RecordedCurve out;
   out.poses_used = static_cast<long long>(tr.u.size());
@@ -183,11 +240,17 @@ RecordedCurve compute_recorded_curve(const Trajectory& sensor, const PhaseLog& l
         continue;
       }
       RecordedBin& bin = out.bins[static_cast<std::size_t>(i)];
-      const Eigen::Quaterniond q = tr.orientation(u, h_here);
+      const auto here = orientation_at(tr, frames, u, h_here);
+      if (!here) {
+        continue;
+      }
+      const Eigen::Quaterniond q = *here;
       // The speed: the rotation over the step to the next bin, per cycle, at the average rate.
       const double u_next = c + static_cast<double>(i + 1) / s;
-      if (tr.covers(u_next)) {
-        const double angle = rotation_angle_rad(q, tr.orientation(u_next, h_next));
+      const auto next =
+          tr.covers(u_next) ? orientation_at(tr, frames, u_next, h_next) : std::nullopt;
+      if (next) {
+        const double angle = rotation_angle_rad(q, *next);
         speed_sum[static_cast<std::size_t>(i)] += angle * kDegPerRad * s * out.cycles_per_s;
         ++bin.speed_cycles;
       }

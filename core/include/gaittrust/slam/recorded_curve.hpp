@@ -19,6 +19,10 @@ struct RecordedCurveOptions {
   Eigen::Vector3d sensor_axis = Eigen::Vector3d::UnitZ();  // unit, in the sensor frame
   // Unit, in the world frame; none: the direction of travel over the surrounding cycle.
   std::optional<Eigen::Vector3d> reference_axis;
+  // With reference_axis: that axis in these poses' frame at the sample's time (e.g. a robot's
+  // chassis, interpolated in time), and the sensor's rotation measured relative to them, so the
+  // curve is the model's in form (not owned; null: a world axis).
+  const Trajectory* reference_frames = nullptr;
   int bins = kDefaultRecordedBins;  // kMinSamples .. kMaxSamples
 };
 
@@ -48,9 +52,11 @@ struct RecordedCurve {
 
 // Throws InputError naming `source` (the trajectory's file) when fewer than two poses lie in the
 // phase log's span, when the phase turns back during the recording, when the sensor did not move
-// over a cycle with the travel reference, or when the poses span no whole step of a bin.
+// over a cycle with the travel reference, or when the poses span no whole step of a bin; naming
+// `reference_source` when the reference frames hold fewer than two poses. Samples outside the
+// reference frames' time span are left out.
 RecordedCurve compute_recorded_curve(const Trajectory& sensor, const PhaseLog& log,
-                                     const RecordedCurveOptions& options,
-                                     const std::string& source);
+                                     const RecordedCurveOptions& options, const std::string& source,
+                                     const std::string& reference_source = "");
 
 }  // namespace gaittrust
