@@ -81,6 +81,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/file_dialog.cpp
   gui/portal_chooser.cpp
   gui/dropped_file.cpp
+  gui/joint_log_readout.cpp
   gui/ui_theme.cpp
   gui/probe.cpp
   gui/item_tooltip.cpp

@@ -80,6 +80,15 @@ struct LoadRobot {
   std::string path;
 };
 struct ClearRobot {};
+// A joint-log CSV (File > Open joint log..., or dropped): its measured curve over the model curve
+// on the current robot, and the gait fit's readout against the current gait (gui/
+// joint_log_readout.hpp). Clear: forgets it. UseFittedGait: the fitted gait replaces the gait,
+// as one undo step.
+struct LoadJointLog {
+  std::string path;
+};
+struct ClearJointLog {};
+struct UseFittedGait {};
 // Quits; asks first when the gait has unsaved changes.
 struct Quit {};
 // The answer to the unsaved-changes question (asked by Open or Quit, and at start when the last
@@ -171,18 +180,17 @@ struct DismissMessage {};
 
 }  // namespace action
 
-using Action =
-    std::variant<action::SetValue, action::SetGait, action::SetRule, action::ResetToPreset,
-                 action::Undo, action::Redo, action::Open, action::Save, action::SaveAs,
-                 action::ExportTrust, action::LoadOverlay, action::ClearOverlay, action::Quit,
-                 action::AnswerUnsaved, action::ExportTiming, action::NewFromPreset,
-                 action::ChooseFile, action::ExportFigure, action::ExportCurveCsv,
-                 action::OpenReplay, action::SetReplayPhaseLog, action::ShowOptimizedReplay,
-                 action::DropFiles, action::TogglePlay, action::StepPhase, action::SetPhase,
-                 action::SetTheme, action::SetUiScale, action::MonitorScaleChanged,
-                 action::ShowPanel, action::ResetLayout, action::ShowHelp, action::DismissMessage,
-                 action::ExportPlot, action::LoadRecordedCurve, action::ClearRecordedCurve,
-                 action::LoadRobot, action::ClearRobot>;
+using Action = std::variant<
+    action::SetValue, action::SetGait, action::SetRule, action::ResetToPreset, action::Undo,
+    action::Redo, action::Open, action::Save, action::SaveAs, action::ExportTrust,
+    action::LoadOverlay, action::ClearOverlay, action::Quit, action::AnswerUnsaved,
+    action::ExportTiming, action::NewFromPreset, action::ChooseFile, action::ExportFigure,
+    action::ExportCurveCsv, action::OpenReplay, action::SetReplayPhaseLog,
+    action::ShowOptimizedReplay, action::DropFiles, action::TogglePlay, action::StepPhase,
+    action::SetPhase, action::SetTheme, action::SetUiScale, action::MonitorScaleChanged,
+    action::ShowPanel, action::ResetLayout, action::ShowHelp, action::DismissMessage,
+    action::ExportPlot, action::LoadRecordedCurve, action::ClearRecordedCurve, action::LoadRobot,
+    action::ClearRobot, action::LoadJointLog, action::ClearJointLog, action::UseFittedGait>;
 
 // First in, first out. Only the workbench takes from it.
 class ActionQueue {

@@ -6,6 +6,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/g2o_file.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/joint_log_file.hpp>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/replay_inputs.hpp>
 #include <gaittrust/io/session_file.hpp>
@@ -21,7 +22,7 @@ namespace {
 
 constexpr const char* kKinds =
     "a gait file, a session, a trust table, a curve CSV, a phase log, a TUM or KITTI trajectory, "
-    "KITTI times (one time per row), a g2o graph, a URDF robot or a simulation folder";
+    "KITTI times (one time per row), a g2o graph, a URDF robot, a joint log or a simulation folder";
 
 constexpr std::size_t kHeadBytes = 64 * 1024;
 
@@ -103,6 +104,22 @@ DroppedKind json_kind(const std::string& path) {
                    "expected a gait file, a session or a trust table, got \"" + format + "\"");
 }
 
+// A joint log: comma-separated (TUM and KITTI trajectories are not), and its complete lines read
+// by the joint-log reader with its default column rules (angles plus one time column).
+bool looks_like_joint_log(const std::string& head, std::string_view first,
+                          const std::string& path) {
+  if (first.find(',') == std::string_view::npos) {
+    return false;
+  }
+  const auto last_nl = head.rfind('\n');
+  const std::string lines = last_nl == std::string::npos ? head : head.substr(0, last_nl + 1);
+  try {
+    return io::parse_joint_log(lines, path, {}).joints >= 2;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 DroppedKind classify_dropped_file(const std::string& path) {
@@ -132,6 +149,9 @@ DroppedKind classify_dropped_file(const std::string& path) {
   }
   if (first.rfind("timestamp_s", 0) == 0 && first.find("phase") != std::string_view::npos) {
     return DroppedKind::phase_log;
+  }
+  if (looks_like_joint_log(head, first, path)) {
+    return DroppedKind::joint_log;
   }
   // Read whole (shorter than the head): its last line is complete even without a newline.
   const bool whole = head.size() < kHeadBytes && !head.empty() && head.back() != '\n';

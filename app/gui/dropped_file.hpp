@@ -18,6 +18,7 @@ enum class DroppedKind {
   curve_csv,      // `gaittrust curve` output (a recorded curve or a model's): the plot's overlay
   replay_stamps,  // one time per row, increasing (KITTI's times.txt): the replay's stamps
   robot,          // a URDF robot description (XML with a <robot> element)
+  joint_log,      // a joint-log CSV: joint angles in radians and a time column (formats.md)
 };
 
 // Throws InputError naming the file when it is none of them (or cannot be read).

@@ -47,6 +47,8 @@ const char* purpose_title(FilePurpose p) {
       return "Export the plot's visible range (curve CSV)";
     case FilePurpose::open_robot:
       return "Open a robot (URDF)";
+    case FilePurpose::open_joint_log:
+      return "Open a joint log (CSV: joint angles in rad and a time column)";
   }
   return "Choose a file";
 }

@@ -28,6 +28,7 @@ enum class FilePurpose {
   export_plot_png,  // the deviation plot's visible range as a figure
   export_plot_csv,  // ... as the curve CSV's rows in that range
   open_robot,       // a URDF robot description
+  open_joint_log,   // a joint-log CSV: its measured curve and the gait fit's readout
 };
 
 enum class Chooser { typed, zenity, kdialog, portal };

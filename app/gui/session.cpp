@@ -69,6 +69,8 @@ io::Session session_of(const Workbench& wb, const std::string& session_dir) {
   s.timing = wb.doc.timing();
   s.export_path = wb.fields.export_path;
   s.recent_files = wb.doc.recent_files();
+  s.robot_urdf = stored_path(wb.robot_path, session_dir);
+  s.joint_log = stored_path(wb.joint_log_path, session_dir);
   const ReplayFiles& f = wb.replay.files;
   auto rel = [&](const std::string& p) { return stored_path(p, session_dir); };
   io::SessionReplay& r = s.replay;
@@ -126,6 +128,13 @@ void apply_session(const io::Session& s, const std::string& session_path, Workbe
   wb.view.camera = {v.camera.yaw_deg, v.camera.pitch_deg, v.camera.zoom, v.camera.pan_x,
                     v.camera.pan_y};
   wb.fields.export_path = s.export_path;
+  // Loaded by the first frame, as the menus would: one that no longer reads says so there.
+  if (!s.robot_urdf.empty()) {
+    wb.actions.push(action::LoadRobot{resolved_against(s.robot_urdf, dir)});
+  }
+  if (!s.joint_log.empty()) {
+    wb.actions.push(action::LoadJointLog{resolved_against(s.joint_log, dir)});
+  }
 
   const io::SessionReplay& r = s.replay;
   ReplayFiles& f = wb.replay.files;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <gaittrust/error.hpp>
@@ -91,6 +92,7 @@ Workbench::Workbench() {
 }
 
 void Workbench::recompute() {
+  take_joint_log_readout();
   const bool robot_changed = std::exchange(robot_changed_, false);
   if (computed_revision_ != doc.revision() || robot_changed) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -121,6 +123,7 @@ void Workbench::recompute() {
     timing.compute(doc.gait().name, curve, table, doc.timing());  // same revision, new curve
   }
   timing.update(computed_revision_, doc.gait().name, curve, table, doc.timing());
+  compare_joint_log_with_gait();
   update_poses();
 }
 
@@ -138,7 +141,10 @@ void Workbench::open_now(const std::string& path) {
   if (!doc.gait().robot.source.empty()) {
     // The gait names its robot (robot.urdf, relative to the gait file): evaluated on it.
     robot = io::load_gait_robot(doc.gait(), path, {});
-    robot_path = doc.gait().robot.source.urdf;
+    // As a path from here (the gait names it relative to its file): the session stores it.
+    robot_path = (std::filesystem::path(path).parent_path() / doc.gait().robot.source.urdf)
+                     .lexically_normal()
+                     .string();
     robot_changed_ = true;
   }
 }
@@ -293,6 +299,80 @@ void Workbench::apply_one(const action::ClearRobot&) {
   robot_path.clear();
   robot_changed_ = true;
   status = "the built-in chain";
+}
+
+RobotChain Workbench::current_chain() const {
+  return robot_active() ? *robot : builtin_chain(doc.gait().robot);
+}
+
+void Workbench::apply_one(const action::LoadJointLog& a) {
+  // Copies for the job: the document may change while it runs (the readout is compared with the
+  // gait of the finishing frame).
+  joint_log_job_ = std::async(std::launch::async, [path = a.path, gait = doc.gait(),
+                                                   chain = current_chain(), t0 = gait_t0_s()] {
+    return read_joint_log_readout(path, gait, chain, t0);
+  });
+  joint_log_path = a.path;
+  status = "joint log " + a.path + ": fitting...";
+}
+
+void Workbench::take_joint_log_readout() {
+  if (!joint_log_job_.valid() ||
+      joint_log_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    return;
+  }
+  try {
+    joint_log = joint_log_job_.get();  // InputError names the log's file (and line)
+  } catch (const InputError& e) {
+    joint_log_path = joint_log ? joint_log->path : "";
+    report_error(e.what());
+    return;
+  }
+  recorded_curve = joint_log->curve;
+  recorded_curve_path = joint_log->path;
+  joint_log_revision_ = -1;  // compared with the gait of this frame
+  char text[160];
+  std::snprintf(text, sizeof text, ": amplitude ratio %.3f .. %.3f, lag %.3f .. %.3f s (%.0f ms)",
+                joint_log->ratio_min, joint_log->ratio_max, joint_log->lag_min_s,
+                joint_log->lag_max_s, joint_log->compute_ms);
+  status = "joint log " + joint_log->path + text;
+}
+
+void Workbench::compare_joint_log_with_gait() {
+  if (!joint_log || joint_log_revision_ == doc.revision()) {
+    return;
+  }
+  joint_log_revision_ = doc.revision();
+  if (doc.gait().robot.joints == joint_log->log.joints) {
+    compare_readout_with(*joint_log, doc.gait(), current_chain(), gait_t0_s());
+  }
+}
+
+std::optional<double> Workbench::gait_t0_s() const {
+  if (timed_gait_ && timed_gait_->first == doc.gait()) {
+    return timed_gait_->second;
+  }
+  return std::nullopt;
+}
+
+void Workbench::apply_one(const action::ClearJointLog&) {
+  joint_log.reset();
+  joint_log_path.clear();
+  recorded_curve.reset();
+  recorded_curve_path.clear();
+}
+
+void Workbench::apply_one(const action::UseFittedGait&) {
+  if (!joint_log) {
+    throw InputError("Use fitted gait", "", "expected a joint log (File > Open joint log...)");
+  }
+  Gait g = joint_log->fit.gait;
+  g.name = doc.gait().name + "-fit";
+  g.description = "Fitted by gait fit to " + joint_log->path;
+  g.robot.source = doc.gait().robot.source;
+  doc.set_gait(g);  // one undo step
+  timed_gait_ = std::pair{doc.gait(), joint_log->fit.t0_s};
+  status = "the gait fitted to " + joint_log->path + " (Ctrl+Z restores the gait)";
 }
 
 bool Workbench::robot_active() const {
@@ -491,6 +571,9 @@ void Workbench::take_file_choice() {
     case FilePurpose::open_robot:
       actions.push(action::LoadRobot{path});
       break;
+    case FilePurpose::open_joint_log:
+      actions.push(action::LoadJointLog{path});
+      break;
     case FilePurpose::open_replay:
     case FilePurpose::open_replay_folder:
       actions.push(action::OpenReplay{path, "", ""});
@@ -635,7 +718,10 @@ void Workbench::apply_one(const action::DropFiles& a) {
           stamps = path;
           break;
         case DroppedKind::robot:
-          overlay.push_back(action::LoadRobot{path});
+          document.push_back(action::LoadRobot{path});  // before a log dropped with it
+          break;
+        case DroppedKind::joint_log:
+          overlay.push_back(action::LoadJointLog{path});
           break;
       }
     } catch (const InputError& e) {

@@ -4,6 +4,7 @@
 // No GLFW and no OpenGL here: gui/platform/ owns the window; a frame is plain ImGui, so tests can
 // drive it in a context without a window.
 #include <array>
+#include <future>
 #include <gaittrust/io/recorded_curve_csv.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
@@ -21,6 +22,7 @@
 #include "gui/actions.hpp"
 #include "gui/document.hpp"
 #include "gui/file_dialog.hpp"
+#include "gui/joint_log_readout.hpp"
 #include "gui/panel_cover.hpp"
 #include "gui/panels/replay_panel.hpp"
 #include "gui/timing_model.hpp"
@@ -107,6 +109,17 @@ class Workbench {
   std::shared_ptr<const RobotChain> robot;
   std::string robot_path;
   bool robot_active() const;
+  // The robot the gait is evaluated on: the URDF's while robot_active(), else the built-in chain.
+  RobotChain current_chain() const;
+  // A joint log (File > Open joint log...): its measured curve is recorded_curve; the readout is
+  // computed off the UI thread (about 30 ms for 1600 rows of 12 joints), so joint_log_path is set
+  // while joint_log is still empty and joint_log_computing().
+  std::optional<JointLogReadout> joint_log;
+  std::string joint_log_path;
+  bool joint_log_computing() const { return joint_log_job_.valid(); }
+  // The log time of the gait's phase 0 while the gait is the one "Use fitted gait" put in (its
+  // log's clock: a log of the same run is compared with the command at that time).
+  std::optional<double> gait_t0_s() const;
   std::string last_export;  // the path last written, shown in the panel
   std::string status;       // the last message (errors included)
   DrawnFrame drawn;
@@ -141,7 +154,7 @@ class Workbench {
   // optimisation showing its progress, a file chooser whose answer is awaited): else the window
   // sleeps.
   bool animating() const {
-    return view.playing || dialog.asking() ||
+    return view.playing || dialog.asking() || joint_log_computing() ||
            (replay.open && replay.model().optimization_progress().running);
   }
   // What the unsaved-changes question is about; none when it is not asked. recovered_edit: the
@@ -187,6 +200,11 @@ class Workbench {
   void apply_one(const action::ClearRecordedCurve& a);
   void apply_one(const action::LoadRobot& a);
   void apply_one(const action::ClearRobot& a);
+  void apply_one(const action::LoadJointLog& a);
+  void apply_one(const action::ClearJointLog& a);
+  void apply_one(const action::UseFittedGait& a);
+  void take_joint_log_readout();
+  void compare_joint_log_with_gait();
   GaitPose pose_at(double phase) const;
   void apply_one(const action::Quit& a);
   void apply_one(const action::AnswerUnsaved& a);
@@ -224,6 +242,11 @@ class Workbench {
   PanelCover cover_;  // panels that need no background or are hidden under another
   long long computed_revision_ = -1;
   bool robot_changed_ = false;
+  std::future<JointLogReadout> joint_log_job_;
+  long long joint_log_revision_ = -1;
+  std::optional<std::pair<Gait, double>>
+      timed_gait_;  // a fitted gait and its t0_s  // the document revision the readout compares
+                    // with
   double posed_phase_ = -1.0;
   Pending pending_ = Pending::none;
   std::string pending_path_;  // the file to open, or the preset of a new document

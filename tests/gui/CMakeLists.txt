@@ -48,7 +48,8 @@ add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cp
   test_replay_view.cpp
   test_recorded_overlay.cpp
   test_session_recovery.cpp
-  test_robot_view.cpp)
+  test_robot_view.cpp
+  test_joint_log_overlay.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -56,7 +57,8 @@ target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DI
 pkg_check_modules(GIO_TEST REQUIRED IMPORTED_TARGET gio-2.0)
 add_executable(fake_portal fake_portal.cpp)
 target_link_libraries(fake_portal PRIVATE PkgConfig::GIO_TEST gaittrust_warnings)
-add_dependencies(gaittrust_workbench_tests fake_portal)
+add_dependencies(gaittrust_workbench_tests fake_portal gaittrust)
+target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_CLI="$<TARGET_FILE:gaittrust>")
 target_compile_definitions(gaittrust_workbench_tests PRIVATE FAKE_PORTAL="$<TARGET_FILE:fake_portal>")
 target_link_libraries(gaittrust_workbench_tests PRIVATE PkgConfig::STB_TEST)  # reads exported PNGs
 # The replay panel optimises in a background thread; the file chooser has a reader thread.

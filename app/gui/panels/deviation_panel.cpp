@@ -1,6 +1,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdio>
 #include <gaittrust/render/deviation_plot.hpp>
 #include <string>
 
@@ -11,6 +12,47 @@
 #include "gui/ui_theme.hpp"
 
 namespace gaittrust::gui {
+
+namespace {
+
+// What the robot did against what the gait tells it: the ranges over the joints, each joint in
+// the tooltip, and the fitted gait one click away.
+void joint_log_readout_line(PanelContext& c) {
+  const Workbench& wb = c.wb;
+  if (wb.joint_log_computing()) {
+    ImGui::TextUnformatted(("joint log " + wb.joint_log_path + ": fitting...").c_str());
+    return;
+  }
+  if (!wb.joint_log) {
+    return;
+  }
+  const JointLogReadout& r = *wb.joint_log;
+  ImGui::Text("joint log: amplitude ratio %.3f .. %.3f, lag %.3f .. %.3f s", r.ratio_min,
+              r.ratio_max, r.lag_min_s, r.lag_max_s);
+  std::string joints =
+      r.path + " against the gait's command (gait fit --against):\njoint  ratio  lag_s";
+  for (const JointFit& j : r.fit.joints) {
+    char line[64];
+    std::snprintf(line, sizeof line, "\n%5d  %5.3f  %6.3f", j.index,
+                  j.amplitude_ratio.value_or(0.0), j.lag_s.value_or(0.0));
+    joints += line;
+  }
+  item_tooltip(joints);
+  const char* use = "Use fitted gait";
+  same_line_if_fits(button_width(use));
+  if (ImGui::SmallButton(use)) {
+    c.actions.push(action::UseFittedGait{});
+  }
+  item_tooltip("Replaces the gait by the one fitted to the log (one undo step: Ctrl+Z restores)");
+  const char* clear = "clear joint log";
+  same_line_if_fits(button_width(clear));
+  if (ImGui::SmallButton(clear)) {
+    c.actions.push(action::ClearJointLog{});
+  }
+  item_tooltip("Forget the joint log and its measured curve");
+}
+
+}  // namespace
 
 void deviation_panel(PanelContext& c) {
   const Workbench& wb = c.wb;
@@ -42,6 +84,7 @@ void deviation_panel(PanelContext& c) {
     }
     item_tooltip("Remove the recorded curve " + wb.recorded_curve_path + " from the plot");
   }
+  joint_log_readout_line(c);
   render::DeviationPlotInput in;
   in.curve = &wb.curve;
   in.trust = &wb.table;

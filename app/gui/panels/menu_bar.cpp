@@ -100,6 +100,12 @@ void file_menu(PanelContext& c) {
   item(c, "Open robot...", nullptr, action::ChooseFile{FilePurpose::open_robot}, true,
        "Evaluates the gait on a URDF robot instead of the built-in chain (conventions.md 18): "
        "its joint count must be the gait's; the 3D view draws its links as segments");
+  item(c, "Open joint log...", nullptr, action::ChooseFile{FilePurpose::open_joint_log}, true,
+       "A joint-log CSV the robot recorded: its measured curve and band over the model curve (as "
+       "`curve --joint-log --gait` computes it, on the current robot) and each joint's amplitude "
+       "ratio and lag against the gait (as `gait fit --against` reports them)");
+  item(c, "Use fitted gait", nullptr, action::UseFittedGait{}, c.wb.joint_log.has_value(),
+       "Replaces the gait by the one fitted to the joint log (one undo step: Ctrl+Z restores)");
   item(c, "Use the built-in chain", nullptr, action::ClearRobot{}, c.wb.robot != nullptr,
        c.wb.robot ? ("Forget the robot " + c.wb.robot_path).c_str() : "No robot is open");
   item(c, "Clear the recorded curve", nullptr, action::ClearRecordedCurve{},

@@ -236,6 +236,8 @@ Session parse_session(std::string_view text, const std::string& source) {
   if (root.has("ui")) {
     s.ui = read_ui(root.object("ui"));
   }
+  s.robot_urdf = root.string_or("robot_urdf", "");
+  s.joint_log = root.string_or("joint_log", "");
   root.finish(nullptr);
   return s;
 }
@@ -274,6 +276,8 @@ std::string format_session(const Session& s) {
   doc["timing"] = timing;
   doc["export_path"] = s.export_path;
   doc["recent_files"] = s.recent_files;
+  doc["robot_urdf"] = s.robot_urdf;
+  doc["joint_log"] = s.joint_log;
   const SessionReplay& p = s.replay;
   doc["replay"] = J{{"open", p.open},
                     {"input", p.input},

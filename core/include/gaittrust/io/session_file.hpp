@@ -79,6 +79,9 @@ struct Session {
   std::vector<std::string> recent_files;
   SessionReplay replay;
   SessionUi ui;
+  // File > Open robot...'s URDF and File > Open joint log...'s log ("" for none), paths as the
+  // replay's files are written.
+  std::string robot_urdf, joint_log;
   bool operator==(const Session&) const = default;
 };
 
