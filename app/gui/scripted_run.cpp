@@ -49,6 +49,11 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
                  "(replay.timeline: the replay panel's timeline)");
   app.add_option("--recorded-curve", opt.recorded_curve,
                  "A curve CSV (gaittrust curve --recording) drawn over the deviation plot");
+  app.add_option("--robot", opt.robot,
+                 "A URDF robot the gait is evaluated on (File > Open robot...)");
+  app.add_option("--joint-log", opt.joint_log,
+                 "A joint-log CSV: its measured curve over the plot and the gait fit's readout "
+                 "(File > Open joint log...)");
   app.add_option("--replay", opt.replay, "Open the replay panel on this trajectory or g2o graph");
   app.add_option("--replay-stamps", opt.replay_stamps, "Vertex times of the graph");
   app.add_option("--replay-phase-log", opt.replay_phase_log, "Phase log of the replay");
@@ -86,7 +91,14 @@ ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), w
   if (!opt.recorded_curve.empty()) {
     wb.actions.push(action::LoadRecordedCurve{opt.recorded_curve});
   }
+  if (!opt.robot.empty()) {
+    wb.actions.push(action::LoadRobot{opt.robot});
+  }
+  if (!opt.joint_log.empty()) {
+    wb.actions.push(action::LoadJointLog{opt.joint_log});
+  }
   wb.apply_actions(Workbench::OnError::rethrow);
+  wb.finish_joint_log_now();  // before the first frame: the screenshot shows it
 
   // --drag KEY=FROM:TO: both ends must be values the slider could set.
   if (!opt.drag.empty()) {

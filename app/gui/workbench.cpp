@@ -322,12 +322,21 @@ void Workbench::take_joint_log_readout() {
     return;
   }
   try {
-    joint_log = joint_log_job_.get();  // InputError names the log's file (and line)
+    use_joint_log_readout(joint_log_job_.get());  // InputError names the log's file (and line)
   } catch (const InputError& e) {
     joint_log_path = joint_log ? joint_log->path : "";
     report_error(e.what());
-    return;
   }
+}
+
+void Workbench::finish_joint_log_now() {
+  if (joint_log_job_.valid()) {
+    use_joint_log_readout(joint_log_job_.get());
+  }
+}
+
+void Workbench::use_joint_log_readout(JointLogReadout readout) {
+  joint_log = std::move(readout);
   recorded_curve = joint_log->curve;
   recorded_curve_path = joint_log->path;
   joint_log_revision_ = -1;  // compared with the gait of this frame

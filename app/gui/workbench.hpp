@@ -120,6 +120,8 @@ class Workbench {
   // The log time of the gait's phase 0 while the gait is the one "Use fitted gait" put in (its
   // log's clock: a log of the same run is compared with the command at that time).
   std::optional<double> gait_t0_s() const;
+  // Waits for the joint log's job and takes its readout (scripted runs); throws its InputError.
+  void finish_joint_log_now();
   std::string last_export;  // the path last written, shown in the panel
   std::string status;       // the last message (errors included)
   DrawnFrame drawn;
@@ -204,6 +206,7 @@ class Workbench {
   void apply_one(const action::ClearJointLog& a);
   void apply_one(const action::UseFittedGait& a);
   void take_joint_log_readout();
+  void use_joint_log_readout(JointLogReadout readout);
   void compare_joint_log_with_gait();
   GaitPose pose_at(double phase) const;
   void apply_one(const action::Quit& a);

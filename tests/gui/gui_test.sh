@@ -12,6 +12,8 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR plot                `gaittrust plot`: size, series colours, errors
 #   gui_test.sh BUILD_DIR SOURCE_DIR outputs-checked-first  a bad output path fails before any file is written
 #   gui_test.sh BUILD_DIR SOURCE_DIR recorded-overlay    a recorded curve's band and the speed artefacts' marks
+#   gui_test.sh BUILD_DIR SOURCE_DIR joint-log-overlay   the lab snake's measured curve and band over the
+#                                                        model's, the readout above the plot
 #   gui_test.sh BUILD_DIR SOURCE_DIR hostile-arguments   NaN and out-of-range numbers, a FIFO nobody writes
 #                                                        to, two outputs in one file: exit 2, no hang, the
 #                                                        session untouched
@@ -78,6 +80,33 @@ case "$what" in
     cat "$out/recorded-bad.err"
     [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
     grep -q "short.curve.csv: line" "$out/recorded-bad.err"
+    ;;
+  joint-log-overlay)
+    # The lab snake told the gait fitted to its command log, with its measured log over it: the
+    # servo's smaller swing (amplitude ratio 0.71) shows as a measured curve apart from the model's.
+    d=$src/tests/data/robots
+    "$cli" gait fit --joint-log "$d/lab_snake_commands_sidewinding.csv" --robot "$d/lab_snake.urdf" \
+      --out "$out/lab-command.gait.json" > /dev/null 2>&1
+    xvfb "$gui" "$out/lab-command.gait.json" --robot "$d/lab_snake.urdf" \
+      --screenshot "$out/joint-log-model.png" --frames 3
+    xvfb "$gui" "$out/lab-command.gait.json" --robot "$d/lab_snake.urdf" \
+      --joint-log "$d/lab_snake_states_sidewinding.csv" --screenshot "$out/joint-log-overlay.png" --frames 3
+    "$check" size "$out/joint-log-overlay.png" 1280 800
+    # The measured mean and band (orange) in the plot, none without the log; the plot changed.
+    "$check" count "$out/joint-log-overlay.png" 440 495 850 720 255 150 60 500
+    if "$check" count "$out/joint-log-model.png" 440 495 850 720 255 150 60 50 2>/dev/null; then
+      echo "orange in the plot without a joint log"; exit 1
+    fi
+    "$check" differ "$out/joint-log-model.png" "$out/joint-log-overlay.png" 445 470 845 715 0.01
+    # A log that does not fit the robot (a trajectory): exit 2 naming the file.
+    set +e
+    xvfb "$gui" "$out/lab-command.gait.json" --robot "$d/lab_snake.urdf" \
+      --joint-log "$src/tests/data/freiburg1_xyz-phase.csv" --frames 1 2> "$out/joint-log-bad.err"
+    rc=$?
+    set -e
+    cat "$out/joint-log-bad.err"
+    [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
+    grep -q "freiburg1_xyz-phase.csv" "$out/joint-log-bad.err"
     ;;
   hostile-arguments)
     g=$src/assets/gaits/slither.gait.json

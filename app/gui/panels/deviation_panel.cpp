@@ -27,8 +27,8 @@ void joint_log_readout_line(PanelContext& c) {
     return;
   }
   const JointLogReadout& r = *wb.joint_log;
-  ImGui::Text("joint log: amplitude ratio %.3f .. %.3f, lag %.3f .. %.3f s", r.ratio_min,
-              r.ratio_max, r.lag_min_s, r.lag_max_s);
+  ImGui::Text("joint log: amplitude ratio %.3f .. %.3f, lag %.3f .. %.3f s%s", r.ratio_min,
+              r.ratio_max, r.lag_min_s, r.lag_max_s, r.command_timed ? "" : " (relative)");
   std::string joints =
       r.path + " against the gait's command (gait fit --against):\njoint  ratio  lag_s";
   for (const JointFit& j : r.fit.joints) {
