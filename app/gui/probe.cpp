@@ -196,6 +196,10 @@ std::string probe_text(const Workbench& wb) {
   add("message", line_of(wb.message));
   add("status", line_of(wb.status));
   add("tooltip", line_of(shown_tooltip()));  // the first line of the tooltip shown, "" for none
+  // An item held by the mouse (a slider being dragged): a test sends a key only after the drag's
+  // release has been seen, else the shortcut lands while the slider is still active.
+  const ImGuiContext* ctx = ImGui::GetCurrentContext();
+  num("item_active", ctx && ctx->ActiveId != 0);
   // The panels drawn this frame, back to front (ImGui draws its windows in this order), by title
   // without "###id": tests check which panel is in front where panels overlap.
   std::string windows;

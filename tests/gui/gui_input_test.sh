@@ -520,6 +520,9 @@ PY
     near "$(value phase)" 0.1 || fail "10 taps of Right moved the phase to $(value phase), not 0.1"
     # Typed text too: a tap of ctrl+z after an edit undoes it.
     edit_amplitude
+    # The drag's release seen first (under load it can arrive after the value moved): a Ctrl+Z
+    # while the slider is still held is not the lost tap this checks for.
+    wait_until "the slider to be released" is item_active 0
     xdotool key --delay 0 ctrl+z
     undone() { near "$(gait_value lateral.amplitude_rad)" "$a0"; }
     wait_until "the tap of Ctrl+Z to undo the drag (it was lost)" undone
