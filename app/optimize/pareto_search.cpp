@@ -1,6 +1,7 @@
 #include "optimize/pareto_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <gaittrust/error.hpp>
 #include <gaittrust/model/parameter_registry.hpp>
 #include <gaittrust/text/number_format.hpp>
@@ -8,12 +9,41 @@
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/algorithms/sga.hpp>
+#include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <pagmo/utils/multi_objective.hpp>
+#include <stdexcept>
 #include <utility>
 
 namespace gaittrust::optimize {
+
+namespace {
+
+const ParameterDef& real_valued_key(const std::string& key, const std::string& source) {
+  const ParameterDef& def = gait_parameter(key, source);
+  if (def.is_integer) {
+    throw InputError(source, "", "expected a real-valued key, got the whole number " + key);
+  }
+  return def;
+}
+
+}  // namespace
+
+VaryRange make_vary_range(const std::string& key, double lo, double hi, const std::string& source) {
+  const ParameterDef& def = real_valued_key(key, source);
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    throw InputError(source, "", "expected finite LO and HI");
+  }
+  if (!(lo < hi)) {
+    throw InputError(source, "",
+                     "expected LO < HI (a range to search), got '" + io::format_number(lo) + ":" +
+                         io::format_number(hi) + "'");
+  }
+  check_parameter_value(def, lo, source);
+  check_parameter_value(def, hi, source);
+  return VaryRange{key, lo, hi};
+}
 
 VaryRange parse_vary_range(const std::string& text, const std::string& source) {
   const std::string expected = "expected KEY=LO:HI, got '" + text + "'";
@@ -21,25 +51,20 @@ VaryRange parse_vary_range(const std::string& text, const std::string& source) {
   if (eq == std::string::npos) {
     throw InputError(source, "", expected);
   }
-  VaryRange r;
-  r.key = text.substr(0, eq);
-  const ParameterDef& def = gait_parameter(r.key, source);
-  if (def.is_integer) {
-    throw InputError(source, "", "expected a real-valued key, got the whole number " + r.key);
-  }
+  const std::string key = text.substr(0, eq);
+  real_valued_key(key, source);
   const std::string rest = text.substr(eq + 1);
   const auto colon = rest.find(':');
+  double lo = 0.0, hi = 0.0;
   if (colon == std::string::npos || rest.find(':', colon + 1) != std::string::npos ||
-      !parse_finite_number(rest.substr(0, colon), r.lo) ||
-      !parse_finite_number(rest.substr(colon + 1), r.hi)) {
+      !parse_finite_number(rest.substr(0, colon), lo) ||
+      !parse_finite_number(rest.substr(colon + 1), hi)) {
     throw InputError(source, "", expected);
   }
-  if (!(r.lo < r.hi)) {
+  if (!(lo < hi)) {
     throw InputError(source, "", "expected LO < HI (a range to search), got '" + rest + "'");
   }
-  check_parameter_value(def, r.lo, source);
-  check_parameter_value(def, r.hi, source);
-  return r;
+  return make_vary_range(key, lo, hi, source);
 }
 
 double minimised(Objective id, double value) {
@@ -102,6 +127,36 @@ bool uses_blur(const SearchSpec& spec) {
   return any;
 }
 
+Evaluation evaluate_row(const SearchSpec& spec, TrustEvaluator& evaluator,
+                        const std::vector<double>& x) {
+  Evaluation e;
+  e.values = x;
+  const Gait g = gait_of(spec, x);
+  try {
+    validate(g, "optimize");
+    e.valid = true;
+  } catch (const InputError&) {
+    e.valid = false;  // a mix of keys the gait rules refuse (each alone is in range)
+  }
+  if (e.valid) {
+    e.score = evaluator.evaluate(g);
+    for (const auto& c : spec.constraints) {
+      e.violation += c.violation(e.score.value(c.objective));
+    }
+  }
+  return e;
+}
+
+// What pagmo minimises: the objectives, or a penalty behind every feasible gait.
+pagmo::vector_double fitness_of(const SearchSpec& spec, const Evaluation& e) {
+  pagmo::vector_double f;
+  for (Objective id : spec.objectives) {
+    f.push_back(e.feasible() ? minimised(id, e.score.value(id))
+                             : kPenalty + (e.valid ? e.violation : kPenalty));
+  }
+  return f;
+}
+
 // pagmo's user-defined problem: copied by pagmo, so the evaluation log is shared.
 struct GaitProblem {
   const SearchSpec* spec = nullptr;
@@ -109,28 +164,8 @@ struct GaitProblem {
   std::shared_ptr<TrustEvaluator> evaluator;
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    Evaluation e;
-    e.values = x;
-    const Gait g = gait_of(*spec, x);
-    try {
-      validate(g, "optimize");
-      e.valid = true;
-    } catch (const InputError&) {
-      e.valid = false;  // a mix of keys the gait rules refuse (each alone is in range)
-    }
-    if (e.valid) {
-      e.score = evaluator->evaluate(g);
-      for (const auto& c : spec->constraints) {
-        e.violation += c.violation(e.score.value(c.objective));
-      }
-    }
-    pagmo::vector_double f;
-    for (Objective id : spec->objectives) {
-      f.push_back(e.feasible() ? minimised(id, e.score.value(id))
-                               : kPenalty + (e.valid ? e.violation : kPenalty));
-    }
-    log->push_back(std::move(e));
-    return f;
+    log->push_back(evaluate_row(*spec, *evaluator, x));
+    return fitness_of(*spec, log->back());
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     pagmo::vector_double lo, hi;
@@ -141,6 +176,43 @@ struct GaitProblem {
     return {lo, hi};
   }
   pagmo::vector_double::size_type get_nobj() const { return spec->objectives.size(); }
+};
+
+// Rows through the batch evaluator, logged in order; their fitness vectors one after another.
+pagmo::vector_double batch_fitness(const SearchSpec& spec, const BatchEvaluator& batch,
+                                   std::vector<Evaluation>& log,
+                                   const std::vector<std::vector<double>>& rows) {
+  std::vector<Evaluation> evaluated = batch(rows);
+  if (evaluated.size() != rows.size()) {
+    throw std::runtime_error("optimize: the batch evaluator returned " +
+                             std::to_string(evaluated.size()) + " evaluations for " +
+                             std::to_string(rows.size()) + " gaits");
+  }
+  pagmo::vector_double f;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    evaluated[i].values = rows[i];
+    const auto fi = fitness_of(spec, evaluated[i]);
+    f.insert(f.end(), fi.begin(), fi.end());
+    log.push_back(std::move(evaluated[i]));
+  }
+  return f;
+}
+
+// pagmo's user-defined batch fitness evaluator (NSGA-II hands it each generation's offspring).
+struct GaitBatchBfe {
+  const SearchSpec* spec = nullptr;
+  const BatchEvaluator* batch = nullptr;
+  std::shared_ptr<std::vector<Evaluation>> log;
+
+  pagmo::vector_double operator()(const pagmo::problem& p, const pagmo::vector_double& dvs) const {
+    const std::size_t nx = p.get_nx();
+    std::vector<std::vector<double>> rows;
+    for (std::size_t i = 0; i + nx <= dvs.size(); i += nx) {
+      rows.emplace_back(dvs.begin() + static_cast<std::ptrdiff_t>(i),
+                        dvs.begin() + static_cast<std::ptrdiff_t>(i + nx));
+    }
+    return batch_fitness(*spec, *batch, *log, rows);
+  }
 };
 
 // The minimised objective vector of one evaluation.
@@ -192,27 +264,72 @@ std::vector<Objective> measured_objectives(const SearchSpec& spec) {
   return out;
 }
 
-SearchResult run_search(const SearchSpec& spec) {
+std::vector<Evaluation> evaluate_batch(const SearchSpec& spec,
+                                       const std::vector<std::vector<double>>& rows) {
+  TrustEvaluator evaluator(spec.rule, spec.robot, uses_blur(spec), spec.camera);
+  std::vector<Evaluation> out;
+  out.reserve(rows.size());
+  for (const auto& x : rows) {
+    if (x.size() != spec.vary.size()) {
+      throw InputError("optimize", "batch",
+                       "expected rows of " + std::to_string(spec.vary.size()) + " values, got " +
+                           std::to_string(x.size()));
+    }
+    out.push_back(evaluate_row(spec, evaluator, x));
+  }
+  return out;
+}
+
+SearchResult run_search(const SearchSpec& spec, const BatchEvaluator& batch) {
   check_search_spec(spec);
+  if (batch && spec.objectives.size() < 2) {
+    throw InputError("objectives", "",
+                     "expected two or more objectives for batches (pagmo's SGA, for one "
+                     "objective, evaluates one gait at a time)");
+  }
   auto log = std::make_shared<std::vector<Evaluation>>();
   GaitProblem udp{
       &spec, log,
       std::make_shared<TrustEvaluator>(spec.rule, spec.robot, uses_blur(spec), spec.camera)};
   pagmo::population pop(pagmo::problem(udp), static_cast<pagmo::population::size_type>(0),
                         spec.seed);
-  std::vector<double> start;
+  // The starting gait, then the rest of the first population at random in the ranges (pagmo's
+  // generator, seeded). A batch scores them after: push_back draws from the same generator, so a
+  // placeholder fitness keeps the draws those of the run without a batch.
+  std::vector<std::vector<double>> first(1);
   for (const auto& r : spec.vary) {
-    start.push_back(gait_parameter(r.key, "--vary").get(spec.base));
+    first[0].push_back(gait_parameter(r.key, "--vary").get(spec.base));
   }
-  pop.push_back(start);
-  // The rest of the first population at random in the ranges (pagmo's generator, seeded).
+  const pagmo::vector_double placeholder(spec.objectives.size(), 0.0);
+  const auto add = [&](const pagmo::vector_double& x) {
+    if (batch) {
+      pop.push_back(x, placeholder);
+    } else {
+      pop.push_back(x);
+    }
+  };
+  add(first[0]);
   while (pop.size() < static_cast<pagmo::population::size_type>(spec.population)) {
-    pop.push_back(pop.random_decision_vector());
+    first.push_back(pop.random_decision_vector());
+    add(first.back());
+  }
+  if (batch) {
+    const pagmo::vector_double f = batch_fitness(spec, batch, *log, first);
+    const std::size_t nf = spec.objectives.size();
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      pop.set_xf(i, first[i],
+                 pagmo::vector_double(f.begin() + static_cast<std::ptrdiff_t>(i * nf),
+                                      f.begin() + static_cast<std::ptrdiff_t>((i + 1) * nf)));
+    }
   }
   const auto generations = static_cast<unsigned>(spec.generations);
   if (generations > 0) {
     if (spec.objectives.size() > 1) {
-      pagmo::algorithm(pagmo::nsga2(generations, 0.95, 10.0, 0.01, 50.0, spec.seed)).evolve(pop);
+      pagmo::nsga2 algo(generations, 0.95, 10.0, 0.01, 50.0, spec.seed);
+      if (batch) {
+        algo.set_bfe(pagmo::bfe(GaitBatchBfe{&spec, &batch, log}));
+      }
+      pagmo::algorithm(algo).evolve(pop);
     } else {
       pagmo::sga algo(generations, 0.9, 1.0, 0.02, 1.0, 2u, "exponential", "polynomial",
                       "tournament", spec.seed);

@@ -2,6 +2,7 @@
 // The multi-objective search over gait keys: pagmo2's NSGA-II (one objective: its simple genetic
 // algorithm) on ranges of registry keys, the starting gait in the first population, constraints
 // by penalty, and the non-dominated set of every evaluation.
+#include <functional>
 #include <gaittrust/model/gait.hpp>
 #include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/trust/trust.hpp>
@@ -21,6 +22,8 @@ struct VaryRange {
 // "KEY=LO:HI" with LO < HI, both in the key's valid range, a real-valued key; else InputError
 // naming `source` (the option).
 VaryRange parse_vary_range(const std::string& text, const std::string& source);
+// The same checks on a key and a range given apart (the Python call's vary={KEY: (LO, HI)}).
+VaryRange make_vary_range(const std::string& key, double lo, double hi, const std::string& source);
 
 struct SearchSpec {
   Gait base;
@@ -49,10 +52,21 @@ struct SearchResult {
                                     // objective vector, best first
 };
 
+// Evaluates a batch of rows (each the varied keys' values) elsewhere, e.g. on a Dask cluster from
+// Python: it must return what evaluate_batch(spec, rows) returns, one evaluation per row, in order.
+using BatchEvaluator =
+    std::function<std::vector<Evaluation>(const std::vector<std::vector<double>>& rows)>;
+// What run_search measures for each row (the work a batch evaluator hands out).
+std::vector<Evaluation> evaluate_batch(const SearchSpec& spec,
+                                       const std::vector<std::vector<double>>& rows);
+
 // InputError naming the option for keys given twice, a range without the starting gait's value,
 // a bad population or generation count.
 void check_search_spec(const SearchSpec& spec);
-SearchResult run_search(const SearchSpec& spec);
+// With `batch`, each population (the first, then each generation's offspring) is evaluated by it
+// in one call (NSGA-II's batch fitness evaluation); the same seed gives the same result as
+// without. One objective (pagmo's SGA evaluates one gait at a time) refuses a batch evaluator.
+SearchResult run_search(const SearchSpec& spec, const BatchEvaluator& batch = nullptr);
 // The gait of one evaluation's values.
 Gait gait_of(const SearchSpec& spec, const std::vector<double>& values);
 
