@@ -44,6 +44,8 @@ install(TARGETS gaittrust-physics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 find_package(Pagmo REQUIRED)
 add_library(gaittrust_optimize STATIC optimize/trust_objectives.cpp optimize/pareto_search.cpp)
 target_include_directories(gaittrust_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Linked into the Python module (gaittrust.optimize) too, a shared object.
+set_target_properties(gaittrust_optimize PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(gaittrust_optimize PUBLIC gaittrust::core PRIVATE Pagmo::pagmo
   gaittrust_warnings)
 add_executable(gaittrust-optimize main_optimize.cpp cli/cmd_optimize.cpp)

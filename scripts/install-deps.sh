@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libceres-dev
   python3-rosparam python3-rosmaster python3-rospy python3-numpy python3-yaml
-  pybind11-dev python3-dev
+  pybind11-dev python3-dev python3-dask python3-distributed
   python3-jsonschema
   libroscpp-dev librosbag-storage-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
   python3-rosbag python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-nav-msgs

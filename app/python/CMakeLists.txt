@@ -6,10 +6,11 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 # NO_EXTRAS: no link-time optimisation, which only slows the build of these thin wrappers.
 pybind11_add_module(gaittrust_python NO_EXTRAS module.cpp gait_bindings.cpp curve_bindings.cpp
   trust_bindings.cpp metrics_bindings.cpp sweep_bindings.cpp robot_bindings.cpp
-  joint_log_bindings.cpp)
+  joint_log_bindings.cpp optimize_bindings.cpp client_batches.cpp)
 set_target_properties(gaittrust_python PROPERTIES OUTPUT_NAME gaittrust
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(gaittrust_python PRIVATE gaittrust::core gaittrust_warnings)
+# gaittrust.optimize runs app/optimize's search (pagmo2, so the module links Boost through it).
+target_link_libraries(gaittrust_python PRIVATE gaittrust::core gaittrust_optimize gaittrust_warnings)
 # /usr/local/lib/python3.X/dist-packages is on Debian's sys.path for the default prefix.
 set(GAITTRUST_PYTHON_INSTALL_DIR
   "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"

@@ -11,5 +11,6 @@ void bind_metrics(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
 void bind_joint_log(pybind11::module_& m);
+void bind_optimize(pybind11::module_& m);
 
 }  // namespace gaittrust::python

@@ -81,6 +81,14 @@ void bind_gait(py::module_& m) {
       .def("__eq__", [](const Gait& a, const Gait& b) { return a == b; })
       .def("__copy__", [](const Gait& g) { return Gait(g); })
       .def("__deepcopy__", [](const Gait& g, py::dict) { return Gait(g); })
+      // As its gait file, so a gait travels to Dask workers (sweep and optimize's client=).
+      .def(py::pickle([](const Gait& g) { return py::make_tuple(io::format_gait(g)); },
+                      [](const py::tuple& state) {
+                        if (state.size() != 1) {
+                          throw InputError("Gait", "state", "expected the gait file's text");
+                        }
+                        return io::parse_gait(state[0].cast<std::string>(), "pickled Gait");
+                      }))
       .def("__repr__", [](const Gait& g) {
         return "<gaittrust.Gait '" + g.name + "', " + std::to_string(g.robot.joints) + " joints>";
       });

@@ -22,4 +22,5 @@ PYBIND11_MODULE(gaittrust, m) {
   gaittrust::python::bind_trust(m);
   gaittrust::python::bind_metrics(m);
   gaittrust::python::bind_sweep(m);
+  gaittrust::python::bind_optimize(m);
 }
