@@ -5,6 +5,7 @@
 
 #include <gaittrust/error.hpp>
 #include <gaittrust/version.hpp>
+#include <string>
 
 #include "bindings.hpp"
 
@@ -22,5 +23,12 @@ PYBIND11_MODULE(gaittrust, m) {
   gaittrust::python::bind_trust(m);
   gaittrust::python::bind_metrics(m);
   gaittrust::python::bind_sweep(m);
-  gaittrust::python::bind_optimize(m);
+  // optimize and OptimizeTask from `_gaittrust_optimize` on first use (PEP 562), so importing
+  // gaittrust does not load pagmo2.
+  m.def("__getattr__", [](const std::string& name) -> py::object {
+    if (name == "optimize" || name == "OptimizeTask") {
+      return py::module_::import("_gaittrust_optimize").attr(name.c_str());
+    }
+    throw py::attribute_error("module 'gaittrust' has no attribute '" + name + "'");
+  });
 }

@@ -34,21 +34,6 @@ RobotHandle from_urdf(const std::string& path, const std::optional<std::string>&
 
 }  // namespace
 
-std::shared_ptr<const RobotChain> robot_for(const Gait& gait,
-                                            const std::optional<RobotHandle>& robot,
-                                            const std::string& function) {
-  if (!robot) {
-    if (!gait.robot.source.empty()) {
-      throw InputError(function, "robot",
-                       "expected robot=gaittrust.Robot.from_urdf(...): the gait names the URDF '" +
-                           gait.robot.source.urdf + "'");
-    }
-    return nullptr;
-  }
-  check_joint_count(gait, *robot->chain, function);
-  return robot->chain;
-}
-
 void bind_robot(py::module_& m) {
   py::class_<RobotHandle>(m, "Robot",
                           "A robot as a serial chain of revolute joints, read from URDF "

@@ -6,6 +6,7 @@ import csv
 import os
 import pickle
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -194,6 +195,19 @@ class ClientTest(unittest.TestCase):
             gaittrust.sweep(g, grid, threshold_deg=15.0, client=object())
         with self.assertRaises(gaittrust.InputError):
             gaittrust.sweep(g, {}, threshold_deg=15.0, client=PickleClient(2))
+
+    def test_import_loads_pagmo_only_when_optimize_is_used(self):
+        # pagmo2 takes about 0.25 s to load: `import gaittrust` must not pay it.
+        code = ("import gaittrust\n"
+                "maps = lambda: open('/proc/self/maps').read()\n"
+                "assert 'libpagmo' not in maps(), 'pagmo loaded by import gaittrust'\n"
+                "from gaittrust import optimize\n"
+                "assert 'libpagmo' in maps()\n"
+                "assert gaittrust.OptimizeTask.__module__ == '_gaittrust_optimize'\n")
+        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with self.assertRaises(AttributeError):
+            gaittrust.no_such_name
 
     def test_gait_pickles_as_its_file(self):
         g = gaittrust.preset("slither")
