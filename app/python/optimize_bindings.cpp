@@ -34,9 +34,10 @@ struct OptimizeRequest {
   std::vector<std::string> objectives, constraints;
   TrustRule rule;
   optimize::BlurCamera camera;
+  std::optional<RobotHandle> robot;  // a Robot pickles as its URDF text
 };
 
-// The problem of a request (no robot: the built-in chain), checked as the command line checks it.
+// The problem of a request, checked as the command line checks it.
 optimize::SearchSpec spec_of(const OptimizeRequest& r) {
   optimize::SearchSpec spec;
   spec.base = r.gait;
@@ -53,6 +54,7 @@ optimize::SearchSpec spec_of(const OptimizeRequest& r) {
   validate(r.rule, "rule");
   spec.rule = r.rule;
   spec.camera = r.camera;
+  spec.robot = robot_for(r.gait, r.robot, "optimize");
   return spec;
 }
 
@@ -162,12 +164,12 @@ py::tuple task_state(const OptimizeTask& t) {
     vary.append(py::make_tuple(v.key, v.lo, v.hi));
   }
   return py::make_tuple(io::format_gait(r.gait), vary, r.objectives, r.constraints,
-                        rule_state(r.rule), r.camera.exposure_s, r.camera.focal_px);
+                        rule_state(r.rule), r.camera.exposure_s, r.camera.focal_px, r.robot);
 }
 
 OptimizeTask task_of_state(const py::tuple& t) {
-  if (t.size() != 7) {
-    throw InputError("OptimizeTask", "state", "expected the 7 values OptimizeTask pickles");
+  if (t.size() != 8) {
+    throw InputError("OptimizeTask", "state", "expected the 8 values OptimizeTask pickles");
   }
   OptimizeRequest r;
   r.gait = io::parse_gait(t[0].cast<std::string>(), "OptimizeTask");
@@ -181,6 +183,7 @@ OptimizeTask task_of_state(const py::tuple& t) {
   r.rule = rule_of_state(t[4].cast<py::tuple>());
   r.camera.exposure_s = t[5].cast<double>();
   r.camera.focal_px = t[6].cast<double>();
+  r.robot = t[7].cast<std::optional<RobotHandle>>();
   return make_task(std::move(r));
 }
 
@@ -268,20 +271,21 @@ py::dict run_optimize(const Gait& gait, const py::dict& vary,
   if (seed < 0 || seed > 4294967295LL) {
     throw InputError("optimize", "seed", "expected 0 to 4294967295, got " + std::to_string(seed));
   }
-  OptimizeRequest request{gait,        vary_of(vary), objectives,
-                          constraints, rule,          optimize::BlurCamera{exposure_s, focal_px}};
+  OptimizeRequest request;
+  request.gait = gait;
+  request.vary = vary_of(vary);
+  request.objectives = objectives;
+  request.constraints = constraints;
+  request.rule = rule;
+  request.camera = optimize::BlurCamera{exposure_s, focal_px};
+  request.robot = robot;
   check_camera(request.camera);
   validate(request.gait, "optimize");
   optimize::SearchSpec spec = spec_of(request);
-  spec.robot = robot_for(gait, robot, "optimize");
   spec.population = population;
   spec.generations = generations;
   spec.seed = static_cast<unsigned>(seed);
   optimize::check_search_spec(spec);
-  if (!client.is_none() && spec.robot) {
-    throw InputError("optimize", "client",
-                     "expected no robot with client= (a URDF robot is not sent to workers yet)");
-  }
   optimize::SearchResult result;
   if (client.is_none()) {
     py::gil_scoped_release unlocked;

@@ -2,8 +2,10 @@
 // trust_table(gait, rule, robot=...). A Robot holds the core's RobotChain, shared, not copied.
 #include <pybind11/stl.h>
 
+#include <gaittrust/error.hpp>
 #include <gaittrust/io/urdf_robot.hpp>
 #include <gaittrust/model/robot_chain.hpp>
+#include <gaittrust/text/text_file.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,7 +30,31 @@ RobotHandle from_urdf(const std::string& path, const std::optional<std::string>&
   choice.camera_link = camera_link.value_or("");
   choice.camera_axis = camera_axis.value_or("");
   RobotHandle h;
-  h.chain = std::make_shared<const RobotChain>(io::read_urdf_robot(path, choice));
+  h.urdf_xml = io::read_text_file(path, io::kUrdfMaxBytes);
+  h.source = path;
+  h.choice = choice;
+  h.chain = std::make_shared<const RobotChain>(io::parse_urdf_robot(h.urdf_xml, path, choice));
+  return h;
+}
+
+py::tuple robot_state(const RobotHandle& h) {
+  return py::make_tuple(h.urdf_xml, h.source, h.choice.head_link, h.choice.tip_link,
+                        h.choice.camera_link, h.choice.camera_axis);
+}
+
+RobotHandle robot_of_state(const py::tuple& t) {
+  if (t.size() != 6) {
+    throw InputError("Robot", "state", "expected the 6 values a Robot pickles");
+  }
+  RobotHandle h;
+  h.urdf_xml = t[0].cast<std::string>();
+  h.source = t[1].cast<std::string>();
+  h.choice.head_link = t[2].cast<std::string>();
+  h.choice.tip_link = t[3].cast<std::string>();
+  h.choice.camera_link = t[4].cast<std::string>();
+  h.choice.camera_axis = t[5].cast<std::string>();
+  h.chain = std::make_shared<const RobotChain>(
+      io::parse_urdf_robot(h.urdf_xml, "pickled Robot " + h.source, h.choice));
   return h;
 }
 
@@ -58,6 +84,8 @@ void bind_robot(py::module_& m) {
                              [](const RobotHandle& h) { return h.chain->max_joint_speed_rad_s(); })
       .def_property_readonly("max_joint_torque_nm",
                              [](const RobotHandle& h) { return h.chain->max_joint_torque_nm(); })
+      // As its URDF text and link choice, parsed again where it is unpickled.
+      .def(py::pickle(&robot_state, &robot_of_state))
       .def("__repr__", [](const RobotHandle& h) {
         return "<gaittrust.Robot " + h.chain->name + ", " + std::to_string(h.chain->joint_count()) +
                " joints>";

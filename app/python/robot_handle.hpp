@@ -4,6 +4,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/model/gait.hpp>
 #include <gaittrust/model/robot_chain.hpp>
+#include <gaittrust/model/robot_source.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,9 @@ namespace gaittrust::python {
 
 struct RobotHandle {
   std::shared_ptr<const RobotChain> chain;
+  // What it was read from, so a Robot pickles (to Dask workers) without its file.
+  std::string urdf_xml, source;
+  RobotSource choice;
 };
 
 // The chain for `robot` (null: the built-in chain); InputError naming `function` when the joint

@@ -27,6 +27,18 @@ def sidewind_front(**kw):
     return gaittrust.optimize(gaittrust.preset("sidewind"), **args)
 
 
+def write_four_joint_urdf(path):
+    links = "".join('<link name="m%d"/>' % k for k in range(1, 5))
+    joints = "".join(
+        '<joint name="j%d" type="revolute"><parent link="m%d"/><child link="m%d"/>'
+        '<origin xyz="0 0 -0.064"/><axis xyz="%s"/>'
+        '<limit lower="-1.5" upper="1.5" effort="2" velocity="3"/></joint>'
+        % (k, k, k + 1, "1 0 0" if k % 2 == 0 else "0 1 0") for k in range(4))
+    with open(path, "w") as f:
+        f.write('<robot name="snake"><link name="m0"><visual><geometry><box size="0.05 0.05 0.06"/>'
+                '</geometry></visual></link>' + links + joints + "</robot>")
+
+
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -208,6 +220,33 @@ class ClientTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         with self.assertRaises(AttributeError):
             gaittrust.no_such_name
+
+    def test_a_urdf_robot_travels_in_the_task(self):
+        with tempfile.TemporaryDirectory() as d:
+            urdf = os.path.join(d, "snake.urdf")
+            write_four_joint_urdf(urdf)
+            robot = gaittrust.Robot.from_urdf(urdf)
+            four = gaittrust.preset("sidewind")
+            four.set("robot.joints", robot.joints)
+            gaittrust.write_gait(os.path.join(d, "four.gait.json"), four)
+            kw = dict(vary={"lateral.amplitude_rad": (0.2, 1.2)}, objectives=["trusted-share", "blur"],
+                      rule=gaittrust.TrustRule(threshold_deg=20.0), population=12, generations=5)
+            local = gaittrust.optimize(four, robot=robot, **kw)
+            out = os.path.join(d, "front")
+            subprocess.run([CLI, "optimize", "--gait", os.path.join(d, "four.gait.json"), "--robot", urdf,
+                            "--vary", "lateral.amplitude_rad=0.2:1.2", "--objectives", "trusted-share,blur",
+                            "--threshold-deg", "20", "--population", "12", "--generations", "5",
+                            "--out", out], check=True, capture_output=True)
+            rows = read_csv(os.path.join(out, "all.csv"))
+            np.testing.assert_array_equal([float(r["blur_px"] or "nan") for r in rows],
+                                          local["all"]["blur_px"])
+            copy = pickle.loads(pickle.dumps(robot))
+            self.assertEqual((copy.name, copy.joints, copy.link_names),
+                             (robot.name, robot.joints, robot.link_names))
+        # The workers parse the robot from the pickle: the file is gone by now.
+        assert_same_front(self, gaittrust.optimize(four, robot=robot, client=PickleClient(2), **kw), local)
+        chain = gaittrust.optimize(four, **kw)
+        self.assertFalse(np.array_equal(chain["all"]["blur_px"], local["all"]["blur_px"]))
 
     def test_gait_pickles_as_its_file(self):
         g = gaittrust.preset("slither")
