@@ -88,6 +88,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/probe.cpp
   gui/item_tooltip.cpp
   gui/key_event_queue.cpp
+  gui/key_event_log.cpp
   gui/platform/glfw_key_codes.cpp
   gui/row_layout.cpp
 )

@@ -324,7 +324,8 @@ class FrameLoop {
 
   void write_probe() {
     if (!opt_.probe.empty()) {
-      if (std::string text = gui::probe_text(wb_); text != probe_written_) {
+      if (std::string text = gui::probe_text(wb_) + window_.key_log_text();
+          text != probe_written_) {
         io::write_file_atomically(opt_.probe, text);
         probe_written_ = std::move(text);
       }

@@ -41,6 +41,7 @@ class Document {
   void set_name(const std::string& name);
 
   bool can_undo() const { return !undo_.empty(); }
+  std::size_t undo_steps() const { return undo_.size(); }
   bool can_redo() const { return !redo_.empty(); }
   bool undo();
   bool redo();

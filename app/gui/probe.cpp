@@ -156,6 +156,7 @@ std::string probe_text(const Workbench& wb) {
   add("gait", wb.doc.gait().name);
   num("dirty", wb.doc.dirty());
   num("can_undo", wb.doc.can_undo());
+  num("undo_steps", static_cast<double>(wb.doc.undo_steps()));
   add("path", wb.doc.path());
   num("phase", wb.view.phase);
   std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g", wb.view.plot.x_lo, wb.view.plot.x_hi,

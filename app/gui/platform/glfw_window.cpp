@@ -7,6 +7,7 @@
 #include <cmath>
 #include <gaittrust/error.hpp>
 
+#include "gui/key_event_log.hpp"
 #include "gui/key_event_queue.hpp"
 #include "gui/platform/gl_clear_fill.hpp"
 #include "gui/platform/screenshot.hpp"
@@ -19,6 +20,8 @@ struct Window::State {
   WindowEvents events;
   unsigned long events_seen = 0;
   KeyEventQueue keys;
+  KeyEventLog key_log;  // for the probe
+  long frames = 0;      // begun
   bool imgui_started = false;
   int framebuffer_w = 0, framebuffer_h = 0;  // of the last frame drawn
 };
@@ -84,23 +87,35 @@ void count_events(GLFWwindow* window) {
 void queue_key_events(GLFWwindow* window) {
   glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
     Window::State& state = state_of(w);
-    state.keys.push({KeyEvent::Kind::key, key, scancode, action, mods, 0});
+    const KeyEvent e{KeyEvent::Kind::key, key, scancode, action, mods, 0};
+    state.keys.push(e);
+    state.key_log.received(e, state.frames, glfwGetTime());
     ++state.events_seen;
   });
   glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int c) {
     Window::State& state = state_of(w);
-    state.keys.push({KeyEvent::Kind::character, 0, 0, 0, 0, c});
+    const KeyEvent e{KeyEvent::Kind::character, 0, 0, 0, 0, c};
+    state.keys.push(e);
+    state.key_log.received(e, state.frames, glfwGetTime());
     ++state.events_seen;
+  });
+  // Logged too: ImGui forgets every key held when the window loses the focus.
+  glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int focused) {
+    Window::State& state = state_of(w);
+    state.key_log.focus(focused != 0, state.frames, glfwGetTime());
+    ImGui_ImplGlfw_WindowFocusCallback(w, focused);
   });
 }
 
 void feed_key_events(Window::State& state) {
+  ++state.frames;
   for (const KeyEvent& e : state.keys.take_frame()) {
     if (e.kind == KeyEvent::Kind::key) {
       ImGui_ImplGlfw_KeyCallback(state.window, e.key, e.scancode, e.action, e.mods);
     } else {
       ImGui_ImplGlfw_CharCallback(state.window, e.character);
     }
+    state.key_log.fed(e, state.frames, glfwGetTime(), ImGui::GetIO().KeyCtrl);
   }
 }
 
@@ -167,6 +182,10 @@ void Window::rebuild_font_texture() {
 
 unsigned long Window::event_count() const {
   return state_->events_seen;
+}
+
+std::string Window::key_log_text() const {
+  return state_->key_log.text();
 }
 
 bool Window::keys_queued() const {

@@ -46,6 +46,8 @@ class Window {
   unsigned long event_count() const;
   // Key and character events not yet handed to ImGui (a quick tap is split over two frames).
   bool keys_queued() const;
+  // The last key and focus events received and fed to ImGui (gui/key_event_log.hpp), for --probe.
+  std::string key_log_text() const;
   void poll_events();
   // Sleeps until an event, or at most timeout_s (infinite: until an event).
   void wait_events(double timeout_s);
