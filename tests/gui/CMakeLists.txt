@@ -50,7 +50,8 @@ add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cp
   test_recorded_overlay.cpp
   test_session_recovery.cpp
   test_robot_view.cpp
-  test_joint_log_overlay.cpp)
+  test_joint_log_overlay.cpp
+  test_key_event_queue.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

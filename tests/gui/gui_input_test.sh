@@ -523,11 +523,22 @@ PY
     # The drag's release seen first (under load it can arrive after the value moved): a Ctrl+Z
     # while the slider is still held is not the lost tap this checks for.
     wait_until "the slider to be released" is item_active 0
+    frame_sync
+    a1=$(gait_value lateral.amplitude_rad)
+    # The probe's key_event lines (printed on failure) say which frame took each key and whether
+    # ImGui had Ctrl down.
     xdotool key --delay 0 ctrl+z
     undone() { near "$(gait_value lateral.amplitude_rad)" "$a0"; }
     wait_until "the tap of Ctrl+Z to undo the drag (it was lost)" undone
-    echo "10 taps of Right: phase $(value phase); a tap of Ctrl+Z undid the drag"
-    quit
+    # The lost tap under load: Ctrl's press taken in one frame, then Z's press and Ctrl's release
+    # in one poll (xdotool releases Ctrl first). Made so on purpose here, with Ctrl+Y (redo).
+    xdotool keydown ctrl
+    frame_sync
+    xdotool keydown y keyup ctrl keyup y
+    redone() { near "$(gait_value lateral.amplitude_rad)" "$a1"; }
+    wait_until "Ctrl+Y pressed a poll after Ctrl and Ctrl released with Y to redo the drag" redone
+    echo "10 taps of Right: phase $(value phase); a tap of Ctrl+Z undid the drag, Ctrl+Y redid it"
+    quit_discarding  # the redone drag is unsaved
     ;;
   recover-restore)
     crash_then_start_with_slither

@@ -1,7 +1,7 @@
-// Nothing lost at start, at quit, or in a quick key tap (issue 20 §1, §3): the last session's
+// Nothing lost at start or at quit (issue 20 §1, §3): the last session's
 // unsaved changes offered back before a file from the command line opens, Discard that discards,
-// recent files listed once, and the key queue that splits a tap over two frames. The same paths
-// with real X input: gui_input_test.sh recover-*, discard-quit, key-taps.
+// recent files listed once (the key queue that splits a tap over frames: test_key_event_queue.cpp).
+// The same paths with real X input: gui_input_test.sh recover-*, discard-quit.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,7 +12,6 @@
 
 #include "../support/scratch_files.hpp"
 #include "../support/shared_helpers.hpp"
-#include "gui/key_event_queue.hpp"
 #include "gui/session.hpp"
 #include "gui/workbench.hpp"
 #include "headless_imgui.hpp"
@@ -176,37 +175,6 @@ TEST(Document, RecentFilesAreListedOnceByAbsolutePath) {
   doc.set_recent_files({"/a/b.gait.json", "/a/./b.gait.json", "/a/c/../b.gait.json"});
   EXPECT_EQ(doc.recent_files(), std::vector<std::string>{"/a/b.gait.json"});
   std::filesystem::remove_all(dir);
-}
-
-TEST(KeyEventQueue, ATapIsSplitOverTwoFramesAndOrderIsKept) {
-  using gui::KeyEvent;
-  gui::KeyEventQueue q;
-  auto key = [](int k, int action) { return KeyEvent{KeyEvent::Kind::key, k, 0, action, 0, 0}; };
-  constexpr int kCtrl = 341, kZ = 'Z', kRight = 262;
-  // `xdotool key ctrl+z` then a tap of Right, all in one poll.
-  for (const KeyEvent& e :
-       {key(kCtrl, 1), key(kZ, 1), key(kZ, 0), key(kCtrl, 0), key(kRight, 1), key(kRight, 0)}) {
-    q.push(e);
-  }
-  q.push(KeyEvent{KeyEvent::Kind::character, 0, 0, 0, 0, 'a'});
-  auto keys_of = [](const std::vector<KeyEvent>& f) {
-    std::vector<std::pair<int, int>> out;
-    for (const KeyEvent& e : f) out.emplace_back(e.key, e.action);
-    return out;
-  };
-  using V = std::vector<std::pair<int, int>>;
-  EXPECT_EQ(keys_of(q.take_frame()), (V{{kCtrl, 1}, {kZ, 1}}));  // Ctrl+Z seen down together
-  EXPECT_EQ(keys_of(q.take_frame()), (V{{kZ, 0}, {kCtrl, 0}, {kRight, 1}}));
-  const auto last = q.take_frame();
-  ASSERT_EQ(last.size(), 2u);
-  EXPECT_EQ(last[0].key, kRight);
-  EXPECT_EQ(last[1].character, 'a');
-  EXPECT_TRUE(q.empty());
-  // Repeats change no state: they go with the press they follow.
-  q.push(key(kRight, 1));
-  q.push(key(kRight, 2));
-  q.push(key(kRight, 2));
-  EXPECT_EQ(q.take_frame().size(), 3u);
 }
 
 TEST(FileDialog, SaveAsAndEveryExportStartInTheGaitsFolder) {
