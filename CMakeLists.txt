@@ -41,11 +41,12 @@ if(GAITTRUST_BUILD_PYTHON)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 endif()
 
-# Unity batches for the targets whose files share heavy header-only code (CLI11's function bodies,
-# gtest, nlohmann/json, Eigen): compiling it once per batch instead of once per file. Measured
-# (CPU s, g++ -O3): four cmd_*.cpp files 34.7 apart, 10.5 as one batch; four CLI test files 41 apart,
-# 28 as one. OFF compiles file by file (faster rebuilds of one file; finding a compile error).
-option(GAITTRUST_UNITY "Compile the CLI and the test executables in unity batches" ON)
+# Unity batches for core and the targets whose files share heavy header-only code (CLI11's
+# function bodies, gtest, nlohmann/json, Eigen): compiling it once per batch instead of once per
+# file. Measured (CPU s, g++ -O3): four cmd_*.cpp files 34.7 apart, 10.5 as one batch; four CLI
+# test files 41 apart, 28 as one. OFF compiles file by file (faster rebuilds of one file;
+# finding a compile error).
+option(GAITTRUST_UNITY "Compile core, the CLI and the test executables in unity batches" ON)
 function(gaittrust_unity target)
   if(GAITTRUST_UNITY)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

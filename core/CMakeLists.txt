@@ -104,6 +104,7 @@ add_library(gaittrust_core
   ${CMAKE_CURRENT_BINARY_DIR}/generated/trust_lookup_source.cpp
 )
 add_library(gaittrust::core ALIAS gaittrust_core)
+gaittrust_unity(gaittrust_core)
 set_target_properties(gaittrust_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaittrust_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -7,12 +7,15 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/model/presets.hpp>
 #include <gaittrust/text/text_file.hpp>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "../support/run_program.hpp"
 
@@ -170,6 +173,7 @@ TEST(BoundedReads, EveryCommandsInputsRefuseAFifoWithNoWriter) {
   const std::string f = "'" + fifo + "'", g = "'" + gait + "'";
   const std::string traj = data + "freiburg1_xyz-rgbdslam.txt";
   const std::string phase = data + "freiburg1_xyz-phase.csv";
+  std::vector<std::pair<std::string, std::future<test_support::RunResult>>> runs;
   for (const std::string& args : {
            "trust --gait " + f + " --threshold-deg 20",
            "timing --gait " + g + " --trust " + f + " --blur-px 5 --cycles-per-s 1",
@@ -184,8 +188,15 @@ TEST(BoundedReads, EveryCommandsInputsRefuseAFifoWithNoWriter) {
            "sweep --gait " + f + " --vary robot.joints=8:9:2 --threshold-deg 20",
            "plot --csv " + f + " --x a --y b --out /dev/null",
        }) {
-    // `timeout` ends a hang (exit 124); the reader must end first, with exit 2.
-    const auto r = test_support::run_program("timeout", "30 '" GAITTRUST_CLI "' " + args);
+    // `timeout` ends a hang (exit 124); the reader must end first, with exit 2. The commands
+    // run at once: each waits its 2 s for a writer, which in turn took 28 s under ASan in CI.
+    runs.emplace_back(args, std::async(std::launch::async, [args] {
+                        return test_support::run_program("timeout",
+                                                         "30 '" GAITTRUST_CLI "' " + args);
+                      }));
+  }
+  for (auto& [args, pending] : runs) {
+    const auto r = pending.get();
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find("no program wrote to"), std::string::npos) << args << "\n" << r.err;
   }

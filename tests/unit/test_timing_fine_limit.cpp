@@ -15,6 +15,7 @@
 #include <numbers>
 #include <random>
 
+#include "../support/sanitized_build.hpp"
 #include "../support/shared_helpers.hpp"
 #include "reference_model.hpp"
 #include "test_support.hpp"
@@ -160,6 +161,9 @@ TEST(TimingFineLimit, PresetsMeetTheLimitEverywhereTrusted) {
   for (const Gait& g : presets()) {
     for (const Form form : {Form::table, Form::threshold, Form::window}) {
       for (const int s : kSampleCounts) {
+        if (test_support::kSanitized && s > 333) {
+          continue;  // see sanitized_build.hpp: the Release suite runs 1000 and 2000 samples
+        }
         const Outcome o = run_case(g, s, form, rng);
         EXPECT_LE(o.worst_ratio, 1.0 + kLimitTolerance)
             << g.name << " form " << int(form) << " S " << s;
@@ -173,7 +177,7 @@ TEST(TimingFineLimit, PresetsMeetTheLimitEverywhereTrusted) {
 TEST(TimingFineLimit, RandomGaitsMeetTheLimitEverywhereTrusted) {
   std::mt19937 rng(41);
   std::uniform_int_distribution<int> pick(0, std::size(kSampleCounts) - 1), form_of(0, 2);
-  for (int n = 0; n < 30; ++n) {
+  for (int n = 0; n < (test_support::kSanitized ? 10 : 30); ++n) {
     const Gait g = test_support::random_gait(rng);
     const int s = kSampleCounts[pick(rng)];
     const Form form = static_cast<Form>(form_of(rng));

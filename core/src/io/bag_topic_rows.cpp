@@ -8,6 +8,10 @@
 
 namespace gaittrust::io {
 
+std::string without_leading_slash(std::string_view name) {
+  return std::string(!name.empty() && name.front() == '/' ? name.substr(1) : name);
+}
+
 StampedPose pose_of_fields(double stamp_s, const std::array<double, 7>& f) {
   StampedPose p;
   p.timestamp_s = stamp_s;

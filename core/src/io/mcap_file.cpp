@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/bag_topic_rows.hpp>
 #include <gaittrust/io/mcap_file.hpp>
 #include <gaittrust/text/text_file.hpp>
 #include <map>
@@ -38,10 +39,6 @@ std::string record_name(std::uint8_t op) {
       "Data End"};
   return op < kNames.size() && op > 0 ? std::string(kNames[op]) + " record"
                                       : "record of opcode " + std::to_string(op);
-}
-
-std::string without_slash(std::string_view topic) {
-  return std::string(!topic.empty() && topic.front() == '/' ? topic.substr(1) : topic);
 }
 
 // Reads forward through one record's content; never past its end.
@@ -236,7 +233,7 @@ constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
 class Reader {
  public:
   Reader(const std::string& source, const std::string& topic)
-      : source_(source), wanted_(without_slash(topic)) {}
+      : source_(source), wanted_(without_leading_slash(topic)) {}
 
   McapTopic read(Bytes& in);
 
@@ -415,7 +412,7 @@ void Reader::record(std::uint8_t op, std::string_view content, const std::string
                        "expected channel " + std::to_string(id) + " to equal its first record (" +
                            it->second.topic + "), got " + c.topic);
     }
-    if (inserted && without_slash(c.topic) == wanted_) {
+    if (inserted && without_leading_slash(c.topic) == wanted_) {
       wanted_channels_.insert(id);
     }
   } else if (op == kMessage) {

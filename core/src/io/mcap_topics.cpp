@@ -9,10 +9,6 @@ namespace gaittrust::io {
 
 namespace {
 
-std::string without_slash(const std::string& s) {
-  return !s.empty() && s.front() == '/' ? s.substr(1) : s;
-}
-
 // The topic's messages, its CDR encoding, ros2msg schema and type checked: one of `types`, and
 // the schema declaring the fields decoded.
 McapTopic checked_topic(const std::string& path, const std::string& topic,
@@ -78,7 +74,8 @@ Trajectory read_mcap_trajectory(const std::string& path, const std::string& topi
       bad_message(path, topic, m, t, e);
     }
   }
-  return trajectory_of_poses(path, where, decoded, tf, without_slash(parent), without_slash(child));
+  return trajectory_of_poses(path, where, decoded, tf, without_leading_slash(parent),
+                             without_leading_slash(child));
 }
 
 JointLog read_mcap_joint_log(const std::string& path, const std::string& topic) {

@@ -116,14 +116,10 @@ class Cdr {
   bool little_ = true;
 };
 
-std::string without_slash(std::string frame) {
-  return !frame.empty() && frame.front() == '/' ? frame.substr(1) : frame;
-}
-
 // The fields each type declares (type base name with its array suffix, and field name).
-using Fields = std::vector<std::pair<std::string, std::string>>;
-const std::map<std::string, Fields>& known_layouts() {
-  static const std::map<std::string, Fields> kLayouts{
+using FieldList = std::vector<std::pair<std::string, std::string>>;
+const std::map<std::string, FieldList>& known_layouts() {
+  static const std::map<std::string, FieldList> kLayouts{
       {"JointState",
        {{"Header", "header"},
         {"string[]", "name"},
@@ -168,8 +164,8 @@ std::string_view trimmed(std::string_view s) {
 }
 
 // The schema's sections by type base name: the first is the schema's own type ("").
-std::map<std::string, Fields> schema_sections(std::string_view text) {
-  std::map<std::string, Fields> out;
+std::map<std::string, FieldList> schema_sections(std::string_view text) {
+  std::map<std::string, FieldList> out;
   std::string section;
   out[section];
   while (!text.empty()) {
@@ -196,9 +192,9 @@ std::map<std::string, Fields> schema_sections(std::string_view text) {
   return out;
 }
 
-std::string mismatch(const std::map<std::string, Fields>& sections, const std::string& type,
+std::string mismatch(const std::map<std::string, FieldList>& sections, const std::string& type,
                      const std::string& section) {
-  const Fields& want = known_layouts().at(type);
+  const FieldList& want = known_layouts().at(type);
   const auto it = sections.find(section);
   if (it == sections.end()) {
     return "expected a definition of " + type + " (MSG: .../" + type + ") in the schema";
@@ -279,8 +275,8 @@ std::vector<FramedPose> decode_ros2_poses(Ros2Type type, std::string_view data) 
     for (std::uint32_t i = 0; i < n; ++i) {
       FramedPose f;
       const double stamp_s = c.header(f.parent_frame);
-      f.parent_frame = without_slash(f.parent_frame);
-      f.child_frame = without_slash(c.str());
+      f.parent_frame = without_leading_slash(f.parent_frame);
+      f.child_frame = without_leading_slash(c.str());
       f.pose = c.pose(stamp_s);  // Transform: Vector3 then Quaternion, the layout of a Pose
       out.push_back(std::move(f));
     }
@@ -292,9 +288,9 @@ std::vector<FramedPose> decode_ros2_poses(Ros2Type type, std::string_view data) 
   }
   FramedPose f;
   const double stamp_s = c.header(f.parent_frame);
-  f.parent_frame = without_slash(f.parent_frame);
+  f.parent_frame = without_leading_slash(f.parent_frame);
   if (type == Ros2Type::odometry) {
-    f.child_frame = without_slash(c.str());
+    f.child_frame = without_leading_slash(c.str());
   }
   f.pose = c.pose(stamp_s);
   if (type == Ros2Type::odometry) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstring>
+#include <gaittrust/io/bag_topic_rows.hpp>
 #include <sstream>
 
 namespace gaittrust::bag::detail {
@@ -94,10 +95,6 @@ class Cursor {
   std::size_t off_ = 0;
 };
 
-std::string without_slash(std::string frame) {
-  return !frame.empty() && frame.front() == '/' ? frame.substr(1) : frame;
-}
-
 std::string_view trimmed(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string_view::npos) {
@@ -145,8 +142,8 @@ std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, st
     for (std::uint32_t i = 0; i < n; ++i) {
       FramedPose f;
       const double stamp_s = c.header(f.parent_frame);
-      f.child_frame = without_slash(c.str());
-      f.parent_frame = without_slash(f.parent_frame);
+      f.child_frame = io::without_leading_slash(c.str());
+      f.parent_frame = io::without_leading_slash(f.parent_frame);
       f.pose = c.pose(stamp_s);  // Transform: Vector3 then Quaternion, the layout of a Pose
       out.push_back(std::move(f));
     }
@@ -155,9 +152,9 @@ std::vector<FramedPose> decode_poses(PoseType type, const std::uint8_t* data, st
   }
   FramedPose f;
   const double stamp_s = c.header(f.parent_frame);
-  f.parent_frame = without_slash(f.parent_frame);
+  f.parent_frame = io::without_leading_slash(f.parent_frame);
   if (type == PoseType::odometry) {
-    f.child_frame = without_slash(c.str());
+    f.child_frame = io::without_leading_slash(c.str());
   }
   f.pose = c.pose(stamp_s);
   if (type != PoseType::pose_stamped) {

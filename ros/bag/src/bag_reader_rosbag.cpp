@@ -92,10 +92,6 @@ namespace gaittrust::bag {
 
 namespace {
 
-std::string without_slash(const std::string& topic) {
-  return !topic.empty() && topic.front() == '/' ? topic.substr(1) : topic;
-}
-
 struct RawMessage {
   double receive_time_s = 0.0;
   std::vector<std::uint8_t> data;
@@ -117,9 +113,9 @@ TopicMessages read_topic(const std::string& bag_path, const std::string& topic) 
   try {
     rosbag::Bag bag;
     bag.open(bag_path, rosbag::bagmode::Read);
-    const std::string wanted = without_slash(topic);
+    const std::string wanted = io::without_leading_slash(topic);
     rosbag::View view(bag, [&wanted](const rosbag::ConnectionInfo* c) {
-      return without_slash(c->topic) == wanted;
+      return io::without_leading_slash(c->topic) == wanted;
     });
     const auto connections = view.getConnections();
     if (connections.empty()) {
@@ -197,8 +193,8 @@ Trajectory read_bag_trajectory(const std::string& bag_path, const BagPoseTopic& 
     throw InputError(bag_path, where,
                      "expected --frames only with a tf topic, got " + msgs.datatype);
   }
-  const std::string parent = without_slash(query.parent_frame);
-  const std::string child = without_slash(query.child_frame);
+  const std::string parent = io::without_leading_slash(query.parent_frame);
+  const std::string child = io::without_leading_slash(query.child_frame);
   std::vector<std::pair<std::vector<detail::FramedPose>, std::string>> decoded;
   for (std::size_t k = 0; k < msgs.messages.size(); ++k) {
     const RawMessage& m = msgs.messages[k];

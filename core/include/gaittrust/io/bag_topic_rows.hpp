@@ -6,10 +6,14 @@
 #include <gaittrust/slam/joint_log.hpp>
 #include <gaittrust/slam/trajectory.hpp>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace gaittrust::io {
+
+// A ROS topic or frame name as bags compare them: without a leading '/' ("/tf" is "tf").
+std::string without_leading_slash(std::string_view name);
 
 // sensor_msgs/JointState, decoded: velocity and effort are not kept.
 struct JointStateMessage {
