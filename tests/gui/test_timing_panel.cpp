@@ -263,7 +263,9 @@ TEST(TimingModel, PlaybackFollowsTheDesignedTimingAndExportWritesItsTable) {
   std::filesystem::create_directories(dir);
   for (auto f :
        {io::TimingFileFormat::json, io::TimingFileFormat::csv, io::TimingFileFormat::cpp}) {
-    const std::string path = (dir / ("t" + std::to_string(static_cast<int>(f)))).string();
+    std::string name(1, 't');  // appended: GCC 12 warns falsely (-Wrestrict) on "t" + to_string
+    name += std::to_string(static_cast<int>(f));
+    const std::string path = (dir / name).string();
     wb.actions.push(gui::action::ExportTiming{path, f});
     imgui.frame(wb, now += dt);
     EXPECT_EQ(wb.last_export, path) << wb.status;

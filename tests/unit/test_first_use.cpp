@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "../support/run_program.hpp"
+#include "../support/shared_helpers.hpp"
 
 using namespace gaittrust;
 namespace fs = std::filesystem;
@@ -39,10 +40,6 @@ using Result = test_support::RunResult;
 using test_support::fresh_dir;
 using test_support::run;
 using test_support::slurp;
-
-std::string shell_quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
 
 std::string sidewind_file() {
   static const std::string path = [] {
@@ -95,18 +92,18 @@ TEST(OutputPathSlash, FileOutputsNormaliseTheSameWay) {
   EXPECT_EQ(io::normalize_output_path("///"), "/");
   EXPECT_EQ(io::normalize_output_path("a/b//"), "a/b");
   // Through the programs: every command's output goes through the same rule.
-  const Result r = run("preset sidewind --out " + shell_quoted(d / "p.gait.json/"));
+  const Result r = run("preset sidewind --out " + test_support::quoted(d / "p.gait.json/"));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_regular_file(d / "p.gait.json"));
-  const Result t = run("trust --gait " + shell_quoted(sidewind_file()) + " --window 0.01 --out " +
-                       shell_quoted(d / "w.csv/"));
+  const Result t = run("trust --gait " + test_support::quoted(sidewind_file()) +
+                       " --window 0.01 --out " + test_support::quoted(d / "w.csv/"));
   EXPECT_EQ(t.code, 0) << t.err;
   EXPECT_TRUE(fs::is_regular_file(d / "w.csv"));
 }
 
 // CLI11's typo message points at the subcommand's own help and names the nearest option.
 TEST(UsageErrors, TypoNamesTheNearestOptionAndTheSubcommandsHelp) {
-  const std::string gait = shell_quoted(sidewind_file());
+  const std::string gait = test_support::quoted(sidewind_file());
   struct Case {
     std::string args, suggestion, help;
   };
@@ -135,12 +132,13 @@ TEST(UsageErrors, TypoNamesTheNearestOptionAndTheSubcommandsHelp) {
 #if GAITTRUST_HAVE_SIMULATOR
 // One prefix: "gaittrust simulate: expected ...", not "gaittrust simulate: simulate: ...".
 TEST(UsageErrors, SimulateSaysItsNameOnce) {
-  const Result r = run("simulate --gait " + shell_quoted(sidewind_file()) + " --out sim_never");
+  const Result r =
+      run("simulate --gait " + test_support::quoted(sidewind_file()) + " --out sim_never");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("gaittrust simulate: expected --trust", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find("simulate: simulate"), std::string::npos) << r.err;
-  const Result typo =
-      run("simulate --gait " + shell_quoted(sidewind_file()) + " --treshold-deg 5 --out sim_never");
+  const Result typo = run("simulate --gait " + test_support::quoted(sidewind_file()) +
+                          " --treshold-deg 5 --out sim_never");
   EXPECT_NE(typo.err.find("did you mean --threshold-deg?"), std::string::npos) << typo.err;
   EXPECT_NE(typo.err.find("(see gaittrust simulate --help)"), std::string::npos) << typo.err;
 }
@@ -162,7 +160,7 @@ std::optional<std::string> suggested(const std::string& err, const std::string& 
 
 // `trust --threshold-deg 10` on sidewind (least deviation 14.01 deg) trusted nothing in silence.
 TEST(UntrustedTable, SaysSoWithTheLeastDeviationAndASettingThatTrustsSome) {
-  const std::string gait = "--gait " + shell_quoted(sidewind_file());
+  const std::string gait = "--gait " + test_support::quoted(sidewind_file());
   const Result r = run("trust " + gait + " --threshold-deg 10");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -214,7 +212,7 @@ Result run_in(const fs::path& dir, const std::string& args) {
 }
 
 std::string tum_data(const std::string& name) {
-  return shell_quoted(std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/" + name);
+  return test_support::quoted(std::string(GAITTRUST_SOURCE_DIR) + "/tests/data/" + name);
 }
 
 }  // namespace
@@ -223,7 +221,7 @@ std::string tum_data(const std::string& name) {
 TEST(Figures, DashIsStandardOutputForEveryFigure) {
   const fs::path d = fresh_dir("figures_dash");
   std::ofstream(d / "t.csv") << "x,y\n1,2\n2,3\n3,1\n";
-  const std::string gait = shell_quoted(sidewind_file());
+  const std::string gait = test_support::quoted(sidewind_file());
   for (const std::string& args :
        {"render --gait " + gait + " --size 300x200 --out -",
         std::string("plot --csv t.csv --x x --y y --size 300x200 --out -"),
@@ -246,7 +244,7 @@ TEST(Figures, DashIsStandardOutputForEveryFigure) {
 TEST(Figures, OneExtensionRuleForEveryFigure) {
   const fs::path d = fresh_dir("figures_ext");
   std::ofstream(d / "t.csv") << "x,y\n1,2\n2,3\n";
-  const std::string gait = shell_quoted(sidewind_file());
+  const std::string gait = test_support::quoted(sidewind_file());
   const std::string ape = "ape tum " + tum_data("freiburg1_xyz-groundtruth.txt") + " " +
                           tum_data("freiburg1_xyz-rgbdslam.txt") + " -a ";
   for (const char* bad : {"fig.jpg", "fig.jpeg", "fig", "fig.png.txt", "fig.pn"}) {
@@ -284,7 +282,7 @@ TEST(GaitOptions, EveryCommandTakingAGaitFileTakesAPresetName) {
   }
   EXPECT_GE(with_gait.size(), 7u);
   // The same output from a preset as from its file.
-  const std::string file = "--gait " + shell_quoted(sidewind_file());
+  const std::string file = "--gait " + test_support::quoted(sidewind_file());
   for (const std::string& rest :
        {std::string("curve --samples 50"), std::string("trust --window 0.01"),
         std::string("timing --threshold-deg 20 --blur-px 5 --cycles-per-s 1 --format csv"),
@@ -313,7 +311,9 @@ namespace {
 std::string all_trusted_table() {
   static const std::string path = [] {
     const auto p = (test_support::scratch() / "first_use_all.trust.json").string();
-    EXPECT_EQ(run("trust --preset sidewind --threshold-deg 180 --out " + shell_quoted(p)).code, 0);
+    EXPECT_EQ(
+        run("trust --preset sidewind --threshold-deg 180 --out " + test_support::quoted(p)).code,
+        0);
     return p;
   }();
   return path;
@@ -325,7 +325,7 @@ std::string all_trusted_table() {
 // silently used 0.
 TEST(ReplayInputs, VertexIdTimesAndAMissingT0AreNamed) {
   const std::string graph = tum_data("pose3example.txt");
-  const std::string trust = " --trust " + shell_quoted(all_trusted_table());
+  const std::string trust = " --trust " + test_support::quoted(all_trusted_table());
   const Result r = run("replay --trajectory " + graph + " --preset sidewind --t0 0" + trust);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
@@ -335,14 +335,14 @@ TEST(ReplayInputs, VertexIdTimesAndAMissingT0AreNamed) {
     std::ofstream s(stamps);
     for (int id = 0; id < 5; ++id) s << id << " " << 100 + id << "\n";
   }
-  const Result stamped = run("replay --trajectory " + graph + " --stamps " + shell_quoted(stamps) +
-                             " --preset sidewind --t0 0" + trust);
+  const Result stamped = run("replay --trajectory " + graph + " --stamps " +
+                             test_support::quoted(stamps) + " --preset sidewind --t0 0" + trust);
   EXPECT_EQ(stamped.code, 0) << stamped.err;
   EXPECT_EQ(stamped.err.find("--stamps"), std::string::npos) << stamped.err;
   for (const std::string& gait :
-       {"--gait " + shell_quoted(sidewind_file()), std::string("--preset sidewind")}) {
-    const Result no_t0 = run("replay --trajectory " + graph + " --stamps " + shell_quoted(stamps) +
-                             " " + gait + trust);
+       {"--gait " + test_support::quoted(sidewind_file()), std::string("--preset sidewind")}) {
+    const Result no_t0 = run("replay --trajectory " + graph + " --stamps " +
+                             test_support::quoted(stamps) + " " + gait + trust);
     EXPECT_EQ(no_t0.code, 2) << gait;
     EXPECT_EQ(no_t0.err.rfind("gaittrust: --t0: expected --t0 S", 0), 0u) << no_t0.err;
   }
@@ -370,7 +370,7 @@ TEST(RecordedCurveCsv, AnEmptyBinHasEveryMeasureEmpty) {
 
 // `timing --average-cycles-per-s` may need a base rate no robot can run: said, with the limit.
 TEST(TimingSanity, UntrustedPhasesFasterThanTheLimitAreWarned) {
-  const std::string gait = "--gait " + shell_quoted(sidewind_file());
+  const std::string gait = "--gait " + test_support::quoted(sidewind_file());
   // 8 px of blur at 20 deg: the trusted phases take nearly all of the 1.3 s cycle (base 1031).
   const Result fast = run("timing " + gait +
                           " --threshold-deg 20 --blur-px 8 "
@@ -402,28 +402,30 @@ std::string indefinite_graph() {
 // graph optimize refused an indefinite information block (SE-Sync's cubicle.g2o) with no way on.
 TEST(IndefiniteInformation, TheErrorNamesAWayOnAndClippingTakesIt) {
   const fs::path d = fresh_dir("indefinite");
-  const std::string in = shell_quoted(indefinite_graph());
-  const Result refused = run("graph optimize " + in + " --out " + shell_quoted(d / "o.g2o"));
+  const std::string in = test_support::quoted(indefinite_graph());
+  const Result refused =
+      run("graph optimize " + in + " --out " + test_support::quoted(d / "o.g2o"));
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.err.find("line 5: expected a positive semi-definite"), std::string::npos)
       << refused.err;
   EXPECT_NE(refused.err.find("--clip-information"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(d / "o.g2o"));
-  const Result clipped = run("graph optimize " + in + " --clip-information --out " +
-                             shell_quoted(d / "o.g2o") + " --report " + shell_quoted(d / "r.json"));
+  const Result clipped =
+      run("graph optimize " + in + " --clip-information --out " +
+          test_support::quoted(d / "o.g2o") + " --report " + test_support::quoted(d / "r.json"));
   ASSERT_EQ(clipped.code, 0) << clipped.err;
   EXPECT_NE(clipped.err.find("set 1 negative eigenvalue of 1 edge"), std::string::npos)
       << clipped.err;
   // The written graph reads and optimises without the option; its clipped block is PSD.
-  EXPECT_EQ(
-      run("graph optimize " + shell_quoted(d / "o.g2o") + " --out " + shell_quoted(d / "p.g2o"))
-          .code,
-      0);
+  EXPECT_EQ(run("graph optimize " + test_support::quoted(d / "o.g2o") + " --out " +
+                test_support::quoted(d / "p.g2o"))
+                .code,
+            0);
   PoseGraph g = io::parse_g2o(slurp(d / "o.g2o"), "o.g2o");
   EXPECT_EQ(clip_negative_information(g).edges, 0);
   // Replay takes the same option.
   const std::string replay = "replay --trajectory " + in + " --preset sidewind --t0 0 --trust " +
-                             shell_quoted(all_trusted_table());
+                             test_support::quoted(all_trusted_table());
   const Result replay_refused = run(replay);
   EXPECT_EQ(replay_refused.code, 2);
   EXPECT_NE(replay_refused.err.find("--clip-information"), std::string::npos) << replay_refused.err;

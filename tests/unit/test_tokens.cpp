@@ -14,7 +14,9 @@ namespace {
 std::string joined(const std::vector<std::string_view>& f) {
   std::string out;
   for (auto s : f) {
-    out += "[" + std::string(s) + "]";
+    out += '[';  // piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + std::string&&
+    out += s;
+    out += ']';
   }
   return out;
 }
