@@ -42,11 +42,13 @@ target_link_libraries(gaittrust-physics PRIVATE gaittrust_app_common gaittrust_p
 install(TARGETS gaittrust-physics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # optimize: a program of its own too, since pagmo links Boost (the front maps none at start).
 find_package(Pagmo REQUIRED)
-add_library(gaittrust_optimize STATIC optimize/trust_objectives.cpp optimize/pareto_search.cpp)
+add_library(gaittrust_optimize STATIC optimize/trust_objectives.cpp optimize/motion_objectives.cpp
+  optimize/pareto_search.cpp optimize/local_batch.cpp optimize/pareto_figure.cpp)
 target_include_directories(gaittrust_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Linked into the Python module (gaittrust.optimize) too, a shared object.
 set_target_properties(gaittrust_optimize PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(gaittrust_optimize PUBLIC gaittrust::core PRIVATE Pagmo::pagmo
+target_link_libraries(gaittrust_optimize PUBLIC gaittrust::core gaittrust_physics gaittrust::render
+  PRIVATE Pagmo::pagmo
   gaittrust_warnings)
 add_executable(gaittrust-optimize main_optimize.cpp cli/cmd_optimize.cpp)
 target_link_libraries(gaittrust-optimize PRIVATE gaittrust_app_common gaittrust_optimize

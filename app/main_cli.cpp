@@ -108,8 +108,9 @@ int main(int argc, char** argv) {
                      "The gait on MuJoCo physics: chassis, camera, joints and a report "
                      "(docs/physics.md)");
   app.add_subcommand("servo", "Servo models from a robot's logs");
-  app.add_subcommand("optimize",
-                     "The Pareto front of trust objectives over ranges of gait keys (NSGA-II)");
+  app.add_subcommand(
+      "optimize",
+      "The Pareto front of trust and physics objectives over ranges of gait keys (NSGA-II)");
   app.add_subcommand("simulate",
                      "Simulated Kinect experiment: render, odometry, maps, report (--help for "
                      "its options)");

@@ -13,7 +13,7 @@ message(STATUS "gaittrust: physics (MuJoCo) ${GAITTRUST_PHYSICS_FOUND}")
 set(GAITTRUST_PHYSICS_FOUND ${GAITTRUST_PHYSICS_FOUND} PARENT_SCOPE)
 
 add_library(gaittrust_physics STATIC src/body_model.cpp src/body_points.cpp src/link_inertia.cpp src/servo_model.cpp src/locomotion_settings.cpp
-  src/locomotion_files.cpp src/locomotion_metrics.cpp)
+  src/locomotion_files.cpp src/locomotion_metrics.cpp src/gait_drive.cpp)
 if(GAITTRUST_PHYSICS_FOUND)
   target_sources(gaittrust_physics PRIVATE src/locomotion.cpp src/anisotropic_friction.cpp)
   target_link_libraries(gaittrust_physics PRIVATE mujoco::mujoco)
@@ -21,5 +21,7 @@ else()
   target_sources(gaittrust_physics PRIVATE src/locomotion_none.cpp)
 endif()
 target_include_directories(gaittrust_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Linked into the Python module too (gaittrust.optimize's physics objectives), a shared object.
+set_target_properties(gaittrust_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(gaittrust_physics PUBLIC gaittrust::core
   PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)

@@ -9,6 +9,7 @@
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/urdf_robot.hpp>
 #include <gaittrust/physics/body_points.hpp>
+#include <gaittrust/physics/gait_drive.hpp>
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/physics/locomotion_files.hpp>
 #include <gaittrust/physics/servo_model.hpp>
@@ -111,10 +112,7 @@ Drive gait_drive(const LocomoteOptions& o, const Gait& gait) {
   Drive d;
   d.cycle_s = kTwoPi / std::abs(omega);
   d.name = "gait";
-  d.joints.command = [gait, omega](double t, std::span<double> a) {
-    gait.joint_angles_rad(omega * t / kTwoPi, a);
-  };
-  d.joints.cycles = [omega](double t) { return std::abs(omega) * t / kTwoPi; };
+  d.joints = physics::gait_joint_drive(gait, omega);
   return d;
 }
 
@@ -123,12 +121,7 @@ Drive timing_drive(const LocomoteOptions& o, const Gait& gait) {
   Drive d;
   d.cycle_s = table->cycle_time_s;
   d.name = "timing " + o.timing;
-  d.joints.command = [gait, table](double t, std::span<double> a) {
-    gait.joint_angles_rad(table->phase_at(t), a);
-  };
-  d.joints.cycles = [table](double t) {
-    return std::floor(t / table->cycle_time_s) + table->phase_at(t);
-  };
+  d.joints = physics::timing_joint_drive(gait, table);
   return d;
 }
 
@@ -268,12 +261,7 @@ void run_locomote(LocomoteOptions& o) {
     chain = robot ? *robot : builtin_chain(gait->robot);
     drive = o.timing_option->count() ? timing_drive(o, *gait) : gait_drive(o, *gait);
     description.gait = gait->name;
-    for (int j = 0; j < gait->robot.joints; ++j) {
-      if (gait->wave_of_joint(j) == WaveKind::lateral) {
-        o.settings.vertical_joint = j;
-        break;
-      }
-    }
+    o.settings.vertical_joint = physics::first_lateral_joint(*gait);
   }
   if (o.cycles_option->count() || !o.commands_option->count()) {
     check_number_option("--cycles", o.cycles, 1e-3, 1e4);

@@ -1,20 +1,31 @@
 // `optimize --gait G --vary KEY=LO:HI [--vary ...] --objectives LIST [--constraint EXPR ...]
 //  (--threshold-deg T | --window W | --smooth FULL ZERO) [--max-speed-deg-s V] [--samples S]
-//  [--population N] [--generations K] [--seed S] --out DIR` (docs/optimise.md): the Pareto front
-// of the trust objectives over ranges of gait keys, with pagmo2's NSGA-II.
+//  [--blur-px B] [--fps F] [--robot URDF] [--physics-cycles N] [--threads T] [--population N]
+//  [--generations K] [--seed S] --out DIR` (docs/optimise.md): the Pareto front of trust and
+// physics objectives over ranges of gait keys, with pagmo2's NSGA-II; Ctrl+C writes the front so
+// far.
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/timing_file.hpp>
+#include <gaittrust/physics/locomotion.hpp>
+#include <gaittrust/render/software_rasterizer.hpp>
 #include <gaittrust/text/atomic_file.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
+#include <thread>
 
 #include "cli/common.hpp"
 #include "cli/rule_options.hpp"
+#include "optimize/pareto_figure.hpp"
 #include "optimize/pareto_search.hpp"
 
 namespace gaittrust::cli {
@@ -28,7 +39,24 @@ struct OptimizeOptions {
   RuleOptions rule;
   optimize::BlurCamera camera;
   long long samples = kDefaultSamples, population = 40, generations = 50, seed = 1;
+  long long threads = std::max(1u, std::thread::hardware_concurrency());
+  double physics_cycles = 4.0, fps = kDefaultCameraFps, blur_px = 0.0;
+  CLI::Option* blur_option = nullptr;
 };
+
+// Ctrl+C during the search: the search stops, the front so far is written. A second Ctrl+C
+// ends the process at once (the handler puts the default back).
+std::atomic<bool> optimize_stop{false};
+
+extern "C" void optimize_on_sigint(int) {
+  optimize_stop = true;
+  std::signal(SIGINT, SIG_DFL);
+}
+
+// With a blur limit and physics, each row's run follows its designed timing (timing file).
+bool writes_timing(const optimize::SearchSpec& spec) {
+  return spec.motion.blur_limit_px && optimize::needs_physics(optimize::measured_objectives(spec));
+}
 
 std::string header(const optimize::SearchSpec& spec) {
   std::string h;
@@ -50,16 +78,22 @@ std::string all_csv(const optimize::SearchSpec& spec, const optimize::SearchResu
       out += io::format_number(v) + ",";
     }
     for (optimize::Objective id : measured) {
-      out += (e.valid ? io::format_number(e.score.value(id)) : std::string("")) + ",";
+      out += (e.valid ? io::format_number(e.value(id)) : std::string("")) + ",";
     }
     out += e.feasible() ? "1\n" : "0\n";
   }
   return out;
 }
 
-std::string gait_file_name(std::size_t i) {
+std::string row_file_name(std::size_t i, const char* extension) {
   std::string n = std::to_string(i);
-  return "pareto_" + std::string(n.size() < 3 ? 3 - n.size() : 0, '0') + n + ".gait.json";
+  return "pareto_" + std::string(n.size() < 3 ? 3 - n.size() : 0, '0') + n + extension;
+}
+std::string gait_file_name(std::size_t i) {
+  return row_file_name(i, ".gait.json");
+}
+std::string timing_file_name(std::size_t i) {
+  return row_file_name(i, ".timing.json");
 }
 
 std::string pareto_csv(const optimize::SearchSpec& spec, const optimize::SearchResult& result) {
@@ -67,16 +101,19 @@ std::string pareto_csv(const optimize::SearchSpec& spec, const optimize::SearchR
   for (optimize::Objective id : spec.objectives) {
     out += std::string(optimize::objective_def(id).column) + ",";
   }
-  out += "gait_file\n";
+  const bool timing = writes_timing(spec);
+  out += timing ? "gait_file,timing_file\n" : "gait_file\n";
   for (std::size_t i = 0; i < result.pareto.size(); ++i) {
     const auto& e = result.all[result.pareto[i]];
     for (double v : e.values) {
       out += io::format_number(v) + ",";
     }
     for (optimize::Objective id : spec.objectives) {
-      out += io::format_number(e.score.value(id)) + ",";
+      out += io::format_number(e.value(id)) + ",";
     }
-    out += gait_file_name(i) + "\n";
+    out += gait_file_name(i);
+    // A row with nothing trusted has no designed timing: it ran at the gait's own rate.
+    out += timing ? "," + (e.motion.timing ? timing_file_name(i) : std::string()) + "\n" : "\n";
   }
   return out;
 }
@@ -101,15 +138,32 @@ std::string summary_json(const optimize::SearchSpec& spec, const optimize::Searc
   j["population"] = spec.population;
   j["generations"] = spec.generations;
   j["seed"] = spec.seed;
-  j["evaluations"] = result.all.size();
-  j["pareto_size"] = result.pareto.size();
-  const auto& start = result.all.front();
-  nlohmann::ordered_json s;
-  for (optimize::Objective id : optimize::measured_objectives(spec)) {
-    s[std::string(optimize::objective_def(id).column)] = start.score.value(id);
+  if (optimize::needs_physics(optimize::measured_objectives(spec))) {
+    nlohmann::ordered_json p;
+    p["cycles"] = spec.motion.physics_cycles;
+    p["threads"] = spec.threads;
+    p["mujoco_version"] = physics::mujoco_version();
+    p["fps"] = spec.motion.fps;
+    if (spec.motion.blur_limit_px) {
+      p["blur_limit_px"] = *spec.motion.blur_limit_px;
+    }
+    j["physics"] = p;
   }
-  s["feasible"] = start.feasible();
-  j["start"] = s;
+  j["evaluations"] = result.all.size();
+  j["planned_evaluations"] = static_cast<long long>(spec.population) * (spec.generations + 1);
+  j["partial"] = result.interrupted;
+  j["pareto_size"] = result.pareto.size();
+  if (!result.all.empty()) {
+    const auto& start = result.all.front();
+    nlohmann::ordered_json s;
+    for (optimize::Objective id : optimize::measured_objectives(spec)) {
+      const double v = start.value(id);
+      s[std::string(optimize::objective_def(id).column)] =
+          start.valid && std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+    }
+    s["feasible"] = start.feasible();
+    j["start"] = s;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -134,33 +188,125 @@ optimize::SearchSpec spec_of(const OptimizeOptions& o) {
   spec.population = static_cast<int>(o.population);
   spec.generations = static_cast<int>(o.generations);
   spec.seed = static_cast<unsigned>(o.seed);
+  check_int_option("--threads", o.threads, 1, 1024);
+  spec.threads = static_cast<int>(o.threads);
+  check_number_option("--physics-cycles", o.physics_cycles, 1e-3, 1e4);
+  check_number_option("--fps", o.fps, 1e-3, 1e5);
+  spec.motion.physics_cycles = o.physics_cycles;
+  spec.motion.fps = o.fps;
+  spec.motion.camera = o.camera;
+  spec.motion.seed = spec.seed;
+  if (o.blur_option->count()) {
+    check_number_option("--blur-px", o.blur_px, 1e-3, 1e4);
+    spec.motion.blur_limit_px = o.blur_px;
+  }
+  optimize::check_physics_available(spec.objectives, spec.constraints,
+                                    physics::mujoco_version() != "none");
   spec.base = o.gait.load();
   spec.robot = o.gait.robot(spec.base);
   optimize::check_search_spec(spec);
   return spec;
 }
 
-void run_optimize(const OptimizeOptions& o) {
-  check_out_folder(o.out, {"pareto.csv", "all.csv", "summary.json"});
-  const optimize::SearchSpec spec = spec_of(o);
+// "optimize: 120/400 evaluations, 31 s, about 72 s left" on stderr, at most every 2 s (a
+// trust-only search is over before the first).
+std::function<void(std::size_t, std::size_t)> progress_printer() {
   const auto begin = std::chrono::steady_clock::now();
-  const optimize::SearchResult result = optimize::run_search(spec);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  std::filesystem::create_directory(o.out);
-  const std::filesystem::path dir(o.out);
-  io::OutputBatch batch;
+  auto last = std::make_shared<double>(0.0);
+  return [begin, last](std::size_t done, std::size_t total) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (elapsed - *last < 2.0 || done == 0) {
+      return;
+    }
+    *last = elapsed;
+    const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    std::cerr << "optimize: " << done << "/" << total << " evaluations, " << std::llround(elapsed)
+              << " s, about " << std::llround(left) << " s left\n";
+  };
+}
+
+void add_outputs(io::OutputBatch& batch, const std::filesystem::path& dir,
+                 const optimize::SearchSpec& spec, const optimize::SearchResult& result) {
   batch.add((dir / "pareto.csv").string(), pareto_csv(spec, result));
   batch.add((dir / "all.csv").string(), all_csv(spec, result));
   batch.add((dir / "summary.json").string(), summary_json(spec, result));
+  const std::vector<unsigned char> png =
+      render::encode_png(optimize::render_pareto_figure(spec, result));
+  batch.add((dir / "pareto.png").string(), std::string(png.begin(), png.end()));
   for (std::size_t i = 0; i < result.pareto.size(); ++i) {
-    const Gait g = optimize::gait_of(spec, result.all[result.pareto[i]].values);
-    batch.add((dir / gait_file_name(i)).string(), io::format_gait(g));
+    const optimize::Evaluation& e = result.all[result.pareto[i]];
+    batch.add((dir / gait_file_name(i)).string(),
+              io::format_gait(optimize::gait_of(spec, e.values)));
+    if (writes_timing(spec) && e.motion.timing) {
+      batch.add((dir / timing_file_name(i)).string(),
+                io::format_timing(*e.motion.timing, io::TimingFileFormat::json));
+    }
   }
+}
+
+// A rerun into the same folder: the row files of an earlier, larger front (or a timing file the
+// row no longer has) would be read as this front's; only names of the rows' pattern are touched.
+void remove_stale_row_files(const std::filesystem::path& dir, const optimize::SearchSpec& spec,
+                            const optimize::SearchResult& result) {
+  static const std::regex row_file(R"(pareto_([0-9]{3,})\.(gait|timing)\.json)");
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    std::smatch m;
+    if (!std::regex_match(name, m, row_file)) {
+      continue;
+    }
+    const std::size_t i = std::stoul(m[1].str());
+    const bool gait = m[2] == "gait";
+    if (name != (gait ? gait_file_name(i) : timing_file_name(i))) {
+      continue;  // not a name this command writes (pareto_0001...)
+    }
+    const bool keep = i < result.pareto.size() &&
+                      (gait || (writes_timing(spec) && result.all[result.pareto[i]].motion.timing));
+    if (!keep) {
+      std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
+void run_optimize(const OptimizeOptions& o) {
+  check_out_folder(o.out, {"pareto.csv", "all.csv", "summary.json", "pareto.png"});
+  optimize::SearchSpec spec = spec_of(o);
+  optimize_stop = false;
+  spec.stop = &optimize_stop;
+  spec.progress = progress_printer();
+  const auto begin = std::chrono::steady_clock::now();
+  std::signal(SIGINT, optimize_on_sigint);
+  optimize::SearchResult result;
+  try {
+    result = optimize::run_search(spec);
+  } catch (...) {
+    std::signal(SIGINT, SIG_DFL);
+    throw;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  std::filesystem::create_directory(o.out);
+  io::OutputBatch batch;
+  add_outputs(batch, std::filesystem::path(o.out), spec, result);
   batch.commit();
+  remove_stale_row_files(std::filesystem::path(o.out), spec, result);
+  // The starting gait's run speaks for the others (the same robot): its warnings once.
+  if (!result.all.empty()) {
+    for (const std::string& w : result.all.front().motion.warnings) {
+      std::cerr << "gaittrust: warning: " << w << " (the starting gait's physics run)\n";
+    }
+  }
   std::cerr << "optimize: " << result.all.size() << " evaluations in "
             << io::format_number(std::round(seconds * 1000.0) / 1000.0) << " s, "
             << result.pareto.size() << " gaits on the front\n";
+  if (result.interrupted) {
+    std::cerr << "gaittrust: interrupted: wrote the front of the " << result.all.size() << " of "
+              << static_cast<long long>(spec.population) * (spec.generations + 1)
+              << " evaluations done (summary.json: \"partial\": true)\n";
+  }
   if (result.pareto.empty()) {
     std::cerr << "gaittrust: warning: no gait met the constraints; pareto.csv has no rows\n";
   }
@@ -171,21 +317,31 @@ void run_optimize(const OptimizeOptions& o) {
 void add_gait_optimize_command(CLI::App& app) {
   auto o = std::make_shared<OptimizeOptions>();
   auto* cmd = app.add_subcommand(
-      "optimize", "The Pareto front of trust objectives over ranges of gait keys (NSGA-II)");
+      "optimize",
+      "The Pareto front of trust and physics objectives over ranges of gait keys (NSGA-II)");
   add_gait_argument(cmd, o->gait, "Starting gait file (*.gait.json), in the first population");
-  cmd->add_option("--vary", o->vary, "KEY=LO:HI, a real-valued gait-file key path; repeatable")
+  cmd->add_option("--vary", o->vary,
+                  "KEY=LO:HI, a gait-file key path (an integer key: whole LO, HI, searched as "
+                  "integers); repeatable")
       ->required();
   cmd->add_option("--objectives", o->objectives,
-                  "Comma-separated: " + optimize::objective_name_list() +
-                      " (trusted-share: sum of trusted interval widths, maximised; max-window: "
-                      "the longest trusted interval, maximised; blur: the worst blur at a "
-                      "trusted phase in px, minimised)")
+                  "Comma-separated: " + optimize::objective_name_list() + " (" +
+                      optimize::objective_help() + ")")
       ->required();
   cmd->add_option("--constraint", o->constraints,
                   "NAME>=V or NAME<=V on an objective (e.g. trusted-share>=0.2); repeatable");
   add_rule_options(cmd, o->rule);
   cmd->add_option("--exposure-s", o->camera.exposure_s, "blur: exposure time (s, default 1/60)");
   cmd->add_option("--focal-px", o->camera.focal_px, "blur: focal length (px, default 609)");
+  o->blur_option = cmd->add_option(
+      "--blur-px", o->blur_px,
+      "trusted-frames-per-m: on the timing designed for this blur (px) at the gait's own rate, "
+      "as timing --blur-px; the run follows it (a timing file per row)");
+  cmd->add_option("--fps", o->fps, "trusted-frames-per-m: camera frame rate (default 30)");
+  cmd->add_option("--physics-cycles", o->physics_cycles,
+                  "Physics objectives: cycles per run, as locomote --cycles (default 4)");
+  cmd->add_option("--threads", o->threads,
+                  "Physics runs at once (default: all cores); the output does not depend on it");
   cmd->add_option("--samples", o->samples, "Samples per cycle (default 1000)");
   cmd->add_option("--population", o->population,
                   "Gaits per generation, a multiple of 4 from 8 (default 40)");

@@ -9,6 +9,7 @@
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/algorithms/sga.hpp>
+#include <pagmo/batch_evaluators/member_bfe.hpp>
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
@@ -16,22 +17,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "optimize/local_batch.hpp"
+
 namespace gaittrust::optimize {
 
-namespace {
-
-const ParameterDef& real_valued_key(const std::string& key, const std::string& source) {
-  const ParameterDef& def = gait_parameter(key, source);
-  if (def.is_integer) {
-    throw InputError(source, "", "expected a real-valued key, got the whole number " + key);
-  }
-  return def;
-}
-
-}  // namespace
-
 VaryRange make_vary_range(const std::string& key, double lo, double hi, const std::string& source) {
-  const ParameterDef& def = real_valued_key(key, source);
+  const ParameterDef& def = gait_parameter(key, source);
   if (!std::isfinite(lo) || !std::isfinite(hi)) {
     throw InputError(source, "", "expected finite LO and HI");
   }
@@ -40,9 +31,9 @@ VaryRange make_vary_range(const std::string& key, double lo, double hi, const st
                      "expected LO < HI (a range to search), got '" + io::format_number(lo) + ":" +
                          io::format_number(hi) + "'");
   }
-  check_parameter_value(def, lo, source);
+  check_parameter_value(def, lo, source);  // a whole number for an integer key
   check_parameter_value(def, hi, source);
-  return VaryRange{key, lo, hi};
+  return VaryRange{key, lo, hi, def.is_integer};
 }
 
 VaryRange parse_vary_range(const std::string& text, const std::string& source) {
@@ -52,7 +43,7 @@ VaryRange parse_vary_range(const std::string& text, const std::string& source) {
     throw InputError(source, "", expected);
   }
   const std::string key = text.substr(0, eq);
-  real_valued_key(key, source);
+  gait_parameter(key, source);
   const std::string rest = text.substr(eq + 1);
   const auto colon = rest.find(':');
   double lo = 0.0, hi = 0.0;
@@ -112,114 +103,129 @@ void check_search_spec(const SearchSpec& spec) {
   }
 }
 
+double Evaluation::value(Objective id) const {
+  const double trust = score.value(id);
+  return std::isnan(trust) ? motion.value(id) : trust;
+}
+
 namespace {
 
 // Infeasible gaits rank behind every feasible one on every objective (the shares' minimised
-// values are in [-1, 0], a blur above 1e9 px is no image); the more violated, the further behind.
+// values are in [-1, 0], a blur above 1e9 px is no image, nor a speed, a cost of transport or
+// frames per metre above 1e9); the more violated, the further behind. A feasible value beyond it
+// (the cost of transport of a gait that did not move: infinity) is held just below it, since
+// NSGA-II's crowding distance cannot take infinities.
 constexpr double kPenalty = 1e9;
 
-bool uses_blur(const SearchSpec& spec) {
-  bool any = std::find(spec.objectives.begin(), spec.objectives.end(), Objective::blur) !=
-             spec.objectives.end();
+bool spec_uses(const SearchSpec& spec, Objective id) {
+  bool any = std::find(spec.objectives.begin(), spec.objectives.end(), id) != spec.objectives.end();
   for (const auto& c : spec.constraints) {
-    any = any || c.objective == Objective::blur;
+    any = any || c.objective == id;
   }
   return any;
 }
 
-Evaluation evaluate_row(const SearchSpec& spec, TrustEvaluator& evaluator,
-                        const std::vector<double>& x) {
-  Evaluation e;
-  e.values = x;
-  const Gait g = gait_of(spec, x);
-  try {
-    validate(g, "optimize");
-    e.valid = true;
-  } catch (const InputError&) {
-    e.valid = false;  // a mix of keys the gait rules refuse (each alone is in range)
-  }
-  if (e.valid) {
-    e.score = evaluator.evaluate(g);
-    for (const auto& c : spec.constraints) {
-      e.violation += c.violation(e.score.value(c.objective));
-    }
-  }
-  return e;
-}
+// Set when the search is to stop: thrown out of pagmo's evolve, caught by run_search.
+struct SearchStopped {};
 
-// What pagmo minimises: the objectives, or a penalty behind every feasible gait.
+// What the search shares with pagmo's copies of the problem: the batch evaluator every
+// evaluation goes through and the log of every evaluation.
+struct SearchState {
+  const SearchSpec* spec = nullptr;
+  // pagmo's decision vector is the real keys, then the integer ones (its mixed-integer rule):
+  // entry k is the value of spec->vary[order[k]].
+  std::vector<std::size_t> order;
+  BatchEvaluator batch;
+  std::vector<Evaluation> log;
+  std::size_t total = 0;
+};
+
 pagmo::vector_double fitness_of(const SearchSpec& spec, const Evaluation& e) {
   pagmo::vector_double f;
   for (Objective id : spec.objectives) {
-    f.push_back(e.feasible() ? minimised(id, e.score.value(id))
+    f.push_back(e.feasible() ? std::min(minimised(id, e.value(id)), 0.5 * kPenalty)
                              : kPenalty + (e.valid ? e.violation : kPenalty));
   }
   return f;
 }
 
-// pagmo's user-defined problem: copied by pagmo, so the evaluation log is shared.
-struct GaitProblem {
-  const SearchSpec* spec = nullptr;
-  std::shared_ptr<std::vector<Evaluation>> log;
-  std::shared_ptr<TrustEvaluator> evaluator;
-
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    log->push_back(evaluate_row(*spec, *evaluator, x));
-    return fitness_of(*spec, log->back());
-  }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    pagmo::vector_double lo, hi;
-    for (const auto& r : spec->vary) {
-      lo.push_back(r.lo);
-      hi.push_back(r.hi);
+// The one way gaits are evaluated: pagmo's decision vectors as rows in spec.vary's order, through
+// the state's batch evaluator (the local one on threads, or the Python call's client), then
+// logged and reported; returns the fitness vectors in the batch's order. A batch cut short by
+// the stop flag is dropped.
+std::vector<pagmo::vector_double> run_batch(SearchState& state,
+                                            const std::vector<pagmo::vector_double>& xs) {
+  std::vector<std::vector<double>> rows;
+  for (const auto& x : xs) {
+    std::vector<double>& row = rows.emplace_back(x.size());
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      row[state.order[k]] = x[k];
     }
-    return {lo, hi};
   }
-  pagmo::vector_double::size_type get_nobj() const { return spec->objectives.size(); }
-};
-
-// Rows through the batch evaluator, logged in order; their fitness vectors one after another.
-pagmo::vector_double batch_fitness(const SearchSpec& spec, const BatchEvaluator& batch,
-                                   std::vector<Evaluation>& log,
-                                   const std::vector<std::vector<double>>& rows) {
-  std::vector<Evaluation> evaluated = batch(rows);
-  if (evaluated.size() != rows.size()) {
+  std::vector<Evaluation> batch = state.batch(rows);
+  const std::atomic<bool>* stop = state.spec->stop;
+  if (stop && *stop) {
+    throw SearchStopped{};
+  }
+  if (batch.size() != rows.size()) {
     throw std::runtime_error("optimize: the batch evaluator returned " +
-                             std::to_string(evaluated.size()) + " evaluations for " +
+                             std::to_string(batch.size()) + " evaluations for " +
                              std::to_string(rows.size()) + " gaits");
   }
-  pagmo::vector_double f;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    evaluated[i].values = rows[i];
-    const auto fi = fitness_of(spec, evaluated[i]);
-    f.insert(f.end(), fi.begin(), fi.end());
-    log.push_back(std::move(evaluated[i]));
+  std::vector<pagmo::vector_double> f;
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    batch[i].values = std::move(rows[i]);
+    f.push_back(fitness_of(*state.spec, batch[i]));
+    state.log.push_back(std::move(batch[i]));
+  }
+  if (state.spec->progress) {
+    state.spec->progress(state.log.size(), state.total);
   }
   return f;
 }
 
-// pagmo's user-defined batch fitness evaluator (NSGA-II hands it each generation's offspring).
-struct GaitBatchBfe {
-  const SearchSpec* spec = nullptr;
-  const BatchEvaluator* batch = nullptr;
-  std::shared_ptr<std::vector<Evaluation>> log;
+// pagmo's user-defined problem: copied by pagmo, so the state is shared.
+struct GaitProblem {
+  std::shared_ptr<SearchState> state;
 
-  pagmo::vector_double operator()(const pagmo::problem& p, const pagmo::vector_double& dvs) const {
-    const std::size_t nx = p.get_nx();
-    std::vector<std::vector<double>> rows;
-    for (std::size_t i = 0; i + nx <= dvs.size(); i += nx) {
-      rows.emplace_back(dvs.begin() + static_cast<std::ptrdiff_t>(i),
-                        dvs.begin() + static_cast<std::ptrdiff_t>(i + nx));
-    }
-    return batch_fitness(*spec, *batch, *log, rows);
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return run_batch(*state, {x}).front();
   }
+  // NSGA-II's generation at once: the decision vectors one after another, the fitnesses likewise.
+  pagmo::vector_double batch_fitness(const pagmo::vector_double& dvs) const {
+    const std::size_t dim = state->spec->vary.size();
+    std::vector<pagmo::vector_double> xs;
+    for (std::size_t at = 0; at + dim <= dvs.size(); at += dim) {
+      xs.emplace_back(dvs.begin() + static_cast<std::ptrdiff_t>(at),
+                      dvs.begin() + static_cast<std::ptrdiff_t>(at + dim));
+    }
+    pagmo::vector_double out;
+    for (const auto& f : run_batch(*state, xs)) {
+      out.insert(out.end(), f.begin(), f.end());
+    }
+    return out;
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    pagmo::vector_double lo, hi;
+    for (std::size_t k : state->order) {
+      lo.push_back(state->spec->vary[k].lo);
+      hi.push_back(state->spec->vary[k].hi);
+    }
+    return {lo, hi};
+  }
+  pagmo::vector_double::size_type get_nix() const {
+    return static_cast<pagmo::vector_double::size_type>(
+        std::count_if(state->spec->vary.begin(), state->spec->vary.end(),
+                      [](const VaryRange& r) { return r.is_integer; }));
+  }
+  pagmo::vector_double::size_type get_nobj() const { return state->spec->objectives.size(); }
 };
 
 // The minimised objective vector of one evaluation.
 pagmo::vector_double minimised_vector(const SearchSpec& spec, const Evaluation& e) {
   pagmo::vector_double f;
   for (Objective id : spec.objectives) {
-    f.push_back(minimised(id, e.score.value(id)));
+    f.push_back(minimised(id, e.value(id)));
   }
   return f;
 }
@@ -258,27 +264,58 @@ std::vector<std::size_t> pareto_indices(const SearchSpec& spec,
 
 std::vector<Objective> measured_objectives(const SearchSpec& spec) {
   std::vector<Objective> out{Objective::trusted_share, Objective::max_window};
-  if (uses_blur(spec)) {
-    out.push_back(Objective::blur);
+  for (const auto& d : objective_defs()) {
+    if (d.id != Objective::trusted_share && d.id != Objective::max_window &&
+        spec_uses(spec, d.id)) {
+      out.push_back(d.id);
+    }
   }
   return out;
 }
 
-std::vector<Evaluation> evaluate_batch(const SearchSpec& spec,
-                                       const std::vector<std::vector<double>>& rows) {
-  TrustEvaluator evaluator(spec.rule, spec.robot, uses_blur(spec), spec.camera);
-  std::vector<Evaluation> out;
-  out.reserve(rows.size());
-  for (const auto& x : rows) {
-    if (x.size() != spec.vary.size()) {
-      throw InputError("optimize", "batch",
-                       "expected rows of " + std::to_string(spec.vary.size()) + " values, got " +
-                           std::to_string(x.size()));
-    }
-    out.push_back(evaluate_row(spec, evaluator, x));
+namespace {
+
+void evolve(const SearchSpec& spec, pagmo::population& pop) {
+  const auto generations = static_cast<unsigned>(spec.generations);
+  if (generations == 0) {
+    return;
   }
-  return out;
+  if (spec.objectives.size() > 1) {
+    pagmo::nsga2 algo(generations, 0.95, 10.0, 0.01, 50.0, spec.seed);
+    algo.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
+    pagmo::algorithm(algo).evolve(pop);
+  } else {
+    pagmo::sga algo(generations, 0.9, 1.0, 0.02, 1.0, 2u, "exponential", "polynomial", "tournament",
+                    spec.seed);
+    pagmo::algorithm(algo).evolve(pop);
+  }
 }
+
+}  // namespace
+
+namespace {
+
+// The starting gait, then random vectors in the ranges (pagmo's generator, seeded), drawn as a
+// population filled one by one draws them (each member takes an id from the generator too), so
+// the first population is the same whether evaluated one by one or as a batch.
+std::vector<pagmo::vector_double> first_population(const SearchSpec& spec,
+                                                   const std::vector<std::size_t>& order,
+                                                   const pagmo::problem& problem) {
+  pagmo::population scratch(problem, static_cast<pagmo::population::size_type>(0), spec.seed);
+  const pagmo::vector_double unevaluated(spec.objectives.size(), 0.0);
+  std::vector<pagmo::vector_double> first(1);
+  for (std::size_t k : order) {
+    first.back().push_back(gait_parameter(spec.vary[k].key, "--vary").get(spec.base));
+  }
+  scratch.push_back(first.back(), unevaluated);
+  while (first.size() < static_cast<std::size_t>(spec.population)) {
+    first.push_back(scratch.random_decision_vector());
+    scratch.push_back(first.back(), unevaluated);
+  }
+  return first;
+}
+
+}  // namespace
 
 SearchResult run_search(const SearchSpec& spec, const BatchEvaluator& batch) {
   check_search_spec(spec);
@@ -287,57 +324,35 @@ SearchResult run_search(const SearchSpec& spec, const BatchEvaluator& batch) {
                      "expected two or more objectives for batches (pagmo's SGA, for one "
                      "objective, evaluates one gait at a time)");
   }
-  auto log = std::make_shared<std::vector<Evaluation>>();
-  GaitProblem udp{
-      &spec, log,
-      std::make_shared<TrustEvaluator>(spec.rule, spec.robot, uses_blur(spec), spec.camera)};
-  pagmo::population pop(pagmo::problem(udp), static_cast<pagmo::population::size_type>(0),
-                        spec.seed);
-  // The starting gait, then the rest of the first population at random in the ranges (pagmo's
-  // generator, seeded). A batch scores them after: push_back draws from the same generator, so a
-  // placeholder fitness keeps the draws those of the run without a batch.
-  std::vector<std::vector<double>> first(1);
-  for (const auto& r : spec.vary) {
-    first[0].push_back(gait_parameter(r.key, "--vary").get(spec.base));
-  }
-  const pagmo::vector_double placeholder(spec.objectives.size(), 0.0);
-  const auto add = [&](const pagmo::vector_double& x) {
-    if (batch) {
-      pop.push_back(x, placeholder);
-    } else {
-      pop.push_back(x);
-    }
-  };
-  add(first[0]);
-  while (pop.size() < static_cast<pagmo::population::size_type>(spec.population)) {
-    first.push_back(pop.random_decision_vector());
-    add(first.back());
-  }
-  if (batch) {
-    const pagmo::vector_double f = batch_fitness(spec, batch, *log, first);
-    const std::size_t nf = spec.objectives.size();
-    for (std::size_t i = 0; i < first.size(); ++i) {
-      pop.set_xf(i, first[i],
-                 pagmo::vector_double(f.begin() + static_cast<std::ptrdiff_t>(i * nf),
-                                      f.begin() + static_cast<std::ptrdiff_t>((i + 1) * nf)));
-    }
-  }
-  const auto generations = static_cast<unsigned>(spec.generations);
-  if (generations > 0) {
-    if (spec.objectives.size() > 1) {
-      pagmo::nsga2 algo(generations, 0.95, 10.0, 0.01, 50.0, spec.seed);
-      if (batch) {
-        algo.set_bfe(pagmo::bfe(GaitBatchBfe{&spec, &batch, log}));
+  auto state = std::make_shared<SearchState>();
+  state->spec = &spec;
+  state->batch = batch ? batch : local_batch_evaluator(spec);
+  for (int integer = 0; integer < 2; ++integer) {
+    for (std::size_t k = 0; k < spec.vary.size(); ++k) {
+      if (spec.vary[k].is_integer == (integer == 1)) {
+        state->order.push_back(k);
       }
-      pagmo::algorithm(algo).evolve(pop);
-    } else {
-      pagmo::sga algo(generations, 0.9, 1.0, 0.02, 1.0, 2u, "exponential", "polynomial",
-                      "tournament", spec.seed);
-      pagmo::algorithm(algo).evolve(pop);
     }
   }
+  state->total =
+      static_cast<std::size_t>(spec.population) * (static_cast<std::size_t>(spec.generations) + 1);
+  const pagmo::problem problem(GaitProblem{state});
+  pagmo::population pop(problem, static_cast<pagmo::population::size_type>(0), spec.seed);
+  const std::vector<pagmo::vector_double> first = first_population(spec, state->order, problem);
   SearchResult result;
-  result.all = std::move(*log);
+  try {
+    const std::vector<pagmo::vector_double> f = run_batch(*state, first);
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      if (i > 0) {
+        pop.random_decision_vector();  // first[i] again: the generator's state as the scratch's
+      }
+      pop.push_back(first[i], f[i]);
+    }
+    evolve(spec, pop);
+  } catch (const SearchStopped&) {
+    result.interrupted = true;
+  }
+  result.all = std::move(state->log);
   result.pareto = pareto_indices(spec, result.all);
   return result;
 }

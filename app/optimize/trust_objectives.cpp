@@ -12,12 +12,22 @@ namespace gaittrust::optimize {
 
 const std::vector<ObjectiveDef>& objective_defs() {
   static const std::vector<ObjectiveDef> defs = {
-      {Objective::trusted_share, "trusted-share", "trusted_share", true,
-       "share of the cycle the table trusts (sum of trusted interval widths), maximised"},
-      {Objective::max_window, "max-window", "max_window", true,
-       "the longest trusted interval (phase share), maximised"},
-      {Objective::blur, "blur", "blur_px", false,
-       "the worst motion blur at a trusted phase (px, nominal timing), minimised"},
+      {Objective::trusted_share, "trusted-share", "trusted_share", true, false, true,
+       "share of the cycle the table trusts (sum of trusted interval widths)"},
+      {Objective::max_window, "max-window", "max_window", true, false, true,
+       "the longest trusted interval (phase share)"},
+      {Objective::blur, "blur", "blur_px", false, false, false,
+       "the worst motion blur at a trusted phase (px, the gait's own timing)"},
+      {Objective::speed, "speed", "distance_m_per_cycle", true, true, false,
+       "distance per cycle on MuJoCo, as locomote reports it (m)"},
+      {Objective::cost_of_transport, "cost-of-transport", "cost_of_transport", false, true, false,
+       "mechanical work / (weight x distance), as locomote reports it"},
+      {Objective::trusted_frames_per_m, "trusted-frames-per-m", "trusted_frames_per_m", true, true,
+       false,
+       "trusted seconds per cycle x fps / distance per cycle (the designed timing with "
+       "--blur-px)"},
+      {Objective::joint_speed, "joint-speed", "joint_speed_rad_s", false, false, false,
+       "the fastest commanded joint speed (rad/s, the gait's own timing)"},
   };
   return defs;
 }
@@ -35,6 +45,15 @@ std::string objective_name_list() {
   std::string out;
   for (const auto& d : objective_defs()) {
     out += (out.empty() ? "" : ", ") + std::string(d.name);
+  }
+  return out;
+}
+
+std::string objective_help() {
+  std::string out;
+  for (const auto& d : objective_defs()) {
+    out += (out.empty() ? "" : "; ") + std::string(d.name) + ": " + std::string(d.description) +
+           (d.maximise ? ", maximised" : ", minimised") + (d.needs_physics ? " (physics)" : "");
   }
   return out;
 }
@@ -102,8 +121,8 @@ Constraint parse_constraint(const std::string& text, const std::string& source) 
 void check_constraints_satisfiable(const std::vector<Constraint>& constraints,
                                    const std::string& source) {
   for (const auto& d : objective_defs()) {
-    // The shares are in [0, 1], the blur in [0, inf).
-    double lo = 0.0, hi = d.id == Objective::blur ? HUGE_VAL : 1.0;
+    // The shares are in [0, 1], the others in [0, inf).
+    double lo = 0.0, hi = d.is_share ? 1.0 : HUGE_VAL;
     for (const auto& c : constraints) {
       if (c.objective == d.id) {
         (c.at_least ? lo : hi) = c.at_least ? std::max(lo, c.bound) : std::min(hi, c.bound);
@@ -113,8 +132,7 @@ void check_constraints_satisfiable(const std::vector<Constraint>& constraints,
       throw InputError(source, "",
                        "expected constraints some value can meet, got " + std::string(d.name) +
                            " >= " + io::format_number(lo) + " and <= " + io::format_number(hi) +
-                           " (its values are in [0, " +
-                           (d.id == Objective::blur ? std::string("inf") : "1") + "])");
+                           " (its values are in [0, " + (d.is_share ? "1" : "inf") + "])");
     }
   }
 }
@@ -127,8 +145,10 @@ double TrustScore::value(Objective id) const {
       return max_window;
     case Objective::blur:
       return blur_px;
+    default:
+      break;  // not a trust objective
   }
-  return 0.0;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 TrustScore score_trust(const DeviationCurve& curve, const TrustTable& table,
@@ -173,7 +193,8 @@ TrustScore TrustEvaluator::evaluate(const Gait& gait) {
   } else {
     compute_curve(gait, rule_.samples, workspace_, curve_, parts);
   }
-  return score_trust(curve_, make_trust_table(curve_, rule_, gait.name), camera_);
+  table_ = make_trust_table(curve_, rule_, gait.name);
+  return score_trust(curve_, table_, camera_);
 }
 
 }  // namespace gaittrust::optimize

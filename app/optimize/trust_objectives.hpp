@@ -1,7 +1,8 @@
 #pragma once
 // The objectives `gaittrust optimize` scores a gait by (docs/optimise.md): their names, which way
-// is better, the CSV column, and the trust-only ones measured from a gait's trust table. A
-// constraint (`trusted-share>=0.2`) bounds one of them.
+// is better, the CSV column, whether they need the physics library, and the trust-only ones
+// measured from a gait's trust table (motion_objectives.hpp has the others). A constraint
+// (`trusted-share>=0.2`, `joint-speed<=3`) bounds one of them.
 #include <gaittrust/model/curve.hpp>
 #include <gaittrust/model/gait.hpp>
 #include <gaittrust/model/robot_chain.hpp>
@@ -14,13 +15,23 @@
 
 namespace gaittrust::optimize {
 
-enum class Objective { trusted_share, max_window, blur };
+enum class Objective {
+  trusted_share,
+  max_window,
+  blur,
+  speed,
+  cost_of_transport,
+  trusted_frames_per_m,
+  joint_speed
+};
 
 struct ObjectiveDef {
   Objective id;
   std::string_view name;    // as --objectives and --constraint spell it
-  std::string_view column;  // the CSV column: the name with '-' as '_'
+  std::string_view column;  // the CSV column: the name with '-' as '_', and its unit
   bool maximise;
+  bool needs_physics;  // a locomotion run on MuJoCo per gait
+  bool is_share;       // a phase share, in [0, 1] (else in [0, inf))
   std::string_view description;
 };
 
@@ -29,6 +40,8 @@ const std::vector<ObjectiveDef>& objective_defs();
 const ObjectiveDef& objective_def(Objective id);
 // "trusted-share, max-window" for help texts and messages.
 std::string objective_name_list();
+// "trusted-share: ..., minimised; ..." for --help.
+std::string objective_help();
 // The whole of `text` as a finite number (the options' numbers: LO, HI, a bound).
 bool parse_finite_number(std::string_view text, double& out);
 // A comma-separated list of names, each once; else InputError naming `source`.
@@ -74,6 +87,9 @@ class TrustEvaluator {
                  const BlurCamera& camera);
   // The gait must be valid (validate()).
   TrustScore evaluate(const Gait& gait);
+  // The last evaluated gait's curve and table (the timing designer's input).
+  const DeviationCurve& curve() const { return curve_; }
+  const TrustTable& table() const { return table_; }
 
  private:
   TrustRule rule_;
@@ -82,6 +98,7 @@ class TrustEvaluator {
   std::shared_ptr<const RobotChain> robot_;
   CurveWorkspace workspace_;  // the built-in chain's kernel buffers
   DeviationCurve curve_;
+  TrustTable table_;
 };
 
 }  // namespace gaittrust::optimize

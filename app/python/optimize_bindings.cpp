@@ -18,6 +18,7 @@
 #include "bindings.hpp"
 #include "client_batches.hpp"
 #include "numpy_views.hpp"
+#include "optimize/local_batch.hpp"
 #include "optimize/pareto_search.hpp"
 #include "robot_handle.hpp"
 

@@ -12,6 +12,7 @@
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <memory>
+#include <mutex>
 
 #include "anisotropic_friction.hpp"
 #include "step_statistics.hpp"
@@ -30,7 +31,12 @@ struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
 
+// MuJoCo's XML compiler and its warning hook are process-wide: runs on several threads (optimize
+// --threads) load their models one at a time; stepping needs no lock (each run its own data).
+std::mutex load_mutex;
+
 std::unique_ptr<mjModel, ModelDeleter> load_model(const std::string& mjcf) {
+  const std::lock_guard<std::mutex> lock(load_mutex);
   mju_user_warning = quiet_warning;
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

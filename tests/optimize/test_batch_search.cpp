@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "optimize/local_batch.hpp"
 #include "optimize/pareto_search.hpp"
 
 namespace {
@@ -80,7 +81,12 @@ TEST(BatchSearch, VaryRangeGivenApartIsCheckedAsTheOption) {
   EXPECT_EQ(r.key, "lateral.amplitude_rad");
   EXPECT_EQ(r.lo, 0.25);
   EXPECT_EQ(r.hi, 0.75);
-  EXPECT_THROW(make_vary_range("robot.joints", 4, 12, "vary"), InputError);
+  EXPECT_FALSE(r.is_integer);
+  // A whole-number key is searched as an integer (the command line's robot.joints=8:24).
+  const VaryRange joints = make_vary_range("robot.joints", 4, 12, "vary");
+  EXPECT_TRUE(joints.is_integer);
+  EXPECT_EQ(joints.lo, 4.0);
+  EXPECT_THROW(make_vary_range("robot.joints", 4.5, 12, "vary"), InputError);
   EXPECT_THROW(make_vary_range("lateral.amplitude_rad", 0.7, 0.7, "vary"), InputError);
   EXPECT_THROW(make_vary_range("lateral.amplitude_rad", 0.1, std::nan(""), "vary"), InputError);
   EXPECT_THROW(make_vary_range("lateral.amplitude_rad", -1e6, 0.5, "vary"), InputError);

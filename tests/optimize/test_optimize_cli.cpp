@@ -3,13 +3,17 @@
 // 2 naming the option, nothing written.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <gaittrust/io/trust_file.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "../support/run_program.hpp"
+#include "optimize_csv.hpp"
 
 namespace {
 
@@ -20,17 +24,7 @@ using test_support::scratch;
 using test_support::slurp;
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurp(p));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string cell; std::getline(l, cell, ',');) {
-      cells.push_back(cell);
-    }
-    rows.push_back(cells);
-  }
-  return rows;
+  return test_support::read_optimize_csv(p);
 }
 
 const std::string kSearch =
@@ -73,6 +67,70 @@ TEST(OptimizeCli, StartingGaitIsInAllCsvAndTheSameSeedGivesTheSameBytes) {
   EXPECT_EQ(std::stod(all[1][1]), 6.283185307179586);
 }
 
+TEST(OptimizeCli, IntegerKeysAreSearchedAsIntegersInTheGivenColumnOrder) {
+  const fs::path dir = scratch() / "integer";
+  const RunResult r =
+      run("optimize --preset slither --vary robot.joints=8:24 --vary lateral.amplitude_rad=0.1:1 "
+          "--objectives trusted-share,max-window --threshold-deg 15 --population 16 "
+          "--generations 5 --out '" +
+          dir.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto all = read_csv(dir / "all.csv");
+  ASSERT_EQ(all[0][0], "robot.joints");
+  ASSERT_EQ(all[0][1], "lateral.amplitude_rad");
+  std::set<double> joints;
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    const double n = std::stod(all[i][0]);
+    EXPECT_EQ(n, std::round(n)) << i;
+    EXPECT_TRUE(n >= 8 && n <= 24) << n;
+    joints.insert(n);
+  }
+  EXPECT_GE(joints.size(), 5u);  // the search moves the count, not only the start's 16
+  const auto rows = read_csv(dir / "pareto.csv");
+  ASSERT_GE(rows.size(), 2u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const RunResult t =
+        run("trust --gait '" + (dir / rows[i][4]).string() + "' --threshold-deg 15");
+    ASSERT_EQ(t.code, 0) << t.err;
+    EXPECT_EQ(std::stod(rows[i][2]), gaittrust::io::parse_trust(t.out, "trust").trusted_fraction());
+    EXPECT_NE(slurp(dir / rows[i][4]).find("\"joints\": " + rows[i][0] + ","), std::string::npos)
+        << slurp(dir / rows[i][4]);
+  }
+}
+
+TEST(OptimizeCli, ARerunLeavesNoStaleRowFilesAndDrawsTheFront) {
+  const fs::path dir = scratch() / "rerun";
+  ASSERT_EQ(run(kSearch + " --out '" + dir.string() + "'").code, 0);
+  const std::size_t first_rows = read_csv(dir / "pareto.csv").size() - 1;
+  ASSERT_GE(first_rows, 2u);
+  ASSERT_TRUE(fs::exists(dir / "pareto_001.gait.json"));
+  std::ofstream(dir / "pareto_notes.txt") << "mine\n";
+  // One objective: a front of one gait.
+  ASSERT_EQ(run("optimize --preset sidewind --vary lateral.amplitude_rad=0.2:1.2 "
+                "--objectives trusted-share --threshold-deg 15 --population 8 --generations 1 "
+                "--out '" +
+                dir.string() + "'")
+                .code,
+            0);
+  ASSERT_EQ(read_csv(dir / "pareto.csv").size(), 2u);
+  EXPECT_TRUE(fs::exists(dir / "pareto_000.gait.json"));
+  for (std::size_t i = 1; i < first_rows; ++i) {
+    EXPECT_FALSE(fs::exists(dir / ("pareto_00" + std::to_string(i) + ".gait.json"))) << i;
+  }
+  EXPECT_TRUE(fs::exists(dir / "pareto_notes.txt"));  // not a row file: left alone
+  const std::string png = slurp(dir / "pareto.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // The IHDR's width and height (big-endian at bytes 16 and 20): 1000 x 700.
+  const auto be32 = [&png](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 1000u);
+  EXPECT_EQ(be32(20), 700u);
+}
+
 TEST(OptimizeCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
   const std::string base = "optimize --preset sidewind --threshold-deg 15 ";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -85,6 +143,17 @@ TEST(OptimizeCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
        "--constraint"},
       {"--vary lateral.amplitude_rad=0.2:1 --objectives trusted-share --population 10",
        "--population"},
+      {"--vary robot.joints=8.5:20 --objectives trusted-share", "--vary"},
+      {"--vary lateral.amplitude_rad=0.2:1 --objectives speed --physics-cycles 0",
+       "--physics-cycles"},
+      {"--vary lateral.amplitude_rad=0.2:1 --objectives speed --threads 0", "--threads"},
+      {"--vary lateral.amplitude_rad=0.2:1 --objectives trusted-frames-per-m --blur-px 0",
+       "--blur-px"},
+      {"--vary lateral.amplitude_rad=0.2:1 --objectives speed "
+       "--constraint 'speed>=0.5' --constraint 'speed<=0.1'",
+       "--constraint"},
+      {"--vary lateral.amplitude_rad=0.2:1 --objectives speed --constraint 'joint-speed<=-1'",
+       "--constraint"},
   };
   for (const auto& [args, option] : cases) {
     const fs::path dir = scratch() / "bad";
@@ -99,7 +168,8 @@ TEST(OptimizeCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
 TEST(OptimizeCli, HelpListsTheObjectivesAndCliMdEveryOption) {
   const RunResult r = run("optimize --help");
   ASSERT_EQ(r.code, 0);
-  for (const char* name : {"trusted-share", "max-window", "blur"}) {
+  for (const char* name : {"trusted-share", "max-window", "blur", "speed", "cost-of-transport",
+                           "trusted-frames-per-m", "joint-speed"}) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
   }
   const std::string doc = slurp(fs::path(GAITTRUST_SOURCE_DIR) / "docs" / "cli.md");

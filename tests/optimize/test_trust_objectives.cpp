@@ -56,7 +56,9 @@ TEST(TrustObjectives, OptionParsersNameTheOption) {
                InputError);
   EXPECT_THROW(parse_vary_range("lateral.amplitude_rad=0.5:0.5", "--vary"), InputError);
   EXPECT_THROW(parse_vary_range("lateral.amplitude_rad=0.5", "--vary"), InputError);
-  EXPECT_THROW(parse_vary_range("robot.joints=4:8", "--vary"), InputError);
+  EXPECT_TRUE(parse_vary_range("robot.joints=4:8", "--vary").is_integer);
+  EXPECT_FALSE(parse_vary_range("lateral.amplitude_rad=0.2:0.8", "--vary").is_integer);
+  EXPECT_THROW(parse_vary_range("robot.joints=4.5:8", "--vary"), InputError);  // not whole
   EXPECT_THROW(parse_vary_range("lateral.amplitud_rad=0:1", "--vary"), InputError);
   try {
     parse_vary_range("lateral.amplitude_rad=0.9:0.1", "--vary lateral.amplitude_rad=0.9:0.1");

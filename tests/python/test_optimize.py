@@ -131,7 +131,7 @@ class OptimizeTest(unittest.TestCase):
             (dict(vary={"lateral.amplitud_rad": (0.3, 0.9)}), "lateral.amplitud_rad"),
             (dict(vary={"lateral.amplitude_rad": (0.6, 0.6)}), "LO < HI"),
             (dict(vary={"lateral.amplitude_rad": (0.3,)}), "(LO, HI)"),
-            (dict(vary={"robot.joints": (4, 20)}), "real-valued"),
+            (dict(vary={"robot.joints": (4.5, 20)}), "expected an integer"),
             (dict(vary={"lateral.amplitude_rad": (0.7, 0.9)}), "starting gait"),
             (dict(constraints=["blur<=4", "blur>=10"]), "constraints"),
             (dict(objectives=["speedy"]), "speedy"),

@@ -206,6 +206,18 @@ run("optimize", "--preset", "sidewind", "--vary", "lateral.amplitude_rad=0.3:0.9
 opt = load(os.path.join(opt_dir, "summary.json"))
 validate("optimize-summary", opt, "optimize --preset sidewind")
 must_reject("optimize-summary", {**opt, "population": 10}, "a population not a multiple of 4")
+must_reject("optimize-summary", {k: v for k, v in opt.items() if k != "start"},
+            "a whole run without the starting gait's scores")
+# With physics objectives (8 one-cycle MuJoCo runs): the summary's physics block.
+opt_dir = os.path.join(tmp, "optimize_physics")
+run("optimize", "--preset", "slither", "--vary", "lateral.amplitude_rad=0.1:0.9",
+    "--objectives", "trusted-frames-per-m,speed", "--constraint", "joint-speed<=8",
+    "--threshold-deg", "15", "--blur-px", "4", "--physics-cycles", "1", "--population", "8",
+    "--generations", "0", "--out", opt_dir)
+opt = load(os.path.join(opt_dir, "summary.json"))
+validate("optimize-summary", opt, "optimize --preset slither with physics")
+must_reject("optimize-summary", {**opt, "physics": {**opt["physics"], "threads": 0}},
+            "no threads")
 
 # The workbench's --frame-stats, when a display can be had.
 if shutil.which("xvfb-run"):
