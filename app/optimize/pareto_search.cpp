@@ -108,6 +108,32 @@ double Evaluation::value(Objective id) const {
   return std::isnan(trust) ? motion.value(id) : trust;
 }
 
+void Evaluation::set_value(Objective id, double v) {
+  switch (id) {
+    case Objective::trusted_share:
+      score.trusted_share = v;
+      return;
+    case Objective::max_window:
+      score.max_window = v;
+      return;
+    case Objective::blur:
+      score.blur_px = v;
+      return;
+    case Objective::speed:
+      motion.distance_m_per_cycle = v;
+      return;
+    case Objective::cost_of_transport:
+      motion.cost_of_transport = v;
+      return;
+    case Objective::trusted_frames_per_m:
+      motion.trusted_frames_per_m = v;
+      return;
+    case Objective::joint_speed:
+      motion.joint_speed_rad_s = v;
+      return;
+  }
+}
+
 namespace {
 
 // Infeasible gaits rank behind every feasible one on every objective (the shares' minimised

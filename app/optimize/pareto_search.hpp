@@ -61,6 +61,8 @@ struct Evaluation {
   double violation = 0.0;  // summed over the constraints
   bool feasible() const { return valid && violation == 0.0; }
   double value(Objective id) const;
+  // Sets what value(id) returns (an evaluation rebuilt from a Dask worker's numbers).
+  void set_value(Objective id, double v);
 };
 
 struct SearchResult {

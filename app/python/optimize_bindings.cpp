@@ -1,17 +1,20 @@
 // gaittrust.optimize: `gaittrust optimize`'s search (app/optimize, pagmo2's NSGA-II) from Python,
-// the front returned as numpy arrays by the CSV columns. With client= (a dask.distributed
-// Client) each population is scored on the cluster: an OptimizeTask, picklable, carries the
-// problem to the workers, which score their share of the gaits with the same code.
+// the front returned as numpy arrays by the CSV columns, with the trust and the physics
+// objectives. With client= (a dask.distributed Client) each population is scored on the cluster:
+// an OptimizeTask, picklable, carries the problem to the workers, which score their share of the
+// gaits with the same code (the search's batch evaluator hook, as the local threads are).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <gaittrust/timing/timing_design.hpp>
 #include <limits>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -36,7 +39,20 @@ struct OptimizeRequest {
   TrustRule rule;
   optimize::BlurCamera camera;
   std::optional<RobotHandle> robot;  // a Robot pickles as its URDF text
+  // The physics objectives' run (the command's --physics-cycles, --fps, --blur-px, --seed).
+  double physics_cycles = 4.0;
+  double fps = kDefaultCameraFps;
+  std::optional<double> blur_px;
+  unsigned seed = 1;
 };
+
+void check_range(const char* name, double v, double lo, double hi) {
+  if (!(v >= lo && v <= hi)) {
+    throw InputError("optimize", name,
+                     "expected " + io::format_number(lo) + " to " + io::format_number(hi) +
+                         ", got " + io::format_number(v));
+  }
+}
 
 // The problem of a request, checked as the command line checks it.
 optimize::SearchSpec spec_of(const OptimizeRequest& r) {
@@ -55,6 +71,19 @@ optimize::SearchSpec spec_of(const OptimizeRequest& r) {
   validate(r.rule, "rule");
   spec.rule = r.rule;
   spec.camera = r.camera;
+  check_range("physics_cycles", r.physics_cycles, 1e-3, 1e4);
+  check_range("fps", r.fps, 1e-3, 1e5);
+  if (r.blur_px) {
+    check_range("blur_px", *r.blur_px, 1e-3, 1e4);
+  }
+  spec.motion.physics_cycles = r.physics_cycles;
+  spec.motion.fps = r.fps;
+  spec.motion.blur_limit_px = r.blur_px;
+  spec.motion.camera = r.camera;
+  spec.motion.seed = r.seed;
+  spec.seed = r.seed;
+  optimize::check_physics_available(spec.objectives, spec.constraints,
+                                    physics::mujoco_version() != "none");
   spec.robot = robot_for(r.gait, r.robot, "optimize");
   return spec;
 }
@@ -70,9 +99,12 @@ OptimizeTask make_task(OptimizeRequest request) {
   return OptimizeTask{std::move(request), std::move(spec)};
 }
 
-// A row's evaluation as numbers: valid, violation, then every objective in objective_defs()'s
-// order (NaN for a gait the rules refuse).
-constexpr py::ssize_t kScoreColumns = 5;
+// A row's evaluation as numbers: valid, violation, then each objective the search measures
+// (measured_objectives: all's columns, those asked for and those constrained), NaN for a gait the
+// rules refuse.
+py::ssize_t score_columns(const optimize::SearchSpec& spec) {
+  return 2 + static_cast<py::ssize_t>(optimize::measured_objectives(spec).size());
+}
 
 py::array_t<double> score_rows(const OptimizeTask& task, const py::array_t<double>& rows_in) {
   const auto rows = rows_in.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
@@ -92,28 +124,33 @@ py::array_t<double> score_rows(const OptimizeTask& task, const py::array_t<doubl
   }
   std::vector<double> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto measured = optimize::measured_objectives(task.spec);
   for (const auto& ev : e) {
-    out.insert(out.end(),
-               {ev.valid ? 1.0 : 0.0, ev.violation, ev.valid ? ev.score.trusted_share : nan,
-                ev.valid ? ev.score.max_window : nan, ev.valid ? ev.score.blur_px : nan});
+    out.push_back(ev.valid ? 1.0 : 0.0);
+    out.push_back(ev.violation);
+    for (optimize::Objective id : measured) {
+      out.push_back(ev.valid ? ev.value(id) : nan);
+    }
   }
-  return to_numpy(std::move(out), {static_cast<py::ssize_t>(e.size()), kScoreColumns});
+  return to_numpy(std::move(out), {static_cast<py::ssize_t>(e.size()), score_columns(task.spec)});
 }
 
-std::vector<optimize::Evaluation> evaluations_of(const py::array_t<double>& scores) {
+std::vector<optimize::Evaluation> evaluations_of(const optimize::SearchSpec& spec,
+                                                 const py::array_t<double>& scores) {
   const auto a = scores.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
-  if (a.ndim() != 2 || a.shape(1) != kScoreColumns) {
-    throw InputError("optimize", "client", "expected each task to return an (n, 5) array");
+  const py::ssize_t columns = score_columns(spec);
+  if (a.ndim() != 2 || a.shape(1) != columns) {
+    throw InputError("optimize", "client",
+                     "expected each task to return an (n, " + std::to_string(columns) + ") array");
   }
+  const auto measured = optimize::measured_objectives(spec);
   std::vector<optimize::Evaluation> out(static_cast<std::size_t>(a.shape(0)));
   for (py::ssize_t i = 0; i < a.shape(0); ++i) {
     auto& e = out[static_cast<std::size_t>(i)];
     e.valid = *a.data(i, 0) != 0.0;
     e.violation = *a.data(i, 1);
-    if (e.valid) {
-      e.score.trusted_share = *a.data(i, 2);
-      e.score.max_window = *a.data(i, 3);
-      e.score.blur_px = *a.data(i, 4);
+    for (std::size_t k = 0; k < measured.size() && e.valid; ++k) {
+      e.set_value(measured[k], *a.data(i, 2 + static_cast<py::ssize_t>(k)));
     }
   }
   return out;
@@ -122,8 +159,9 @@ std::vector<optimize::Evaluation> evaluations_of(const py::array_t<double>& scor
 // The rows through the cluster, one part per worker thread, back in order.
 std::vector<optimize::Evaluation> evaluate_on_client(const ClientBatches& batches,
                                                      const py::object& task,
-                                                     const std::vector<std::vector<double>>& rows,
-                                                     std::size_t keys) {
+                                                     const optimize::SearchSpec& spec,
+                                                     const std::vector<std::vector<double>>& rows) {
+  const std::size_t keys = spec.vary.size();
   py::list parts;
   for (const auto& [begin, end] : batches.split(rows.size())) {
     std::vector<double> flat;
@@ -135,7 +173,7 @@ std::vector<optimize::Evaluation> evaluate_on_client(const ClientBatches& batche
   }
   std::vector<optimize::Evaluation> out;
   for (const auto& part : batches.map(task, parts)) {
-    auto e = evaluations_of(part.cast<py::array_t<double>>());
+    auto e = evaluations_of(spec, part.cast<py::array_t<double>>());
     out.insert(out.end(), e.begin(), e.end());
   }
   return out;
@@ -165,12 +203,13 @@ py::tuple task_state(const OptimizeTask& t) {
     vary.append(py::make_tuple(v.key, v.lo, v.hi));
   }
   return py::make_tuple(io::format_gait(r.gait), vary, r.objectives, r.constraints,
-                        rule_state(r.rule), r.camera.exposure_s, r.camera.focal_px, r.robot);
+                        rule_state(r.rule), r.camera.exposure_s, r.camera.focal_px, r.robot,
+                        r.physics_cycles, r.fps, r.blur_px, r.seed);
 }
 
 OptimizeTask task_of_state(const py::tuple& t) {
-  if (t.size() != 8) {
-    throw InputError("OptimizeTask", "state", "expected the 8 values OptimizeTask pickles");
+  if (t.size() != 12) {
+    throw InputError("OptimizeTask", "state", "expected the 12 values OptimizeTask pickles");
   }
   OptimizeRequest r;
   r.gait = io::parse_gait(t[0].cast<std::string>(), "OptimizeTask");
@@ -185,6 +224,10 @@ OptimizeTask task_of_state(const py::tuple& t) {
   r.camera.exposure_s = t[5].cast<double>();
   r.camera.focal_px = t[6].cast<double>();
   r.robot = t[7].cast<std::optional<RobotHandle>>();
+  r.physics_cycles = t[8].cast<double>();
+  r.fps = t[9].cast<double>();
+  r.blur_px = t[10].cast<std::optional<double>>();
+  r.seed = t[11].cast<unsigned>();
   return make_task(std::move(r));
 }
 
@@ -230,7 +273,7 @@ py::dict columns(const optimize::SearchSpec& spec, const std::vector<optimize::E
   for (optimize::Objective id : objectives) {
     std::vector<double> v;
     for (std::size_t i : which) {
-      v.push_back(all[i].valid ? all[i].score.value(id) : nan);
+      v.push_back(all[i].valid ? all[i].value(id) : nan);
     }
     out[py::str(std::string(optimize::objective_def(id).column))] = to_numpy(std::move(v));
   }
@@ -268,10 +311,16 @@ py::dict run_optimize(const Gait& gait, const py::dict& vary,
                       const std::vector<std::string>& objectives, const TrustRule& rule,
                       const std::vector<std::string>& constraints, double exposure_s,
                       double focal_px, const std::optional<RobotHandle>& robot, int population,
-                      int generations, long long seed, const py::object& client) {
+                      int generations, long long seed, double physics_cycles, double fps,
+                      std::optional<double> blur_px, std::optional<int> threads,
+                      const py::object& client) {
   if (seed < 0 || seed > 4294967295LL) {
     throw InputError("optimize", "seed", "expected 0 to 4294967295, got " + std::to_string(seed));
   }
+  // As the command's --threads: all cores by default; the output does not depend on it.
+  const int thread_count =
+      threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  check_range("threads", thread_count, 1, 1024);
   OptimizeRequest request;
   request.gait = gait;
   request.vary = vary_of(vary);
@@ -280,12 +329,16 @@ py::dict run_optimize(const Gait& gait, const py::dict& vary,
   request.rule = rule;
   request.camera = optimize::BlurCamera{exposure_s, focal_px};
   request.robot = robot;
+  request.physics_cycles = physics_cycles;
+  request.fps = fps;
+  request.blur_px = blur_px;
+  request.seed = static_cast<unsigned>(seed);
   check_camera(request.camera);
   validate(request.gait, "optimize");
   optimize::SearchSpec spec = spec_of(request);
   spec.population = population;
   spec.generations = generations;
-  spec.seed = static_cast<unsigned>(seed);
+  spec.threads = thread_count;  // the local run's; a worker scores its part on one thread
   optimize::check_search_spec(spec);
   optimize::SearchResult result;
   if (client.is_none()) {
@@ -296,7 +349,7 @@ py::dict run_optimize(const Gait& gait, const py::dict& vary,
     const ClientBatches batches(client, "optimize");
     const optimize::BatchEvaluator batch = [&](const std::vector<std::vector<double>>& rows) {
       py::gil_scoped_acquire locked;
-      return evaluate_on_client(batches, task, rows, spec.vary.size());
+      return evaluate_on_client(batches, task, spec, rows);
     };
     py::gil_scoped_release unlocked;
     result = optimize::run_search(spec, batch);
@@ -309,19 +362,26 @@ py::dict run_optimize(const Gait& gait, const py::dict& vary,
 void bind_optimize(py::module_& m) {
   py::class_<OptimizeTask>(m, "OptimizeTask",
                            "What a Dask worker runs for optimize(client=...): the problem, "
-                           "picklable; called on an (n, keys) array of rows it returns an (n, 5) "
-                           "array: valid, violation, trusted_share, max_window, blur_px")
+                           "picklable; called on an (n, keys) array of rows it returns an "
+                           "(n, 2 + m) array: valid, violation, then the m measured objectives "
+                           "(all's columns: trusted_share, max_window, then each other objective "
+                           "asked for or constrained, e.g. blur_px, distance_m_per_cycle)")
       .def("__call__", &score_rows, py::arg("rows"))
       .def(py::pickle(&task_state, &task_of_state));
   m.def("optimize", &run_optimize, py::arg("gait"), py::kw_only(), py::arg("vary"),
         py::arg("objectives"), py::arg("rule"), py::arg("constraints") = std::vector<std::string>{},
         py::arg("exposure_s") = kDefaultExposureS, py::arg("focal_px") = kDefaultFocalPx,
         py::arg("robot") = py::none(), py::arg("population") = 40, py::arg("generations") = 50,
-        py::arg("seed") = 1, py::arg("client") = py::none(),
+        py::arg("seed") = 1, py::arg("physics_cycles") = 4.0, py::arg("fps") = kDefaultCameraFps,
+        py::arg("blur_px") = py::none(), py::arg("threads") = py::none(),
+        py::arg("client") = py::none(),
         "The Pareto front of `gaittrust optimize` (NSGA-II over vary={key: (lo, hi)}): a dict of "
         "numpy arrays by pareto.csv's columns (each key, each objective), with 'keys', "
         "'objectives', 'gaits' (a Gait per row) and 'all' (every evaluation, all.csv's "
-        "columns). client=: a dask.distributed Client that scores each population");
+        "columns). The physics objectives (speed, cost-of-transport, trusted-frames-per-m) run "
+        "as the command's --physics-cycles, --fps, --blur-px and --seed; threads= as its "
+        "--threads (default all cores). client=: a dask.distributed Client that scores each "
+        "population");
 }
 
 }  // namespace gaittrust::python

@@ -76,6 +76,23 @@ TEST(BatchSearch, RefusesOneObjectiveAndAShortBatch) {
   EXPECT_THROW(evaluate_batch(spec, {{0.5}}), InputError);
 }
 
+// A worker's numbers come back by objective (the Python call's OptimizeTask): set_value is
+// value's inverse for each objective, and sets nothing else's.
+TEST(BatchSearch, EachObjectiveValueSetIsTheOneRead) {
+  double v = 0.25;
+  for (const auto& d : objective_defs()) {
+    Evaluation e;
+    e.set_value(d.id, v);
+    EXPECT_EQ(e.value(d.id), v) << d.name;
+    for (const auto& other : objective_defs()) {
+      if (other.id != d.id) {
+        EXPECT_EQ(e.value(other.id), Evaluation{}.value(other.id)) << d.name << " " << other.name;
+      }
+    }
+    v += 1.5;
+  }
+}
+
 TEST(BatchSearch, VaryRangeGivenApartIsCheckedAsTheOption) {
   const VaryRange r = make_vary_range("lateral.amplitude_rad", 0.25, 0.75, "vary");
   EXPECT_EQ(r.key, "lateral.amplitude_rad");

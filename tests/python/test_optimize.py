@@ -164,6 +164,7 @@ class ClientTest(unittest.TestCase):
         task = pickle.loads(pickle.dumps(self._task()))
         rows = np.column_stack([front["all"][k] for k in front["keys"]])[:12]
         scores = task(rows)
+        # valid, violation, then all's measured columns: trusted_share, max_window, blur_px.
         self.assertEqual(scores.shape, (12, 5))
         np.testing.assert_array_equal(scores[:, 2], front["all"]["trusted_share"][:12])
         np.testing.assert_array_equal(scores[:, 4], front["all"]["blur_px"][:12])
@@ -247,6 +248,63 @@ class ClientTest(unittest.TestCase):
         assert_same_front(self, gaittrust.optimize(four, robot=robot, client=PickleClient(2), **kw), local)
         chain = gaittrust.optimize(four, **kw)
         self.assertFalse(np.array_equal(chain["all"]["blur_px"], local["all"]["blur_px"]))
+
+    def test_a_physics_objective_through_the_client_is_the_cli_front(self):
+        # Frames per metre and speed are a MuJoCo run per gait (2 cycles, as locomote --cycles 2
+        # runs it); joint-speed, constrained only (3 of the 16 gaits miss it), is a measured
+        # column too. 16 evaluations, a few seconds.
+        kw = dict(vary=VARY, objectives=["trusted-frames-per-m", "speed"],
+                  constraints=["trusted-share>=0.02", "joint-speed<=5"],
+                  rule=gaittrust.TrustRule(threshold_deg=15.0), population=8, generations=1, seed=2,
+                  physics_cycles=2)
+        client = PickleClient(3)
+        try:
+            spread = gaittrust.optimize(gaittrust.preset("sidewind"), client=client, **kw)
+        except gaittrust.InputError as e:
+            if "physics library" not in str(e):
+                raise
+            self.skipTest("a build without physics")
+        self.assertEqual(client.calls, [[3, 3, 2]] * 2)
+        self.assertEqual(spread["objectives"], ["trusted_frames_per_m", "distance_m_per_cycle"])
+        self.assertEqual(sorted(spread["all"]), sorted(
+            list(VARY) + ["trusted_share", "max_window", "distance_m_per_cycle",
+                          "trusted_frames_per_m", "joint_speed_rad_s", "feasible"]))
+        self.assertGreater(len(spread["gaits"]), 1)
+        self.assertFalse(spread["all"]["feasible"].all())
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "front")
+            subprocess.run([CLI, "optimize", "--preset", "sidewind", *CLI_VARY,
+                            "--objectives", "trusted-frames-per-m,speed",
+                            "--constraint", "trusted-share>=0.02", "--constraint", "joint-speed<=5",
+                            "--threshold-deg", "15",
+                            "--population", "8", "--generations", "1", "--seed", "2",
+                            "--physics-cycles", "2", "--threads", "2", "--out", out],
+                           check=True, capture_output=True)
+            rows = read_csv(os.path.join(out, "pareto.csv"))
+            every = read_csv(os.path.join(out, "all.csv"))
+        self.assertEqual(len(spread["gaits"]), len(rows))
+        for i, row in enumerate(rows):
+            for column in spread["keys"] + spread["objectives"]:
+                self.assertEqual(float(row[column]), spread[column][i], (i, column))
+        self.assertEqual(len(every), 16)
+        for i, row in enumerate(every):
+            self.assertEqual(row["feasible"] == "1", spread["all"]["feasible"][i], i)
+            for column in spread["all"]:
+                if column != "feasible":
+                    self.assertEqual(float(row[column] or "nan"), spread["all"][column][i],
+                                     (i, column))
+        # The gaits moved, and differently: a front of physics numbers, not of zeros.
+        speeds = spread["all"]["distance_m_per_cycle"]
+        self.assertGreater(np.nanmax(speeds), 0.1)
+        self.assertGreater(len(set(speeds[~np.isnan(speeds)])), 8)
+        # The local run on threads gives the same front and evaluations.
+        assert_same_front(self, gaittrust.optimize(gaittrust.preset("sidewind"), threads=2, **kw),
+                          spread)
+        for bad, needle in [(dict(physics_cycles=0.0), "physics_cycles"), (dict(fps=-1.0), "fps"),
+                            (dict(blur_px=0.0), "blur_px"), (dict(threads=0), "threads")]:
+            with self.assertRaises(gaittrust.InputError, msg=str(bad)) as e:
+                gaittrust.optimize(gaittrust.preset("sidewind"), **dict(kw, **bad))
+            self.assertIn(needle, str(e.exception), bad)
 
     def test_gait_pickles_as_its_file(self):
         g = gaittrust.preset("slither")
