@@ -12,8 +12,8 @@ endif()
 message(STATUS "gaittrust: physics (MuJoCo) ${GAITTRUST_PHYSICS_FOUND}")
 set(GAITTRUST_PHYSICS_FOUND ${GAITTRUST_PHYSICS_FOUND} PARENT_SCOPE)
 
-add_library(gaittrust_physics STATIC src/body_model.cpp src/body_points.cpp src/link_inertia.cpp src/servo_model.cpp src/locomotion_settings.cpp
-  src/locomotion_files.cpp src/locomotion_metrics.cpp src/gait_drive.cpp)
+add_library(gaittrust_physics STATIC src/body_model.cpp src/body_points.cpp src/gait_drive.cpp src/link_inertia.cpp src/servo_model.cpp src/locomotion_settings.cpp
+  src/locomotion_files.cpp src/locomotion_metrics.cpp)
 if(GAITTRUST_PHYSICS_FOUND)
   target_sources(gaittrust_physics PRIVATE src/locomotion.cpp src/anisotropic_friction.cpp)
   target_link_libraries(gaittrust_physics PRIVATE mujoco::mujoco)

@@ -92,12 +92,7 @@ void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// What drives the joints, and how long one cycle is.
-struct Drive {
-  physics::JointDrive joints;
-  double cycle_s = 1.0;
-  std::string name;
-};
+using Drive = physics::GaitDrive;
 
 Drive gait_drive(const LocomoteOptions& o, const Gait& gait) {
   double omega = gait.temporal_freq_rad_s;
@@ -109,20 +104,13 @@ Drive gait_drive(const LocomoteOptions& o, const Gait& gait) {
     throw InputError(o.gait.file.empty() ? "--preset" : o.gait.file, "temporal_freq_rad_s",
                      "a gait that moves (omega != 0), or --cycles-per-s");
   }
-  Drive d;
-  d.cycle_s = kTwoPi / std::abs(omega);
-  d.name = "gait";
-  d.joints = physics::gait_joint_drive(gait, omega);
-  return d;
+  return physics::gait_drive(gait, omega);
 }
 
 Drive timing_drive(const LocomoteOptions& o, const Gait& gait) {
-  auto table = std::make_shared<const TimingTable>(io::read_timing_file(o.timing));
-  Drive d;
-  d.cycle_s = table->cycle_time_s;
-  d.name = "timing " + o.timing;
-  d.joints = physics::timing_joint_drive(gait, table);
-  return d;
+  return physics::timing_drive(gait,
+                               std::make_shared<const TimingTable>(io::read_timing_file(o.timing)),
+                               "timing " + o.timing);
 }
 
 // The log's commands, linear between rows, held before the first and after the last.
@@ -169,23 +157,22 @@ RobotChain commands_robot(const LocomoteOptions& o, int joints) {
   return builtin_chain(r);
 }
 
-// The gait's robot keys are the body's and the servos' defaults; the options override them.
-void apply_limits(LocomoteOptions& o, const RobotChain& chain, const Robot* gait_robot) {
+// The gait's robot keys are the body's and the servos' defaults (physics::gait_defaults, as the
+// workbench has them); the options override them.
+void apply_limits(LocomoteOptions& o, const RobotChain& chain, const Gait* gait) {
   physics::LocomotionSettings& s = o.settings;
-  if (gait_robot && !o.radius_option->count()) {
-    s.module_radius_m = gait_robot->module_radius_m;
+  const physics::LocomotionSettings defaults = physics::gait_defaults(chain, gait);
+  if (!o.radius_option->count()) {
+    s.module_radius_m = defaults.module_radius_m;
   }
-  if (gait_robot && !o.mass_option->count()) {
-    s.module_mass_kg = gait_robot->module_mass_kg;
+  if (!o.mass_option->count()) {
+    s.module_mass_kg = defaults.module_mass_kg;
   }
-  const double gait_speed = gait_robot ? gait_robot->max_joint_speed_rad_s : 0.0;
-  const double gait_torque = gait_robot ? gait_robot->max_joint_torque_nm : 0.0;
-  s.max_joint_speed_rad_s = o.max_speed_option->count()
-                                ? o.max_speed
-                                : physics::default_max_joint_speed_rad_s(chain, gait_speed);
-  s.max_joint_torque_nm = o.max_torque_option->count()
-                              ? o.max_torque
-                              : physics::default_max_joint_torque_nm(chain, gait_torque);
+  s.vertical_joint = defaults.vertical_joint;
+  s.max_joint_speed_rad_s =
+      o.max_speed_option->count() ? o.max_speed : defaults.max_joint_speed_rad_s;
+  s.max_joint_torque_nm =
+      o.max_torque_option->count() ? o.max_torque : defaults.max_joint_torque_nm;
   if (o.servo_option->count()) {
     const physics::ServoModel servo = physics::read_servo_file(o.servo);
     s.servo_delay_s = servo.delay_s;
@@ -198,9 +185,7 @@ void apply_limits(LocomoteOptions& o, const RobotChain& chain, const Robot* gait
   if (o.inertia != "urdf" && o.inertia != "geometry") {
     throw InputError("--inertia", "", "expected urdf or geometry, got '" + o.inertia + "'");
   }
-  // The built-in chain has no inertials: its links are always solids of their capsules.
-  s.inertia = o.inertia == "urdf" && !chain.bodies.empty() ? physics::InertiaSource::urdf
-                                                           : physics::InertiaSource::geometry;
+  s.inertia = o.inertia == "urdf" ? defaults.inertia : physics::InertiaSource::geometry;
 }
 
 // The figure of --render: the chassis' path and the body at phases 0, 1/4, 1/2 and 3/4 of the
@@ -261,7 +246,6 @@ void run_locomote(LocomoteOptions& o) {
     chain = robot ? *robot : builtin_chain(gait->robot);
     drive = o.timing_option->count() ? timing_drive(o, *gait) : gait_drive(o, *gait);
     description.gait = gait->name;
-    o.settings.vertical_joint = physics::first_lateral_joint(*gait);
   }
   if (o.cycles_option->count() || !o.commands_option->count()) {
     check_number_option("--cycles", o.cycles, 1e-3, 1e4);
@@ -270,7 +254,7 @@ void run_locomote(LocomoteOptions& o) {
   if (o.duration_option->count()) {
     o.settings.duration_s = o.duration_s;
   }
-  apply_limits(o, *chain, gait ? &gait->robot : nullptr);
+  apply_limits(o, *chain, gait ? &*gait : nullptr);
   description.robot = chain->name;
   description.drive = drive.name;
   description.cycles_per_s = 1.0 / drive.cycle_s;

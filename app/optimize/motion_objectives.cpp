@@ -86,13 +86,13 @@ MotionScore score_motion(const Gait& gait, const MotionSpec& spec,
   }
   trusted_time(gait, spec, trust, m);
   const RobotChain chain = robot ? *robot : builtin_chain(gait.robot);
-  const physics::LocomotionSettings settings =
-      physics::gait_locomotion_defaults(gait, chain, spec.physics_cycles * m.cycle_s, spec.seed);
-  const physics::JointDrive drive = m.timing
-                                        ? physics::timing_joint_drive(gait, m.timing)
-                                        : physics::gait_joint_drive(gait, gait.temporal_freq_rad_s);
+  physics::LocomotionSettings settings = physics::gait_defaults(chain, &gait);
+  settings.seed = spec.seed;
+  settings.duration_s = spec.physics_cycles * m.cycle_s;
+  const physics::GaitDrive drive = m.timing ? physics::timing_drive(gait, m.timing, "timing")
+                                            : physics::gait_drive(gait, gait.temporal_freq_rad_s);
   const physics::LocomotionRun run =
-      physics::run_locomotion(chain, drive, settings, gait.robot.camera_mount.rotation());
+      physics::run_locomotion(chain, drive.joints, settings, gait.robot.camera_mount.rotation());
   m.distance_m_per_cycle = run.metrics.distance_m_per_cycle;
   m.cost_of_transport = run.metrics.cost_of_transport;
   m.warnings = run.warnings;

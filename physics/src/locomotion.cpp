@@ -32,7 +32,8 @@ struct DataDeleter {
 };
 
 // MuJoCo's XML compiler and its warning hook are process-wide: runs on several threads (optimize
-// --threads) load their models one at a time; stepping needs no lock (each run its own data).
+// --threads, the workbench's newer edit while an older run winds down) load their models one at
+// a time; stepping needs no lock (each run its own data).
 std::mutex load_mutex;
 
 std::unique_ptr<mjModel, ModelDeleter> load_model(const std::string& mjcf) {
@@ -84,8 +85,13 @@ double reach_below(const mjModel* m, const mjData* d, int g) {
 class Simulation {
  public:
   Simulation(const RobotChain& chain, const JointDrive& drive, const LocomotionSettings& s,
-             const Eigen::Matrix3d& mount)
-      : chain_(chain), drive_(drive), s_(s), mount_(mount), n_(chain.joint_count()) {
+             const Eigen::Matrix3d& mount, const std::atomic<bool>* cancel)
+      : chain_(chain),
+        drive_(drive),
+        s_(s),
+        mount_(mount),
+        n_(chain.joint_count()),
+        cancel_(cancel) {
     body_ = body_model(chain, s);
     model_ = load_model(body_.mjcf);
     data_.reset(mj_makeData(model_.get()));
@@ -112,12 +118,18 @@ class Simulation {
   double alpha_of(int j, double q) const {
     return (q - chain_.joints[j].offset_rad) / chain_.joints[j].sign;
   }
+  void check_cancel() const {
+    if (cancel_ && cancel_->load(std::memory_order_relaxed)) {
+      throw LocomotionCancelled{};
+    }
+  }
 
   const RobotChain& chain_;
   const JointDrive& drive_;
   const LocomotionSettings& s_;
   Eigen::Matrix3d mount_;
   int n_;
+  const std::atomic<bool>* cancel_;
   BodyModel body_;
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;
@@ -302,6 +314,7 @@ LocomotionRun Simulation::run() {
   mjData* d = data_.get();
   const auto start = std::chrono::steady_clock::now();
   for (long long i = 0; i < steps; ++i) {
+    check_cancel();
     const double t = i * s_.dt_s;
     mj_step1(m, d);
     if (i % every == 0) {
@@ -338,9 +351,12 @@ std::string mujoco_version() {
 
 LocomotionRun run_locomotion(const RobotChain& chain, const JointDrive& drive,
                              const LocomotionSettings& settings,
-                             const Eigen::Matrix3d& camera_mount) {
+                             const Eigen::Matrix3d& camera_mount, const std::atomic<bool>* cancel) {
   validate(settings);
-  Simulation simulation(chain, drive, settings, camera_mount);
+  if (cancel && cancel->load(std::memory_order_relaxed)) {
+    throw LocomotionCancelled{};
+  }
+  Simulation simulation(chain, drive, settings, camera_mount, cancel);
   return simulation.run();
 }
 

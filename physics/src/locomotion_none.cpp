@@ -10,7 +10,7 @@ std::string mujoco_version() {
 }
 
 LocomotionRun run_locomotion(const RobotChain&, const JointDrive&, const LocomotionSettings&,
-                             const Eigen::Matrix3d&) {
+                             const Eigen::Matrix3d&, const std::atomic<bool>*) {
   throw InputError("locomote", "",
                    "expected a gaittrust built with physics; this one was built without MuJoCo "
                    "(GAITTRUST_BUILD_PHYSICS, libmujoco-dev)");

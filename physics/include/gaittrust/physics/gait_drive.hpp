@@ -1,27 +1,34 @@
 #pragma once
-// How a gait drives the simulated joints, shared by `locomote --gait` and `optimize`'s physics
-// objectives so that both run the same commands: at a constant phase rate or along a timing table,
-// and the settings the gait's own robot keys give when no option overrides them.
+// A gait as the simulation's drive (docs/physics.md "The drive") and the settings its robot keys
+// give (docs/physics.md "Parameters and their defaults"): one place for `gaittrust locomote` and
+// the workbench's Locomotion readout, so both run the same simulation for the same gait.
 #include <gaittrust/model/gait.hpp>
 #include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/physics/locomotion_settings.hpp>
 #include <gaittrust/timing/timing_table.hpp>
 #include <memory>
+#include <string>
 
 namespace gaittrust::physics {
 
-// The gait's joint angles at omega_rad_s of phase (omega != 0; its sign runs the wave backwards).
-JointDrive gait_joint_drive(const Gait& gait, double omega_rad_s);
-// The gait along the table's phase, cycle after cycle.
-JointDrive timing_joint_drive(const Gait& gait, std::shared_ptr<const TimingTable> table);
-// The first joint on the lateral wave (its axis starts vertical: LocomotionSettings's
-// vertical_joint), 0 when no joint is.
-int first_lateral_joint(const Gait& gait);
-// locomote's settings for `gait` on `chain` when no option is given: the gait's module radius and
-// mass, its joint limits where > 0 (else the chain's or the defaults), the URDF's inertials when
-// the chain has bodies, its first lateral joint, a plane, `seed` and `duration_s`.
-LocomotionSettings gait_locomotion_defaults(const Gait& gait, const RobotChain& chain,
-                                            double duration_s, unsigned seed);
+struct GaitDrive {
+  JointDrive joints;
+  double cycle_s = 1.0;  // one cycle of the drive
+  std::string name;      // report.json's "drive": "gait", "timing F", "commands F"
+};
+
+// The gait's angles at phase = omega t / 2 pi (omega != 0; its sign is the direction).
+GaitDrive gait_drive(const Gait& gait, double omega_rad_s);
+// The table's phase, its knots followed cycle after cycle from phase 0 at t = 0 (as
+// `simulate --timing`); `name` is the drive's ("timing F").
+GaitDrive timing_drive(const Gait& gait, std::shared_ptr<const TimingTable> table,
+                       std::string name);
+
+// The settings a gait (null: none, a command log) and the chain give: the gait's module radius
+// and mass, the speed and torque limits (the chain's URDF limits, else the gait's when > 0, else
+// the defaults), the URDF's inertials when the chain has bodies, the first lateral joint
+// vertical. The rest are LocomotionSettings' defaults; `locomote`'s options go over them.
+LocomotionSettings gait_defaults(const RobotChain& chain, const Gait* gait);
 
 }  // namespace gaittrust::physics

@@ -4,6 +4,8 @@
 // the report's numbers. Without MuJoCo (GAITTRUST_BUILD_PHYSICS off or not found) run_locomotion
 // throws InputError saying the build has no physics.
 #include <Eigen/Geometry>
+#include <atomic>
+#include <exception>
 #include <functional>
 #include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/physics/locomotion_settings.hpp>
@@ -63,10 +65,19 @@ struct LocomotionRun {
 // The MuJoCo version this build runs ("2.2.2"), or "none".
 std::string mujoco_version();
 
+// What run_locomotion throws when its cancel flag was set (the workbench's newer edit replaced
+// the run): no result, nothing half written.
+struct LocomotionCancelled : std::exception {
+  const char* what() const noexcept override { return "locomotion run cancelled"; }
+};
+
 // `camera_mount` acts on the chain's camera as in the curve (conventions.md 18). InputError for an
 // unstable run (NaN, runaway speeds, deep penetration), naming the time and the likely cause.
+// `cancel`, when given, is read before the model is built and at every step: once true, the run
+// stops with LocomotionCancelled (another thread sets it).
 LocomotionRun run_locomotion(const RobotChain& chain, const JointDrive& drive,
                              const LocomotionSettings& settings,
-                             const Eigen::Matrix3d& camera_mount = Eigen::Matrix3d::Identity());
+                             const Eigen::Matrix3d& camera_mount = Eigen::Matrix3d::Identity(),
+                             const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace gaittrust::physics
