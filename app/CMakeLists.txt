@@ -86,6 +86,8 @@ add_library(gaittrust_gui_lib STATIC
   gui/portal_chooser.cpp
   gui/dropped_file.cpp
   gui/joint_log_readout.cpp
+  gui/locomotion_readout.cpp
+  gui/panels/locomotion_panel.cpp
   gui/ui_theme.cpp
   gui/probe.cpp
   gui/item_tooltip.cpp
@@ -99,6 +101,14 @@ target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gaittrust_gui_lib PRIVATE ${GLFW_INCLUDE_DIRS})
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render
   PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)
+# The Locomotion readout runs the physics library only where it is built with MuJoCo; else the
+# readout says "physics not built" (gui/locomotion_simulation_none.cpp).
+if(GAITTRUST_PHYSICS_FOUND)
+  target_sources(gaittrust_gui_lib PRIVATE gui/locomotion_simulation.cpp)
+  target_link_libraries(gaittrust_gui_lib PRIVATE gaittrust_physics)
+else()
+  target_sources(gaittrust_gui_lib PRIVATE gui/locomotion_simulation_none.cpp)
+endif()
 # The XDG desktop portal's file chooser is asked over D-Bus with GIO (app layer only; whether a
 # portal runs is found out at run time).
 pkg_check_modules(GIO REQUIRED IMPORTED_TARGET gio-2.0)

@@ -54,6 +54,10 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
   app.add_option("--joint-log", opt.joint_log,
                  "A joint-log CSV: its measured curve over the plot and the gait fit's readout "
                  "(File > Open joint log...)");
+  app.add_option("--play-physics", opt.play_physics_at_s,
+                 "S: the 3D view shows the simulated body S seconds into the Locomotion "
+                 "readout's run (Play physics)")
+      ->each([&opt](const std::string&) { opt.play_physics_set = true; });
   app.add_option("--replay", opt.replay, "Open the replay panel on this trajectory or g2o graph");
   app.add_option("--replay-stamps", opt.replay_stamps, "Vertex times of the graph");
   app.add_option("--replay-phase-log", opt.replay_phase_log, "Phase log of the replay");
@@ -130,6 +134,11 @@ ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), w
     open_replay();
   }
   wb.view.show_timing_tab = opt.show_timing;
+  if (opt.play_physics_set) {
+    cli::check_number_option("--play-physics", opt.play_physics_at_s, 0.0, 1e4);
+    wb.view.play_physics = true;
+    wb.view.physics_time_s = opt.play_physics_at_s;
+  }
 }
 
 void ScriptedRun::open_replay() {
@@ -178,6 +187,11 @@ void ScriptedRun::before_frame(double now_s) {
   if (scripted() && wb_.replay.open && frame_ + 1 == opt_.frames) {
     // The last frame of a scripted run draws the replay as optimised, not as it was meanwhile.
     wb_.replay.wait_for_optimization();
+  }
+  if (!opt_.screenshot.empty() && frame_ + 1 == opt_.frames) {
+    // ... and the Locomotion readout of the gait it shows, not the run before it.
+    wb_.recompute();
+    wb_.locomotion.finish_now();
   }
   if (drag_key_.empty()) {
     return;

@@ -22,8 +22,10 @@ struct ScriptOptions {
   bool show_timing = false;   // the Gait timing tab in front
   long long frames = 3;
   std::vector<std::string> set;
-  std::string recorded_curve;    // a curve CSV drawn over the deviation plot
-  std::string robot, joint_log;  // File > Open robot... and File > Open joint log...
+  std::string recorded_curve;      // a curve CSV drawn over the deviation plot
+  std::string robot, joint_log;    // File > Open robot... and File > Open joint log...
+  double play_physics_at_s = 0.0;  // Play physics on, the run's time shown
+  bool play_physics_set = false;
   // The replay panel, opened at start.
   std::string replay, replay_stamps, replay_phase_log, replay_groundtruth, replay_trust;
   std::string replay_layout = "overlay", replay_color = "phase", replay_view = "top";

@@ -124,7 +124,45 @@ void Workbench::recompute() {
   }
   timing.update(computed_revision_, doc.gait().name, curve, table, doc.timing());
   compare_joint_log_with_gait();
+  request_locomotion();
+  locomotion.poll();
   update_poses();
+}
+
+// A run when the gait, the robot or the timing it follows changed: during a slider drag every
+// frame's edit cancels the run of the frame before (the UI thread never waits on one).
+void Workbench::request_locomotion() {
+  if (!locomotion_physics_built()) {
+    return;
+  }
+  const std::shared_ptr<const RobotChain> chain = robot_active() ? robot : nullptr;
+  const std::optional<TimingTable>& t = view.locomotion_timed ? timing.table() : std::nullopt;
+  const bool same_timing =
+      t ? locomotion_timing_ && *locomotion_timing_ == *t : locomotion_timing_ == nullptr;
+  if (locomotion_gait_ && *locomotion_gait_ == doc.gait() && locomotion_robot_ == chain &&
+      same_timing) {
+    return;
+  }
+  locomotion_gait_ = doc.gait();
+  locomotion_robot_ = chain;
+  if (!same_timing) {
+    locomotion_timing_ = t ? std::make_shared<const TimingTable>(*t) : nullptr;
+  }
+  LocomotionRequest r;
+  r.gait = doc.gait();
+  r.robot = chain;
+  r.timing = locomotion_timing_;
+  r.cycles = kLocomotionCycles;
+  locomotion.request(std::move(r));
+}
+
+std::optional<std::size_t> Workbench::physics_sample() const {
+  const auto& r = locomotion.result();
+  if (!r || r->time_s.empty()) {
+    return std::nullopt;
+  }
+  const auto at = std::lower_bound(r->time_s.begin(), r->time_s.end(), view.physics_time_s);
+  return std::min(static_cast<std::size_t>(at - r->time_s.begin()), r->time_s.size() - 1);
 }
 
 void Workbench::update_poses() {
@@ -824,6 +862,17 @@ void Workbench::apply_one(const action::DismissMessage&) {
 // ---- the frame ----
 
 void Workbench::advance_playback(double dt_s) {
+  const auto& run = locomotion.result();
+  if (view.play_physics && run && !run->time_s.empty()) {
+    // The simulated body's own clock, looping over the run; the phase (the plot's cursor) is
+    // the run's at that time.
+    if (view.playing) {
+      view.physics_time_s =
+          std::fmod(view.physics_time_s + view.play_speed * dt_s, run->time_s.back());
+    }
+    view.phase = wrap_phase(run->cycles[*physics_sample()]);
+    return;
+  }
   if (!view.playing) {
     return;
   }

@@ -23,6 +23,7 @@
 #include "gui/document.hpp"
 #include "gui/file_dialog.hpp"
 #include "gui/joint_log_readout.hpp"
+#include "gui/locomotion_readout.hpp"
 #include "gui/panel_cover.hpp"
 #include "gui/panels/replay_panel.hpp"
 #include "gui/timing_model.hpp"
@@ -43,6 +44,11 @@ struct ViewState {
   // The deviation plot's series hidden from its legend (render::series_bit()s; view state, not
   // the document's, not saved in the session).
   unsigned plot_hidden = 0;
+  // The Locomotion readout: its run follows the Gait timing tab's table (else the gait's rate);
+  // Play physics shows the simulated body at physics_time_s of that run (playback moves it).
+  bool locomotion_timed = false;
+  bool play_physics = false;
+  double physics_time_s = 0.0;
 };
 
 // Text being typed into the panels' fields: not part of the document until an action uses it.
@@ -66,6 +72,13 @@ struct DrawnFrame {
   long long trust_revision = -1;  // ... of the table the Trust panel listed
   double trust_trusted_fraction = 0.0;
   double view_deviation_deg = 0.0;  // the 3D view's pose
+  // The Locomotion readout's run the 3D view showed (its request id, -1: none), whether marked
+  // stale, and the sample of it Play physics drew (-1: the gait's pose).
+  long long locomotion_shown_id = -1;
+  bool locomotion_shown_stale = false;
+  long long physics_sample_drawn = -1;
+  // The travel arrow in the drawn pose's chassis frame (zero: none drawn).
+  Eigen::Vector3d travel_in_chassis = Eigen::Vector3d::Zero();
   // Where named widgets (menus, menu items, sliders by key) were last drawn, in pixels: min x, min
   // y, max x, max y. Tests that click with real input events (xdotool) read them (--probe).
   std::map<std::string, std::array<float, 4>> items;
@@ -122,6 +135,12 @@ class Workbench {
   std::optional<double> gait_t0_s() const;
   // Waits for the joint log's job and takes its readout (scripted runs); throws its InputError.
   void finish_joint_log_now();
+  // The Locomotion readout (the 3D view's): a run on physics of the gait, robot and timing,
+  // requested by recompute() when one of them changed, off the UI thread.
+  LocomotionReadout locomotion;
+  static constexpr double kLocomotionCycles = 4.0;  // `locomote`'s default
+  // Play physics: the sample of the readout's run at view.physics_time_s (none: no run).
+  std::optional<std::size_t> physics_sample() const;
   std::string last_export;  // the path last written, shown in the panel
   std::string status;       // the last message (errors included)
   DrawnFrame drawn;
@@ -156,7 +175,7 @@ class Workbench {
   // optimisation showing its progress, a file chooser whose answer is awaited): else the window
   // sleeps.
   bool animating() const {
-    return view.playing || dialog.asking() || joint_log_computing() ||
+    return view.playing || dialog.asking() || joint_log_computing() || locomotion.running() ||
            (replay.open && replay.model().optimization_progress().running);
   }
   // What the unsaved-changes question is about; none when it is not asked. recovered_edit: the
@@ -239,6 +258,7 @@ class Workbench {
   void trust_tabs(PanelContext& c);
   void tabbed_panel(PanelContext& c, ImVec2 pos, ImVec2 size, ImGuiCond cond);
   void advance_playback(double dt_s);
+  void request_locomotion();
   void update_poses();
 
   CurveWorkspace workspace_;
@@ -246,6 +266,10 @@ class Workbench {
   long long computed_revision_ = -1;
   bool robot_changed_ = false;
   std::future<JointLogReadout> joint_log_job_;
+  // What the last locomotion request ran (recompute asks again when one differs).
+  std::optional<Gait> locomotion_gait_;
+  std::shared_ptr<const RobotChain> locomotion_robot_;
+  std::shared_ptr<const TimingTable> locomotion_timing_;
   long long joint_log_revision_ = -1;
   std::optional<std::pair<Gait, double>>
       timed_gait_;  // a fitted gait and its t0_s  // the document revision the readout compares

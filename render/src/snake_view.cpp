@@ -100,6 +100,27 @@ void arrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness) {
                         ImVec2(b.x - s * ux - 0.5f * s * uy, b.y - s * uy + 0.5f * s * ux), color);
 }
 
+// The path and the travel arrow (white), in the pose's chassis frame; the arrow 6 modules long.
+void draw_travel(ImDrawList* dl, const GaitPose& pose, const SnakeViewTravel& travel, double len,
+                 const OrbitProjection& view) {
+  const Eigen::Matrix3d vt = pose.chassis.axes.transpose();
+  std::vector<ImVec2> at;
+  at.reserve(travel.path.size());
+  for (const Eigen::Vector3d& p : travel.path) {
+    at.push_back(view.project(vt * (p - pose.chassis.origin)));
+  }
+  if (at.size() > 1) {
+    dl->AddPolyline(at.data(), static_cast<int>(at.size()), IM_COL32(200, 200, 210, 150),
+                    ImDrawFlags_None, 1.5f);
+  }
+  if (travel.direction.norm() > 0.0) {
+    const ImU32 white = travel.stale ? IM_COL32(240, 240, 245, 90) : IM_COL32(240, 240, 245, 255);
+    const Eigen::Vector3d tip = vt * travel.direction.normalized() * 6.0 * len;
+    arrow(dl, view.project(Eigen::Vector3d::Zero()), view.project(tip), white, 3.0f);
+    dl->AddText(view.project(tip), white, "travel");
+  }
+}
+
 }  // namespace
 
 double mean_point_spacing_m(const GaitPose& pose) {
@@ -113,7 +134,8 @@ double mean_point_spacing_m(const GaitPose& pose) {
 
 void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
                      const std::vector<const GaitPose*>& ghosts, double module_length_m,
-                     OrbitCamera& camera, const SnakeViewStyle& style, bool interactive) {
+                     OrbitCamera& camera, const SnakeViewStyle& style, bool interactive,
+                     const SnakeViewTravel* travel) {
   const ImVec2 min = ImGui::GetCursorScreenPos();
   const ImVec2 max(min.x + size.x, min.y + size.y);
   ImGui::InvisibleButton(id, size,
@@ -176,6 +198,9 @@ void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
     }
   }
 
+  if (travel) {
+    draw_travel(dl, pose, *travel, len, view);
+  }
   // Chassis axes at its origin (the origin of this view).
   const ImVec2 o = view.project(Eigen::Vector3d::Zero());
   const ImU32 colors[3] = {IM_COL32(230, 60, 60, 255), IM_COL32(70, 200, 80, 255),

@@ -14,6 +14,8 @@
 #   gui_test.sh BUILD_DIR SOURCE_DIR recorded-overlay    a recorded curve's band and the speed artefacts' marks
 #   gui_test.sh BUILD_DIR SOURCE_DIR joint-log-overlay   the lab snake's measured curve and band over the
 #                                                        model's, the readout above the plot
+#   gui_test.sh BUILD_DIR SOURCE_DIR play-physics        the Locomotion readout and its travel arrow, and
+#                                                        Play physics' simulated body over its path
 #   gui_test.sh BUILD_DIR SOURCE_DIR hostile-arguments   NaN and out-of-range numbers, a FIFO nobody writes
 #                                                        to, two outputs in one file: exit 2, no hang, the
 #                                                        session untouched
@@ -107,6 +109,31 @@ case "$what" in
     cat "$out/joint-log-bad.err"
     [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
     grep -q "freiburg1_xyz-phase.csv" "$out/joint-log-bad.err"
+    ;;
+  play-physics)
+    # The Locomotion readout over the 3D view (its line and the white travel arrow) and Play
+    # physics: the simulated body 2.5 s into the run, over its path (grey), in the same view.
+    if grep -q -e '^GAITTRUST_BUILD_PHYSICS:BOOL=OFF' -e '^mujoco_DIR:PATH=.*NOTFOUND' "$build/CMakeCache.txt"; then
+      echo "built without physics"; exit 77
+    fi
+    g=$src/assets/gaits/sidewind.gait.json
+    xvfb "$gui" "$g" --screenshot "$out/locomotion-readout.png" --frames 3
+    xvfb "$gui" "$g" --play-physics 2.5 --screenshot "$out/play-physics.png" --frames 3
+    "$check" size "$out/locomotion-readout.png" 1280 800
+    "$check" size "$out/play-physics.png" 1280 800
+    # The view below the readout's lines, right of the grid's label: the white travel arrow and
+    # its label (measured 123 and 91 pixels; 0 without the readout), the path's grey (measured
+    # 915 with Play physics, 216 of the grid's without), and the body moved.
+    "$check" count "$out/locomotion-readout.png" 450 170 910 395 240 240 245 40
+    "$check" count "$out/play-physics.png" 450 170 910 395 240 240 245 40
+    "$check" count "$out/play-physics.png" 450 170 910 395 130 130 140 500
+    "$check" differ "$out/locomotion-readout.png" "$out/play-physics.png" 450 170 910 395 0.01
+    set +e
+    xvfb "$gui" "$g" --play-physics nan --screenshot "$out/bad.png" --frames 1 2> "$out/play-physics-bad.err"
+    rc=$?
+    set -e
+    [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
+    grep -q -- "--play-physics" "$out/play-physics-bad.err"
     ;;
   hostile-arguments)
     g=$src/assets/gaits/slither.gait.json

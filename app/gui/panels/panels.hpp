@@ -42,6 +42,9 @@ void file_panel(PanelContext& c);
 void gait_editor_panel(PanelContext& c);
 // The snake in 3D with the most aligned and most deviated ghosts (gui/panels/snake_view_panel.cpp).
 void snake_view_panel(PanelContext& c);
+// The Locomotion readout, Play physics and its timing switch, above the 3D view
+// (gui/panels/locomotion_panel.cpp).
+void locomotion_readout(PanelContext& c);
 // Playback controls and the deviation plot with its draggable threshold
 // (gui/panels/deviation_panel.cpp).
 void deviation_panel(PanelContext& c);

@@ -25,6 +25,16 @@ struct SnakeViewStyle {
   bool links_as_segments = false;
 };
 
+// What the workbench's Locomotion readout adds to the view (app/gui/locomotion_readout.hpp), in
+// the frame of the pose's points (drawn, like the body, in the pose's chassis frame).
+struct SnakeViewTravel {
+  // The chassis' path (Play physics: the simulated body's own), a line through the body.
+  std::vector<Eigen::Vector3d> path;
+  // The direction of travel (unit; zero: none), an arrow from the chassis origin.
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  bool stale = false;  // the arrow faded: its run is of an older edit
+};
+
 // The mean distance between consecutive chassis points: a URDF robot's module length for the
 // view's scale.
 double mean_point_spacing_m(const GaitPose& pose);
@@ -33,6 +43,7 @@ double mean_point_spacing_m(const GaitPose& pose);
 // (right) and the wheel zooms. Ghosts are drawn faded behind the pose.
 void draw_snake_view(const char* id, ImVec2 size, const GaitPose& pose,
                      const std::vector<const GaitPose*>& ghosts, double module_length_m,
-                     OrbitCamera& camera, const SnakeViewStyle& style, bool interactive);
+                     OrbitCamera& camera, const SnakeViewStyle& style, bool interactive,
+                     const SnakeViewTravel* travel = nullptr);
 
 }  // namespace gaittrust::render
