@@ -23,12 +23,16 @@ LocomotionReadout::~LocomotionReadout() {
   // The futures of std::async wait for their threads as they are destroyed.
 }
 
-void LocomotionReadout::request(LocomotionRequest request) {
+void LocomotionReadout::cancel() {
   if (current_) {
     current_->cancel->store(true);
     retired_.push_back(std::move(*current_));
     current_.reset();
   }
+}
+
+void LocomotionReadout::request(LocomotionRequest request) {
+  cancel();
   request.id = ++last_id_;
   Job job;
   job.id = request.id;

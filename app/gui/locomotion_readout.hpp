@@ -25,6 +25,8 @@ class LocomotionReadout {
 
   // Starts the request's run (its id: the next); the running one is cancelled.
   void request(LocomotionRequest request);
+  // Cancels the running run (a newer edit came): its result will not be taken.
+  void cancel();
   // Takes the newest run's result once it is done and forgets the cancelled runs that stopped.
   // Never waits.
   void poll();

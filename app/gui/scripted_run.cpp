@@ -190,8 +190,7 @@ void ScriptedRun::before_frame(double now_s) {
   }
   if (!opt_.screenshot.empty() && frame_ + 1 == opt_.frames) {
     // ... and the Locomotion readout of the gait it shows, not the run before it.
-    wb_.recompute();
-    wb_.locomotion.finish_now();
+    wb_.finish_locomotion_now();
   }
   if (drag_key_.empty()) {
     return;

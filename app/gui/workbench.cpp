@@ -129,31 +129,44 @@ void Workbench::recompute() {
   update_poses();
 }
 
-// A run when the gait, the robot or the timing it follows changed: during a slider drag every
-// frame's edit cancels the run of the frame before (the UI thread never waits on one).
-void Workbench::request_locomotion() {
+// A run when the gait, the robot or the timing it follows changed: an edit cancels the running
+// run at once and the new one starts when the inputs have settled (a slider drag changes them
+// every frame; measured, starting a run per frame cost some 10 ms of CPU each on this machine's
+// two cores, which the frames' rasteriser needs). The UI thread never waits on a run.
+void Workbench::request_locomotion(bool now) {
   if (!locomotion_physics_built()) {
     return;
   }
-  const std::shared_ptr<const RobotChain> chain = robot_active() ? robot : nullptr;
-  const std::optional<TimingTable>& t = view.locomotion_timed ? timing.table() : std::nullopt;
-  const bool same_timing =
-      t ? locomotion_timing_ && *locomotion_timing_ == *t : locomotion_timing_ == nullptr;
-  if (locomotion_gait_ && *locomotion_gait_ == doc.gait() && locomotion_robot_ == chain &&
-      same_timing) {
+  LocomotionInputs in{doc.gait(), robot_active() ? robot : nullptr,
+                      view.locomotion_timed ? timing.table() : std::nullopt};
+  if (locomotion_requested_ && *locomotion_requested_ == in) {
+    locomotion_pending_ = false;
     return;
   }
-  locomotion_gait_ = doc.gait();
-  locomotion_robot_ = chain;
-  if (!same_timing) {
-    locomotion_timing_ = t ? std::make_shared<const TimingTable>(*t) : nullptr;
+  if (!locomotion_seen_ || !(*locomotion_seen_ == in)) {
+    locomotion_seen_ = in;
+    locomotion_seen_since_s_ = frame_s_;
+    locomotion.cancel();
+    locomotion_requested_.reset();  // its run will not finish: asked again even for these inputs
+  }
+  locomotion_pending_ = true;
+  if (!now && frame_s_ - locomotion_seen_since_s_ < kLocomotionSettle_s) {
+    return;
   }
   LocomotionRequest r;
-  r.gait = doc.gait();
-  r.robot = chain;
-  r.timing = locomotion_timing_;
+  r.gait = in.gait;
+  r.robot = in.robot;
+  r.timing = in.timing ? std::make_shared<const TimingTable>(*in.timing) : nullptr;
   r.cycles = kLocomotionCycles;
   locomotion.request(std::move(r));
+  locomotion_requested_ = std::move(in);
+  locomotion_pending_ = false;
+}
+
+void Workbench::finish_locomotion_now() {
+  recompute();
+  request_locomotion(true);
+  locomotion.finish_now();
 }
 
 std::optional<std::size_t> Workbench::physics_sample() const {
@@ -886,6 +899,7 @@ void Workbench::advance_playback(double dt_s) {
 }
 
 void Workbench::frame(double now_s, double dt_s) {
+  frame_s_ = now_s;
   // The one point of the frame where the document changes: every panel below draws this state.
   apply_actions();
   recompute();

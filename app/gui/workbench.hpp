@@ -139,6 +139,15 @@ class Workbench {
   // requested by recompute() when one of them changed, off the UI thread.
   LocomotionReadout locomotion;
   static constexpr double kLocomotionCycles = 4.0;  // `locomote`'s default
+  // An edit cancels the running run at once; the next starts once the gait, robot and timing
+  // have stayed the same this long (frame clock), so a slider drag starts none mid-motion.
+  static constexpr double kLocomotionSettle_s = 0.1;
+  // An edit's run is waiting for the edits to settle.
+  bool locomotion_pending() const { return locomotion_pending_; }
+  // What the readout shows is not the current gait's (a run pending or on its way).
+  bool locomotion_stale() const { return locomotion_pending_ || locomotion.stale(); }
+  // Starts the pending run now and waits for it (scripted runs' last frame).
+  void finish_locomotion_now();
   // Play physics: the sample of the readout's run at view.physics_time_s (none: no run).
   std::optional<std::size_t> physics_sample() const;
   std::string last_export;  // the path last written, shown in the panel
@@ -176,7 +185,7 @@ class Workbench {
   // sleeps.
   bool animating() const {
     return view.playing || dialog.asking() || joint_log_computing() || locomotion.running() ||
-           (replay.open && replay.model().optimization_progress().running);
+           locomotion_pending_ || (replay.open && replay.model().optimization_progress().running);
   }
   // What the unsaved-changes question is about; none when it is not asked. recovered_edit: the
   // last session, restored at start, holds unsaved changes and pending_path() is the file the
@@ -258,7 +267,7 @@ class Workbench {
   void trust_tabs(PanelContext& c);
   void tabbed_panel(PanelContext& c, ImVec2 pos, ImVec2 size, ImGuiCond cond);
   void advance_playback(double dt_s);
-  void request_locomotion();
+  void request_locomotion(bool now = false);
   void update_poses();
 
   CurveWorkspace workspace_;
@@ -266,10 +275,18 @@ class Workbench {
   long long computed_revision_ = -1;
   bool robot_changed_ = false;
   std::future<JointLogReadout> joint_log_job_;
-  // What the last locomotion request ran (recompute asks again when one differs).
-  std::optional<Gait> locomotion_gait_;
-  std::shared_ptr<const RobotChain> locomotion_robot_;
-  std::shared_ptr<const TimingTable> locomotion_timing_;
+  // What a locomotion run is asked for, what the last request ran (cleared when it was
+  // cancelled), and the inputs last seen with the frame time they first were.
+  struct LocomotionInputs {
+    Gait gait;
+    std::shared_ptr<const RobotChain> robot;
+    std::optional<TimingTable> timing;
+    bool operator==(const LocomotionInputs&) const = default;
+  };
+  std::optional<LocomotionInputs> locomotion_requested_, locomotion_seen_;
+  double locomotion_seen_since_s_ = 0.0;
+  bool locomotion_pending_ = false;
+  double frame_s_ = 0.0;  // the time of the frame being drawn
   long long joint_log_revision_ = -1;
   std::optional<std::pair<Gait, double>>
       timed_gait_;  // a fitted gait and its t0_s  // the document revision the readout compares

@@ -1,6 +1,7 @@
 // The workbench's Locomotion readout and Play physics, headless (issue 23 section 7): an edit
-// starts a run off the UI thread (the frame that applied it returns while the run goes on, the
-// readout marked stale), a newer edit cancels the older run and the older result is never taken,
+// starts a run off the UI thread once the edits settle (the frame that starts it returns while
+// the run goes on, the readout marked stale; a drag starts none mid-motion), a newer edit cancels
+// the older run and the older result is never taken,
 // the numbers are `gaittrust locomote`'s report.json for the same gait (and the same timing
 // table), and Play physics draws the run's simulated body at the run's time.
 #include <gtest/gtest.h>
@@ -29,7 +30,9 @@ namespace {
 // `seen` gets every run id the 3D view showed.
 void loco_frames_until_done(HeadlessImGui& imgui, gui::Workbench& wb, double& t,
                             std::vector<long long>* seen = nullptr) {
-  for (int i = 0; i < 6000 && (wb.locomotion.running() || wb.locomotion.winding_down() > 0); ++i) {
+  for (int i = 0; i < 6000 && (wb.locomotion_pending() || wb.locomotion.running() ||
+                               wb.locomotion.winding_down() > 0);
+       ++i) {
     imgui.frame(wb, t += 0.01);
     if (seen) {
       seen->push_back(wb.drawn.locomotion_shown_id);
@@ -82,13 +85,20 @@ TEST(LocomotionReadout, AnEditStartsARunOffTheUiThreadAndItsNumbersAreLocomotes)
   const long long before = wb.locomotion.last_request_id();
 
   wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.5, t, ""});
-  const auto start = std::chrono::steady_clock::now();
   imgui.frame(wb, t += 0.01);
+  // The edit's run waits for the edits to settle; the older numbers are shown, marked stale.
+  EXPECT_TRUE(wb.locomotion_pending());
+  EXPECT_EQ(wb.locomotion.last_request_id(), before);
+  EXPECT_TRUE(wb.drawn.locomotion_shown_stale);
+  EXPECT_EQ(wb.drawn.locomotion_shown_id, before);
+  const auto start = std::chrono::steady_clock::now();
+  imgui.frame(wb, t += gui::Workbench::kLocomotionSettle_s);
   const double frame_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  // The frame that applied the edit started a run and did not wait for it (a run takes some
-  // 150 ms of stepping; the frame a few ms): the older numbers are shown, marked stale.
+  // The frame that started the run did not wait for it (a run takes some 150 ms of stepping, the
+  // frame a few ms).
   EXPECT_EQ(wb.locomotion.last_request_id(), before + 1);
+  EXPECT_FALSE(wb.locomotion_pending());
   EXPECT_TRUE(wb.locomotion.running());
   EXPECT_TRUE(wb.drawn.locomotion_shown_stale);
   EXPECT_EQ(wb.drawn.locomotion_shown_id, before);
@@ -128,24 +138,47 @@ TEST(LocomotionReadout, ANewerEditCancelsTheOlderRunWhoseResultIsNeverShown) {
   imgui.frame(wb, t);
   wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.4, t, ""});
   imgui.frame(wb, t += 0.01);
+  imgui.frame(wb, t += gui::Workbench::kLocomotionSettle_s);
+  ASSERT_TRUE(wb.locomotion.running());
   const long long older = wb.locomotion.last_request_id();
   wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.7, t, ""});
   imgui.frame(wb, t += 0.01);
-  const long long newer = wb.locomotion.last_request_id();
-  ASSERT_EQ(newer, older + 1);
+  // The 0.4 run is cancelled by the edit itself, before the 0.7 one starts.
+  EXPECT_FALSE(wb.locomotion.running());
+  EXPECT_TRUE(wb.locomotion_pending());
   EXPECT_TRUE(wb.drawn.locomotion_shown_stale);
   std::vector<long long> seen;
   loco_frames_until_done(imgui, wb, t, &seen);
-  // The constructor's run and the 0.4 one were cancelled and stopped; neither was ever shown.
-  EXPECT_GE(wb.locomotion.cancelled_runs(), 2);
+  const long long newer = wb.locomotion.last_request_id();
+  ASSERT_EQ(newer, older + 1);
+  EXPECT_EQ(wb.locomotion.cancelled_runs(), 1);
   EXPECT_EQ(wb.locomotion.winding_down(), 0u);
   for (long long id : seen) {
-    EXPECT_TRUE(id == -1 || id == newer) << id;
+    EXPECT_TRUE(id == -1 || id == newer) << id;  // never the cancelled 0.4 run
   }
   ASSERT_TRUE(wb.locomotion.result().has_value());
   EXPECT_EQ(wb.locomotion.result()->id, newer);
   EXPECT_EQ(wb.locomotion.result()->gait, wb.doc.gait());
   EXPECT_EQ(wb.locomotion.result()->gait.lateral.amplitude_rad, 0.7);
+}
+
+TEST(LocomotionReadout, ASliderDragStartsOneRunWhenItStops) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  double t = 0.0;
+  loco_frames_until_done(imgui, wb, t);
+  const long long before = wb.locomotion.last_request_id();
+  // A drag at 60 frames a second for half a second: an edit every frame, no run started.
+  for (int i = 1; i <= 30; ++i) {
+    wb.actions.push(gui::action::SetValue{"lateral.amplitude_rad", 0.6 + 0.01 * i, t, ""});
+    imgui.frame(wb, t += 1.0 / 60.0);
+    EXPECT_EQ(wb.locomotion.last_request_id(), before) << i;
+    EXPECT_TRUE(wb.drawn.locomotion_shown_stale) << i;
+  }
+  loco_frames_until_done(imgui, wb, t);
+  EXPECT_EQ(wb.locomotion.last_request_id(), before + 1);
+  EXPECT_EQ(wb.locomotion.cancelled_runs(), 0);
+  EXPECT_EQ(wb.locomotion.result()->gait, wb.doc.gait());
 }
 
 TEST(LocomotionReadout, WithTheGaitTimingItIsLocomoteWithThatTable) {
@@ -168,7 +201,10 @@ TEST(LocomotionReadout, WithTheGaitTimingItIsLocomoteWithThatTable) {
   const long long timed_id = r->id;
   wb.view.locomotion_timed = false;
   imgui.frame(wb, t += 0.01);
+  EXPECT_TRUE(wb.locomotion_pending());
+  loco_frames_until_done(imgui, wb, t);
   EXPECT_EQ(wb.locomotion.last_request_id(), timed_id + 1);
+  EXPECT_FALSE(wb.locomotion.result()->timed);
 }
 
 TEST(PlayPhysics, TheViewDrawsTheSimulatedBodyAtTheRunsTime) {
@@ -210,4 +246,30 @@ TEST(PlayPhysics, TheViewDrawsTheSimulatedBodyAtTheRunsTime) {
   wb.view.physics_time_s = r->time_s.back() - 0.001;
   loco_frame_dt(wb, t += 0.01, 0.1);
   EXPECT_LT(wb.view.physics_time_s, 0.1);
+}
+
+TEST(LocomotionReadout, ARobotChangeRunsAgainOnItAsLocomoteRobotDoes) {
+  const std::string urdf = test_support::kTestData + "robots/lab_snake.urdf";
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  double t = 0.0;
+  wb.actions.push(gui::action::SetValue{"robot.joints", 12, 0.0, ""});
+  loco_frames_until_done(imgui, wb, t);
+  const long long builtin = wb.locomotion.last_request_id();
+  ASSERT_TRUE(wb.locomotion.result().has_value());
+  wb.actions.push(gui::action::LoadRobot{urdf});
+  imgui.frame(wb, t += 0.01);
+  ASSERT_TRUE(wb.robot_active()) << wb.status;
+  EXPECT_TRUE(wb.locomotion_pending());  // the same gait, another robot
+  loco_frames_until_done(imgui, wb, t);
+  const auto& r = wb.locomotion.result();
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->error, "");
+  EXPECT_EQ(r->id, builtin + 1);
+  const auto dir = test_support::fresh_temp_dir("gaittrust_locomotion_robot");
+  expect_report_numbers(loco_cli_report(wb.doc.gait(), dir, " --robot " + urdf), *r);
+  // Back to the built-in chain: a run of its own again.
+  wb.actions.push(gui::action::ClearRobot{});
+  imgui.frame(wb, t += 0.01);
+  EXPECT_TRUE(wb.locomotion_pending());
 }

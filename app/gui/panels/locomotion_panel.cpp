@@ -34,7 +34,7 @@ void locomotion_readout(PanelContext& c) {
   const LocomotionReadout& readout = wb.locomotion;
   const auto& r = readout.result();
   c.drawn.locomotion_shown_id = r ? r->id : -1;
-  c.drawn.locomotion_shown_stale = readout.stale();
+  c.drawn.locomotion_shown_stale = wb.locomotion_stale();
   if (!locomotion_physics_built()) {
     ImGui::TextDisabled("Locomotion: physics not built");
     item_tooltip("This build has no MuJoCo (GAITTRUST_BUILD_PHYSICS, libmujoco-dev)");
@@ -48,11 +48,11 @@ void locomotion_readout(PanelContext& c) {
   } else {
     line += locomotion_numbers(*r);
   }
-  if (r && readout.stale()) {
+  if (r && wb.locomotion_stale()) {
     line += "  (updating)";
   }
   // Wrapped to the view's width (the numbers take two lines in the default layout).
-  const bool dim = !r || readout.stale() || !r->error.empty();
+  const bool dim = !r || wb.locomotion_stale() || !r->error.empty();
   if (dim) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   }

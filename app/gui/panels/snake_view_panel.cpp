@@ -91,7 +91,7 @@ void snake_view_panel(PanelContext& c) {
   }
   render::SnakeViewTravel travel;
   if (run) {
-    travel = travel_of(*run, pose, sample.has_value(), wb.locomotion.stale());
+    travel = travel_of(*run, pose, sample.has_value(), wb.locomotion_stale());
   }
   c.drawn.travel_in_chassis = pose.chassis.axes.transpose() * travel.direction;
   render::draw_snake_view("##snake", ImGui::GetContentRegionAvail(), pose, ghosts, length_m,
