@@ -21,8 +21,7 @@ std::string locomotion_numbers(const LocomotionResult& r) {
   if (std::isfinite(r.cost_of_transport)) {
     std::snprintf(cot, sizeof cot, "%.2f", r.cost_of_transport);
   }
-  std::snprintf(text, sizeof text,
-                "%.3f m/cycle, %.3f m/s, direction %.0f deg, slip %.2f, cost of transport %s",
+  std::snprintf(text, sizeof text, "%.3f m/cycle, %.3f m/s, %.0f deg, slip %.2f, CoT %s",
                 r.distance_m_per_cycle, r.speed_m_s, r.direction_deg, r.slip, cot);
   return text;
 }
@@ -63,15 +62,15 @@ void locomotion_readout(PanelContext& c) {
   note_item(c, "locomotion readout");
   item_tooltip(
       "The gait on MuJoCo physics as gaittrust locomote runs it (4 cycles, the robot's limits), "
-      "over cycles 2 to 4: distance and speed, direction of travel against the body's long axis "
-      "(the white arrow), slip, and cost of transport; recomputed in the background after each "
-      "edit");
+      "over cycles 2 to 4: distance per cycle and speed, the direction of travel against the "
+      "body's long axis (counter-clockwise, the white arrow), slip, and cost of transport (CoT); "
+      "recomputed in the background after each edit");
   ImGui::Checkbox("Play physics", &c.view.play_physics);
   note_item(c, "Play physics");
   item_tooltip(
       "Show the simulated body over its own path (playback runs the simulation's clock) instead "
       "of the gait's pose");
-  const char* timed_label = "run with the gait timing";
+  const char* timed_label = "with the gait timing";
   same_line_if_fits(checkbox_width(timed_label));
   ImGui::Checkbox(timed_label, &c.view.locomotion_timed);
   item_tooltip("The simulation's phase follows the Gait timing tab's table (locomote --timing)");
