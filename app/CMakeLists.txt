@@ -35,7 +35,8 @@ target_link_libraries(gaittrust PRIVATE gaittrust_bag)
 install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # locomote and servo fit: a program of their own (run by the front from its folder) with MuJoCo
 # physics behind it when found (physics/), so the other commands map no libmujoco.
-add_executable(gaittrust-physics main_physics.cpp cli/cmd_locomote.cpp cli/cmd_servo.cpp)
+add_executable(gaittrust-physics main_physics.cpp cli/cmd_locomote.cpp cli/cmd_servo.cpp
+  cli/locomotion_options.cpp)
 target_include_directories(gaittrust-physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust-physics PRIVATE gaittrust_app_common gaittrust_physics gaittrust::render
   nlohmann_json::nlohmann_json gaittrust_warnings)

@@ -6,22 +6,19 @@
 #include <filesystem>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/joint_log_file.hpp>
-#include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/urdf_robot.hpp>
 #include <gaittrust/physics/body_points.hpp>
-#include <gaittrust/physics/gait_drive.hpp>
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/physics/locomotion_files.hpp>
-#include <gaittrust/physics/servo_model.hpp>
 #include <gaittrust/render/locomotion_figure.hpp>
 #include <gaittrust/text/atomic_file.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <optional>
 
 #include "cli/common.hpp"
+#include "cli/locomotion_options.hpp"
 
 namespace gaittrust::cli {
 
@@ -29,20 +26,16 @@ namespace {
 
 struct LocomoteOptions {
   GaitArgument gait;
-  std::string timing, commands, ground = "plane", inertia = "urdf", servo, out, render;
+  std::string timing, commands, out, render;
   double cycles = 4.0, duration_s = 0.0, cycles_per_s = 0.0;
-  double max_speed = 0.0, max_torque = 0.0;
   long long seed = 0;
-  physics::LocomotionSettings settings;
+  PhysicsOptions physics;
   CLI::Option *timing_option = nullptr, *commands_option = nullptr, *cycles_option = nullptr;
   CLI::Option *duration_option = nullptr, *rate_option = nullptr;
-  CLI::Option *max_speed_option = nullptr, *max_torque_option = nullptr, *servo_option = nullptr;
-  CLI::Option *radius_option = nullptr, *mass_option = nullptr;
 };
 
 void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
   add_gait_argument(cmd, o.gait);
-  physics::LocomotionSettings& s = o.settings;
   o.timing_option = cmd->add_option("--timing", o.timing,
                                     "A timing table: the phase follows it (as simulate --timing)");
   o.commands_option = cmd->add_option("--commands", o.commands,
@@ -56,67 +49,17 @@ void add_locomote_options(CLI::App* cmd, LocomoteOptions& o) {
                                   "Gait cycles per second (default: the gait's own; with "
                                   "--commands: what one cycle of the log is, default 1)");
   o.rate_option->excludes(o.timing_option);
-  cmd->add_option("--ground", o.ground, "plane (default), slope:DEG or bumps:HEIGHT_M");
-  cmd->add_option("--friction", s.friction, "Floor friction coefficient (default 0.5)");
-  cmd->add_option("--friction-ratio", s.friction_ratio,
-                  "Lateral / forward friction of a link (default 1: isotropic)");
-  cmd->add_option("--servo-kp", s.servo_kp_nm_rad, "Servo position gain, N m/rad (default 20)");
-  cmd->add_option("--servo-kd", s.servo_kd_nm_s_rad, "Servo damping, N m s/rad (default 0.2)");
-  o.max_speed_option =
-      cmd->add_option("--max-joint-speed", o.max_speed,
-                      "Joint speed limit, rad/s (default: the URDF's, else the gait's "
-                      "robot.max_joint_speed_rad_s if > 0, else 10)");
-  o.max_torque_option =
-      cmd->add_option("--max-joint-torque", o.max_torque,
-                      "Joint torque limit, N m (default: the URDF's, else the gait's "
-                      "robot.max_joint_torque_nm if > 0, else 5)");
-  o.servo_option = cmd->add_option(
-      "--servo", o.servo,
-      "A servo model (servo fit's servo.json): delay, lag and speed limit of the setpoints");
-  o.servo_option->excludes(o.max_speed_option);
-  o.radius_option = cmd->add_option("--module-radius-m", s.module_radius_m,
-                                    "Radius of every link's capsule (default: the gait's "
-                                    "robot.module_radius_m, else 0.025)");
-  o.mass_option =
-      cmd->add_option("--module-mass-kg", s.module_mass_kg,
-                      "Mass of every link (default: the gait's robot.module_mass_kg, else 0.15)");
-  cmd->add_option("--inertia", o.inertia,
-                  "urdf (default: a URDF's inertials, an implausible one replaced by its solid) "
-                  "or geometry (every link's from its collision shapes and mass)");
-  cmd->add_option("--dt", s.dt_s, "Time step, s (default 0.002)");
+  add_physics_options(cmd, o.physics);
   cmd->add_option("--seed", o.seed, "Seed of the bumps (default 0)");
   cmd->add_option("--render", o.render,
                   "A figure (.png): the body at 4 phases of the last cycle over the chassis' path");
   cmd->add_option("--out", o.out, "Output folder (made when missing)")->required();
 }
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-using Drive = physics::GaitDrive;
-
-Drive gait_drive(const LocomoteOptions& o, const Gait& gait) {
-  double omega = gait.temporal_freq_rad_s;
-  if (o.rate_option->count()) {
-    check_number_option("--cycles-per-s", o.cycles_per_s, 1e-3, 20.0);
-    omega = (omega < 0.0 ? -kTwoPi : kTwoPi) * o.cycles_per_s;
-  }
-  if (omega == 0.0) {
-    throw InputError(o.gait.file.empty() ? "--preset" : o.gait.file, "temporal_freq_rad_s",
-                     "a gait that moves (omega != 0), or --cycles-per-s");
-  }
-  return physics::gait_drive(gait, omega);
-}
-
-Drive timing_drive(const LocomoteOptions& o, const Gait& gait) {
-  return physics::timing_drive(gait,
-                               std::make_shared<const TimingTable>(io::read_timing_file(o.timing)),
-                               "timing " + o.timing);
-}
-
 // The log's commands, linear between rows, held before the first and after the last.
-Drive commands_drive(const LocomoteOptions& o, const JointLog& log) {
+physics::GaitDrive commands_drive(const LocomoteOptions& o, const JointLog& log) {
   auto shared = std::make_shared<const JointLog>(log);
-  Drive d;
+  physics::GaitDrive d;
   const double rate = o.rate_option->count() ? o.cycles_per_s : 1.0;
   check_number_option("--cycles-per-s", rate, 1e-3, 20.0);
   d.cycle_s = 1.0 / rate;
@@ -134,6 +77,7 @@ Drive commands_drive(const LocomoteOptions& o, const JointLog& log) {
     }
   };
   d.joints.cycles = [rate](double t) { return rate * t; };
+  d.phase = [rate](double t) { return wrap_phase(rate * t); };
   return d;
 }
 
@@ -155,37 +99,6 @@ RobotChain commands_robot(const LocomoteOptions& o, int joints) {
   Robot r;
   r.joints = joints;
   return builtin_chain(r);
-}
-
-// The gait's robot keys are the body's and the servos' defaults (physics::gait_defaults, as the
-// workbench has them); the options override them.
-void apply_limits(LocomoteOptions& o, const RobotChain& chain, const Gait* gait) {
-  physics::LocomotionSettings& s = o.settings;
-  const physics::LocomotionSettings defaults = physics::gait_defaults(chain, gait);
-  if (!o.radius_option->count()) {
-    s.module_radius_m = defaults.module_radius_m;
-  }
-  if (!o.mass_option->count()) {
-    s.module_mass_kg = defaults.module_mass_kg;
-  }
-  s.vertical_joint = defaults.vertical_joint;
-  s.max_joint_speed_rad_s =
-      o.max_speed_option->count() ? o.max_speed : defaults.max_joint_speed_rad_s;
-  s.max_joint_torque_nm =
-      o.max_torque_option->count() ? o.max_torque : defaults.max_joint_torque_nm;
-  if (o.servo_option->count()) {
-    const physics::ServoModel servo = physics::read_servo_file(o.servo);
-    s.servo_delay_s = servo.delay_s;
-    s.servo_time_constant_s = servo.time_constant_s;
-    s.max_joint_speed_rad_s = servo.max_speed_rad_s;
-  }
-  check_int_option("--seed", o.seed, 0, 4294967295LL);
-  s.seed = static_cast<unsigned>(o.seed);
-  s.ground = physics::parse_ground(o.ground, "--ground");
-  if (o.inertia != "urdf" && o.inertia != "geometry") {
-    throw InputError("--inertia", "", "expected urdf or geometry, got '" + o.inertia + "'");
-  }
-  s.inertia = o.inertia == "urdf" ? defaults.inertia : physics::InertiaSource::geometry;
 }
 
 // The figure of --render: the chassis' path and the body at phases 0, 1/4, 1/2 and 3/4 of the
@@ -233,43 +146,47 @@ void run_locomote(LocomoteOptions& o) {
   }
   std::optional<Gait> gait;
   std::optional<RobotChain> chain;
-  Drive drive;
+  physics::GaitDrive drive;
   physics::RunDescription description;
   if (o.commands_option->count()) {
     const JointLog log = io::read_joint_log(o.commands, io::JointLogColumns{});
     chain = commands_robot(o, log.joints);
     drive = commands_drive(o, log);
-    o.settings.duration_s = log.time_s.back() - log.time_s.front();
+    o.physics.settings.duration_s = log.time_s.back() - log.time_s.front();
   } else {
     gait = o.gait.load();
     const auto robot = o.gait.robot(*gait);
     chain = robot ? *robot : builtin_chain(gait->robot);
-    drive = o.timing_option->count() ? timing_drive(o, *gait) : gait_drive(o, *gait);
+    drive = o.timing_option->count()
+                ? timing_drive_option(*gait, o.timing)
+                : gait_drive_option(
+                      *gait, o.rate_option->count() ? std::optional(o.cycles_per_s) : std::nullopt,
+                      o.gait.file.empty() ? "--preset" : o.gait.file);
     description.gait = gait->name;
   }
   if (o.cycles_option->count() || !o.commands_option->count()) {
     check_number_option("--cycles", o.cycles, 1e-3, 1e4);
-    o.settings.duration_s = o.cycles * drive.cycle_s;
+    o.physics.settings.duration_s = o.cycles * drive.cycle_s;
   }
   if (o.duration_option->count()) {
-    o.settings.duration_s = o.duration_s;
+    o.physics.settings.duration_s = o.duration_s;
   }
-  apply_limits(o, *chain, gait ? &*gait : nullptr);
+  apply_physics_options(o.physics, *chain, gait ? &*gait : nullptr, o.seed);
   description.robot = chain->name;
   description.drive = drive.name;
   description.cycles_per_s = 1.0 / drive.cycle_s;
-  description.duration_s = o.settings.duration_s;
+  description.duration_s = o.physics.settings.duration_s;
   const Eigen::Matrix3d mount =
       gait ? gait->robot.camera_mount.rotation() : Eigen::Matrix3d::Identity();
   const physics::LocomotionRun run =
-      physics::run_locomotion(*chain, drive.joints, o.settings, mount);
+      physics::run_locomotion(*chain, drive.joints, o.physics.settings, mount);
   for (const std::string& w : run.warnings) {
     std::cerr << "gaittrust: warning: " << w << "\n";
   }
   std::filesystem::create_directory(o.out);
   io::OutputBatch batch;
   for (const auto& [name, content] :
-       physics::locomotion_files(run, *chain, o.settings, description)) {
+       physics::locomotion_files(run, *chain, o.physics.settings, description)) {
     batch.add((std::filesystem::path(o.out) / name).string(), content);
   }
   const physics::LocomotionMetrics& m = run.metrics;
@@ -281,7 +198,7 @@ void run_locomote(LocomoteOptions& o) {
         " m per cycle at " + io::format_number(std::round(m.direction_deg)) +
         " deg to the long axis; the body over the last cycle";
     png = render::encode_png(render::render_locomotion_figure(
-        locomotion_figure(run, *chain, o.settings.module_radius_m, title)));
+        locomotion_figure(run, *chain, o.physics.settings.module_radius_m, title)));
     if (o.render != "-") {
       batch.add(o.render, std::string(png.begin(), png.end()));
     }

@@ -17,6 +17,7 @@ GaitDrive gait_drive(const Gait& gait, double omega_rad_s) {
     gait.joint_angles_rad(omega_rad_s * t / kTwoPi, a);
   };
   d.joints.cycles = [omega_rad_s](double t) { return std::abs(omega_rad_s) * t / kTwoPi; };
+  d.phase = [omega_rad_s](double t) { return wrap_phase(omega_rad_s * t / kTwoPi); };
   return d;
 }
 
@@ -31,7 +32,17 @@ GaitDrive timing_drive(const Gait& gait, std::shared_ptr<const TimingTable> tabl
   d.joints.cycles = [table](double t) {
     return std::floor(t / table->cycle_time_s) + table->phase_at(t);
   };
+  d.phase = [table](double t) { return table->phase_at(t); };
   return d;
+}
+
+int first_lateral_joint(const Gait& gait) {
+  for (int j = 0; j < gait.robot.joints; ++j) {
+    if (gait.wave_of_joint(j) == WaveKind::lateral) {
+      return j;
+    }
+  }
+  return 0;
 }
 
 LocomotionSettings gait_defaults(const RobotChain& chain, const Gait* gait) {
@@ -39,12 +50,7 @@ LocomotionSettings gait_defaults(const RobotChain& chain, const Gait* gait) {
   if (gait) {
     s.module_radius_m = gait->robot.module_radius_m;
     s.module_mass_kg = gait->robot.module_mass_kg;
-    for (int j = 0; j < gait->robot.joints; ++j) {
-      if (gait->wave_of_joint(j) == WaveKind::lateral) {
-        s.vertical_joint = j;
-        break;
-      }
-    }
+    s.vertical_joint = first_lateral_joint(*gait);
   }
   s.max_joint_speed_rad_s =
       default_max_joint_speed_rad_s(chain, gait ? gait->robot.max_joint_speed_rad_s : 0.0);
