@@ -131,12 +131,14 @@ if(GAITTRUST_BUILD_SIMULATOR)
 # run by `gaittrust simulate`, so the other commands start without loading VTK and OpenCV.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(gaittrust_sim STATIC sim/simulation.cpp sim/point_map.cpp sim/kinect_noise.cpp
-  sim/frame_schedule.cpp)
+  sim/frame_schedule.cpp sim/sampled_camera_path.cpp)
 target_include_directories(gaittrust_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(gaittrust_sim PUBLIC gaittrust::core
   PRIVATE gaittrust_kinect gaittrust_vision ${OpenCV_LIBS} gaittrust_warnings)
-add_executable(gaittrust-simulate main_simulate.cpp)
-target_link_libraries(gaittrust-simulate PRIVATE gaittrust_sim gaittrust_app_common gaittrust_warnings)
+# --motion physics: locomote's option parsing and the physics library (MuJoCo when found).
+add_executable(gaittrust-simulate main_simulate.cpp cli/locomotion_options.cpp)
+target_link_libraries(gaittrust-simulate PRIVATE gaittrust_sim gaittrust_app_common gaittrust_physics
+  gaittrust_warnings)
 install(TARGETS gaittrust-simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -2,7 +2,7 @@
 // (docs/experiment.md). A program of its own so that the other commands do not load VTK and OpenCV.
 //   gaittrust simulate --gait F (--trust F | --threshold-deg T) [--direction forward|sideways]
 //     [--speed-m-s V] [--duration S] [--fps F] [--scene F] [--seed N] [--save-frames] --out DIR
-//     [--motion constant|stride] [--stride-m M] [--timing F]
+//     [--motion constant|stride|physics] [--stride-m M] [--timing F] [locomote's physics options]
 #include <cstdio>
 #include <cstdlib>
 #include <gaittrust/error.hpp>
@@ -11,11 +11,13 @@
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/curve.hpp>
+#include <gaittrust/physics/locomotion_files.hpp>
 #include <gaittrust/sim/simulation_folder.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <gaittrust/text/output_path.hpp>
 
 #include "cli/common.hpp"
+#include "cli/locomotion_options.hpp"
 #include "sim/frame_schedule.hpp"
 #include "sim/simulation.hpp"
 
@@ -34,6 +36,8 @@ struct SimulateOptions {
   bool save_frames = false;
   CLI::Option *trust_option = nullptr, *threshold_option = nullptr, *speed_option = nullptr;
   CLI::Option *stride_option = nullptr, *timing_option = nullptr, *cycles_option = nullptr;
+  CLI::Option *direction_option = nullptr, *dwell_option = nullptr;
+  cli::PhysicsOptions physics;  // with --motion physics
 };
 
 void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
@@ -42,13 +46,14 @@ void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
   opt.threshold_option =
       app.add_option("--threshold-deg", opt.threshold_deg, "Or: trust where deviation < T deg");
   opt.trust_option->excludes(opt.threshold_option);
-  app.add_option(
+  opt.direction_option = app.add_option(
       "--direction", opt.direction,
       "forward or sideways (default: sideways for a gait named sidewind*, else forward)");
   opt.speed_option = app.add_option("--speed-m-s", opt.speed, "Chassis speed (default 0.05 m/s)");
   app.add_option("--motion", opt.motion,
                  "constant (default): the chassis moves at --speed-m-s whatever the phase does; "
-                 "stride: it moves --stride-m per cycle of phase progress");
+                 "stride: it moves --stride-m per cycle of phase progress; physics: the "
+                 "camera rides the head of a MuJoCo run of the gait (locomote's options)");
   opt.stride_option = app.add_option("--stride-m", opt.stride_m,
                                      "With --motion stride: metres per cycle (default 0.05, so a "
                                      "preset at its own 1 cycle/s moves 5 cm/s)");
@@ -65,12 +70,39 @@ void add_simulate_options(CLI::App& app, SimulateOptions& opt) {
   app.add_option("--size", opt.size, "640x480 (default) or 320x240");
   app.add_option("--exposure-s", opt.exposure, "Exposure for motion blur (default 1/60 s)");
   app.add_option("--subframes", opt.subframes, "Renders averaged per frame (default 5, odd)");
-  auto* dwell =
+  opt.dwell_option =
       app.add_option("--dwell", opt.dwell, "Dwell factor: the phase slows this much where G > 0");
   opt.cycles_option = app.add_option("--cycles-per-s", opt.cycles_per_s,
                                      "Gait cycles per second (default: the gait file's temporal "
                                      "frequency); the trust table depends only on the phase");
-  opt.timing_option->excludes(dwell)->excludes(opt.cycles_option);
+  opt.timing_option->excludes(opt.dwell_option)->excludes(opt.cycles_option);
+  cli::add_physics_options(&app, opt.physics);
+}
+
+// --motion physics takes locomote's options and none of the pseudo motion model's; the others
+// take no physics option.
+void check_physics_motion(const SimulateOptions& opt) {
+  if (opt.motion != "physics") {
+    for (const CLI::Option* option : opt.physics.all) {
+      if (option->count()) {
+        throw InputError(option->get_name(), "",
+                         "expected --motion physics with " + option->get_name());
+      }
+    }
+    return;
+  }
+  for (const CLI::Option* option : {opt.speed_option, opt.dwell_option, opt.direction_option}) {
+    if (option->count()) {
+      throw InputError(option->get_name(), "",
+                       "expected no " + option->get_name() +
+                           " with --motion physics (the body's own motion moves the camera)");
+    }
+  }
+  if (physics::mujoco_version() == "none") {
+    throw InputError("--motion", "",
+                     "expected a gaittrust built with physics for --motion physics; this one was "
+                     "built without MuJoCo (GAITTRUST_BUILD_PHYSICS, libmujoco-dev)");
+  }
 }
 
 // Every number where it is read, then the output folder, before any file is read or any frame
@@ -92,9 +124,11 @@ void check_simulate_options(const SimulateOptions& opt) {
     cli::check_number_option("--threshold-deg", opt.threshold_deg, 0.0, 180.0);
   }
   check_range("--speed-m-s", opt.speed, kSimulationSpeed_m_s);
-  if (opt.motion != "constant" && opt.motion != "stride") {
-    throw InputError("--motion", "", "expected constant or stride, got '" + opt.motion + "'");
+  if (opt.motion != "constant" && opt.motion != "stride" && opt.motion != "physics") {
+    throw InputError("--motion", "",
+                     "expected constant, stride or physics, got '" + opt.motion + "'");
   }
+  check_physics_motion(opt);
   if (opt.motion == "stride" && opt.speed_option->count()) {
     throw InputError("--speed-m-s", "",
                      "expected no --speed-m-s with --motion stride (the speed follows the "
@@ -129,6 +163,44 @@ void check_simulate_options(const SimulateOptions& opt) {
   check_simulation_output(opt.out);
 }
 
+// --motion physics: the gait (at --cycles-per-s or along --timing, as locomote drives it) run on
+// MuJoCo for the whole run and the exposure of its last frame, sampled at every step; the camera
+// rides the head's path, the trust reads the commanded phase.
+void add_physical_path(const SimulateOptions& opt, sim::SimulationOptions& o) {
+  const Gait gait = opt.gait.load();
+  const RobotChain chain = o.robot ? *o.robot : builtin_chain(gait.robot);
+  const physics::GaitDrive drive =
+      opt.timing_option->count()
+          ? cli::timing_drive_option(gait, opt.timing)
+          : cli::gait_drive_option(
+                gait, opt.cycles_option->count() ? std::optional(opt.cycles_per_s) : std::nullopt,
+                opt.gait.file.empty() ? "--preset" : opt.gait.file);
+  cli::PhysicsOptions physics = opt.physics;
+  physics.settings.duration_s = opt.duration + opt.exposure;
+  physics.settings.sample_period_s = physics.settings.dt_s;
+  cli::apply_physics_options(physics, chain, &gait, opt.seed);
+  const physics::LocomotionRun run = physics::run_locomotion(chain, drive.joints, physics.settings,
+                                                             gait.robot.camera_mount.rotation());
+  for (const std::string& w : run.warnings) {
+    std::fprintf(stderr, "gaittrust simulate: warning: %s\n", w.c_str());
+  }
+  physics::RunDescription description;
+  description.robot = chain.name;
+  description.gait = gait.name;
+  description.drive = drive.name;
+  description.cycles_per_s = 1.0 / drive.cycle_s;
+  description.duration_s = physics.settings.duration_s;
+  const auto files = physics::locomotion_files(run, chain, physics.settings, description);
+  o.locomotion_report_json = files.at("report.json");
+  o.chassis_tum = files.at("chassis.tum");
+  o.physical_path =
+      std::make_shared<const sim::SampledCameraPath>(run.time_s, run.camera, drive.phase);
+  const double direction_rad = run.metrics.direction_deg * 3.14159265358979323846 / 180.0;
+  o.physical_direction = std::abs(std::sin(direction_rad)) > std::sqrt(0.5)
+                             ? MotionDirection::sideways
+                             : MotionDirection::forward;
+}
+
 // The run's settings with its inputs read: gait, trust table, timing table and scene.
 sim::SimulationOptions simulation_options(const SimulateOptions& opt) {
   sim::SimulationOptions o;
@@ -157,7 +229,9 @@ sim::SimulationOptions simulation_options(const SimulateOptions& opt) {
   o.exposure_s = opt.exposure;
   o.blur_subframes = static_cast<int>(opt.subframes);
   o.dwell_factor = opt.dwell;
-  o.motion = opt.motion == "stride" ? MotionKind::stride : MotionKind::constant;
+  o.motion = opt.motion == "stride"    ? MotionKind::stride
+             : opt.motion == "physics" ? MotionKind::physics
+                                       : MotionKind::constant;
   o.stride_m = opt.stride_m;
   if (opt.timing_option->count()) {
     o.timing = io::read_timing_file(opt.timing);
@@ -170,6 +244,9 @@ sim::SimulationOptions simulation_options(const SimulateOptions& opt) {
   }
   o.seed = static_cast<unsigned>(opt.seed);
   o.scene = opt.scene.empty() ? default_scene() : io::read_scene_file(opt.scene);
+  if (o.motion == MotionKind::physics) {
+    add_physical_path(opt, o);
+  }
   o.save_frames = opt.save_frames;
   o.out_dir = opt.out;
   return o;

@@ -181,6 +181,20 @@ void measure_map(const PointMap& map, const Scene& scene, long long& points,
   }
 }
 
+// What moves the camera: the pseudo motion model, or a physics run's sampled path.
+class SimulatedCameraMotion {
+ public:
+  explicit SimulatedCameraMotion(const SimulationOptions& o);
+  double phase_at(double t_s) const { return path_ ? path_->phase_at(t_s) : model_->phase_at(t_s); }
+  Eigen::Isometry3d world_from_camera(double t_s) const {
+    return path_ ? path_->world_from_camera(t_s) : model_->world_from_camera(t_s);
+  }
+
+ private:
+  std::shared_ptr<const SampledCameraPath> path_;
+  std::optional<MotionModel> model_;
+};
+
 MotionModel motion_model_of(const SimulationOptions& o) {
   MotionSettings ms;
   ms.direction = o.direction;
@@ -197,11 +211,22 @@ MotionModel motion_model_of(const SimulationOptions& o) {
   return MotionModel(o.gait, ms);
 }
 
+SimulatedCameraMotion::SimulatedCameraMotion(const SimulationOptions& o) {
+  if (o.motion == MotionKind::physics) {
+    if (!o.physical_path) {
+      throw std::invalid_argument("run_simulation: physics motion without its path");
+    }
+    path_ = o.physical_path;
+  } else {
+    model_.emplace(motion_model_of(o));
+  }
+}
+
 // Frame f as the Kinect gives it: motion blur (the sub-frames' colours averaged; the depth is
 // the middle sub-frame's), then colour and depth noise.
-render::RgbdImage camera_frame(render::KinectRenderer& renderer, const MotionModel& motion,
-                               const FrameSchedule& schedule, long long f,
-                               const render::CameraIntrinsics& k, std::mt19937& rng) {
+render::RgbdImage camera_frame(render::KinectRenderer& renderer,
+                               const SimulatedCameraMotion& motion, const FrameSchedule& schedule,
+                               long long f, const render::CameraIntrinsics& k, std::mt19937& rng) {
   const int s = schedule.subframes();
   std::vector<double> sum(static_cast<std::size_t>(k.width) * k.height * 3, 0.0);
   render::RgbdImage img;
@@ -259,6 +284,10 @@ SimulationReport report_of_settings(const SimulationOptions& o, const render::Ca
   report.stride_m = o.stride_m;
   if (o.timing) {
     report.timing_cycle_time_s = o.timing->cycle_time_s;
+  }
+  if (o.motion == MotionKind::physics) {
+    report.direction = o.physical_direction;
+    report.speed_m_s = 0.0;  // no set speed: locomotion.json has the speed the body reached
   }
   return report;
 }
@@ -348,7 +377,7 @@ std::string run_simulation(const SimulationOptions& o,
   if (o.save_frames) {
     fs::create_directories(folder.frames());
   }
-  const MotionModel motion = motion_model_of(o);
+  const SimulatedCameraMotion motion(o);
   const auto k = render::CameraIntrinsics::from_fov(o.width, o.height, o.vertical_fov_deg);
   render::KinectRenderer renderer(o.scene, k);
   const vision::PinholeCamera camera{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
@@ -391,6 +420,10 @@ std::string run_simulation(const SimulationOptions& o,
   const std::string truth_text = io::format_tum(truth);
   io::write_file_atomically(folder.groundtruth().string(), truth_text);
   io::write_file_atomically(folder.phase_log().string(), phase_csv);
+  if (o.motion == MotionKind::physics) {
+    io::write_file_atomically(folder.locomotion_report().string(), o.locomotion_report_json);
+    io::write_file_atomically(folder.chassis().string(), o.chassis_tum);
+  }
   const Trajectory truth_read = io::parse_trajectory(truth_text, "groundtruth.tum");
   SimulationReport report = report_of_settings(o, k, schedule.subframes());
   report.frames = frames;

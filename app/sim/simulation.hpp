@@ -11,7 +11,10 @@
 #include <gaittrust/sim/motion_model.hpp>
 #include <gaittrust/sim/scene.hpp>
 #include <gaittrust/trust/trust.hpp>
+#include <memory>
 #include <string>
+
+#include "sim/sampled_camera_path.hpp"
 
 namespace gaittrust::sim {
 
@@ -34,6 +37,11 @@ struct SimulationOptions {
   double clearance_m = 0.03;       // lowest module centre above the floor (a module's radius)
   double dwell_factor = 1.0;       // > 1: the phase slows inside trusted regions
   MotionKind motion = MotionKind::constant;  // stride: stride_m per cycle of phase progress
+  // With MotionKind::physics: the camera's path and phase (speed, stride, dwell and direction are
+  // then not used), and the physics run's report and chassis path, written beside the others.
+  std::shared_ptr<const SampledCameraPath> physical_path;
+  std::string locomotion_report_json, chassis_tum;
+  MotionDirection physical_direction = MotionDirection::forward;  // the report's, from the run
   double stride_m = kDefaultStride_m;
   std::optional<TimingTable> timing;  // the phase follows this table (no dwell then)
   double map_voxel_m = 0.02;

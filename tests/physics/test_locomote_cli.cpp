@@ -10,6 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "../support/help_options.hpp"
 
 namespace {
 
@@ -273,26 +276,14 @@ TEST(LocomoteCli, ServoFitWritesAModelThatLocomoteReads) {
 TEST(LocomoteCli, EveryOptionIsDocumented) {
   const Result help = run("locomote --help");
   ASSERT_EQ(help.code, 0);
-  const std::string doc = slurp(fs::path(GAITTRUST_SOURCE_DIR) / "docs" / "cli.md");
-  const auto at = doc.find("## `gaittrust locomote`");
-  ASSERT_NE(at, std::string::npos);
-  const std::string section = doc.substr(at, doc.find("\n## ", at + 1) - at);
-  std::istringstream lines(help.out);
-  std::string line;
-  int options = 0;
-  while (std::getline(lines, line)) {
-    const auto dash = line.find("--");
-    if (dash == std::string::npos || line.find_first_not_of(' ') != dash) {
-      continue;
-    }
-    const std::string option = line.substr(dash, line.find_first_of(" ,=", dash) - dash);
-    if (option == "--help") {
-      continue;
-    }
-    ++options;
+  const std::string section =
+      test_support::cli_doc_section(GAITTRUST_SOURCE_DIR, "## `gaittrust locomote`");
+  ASSERT_FALSE(section.empty());
+  const std::vector<std::string> options = test_support::help_options(help.out);
+  for (const std::string& option : options) {
     EXPECT_NE(section.find(option), std::string::npos) << option;
   }
-  EXPECT_GT(options, 15);
+  EXPECT_GT(options.size(), 15u);
 }
 
 // locomote and servo fit are gaittrust-physics, which the front runs from its own folder (so the

@@ -377,7 +377,7 @@ TEST(Simulate, StrideMotionUnderATimingTableMovesByThePhase) {
 TEST(Simulate, MotionOptionsAreCheckedBeforeAnyWork) {
   const std::string base = "simulate --gait '" + preset_file("slither") + "' --threshold-deg 10 ";
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"--motion walk", "--motion: expected constant or stride, got 'walk'"},
+      {"--motion walk", "--motion: expected constant, stride or physics, got 'walk'"},
       {"--motion stride --speed-m-s 0.1", "--speed-m-s: expected no --speed-m-s with --motion"},
       {"--stride-m 0.1", "--stride-m: expected --motion stride with --stride-m"},
       {"--motion stride --stride-m 3", "--stride-m"},

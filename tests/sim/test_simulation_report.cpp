@@ -118,3 +118,21 @@ TEST(SimulationReportFormat2, WhatTheSimulationCannotHaveWrittenIsRefusedNamingT
             }).rfind("r.json: key unfiltered.edges_by_kind:", 0),
             0u);
 }
+
+TEST(SimulationReportFormat2, PhysicsMotionRoundTripsWithNoStride) {
+  SimulationReport s = format2_report();
+  s.motion = MotionKind::physics;
+  s.speed_m_s = 0.0;
+  const std::string text = io::format_simulation_report(s);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["motion"], "physics");
+  EXPECT_FALSE(j.contains("stride_m"));
+  const SimulationReport back = io::parse_simulation_report(text, "report.json");
+  EXPECT_EQ(back.motion, MotionKind::physics);
+  EXPECT_EQ(io::format_simulation_report(back), text);
+  auto bad = j;
+  bad["motion"] = "teleport";
+  EXPECT_NE(
+      input_error_of([&] { io::parse_simulation_report(bad.dump(), "r.json"); }).find("motion"),
+      std::string::npos);
+}

@@ -235,6 +235,8 @@ std::string format_simulation_report(const SimulationReport& s) {
   if (s.motion == MotionKind::stride) {
     report["motion"] = "stride";
     report["stride_m"] = s.stride_m;
+  } else if (s.motion == MotionKind::physics) {
+    report["motion"] = "physics";
   }
   if (s.timing_cycle_time_s) {
     report["timing_cycle_time_s"] = *s.timing_cycle_time_s;
@@ -284,12 +286,15 @@ SimulationReport parse_simulation_report(std::string_view text, const std::strin
   s.dwell_factor = number_in(o, "dwell_factor", kSimulationDwellFactor);
   if (o.has("motion")) {
     const std::string motion = o.string("motion");
-    if (motion != "stride") {
+    if (motion != "stride" && motion != "physics") {
       o.fail("motion",
-             "expected \"stride\" (constant motion writes no key), got \"" + motion + "\"");
+             "expected \"stride\" or \"physics\" (constant motion writes no key), got \"" + motion +
+                 "\"");
     }
-    s.motion = MotionKind::stride;
-    s.stride_m = number_in(o, "stride_m", kSimulationStride_m);
+    s.motion = motion == "stride" ? MotionKind::stride : MotionKind::physics;
+    if (s.motion == MotionKind::stride) {
+      s.stride_m = number_in(o, "stride_m", kSimulationStride_m);
+    }
   }
   if (o.has("timing_cycle_time_s")) {
     const double t = o.number("timing_cycle_time_s");

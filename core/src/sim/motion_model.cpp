@@ -36,6 +36,9 @@ double cycles_of_warp(double time, double period, const PhaseWithin& phase_withi
 
 MotionModel::MotionModel(Gait gait, const MotionSettings& settings)
     : gait_(std::move(gait)), settings_(settings) {
+  if (settings_.kind == MotionKind::physics) {
+    throw std::invalid_argument("MotionModel: physics motion comes from a physics run");
+  }
   // The lowest module centre (in the chassis frame, z up) over a cycle, sampled finely.
   double lowest = 0.0;
   for (int k = 0; k < 720; ++k) {

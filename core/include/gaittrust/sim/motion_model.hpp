@@ -26,8 +26,9 @@ namespace gaittrust {
 enum class MotionDirection { forward, sideways };
 
 // constant: the chassis moves at speed_m_s whatever the phase does. stride: it moves stride_m
-// per cycle of phase progress.
-enum class MotionKind { constant, stride };
+// per cycle of phase progress. physics: the camera's path is a physics run's (`simulate --motion
+// physics`, docs/experiment.md), not this model's, which refuses it.
+enum class MotionKind { constant, stride, physics };
 
 // The presets run one cycle per second: a stride of 5 cm per cycle moves them at the constant
 // model's default 5 cm/s at their own rate.
@@ -55,7 +56,8 @@ class MotionModel {
   // The chassis origin rides at a constant height: the lowest module centre over the whole cycle
   // is `clearance_m` above the floor z = 0 (a module's radius, for a snake lying on the floor), so
   // no module and no camera ever goes below it. Throws std::invalid_argument for a gait that
-  // does not move (no timing table and omega = 0) or a dwell together with a timing table.
+  // does not move (no timing table and omega = 0), a dwell together with a timing table, or
+  // MotionKind::physics.
   MotionModel(Gait gait, const MotionSettings& settings);
   // Constant motion (the paper's model), as MotionSettings with kind constant.
   MotionModel(Gait gait, MotionDirection direction, double speed_m_s, double clearance_m,

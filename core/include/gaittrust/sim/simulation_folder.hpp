@@ -41,6 +41,10 @@ struct SimulationFolder {
   std::filesystem::path groundtruth() const { return dir / "groundtruth.tum"; }  // every frame
   std::filesystem::path phase_log() const { return dir / "phase.csv"; }          // every frame
   std::filesystem::path frames() const { return dir / "frames"; }  // with --save-frames
+  // With physics motion: the physics run's report (locomote's report.json) and its virtual
+  // chassis (TUM, at the run's sample rate).
+  std::filesystem::path locomotion_report() const { return dir / "locomotion.json"; }
+  std::filesystem::path chassis() const { return dir / "chassis.tum"; }
   // A run's tracked poses (TUM; absent when it tracked none), its pose graph (g2o; absent when
   // empty) and its fused map (PLY).
   std::filesystem::path trajectory(SimulationRun run) const;
