@@ -4,7 +4,9 @@
 # one factor at a time: gait speed, frame rate, threshold. Needs a build and an X display (or
 # xvfb-run) and python3 for the table. Usage: bash scripts/experiment.sh OUT_DIR
 # PAPER_ONLY=1: only the paper's settings (both gaits, 3 seeds). TABLE_ONLY=1: no runs, only the
-# table of the folders OUT_DIR holds.
+# table of the folders OUT_DIR holds. PHYSICS=1: the paper's settings with --motion physics (the
+# camera rides a MuJoCo run of the gait, docs/experiment.md), runs named physics_*, and after the
+# table the runs compared on the frames both tracked (scripts/experiment_common_frames.py).
 set -euo pipefail
 out=${1:?usage: experiment.sh OUT_DIR}
 G=${G:-build/app/gaittrust}
@@ -18,13 +20,19 @@ run() {  # name gait threshold extra...
   echo "$name $(echo "$(date +%s.%N) - $start" | bc) s" >> "$out/times.txt"
 }
 mkdir -p "$out"
+motion=()
+prefix=
+if [ -n "${PHYSICS:-}" ]; then
+  motion=(--motion physics)
+  prefix=physics_
+fi
 if [ -z "${TABLE_ONLY:-}" ]; then
   : > "$out/times.txt"
   for seed in 1 2 3; do
-    run "slither_s$seed" slither 10 --cycles-per-s 0.25 --seed "$seed"
-    run "sidewind_s$seed" sidewind 20 --cycles-per-s 0.25 --seed "$seed"
+    run "${prefix}slither_s$seed" slither 10 --cycles-per-s 0.25 --seed "$seed" "${motion[@]}"
+    run "${prefix}sidewind_s$seed" sidewind 20 --cycles-per-s 0.25 --seed "$seed" "${motion[@]}"
   done
-  if [ -z "${PAPER_ONLY:-}" ]; then
+  if [ -z "${PAPER_ONLY:-}" ] && [ -z "${PHYSICS:-}" ]; then
     for c in 0.5 1.0; do
       run "slither_c$c" slither 10 --cycles-per-s "$c"
       run "sidewind_c$c" sidewind 20 --cycles-per-s "$c"
@@ -65,3 +73,7 @@ for name in sorted(d for d in os.listdir(out)
             f(s["map_rms_m"]), f(o["map_rms_m"]),
             "%.0f" % float(times[name]) if name in times else "-"))
 PY
+if [ -n "${PHYSICS:-}" ]; then
+  echo
+  G="$G" python3 "$(dirname "$0")/experiment_common_frames.py" "$out"
+fi

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/model/curve.hpp>
@@ -14,6 +15,7 @@
 #include <gaittrust/version.hpp>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -480,4 +482,59 @@ TEST(Cli, CurveFlagSpikesAddsAColumnAndTheDefaultIsUnchanged) {
   const Result recorded = run("curve --recording x.tum --phase-log p.csv --flag-spikes");
   EXPECT_EQ(recorded.code, 2);
   EXPECT_NE(recorded.err.find("--flag-spikes"), std::string::npos) << recorded.err;
+}
+
+namespace {
+
+// A TUM file of positions (x, 0, 0) at t = 0.1 k, identity orientation, for the rows k given.
+std::string ate_common_tum(const std::string& name, const std::vector<int>& rows,
+                           const std::function<double(int)>& x) {
+  const auto path = (scratch() / name).string();
+  std::ofstream f(path);
+  for (int k : rows) {
+    f << 0.1 * k << " " << x(k) << " 0 0 0 0 0 1\n";
+  }
+  return path;
+}
+
+}  // namespace
+
+TEST(Cli, AteCommonWithMeasuresOnlyTheFramesBothRunsTracked) {
+  std::vector<int> all(10), first(7);
+  std::iota(all.begin(), all.end(), 0);
+  std::iota(first.begin(), first.end(), 0);
+  const auto gt = ate_common_tum("common_gt.tum", all, [](int k) { return 0.05 * k; });
+  // Run A is exact on frames 0..6 and 0.3 m off on 7..9; run B tracked only 0..6.
+  const auto a =
+      ate_common_tum("common_a.tum", all, [](int k) { return 0.05 * k + (k >= 7 ? 0.3 : 0.0); });
+  const auto b = ate_common_tum("common_b.tum", first, [](int k) { return 0.05 * k + 0.01; });
+  const Result whole = run("ate --estimate " + a + " --groundtruth " + gt + " --align none");
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  const nlohmann::json w = nlohmann::json::parse(whole.out);
+  EXPECT_EQ(w["pairs"], 10);
+  EXPECT_NEAR(w["rmse_m"].get<double>(), 0.3 * std::sqrt(0.3), 1e-9);
+  const Result common =
+      run("ate --estimate " + a + " --groundtruth " + gt + " --align none --common-with " + b);
+  ASSERT_EQ(common.code, 0) << common.err;
+  const nlohmann::json c = nlohmann::json::parse(common.out);
+  EXPECT_EQ(c["pairs"], 7);
+  EXPECT_NEAR(c["rmse_m"].get<double>(), 0.0, 1e-12);
+  // B against A's frames: all of B's own (A tracked every frame), its 1 cm offset.
+  const Result reverse =
+      run("ate --estimate " + b + " --groundtruth " + gt + " --align none --common-with " + a);
+  ASSERT_EQ(reverse.code, 0) << reverse.err;
+  EXPECT_EQ(nlohmann::json::parse(reverse.out)["pairs"], 7);
+  EXPECT_NEAR(nlohmann::json::parse(reverse.out)["rmse_m"].get<double>(), 0.01, 1e-9);
+  // Too few common frames for an alignment, a KITTI file and a missing one: exit 2, said why.
+  const auto two = ate_common_tum("common_two.tum", {0, 1}, [](int k) { return 0.05 * k; });
+  const Result few = run("ate --estimate " + a + " --groundtruth " + gt + " --common-with " + two);
+  EXPECT_EQ(few.code, 2);
+  const std::string d = GAITTRUST_SOURCE_DIR "/tests/data/";
+  const Result kitti = run("ate --estimate " + a + " --groundtruth " + gt + " --common-with " + d +
+                           "KITTI_00_gt.txt");
+  EXPECT_EQ(kitti.code, 2);
+  EXPECT_NE(kitti.err.find("--common-with"), std::string::npos) << kitti.err;
+  EXPECT_EQ(
+      run("ate --estimate " + a + " --groundtruth " + gt + " --common-with /nonexistent.tum").code,
+      2);
 }

@@ -385,3 +385,10 @@ TEST(MotionModel, ATimingTableGivesThePhaseAndStrideMotionFollowsIt) {
   s.dwell_factor = 2.0;
   EXPECT_THROW(MotionModel(g, s), std::invalid_argument);
 }
+
+// Physics motion comes from a physics run's path (simulate --motion physics), never this model.
+TEST(MotionModel, RefusesPhysicsMotion) {
+  MotionSettings s;
+  s.kind = MotionKind::physics;
+  EXPECT_THROW(MotionModel(*find_preset("slither"), s), std::invalid_argument);
+}
