@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/help_options.hpp"
 #include "../support/run_program.hpp"
 #include "optimize_csv.hpp"
 
@@ -172,24 +173,14 @@ TEST(OptimizeCli, HelpListsTheObjectivesAndCliMdEveryOption) {
                            "trusted-frames-per-m", "joint-speed"}) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
   }
-  const std::string doc = slurp(fs::path(GAITTRUST_SOURCE_DIR) / "docs" / "cli.md");
-  const auto at = doc.find("## `gaittrust optimize`");
-  ASSERT_NE(at, std::string::npos);
-  const std::string section = doc.substr(at, doc.find("\n## ", at + 1) - at);
-  std::istringstream lines(r.out);
-  int options = 0;
-  for (std::string line; std::getline(lines, line);) {
-    const auto dash = line.find("--");
-    if (dash == std::string::npos || line.find_first_not_of(' ') != dash) {
-      continue;
-    }
-    const std::string option = line.substr(dash, line.find_first_of(" ,=", dash) - dash);
-    if (option != "--help") {
-      ++options;
-      EXPECT_NE(section.find("`" + option), std::string::npos) << option;
-    }
+  const std::string section =
+      test_support::cli_doc_section(GAITTRUST_SOURCE_DIR, "## `gaittrust optimize`");
+  ASSERT_FALSE(section.empty());
+  const std::vector<std::string> options = test_support::help_options(r.out);
+  for (const std::string& option : options) {
+    EXPECT_NE(section.find("`" + option), std::string::npos) << option;
   }
-  EXPECT_GE(options, 15);
+  EXPECT_GE(options.size(), 15u);
 }
 
 }  // namespace
