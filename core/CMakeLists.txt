@@ -37,6 +37,7 @@ add_library(gaittrust_core
   src/timing/timing.cpp
   src/timing/timing_table.cpp src/timing/timing_design.cpp src/text/key_value_line.cpp src/io/timing_file.cpp src/io/timing_file_cpp.cpp src/io/timing_file_yaml.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/timing_lookup_source.cpp
   src/timing/timing_settings.cpp
+  src/timing/joint_speed_need.cpp src/timing/servo_feasible_timing.cpp src/timing/timing_servo_check.cpp
   src/slam/trajectory.cpp
   src/slam/metrics.cpp
   src/slam/evo_metrics.cpp

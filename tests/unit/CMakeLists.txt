@@ -21,7 +21,7 @@ add_executable(gaittrust_unit_tests
   test_scene_file.cpp
   test_atomic_file.cpp
   test_timing_design.cpp test_timing_file.cpp
-  test_timing_fine_limit.cpp
+  test_timing_fine_limit.cpp test_servo_feasible_timing.cpp
   test_reader_strictness.cpp
   test_output_safety.cpp
   test_ros_parameter_files.cpp
