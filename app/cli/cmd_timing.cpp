@@ -2,16 +2,20 @@
 // --window W)
 //  (--max-speed-deg-s V | --blur-px B [--exposure-s E] [--focal-px FX])
 //  (--cycles-per-s C | --average-cycles-per-s A) [--samples S] [--fps N]
+//  [--max-joint-speed W] [--max-phase-accel A]
 //  [--format json|csv|yaml|ros2|cpp] [--ros2-node NAME] [--out F]`: the least-slowdown timing warp
-//  and its summary on stderr.
+//  (with W or A: the servo-feasible one, conventions.md 21) and its summary on stderr.
 #include <cmath>
 #include <cstdio>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
 #include <gaittrust/model/curve.hpp>
+#include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/text/number_format.hpp>
+#include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <gaittrust/timing/timing_design.hpp>
+#include <gaittrust/timing/timing_servo_check.hpp>
 #include <gaittrust/trust/trust.hpp>
 #include <iostream>
 #include <limits>
@@ -50,6 +54,8 @@ struct TimingOptions {
   double exposure_s = kDefaultExposureS, focal_px = kDefaultFocalPx;
   double base = 0.0, average = 0.0, fps = kDefaultCameraFps;
   long long samples = kDefaultSamples;
+  double max_joint_speed = 0.0, max_phase_accel = 0.0;
+  CLI::Option *joint_speed_option = nullptr, *phase_accel_option = nullptr;
   CLI::Option *curve_option = nullptr, *curve_rate_option = nullptr;
   CLI::Option *samples_option = nullptr, *trust_option = nullptr, *threshold_option = nullptr;
   CLI::Option *window_option = nullptr, *max_speed_option = nullptr, *blur_option = nullptr;
@@ -83,6 +89,13 @@ void add_timing_options(CLI::App& cmd, TimingOptions& o) {
                                     "Average rate: the base rate is found so a cycle lasts 1/A s");
   o.base_option->excludes(o.average_option);
   o.samples_option = cmd.add_option("--samples", o.samples, "Samples per cycle (default 1000)");
+  o.joint_speed_option = cmd.add_option(
+      "--max-joint-speed", o.max_joint_speed,
+      "Joint speed limit W (rad/s) anywhere in the cycle (default: the robot's, when it has one; "
+      "0: none)");
+  o.phase_accel_option = cmd.add_option(
+      "--max-phase-accel", o.max_phase_accel,
+      "Bound on the phase rate's change (cycles/s^2; default none; 0: a constant rate)");
   cmd.add_option("--fps", o.fps, "Camera frame rate for the summary (default 30)");
   cmd.add_option(
       "--format", o.format,
@@ -276,6 +289,167 @@ std::string timing_summary(const TimingOptions& o, const CurveSource& source,
   return s;
 }
 
+// The servo limits (conventions.md 21): --max-joint-speed (default: the robot's, when it has one;
+// 0: none) and --max-phase-accel. Neither: the head designer's table alone.
+struct ServoChoice {
+  ServoLimits limits;
+  std::string speed_from;  // where W came from, for the summary
+};
+
+std::optional<ServoChoice> servo_choice(const TimingOptions& o, const CurveSource& source) {
+  ServoChoice c;
+  auto check = [](const char* option, double v, const char* unit) {
+    if (!(std::isfinite(v) && v >= 0.0)) {
+      throw InputError(
+          option, "",
+          std::string("expected a finite number >= 0 ") + unit + ", got " + io::format_number(v));
+    }
+  };
+  if (o.joint_speed_option->count()) {
+    check("--max-joint-speed", o.max_joint_speed, "rad/s (0: none)");
+    if (o.max_joint_speed > 0.0) {
+      c.limits.max_joint_speed_rad_s = o.max_joint_speed;
+      c.speed_from = "--max-joint-speed";
+    }
+  } else if (source.curve.robot && std::isfinite(source.curve.robot->max_joint_speed_rad_s())) {
+    c.limits.max_joint_speed_rad_s = source.curve.robot->max_joint_speed_rad_s();
+    c.speed_from = "the robot's URDF limit";
+  } else if (source.curve.gait && source.curve.gait->robot.max_joint_speed_rad_s > 0.0) {
+    c.limits.max_joint_speed_rad_s = source.curve.gait->robot.max_joint_speed_rad_s;
+    c.speed_from = "robot.max_joint_speed_rad_s";
+  }
+  if (o.phase_accel_option->count()) {
+    check("--max-phase-accel", o.max_phase_accel, "cycles/s^2 (0: a constant rate)");
+    c.limits.max_phase_accel_cycles_per_s2 = o.max_phase_accel;
+  }
+  if (std::isinf(c.limits.max_joint_speed_rad_s) &&
+      std::isinf(c.limits.max_phase_accel_cycles_per_s2)) {
+    return std::nullopt;
+  }
+  if (!source.curve.gait) {
+    throw InputError(o.joint_speed_option->count() ? "--max-joint-speed" : "--max-phase-accel", "",
+                     "expected --gait (or --preset) with it: a curve CSV has no joints");
+  }
+  return c;
+}
+
+// Why no servo-feasible warp reaches the average rate: the highest, and the tightest caps.
+std::string unreachable_servo_rate(const TimingOptions& o, const ServoChoice& c,
+                                   const ServoFeasibleDesigner& servo, double limit_deg_s) {
+  const ServoTimingBound joint = servo.tightest_bound(ServoTimingBound::Kind::joint_speed);
+  const ServoTimingBound head = servo.tightest_bound(ServoTimingBound::Kind::head_speed);
+  std::string s = "expected an average rate of at most " +
+                  io::format_number(servo.highest_average_rate()) +
+                  " cycles/s (the highest the servo-feasible timing reaches), got " +
+                  io::format_number(o.average) + ": ";
+  std::string joint_text, head_text;
+  if (joint.kind != ServoTimingBound::Kind::none) {
+    joint_text = "joint " + std::to_string(joint.joint) + " turns " +
+                 fmt("%.6g", joint.joint_rate_rad_cycle) + " rad per cycle at phase " +
+                 fmt("%.4f", joint.phase) + ", so its limit of " +
+                 fmt("%.6g", c.limits.max_joint_speed_rad_s) + " rad/s (" + c.speed_from +
+                 ") allows at most " + fmt("%.6g", joint.rate_cycles_per_s) + " cycles/s there";
+  }
+  if (head.kind != ServoTimingBound::Kind::none) {
+    head_text = "the head speed limit of " + fmt("%.6g", limit_deg_s) +
+                " deg/s where trusted allows at most " + fmt("%.6g", head.rate_cycles_per_s) +
+                " cycles/s at phase " + fmt("%.4f", head.phase);
+  }
+  const bool head_first = head.kind != ServoTimingBound::Kind::none &&
+                          (joint.kind == ServoTimingBound::Kind::none ||
+                           head.rate_cycles_per_s < joint.rate_cycles_per_s);
+  s += head_first ? head_text + (joint_text.empty() ? "" : "; " + joint_text)
+                  : joint_text + (head_text.empty() ? "" : "; " + head_text);
+  if (std::isfinite(c.limits.max_phase_accel_cycles_per_s2)) {
+    s += "; with the phase rate changing by at most " +
+         fmt("%.6g", c.limits.max_phase_accel_cycles_per_s2) +
+         " cycles/s^2 it cannot rise fast enough between them to make up the time";
+  }
+  return s;
+}
+
+TimingTable servo_timing_table(const TimingOptions& o, const ServoChoice& c,
+                               const ServoFeasibleDesigner& servo, double limit_deg_s,
+                               const std::string& gait, const std::string& sensor) {
+  TimingTable table;
+  if (o.average_option->count()) {
+    std::optional<TimingTable> t = servo.design_average(o.average, gait, sensor);
+    if (!t) {
+      throw InputError("--average-cycles-per-s", "",
+                       unreachable_servo_rate(o, c, servo, limit_deg_s));
+    }
+    table = std::move(*t);
+  } else {
+    table = servo.design_base(o.base, gait, sensor);
+  }
+  try {
+    validate(table, "timing");
+  } catch (const InputError& e) {
+    throw InputError(o.average_option->count() ? "--average-cycles-per-s" : "--cycles-per-s", "",
+                     "expected a rate and limits whose warp double precision can hold: its " +
+                         e.where() + " fails: " + e.expected());
+  }
+  return table;
+}
+
+// What the servo-feasible table asks of the joints, against the uniform timing at its average.
+std::string servo_summary(const ServoChoice& c, const ServoFeasibleDesigner& servo,
+                          const TimingTable& table, const Gait& gait) {
+  const TimingServoDemand d = timing_servo_demand(table, gait, kServoTimingCells);
+  const double average = 1.0 / table.cycle_time_s;
+  const TimingServoDemand u = timing_servo_demand(uniform_timing(average, gait.name), gait, 2);
+  const double w = c.limits.max_joint_speed_rad_s, a = c.limits.max_phase_accel_cycles_per_s2;
+  std::string s =
+      "  servo-feasible: joints at most " +
+      (std::isfinite(w) ? fmt("%.6g", w) + " rad/s (" + c.speed_from + ")" : "any speed") +
+      " anywhere in the cycle, phase acceleration at most " +
+      (std::isfinite(a) ? fmt("%.6g", a) + " cycles/s^2" : "any (not bounded)") + "\n";
+  s += "  highest feasible average rate " + fmt("%.6g", servo.highest_average_rate()) +
+       " cycles/s\n";
+  s += "  the warp: joints up to " + fmt("%.6g", d.peak_joint_speed_rad_s) + " rad/s (joint " +
+       std::to_string(d.peak_joint) + ", phase " + fmt("%.4f", d.peak_joint_phase) +
+       "), phase acceleration up to " + fmt("%.6g", d.peak_phase_accel_cycles_per_s2) +
+       " cycles/s^2, " + std::to_string(table.knot_phase.size()) + " knots\n";
+  s += "  uniform at the same average rate (" + fmt("%.6g", average) + " cycles/s): joints up to " +
+       fmt("%.6g", u.peak_joint_speed_rad_s) + " rad/s (joint " + std::to_string(u.peak_joint) +
+       ")\n";
+  return s;
+}
+
+void warn_fast_base(const TimingOptions& o, double base) {
+  if (base > kSaneMaxBaseCyclesPerS) {
+    std::cerr << "gaittrust: warning: the untrusted phases run at " << fmt("%.6g", base)
+              << " cycles/s, above the sanity limit of " << fmt("%.6g", kSaneMaxBaseCyclesPerS)
+              << " cycles/s (no snake robot's servos run a gait that fast)"
+              << (o.average_option->count()
+                      ? "; a lower --average-cycles-per-s or a looser limit lowers it"
+                      : "")
+              << "\n";
+  }
+}
+
+void run_servo_timing(const TimingOptions& o, const CurveSource& source, const TrustTable& trust,
+                      const TimingDesigner& head, const ServoChoice& c, double limit_deg_s,
+                      io::TimingFileFormat format) {
+  const ServoFeasibleDesigner servo(*source.curve.gait, c.limits, &head);
+  const TimingTable table = servo_timing_table(o, c, servo, limit_deg_s, source.name, trust.sensor);
+  std::string s = "timing: gait " + source.name + ", head speed at most " +
+                  fmt("%.4g", limit_deg_s) + " deg/s where trusted, servo-feasible\n";
+  s += "  base rate " + fmt("%.6g", table.base_cycles_per_s) + " cycles/s, cycle time " +
+       fmt("%.6g", table.cycle_time_s) + " s";
+  if (o.average_option->count()) {
+    s += " (for an average rate of " + fmt("%.6g", o.average) + " cycles/s)";
+  }
+  s += "\n  trusted: " + fmt("%.4g", 100.0 * trust.trusted_fraction()) + " % of the phase, " +
+       fmt("%.4g", 100.0 * table.trusted_time_share) + " % of the warped cycle's time";
+  s += "\n  trusted frames per cycle at " + fmt("%.4g", o.fps) +
+       " fps: " + fmt("%.4g", table.trusted_time_share * table.cycle_time_s * o.fps) + "\n";
+  s += servo_summary(c, servo, table, *source.curve.gait);
+  write_output(o.out, io::format_timing(table, format, o.ros2_node));
+  std::cerr << s;
+  warn_fast_base(o, table.base_cycles_per_s);
+}
+
 void run_timing(TimingOptions& o) {
   const double limit_deg_s = checked_speed_limit_deg_s(o);
   check_positive(o.base_option->count() ? "--cycles-per-s" : "--average-cycles-per-s",
@@ -292,6 +466,11 @@ void run_timing(TimingOptions& o) {
   } catch (const InputError& e) {
     throw InputError(o.trust_option->count() ? o.trust : "timing", "", e.expected());
   }
+  const std::optional<ServoChoice> servo = servo_choice(o, source);
+  if (servo) {
+    run_servo_timing(o, source, trust, *designer, *servo, limit_deg_s, format);
+    return;
+  }
   const double base = base_rate(o, *designer, limit_deg_s);
   const TimingTable table =
       design_timing_table(o, *designer, base, limit_deg_s, source.name, trust.sensor);
@@ -299,15 +478,7 @@ void run_timing(TimingOptions& o) {
   // After the output, so a failed write leaves one error line and no summary.
   write_output(o.out, io::format_timing(table, format, o.ros2_node));
   std::cerr << summary;
-  if (base > kSaneMaxBaseCyclesPerS) {
-    std::cerr << "gaittrust: warning: the untrusted phases run at " << fmt("%.6g", base)
-              << " cycles/s, above the sanity limit of " << fmt("%.6g", kSaneMaxBaseCyclesPerS)
-              << " cycles/s (no snake robot's servos run a gait that fast)"
-              << (o.average_option->count()
-                      ? "; a lower --average-cycles-per-s or a looser limit lowers it"
-                      : "")
-              << "\n";
-  }
+  warn_fast_base(o, base);
 }
 
 }  // namespace

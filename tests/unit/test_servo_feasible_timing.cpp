@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <gaittrust/error.hpp>
+#include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/model/chain_curve.hpp>
 #include <gaittrust/model/presets.hpp>
+#include <gaittrust/text/number_format.hpp>
 #include <gaittrust/timing/joint_speed_need.hpp>
 #include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <gaittrust/timing/timing_servo_check.hpp>
@@ -32,6 +36,14 @@ constexpr double kAccelTol = 1e-6;
 
 Gait servo_preset(const char* name) {
   return *find_preset(name);
+}
+
+using test_support::contains;
+
+std::string fmt_g6(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 // The largest |dalpha/dphase| of any joint, by central differences of the gait's own angles at
@@ -208,4 +220,91 @@ TEST(ServoFeasibleTiming, RejectsBadLimits) {
   EXPECT_THROW(ServoFeasibleDesigner(g, {0.0, 1.0}), InputError);
   EXPECT_THROW(ServoFeasibleDesigner(g, {1.0, -1.0}), InputError);
   EXPECT_THROW(ServoFeasibleDesigner(g, {std::nan(""), 1.0}), InputError);
+}
+
+namespace {
+
+// The CLI's inputs in process: slither's 1000-sample curve, trusted at 10 deg, head at 120 deg/s.
+struct ServoCliCase {
+  Gait gait = servo_preset("slither");
+  DeviationCurve curve = compute_curve(gait, nullptr, 1000);
+  TrustTable trust;
+  ServoCliCase() {
+    TrustRule rule;
+    rule.threshold_deg = 10.0;
+    rule.samples = curve.samples;
+    trust = make_trust_table(curve, rule, gait.name);
+  }
+};
+
+const std::string kServoCliArgs =
+    "timing --preset slither --threshold-deg 10 --max-speed-deg-s 120 --max-joint-speed 3 "
+    "--max-phase-accel 2 ";
+
+}  // namespace
+
+TEST(ServoFeasibleTimingCli, WritesTheDesignersTableAndRefusesAboveTheHighest) {
+  const ServoCliCase c;
+  const TimingDesigner head(c.curve, c.trust, 120.0);
+  const ServoFeasibleDesigner d(c.gait, {3.0, 2.0}, &head);
+  const double h = d.highest_average_rate();
+  const auto dir = test_support::fresh_temp_dir("servo_timing_cli");
+  const std::string out = (dir / "t.json").string();
+  const auto ok =
+      test_support::run(kServoCliArgs + "--average-cycles-per-s " + io::format_number(0.9 * h) +
+                        " --out " + test_support::quoted(out));
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const TimingTable t = io::read_timing_file(out);
+  EXPECT_EQ(t, *d.design_average(0.9 * h, c.gait.name, "head_camera"));
+  EXPECT_LE(timing_servo_demand(t, c.gait, kServoTimingCells).peak_joint_speed_rad_s,
+            3.0 * (1 + kServoTol));
+  EXPECT_TRUE(contains(ok.err, "highest feasible average rate " + fmt_g6(h))) << ok.err;
+  // The highest as printed (shortest round trip) is feasible; 1 % above is exit 2, nothing written.
+  const auto top = test_support::run(kServoCliArgs + "--average-cycles-per-s " +
+                                     io::format_number(h) + " --out " + test_support::quoted(out));
+  EXPECT_EQ(top.code, 0) << top.err;
+  const std::string refused = (dir / "refused.json").string();
+  const auto no =
+      test_support::run(kServoCliArgs + "--average-cycles-per-s " + io::format_number(1.01 * h) +
+                        " --out " + test_support::quoted(refused));
+  EXPECT_EQ(no.code, 2);
+  for (const char* part : {"--average-cycles-per-s", "at most", "joint ", "at phase", "3 rad/s"}) {
+    EXPECT_TRUE(contains(no.err, part)) << part << " in " << no.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(refused));
+}
+
+TEST(ServoFeasibleTimingCli, DefaultsToTheRobotsLimitAndRefusesBadOptions) {
+  const auto dir = test_support::fresh_temp_dir("servo_timing_defaults");
+  Gait g = servo_preset("slither");
+  g.robot.max_joint_speed_rad_s = 2.0;
+  const std::string gait = (dir / "limited.gait.json").string();
+  io::write_gait_file(gait, g);
+  const std::string base = "timing --gait " + test_support::quoted(gait) +
+                           " --threshold-deg 10 --max-speed-deg-s 120 --average-cycles-per-s 0.2 ";
+  const auto robot =
+      test_support::run(base + "--out " + test_support::quoted((dir / "a.json").string()));
+  ASSERT_EQ(robot.code, 0) << robot.err;
+  EXPECT_TRUE(contains(robot.err, "2 rad/s (robot.max_joint_speed_rad_s)")) << robot.err;
+  // 0: no joint limit, the head designer's own table (and summary).
+  const auto none = test_support::run(base + "--max-joint-speed 0 --out " +
+                                      test_support::quoted((dir / "b.json").string()));
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_FALSE(contains(none.err, "servo-feasible"));
+  for (const char* bad :
+       {"--max-joint-speed -1", "--max-phase-accel -2", "--max-joint-speed nan"}) {
+    const auto r =
+        test_support::run(base + bad + " --out " + test_support::quoted((dir / "c.json").string()));
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_FALSE(std::filesystem::exists(dir / "c.json"));
+  }
+  // A curve CSV has no joints.
+  const std::string csv = (dir / "c.csv").string();
+  ASSERT_EQ(test_support::run("curve --preset slither --out " + test_support::quoted(csv)).code, 0);
+  const auto r = test_support::run("timing --curve " + test_support::quoted(csv) +
+                                   " --curve-cycles-per-s 1 --threshold-deg 10 --max-speed-deg-s 120 --cycles-per-s 1 "
+                                   "--max-phase-accel 1 --out " +
+                                   test_support::quoted((dir / "d.json").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "a curve CSV has no joints")) << r.err;
 }

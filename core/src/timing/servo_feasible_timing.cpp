@@ -112,22 +112,20 @@ double ServoFeasibleDesigner::cycle_time_s(double base) const {
   return sum_time(cell_rates(base));
 }
 
-ServoTimingBound ServoFeasibleDesigner::tightest_bound() const {
+ServoTimingBound ServoFeasibleDesigner::tightest_bound(ServoTimingBound::Kind kind) const {
+  const bool joint = kind == ServoTimingBound::Kind::joint_speed;
+  const std::vector<double>& cap = joint ? joint_cap_ : head_cap_;
   ServoTimingBound b;
-  double lowest = kInf;
-  const int n = cells();
-  for (int k = 0; k < n; ++k) {
-    const double cap = std::min(joint_cap_[k], head_cap_[k]);
-    if (cap < lowest) {
-      lowest = cap;
-      b.phase = (k + 0.5) / n;
-      b.rate_cycles_per_s = cap;
-      const bool joint = joint_cap_[k] <= head_cap_[k];
-      b.kind = joint ? ServoTimingBound::Kind::joint_speed : ServoTimingBound::Kind::head_speed;
-      b.joint = joint ? need_.joint[k] : 0;
-      b.joint_rate_rad_cycle = joint ? need_.rad_cycle[k] : 0.0;
-    }
+  const auto lowest = std::min_element(cap.begin(), cap.end());
+  if (!std::isfinite(*lowest)) {
+    return b;
   }
+  const auto k = static_cast<std::size_t>(lowest - cap.begin());
+  b.kind = kind;
+  b.phase = (static_cast<double>(k) + 0.5) / static_cast<double>(cap.size());
+  b.rate_cycles_per_s = *lowest;
+  b.joint = joint ? need_.joint[k] : 0;
+  b.joint_rate_rad_cycle = joint ? need_.rad_cycle[k] : 0.0;
   return b;
 }
 

@@ -62,7 +62,9 @@ class ServoFeasibleDesigner {
   // C = infinity. Infinity when nothing bounds the rate; a supremum, not reached, when some cells
   // are bounded by nothing (no acceleration bound and no joint moving there).
   double highest_average_rate() const { return highest_; }
-  ServoTimingBound tightest_bound() const;
+  // The tightest cap of either kind; joint_speed: the lowest joint speed cap (kind none when no
+  // joint limit).
+  ServoTimingBound tightest_bound(ServoTimingBound::Kind kind) const;
 
   // The warp at base rate C (finite, > 0).
   TimingTable design_base(double base_cycles_per_s, const std::string& gait,
