@@ -311,12 +311,11 @@ std::optional<ServoChoice> servo_choice(const TimingOptions& o, const CurveSourc
       c.limits.max_joint_speed_rad_s = o.max_joint_speed;
       c.speed_from = "--max-joint-speed";
     }
-  } else if (source.curve.robot && std::isfinite(source.curve.robot->max_joint_speed_rad_s())) {
-    c.limits.max_joint_speed_rad_s = source.curve.robot->max_joint_speed_rad_s();
-    c.speed_from = "the robot's URDF limit";
-  } else if (source.curve.gait && source.curve.gait->robot.max_joint_speed_rad_s > 0.0) {
-    c.limits.max_joint_speed_rad_s = source.curve.gait->robot.max_joint_speed_rad_s;
-    c.speed_from = "robot.max_joint_speed_rad_s";
+  } else if (std::isfinite(robot_joint_speed_limit_rad_s(source.curve))) {
+    c.limits.max_joint_speed_rad_s = robot_joint_speed_limit_rad_s(source.curve);
+    c.speed_from = source.curve.robot && std::isfinite(source.curve.robot->max_joint_speed_rad_s())
+                       ? "the robot's URDF limit"
+                       : "robot.max_joint_speed_rad_s";
   }
   if (o.phase_accel_option->count()) {
     check("--max-phase-accel", o.max_phase_accel, "cycles/s^2 (0: a constant rate)");

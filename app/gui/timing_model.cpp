@@ -6,8 +6,11 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/render/deviation_plot.hpp>
 #include <gaittrust/text/number_format.hpp>
+#include <gaittrust/timing/joint_speed_need.hpp>
+#include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <gaittrust/timing/timing.hpp>
 #include <gaittrust/timing/timing_design.hpp>
+#include <limits>
 #include <numbers>
 
 namespace gaittrust::gui {
@@ -71,6 +74,9 @@ void TimingModel::design(const std::string& gait_name, const DeviationCurve& cur
     message_ = "no timing: " + e.expected();
     return;
   }
+  if (servo_design(gait_name, curve, trust, s, *designer)) {
+    return;
+  }
   double base = s.cycles_per_s;
   if (s.rate == TimingRateKind::average) {
     const auto solved = designer->base_rate_for_cycle_time(1.0 / s.average_cycles_per_s);
@@ -97,6 +103,43 @@ void TimingModel::design(const std::string& gait_name, const DeviationCurve& cur
   if (m.identity) {
     message_ = "the gait already meets the limit at this rate: the warp is the identity";
   }
+}
+
+// With the robot's joint speed limit: the servo-feasible warp, as `gaittrust timing` designs it by
+// default (no phase acceleration bound). False when the robot has no limit.
+bool TimingModel::servo_design(const std::string& gait_name, const DeviationCurve& curve,
+                               const TrustTable& trust, const TimingSettings& s,
+                               const TimingDesigner& head) {
+  const double w = robot_joint_speed_limit_rad_s(curve);
+  if (!std::isfinite(w) || !curve.gait) {
+    return false;
+  }
+  const ServoFeasibleDesigner servo(*curve.gait, {w, std::numeric_limits<double>::infinity()},
+                                    &head);
+  TimingSummary& m = summary_;
+  m.joint_limit_rad_s = w;
+  m.highest_average_cycles_per_s = servo.highest_average_rate();
+  if (s.rate == TimingRateKind::average) {
+    auto t = servo.design_average(s.average_cycles_per_s, gait_name, trust.sensor);
+    if (!t) {
+      message_ = "no timing: with the joints at most " + io::format_number(w) +
+                 " rad/s and the head limit where trusted, the highest average rate is " +
+                 io::format_number(m.highest_average_cycles_per_s) + " cycles/s";
+      return true;
+    }
+    table_ = std::move(*t);
+  } else {
+    table_ = servo.design_base(s.cycles_per_s, gait_name, trust.sensor);
+  }
+  const double base = table_->base_cycles_per_s;
+  m.base_cycles_per_s = base;
+  m.limit_deg_s = head.max_speed_deg_s();
+  m.trusted_time_s = table_->trusted_time_share * table_->cycle_time_s;
+  // Every cell runs at most the head designer's rate at this base: its warped peak bounds ours.
+  m.worst_blur_px = blur_px(head.peak_trusted_speed_deg_s(base, true), s.exposure_s, s.focal_px);
+  m.uniform_worst_blur_px =
+      blur_px(head.peak_trusted_speed_deg_s(base, false), s.exposure_s, s.focal_px);
+  return true;
 }
 
 // The constant dwell factor as a timing table at the base rate: DwellWarp's knots, in seconds.
@@ -153,6 +196,35 @@ void TimingModel::sample(const DeviationCurve& curve, const TrustTable& trust) {
   }
   for (const auto& [a, b] : render::trusted_ranges(trust)) {
     series_.trusted_s.emplace_back(t.time_at(a), b >= 1.0 ? t.cycle_time_s : t.time_at(b));
+  }
+  if (summary_.joint_limit_rad_s > 0.0 && curve.gait) {
+    sample_joints(*curve.gait);
+  }
+}
+
+void TimingModel::sample_joints(const Gait& gait) {
+  const TimingTable& t = *table_;
+  const int n = kPlotSamples;
+  const double w = summary_.joint_limit_rad_s;
+  series_.joint_speed_rad_s.resize(n);
+  series_.unwarped_joint_rad_s.resize(n);
+  const double dt = t.cycle_time_s / n;
+  for (int k = 0; k < n; ++k) {
+    const double p = series_.phase[k];
+    double need = 0.0;
+    for (int j = 0; j < gait.robot.joints; ++j) {
+      need = std::max(need, std::fabs(joint_rate_rad_cycle(gait, j, p)));
+    }
+    series_.joint_speed_rad_s[k] = need * t.rate_cycles_per_s(p);
+    series_.unwarped_joint_rad_s[k] = need * t.base_cycles_per_s;
+    if (series_.joint_speed_rad_s[k] >= 0.999 * w) {
+      auto& hits = series_.at_joint_limit_s;
+      if (!hits.empty() && hits.back().second >= k * dt - 0.5 * dt) {
+        hits.back().second = (k + 1) * dt;
+      } else {
+        hits.emplace_back(k * dt, (k + 1) * dt);
+      }
+    }
   }
 }
 

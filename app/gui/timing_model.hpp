@@ -5,6 +5,7 @@
 // recomputed only when the document's revision moved (gait, rule or settings), so a slider drag
 // pays for one design per frame and a still frame for none.
 #include <gaittrust/model/curve.hpp>
+#include <gaittrust/timing/timing_design.hpp>
 #include <gaittrust/timing/timing_settings.hpp>
 #include <gaittrust/timing/timing_table.hpp>
 #include <gaittrust/trust/trust.hpp>
@@ -25,6 +26,9 @@ struct TimingSummary {
   double worst_blur_px = 0.0;                     // where trusted, with the timing
   double uniform_worst_blur_px = 0.0;             // ... uniform at the base rate
   bool identity = false;                          // designed: the gait already meets the limit
+  // designed, with a robot joint speed limit: the servo-feasible warp (conventions.md 21).
+  double joint_limit_rad_s = 0.0;             // 0: none (the robot has no limit)
+  double highest_average_cycles_per_s = 0.0;  // ... the highest feasible average rate
 };
 
 // Samples uniform in time over one cycle, [0, cycle_time_s), for Plot::line.
@@ -33,6 +37,11 @@ struct TimingSeries {
   std::vector<double> speed_deg_s;     // the head's angular speed with the timing
   std::vector<double> unwarped_deg_s;  // ... at the same phase, were it run at the base rate
   std::vector<std::pair<double, double>> trusted_s;  // time ranges where G > 0
+  // With a joint speed limit: the fastest joint's speed with the timing and at the base rate
+  // uniformly (rad/s), and the time ranges where the warp is at the limit (within 0.1 %).
+  std::vector<double> joint_speed_rad_s;
+  std::vector<double> unwarped_joint_rad_s;
+  std::vector<std::pair<double, double>> at_joint_limit_s;
 };
 
 class TimingModel {
@@ -60,7 +69,10 @@ class TimingModel {
               const TimingSettings& s);
   void dwell(const std::string& gait_name, const DeviationCurve& curve, const TrustTable& trust,
              const TimingSettings& s);
+  bool servo_design(const std::string& gait_name, const DeviationCurve& curve,
+                    const TrustTable& trust, const TimingSettings& s, const TimingDesigner& head);
   void sample(const DeviationCurve& curve, const TrustTable& trust);
+  void sample_joints(const Gait& gait);
 
   long long revision_ = -1;
   std::optional<TimingTable> table_;

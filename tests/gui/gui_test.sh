@@ -232,6 +232,8 @@ case "$what" in
       "--threshold-deg 3.5 --blur-px 1.5 --cycles-per-s 0.8"
     run camera "--set rule.threshold_deg=4 --set timing.blur_px=2.5 --set timing.exposure_s=0.01 --set timing.focal_px=525 --set timing.rate=1 --set timing.average_cycles_per_s=0.4" \
       "--threshold-deg 4 --blur-px 2.5 --exposure-s 0.01 --focal-px 525 --average-cycles-per-s 0.4"
+    run joint "--set rule.threshold_deg=10 --set robot.max_joint_speed_rad_s=3 --set timing.rate=1 --set timing.average_cycles_per_s=0.18" \
+      "--threshold-deg 10 --blur-px 2 --max-joint-speed 3 --average-cycles-per-s 0.18"
     run speed "--set rule.kind=1 --set rule.window=0.02 --set timing.limit=1 --set timing.max_speed_deg_s=40 --set timing.cycles_per_s=1.25" \
       "--window 0.02 --max-speed-deg-s 40 --cycles-per-s 1.25"
     xvfb "$gui" "$g" --set rule.threshold_deg=5 --set rule.max_speed_deg_s=300 --set timing.blur_px=3 \
@@ -259,6 +261,18 @@ case "$what" in
     "$check" count "$out/timing.png" 925 300 1275 770 90 170 255 800
     xvfb "$gui" "$g" --show-timing --set timing.blur_px=6 --screenshot "$out/timing_6px.png" --frames 5
     "$check" differ "$out/timing.png" "$out/timing_6px.png" 925 300 1275 770 0.01
+    # The robot's joint speed limit: a third plot, the joints' speed with the limit line (red) and
+    # the bands where the warp is at it; the tab's lower part changes against no limit, and
+    # against a limit the warp never reaches (the same plot without bands).
+    s=$src/assets/gaits/slither.gait.json
+    xvfb "$gui" "$s" --show-timing --set robot.max_joint_speed_rad_s=3 \
+      --screenshot "$out/timing_joint.png" --frames 5
+    xvfb "$gui" "$s" --show-timing --screenshot "$out/timing_nojoint.png" --frames 5
+    xvfb "$gui" "$s" --show-timing --set robot.max_joint_speed_rad_s=30 \
+      --screenshot "$out/timing_joint30.png" --frames 5
+    "$check" count "$out/timing_joint.png" 990 650 1260 712 240 90 90 300
+    "$check" differ "$out/timing_joint.png" "$out/timing_nojoint.png" 925 640 1275 770 0.05
+    "$check" differ "$out/timing_joint.png" "$out/timing_joint30.png" 990 650 1260 712 0.05
     ;;
   replay)
     # A real trajectory (TUM fr1/xyz, RGBDSLAM) with a phase log and ground truth, gated live by

@@ -10,7 +10,9 @@
 #include <gaittrust/io/session_file.hpp>
 #include <gaittrust/io/timing_file.hpp>
 #include <gaittrust/text/text_file.hpp>
+#include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <gaittrust/timing/timing_design.hpp>
+#include <limits>
 
 #include "gui/scripted_run.hpp"
 #include "gui/session.hpp"
@@ -296,4 +298,63 @@ TEST(TimingModel, NoTrustedPhaseIsAMessageInEitherMode) {
   wb.view.phase = 0.0;
   imgui.frame(wb, 2.0);
   EXPECT_NEAR(wb.view.phase, std::fabs(wb.doc.gait().cycles_per_s()) / 60.0, 1e-12);
+}
+
+// With the robot's joint speed limit (the gait's robot.max_joint_speed_rad_s): the tab's table is
+// the servo-feasible designer's (as `gaittrust timing` makes it by default), every plotted joint
+// speed is under the limit, the plot's marks say where the warp is at it, and a limit the gait
+// never reaches marks nothing.
+TEST(TimingModel, JointSpeedLimitGivesTheServoFeasibleTableAndMarksWhereItHolds) {
+  HeadlessImGui imgui;
+  gui::Workbench wb;
+  wb.view.show_timing_tab = true;
+  wb.actions.push(set("robot.max_joint_speed_rad_s", 1.5, 0.0));  // sidewind peaks at 3.77 / cycle
+  imgui.frame(wb, 0.0);
+  ASSERT_TRUE(wb.timing.table()) << wb.timing.message();
+  const TimingDesigner head(wb.curve, wb.table, wb.doc.timing().limit_deg_s());
+  const ServoFeasibleDesigner servo(wb.doc.gait(), {1.5, std::numeric_limits<double>::infinity()},
+                                    &head);
+  EXPECT_EQ(*wb.timing.table(),
+            servo.design_base(wb.doc.timing().cycles_per_s, wb.doc.gait().name, wb.table.sensor));
+  const gui::TimingSummary& m = wb.timing.summary();
+  EXPECT_EQ(m.joint_limit_rad_s, 1.5);
+  EXPECT_EQ(m.highest_average_cycles_per_s, servo.highest_average_rate());
+  const gui::TimingSeries& series = wb.timing.series();
+  ASSERT_EQ(series.joint_speed_rad_s.size(), std::size_t(gui::TimingModel::kPlotSamples));
+  double peak = 0.0, unwarped = 0.0;
+  for (std::size_t k = 0; k < series.joint_speed_rad_s.size(); ++k) {
+    peak = std::max(peak, series.joint_speed_rad_s[k]);
+    unwarped = std::max(unwarped, series.unwarped_joint_rad_s[k]);
+  }
+  EXPECT_LE(peak, 1.5 * (1 + 1e-9));
+  EXPECT_GT(unwarped, 1.5);  // the base rate alone would break it
+  ASSERT_FALSE(series.at_joint_limit_s.empty());
+  for (const auto& [a, b] : series.at_joint_limit_s) {
+    const int k = std::min(
+        static_cast<int>(a / wb.timing.table()->cycle_time_s * gui::TimingModel::kPlotSamples),
+        gui::TimingModel::kPlotSamples - 1);
+    EXPECT_GE(series.joint_speed_rad_s[k], 0.999 * 1.5);
+    EXPECT_LT(a, b);
+  }
+  // A limit above every speed: the joint plot, no marks.
+  wb.actions.push(set("robot.max_joint_speed_rad_s", 30.0, 1.0));
+  imgui.frame(wb, 1.0);
+  ASSERT_TRUE(wb.timing.table());
+  EXPECT_FALSE(wb.timing.series().joint_speed_rad_s.empty());
+  EXPECT_TRUE(wb.timing.series().at_joint_limit_s.empty());
+  // An average rate above the highest: no table, the reason.
+  wb.actions.push(set("robot.max_joint_speed_rad_s", 1.5, 2.0));
+  wb.actions.push(set("timing.rate", 1, 2.0));
+  wb.actions.push(set("timing.average_cycles_per_s", 2.0, 2.0));
+  imgui.frame(wb, 2.0);
+  EXPECT_FALSE(wb.timing.table());
+  EXPECT_NE(wb.timing.message().find("the highest average rate is"), std::string::npos)
+      << wb.timing.message();
+  // No limit (0): the head designer's table, no joint plot.
+  wb.actions.push(set("robot.max_joint_speed_rad_s", 0.0, 3.0));
+  wb.actions.push(set("timing.rate", 0, 3.0));
+  imgui.frame(wb, 3.0);
+  ASSERT_TRUE(wb.timing.table());
+  EXPECT_EQ(*wb.timing.table(), designed_directly(wb, wb.doc.timing().cycles_per_s));
+  EXPECT_TRUE(wb.timing.series().joint_speed_rad_s.empty());
 }

@@ -104,6 +104,13 @@ void summary_lines(PanelContext& c) {
                      s.uniform_trusted_frames_per_cycle);
   ImGui::TextWrapped("worst blur trusted %.2f px, uniform %.2f px", s.worst_blur_px,
                      s.uniform_worst_blur_px);
+  if (s.joint_limit_rad_s > 0.0) {
+    ImGui::TextWrapped("joints at most %.3g rad/s (the robot's): highest average %.4g cycles/s",
+                       s.joint_limit_rad_s, s.highest_average_cycles_per_s);
+    item_tooltip(
+        "The robot's joint speed limit holds everywhere in the cycle (servo-feasible timing, "
+        "docs/conventions.md 21); the joint plot below marks where the warp is at it");
+  }
   if (!m.message().empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped("%s", m.message().c_str());
@@ -222,6 +229,50 @@ void speed_plot(PanelContext& c, ImVec2 size) {
   plot.end();
 }
 
+// The fastest joint's speed against time, with the robot's limit (draggable: the gait's
+// robot.max_joint_speed_rad_s) and bands where the warp is at it.
+void joint_plot(PanelContext& c, ImVec2 size) {
+  const TimingModel& m = c.wb.timing;
+  const TimingTable& t = *m.table();
+  const TimingSeries& series = m.series();
+  if (series.joint_speed_rad_s.empty()) {
+    return;
+  }
+  const double w = m.summary().joint_limit_rad_s;
+  const double peak = std::max(
+      {*std::max_element(series.unwarped_joint_rad_s.begin(), series.unwarped_joint_rad_s.end()),
+       *std::max_element(series.joint_speed_rad_s.begin(), series.joint_speed_rad_s.end()), w});
+  render::Plot plot;
+  if (!plot.begin("##timing_joint", size, render::PlotAxis{0.0, t.cycle_time_s, "time (s)"},
+                  render::PlotAxis{0.0, peak * 1.1, "joint speed (rad/s)"})) {
+    return;
+  }
+  const ThemeColors& tc = colors(c);
+  plot.bands(series.at_joint_limit_s, (tc.plot_limit & 0x00FFFFFFu) | (0x50u << 24));
+  plot.line(series.unwarped_joint_rad_s, tc.plot_second, 1.5f);
+  plot.line(series.joint_speed_rad_s, tc.plot_main, 2.2f);
+  double limit = w;
+  char label[64];
+  std::snprintf(label, sizeof label, "joint limit %.3g rad/s", w);
+  if (plot.drag_hline("##joint_limit", &limit, tc.plot_limit, label) && limit > 0.0) {
+    c.actions.push(action::SetValue{"robot.max_joint_speed_rad_s",
+                                    std::max(0.01, std::round(limit * 100.0) / 100.0), c.now_s,
+                                    ""});
+  }
+  time_cursor(c, plot, t, "##joint_cursor");
+  double hx = 0.0;
+  if (plot.hovered_x(&hx)) {
+    const int k = std::clamp(static_cast<int>(hx / t.cycle_time_s * TimingModel::kPlotSamples), 0,
+                             TimingModel::kPlotSamples - 1);
+    char l1[64], l2[80];
+    std::snprintf(l1, sizeof l1, "time %.3f s, phase %.4f", hx, series.phase[k]);
+    std::snprintf(l2, sizeof l2, "fastest joint %.3f rad/s (%.3f uniform)",
+                  series.joint_speed_rad_s[k], series.unwarped_joint_rad_s[k]);
+    plot.tooltip({l1, l2});
+  }
+  plot.end();
+}
+
 }  // namespace
 
 void timing_panel(PanelContext& c) {
@@ -236,9 +287,14 @@ void timing_panel(PanelContext& c) {
     return;
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float h = std::max(120.0f, avail.y * 0.5f - 4.0f);
+  // A third plot, the joints' speed, when the robot has a joint speed limit.
+  const bool joints = !c.wb.timing.series().joint_speed_rad_s.empty();
+  const float h = std::max(joints ? 100.0f : 120.0f, avail.y / (joints ? 3.0f : 2.0f) - 4.0f);
   phase_plot(c, ImVec2(avail.x, h));
   speed_plot(c, ImVec2(avail.x, h));
+  if (joints) {
+    joint_plot(c, ImVec2(avail.x, h));
+  }
 }
 
 }  // namespace gaittrust::gui

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gaittrust/error.hpp>
+#include <gaittrust/model/robot_chain.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <gaittrust/timing/servo_feasible_timing.hpp>
 
@@ -205,6 +206,16 @@ std::optional<TimingTable> ServoFeasibleDesigner::design_average(double average,
     r *= c;
   }
   return table_of(rates, hi * c, gait, sensor);
+}
+
+double robot_joint_speed_limit_rad_s(const DeviationCurve& curve) {
+  if (curve.robot && std::isfinite(curve.robot->max_joint_speed_rad_s())) {
+    return curve.robot->max_joint_speed_rad_s();
+  }
+  if (curve.gait && curve.gait->robot.max_joint_speed_rad_s > 0.0) {
+    return curve.gait->robot.max_joint_speed_rad_s;
+  }
+  return kInf;
 }
 
 double highest_servo_feasible_rate(const Gait& gait, const ServoLimits& limits) {

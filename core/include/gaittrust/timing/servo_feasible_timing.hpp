@@ -85,6 +85,11 @@ class ServoFeasibleDesigner {
   double highest_ = std::numeric_limits<double>::infinity();
 };
 
+// The joint speed limit a curve's robot gives (rad/s; infinity: none): its URDF joints' smallest
+// velocity limit, else the gait's robot.max_joint_speed_rad_s when > 0. The default of `timing
+// --max-joint-speed` and of the workbench's timing tab.
+double robot_joint_speed_limit_rad_s(const DeviationCurve& curve);
+
 // The optimiser's question: the highest average rate (cycles/s) the servo-feasible designer
 // reaches for this gait and limits, with no head speed limit.
 double highest_servo_feasible_rate(const Gait& gait, const ServoLimits& limits);
