@@ -15,6 +15,28 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+// servo.json's model drives every joint; a model per joint (servo fit --per-joint) each its own.
+void apply_servo_models(const physics::ServoModels& models, const std::string& file,
+                        const RobotChain& chain, physics::LocomotionSettings& s) {
+  s.servo_delay_s = models.all.delay_s;
+  s.servo_time_constant_s = models.all.time_constant_s;
+  s.max_joint_speed_rad_s = models.all.max_speed_rad_s;
+  if (models.joints.empty()) {
+    return;
+  }
+  if (models.joints.size() != static_cast<std::size_t>(chain.joint_count())) {
+    throw InputError(file, "joints",
+                     "expected one model per joint of the robot (" +
+                         std::to_string(chain.joint_count()) + "), got " +
+                         std::to_string(models.joints.size()));
+  }
+  for (const physics::ServoModel& m : models.joints) {
+    s.joint_servo_delay_s.push_back(m.delay_s);
+    s.joint_servo_time_constant_s.push_back(m.time_constant_s);
+    s.joint_max_speed_rad_s.push_back(m.max_speed_rad_s);
+  }
+}
+
 }  // namespace
 
 bool PhysicsOptions::any_given() const {
@@ -79,10 +101,7 @@ void apply_physics_options(PhysicsOptions& o, const RobotChain& chain, const Gai
   s.max_joint_torque_nm =
       o.max_torque_option->count() ? o.max_torque : defaults.max_joint_torque_nm;
   if (o.servo_option->count()) {
-    const physics::ServoModel servo = physics::read_servo_file(o.servo);
-    s.servo_delay_s = servo.delay_s;
-    s.servo_time_constant_s = servo.time_constant_s;
-    s.max_joint_speed_rad_s = servo.max_speed_rad_s;
+    apply_servo_models(physics::read_servo_models(o.servo), o.servo, chain, s);
   }
   check_int_option("--seed", seed, 0, 4294967295LL);
   s.seed = static_cast<unsigned>(seed);

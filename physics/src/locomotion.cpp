@@ -259,20 +259,30 @@ void Simulation::check_stable(double t) const {
 
 // The setpoints follow the command as the servo model says (docs/physics.md "Servos from
 // logs"): late by servo_delay_s, with the lag servo_time_constant_s, at most
-// max_joint_speed_rad_s; without a model, at once up to the speed limit.
+// max_joint_speed_rad_s (or each joint's own, from a model per joint); without a model, at once up
+// to the speed limit.
 void Simulation::drive_servos(double t, bool in_window) {
   mjData* d = data_.get();
   drive_.command(t - s_.dt_s, command_);
   std::vector<double> previous = command_;
   drive_.command(t, command_);
   std::vector<double> delayed = command_;
-  if (s_.servo_delay_s > 0.0) {
+  // (The command line checks there is one per joint.)
+  const bool per_joint = s_.joint_servo_delay_s.size() == static_cast<std::size_t>(n_);
+  if (!per_joint && s_.servo_delay_s > 0.0) {
     drive_.command(std::max(0.0, t - s_.servo_delay_s), delayed);
   }
-  const double step = s_.max_joint_speed_rad_s * s_.dt_s;
-  const double lag =
-      s_.servo_time_constant_s > 0.0 ? std::min(1.0, s_.dt_s / s_.servo_time_constant_s) : 1.0;
+  std::vector<double> late(per_joint ? static_cast<std::size_t>(n_) : 0);
   for (int j = 0; j < n_; ++j) {
+    const double delay = per_joint ? s_.joint_servo_delay_s[j] : 0.0;
+    if (delay > 0.0) {
+      drive_.command(std::max(0.0, t - delay), late);
+      delayed[j] = late[j];
+    }
+    const double tau = per_joint ? s_.joint_servo_time_constant_s[j] : s_.servo_time_constant_s;
+    const double step =
+        (per_joint ? s_.joint_max_speed_rad_s[j] : s_.max_joint_speed_rad_s) * s_.dt_s;
+    const double lag = tau > 0.0 ? std::min(1.0, s_.dt_s / tau) : 1.0;
     const double change = (q_of(j, delayed[j]) - setpoint_[j]) * lag;
     const bool limited = std::abs(change) > step;
     setpoint_[j] += limited ? std::copysign(step, change) : change;

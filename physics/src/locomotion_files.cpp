@@ -54,20 +54,27 @@ std::string phase_csv(const LocomotionRun& run) {
 }
 
 nlohmann::json settings_json(const LocomotionSettings& s) {
-  return {{"dt_s", s.dt_s},
-          {"ground", ground_text(s.ground)},
-          {"friction", s.friction},
-          {"friction_ratio", s.friction_ratio},
-          {"servo_kp_nm_rad", s.servo_kp_nm_rad},
-          {"servo_kd_nm_s_rad", s.servo_kd_nm_s_rad},
-          {"max_joint_speed_rad_s", finite_or_null(s.max_joint_speed_rad_s)},
-          {"max_joint_torque_nm", finite_or_null(s.max_joint_torque_nm)},
-          {"servo_delay_s", s.servo_delay_s},
-          {"servo_time_constant_s", s.servo_time_constant_s},
-          {"module_radius_m", s.module_radius_m},
-          {"module_mass_kg", s.module_mass_kg},
-          {"inertia", s.inertia == InertiaSource::urdf ? "urdf" : "geometry"},
-          {"seed", s.seed}};
+  nlohmann::json j = {{"dt_s", s.dt_s},
+                      {"ground", ground_text(s.ground)},
+                      {"friction", s.friction},
+                      {"friction_ratio", s.friction_ratio},
+                      {"servo_kp_nm_rad", s.servo_kp_nm_rad},
+                      {"servo_kd_nm_s_rad", s.servo_kd_nm_s_rad},
+                      {"max_joint_speed_rad_s", finite_or_null(s.max_joint_speed_rad_s)},
+                      {"max_joint_torque_nm", finite_or_null(s.max_joint_torque_nm)},
+                      {"servo_delay_s", s.servo_delay_s},
+                      {"servo_time_constant_s", s.servo_time_constant_s},
+                      {"module_radius_m", s.module_radius_m},
+                      {"module_mass_kg", s.module_mass_kg},
+                      {"inertia", s.inertia == InertiaSource::urdf ? "urdf" : "geometry"},
+                      {"seed", s.seed}};
+  // A model per joint (servo fit --per-joint): each joint's delay, lag and speed limit.
+  for (std::size_t k = 0; k < s.joint_servo_delay_s.size(); ++k) {
+    j["joint_servos"].push_back({{"delay_s", s.joint_servo_delay_s[k]},
+                                 {"time_constant_s", s.joint_servo_time_constant_s[k]},
+                                 {"max_speed_rad_s", finite_or_null(s.joint_max_speed_rad_s[k])}});
+  }
+  return j;
 }
 
 }  // namespace

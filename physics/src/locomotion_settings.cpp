@@ -104,6 +104,15 @@ void validate(const LocomotionSettings& s) {
   check_range("--dt", s.dt_s, 1e-5, 0.05, false);
   check_range("--servo", s.servo_delay_s, 0.0, 10.0, false);
   check_range("--servo", s.servo_time_constant_s, 0.0, 100.0, false);
+  if (s.joint_servo_time_constant_s.size() != s.joint_servo_delay_s.size() ||
+      s.joint_max_speed_rad_s.size() != s.joint_servo_delay_s.size()) {
+    throw InputError("--servo", "joints", "expected one delay, lag and limit per joint");
+  }
+  for (std::size_t j = 0; j < s.joint_servo_delay_s.size(); ++j) {
+    check_range("--servo", s.joint_servo_delay_s[j], 0.0, 10.0, false);
+    check_range("--servo", s.joint_servo_time_constant_s[j], 0.0, 100.0, false);
+    check_limit("--servo", s.joint_max_speed_rad_s[j], 1e4);
+  }
   // At most 10^7 steps: about 3 minutes of one core for a 16-module snake.
   check_range("--duration", s.duration_s, 0.0, std::min(3600.0, 1e7 * s.dt_s), true);
 }

@@ -142,43 +142,73 @@ ServoFit fit_servo(const JointLog& commands, const JointLog& states) {
   return fit;
 }
 
+std::vector<ServoFit> fit_servo_per_joint(const JointLog& commands, const JointLog& states) {
+  if (commands.joints != states.joints) {
+    return {fit_servo(commands, states)};  // its error names the counts
+  }
+  // One column of a log, as a log of one joint.
+  auto column = [](const JointLog& log, int j) {
+    JointLog one;
+    one.source = log.source + " joint " + std::to_string(j);
+    one.time_s = log.time_s;
+    one.joints = 1;
+    one.angles_rad.reserve(log.rows());
+    for (std::size_t r = 0; r < log.rows(); ++r) {
+      one.angles_rad.push_back(log.row(r)[static_cast<std::size_t>(j)]);
+    }
+    return one;
+  };
+  std::vector<ServoFit> fits;
+  for (int j = 0; j < states.joints; ++j) {
+    fits.push_back(fit_servo(column(commands, j), column(states, j)));
+  }
+  return fits;
+}
+
+namespace {
+
+nlohmann::json model_json(const ServoModel& m) {
+  return {{"delay_s", m.delay_s},
+          {"time_constant_s", m.time_constant_s},
+          {"max_speed_rad_s", std::isfinite(m.max_speed_rad_s) ? nlohmann::json(m.max_speed_rad_s)
+                                                               : nlohmann::json()}};
+}
+
+}  // namespace
+
 std::string format_servo(const ServoFit& fit, const std::string& commands,
-                         const std::string& states) {
-  const ServoModel& m = fit.model;
+                         const std::string& states, const std::vector<ServoFit>& per_joint) {
   nlohmann::json j = {
       {"format", "gaittrust.servo/1"},
-      {"model",
-       "one for all joints: y' = clamp((u(t - delay_s) - y) / time_constant_s, +-max_speed_rad_s)"},
-      {"delay_s", m.delay_s},
-      {"time_constant_s", m.time_constant_s},
-      {"max_speed_rad_s",
-       std::isfinite(m.max_speed_rad_s) ? nlohmann::json(m.max_speed_rad_s) : nlohmann::json()},
-      {"fit",
-       {{"commands", commands},
-        {"states", states},
-        {"rows", fit.rows},
-        {"joints", fit.joints},
-        {"rms_rad", fit.rms_rad},
-        {"ideal_rms_rad", fit.ideal_rms_rad}}}};
+      {"model", per_joint.empty() ? "one for all joints: y' = clamp((u(t - delay_s) - y) / "
+                                    "time_constant_s, +-max_speed_rad_s)"
+                                  : "one per joint (joints[j]) and one for all (the top-level "
+                                    "keys): y' = clamp((u(t - delay_s) - y) / time_constant_s, "
+                                    "+-max_speed_rad_s)"}};
+  j.update(model_json(fit.model));
+  j["fit"] = {{"commands", commands},   {"states", states},
+              {"rows", fit.rows},       {"joints", fit.joints},
+              {"rms_rad", fit.rms_rad}, {"ideal_rms_rad", fit.ideal_rms_rad}};
+  for (const ServoFit& f : per_joint) {
+    nlohmann::json one = model_json(f.model);
+    one["rms_rad"] = f.rms_rad;
+    one["ideal_rms_rad"] = f.ideal_rms_rad;
+    j["joints"].push_back(one);
+  }
   return j.dump(2) + "\n";
 }
 
-ServoModel parse_servo(const std::string& text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(source, "", std::string("expected JSON: ") + e.what());
-  }
-  if (!j.is_object() || j.value("format", "") != "gaittrust.servo/1") {
-    throw InputError(source, "format", "expected \"gaittrust.servo/1\"");
-  }
+namespace {
+
+// One model's keys of a JSON object (the top level, or joints[j]), checked.
+ServoModel model_of(const nlohmann::json& j, const std::string& source, const std::string& at) {
   ServoModel m;
   auto number = [&](const char* key, double lo, double hi, bool null_is_none) {
-    if (!j.contains(key)) throw InputError(source, key, "expected this key, it is missing");
+    const std::string where = at + key;
+    if (!j.contains(key)) throw InputError(source, where, "expected this key, it is missing");
     if (null_is_none && j[key].is_null()) return kNoLimit;
     if (!j[key].is_number() || !(j[key].get<double>() >= lo && j[key].get<double>() <= hi)) {
-      throw InputError(source, key,
+      throw InputError(source, where,
                        "expected a number in [" + io::format_number(lo) + ", " +
                            io::format_number(hi) + "]" +
                            (null_is_none ? " or null (no limit)" : ""));
@@ -189,6 +219,43 @@ ServoModel parse_servo(const std::string& text, const std::string& source) {
   m.time_constant_s = number("time_constant_s", 0.0, 100.0, false);
   m.max_speed_rad_s = number("max_speed_rad_s", 1e-6, 1e4, true);
   return m;
+}
+
+}  // namespace
+
+ServoModels parse_servo_models(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, "", std::string("expected JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != "gaittrust.servo/1") {
+    throw InputError(source, "format", "expected \"gaittrust.servo/1\"");
+  }
+  ServoModels out;
+  out.all = model_of(j, source, "");
+  if (j.contains("joints")) {
+    if (!j["joints"].is_array() || j["joints"].empty()) {
+      throw InputError(source, "joints", "expected an array of one model per joint");
+    }
+    for (std::size_t k = 0; k < j["joints"].size(); ++k) {
+      const std::string at = "joints[" + std::to_string(k) + "].";
+      if (!j["joints"][k].is_object()) {
+        throw InputError(source, at, "expected an object (delay_s, time_constant_s, ...)");
+      }
+      out.joints.push_back(model_of(j["joints"][k], source, at));
+    }
+  }
+  return out;
+}
+
+ServoModel parse_servo(const std::string& text, const std::string& source) {
+  return parse_servo_models(text, source).all;
+}
+
+ServoModels read_servo_models(const std::string& path) {
+  return parse_servo_models(io::read_text_file(path, 1 << 20), path);
 }
 
 ServoModel read_servo_file(const std::string& path) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <gaittrust/error.hpp>
 #include <gaittrust/io/joint_log_file.hpp>
 #include <gaittrust/model/presets.hpp>
 #include <gaittrust/physics/locomotion.hpp>
@@ -144,6 +145,119 @@ TEST(ServoFit, LocomoteWithAServoModelTracksAsTheModelSays) {
   EXPECT_NEAR(run.metrics.amplitude_ratio, predicted_sd / commanded_sd, 0.05);
   EXPECT_NEAR(measured_sd / commanded_sd, predicted_sd / commanded_sd, 0.05);
   EXPECT_LT(run.metrics.amplitude_ratio, 0.7);
+}
+
+// One column of a log, as a log of one joint.
+JointLog servo_fit_column(const JointLog& log, int j) {
+  JointLog one;
+  one.source = log.source;
+  one.time_s = log.time_s;
+  one.joints = 1;
+  for (std::size_t r = 0; r < log.rows(); ++r) {
+    one.angles_rad.push_back(log.row(r)[static_cast<std::size_t>(j)]);
+  }
+  return one;
+}
+
+// The gait on a rising rate (0.5 to 1.5 cycles/s over `seconds`): each joint's command holds many
+// frequencies, so delay, lag and limit can be told apart on one joint (on a single sinusoid a
+// shorter lag with a lower limit and more delay looks the same).
+JointLog chirp_commands(const Gait& g, double seconds) {
+  JointLog log;
+  log.source = "commands";
+  log.joints = g.robot.joints;
+  std::vector<double> a(static_cast<std::size_t>(log.joints));
+  for (int i = 0; i <= static_cast<int>(seconds * 100); ++i) {
+    const double t = 0.01 * i;
+    g.joint_angles_rad(0.5 * t + 0.5 * t * t / seconds, a);
+    log.time_s.push_back(t);
+    log.angles_rad.insert(log.angles_rad.end(), a.begin(), a.end());
+  }
+  return log;
+}
+
+// Logs synthesised from a different known servo per joint (4 models in turn over the 16 joints)
+// come back joint by joint: each joint's delay and lag, its limit where it acts, and each joint's
+// response to another gait predicted; the one model for all fits them worse.
+TEST(ServoFit, PerJointFitRecoversEachJointsOwnServo) {
+  const ServoModel truths[4] = {
+      {0.02, 0.10, 2.0}, {0.14, 0.25, kNoLimit}, {0.06, 0.05, 1.5}, {0.20, 0.15, kNoLimit}};
+  const Gait g = *find_preset("sidewind");
+  const JointLog commands = chirp_commands(g, 8.0);
+  JointLog states = commands;
+  states.source = "states";
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  for (int j = 0; j < commands.joints; ++j) {
+    const JointLog one = servo_fit_column(commands, j);
+    const std::vector<double> y = servo_response(truths[j % 4], one, one.time_s, one.row(0));
+    for (std::size_t r = 0; r < commands.rows(); ++r) {
+      states.angles_rad[r * 16 + static_cast<std::size_t>(j)] = y[r] + noise(random);
+    }
+  }
+  const std::vector<ServoFit> fits = fit_servo_per_joint(commands, states);
+  ASSERT_EQ(fits.size(), 16u);
+  const JointLog other = gait_commands(*find_preset("lateral_undulation"), 0.8, 6.0);
+  double worst_rms = 0.0;
+  for (int j = 0; j < 16; ++j) {
+    const ServoModel& truth = truths[j % 4];
+    const ServoModel& m = fits[static_cast<std::size_t>(j)].model;
+    EXPECT_NEAR(m.delay_s, truth.delay_s, 0.02) << "joint " << j;
+    EXPECT_NEAR(m.time_constant_s, truth.time_constant_s, 0.2 * truth.time_constant_s) << j;
+    if (std::isfinite(truth.max_speed_rad_s)) {
+      EXPECT_NEAR(m.max_speed_rad_s, truth.max_speed_rad_s, 0.15 * truth.max_speed_rad_s) << j;
+    }
+    worst_rms = std::max(worst_rms, fits[static_cast<std::size_t>(j)].rms_rad);
+    // Another gait's response of this joint, predicted (a limit the response never reaches is
+    // as good as none).
+    const JointLog one = servo_fit_column(other, j);
+    const std::vector<double> real = servo_response(truth, one, one.time_s, one.row(0));
+    const std::vector<double> predicted = servo_response(m, one, one.time_s, one.row(0));
+    double sq = 0.0;
+    for (std::size_t r = 0; r < real.size(); ++r) {
+      sq += (real[r] - predicted[r]) * (real[r] - predicted[r]);
+    }
+    EXPECT_LT(std::sqrt(sq / static_cast<double>(real.size())), 0.01) << j;
+  }
+  EXPECT_LT(worst_rms, 0.005);  // the noise is 0.003
+  const ServoFit all = fit_servo(commands, states);
+  EXPECT_GT(all.rms_rad, 3.0 * worst_rms);
+  // servo.json keeps them; its reader gives them back.
+  const ServoModels back =
+      parse_servo_models(format_servo(all, "c.csv", "s.csv", fits), "servo.json");
+  ASSERT_EQ(back.joints.size(), 16u);
+  EXPECT_EQ(back.joints[5].delay_s, fits[5].model.delay_s);
+  EXPECT_EQ(back.all.time_constant_s, all.model.time_constant_s);
+  EXPECT_TRUE(parse_servo_models(format_servo(all, "c.csv", "s.csv"), "x").joints.empty());
+}
+
+// locomote drives each joint by its own model: a joint given a long lag tracks worse than the
+// same run with every joint at the short one, the other joints unchanged.
+TEST(ServoFit, LocomoteWithAModelPerJointDrivesEachJointByItsOwn) {
+  const Gait g = *find_preset("sidewind");
+  JointDrive drive;
+  drive.command = [g](double t, std::span<double> a) { g.joint_angles_rad(t, a); };
+  drive.cycles = [](double t) { return t; };
+  LocomotionSettings s;
+  s.duration_s = 3.0;
+  s.max_joint_torque_nm = kDefaultMaxJointTorqueNm;
+  s.max_joint_speed_rad_s = 3.0;
+  s.joint_servo_delay_s.assign(16, 0.0);
+  s.joint_servo_time_constant_s.assign(16, 0.02);
+  s.joint_max_speed_rad_s.assign(16, 3.0);
+  const LocomotionRun even = run_locomotion(builtin_chain(g.robot), drive, s);
+  s.joint_servo_time_constant_s[6] = 0.4;
+  s.joint_servo_delay_s[6] = 0.1;
+  const LocomotionRun slow = run_locomotion(builtin_chain(g.robot), drive, s);
+  const auto& a = even.metrics.joints;
+  const auto& b = slow.metrics.joints;
+  ASSERT_EQ(a.size(), 16u);
+  EXPECT_GT(b[6].rms_rad, 2.0 * a[6].rms_rad);
+  EXPECT_LT(b[6].amplitude_ratio, 0.9 * a[6].amplitude_ratio);
+  EXPECT_NEAR(b[0].rms_rad, a[0].rms_rad, 0.3 * a[0].rms_rad + 0.005);
+  // Not one per joint: refused.
+  s.joint_servo_delay_s.resize(3);
+  EXPECT_THROW(validate(s), InputError);
 }
 
 }  // namespace

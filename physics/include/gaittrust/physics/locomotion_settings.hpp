@@ -4,6 +4,7 @@
 #include <gaittrust/model/robot_chain.hpp>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace gaittrust::physics {
 
@@ -40,6 +41,9 @@ struct LocomotionSettings {
   // with this first-order lag (0: at once).
   double servo_delay_s = 0.0;
   double servo_time_constant_s = 0.0;
+  // A model per joint (`servo fit --per-joint`): empty, or one value per joint each, in place of
+  // the three above for that joint.
+  std::vector<double> joint_servo_delay_s, joint_servo_time_constant_s, joint_max_speed_rad_s;
   double max_joint_torque_nm = kNoLimit;  // the actuator's force range
   double dt_s = 0.002;
   unsigned seed = 0;

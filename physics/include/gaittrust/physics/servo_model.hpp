@@ -1,8 +1,9 @@
 #pragma once
 // A servo as a robot has it (issue 23 section 2, docs/physics.md "Servos from logs"): the joint
 // follows its command late (a delay), slowly (a first-order lag) and no faster than a speed
-// limit, one model for all joints. fit_servo identifies it from a robot's commands and measured
-// joint states; `locomote --servo` moves the simulated servos' setpoints by it.
+// limit, one model for all joints, or one per joint (fit_servo_per_joint). fit_servo identifies it
+// from a robot's commands and measured joint states; `locomote --servo` moves the simulated servos'
+// setpoints by it.
 #include <gaittrust/physics/locomotion_settings.hpp>
 #include <gaittrust/slam/joint_log.hpp>
 #include <span>
@@ -39,9 +40,21 @@ struct ServoFit {
 // their joint counts differ or their times do not overlap.
 ServoFit fit_servo(const JointLog& commands, const JointLog& states);
 
-// servo.json (format gaittrust.servo/1, docs/schemas/servo.schema.json).
+// A model per joint: each joint's column fitted alone, as fit_servo fits all of them together.
+std::vector<ServoFit> fit_servo_per_joint(const JointLog& commands, const JointLog& states);
+
+// servo.json (format gaittrust.servo/1, docs/schemas/servo.schema.json); with `per_joint`
+// (one per joint, or empty) also its "joints" array.
 std::string format_servo(const ServoFit& fit, const std::string& commands,
-                         const std::string& states);
+                         const std::string& states, const std::vector<ServoFit>& per_joint = {});
+
+// A servo.json's models: the one for all joints, and one per joint when it has them.
+struct ServoModels {
+  ServoModel all;
+  std::vector<ServoModel> joints;  // empty: one model for all
+};
+ServoModels parse_servo_models(const std::string& text, const std::string& source);
+ServoModels read_servo_models(const std::string& path);
 // InputError naming the file and key.
 ServoModel parse_servo(const std::string& text, const std::string& source);
 ServoModel read_servo_file(const std::string& path);
