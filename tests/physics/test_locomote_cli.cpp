@@ -272,6 +272,38 @@ TEST(LocomoteCli, ServoFitWritesAModelThatLocomoteReads) {
   EXPECT_FALSE(fs::exists(never));
 }
 
+// servo fit --per-joint on a simulated run's own logs: a model per joint, which locomote --servo
+// then uses joint by joint; a file with another joint count is exit 2 and writes nothing.
+TEST(LocomoteCli, ServoFitPerJointWritesAModelPerJointThatLocomoteUses) {
+  const fs::path run_dir = scratch() / "per_joint_source", servo = scratch() / "per_joint.json";
+  Result r = run("locomote --preset sidewind --cycles 1.5 --out '" + run_dir.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("servo fit --per-joint --commands '" + (run_dir / "commands.csv").string() +
+          "' --states '" + (run_dir / "joints.csv").string() + "' --out '" + servo.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("joint 15:"), std::string::npos) << r.err;
+  const auto model = nlohmann::json::parse(slurp(servo));
+  ASSERT_EQ(model.at("joints").size(), 16u);
+  const fs::path out = scratch() / "per_joint_run";
+  r = run("locomote --preset sidewind --cycles 1 --servo '" + servo.string() + "' --out '" +
+          out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  const auto& joints = report.at("settings").at("joint_servos");
+  ASSERT_EQ(joints.size(), 16u);
+  EXPECT_EQ(joints[3].at("time_constant_s"), model.at("joints")[3].at("time_constant_s"));
+  nlohmann::json two = model;
+  two["joints"] = nlohmann::json::array({model["joints"][0], model["joints"][1]});
+  const fs::path bad = scratch() / "two_joints.json", never = scratch() / "never_run";
+  std::ofstream(bad) << two.dump();
+  r = run("locomote --preset sidewind --cycles 1 --servo '" + bad.string() + "' --out '" +
+          never.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("expected one model per joint of the robot (16), got 2"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(never));
+}
+
 // Every option of `locomote --help` is in docs/cli.md's locomote section.
 TEST(LocomoteCli, EveryOptionIsDocumented) {
   const Result help = run("locomote --help");
