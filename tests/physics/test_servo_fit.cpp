@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <gaittrust/error.hpp>
 #include <gaittrust/io/joint_log_file.hpp>
 #include <gaittrust/model/presets.hpp>
@@ -17,19 +18,24 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// A gait's commands at 100 Hz for `seconds`.
-JointLog gait_commands(const Gait& g, double cycles_per_s, double seconds) {
+// A gait's commands at 100 Hz for `seconds`, at the phase phase_at(t).
+JointLog commands_at(const Gait& g, double seconds, const std::function<double(double)>& phase_at) {
   JointLog log;
   log.source = "commands";
   log.joints = g.robot.joints;
   std::vector<double> a(static_cast<std::size_t>(log.joints));
   for (int i = 0; i <= static_cast<int>(seconds * 100); ++i) {
     const double t = 0.01 * i;
-    g.joint_angles_rad(cycles_per_s * t, a);
+    g.joint_angles_rad(phase_at(t), a);
     log.time_s.push_back(t);
     log.angles_rad.insert(log.angles_rad.end(), a.begin(), a.end());
   }
   return log;
+}
+
+// ... at a constant rate.
+JointLog gait_commands(const Gait& g, double cycles_per_s, double seconds) {
+  return commands_at(g, seconds, [cycles_per_s](double t) { return cycles_per_s * t; });
 }
 
 // What a servo `truth` makes of the commands, measured with noise (sigma 3 mrad).
@@ -163,17 +169,7 @@ JointLog servo_fit_column(const JointLog& log, int j) {
 // frequencies, so delay, lag and limit can be told apart on one joint (on a single sinusoid a
 // shorter lag with a lower limit and more delay looks the same).
 JointLog chirp_commands(const Gait& g, double seconds) {
-  JointLog log;
-  log.source = "commands";
-  log.joints = g.robot.joints;
-  std::vector<double> a(static_cast<std::size_t>(log.joints));
-  for (int i = 0; i <= static_cast<int>(seconds * 100); ++i) {
-    const double t = 0.01 * i;
-    g.joint_angles_rad(0.5 * t + 0.5 * t * t / seconds, a);
-    log.time_s.push_back(t);
-    log.angles_rad.insert(log.angles_rad.end(), a.begin(), a.end());
-  }
-  return log;
+  return commands_at(g, seconds, [seconds](double t) { return 0.5 * t + 0.5 * t * t / seconds; });
 }
 
 // Logs synthesised from a different known servo per joint (4 models in turn over the 16 joints)

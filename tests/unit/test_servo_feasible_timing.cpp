@@ -301,10 +301,11 @@ TEST(ServoFeasibleTimingCli, DefaultsToTheRobotsLimitAndRefusesBadOptions) {
   // A curve CSV has no joints.
   const std::string csv = (dir / "c.csv").string();
   ASSERT_EQ(test_support::run("curve --preset slither --out " + test_support::quoted(csv)).code, 0);
-  const auto r = test_support::run("timing --curve " + test_support::quoted(csv) +
-                                   " --curve-cycles-per-s 1 --threshold-deg 10 --max-speed-deg-s 120 --cycles-per-s 1 "
-                                   "--max-phase-accel 1 --out " +
-                                   test_support::quoted((dir / "d.json").string()));
+  const auto r = test_support::run(
+      "timing --curve " + test_support::quoted(csv) +
+      " --curve-cycles-per-s 1 --threshold-deg 10 --max-speed-deg-s 120 --cycles-per-s 1 "
+      "--max-phase-accel 1 --out " +
+      test_support::quoted((dir / "d.json").string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.err, "a curve CSV has no joints")) << r.err;
 }
