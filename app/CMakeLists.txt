@@ -96,12 +96,15 @@ add_library(gaittrust_gui_lib STATIC
   gui/key_event_log.cpp
   gui/platform/glfw_key_codes.cpp
   gui/row_layout.cpp
+  gui/optimize_model.cpp
+  gui/panels/optimize_panel.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shortcuts' key codes are GLFW's constants (its header only: the library links no window).
 target_include_directories(gaittrust_gui_lib PRIVATE ${GLFW_INCLUDE_DIRS})
+# The Optimise panel runs `optimize`'s search (library gaittrust_optimize, pagmo2).
 target_link_libraries(gaittrust_gui_lib PUBLIC gaittrust_app_common gaittrust::render
-  PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)
+  gaittrust_optimize PRIVATE nlohmann_json::nlohmann_json gaittrust_warnings)
 # The Locomotion readout runs the physics library only where it is built with MuJoCo; else the
 # readout says "physics not built" (gui/locomotion_simulation_none.cpp).
 if(GAITTRUST_PHYSICS_FOUND)

@@ -210,10 +210,11 @@ optimize::SearchSpec spec_of(const OptimizeOptions& o) {
 
 // "optimize: 120/400 evaluations, 31 s, about 72 s left" on stderr, at most every 2 s (a
 // trust-only search is over before the first).
-std::function<void(std::size_t, std::size_t)> progress_printer() {
+std::function<void(const std::vector<optimize::Evaluation>&, std::size_t)> progress_printer() {
   const auto begin = std::chrono::steady_clock::now();
   auto last = std::make_shared<double>(0.0);
-  return [begin, last](std::size_t done, std::size_t total) {
+  return [begin, last](const std::vector<optimize::Evaluation>& so_far, std::size_t total) {
+    const std::size_t done = so_far.size();
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (elapsed - *last < 2.0 || done == 0) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gui/file_dialog.hpp"
+#include "gui/optimize_settings.hpp"
 #include "gui/ui_settings.hpp"
 
 namespace gaittrust::gui {
@@ -89,6 +90,17 @@ struct LoadJointLog {
 };
 struct ClearJointLog {};
 struct UseFittedGait {};
+// The Optimise panel: Run starts `optimize`'s search from the current gait and rule (on the
+// current robot) in the background; Cancel stops it; a point of the front clicked replaces the
+// gait with that point's, as one undo step (`what` names it in the status bar).
+struct StartOptimize {
+  OptimizeSettings settings;
+};
+struct CancelOptimize {};
+struct UseFrontGait {
+  Gait gait;
+  std::string what;
+};
 // Quits; asks first when the gait has unsaved changes.
 struct Quit {};
 // The answer to the unsaved-changes question (asked by Open or Quit, and at start when the last
@@ -190,7 +202,8 @@ using Action = std::variant<
     action::SetPhase, action::SetTheme, action::SetUiScale, action::MonitorScaleChanged,
     action::ShowPanel, action::ResetLayout, action::ShowHelp, action::DismissMessage,
     action::ExportPlot, action::LoadRecordedCurve, action::ClearRecordedCurve, action::LoadRobot,
-    action::ClearRobot, action::LoadJointLog, action::ClearJointLog, action::UseFittedGait>;
+    action::ClearRobot, action::LoadJointLog, action::ClearJointLog, action::UseFittedGait,
+    action::StartOptimize, action::CancelOptimize, action::UseFrontGait>;
 
 // First in, first out. Only the workbench takes from it.
 class ActionQueue {

@@ -74,6 +74,18 @@ void add_script_options(CLI::App& app, ScriptOptions& opt) {
                "Draw a graph's vertices before optimisation (default: after, once optimised)");
   app.add_option("--replay-timeline", opt.replay_timeline,
                  "Fraction of the time span shown (0..1)");
+  app.add_option("--optimize-vary", opt.optimize_vary,
+                 "KEY=LO:HI: run the Optimise panel's search at start over these keys "
+                 "(as optimize --vary); repeatable");
+  app.add_option("--optimize-objectives", opt.optimize_objectives,
+                 "The search's objectives (default trusted-share,blur)");
+  app.add_option("--optimize-constraint", opt.optimize_constraints,
+                 "NAME>=V or NAME<=V (as optimize --constraint); repeatable");
+  app.add_option("--optimize-population", opt.optimize_population,
+                 "Gaits per generation (default 40)");
+  app.add_option("--optimize-generations", opt.optimize_generations,
+                 "Generations after the first (default 49)");
+  app.add_option("--optimize-seed", opt.optimize_seed, "The search's seed (default 1)");
 }
 
 ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), wb_(wb) {
@@ -139,6 +151,31 @@ ScriptedRun::ScriptedRun(const ScriptOptions& opt, Workbench& wb) : opt_(opt), w
     wb.view.play_physics = true;
     wb.view.physics_time_s = opt.play_physics_at_s;
   }
+  if (!opt.optimize_vary.empty()) {
+    start_optimize();
+  }
+}
+
+// The panel's fields set from the options and Run pressed: a bad key, range, objective or
+// constraint is the InputError the command line's option gives (exit 2 before the first frame).
+void ScriptedRun::start_optimize() {
+  OptimizeSettings& s = wb_.fields.optimize;
+  s.vary.clear();
+  for (const auto& v : opt_.optimize_vary) {
+    const optimize::VaryRange r = optimize::parse_vary_range(v, "--optimize-vary " + v);
+    s.vary.push_back({r.key, r.lo, r.hi});
+  }
+  s.objectives = optimize::parse_objective_list(opt_.optimize_objectives, "--optimize-objectives");
+  s.constraints = opt_.optimize_constraints;
+  cli::check_int_option("--optimize-population", opt_.optimize_population, 8, 10000);
+  cli::check_int_option("--optimize-generations", opt_.optimize_generations, 0, 100000);
+  cli::check_int_option("--optimize-seed", opt_.optimize_seed, 0, 4294967295LL);
+  s.population = static_cast<int>(opt_.optimize_population);
+  s.generations = static_cast<int>(opt_.optimize_generations);
+  s.seed = opt_.optimize_seed;
+  wb_.actions.push(action::StartOptimize{s});
+  wb_.apply_actions(Workbench::OnError::rethrow);
+  wb_.view.show_optimize_tab = true;
 }
 
 void ScriptedRun::open_replay() {
@@ -191,6 +228,9 @@ void ScriptedRun::before_frame(double now_s) {
   if (!opt_.screenshot.empty() && frame_ + 1 == opt_.frames) {
     // ... and the Locomotion readout of the gait it shows, not the run before it.
     wb_.finish_locomotion_now();
+  }
+  if (scripted() && frame_ + 1 == opt_.frames) {
+    wb_.optimizer.wait();  // ... and the Optimise panel's whole front
   }
   if (drag_key_.empty()) {
     return;

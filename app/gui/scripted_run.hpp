@@ -31,6 +31,11 @@ struct ScriptOptions {
   std::string replay_layout = "overlay", replay_color = "phase", replay_view = "top";
   double replay_t0 = 0.0, replay_timeline = 1.0;
   bool replay_t0_set = false, replay_no_axes = false, replay_unoptimized = false;
+  // The Optimise panel's search, run at start (with --optimize-vary) and waited for before the
+  // last frame.
+  std::vector<std::string> optimize_vary, optimize_constraints;
+  std::string optimize_objectives = "trusted-share,blur";
+  long long optimize_population = 40, optimize_generations = 49, optimize_seed = 1;
 
   // The files the run writes, by option, for io::check_output_paths.
   std::vector<io::NamedOutput> outputs() const {
@@ -80,6 +85,7 @@ class ScriptedRun {
 
  private:
   void open_replay();
+  void start_optimize();
 
   const ScriptOptions& opt_;
   Workbench& wb_;

@@ -93,6 +93,7 @@ Workbench::Workbench() {
 
 void Workbench::recompute() {
   take_joint_log_readout();
+  take_optimize_progress();
   const bool robot_changed = std::exchange(robot_changed_, false);
   if (computed_revision_ != doc.revision() || robot_changed) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -126,6 +127,7 @@ void Workbench::recompute() {
   compare_joint_log_with_gait();
   request_locomotion();
   locomotion.poll();
+  optimizer.score_current(doc.gait(), doc.revision());
   update_poses();
 }
 
@@ -433,6 +435,46 @@ void Workbench::apply_one(const action::UseFittedGait&) {
   doc.set_gait(g);  // one undo step
   timed_gait_ = std::pair{doc.gait(), joint_log->fit.t0_s};
   status = "the gait fitted to " + joint_log->path + " (Ctrl+Z restores the gait)";
+}
+
+void Workbench::apply_one(const action::StartOptimize& a) {
+  // The search sees copies: the document may change while it runs (the front stays the run's).
+  optimizer.start(
+      OptimizeModel::spec_of(a.settings, doc.gait(), doc.rule(), robot_active() ? robot : nullptr));
+  status = "optimise: searching from " + doc.gait().name + "...";
+}
+
+void Workbench::apply_one(const action::CancelOptimize&) {
+  optimizer.cancel();
+}
+
+void Workbench::apply_one(const action::UseFrontGait& a) {
+  doc.set_gait(a.gait);  // one undo step
+  status = "optimise: " + a.what + " (Ctrl+Z restores the gait)";
+}
+
+void Workbench::take_optimize_progress() {
+  if (!optimizer.poll()) {
+    return;
+  }
+  char text[160];
+  switch (optimizer.state()) {
+    case OptimizeModel::State::finished:
+      std::snprintf(text, sizeof text,
+                    "optimise: %zu evaluations in %.2f s, %zu gaits on the front",
+                    optimizer.snapshot().evaluations, optimizer.elapsed_s(),
+                    optimizer.snapshot().front.size());
+      status = text;
+      break;
+    case OptimizeModel::State::cancelled:
+      std::snprintf(text, sizeof text, "optimise: cancelled after %zu evaluations",
+                    optimizer.snapshot().evaluations);
+      status = text;
+      break;
+    default:
+      report_error(optimizer.message());
+      break;
+  }
 }
 
 bool Workbench::robot_active() const {
@@ -939,6 +981,14 @@ void Workbench::trust_tabs(PanelContext& c) {
   note_item(c, "tab Gait timing");
   if (timing_selected) {
     timing_panel(c);
+    ImGui::EndTabItem();
+  }
+  const bool bring_optimize = std::exchange(view.show_optimize_tab, false);
+  const bool optimize_selected =
+      ImGui::BeginTabItem("Optimise", nullptr, bring_optimize ? ImGuiTabItemFlags_SetSelected : 0);
+  note_item(c, "tab Optimise");
+  if (optimize_selected) {
+    optimize_panel(c);
     ImGui::EndTabItem();
   }
 }

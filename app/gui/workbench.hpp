@@ -24,6 +24,7 @@
 #include "gui/file_dialog.hpp"
 #include "gui/joint_log_readout.hpp"
 #include "gui/locomotion_readout.hpp"
+#include "gui/optimize_model.hpp"
 #include "gui/panel_cover.hpp"
 #include "gui/panels/replay_panel.hpp"
 #include "gui/timing_model.hpp"
@@ -34,9 +35,10 @@ namespace gaittrust::gui {
 struct ViewState {
   double phase = 0.0;
   bool playing = false;
-  double play_speed = 0.25;      // times the gait's own rate
-  bool dwell_playback = false;   // playback follows the Gait timing panel's timing
-  bool show_timing_tab = false;  // once: bring the Gait timing tab to the front (--show-timing)
+  double play_speed = 0.25;        // times the gait's own rate
+  bool dwell_playback = false;     // playback follows the Gait timing panel's timing
+  bool show_timing_tab = false;    // once: bring the Gait timing tab to the front (--show-timing)
+  bool show_optimize_tab = false;  // once: bring the Optimise tab to the front (--optimize-vary)
   bool show_speed = true;
   bool ghosts = true;
   render::OrbitCamera camera;
@@ -59,6 +61,7 @@ struct FieldState {
   io::TrustFileFormat export_format = io::TrustFileFormat::json;
   std::string timing_export_path = "gait.timing.json";
   io::TimingFileFormat timing_export_format = io::TimingFileFormat::json;
+  OptimizeSettings optimize;  // the Optimise panel's fields
 };
 
 // What the panels of the last frame read from the derived data, recorded as they drew it (tests
@@ -102,6 +105,8 @@ class Workbench {
   FieldState fields;
   ReplayPanel replay;
   ActionQueue actions;
+  // The Optimise panel's search (in the background) and its front.
+  OptimizeModel optimizer;
 
   // Derived from the document; recompute() refreshes them when its revision moved.
   DeviationCurve curve;
@@ -185,7 +190,8 @@ class Workbench {
   // sleeps.
   bool animating() const {
     return view.playing || dialog.asking() || joint_log_computing() || locomotion.running() ||
-           locomotion_pending_ || (replay.open && replay.model().optimization_progress().running);
+           locomotion_pending_ || optimizer.running() ||
+           (replay.open && replay.model().optimization_progress().running);
   }
   // What the unsaved-changes question is about; none when it is not asked. recovered_edit: the
   // last session, restored at start, holds unsaved changes and pending_path() is the file the
@@ -233,6 +239,10 @@ class Workbench {
   void apply_one(const action::LoadJointLog& a);
   void apply_one(const action::ClearJointLog& a);
   void apply_one(const action::UseFittedGait& a);
+  void apply_one(const action::StartOptimize& a);
+  void apply_one(const action::CancelOptimize& a);
+  void apply_one(const action::UseFrontGait& a);
+  void take_optimize_progress();
   void take_joint_log_readout();
   void use_joint_log_readout(JointLogReadout readout);
   void compare_joint_log_with_gait();

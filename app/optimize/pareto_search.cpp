@@ -205,7 +205,7 @@ std::vector<pagmo::vector_double> run_batch(SearchState& state,
     state.log.push_back(std::move(batch[i]));
   }
   if (state.spec->progress) {
-    state.spec->progress(state.log.size(), state.total);
+    state.spec->progress(state.log, state.total);
   }
   return f;
 }
@@ -256,6 +256,8 @@ pagmo::vector_double minimised_vector(const SearchSpec& spec, const Evaluation& 
   return f;
 }
 
+}  // namespace
+
 // Feasible and not dominated by any other feasible evaluation; of gaits with the same objective
 // values (the shares move in steps of 1/samples, so many gaits tie) the first evaluated. Sorted
 // by the objectives, best first.
@@ -285,8 +287,6 @@ std::vector<std::size_t> pareto_indices(const SearchSpec& spec,
   });
   return front;
 }
-
-}  // namespace
 
 std::vector<Objective> measured_objectives(const SearchSpec& spec) {
   std::vector<Objective> out{Objective::trusted_share, Objective::max_window};

@@ -32,6 +32,8 @@ VaryRange parse_vary_range(const std::string& text, const std::string& source);
 // The same checks on a key and a range given apart (the Python call's vary={KEY: (LO, HI)}).
 VaryRange make_vary_range(const std::string& key, double lo, double hi, const std::string& source);
 
+struct Evaluation;
+
 struct SearchSpec {
   Gait base;
   std::vector<VaryRange> vary;
@@ -49,8 +51,10 @@ struct SearchSpec {
   int threads = 1;
   // Set (by Ctrl+C): the search stops at the next evaluation; the batch in hand is dropped.
   const std::atomic<bool>* stop = nullptr;
-  // Called after each batch with the evaluations done and the whole run's.
-  std::function<void(std::size_t done, std::size_t total)> progress;
+  // Called after each batch (each generation when batched, NSGA-II; each gait with one objective)
+  // on the search's thread, with the evaluations done so far, in order, and the whole run's count.
+  // A stopped batch is not reported.
+  std::function<void(const std::vector<Evaluation>& done, std::size_t total)> progress;
 };
 
 struct Evaluation {
@@ -85,6 +89,9 @@ void check_search_spec(const SearchSpec& spec);
 // population is evaluated by it in one call; the same seed gives the same result as without. One
 // objective (pagmo's SGA evaluates one gait at a time) refuses a batch evaluator of the caller's.
 SearchResult run_search(const SearchSpec& spec, const BatchEvaluator& batch = nullptr);
+// The front of `all` (SearchResult::pareto's rule): feasible, non-dominated, one per objective
+// vector (the first evaluated), best first.
+std::vector<std::size_t> pareto_indices(const SearchSpec& spec, const std::vector<Evaluation>& all);
 // The gait of one evaluation's values.
 Gait gait_of(const SearchSpec& spec, const std::vector<double>& values);
 

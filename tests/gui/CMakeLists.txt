@@ -25,6 +25,7 @@ add_test(NAME gui_hostile_arguments COMMAND ${gui_test} hostile-arguments)
 add_test(NAME gui_recorded_overlay COMMAND ${gui_test} recorded-overlay)
 add_test(NAME gui_joint_log_overlay COMMAND ${gui_test} joint-log-overlay)
 add_test(NAME gui_play_physics COMMAND ${gui_test} play-physics)
+add_test(NAME gui_optimize_panel COMMAND ${gui_test} optimize-panel)
 set(input_test bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_input_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 foreach(what slider-undo ctrl-s drop menu-export)
   add_test(NAME gui_input_${what} COMMAND ${input_test} ${what})
@@ -53,7 +54,8 @@ add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cp
   test_robot_view.cpp
   test_joint_log_overlay.cpp
   test_key_event_queue.cpp
-  test_locomotion_readout.cpp)
+  test_locomotion_readout.cpp
+  test_optimize_panel.cpp)
 target_link_libraries(gaittrust_workbench_tests PRIVATE gaittrust_gui_lib GTest::gtest_main gaittrust_warnings
   nlohmann_json::nlohmann_json)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -65,8 +67,9 @@ add_dependencies(gaittrust_workbench_tests fake_portal gaittrust)
 target_compile_definitions(gaittrust_workbench_tests PRIVATE GAITTRUST_CLI="$<TARGET_FILE:gaittrust>")
 target_compile_definitions(gaittrust_workbench_tests PRIVATE FAKE_PORTAL="$<TARGET_FILE:fake_portal>")
 target_link_libraries(gaittrust_workbench_tests PRIVATE PkgConfig::STB_TEST)  # reads exported PNGs
-# The replay panel optimises in a background thread; the file chooser has a reader thread.
+# The replay panel optimises in a background thread, and the Optimise panel searches in one; the
+# file chooser has a reader thread.
 gaittrust_unity(gaittrust_workbench_tests)
 # ... and the Locomotion readout's runs are threads of their own, cancelled by newer edits.
 gaittrust_discover_tests(gaittrust_workbench_tests LABEL gui
-  THREADS "^(ReplayModel|FileDialog|LocomotionReadout|PlayPhysics)[.]")
+  THREADS "^(ReplayModel|FileDialog|LocomotionReadout|PlayPhysics|OptimizePanel)[.]")

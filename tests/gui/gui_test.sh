@@ -16,6 +16,8 @@
 #                                                        model's, the readout above the plot
 #   gui_test.sh BUILD_DIR SOURCE_DIR play-physics        the Locomotion readout and its travel arrow, and
 #                                                        Play physics' simulated body over its path
+#   gui_test.sh BUILD_DIR SOURCE_DIR optimize-panel      the Optimise tab with docs/optimise.md's example
+#                                                        front, the start and the current gait marked
 #   gui_test.sh BUILD_DIR SOURCE_DIR hostile-arguments   NaN and out-of-range numbers, a FIFO nobody writes
 #                                                        to, two outputs in one file: exit 2, no hang, the
 #                                                        session untouched
@@ -134,6 +136,37 @@ case "$what" in
     set -e
     [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
     grep -q -- "--play-physics" "$out/play-physics-bad.err"
+    ;;
+  optimize-panel)
+    # docs/optimise.md's example search (sidewind's two amplitudes, trust against blur, seed 1),
+    # run by the panel at start and waited for before the last frame.
+    g=$src/assets/gaits/sidewind.gait.json
+    xvfb "$gui" "$g" --optimize-vary lateral.amplitude_rad=0.3:0.9 \
+      --optimize-vary dorsal.amplitude_rad=0.3:0.9 --optimize-constraint 'trusted-share>=0.02' \
+      --screenshot "$out/optimize-panel.png" --frames 5
+    "$check" size "$out/optimize-panel.png" 1280 800
+    # The front's 15 dots (plot_main, blue; about 40 pixels each) in the Optimise tab's plot, right
+    # of the 3D view (its area: x 995-1250, y 445-690 above the tick labels). The current gait's
+    # ring (white at alpha 200 over the plot: 202 206 212) around the start's dot at the left
+    # (sidewind trusts 0.02 of its cycle at 115 px), and nowhere else.
+    "$check" count "$out/optimize-panel.png" 995 445 1250 690 90 170 255 400
+    # (The ring sits 20 px lower than on optpanel's tree: optimize's physics objectives add a row
+    # of checkboxes above the plot; 50 pixels measured.)
+    "$check" count "$out/optimize-panel.png" 1000 495 1030 525 202 206 212 30
+    if "$check" count "$out/optimize-panel.png" 1035 445 1250 690 202 206 212 5 2>/dev/null; then
+      echo "the current gait's ring away from the start"; exit 1
+    fi
+    # A bad range (sidewind's 0.6 outside it): exit 2 naming the option, no screenshot.
+    rm -f "$out/optimize-bad.png"
+    set +e
+    xvfb "$gui" "$g" --optimize-vary lateral.amplitude_rad=0.8:0.9 \
+      --screenshot "$out/optimize-bad.png" --frames 3 2> "$out/optimize-bad.err"
+    rc=$?
+    set -e
+    cat "$out/optimize-bad.err"
+    [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; exit 1; }
+    grep -q -- "--vary lateral.amplitude_rad" "$out/optimize-bad.err"
+    [ ! -e "$out/optimize-bad.png" ] || { echo "a screenshot was written"; exit 1; }
     ;;
   hostile-arguments)
     g=$src/assets/gaits/slither.gait.json

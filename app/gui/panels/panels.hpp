@@ -53,6 +53,9 @@ void trust_panel(PanelContext& c);
 // Gait timing: the designed warp (or a dwell factor), its cost, plots against time and export
 // (gui/panels/timing_panel.cpp).
 void timing_panel(PanelContext& c);
+// Optimise: `gaittrust optimize`'s search from the current gait in the background, its front
+// plotted live; a point clicked loads its gait (gui/panels/optimize_panel.cpp).
+void optimize_panel(PanelContext& c);
 // The bottom line: curve cost, frame time, unsaved state, last message (gui/panels/status_bar.cpp);
 // `background` false where nothing lies below it (PanelCover): the clear colour shows instead.
 void status_bar(PanelContext& c, bool background);
