@@ -10,10 +10,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <gaittrust/io/gait_file.hpp>
+#include <gaittrust/model/presets.hpp>
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/text/number_format.hpp>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -57,20 +57,6 @@ double optimize_frames_until_done(HeadlessImGui& imgui, gui::Workbench& wb, doub
   return longest_ms;
 }
 
-std::vector<std::vector<std::string>> optimize_csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string cell; std::getline(l, cell, ',');) {
-      cells.push_back(cell);
-    }
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 bool optimize_dominates(const optimize::SearchSpec& s, const optimize::Evaluation& a,
                         const optimize::Evaluation& b) {
   bool better = false;
@@ -89,16 +75,36 @@ ImVec2 optimize_centre(const std::array<float, 4>& r) {
   return ImVec2(0.5f * (r[0] + r[2]), 0.5f * (r[1] + r[3]));
 }
 
-}  // namespace
-
-TEST(OptimizePanel, RunFinishesWithTheFrontOfTheCliForTheSameSeed) {
+// A workbench with the Optimise tab in front and the test search run from the panel to its end.
+struct OptimizeBench {
   HeadlessImGui imgui;
   gui::Workbench wb;
   double t = 0.0;
-  wb.view.show_optimize_tab = true;
-  imgui.frame(wb, t);
-  wb.actions.push(gui::action::StartOptimize{optimize_test_settings()});
-  const double longest_ms = optimize_frames_until_done(imgui, wb, t, 60.0);
+  double longest_ms = 0.0;  // the longest frame while it ran
+  OptimizeBench() {
+    wb.view.show_optimize_tab = true;
+    imgui.frame(wb, t);
+    wb.actions.push(gui::action::StartOptimize{optimize_test_settings()});
+    longest_ms = optimize_frames_until_done(imgui, wb, t, 60.0);
+  }
+  // A left click at `p` (hover, press, release), then a frame that applies what it queued.
+  void click(ImVec2 p) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = p;
+    imgui.frame(wb, t += 0.1);
+    io.MouseDown[0] = true;
+    imgui.frame(wb, t += 0.1);
+    io.MouseDown[0] = false;
+    imgui.frame(wb, t += 0.1);
+    imgui.frame(wb, t += 0.1);
+  }
+};
+
+}  // namespace
+
+TEST(OptimizePanel, RunFinishesWithTheFrontOfTheCliForTheSameSeed) {
+  OptimizeBench bench;
+  gui::Workbench& wb = bench.wb;
   ASSERT_EQ(wb.optimizer.state(), gui::OptimizeModel::State::finished)
       << wb.status << wb.optimizer.message();
   ASSERT_TRUE(wb.optimizer.result().has_value());
@@ -107,7 +113,7 @@ TEST(OptimizePanel, RunFinishesWithTheFrontOfTheCliForTheSameSeed) {
   EXPECT_EQ(snap.generation, 10);
   EXPECT_TRUE(test_support::contains(wb.status, "176 evaluations")) << wb.status;
   std::printf("search of 176 evaluations: %.3f s; longest frame %.1f ms, %zu snapshots taken\n",
-              wb.optimizer.elapsed_s(), longest_ms, wb.optimizer.generations_published());
+              wb.optimizer.elapsed_s(), bench.longest_ms, wb.optimizer.generations_published());
 
   // The same search through the command line, from the same gait and rule.
   const auto dir = test_support::fresh_temp_dir("gaittrust_optimize_panel");
@@ -123,7 +129,7 @@ TEST(OptimizePanel, RunFinishesWithTheFrontOfTheCliForTheSameSeed) {
                           " --population 16 --generations 10 --seed 7 --out " +
                           test_support::quoted(out) + " 2> /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const auto rows = optimize_csv_rows(test_support::slurp(out + "/pareto.csv"));
+  const auto rows = test_support::csv_rows(test_support::slurp(out + "/pareto.csv"));
   ASSERT_EQ(rows.size(), snap.front.size() + 1);
   ASSERT_GE(snap.front.size(), 2u);
   const optimize::SearchSpec& spec = wb.optimizer.spec();
@@ -259,14 +265,10 @@ TEST(OptimizePanel, LiveFrontIsRightWhenAGenerationIsOneBatchOnThreads) {
 }
 
 TEST(OptimizePanel, ClickingAPointLoadsItsGaitAsOneUndoStep) {
-  HeadlessImGui imgui;
-  gui::Workbench wb;
-  double t = 0.0;
-  wb.view.show_optimize_tab = true;
-  imgui.frame(wb, t);
-  const Gait before = wb.doc.gait();
-  wb.actions.push(gui::action::StartOptimize{optimize_test_settings()});
-  optimize_frames_until_done(imgui, wb, t, 60.0);
+  OptimizeBench bench;
+  gui::Workbench& wb = bench.wb;
+  const Gait before = *find_preset("sidewind");  // the workbench's first gait
+  ASSERT_EQ(wb.doc.gait(), before);
   ASSERT_EQ(wb.optimizer.state(), gui::OptimizeModel::State::finished) << wb.status;
   const auto& front = wb.optimizer.snapshot().front;
   ASSERT_GE(front.size(), 2u);
@@ -275,15 +277,8 @@ TEST(OptimizePanel, ClickingAPointLoadsItsGaitAsOneUndoStep) {
   ASSERT_NE(expected, before);
   ASSERT_FALSE(wb.doc.can_undo());
 
-  ImGuiIO& io = ImGui::GetIO();
   const ImVec2 p = optimize_centre(wb.drawn.items.at("optimize point " + std::to_string(k)));
-  io.MousePos = p;
-  imgui.frame(wb, t += 0.1);
-  io.MouseDown[0] = true;
-  imgui.frame(wb, t += 0.1);
-  io.MouseDown[0] = false;
-  imgui.frame(wb, t += 0.1);
-  imgui.frame(wb, t += 0.1);
+  bench.click(p);
   EXPECT_EQ(wb.doc.gait(), expected) << wb.status;
   EXPECT_TRUE(test_support::contains(wb.status, "front gait")) << wb.status;
   // The current gait's mark is on the point now.
@@ -292,19 +287,13 @@ TEST(OptimizePanel, ClickingAPointLoadsItsGaitAsOneUndoStep) {
   EXPECT_NEAR(mark.y, p.y, 1.0f);
   // One undo step back to the gait before.
   wb.actions.push(gui::action::Undo{});
-  imgui.frame(wb, t += 0.1);
+  bench.imgui.frame(wb, bench.t += 0.1);
   EXPECT_EQ(wb.doc.gait(), before);
   EXPECT_FALSE(wb.doc.can_undo());
 
   // A click away from every point loads nothing.
   const auto plot = wb.drawn.items.at("optimize plot");
-  io.MousePos = ImVec2(plot[0] + 2.0f, plot[1] + 2.0f);
-  imgui.frame(wb, t += 0.1);
-  io.MouseDown[0] = true;
-  imgui.frame(wb, t += 0.1);
-  io.MouseDown[0] = false;
-  imgui.frame(wb, t += 0.1);
-  imgui.frame(wb, t += 0.1);
+  bench.click(ImVec2(plot[0] + 2.0f, plot[1] + 2.0f));
   EXPECT_EQ(wb.doc.gait(), before);
 }
 
@@ -359,31 +348,24 @@ TEST(OptimizePanel, BadSettingsAreAMessageNamingTheFieldAndStartNothing) {
   HeadlessImGui imgui;
   gui::Workbench wb;
   double t = 0.0;
+  std::vector<std::pair<gui::OptimizeSettings, std::string>> cases;
   gui::OptimizeSettings s = optimize_test_settings();
   s.vary[0] = {"lateral.amplitude_rad", 0.8, 1.2};  // sidewind's 0.6 outside
-  wb.actions.push(gui::action::StartOptimize{s});
-  imgui.frame(wb, t += 0.1);
-  EXPECT_FALSE(wb.optimizer.has_run());
-  EXPECT_TRUE(test_support::contains(wb.message, "--vary lateral.amplitude_rad")) << wb.message;
+  cases.emplace_back(s, "--vary lateral.amplitude_rad");
   s = optimize_test_settings();
-  s.constraints = {"trusted-share>=0.5", "trusted-share<=0.2"};
-  wb.message.clear();
-  wb.actions.push(gui::action::StartOptimize{s});
-  imgui.frame(wb, t += 0.1);
-  EXPECT_FALSE(wb.optimizer.has_run());
-  EXPECT_TRUE(test_support::contains(wb.message, "--constraint")) << wb.message;
+  s.constraints = {"trusted-share>=0.5", "trusted-share<=0.2"};  // contradictory
+  cases.emplace_back(s, "--constraint");
   s = optimize_test_settings();
   s.population = 10;  // not a multiple of 4
-  wb.message.clear();
-  wb.actions.push(gui::action::StartOptimize{s});
-  imgui.frame(wb, t += 0.1);
-  EXPECT_FALSE(wb.optimizer.has_run());
-  EXPECT_TRUE(test_support::contains(wb.message, "--population")) << wb.message;
+  cases.emplace_back(s, "--population");
   s = optimize_test_settings();
   s.objectives.clear();
-  wb.message.clear();
-  wb.actions.push(gui::action::StartOptimize{s});
-  imgui.frame(wb, t += 0.1);
-  EXPECT_FALSE(wb.optimizer.has_run());
-  EXPECT_TRUE(test_support::contains(wb.message, "--objectives")) << wb.message;
+  cases.emplace_back(s, "--objectives");
+  for (const auto& [settings, want] : cases) {
+    wb.message.clear();
+    wb.actions.push(gui::action::StartOptimize{settings});
+    imgui.frame(wb, t += 0.1);
+    EXPECT_FALSE(wb.optimizer.has_run()) << want;
+    EXPECT_TRUE(test_support::contains(wb.message, want)) << wb.message;
+  }
 }
