@@ -81,10 +81,13 @@ struct OptimizeBench {
   gui::Workbench wb;
   double t = 0.0;
   double longest_ms = 0.0;  // the longest frame while it ran
+  // The panel's fields set, then its Run button clicked.
   OptimizeBench() {
     wb.view.show_optimize_tab = true;
+    wb.fields.optimize = optimize_test_settings();
     imgui.frame(wb, t);
-    wb.actions.push(gui::action::StartOptimize{optimize_test_settings()});
+    imgui.frame(wb, t += 0.1);
+    click(optimize_centre(wb.drawn.items.at("optimize Run")));
     longest_ms = optimize_frames_until_done(imgui, wb, t, 60.0);
   }
   // A left click at `p` (hover, press, release), then a frame that applies what it queued.
@@ -316,7 +319,13 @@ TEST(OptimizePanel, CancelStopsTheThreadAndClosingDoesNotWaitForTheSearch) {
     ASSERT_TRUE(wb.optimizer.running());
     ASSERT_GE(wb.optimizer.snapshot().generation, 1);
     EXPECT_TRUE(wb.animating());  // frames keep coming to show the progress
-    wb.actions.push(gui::action::CancelOptimize{});
+    // The Cancel button in Run's place.
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = optimize_centre(wb.drawn.items.at("optimize Cancel"));
+    imgui.frame(wb, t += 0.01);
+    io.MouseDown[0] = true;
+    imgui.frame(wb, t += 0.01);
+    io.MouseDown[0] = false;
     const auto cancelled = OptimizeClock::now();
     const double longest_ms = optimize_frames_until_done(imgui, wb, t, 10.0);
     const double stop_s = std::chrono::duration<double>(OptimizeClock::now() - cancelled).count();
