@@ -1,6 +1,7 @@
 #include "gui/workbench.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the window's content extent, for scrolled tab rows
 
 #include <algorithm>
 #include <chrono>
@@ -83,6 +84,18 @@ ImGuiStyle theme_style(Theme theme) {
   ImGui::DestroyContext(ctx);
   ImGui::SetCurrentContext(previous);
   return style;
+}
+
+// A tab of a row whose tabs scroll where they do not fit (the tabbed arrangement): ImGui counts
+// the whole row as the window's content width, which reads as widgets past its edge (the probe's
+// layout audit), though the row shows only the window's width and its arrows reach the rest. The
+// row's part past the edge is taken back before the tab's contents, whose own width still counts.
+bool begin_tab(const char* name, ImGuiTabItemFlags flags = 0) {
+  ImGuiWindow* w = ImGui::GetCurrentWindow();
+  const float before = w->DC.CursorMaxPos.x;
+  const bool selected = ImGui::BeginTabItem(name, nullptr, flags);
+  w->DC.CursorMaxPos.x = std::max(before, std::min(w->DC.CursorMaxPos.x, w->WorkRect.Max.x));
+  return selected;
 }
 
 }  // namespace
@@ -967,17 +980,17 @@ void Workbench::frame(double now_s, double dt_s) {
   reset_layout_ = false;
 }
 
-// The Trust panel's two tabs (in the tabbed arrangement, two of the tabs).
+// The Trust panel's three tabs: Trust, Gait timing, Optimise (in the tabbed arrangement, three of
+// the tabs).
 void Workbench::trust_tabs(PanelContext& c) {
-  const bool trust_selected = ImGui::BeginTabItem("Trust");
+  const bool trust_selected = begin_tab("Trust");
   note_item(c, "tab Trust");
   if (trust_selected) {
     trust_panel(c);
     ImGui::EndTabItem();
   }
   const bool bring = std::exchange(view.show_timing_tab, false);
-  const bool timing_selected =
-      ImGui::BeginTabItem("Gait timing", nullptr, bring ? ImGuiTabItemFlags_SetSelected : 0);
+  const bool timing_selected = begin_tab("Gait timing", bring ? ImGuiTabItemFlags_SetSelected : 0);
   note_item(c, "tab Gait timing");
   if (timing_selected) {
     timing_panel(c);
@@ -985,7 +998,7 @@ void Workbench::trust_tabs(PanelContext& c) {
   }
   const bool bring_optimize = std::exchange(view.show_optimize_tab, false);
   const bool optimize_selected =
-      ImGui::BeginTabItem("Optimise", nullptr, bring_optimize ? ImGuiTabItemFlags_SetSelected : 0);
+      begin_tab("Optimise", bring_optimize ? ImGuiTabItemFlags_SetSelected : 0);
   note_item(c, "tab Optimise");
   if (optimize_selected) {
     optimize_panel(c);
@@ -1007,7 +1020,7 @@ void Workbench::tabbed_panel(PanelContext& c, ImVec2 pos, ImVec2 size, ImGuiCond
       if (!shown) {
         return;
       }
-      const bool selected = ImGui::BeginTabItem(name);
+      const bool selected = begin_tab(name);
       note_item(c, std::string("tab ") + name);
       if (selected) {
         draw();

@@ -42,6 +42,9 @@ add_test(NAME gui_input_layout COMMAND ${input_test} layout)
 get_property(gui_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${gui_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb LABELS gui)
 set_tests_properties(gui_hostile_arguments PROPERTIES TIMEOUT 300)  # some 30 runs, 2 s FIFO waits
+# 13 layouts at three scales (the Optimise tab's three among them), each read on two probes once
+# settled: 116 s before them, 210 s measured with them while a TSan build ran on both cores.
+set_tests_properties(gui_input_layout PROPERTIES TIMEOUT 300)
 
 add_executable(gaittrust_workbench_tests test_workbench.cpp test_replay_model.cpp
   test_timing_panel.cpp test_frame_cost.cpp test_menus.cpp

@@ -657,6 +657,13 @@ PY
       fi
       click "tab Gait timing"
       check "timing-$scale"
+      # The Optimise tab where it is in view (at 200 % the tabbed row scrolls: its arrows reach
+      # it). Its row scrolled is not clipped; its contents are checked as every panel's.
+      read -r ox _ < <(centre "tab Optimise")
+      if [ "$ox" -lt 1270 ]; then
+        click "tab Optimise"
+        check "optimise-$scale"
+      fi
       click "tab Trust"
       # The replay panel with a run (its controls, statistics and view header).
       click View

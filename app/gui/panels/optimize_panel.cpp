@@ -199,8 +199,10 @@ void run_controls(PanelContext& c) {
                       : m.state() == OptimizeModel::State::cancelled ? "cancelled"
                       : m.state() == OptimizeModel::State::failed    ? "failed"
                                                                      : "done";
-  ImGui::TextDisabled("%s: %zu gaits on the front%s", state, snap.front.size(),
-                      snap.front.empty() ? "" : " (click one to load it)");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s: %zu gaits on the front%s", state, snap.front.size(),
+                     snap.front.empty() ? "" : " (click one to load it)");
+  ImGui::PopStyleColor();
 }
 
 // What the plot's axes show: the first two objectives, or with one the first key against it.
