@@ -82,9 +82,9 @@ struct OptimizeBench {
   double t = 0.0;
   double longest_ms = 0.0;  // the longest frame while it ran
   // The panel's fields set, then its Run button clicked.
-  OptimizeBench() {
+  explicit OptimizeBench(const gui::OptimizeSettings& settings = optimize_test_settings()) {
     wb.view.show_optimize_tab = true;
-    wb.fields.optimize = optimize_test_settings();
+    wb.fields.optimize = settings;
     imgui.frame(wb, t);
     imgui.frame(wb, t += 0.1);
     click(optimize_centre(wb.drawn.items.at("optimize Run")));
@@ -298,6 +298,29 @@ TEST(OptimizePanel, ClickingAPointLoadsItsGaitAsOneUndoStep) {
   const auto plot = wb.drawn.items.at("optimize plot");
   bench.click(ImVec2(plot[0] + 2.0f, plot[1] + 2.0f));
   EXPECT_EQ(wb.doc.gait(), before);
+}
+
+TEST(OptimizePanel, OneObjectiveIsPlottedAgainstTheFirstKey) {
+  gui::OptimizeSettings one = optimize_test_settings();
+  one.objectives = {optimize::Objective::trusted_share};
+  OptimizeBench bench(one);
+  gui::Workbench& wb = bench.wb;
+  ASSERT_EQ(wb.optimizer.state(), gui::OptimizeModel::State::finished) << wb.status;
+  // pagmo's SGA; the front of one objective is its best value, the first gait that reached it.
+  const auto& all = wb.optimizer.result()->all;
+  double best = 0.0;
+  for (const auto& e : all) {
+    best = e.feasible() ? std::max(best, e.score.trusted_share) : best;
+  }
+  const auto& front = wb.optimizer.snapshot().front;
+  ASSERT_EQ(front.size(), 1u);
+  EXPECT_EQ(front[0].score.trusted_share, best);
+  // x is the first key: the point left of the start's mark where its amplitude is smaller.
+  const ImVec2 point = optimize_centre(wb.drawn.items.at("optimize point 0"));
+  const ImVec2 mark = optimize_centre(wb.drawn.items.at("optimize current"));
+  const double start_amplitude = wb.doc.gait().lateral.amplitude_rad;
+  EXPECT_EQ(point.x < mark.x, front[0].values[0] < start_amplitude);
+  EXPECT_LT(point.y, mark.y);  // a higher share: higher up
 }
 
 TEST(OptimizePanel, CancelStopsTheThreadAndClosingDoesNotWaitForTheSearch) {
