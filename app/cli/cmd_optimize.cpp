@@ -4,6 +4,7 @@
 //  [--generations K] [--seed S] --out DIR` (docs/optimise.md): the Pareto front of trust and
 // physics objectives over ranges of gait keys, with pagmo2's NSGA-II; Ctrl+C writes the front so
 // far.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -16,7 +17,9 @@
 #include <gaittrust/render/software_rasterizer.hpp>
 #include <gaittrust/text/atomic_file.hpp>
 #include <gaittrust/text/number_format.hpp>
+#include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -41,6 +44,9 @@ struct OptimizeOptions {
   long long samples = kDefaultSamples, population = 40, generations = 50, seed = 1;
   long long threads = std::max(1u, std::thread::hardware_concurrency());
   double physics_cycles = 4.0, fps = kDefaultCameraFps, blur_px = 0.0;
+  // feasible-rate's limits (infinity: the robot's joint limit; no acceleration bound).
+  double max_joint_speed = std::numeric_limits<double>::infinity();
+  double max_phase_accel = std::numeric_limits<double>::infinity();
   CLI::Option* blur_option = nullptr;
 };
 
@@ -149,6 +155,19 @@ std::string summary_json(const optimize::SearchSpec& spec, const optimize::Searc
     }
     j["physics"] = p;
   }
+  const auto measured = optimize::measured_objectives(spec);
+  if (std::find(measured.begin(), measured.end(), optimize::Objective::feasible_rate) !=
+      measured.end()) {
+    // The limits a row's feasible rate is reproduced with (timing --max-joint-speed W
+    // [--max-phase-accel A]); null: the robot's limit, no acceleration bound.
+    auto finite_or_null = [](double v) {
+      return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+    };
+    j["servo"] = {
+        {"max_joint_speed_rad_s", finite_or_null(spec.motion.servo.max_joint_speed_rad_s)},
+        {"max_phase_accel_cycles_per_s2",
+         finite_or_null(spec.motion.servo.max_phase_accel_cycles_per_s2)}};
+  }
   j["evaluations"] = result.all.size();
   j["planned_evaluations"] = static_cast<long long>(spec.population) * (spec.generations + 1);
   j["partial"] = result.interrupted;
@@ -200,6 +219,8 @@ optimize::SearchSpec spec_of(const OptimizeOptions& o) {
     check_number_option("--blur-px", o.blur_px, 1e-3, 1e4);
     spec.motion.blur_limit_px = o.blur_px;
   }
+  spec.motion.servo = {o.max_joint_speed, o.max_phase_accel};
+  validate(spec.motion.servo, "--max-joint-speed/--max-phase-accel");
   optimize::check_physics_available(spec.objectives, spec.constraints,
                                     physics::mujoco_version() != "none");
   spec.base = o.gait.load();
@@ -339,6 +360,12 @@ void add_gait_optimize_command(CLI::App& app) {
       "trusted-frames-per-m: on the timing designed for this blur (px) at the gait's own rate, "
       "as timing --blur-px; the run follows it (a timing file per row)");
   cmd->add_option("--fps", o->fps, "trusted-frames-per-m: camera frame rate (default 30)");
+  cmd->add_option("--max-joint-speed", o->max_joint_speed,
+                  "feasible-rate: joint speed limit (rad/s, as timing --max-joint-speed; default: "
+                  "the robot's)");
+  cmd->add_option("--max-phase-accel", o->max_phase_accel,
+                  "feasible-rate: phase acceleration bound (cycles/s^2, as timing "
+                  "--max-phase-accel; default none)");
   cmd->add_option("--physics-cycles", o->physics_cycles,
                   "Physics objectives: cycles per run, as locomote --cycles (default 4)");
   cmd->add_option("--threads", o->threads,

@@ -5,6 +5,7 @@
 #include <gaittrust/error.hpp>
 #include <gaittrust/physics/gait_drive.hpp>
 #include <gaittrust/physics/locomotion.hpp>
+#include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <gaittrust/timing/timing_design.hpp>
 #include <limits>
 #include <numbers>
@@ -21,6 +22,8 @@ double MotionScore::value(Objective id) const {
       return trusted_frames_per_m;
     case Objective::joint_speed:
       return joint_speed_rad_s;
+    case Objective::feasible_rate:
+      return feasible_rate_cycles_per_s;
     default:
       break;  // a trust objective
   }
@@ -41,6 +44,19 @@ double commanded_peak_joint_speed_rad_s(const Gait& gait) {
     std::swap(a, b);
   }
   return widest * kSteps * std::abs(gait.cycles_per_s());
+}
+
+double feasible_rate_cycles_per_s(const Gait& gait, const DeviationCurve& curve,
+                                  ServoLimits limits) {
+  if (std::isinf(limits.max_joint_speed_rad_s)) {
+    limits.max_joint_speed_rad_s = robot_joint_speed_limit_rad_s(curve);
+  }
+  if (std::isinf(limits.max_joint_speed_rad_s)) {
+    throw InputError("--objectives", "feasible-rate",
+                     "a joint speed limit: --max-joint-speed W, or a robot with one "
+                     "(robot.max_joint_speed_rad_s, URDF velocity limits)");
+  }
+  return highest_servo_feasible_rate(gait, limits);
 }
 
 namespace {
@@ -77,6 +93,9 @@ MotionScore score_motion(const Gait& gait, const MotionSpec& spec,
   MotionScore m;
   if (wants(wanted, Objective::joint_speed)) {
     m.joint_speed_rad_s = commanded_peak_joint_speed_rad_s(gait);
+  }
+  if (wants(wanted, Objective::feasible_rate)) {
+    m.feasible_rate_cycles_per_s = feasible_rate_cycles_per_s(gait, trust.curve(), spec.servo);
   }
   if (!needs_physics(wanted)) {
     return m;

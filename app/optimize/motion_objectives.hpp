@@ -5,6 +5,7 @@
 // trusted frames per metre.
 #include <gaittrust/model/gait.hpp>
 #include <gaittrust/model/robot_chain.hpp>
+#include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <gaittrust/timing/timing_table.hpp>
 #include <memory>
 #include <optional>
@@ -23,6 +24,9 @@ struct MotionSpec {
   std::optional<double> blur_limit_px;
   BlurCamera camera;
   unsigned seed = 0;  // locomote's --seed (the bumps'; the plane ignores it)
+  // feasible-rate: timing's --max-joint-speed (infinity: the robot's limit, as timing takes it)
+  // and --max-phase-accel.
+  ServoLimits servo;
 };
 
 struct MotionScore {
@@ -30,6 +34,7 @@ struct MotionScore {
   double cost_of_transport = 0.0;     // infinity when the body did not move
   double trusted_frames_per_m = 0.0;  // 0 when the body did not move
   double joint_speed_rad_s = 0.0;
+  double feasible_rate_cycles_per_s = 0.0;
   double trusted_s_per_cycle = 0.0;
   double cycle_s = 0.0;
   std::shared_ptr<const TimingTable> timing;  // the designed timing the run followed, or null
@@ -40,6 +45,12 @@ struct MotionScore {
 // The fastest commanded joint speed over a cycle at the gait's own rate (rad/s): the largest
 // joint step over 4096 equal steps of phase, per step's time.
 double commanded_peak_joint_speed_rad_s(const Gait& gait);
+
+// feasible-rate: highest_servo_feasible_rate under `limits`, whose joint speed limit, when
+// infinite, is the robot's (robot_joint_speed_limit_rad_s of `curve`, as timing's default).
+// InputError when neither gives a joint speed limit (no limit, no highest rate).
+double feasible_rate_cycles_per_s(const Gait& gait, const DeviationCurve& curve,
+                                  ServoLimits limits);
 
 // What the objectives in `wanted` need of `gait` on `robot` (null: the gait's built-in chain),
 // after `trust` evaluated it (its curve has the angular speed when the spec has a blur limit).

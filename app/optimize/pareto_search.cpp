@@ -70,6 +70,27 @@ Gait gait_of(const SearchSpec& spec, const std::vector<double>& values) {
   return g;
 }
 
+namespace {
+
+// feasible-rate without a joint speed limit (none given, the robot has none) has no highest rate:
+// refused before the search, not found infeasible gait by gait.
+void check_feasible_rate_limit(const SearchSpec& spec) {
+  bool uses = std::find(spec.objectives.begin(), spec.objectives.end(), Objective::feasible_rate) !=
+              spec.objectives.end();
+  for (const auto& c : spec.constraints) {
+    uses = uses || c.objective == Objective::feasible_rate;
+  }
+  const bool robot_limit = (spec.robot && std::isfinite(spec.robot->max_joint_speed_rad_s())) ||
+                           spec.base.robot.max_joint_speed_rad_s > 0.0;
+  if (uses && std::isinf(spec.motion.servo.max_joint_speed_rad_s) && !robot_limit) {
+    throw InputError("--max-joint-speed", "",
+                     "expected a joint speed limit for feasible-rate: the robot has none "
+                     "(robot.max_joint_speed_rad_s, URDF joint velocity limits)");
+  }
+}
+
+}  // namespace
+
 void check_search_spec(const SearchSpec& spec) {
   if (spec.vary.empty()) {
     throw InputError("--vary", "", "expected at least one KEY=LO:HI");
@@ -101,6 +122,7 @@ void check_search_spec(const SearchSpec& spec) {
     throw InputError("--generations", "",
                      "expected 0 to 100000, got " + std::to_string(spec.generations));
   }
+  check_feasible_rate_limit(spec);
 }
 
 double Evaluation::value(Objective id) const {
@@ -131,6 +153,9 @@ void Evaluation::set_value(Objective id, double v) {
     case Objective::joint_speed:
       motion.joint_speed_rad_s = v;
       return;
+    case Objective::feasible_rate:
+      motion.feasible_rate_cycles_per_s = v;
+      return;
   }
 }
 
@@ -139,8 +164,9 @@ namespace {
 // Infeasible gaits rank behind every feasible one on every objective (the shares' minimised
 // values are in [-1, 0], a blur above 1e9 px is no image, nor a speed, a cost of transport or
 // frames per metre above 1e9); the more violated, the further behind. A feasible value beyond it
-// (the cost of transport of a gait that did not move: infinity) is held just below it, since
-// NSGA-II's crowding distance cannot take infinities.
+// (the cost of transport of a gait that did not move: infinity) is held just below it, and an
+// unbounded feasible rate (no joint moves) just above minus it, since NSGA-II's crowding distance
+// cannot take infinities.
 constexpr double kPenalty = 1e9;
 
 bool spec_uses(const SearchSpec& spec, Objective id) {
@@ -169,8 +195,9 @@ struct SearchState {
 pagmo::vector_double fitness_of(const SearchSpec& spec, const Evaluation& e) {
   pagmo::vector_double f;
   for (Objective id : spec.objectives) {
-    f.push_back(e.feasible() ? std::min(minimised(id, e.value(id)), 0.5 * kPenalty)
-                             : kPenalty + (e.valid ? e.violation : kPenalty));
+    f.push_back(e.feasible()
+                    ? std::clamp(minimised(id, e.value(id)), -0.5 * kPenalty, 0.5 * kPenalty)
+                    : kPenalty + (e.valid ? e.violation : kPenalty));
   }
   return f;
 }

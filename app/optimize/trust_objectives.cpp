@@ -28,6 +28,10 @@ const std::vector<ObjectiveDef>& objective_defs() {
        "--blur-px)"},
       {Objective::joint_speed, "joint-speed", "joint_speed_rad_s", false, false, false,
        "the fastest commanded joint speed (rad/s, the gait's own timing)"},
+      {Objective::feasible_rate, "feasible-rate", "feasible_rate_cycles_per_s", true, false, false,
+       "the highest average rate the servo-feasible timing designer reaches (cycles/s) under "
+       "--max-joint-speed (default: the robot's limit) and --max-phase-accel, as timing reports "
+       "it"},
   };
   return defs;
 }

@@ -22,7 +22,8 @@ enum class Objective {
   speed,
   cost_of_transport,
   trusted_frames_per_m,
-  joint_speed
+  joint_speed,
+  feasible_rate
 };
 
 struct ObjectiveDef {

@@ -3,10 +3,13 @@
 // 2 naming the option, nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <gaittrust/io/gait_file.hpp>
 #include <gaittrust/io/trust_file.hpp>
+#include <gaittrust/timing/servo_feasible_timing.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -132,6 +135,41 @@ TEST(OptimizeCli, ARerunLeavesNoStaleRowFilesAndDrawsTheFront) {
   EXPECT_EQ(be32(20), 700u);
 }
 
+// feasible-rate is the servo-feasible designer's highest average rate of the row's gait file, and
+// at a constant rate (--max-phase-accel 0) it is W over the joints' peak speed per cycle, which
+// the joint-speed column gives independently (4096 finite steps at the gait's own rate).
+TEST(OptimizeCli, FeasibleRateRowsAreTheirGaitFilesHighestServoFeasibleRate) {
+  const fs::path dir = scratch() / "feasible";
+  const RunResult r =
+      run("optimize --preset slither --vary lateral.amplitude_rad=0.1:0.9 "
+          "--vary lateral.spatial_freq_rad=0.3:1.2 --objectives trusted-share,feasible-rate "
+          "--constraint 'joint-speed<=100' --max-joint-speed 3 --max-phase-accel 0 "
+          "--threshold-deg 15 --population 8 --generations 3 --out '" +
+          dir.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = read_csv(dir / "pareto.csv");
+  ASSERT_GE(rows.size(), 2u);
+  ASSERT_EQ(rows[0][3], "feasible_rate_cycles_per_s");
+  const auto all = read_csv(dir / "all.csv");
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(all[0].begin(), all[0].end(), name) - all[0].begin());
+  };
+  const std::size_t rate = column("feasible_rate_cycles_per_s"), peak = column("joint_speed_rad_s");
+  ASSERT_LT(peak, all[0].size());
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    const double cycles_per_s = 1.0;  // slither's own rate: the searched keys leave it
+    const double per_cycle = std::stod(all[i][peak]) / cycles_per_s;
+    EXPECT_NEAR(std::stod(all[i][rate]) * per_cycle, 3.0, 3e-3) << i;
+  }
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto gait = gaittrust::io::read_gait_file((dir / rows[i].back()).string());
+    EXPECT_EQ(std::stod(rows[i][3]), gaittrust::highest_servo_feasible_rate(gait, {3.0, 0.0}))
+        << rows[i].back();
+  }
+  const std::string summary = slurp(dir / "summary.json");
+  EXPECT_NE(summary.find("\"max_joint_speed_rad_s\": 3"), std::string::npos) << summary;
+}
+
 TEST(OptimizeCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
   const std::string base = "optimize --preset sidewind --threshold-deg 15 ";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -155,6 +193,11 @@ TEST(OptimizeCli, BadInputExitsTwoNamingTheOptionAndWritesNothing) {
        "--constraint"},
       {"--vary lateral.amplitude_rad=0.2:1 --objectives speed --constraint 'joint-speed<=-1'",
        "--constraint"},
+      // The preset's robot has no joint speed limit: feasible-rate has nothing to bound it.
+      {"--vary lateral.amplitude_rad=0.2:1 --objectives trusted-share,feasible-rate",
+       "--max-joint-speed"},
+      {"--vary lateral.amplitude_rad=0.2:1 --objectives feasible-rate --max-joint-speed -3",
+       "--max-joint-speed"},
   };
   for (const auto& [args, option] : cases) {
     const fs::path dir = scratch() / "bad";
