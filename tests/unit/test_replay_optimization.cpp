@@ -20,6 +20,7 @@
 #include <random>
 
 #include "../support/run_program.hpp"
+#include "../support/shared_helpers.hpp"
 
 using namespace gaittrust;
 using test_support::run;
@@ -334,7 +335,7 @@ TEST(ReplayOptimization, CommandLineOnIntelAgreesWithGraphOptimizeOnTheGatedGrap
   const std::string intel = data + "intel.g2o";
   const auto dir = scratch() / "replay_intel";
   std::filesystem::create_directories(dir);
-  const auto p = [&](const char* name) { return "'" + (dir / name).string() + "'"; };
+  const auto p = [&](const char* name) { return test_support::quoted(dir / name); };
   {
     std::ofstream s(dir / "intel.stamps");
     for (int i = 0; i < 1728; ++i) s << i << " " << (i + 0.5) / 100.0 << "\n";
