@@ -150,9 +150,9 @@ case "$what" in
     # ring (white at alpha 200 over the plot: 202 206 212) around the start's dot at the left
     # (sidewind trusts 0.02 of its cycle at 115 px), and nowhere else.
     "$check" count "$out/optimize-panel.png" 995 445 1250 690 90 170 255 400
-    # (The ring sits 20 px lower than on optpanel's tree: optimize's physics objectives add a row
-    # of checkboxes above the plot; 50 pixels measured.)
-    "$check" count "$out/optimize-panel.png" 1000 495 1030 525 202 206 212 30
+    # (The ring sits lower as objectives add rows of checkboxes above the plot: with feasible-rate
+    # its centre is at about 1013, 531.)
+    "$check" count "$out/optimize-panel.png" 998 516 1028 546 202 206 212 30
     if "$check" count "$out/optimize-panel.png" 1035 445 1250 690 202 206 212 5 2>/dev/null; then
       echo "the current gait's ring away from the start"; exit 1
     fi
