@@ -9,6 +9,8 @@
 # Usage: bash scripts/optimise_experiment.sh OUT_DIR. DURATION (default 8 s: two cycles of the
 # preset), JOBS (default 2), G (the gaittrust program with --motion physics, default
 # build/app/gaittrust). TABLE_ONLY=1: no runs, only the tables of the folders OUT_DIR holds.
+# MATCH_SPEED=1: the chosen gait's rate is the one at which its MuJoCo body averages the preset's
+# speed over the run's duration (scripts/optimise_experiment_rate.py), not the 1 cycle/s ratio.
 set -euo pipefail
 out=${1:?usage: optimise_experiment.sh OUT_DIR}
 G=${G:-build/app/gaittrust}
@@ -18,6 +20,12 @@ repo=$(dirname "$here")
 # name gait-file cycles-per-s, one a line; the rates from the front's distances per cycle
 rate_slither=$(echo "0.25 * 0.05481829364178453 / 0.05563240895357783" | bc -l)
 rate_sidewind=$(echo "0.25 * 0.8103929795144174 / 0.8134709655526842" | bc -l)
+if [ -n "${MATCH_SPEED:-}" ] && [ -z "${TABLE_ONLY:-}" ]; then
+  rate_slither=$(G="$G" python3 "$here/optimise_experiment_rate.py" \
+    "$repo/assets/gaits/slither.gait.json" "$here/optexp/slither_chosen.gait.json" "$duration")
+  rate_sidewind=$(G="$G" python3 "$here/optimise_experiment_rate.py" \
+    "$repo/assets/gaits/sidewind.gait.json" "$here/optexp/sidewind_chosen.gait.json" "$duration")
+fi
 jobs_list() {
   for seed in 1 2 3; do
     echo "slither_preset_s$seed $repo/assets/gaits/slither.gait.json 0.25 $seed"
