@@ -7,30 +7,20 @@ seeds of the optimised numbers, preset against chosen gait.
 Usage: optimise_experiment_table.py OUT_DIR (G: the gaittrust program, default build/app/gaittrust)."""
 import json
 import os
-import subprocess
 import sys
 
-G = os.environ.get("G", "build/app/gaittrust")
+# One `gaittrust ate --common-with` call and one cell format for both experiment tables.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from experiment_common_frames import ate, cell as num  # noqa: E402
+
 SIDES = (("unfiltered", "filtered"), ("filtered", "unfiltered"))
 
 
 def common_ate(run_dir, side, other, suffix):
     """(pairs, rmse_m) on the frames both sides tracked, or None (a side with too few poses)."""
-    est = os.path.join(run_dir, side + suffix + ".tum")
-    ref = os.path.join(run_dir, other + suffix + ".tum")
-    if not (os.path.isfile(est) and os.path.isfile(ref)):
-        return None
-    r = subprocess.run([G, "ate", "--estimate", est, "--groundtruth",
-                        os.path.join(run_dir, "groundtruth.tum"), "--common-with", ref],
-                       capture_output=True, text=True)
-    if r.returncode != 0:
-        return None
-    j = json.loads(r.stdout)
-    return j["pairs"], j["rmse_m"]
-
-
-def num(v):
-    return "-" if v is None else "%.4f" % v
+    return ate(os.path.join(run_dir, side + suffix + ".tum"),
+               os.path.join(run_dir, "groundtruth.tum"),
+               os.path.join(run_dir, other + suffix + ".tum"))
 
 
 def side_numbers(run_dir, report, side, other):
