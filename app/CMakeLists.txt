@@ -37,6 +37,7 @@ install(TARGETS gaittrust EXPORT gaittrustTargets RUNTIME DESTINATION ${CMAKE_IN
 # physics behind it when found (physics/), so the other commands map no libmujoco.
 add_executable(gaittrust-physics main_physics.cpp cli/cmd_locomote.cpp cli/cmd_servo.cpp
   cli/locomotion_options.cpp)
+gaittrust_unity(gaittrust-physics)
 target_include_directories(gaittrust-physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaittrust-physics PRIVATE gaittrust_app_common gaittrust_physics gaittrust::render
   nlohmann_json::nlohmann_json gaittrust_warnings)
@@ -46,6 +47,7 @@ find_package(Pagmo REQUIRED)
 add_library(gaittrust_optimize STATIC optimize/trust_objectives.cpp optimize/motion_objectives.cpp
   optimize/pareto_search.cpp optimize/local_batch.cpp optimize/pareto_figure.cpp)
 target_include_directories(gaittrust_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+gaittrust_unity(gaittrust_optimize)
 # Linked into the Python module (gaittrust.optimize) too, a shared object.
 set_target_properties(gaittrust_optimize PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(gaittrust_optimize PUBLIC gaittrust::core gaittrust_physics gaittrust::render
@@ -100,6 +102,7 @@ add_library(gaittrust_gui_lib STATIC
   gui/panels/optimize_panel.cpp
 )
 target_include_directories(gaittrust_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+gaittrust_unity(gaittrust_gui_lib)
 # The shortcuts' key codes are GLFW's constants (its header only: the library links no window).
 target_include_directories(gaittrust_gui_lib PRIVATE ${GLFW_INCLUDE_DIRS})
 # The Optimise panel runs `optimize`'s search (library gaittrust_optimize, pagmo2).

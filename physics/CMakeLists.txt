@@ -21,6 +21,7 @@ else()
   target_sources(gaittrust_physics PRIVATE src/locomotion_none.cpp)
 endif()
 target_include_directories(gaittrust_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+gaittrust_unity(gaittrust_physics)
 # Linked into the Python module too (gaittrust.optimize's physics objectives), a shared object.
 set_target_properties(gaittrust_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(gaittrust_physics PUBLIC gaittrust::core

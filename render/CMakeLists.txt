@@ -23,6 +23,9 @@ add_library(gaittrust_render STATIC
   src/offscreen_figure.cpp
 )
 add_library(gaittrust::render ALIAS gaittrust_render)
+gaittrust_unity(gaittrust_render)
+# Linked into the Python modules (shared objects) with the whole batch, its thread-local plot buffers too.
+set_target_properties(gaittrust_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaittrust_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gaittrust_render PUBLIC gaittrust::core PkgConfig::IMGUI PRIVATE PkgConfig::STB gaittrust_warnings)
 

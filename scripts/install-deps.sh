@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages gaittrust builds and tests with, if any is missing.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config git ccache
+  build-essential cmake pkg-config git ccache ninja-build
   libeigen3-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libceres-dev
   python3-rosparam python3-rosmaster python3-rospy python3-numpy python3-yaml
   pybind11-dev python3-dev python3-dask python3-distributed

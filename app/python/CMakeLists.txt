@@ -9,6 +9,7 @@ pybind11_add_module(gaittrust_python NO_EXTRAS module.cpp gait_bindings.cpp curv
   joint_log_bindings.cpp robot_handle.cpp client_batches.cpp)
 set_target_properties(gaittrust_python PROPERTIES OUTPUT_NAME gaittrust
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+gaittrust_unity(gaittrust_python)
 target_link_libraries(gaittrust_python PRIVATE gaittrust::core gaittrust_warnings)
 # gaittrust.optimize: app/optimize's search in a module of its own, `_gaittrust_optimize`, which
 # gaittrust imports on first use: pagmo2 (Boost, TBB) takes about 0.25 s to load.
@@ -16,6 +17,7 @@ pybind11_add_module(gaittrust_optimize_python NO_EXTRAS optimize_module.cpp opti
   robot_handle.cpp client_batches.cpp)
 set_target_properties(gaittrust_optimize_python PROPERTIES OUTPUT_NAME _gaittrust_optimize
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+gaittrust_unity(gaittrust_optimize_python)
 target_link_libraries(gaittrust_optimize_python PRIVATE gaittrust::core gaittrust_optimize
   gaittrust_warnings)
 # Built with the module, so build/python always has both.

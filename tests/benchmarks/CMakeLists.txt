@@ -1,5 +1,7 @@
 # Speed is measured here and reported in docs/performance.md, never asserted in a test.
 find_package(benchmark REQUIRED)
+# Measured at the build type's own optimisation, not the test code's (tests/CMakeLists.txt).
+set_directory_properties(PROPERTIES COMPILE_OPTIONS "")
 add_executable(gaittrust_benchmarks bench_curve.cpp bench_chain_curve.cpp bench_replay.cpp
   bench_trust_table.cpp bench_graph_optimizer.cpp bench_json_readers.cpp)
 target_link_libraries(gaittrust_benchmarks PRIVATE gaittrust::core benchmark::benchmark gaittrust_warnings)

@@ -2,6 +2,7 @@
 # known tables, and the command as a user runs it through the front (a second each).
 add_executable(gaittrust_optimize_tests test_trust_objectives.cpp test_motion_objectives.cpp
   test_optimize_cli.cpp test_batch_search.cpp)
+gaittrust_unity(gaittrust_optimize_tests)
 target_link_libraries(gaittrust_optimize_tests PRIVATE gaittrust_optimize gaittrust::core
   GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_optimize_tests PRIVATE GAITTRUST_CLI="$<TARGET_FILE:gaittrust>"

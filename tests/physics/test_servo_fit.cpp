@@ -10,13 +10,10 @@
 #include <gaittrust/model/presets.hpp>
 #include <gaittrust/physics/locomotion.hpp>
 #include <gaittrust/physics/servo_model.hpp>
-#include <numbers>
 #include <random>
 
 namespace gaittrust::physics {
 namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // A gait's commands at 100 Hz for `seconds`, at the phase phase_at(t).
 JointLog commands_at(const Gait& g, double seconds, const std::function<double(double)>& phase_at) {

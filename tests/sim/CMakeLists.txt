@@ -6,6 +6,7 @@ target_link_libraries(gaittrust_sim_unit_tests PRIVATE gaittrust_sim nlohmann_js
   GTest::gtest_main gaittrust_warnings)
 target_compile_definitions(gaittrust_sim_unit_tests PRIVATE
   GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gaittrust_unity(gaittrust_sim_unit_tests)
 gaittrust_discover_tests(gaittrust_sim_unit_tests LABEL sim)
 
 # The simulated Kinect experiment, run for real: VTK needs an X display, so under xvfb-run.

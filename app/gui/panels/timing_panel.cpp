@@ -118,7 +118,7 @@ void summary_lines(PanelContext& c) {
   }
 }
 
-void export_controls(PanelContext& c) {
+void timing_export_controls(PanelContext& c) {
   FieldState& f = c.fields;
   int format = static_cast<int>(f.timing_export_format);
   ImGui::SetNextItemWidth(kFormatComboEm * ImGui::GetFontSize());
@@ -279,7 +279,7 @@ void timing_panel(PanelContext& c) {
   settings_controls(c);
   ImGui::Separator();
   summary_lines(c);
-  export_controls(c);
+  timing_export_controls(c);
   if (!c.wb.last_export.empty() && c.wb.last_export == c.fields.timing_export_path) {
     ImGui::TextDisabled("written: %s", c.wb.last_export.c_str());
   }
