@@ -4,8 +4,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/gaittrust_tests.cmake)
 # Test code compiles at GAITTRUST_TEST_OPTIMIZATION (default -O1) in every build type but Debug:
 # the libraries it tests keep the build type's level (Release: -O3). Test code is glue around
 # those libraries, and -O3 costs it a third more compile time for nothing (g++, one unity batch
-# of the unit tests: 44 CPU s at -O3, 28 at -O1). CI's ASan build sets -O0 (clang: 58 -> 34 CPU s).
-# Empty: the build type's own level. The benchmarks keep the build type's level (benchmarks/).
+# of the unit tests: 44 CPU s at -O3, 28 at -O1). Not -O0: test code inlines core's header code
+# (TimingFineLimit at -O0 under ASan took 259 s against 28 s at -O1). Empty: the build type's own
+# level. The benchmarks keep the build type's level (benchmarks/).
 set(GAITTRUST_TEST_OPTIMIZATION "-O1" CACHE STRING
   "Optimisation flag for test code (not the libraries it tests, not the benchmarks); empty: the build type's")
 if(GAITTRUST_TEST_OPTIMIZATION)

@@ -78,6 +78,7 @@ physics::GaitDrive commands_drive(const LocomoteOptions& o, const JointLog& log)
   };
   d.joints.cycles = [rate](double t) { return rate * t; };
   d.phase = [rate](double t) { return wrap_phase(rate * t); };
+  d.joints.phase = d.phase;
   return d;
 }
 
@@ -101,8 +102,9 @@ RobotChain commands_robot(const LocomoteOptions& o, int joints) {
   return builtin_chain(r);
 }
 
-// The figure of --render: the chassis' path and the body at phases 0, 1/4, 1/2 and 3/4 of the
-// last cycle (the samples nearest them; a run shorter than a cycle: of the whole run).
+// The figure of --render: the chassis' path and the body at 0, 1/4, 1/2 and 3/4 of the last cycle
+// (the samples nearest them; a run shorter than a cycle: of the whole run), each labelled with the
+// drive's own phase there.
 render::LocomotionFigureInput locomotion_figure(const physics::LocomotionRun& run,
                                                 const RobotChain& chain, double radius_m,
                                                 const std::string& title) {
@@ -124,7 +126,7 @@ render::LocomotionFigureInput locomotion_figure(const physics::LocomotionRun& ru
       }
     }
     render::LocomotionFigureBody body;
-    const double phase = run.cycles[best] - std::floor(run.cycles[best]);
+    const double phase = run.phase[best];
     body.label = "phase " + io::format_number(std::round(phase * 100.0) / 100.0) +
                  " (t = " + io::format_number(std::round(run.time_s[best] * 100.0) / 100.0) + " s)";
     for (const Eigen::Vector3d& p : physics::body_points(chain, run, best)) {

@@ -25,7 +25,7 @@ void take_run(const physics::LocomotionRun& run, const RobotChain& chain, Locomo
   out.joint_tracking_rms_rad = m.joint_tracking_rms_rad;
   out.warnings = run.warnings;
   out.time_s = run.time_s;
-  out.cycles = run.cycles;
+  out.phase = run.phase;
   double z_up = 0.0;
   std::size_t first = run.time_s.size() - 1, last = first;
   for (std::size_t i = 0; i < run.time_s.size(); ++i) {

@@ -39,7 +39,7 @@ struct LocomotionResult {
   // Play physics: the run's samples (100 a second), the simulated body at each (world frame),
   // the chassis' path, the travel's unit direction on the floor over the report's window, and
   // the sign of the chassis z's world z there (direction_deg is counter-clockwise about +z).
-  std::vector<double> time_s, cycles;
+  std::vector<double> time_s, phase;  // phase: the drive's (the gait's own), per sample
   std::vector<GaitPose> poses;
   std::vector<Eigen::Vector3d> path;
   Eigen::Vector3d travel = Eigen::Vector3d::Zero();

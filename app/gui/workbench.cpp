@@ -938,7 +938,7 @@ void Workbench::advance_playback(double dt_s) {
       view.physics_time_s =
           std::fmod(view.physics_time_s + view.play_speed * dt_s, run->time_s.back());
     }
-    view.phase = wrap_phase(run->cycles[*physics_sample()]);
+    view.phase = run->phase[*physics_sample()];
     return;
   }
   if (!view.playing) {

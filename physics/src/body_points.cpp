@@ -38,7 +38,7 @@ GaitPose simulated_pose(const RobotChain& chain, const LocomotionRun& run, std::
   const std::vector<Eigen::Isometry3d> frames = world_frames(chain, run, sample);
   const std::size_t n = static_cast<std::size_t>(run.joints);
   GaitPose pose;
-  pose.phase = run.cycles[sample] - std::floor(run.cycles[sample]);
+  pose.phase = run.phase[sample];
   pose.joint_angles_rad.assign(run.measured_rad.begin() + static_cast<long>(sample * n),
                                run.measured_rad.begin() + static_cast<long>((sample + 1) * n));
   for (const ChainPoint& p : chain.points) {

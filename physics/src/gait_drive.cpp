@@ -18,6 +18,7 @@ GaitDrive gait_drive(const Gait& gait, double omega_rad_s) {
   };
   d.joints.cycles = [omega_rad_s](double t) { return std::abs(omega_rad_s) * t / kTwoPi; };
   d.phase = [omega_rad_s](double t) { return wrap_phase(omega_rad_s * t / kTwoPi); };
+  d.joints.phase = d.phase;
   return d;
 }
 
@@ -33,6 +34,7 @@ GaitDrive timing_drive(const Gait& gait, std::shared_ptr<const TimingTable> tabl
     return std::floor(t / table->cycle_time_s) + table->phase_at(t);
   };
   d.phase = [table](double t) { return table->phase_at(t); };
+  d.joints.phase = d.phase;
   return d;
 }
 

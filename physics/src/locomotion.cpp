@@ -213,6 +213,8 @@ void Simulation::sample(LocomotionRun& run, double t) {
   camera.linear() = camera.linear() * chain_.camera.rotation * mount_ * optical;
   run.time_s.push_back(t);
   run.cycles.push_back(drive_.cycles(t));
+  run.phase.push_back(drive_.phase ? drive_.phase(t)
+                                   : run.cycles.back() - std::floor(run.cycles.back()));
   run.chassis.push_back(chassis);
   run.camera.push_back(camera);
   run.head.push_back(head);

@@ -44,7 +44,7 @@ std::string joint_csv(const LocomotionRun& run, const RobotChain& chain,
 std::string phase_csv(const LocomotionRun& run) {
   std::string out = "timestamp_s,phase\n";
   for (std::size_t i = 0; i < run.time_s.size(); ++i) {
-    const double phase = run.cycles[i] - std::floor(run.cycles[i]);
+    const double phase = run.phase[i];
     out += io::format_number(run.time_s[i]);
     out += ',';
     out += io::format_number(phase < 1.0 ? phase : 0.0);

@@ -10,6 +10,7 @@ double cxx11_sidewind_time_at(double phase);
 double cxx11_slither_cycle_s();
 std::size_t cxx11_sidewind_knots(const double** phase, const double** time_s);
 double cxx11_sidewind_trust(double phase);
+double cxx11_sidewind_fast_time_at(double phase);
 
 TEST(GeneratedTimings, HeaderHoldsTheJsonKnots) {
   const auto table =
@@ -42,4 +43,19 @@ TEST(GeneratedTimings, LookupsMatchTheLibrary) {
   }
   EXPECT_EQ(cxx11_sidewind_trust(0.345), 1.0);
   EXPECT_NEAR(cxx11_slither_cycle_s(), 2.0, 1e-12);  // --average-cycles-per-s 0.5
+}
+
+// Two headers of one gait and sensor in two translation units of one program (built at -O0, so
+// nothing is inlined): each answers with its own table.
+TEST(GeneratedTimings, TwoTablesOfOneGaitInOneProgramKeepTheirOwnLookups) {
+  const auto table =
+      gaittrust::io::read_timing_file(GAITTRUST_GENERATED_DIR "/sidewind.timing.json");
+  const auto fast =
+      gaittrust::io::read_timing_file(GAITTRUST_GENERATED_DIR "/sidewind_fast.timing.json");
+  ASSERT_NE(table.cycle_time_s, fast.cycle_time_s);
+  for (int k = 1; k < 1000; ++k) {
+    const double p = k / 1000.0;
+    EXPECT_EQ(cxx11_sidewind_time_at(p), table.time_at(p)) << p;
+    EXPECT_EQ(cxx11_sidewind_fast_time_at(p), fast.time_at(p)) << p;
+  }
 }

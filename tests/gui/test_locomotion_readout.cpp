@@ -224,8 +224,9 @@ TEST(PlayPhysics, TheViewDrawsTheSimulatedBodyAtTheRunsTime) {
   const GaitPose& body = r->poses[250];
   EXPECT_EQ(wb.drawn.view_deviation_deg, body.deviation_deg);
   EXPECT_NE(wb.drawn.view_deviation_deg, wb.pose.deviation_deg);
-  // The plot's cursor is the run's phase there.
-  EXPECT_NEAR(wb.view.phase, r->cycles[250] - std::floor(r->cycles[250]), 1e-12);
+  // The plot's cursor is the gait's own phase at the run's time there (omega t / 2 pi, wrapped).
+  const double own = wb.doc.gait().temporal_freq_rad_s * r->time_s[250] / (2.0 * std::acos(-1.0));
+  EXPECT_NEAR(std::remainder(wb.view.phase - own, 1.0), 0.0, 1e-12);
   // The body is where the run's chassis is: its points' mean is the chassis origin (the virtual
   // chassis' origin is the points' centroid), and it has moved from the start.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();

@@ -167,6 +167,41 @@ TEST(LocomoteCli, ATimingTableSetsThePhase) {
 
 // The gait file's robot keys are the body's and the servos' defaults (docs/physics.md "Parameters
 // and their defaults"); the options override them; 0 in the gait is "none stated".
+// A negative temporal frequency runs the gait's phase backwards (conventions.md 2): phase.csv is
+// that phase, the one the commands are at and the trust is read at, not the forward cycle count.
+TEST(LocomoteCli, ABackwardGaitsPhaseLogRunsBackwards) {
+  const fs::path gait = scratch() / "backward.gait.json", out = scratch() / "backward";
+  ASSERT_EQ(run("preset sidewind --out '" + gait.string() + "'").code, 0);
+  nlohmann::json j = nlohmann::json::parse(slurp(gait));
+  const double omega_rad_s = -j.at("temporal_freq_rad_s").get<double>();
+  ASSERT_LT(omega_rad_s, 0.0);
+  j["temporal_freq_rad_s"] = omega_rad_s;
+  std::ofstream(gait) << j.dump(2);
+  const Result r =
+      run("locomote --gait '" + gait.string() + "' --cycles 1 --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream phases(slurp(out / "phase.csv"));
+  std::string line;
+  std::getline(phases, line);
+  int rows = 0, backwards = 0;
+  double worst = 0.0, previous = 0.0;
+  while (std::getline(phases, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    const double phase = std::stod(line.substr(line.find(',') + 1));
+    ASSERT_GE(phase, 0.0);
+    ASSERT_LT(phase, 1.0);
+    const double expected = omega_rad_s * t / (2.0 * std::acos(-1.0));
+    worst = std::max(worst, std::abs(std::remainder(phase - expected, 1.0)));
+    // Each step goes down by a small amount, wrapping from 0 to just under 1.
+    backwards += rows > 0 && std::remainder(phase - previous, 1.0) < 0.0 ? 1 : 0;
+    previous = phase;
+    ++rows;
+  }
+  EXPECT_GT(rows, 50);
+  EXPECT_EQ(backwards, rows - 1);
+  EXPECT_LT(worst, 1e-12);
+}
+
 TEST(LocomoteCli, TheGaitsRobotKeysAreTheDefaults) {
   const fs::path gait = scratch() / "heavy.gait.json";
   ASSERT_EQ(run("preset sidewind --out '" + gait.string() + "'").code, 0);

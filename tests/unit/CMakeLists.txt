@@ -18,6 +18,7 @@ add_executable(gaittrust_unit_tests
   test_command_outputs.cpp
   test_tokens.cpp
   test_bounded_reads.cpp
+  test_build_without_physics.cpp
   test_scene_file.cpp
   test_atomic_file.cpp
   test_timing_design.cpp test_timing_file.cpp
@@ -49,7 +50,8 @@ target_compile_definitions(gaittrust_unit_tests PRIVATE
   GAITTRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GAITTRUST_CLI="$<TARGET_FILE:gaittrust>"
   GAITTRUST_PROJECT_VERSION="${PROJECT_VERSION}"
-  GAITTRUST_HAVE_SIMULATOR=$<BOOL:${GAITTRUST_BUILD_SIMULATOR}>)
+  GAITTRUST_HAVE_SIMULATOR=$<BOOL:${GAITTRUST_BUILD_SIMULATOR}>
+  GAITTRUST_HAVE_PHYSICS=$<BOOL:${GAITTRUST_PHYSICS_FOUND}>)
 # The help test runs `gaittrust simulate --help`, which runs gaittrust-simulate.
 add_dependencies(gaittrust_unit_tests gaittrust)
 if(GAITTRUST_BUILD_SIMULATOR)

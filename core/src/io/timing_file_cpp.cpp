@@ -57,12 +57,14 @@ std::string format_timing_cpp(const TimingTable& t) {
   out += "// Knot k: phase kKnotPhase[k] is reached kKnotTimeS[k] seconds after phase 0.\n";
   out += array("kKnotPhase", t.knot_phase);
   out += array("kKnotTimeS", t.knot_time_s);
+  // static inline: each translation unit keeps its own table's lookups (trust_file_cpp.cpp says
+  // why).
   out +=
       "\n// The time from phase 0 to `phase` (cycles, wrapped into [0, 1)), in [0, kCycleTimeS].\n";
-  out += "inline double time_at(double phase) {\n";
+  out += "static inline double time_at(double phase) {\n";
   out += "  return gaittrust::timing_lookup::time_at(kKnotPhase, kKnotTimeS, kKnotCount, phase);\n";
   out += "}\n\n// The phase in [0, 1) reached `time_s` seconds after phase 0 (any real time).\n";
-  out += "inline double phase_at(double time_s) {\n";
+  out += "static inline double phase_at(double time_s) {\n";
   out +=
       "  return gaittrust::timing_lookup::phase_at(kKnotPhase, kKnotTimeS, kKnotCount, time_s);\n";
   out += "}\n\n}  // namespace " + ns + "\n}  // namespace gaittrust_timings\n";

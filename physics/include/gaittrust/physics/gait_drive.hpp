@@ -19,7 +19,8 @@ struct GaitDrive {
   double cycle_s = 1.0;  // one cycle of the drive
   std::string name;      // report.json's "drive": "gait", "timing F", "commands F"
   // The gait phase the commands are at, in [0, 1) (the gait's own convention: a negative temporal
-  // frequency runs it backwards, conventions.md 2); simulate's camera path follows it.
+  // frequency runs it backwards, conventions.md 2); simulate's camera path follows it. The same
+  // function as joints.phase, which the run records per sample.
   std::function<double(double t_s)> phase;
 };
 

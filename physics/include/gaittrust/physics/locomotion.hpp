@@ -16,11 +16,13 @@
 namespace gaittrust::physics {
 
 // What drives the joints: the commanded angles at a time (the gait's convention; the chain's
-// signs and offsets are applied in the simulation) and the cycles of phase progress since t = 0
-// (non-decreasing; the phase is its fraction).
+// signs and offsets are applied in the simulation), the cycles of progress since t = 0
+// (non-decreasing) and the gait phase the commands are at, in [0, 1) (runs backwards for a
+// negative temporal frequency, conventions.md 2; empty: the fraction of the cycles).
 struct JointDrive {
   std::function<void(double t_s, std::span<double> alpha_rad)> command;
   std::function<double(double t_s)> cycles;
+  std::function<double(double t_s)> phase;
 };
 
 struct JointTracking {
@@ -52,6 +54,7 @@ struct LocomotionMetrics {
 struct LocomotionRun {
   int joints = 0;
   std::vector<double> time_s, cycles;               // per sample
+  std::vector<double> phase;                        // per sample: the drive's phase, [0, 1)
   std::vector<Eigen::Isometry3d> chassis;           // world_from_chassis
   std::vector<Eigen::Isometry3d> camera;            // world_from_camera (optical frame)
   std::vector<Eigen::Isometry3d> head;              // world_from_frame_0 (the head body)
