@@ -16,7 +16,9 @@ namespace fs = std::filesystem;
 void expect_refused_without_physics(const std::string& args, const fs::path& out) {
   const test_support::RunResult r = test_support::run(args);
   EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find("built without MuJoCo"), std::string::npos) << r.err;
+  // locomote: "... built without MuJoCo ..."; optimize: "... needs the physics library (MuJoCo),
+  // and this build has none ...".
+  EXPECT_NE(r.err.find("MuJoCo"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
   EXPECT_FALSE(fs::exists(out)) << out;
 }
