@@ -214,6 +214,22 @@ TEST(ByteOrderMark, G2oTextAndFile) {
   EXPECT_EQ(io::read_g2o_file(path.string()).vertices.size(), 2u);
 }
 
+// Several marks: all dropped, so a graph read and written reads back the same (the g2o fuzz
+// target's crash, 2026-12-22: the second mark stayed on the first line, the writer wrote it
+// first, and the next read dropped it).
+TEST(ByteOrderMark, RepeatedMarksAreAllDroppedSoAWrittenGraphReadsBackTheSame) {
+  const std::string text = "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n";
+  EXPECT_TRUE(io::looks_like_g2o(kBom + kBom + text));
+  const auto g = io::parse_g2o(kBom + kBom + kBom + text, "g.g2o");
+  EXPECT_EQ(g.vertices.size(), 2u);
+  EXPECT_TRUE(g.other_lines.empty());
+  const auto odd = io::parse_g2o(kBom + kBom + "SOME_TAG 1 2\n" + text, "g.g2o");
+  const std::string once = io::format_g2o(odd);
+  EXPECT_EQ(once.rfind("SOME_TAG 1 2\n", 0), 0u) << once;
+  EXPECT_EQ(io::format_g2o(io::parse_g2o(once, "g.g2o")), once);
+  EXPECT_EQ(io::parse_trajectory(kBom + kBom + "0 0 0 0 0 0 0 1\n", "t.tum").poses.size(), 1u);
+}
+
 TEST(ByteOrderMark, PhaseLogTextAndFile) {
   const std::string text = "timestamp_s,phase\n0,0.1\n1,0.2\n";
   EXPECT_EQ(io::parse_phase_log(kBom + text, "p.csv").timestamp_s.size(), 2u);

@@ -196,9 +196,7 @@ std::string format_g2o(const PoseGraph& g) {
 }
 
 bool looks_like_g2o(std::string_view text) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
-    text.remove_prefix(3);  // a byte-order mark, which the readers accept
-  }
+  text = without_byte_order_marks(text);  // which the readers accept
   detail::TextLines lines(text);
   std::string_view line;
   std::size_t n = 0;

@@ -34,10 +34,18 @@ struct Fd {
 
 }  // namespace
 
-std::string_view checked_text(std::string_view text, const std::string& source) {
-  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
+std::string_view without_byte_order_marks(std::string_view text) {
+  // Every leading mark, not one: a second one would stay at the start of the first line, which
+  // our writers never write, so a file read and written would read back different (the g2o
+  // fuzz target found it, 2026-12-22).
+  while (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
     text.remove_prefix(kByteOrderMark.size());
   }
+  return text;
+}
+
+std::string_view checked_text(std::string_view text, const std::string& source) {
+  text = without_byte_order_marks(text);
   if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
     nul_byte(text, nul, source);
   }

@@ -33,8 +33,11 @@ std::string read_binary_file(const std::string& path, std::size_t max_bytes,
 // At most the first max_bytes of a file (to tell formats apart), opened as above.
 std::string read_file_head(const std::string& path, std::size_t max_bytes);
 
-// The checks read_text_file makes, for text that arrives another way; returns the text without a
-// leading byte-order mark.
+// The text without its leading UTF-8 byte-order marks (all of them, where a file has several).
+std::string_view without_byte_order_marks(std::string_view text);
+
+// The checks read_text_file makes, for text that arrives another way; returns the text without
+// its leading byte-order marks.
 std::string_view checked_text(std::string_view text, const std::string& source);
 
 }  // namespace gaittrust::io
