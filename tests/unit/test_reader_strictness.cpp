@@ -227,6 +227,11 @@ TEST(ByteOrderMark, RepeatedMarksAreAllDroppedSoAWrittenGraphReadsBackTheSame) {
   const std::string once = io::format_g2o(odd);
   EXPECT_EQ(once.rfind("SOME_TAG 1 2\n", 0), 0u) << once;
   EXPECT_EQ(io::format_g2o(io::parse_g2o(once, "g.g2o")), once);
+  // Marks after a blank first line: that line is not written, so the kept line comes first.
+  const std::string later =
+      io::format_g2o(io::parse_g2o("\n" + kBom + kBom + "SOME_TAG 1 2\n" + text, "g.g2o"));
+  EXPECT_EQ(later, once);
+  EXPECT_EQ(io::format_g2o(io::parse_g2o(later, "g.g2o")), later);
   EXPECT_EQ(io::parse_trajectory(kBom + kBom + "0 0 0 0 0 0 0 1\n", "t.tum").poses.size(), 1u);
 }
 
