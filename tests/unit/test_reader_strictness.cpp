@@ -232,6 +232,10 @@ TEST(ByteOrderMark, RepeatedMarksAreAllDroppedSoAWrittenGraphReadsBackTheSame) {
       io::format_g2o(io::parse_g2o("\n" + kBom + kBom + "SOME_TAG 1 2\n" + text, "g.g2o"));
   EXPECT_EQ(later, once);
   EXPECT_EQ(io::format_g2o(io::parse_g2o(later, "g.g2o")), later);
+  // A line of marks alone is blank (the third fuzz crash), and a vertex after a mark is a vertex.
+  const auto marks = io::parse_g2o("SOME_TAG 1 2\n" + kBom + kBom + "\n" + kBom + text, "g.g2o");
+  EXPECT_EQ(marks.vertices.size(), 2u);
+  EXPECT_EQ(io::format_g2o(marks), once);
   EXPECT_EQ(io::parse_trajectory(kBom + kBom + "0 0 0 0 0 0 0 1\n", "t.tum").poses.size(), 1u);
 }
 

@@ -61,16 +61,17 @@ PoseGraph parse_g2o(std::string_view text, const std::string& source) {
   detail::TextLines lines(text);
   std::string_view line;
   while (lines.next(line, line_no)) {
+    // A line's leading byte-order marks are dropped as the file's are: a kept line can be the
+    // first one written, and a line of marks alone is blank (found by the fuzz target).
+    line = without_byte_order_marks(line);
     const auto t = detail::split_fields(line, detail::Separators::white_space);
     if (t.empty()) {
       continue;
     }
-    // Comments and lines with other tags are kept verbatim (less trailing white space and leading
-    // byte-order marks, so that a rewrite reads back to the same text: a kept line can be the
-    // first one written, and the reader drops marks at the start of a file); only tags are
-    // reported as ignored.
+    // Comments and lines with other tags are kept verbatim (less trailing white space, so that a
+    // rewrite reads back to the same text); only tags are reported as ignored.
     auto keep_line = [&] {
-      std::string kept(without_byte_order_marks(line));
+      std::string kept(line);
       while (!kept.empty() && (kept.back() == '\r' || kept.back() == ' ' || kept.back() == '\t')) {
         kept.pop_back();
       }
